@@ -1,0 +1,85 @@
+#include "compiler/Compiler.h"
+
+#include <glslang/MachineIndependent/localintermediate.h>
+#include <spirv-tools/libspirv.hpp>
+
+#include "compiler/GlslFrontEnd.h"
+#include "compiler/LimitCheck.h"
+#include "compiler/ReflectionBuilder.h"
+#include "compiler/SourceGuard.h"
+#include "compiler/SpirvEmitter.h"
+#include "compiler/SpirvOptimizer.h"
+
+namespace lanevm::compiler {
+
+namespace {
+
+void fail(CompiledShader& result, const std::string& file, std::string message) {
+  result.diagnostics.push_back({Diagnostic::Severity::Error, file, 0, 0, std::move(message)});
+  result.spirv.clear();
+}
+
+}  // namespace
+
+CompiledShader compileGlsl(std::string_view source, const CompileOptions& options) {
+  CompiledShader result;
+  const std::string& file = options.fileName;
+  if (std::string bad = options.limits.validate(); !bad.empty()) {
+    fail(result, file, "invalid limits: " + bad);
+    return result;
+  }
+  if (!checkSource(source, options.limits, file, result.diagnostics)) return result;
+
+  ParsedShader parsed;
+  if (!parseGlsl(source, options, parsed, result.diagnostics)) return result;
+  glslang::TIntermediate& ast = *parsed.intermediate();
+
+  result.reflection = buildReflection(ast, options.stage);
+  checkLimits(result.reflection, options.limits, source, file, result.diagnostics);
+  if (hasErrors(result.diagnostics)) return result;
+
+  std::string error;
+  result.spirv = emitSpirv(ast, error);
+  if (result.spirv.empty()) {
+    fail(result, file, error);
+    return result;
+  }
+  if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
+    {
+    fail(result, file, "glslang produced invalid SPIR-V: " + invalid);
+    return result;
+  }
+
+  if (options.optimize) {
+    if (!optimizeSpirv(result.spirv, error)) {
+    fail(result, file, error);
+    return result;
+  }
+    if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
+      {
+    fail(result, file, "optimised SPIR-V is invalid: " + invalid);
+    return result;
+  }
+  }
+  return result;
+}
+
+std::string disassembleSpirv(const std::vector<uint32_t>& spirv) {
+  spvtools::SpirvTools tools(SPV_ENV_UNIVERSAL_1_0);
+  std::string text;
+  if (!tools.Disassemble(spirv, &text,
+                         SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT))
+    return "; SPIR-V could not be disassembled\n";
+  return text;
+}
+
+bool stageFromFileName(std::string_view name, Stage& stage) {
+  auto endsWith = [&](std::string_view suffix) {
+    return name.size() >= suffix.size() && name.substr(name.size() - suffix.size()) == suffix;
+  };
+  if (endsWith(".vert") || endsWith(".vs")) return stage = Stage::Vertex, true;
+  if (endsWith(".frag") || endsWith(".fs")) return stage = Stage::Fragment, true;
+  return false;
+}
+
+}  // namespace lanevm::compiler

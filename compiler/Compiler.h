@@ -1,0 +1,53 @@
+// The compiler's entry point: GLSL source in, validated SPIR-V and the
+// shader's reflection out, or diagnostics that say what is wrong and where.
+//
+// The pipeline, one pass per file:
+//   SourceGuard       -> rejects input that is too big, binary or too deep
+//   GlslFrontEnd      -> glslang parse and link, Appendix A rules (strict mode)
+//   ReflectionBuilder -> attributes, uniforms, samplers, varyings, built-ins
+//   LimitCheck        -> attribute slots, packed uniform and varying vectors
+//   SpirvEmitter      -> SPIR-V from the linked AST, validated
+//   SpirvOptimizer    -> SPIRV-Tools passes (inline, SSA, fold, unroll, DCE)
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "compiler/Diagnostics.h"
+#include "compiler/Limits.h"
+#include "vm/Reflection.h"
+
+namespace lanevm::compiler {
+
+// Strict enforces GLSL ES 1.00 Appendix A (loop forms, no while/do-while,
+// constant-index sampler and attribute access). Auto is strict for GLSL ES
+// 1.00 shaders and relaxed for every other version.
+enum class Mode { Auto, Strict, Relaxed };
+
+struct CompileOptions {
+  Stage stage = Stage::Vertex;
+  std::string fileName = "<source>";  // used in diagnostics
+  Mode mode = Mode::Auto;
+  bool optimize = true;  // false keeps glslang's SPIR-V for inspection
+  Limits limits;
+};
+
+struct CompiledShader {
+  Diagnostics diagnostics;   // errors make the result unusable; warnings do not
+  Reflection reflection;
+  std::vector<uint32_t> spirv;  // validated; optimised unless asked not to
+
+  bool ok() const { return !hasErrors(diagnostics) && !spirv.empty(); }
+};
+
+CompiledShader compileGlsl(std::string_view source, const CompileOptions& options);
+
+// Readable SPIR-V assembly, for --spirv-dis.
+std::string disassembleSpirv(const std::vector<uint32_t>& spirv);
+
+// The stage named by a file's extension: .vert, .vs, .frag, .fs.
+bool stageFromFileName(std::string_view fileName, Stage& stage);
+
+}  // namespace lanevm::compiler

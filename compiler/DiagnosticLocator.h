@@ -1,0 +1,16 @@
+// glslang reports a line but no column. The locator finds the column on that
+// line from what the message names: the quoted token, the keyword of an
+// Appendix A loop rule, the loop index that is modified, or the index
+// expression of a non-constant array access.
+#pragma once
+
+#include <string_view>
+
+namespace lanevm::compiler {
+
+// 1-based column on 1-based `line` of `source`; the first non-blank column
+// when nothing better is found.
+int locateColumn(std::string_view source, int line, std::string_view token,
+                 std::string_view message);
+
+}  // namespace lanevm::compiler

@@ -1,0 +1,41 @@
+// The resource limits a shader is compiled against. Shaders see them as the
+// built-in constants (gl_MaxVertexAttribs, ...); the compiler enforces them
+// and names the limit, the count and the maximum when one is exceeded.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+struct TBuiltInResource;
+
+namespace lanevm::compiler {
+
+struct Limits {
+  // GLSL ES built-in constants. The defaults are what lanevm supports; none
+  // may be set below the OpenGL ES 2.0 minimum (see validate()).
+  int maxVertexAttribs = 16;
+  int maxVertexUniformVectors = 256;
+  int maxVaryingVectors = 15;
+  int maxVertexTextureImageUnits = 16;
+  int maxCombinedTextureImageUnits = 32;
+  int maxTextureImageUnits = 16;
+  int maxFragmentUniformVectors = 256;
+  int maxDrawBuffers = 4;
+
+  // lanevm's own limits (the seed: "compilation error if exceeded").
+  uint32_t maxInstructions = 65536;   // bytecode instructions in one program
+  uint32_t maxRegisters = 4096;       // 32-bit lane registers of temporaries
+  uint32_t maxSourceBytes = 1u << 20; // GLSL source text
+  uint32_t maxNestingDepth = 256;     // brackets, parentheses and braces
+
+  // Empty when the limits are usable; otherwise which one is below the
+  // OpenGL ES 2.0 minimum.
+  std::string validate() const;
+};
+
+// glslang's resource struct for `limits`. `strict` turns on glslang's GLSL
+// ES 1.00 Appendix A checks (as glslang's own Test/100.conf does for the
+// loop and sampler/attribute rules).
+TBuiltInResource toGlslangResources(const Limits& limits, bool strict);
+
+}  // namespace lanevm::compiler

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian packages lanevm builds with, skipping those already present.
+# A fresh machine has empty package lists, so `apt-get update` runs before any install.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  glslang-dev glslang-tools spirv-tools spirv-headers
+  libglm-dev libbenchmark-dev libgtest-dev libgmock-dev
+  nlohmann-json3-dev libcli11-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  sudo="sudo"
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,6 @@
+# The VM depends on nothing but the C++ standard library: it is what an
+# embedder links when programs are compiled ahead of time.
+add_library(lanevm_vm
+  Reflection.cpp
+)
+target_include_directories(lanevm_vm PUBLIC ${PROJECT_SOURCE_DIR})

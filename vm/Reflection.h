@@ -1,0 +1,81 @@
+// What a compiled shader exposes to the program that runs it: its attributes,
+// uniforms, samplers and varyings, named as GL names them. The compiler fills
+// it in; the runtime binds data by it; .lvm files carry it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lanevm {
+
+enum class Stage : uint8_t { Vertex, Fragment };
+
+enum class ScalarKind : uint8_t { Float, Int, UInt, Bool, Sampler };
+
+enum class SamplerDim : uint8_t { None, Tex2D, Tex3D, Cube, Tex2DShadow, Tex2DArray };
+
+enum class Precision : uint8_t { None, Low, Medium, High };
+
+// The type of one basic (non-struct) GLSL value: a scalar, vector or matrix,
+// or a sampler. Matrices are `columns` column vectors of `rows` components.
+struct BasicType {
+  ScalarKind kind = ScalarKind::Float;
+  uint8_t rows = 1;     // vector size, or rows of a matrix
+  uint8_t columns = 1;  // 1 unless a matrix
+  SamplerDim sampler = SamplerDim::None;
+
+  bool isMatrix() const { return columns > 1; }
+  uint32_t components() const { return uint32_t(rows) * columns; }
+  bool operator==(const BasicType&) const = default;
+};
+
+// GLSL spelling of a type: "vec4", "mat3", "bvec2", "sampler2D".
+std::string glslName(const BasicType& type);
+const char* precisionName(Precision precision);
+const char* stageName(Stage stage);
+
+// One interface variable, flattened the way GL reflection flattens it: a
+// struct member is its own entry ("light.direction"), an element of an array
+// of structs too ("lights[2].position"); an array of a basic type stays one
+// entry with arraySize > 0 ("tex_matrix", size 2, element names "tex_matrix[1]").
+struct Variable {
+  std::string name;
+  BasicType type;
+  Precision precision = Precision::None;
+  uint32_t arraySize = 0;      // 0: not an array
+  bool staticallyUsed = false; // referenced by code reachable from main
+  int sourceLine = 0;
+
+  uint32_t elements() const { return arraySize == 0 ? 1 : arraySize; }
+  bool operator==(const Variable&) const = default;
+};
+
+enum BuiltinBits : uint32_t {
+  kWritesPosition = 1u << 0,
+  kWritesPointSize = 1u << 1,
+  kWritesFragColor = 1u << 2,
+  kWritesFragData = 1u << 3,
+  kWritesFragDepth = 1u << 4,
+  kUsesDiscard = 1u << 5,
+  kReadsDepthRange = 1u << 6,  // gl_DepthRange: a built-in uniform the runtime feeds
+  kReadsFragCoord = 1u << 7,
+  kReadsFrontFacing = 1u << 8,
+  kReadsPointCoord = 1u << 9,
+};
+
+struct Reflection {
+  Stage stage = Stage::Vertex;
+  int glslVersion = 100;
+  bool es = true;
+  std::vector<Variable> attributes;  // vertex inputs
+  std::vector<Variable> uniforms;    // non-opaque uniforms
+  std::vector<Variable> samplers;    // opaque uniforms; each element takes a unit
+  std::vector<Variable> varyingsIn;  // fragment inputs
+  std::vector<Variable> varyingsOut; // vertex outputs
+  uint32_t builtins = 0;             // BuiltinBits
+
+  bool operator==(const Reflection&) const = default;
+};
+
+}  // namespace lanevm
