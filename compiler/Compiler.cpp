@@ -1,5 +1,7 @@
 #include "compiler/Compiler.h"
 
+#include <pthread.h>
+
 #include <glslang/MachineIndependent/localintermediate.h>
 #include <spirv-tools/libspirv.hpp>
 
@@ -19,9 +21,7 @@ void fail(CompiledShader& result, const std::string& file, std::string message) 
   result.spirv.clear();
 }
 
-}  // namespace
-
-CompiledShader compileGlsl(std::string_view source, const CompileOptions& options) {
+CompiledShader compileOnThisThread(std::string_view source, const CompileOptions& options) {
   CompiledShader result;
   const std::string& file = options.fileName;
   if (std::string bad = options.limits.validate(); !bad.empty()) {
@@ -62,6 +62,37 @@ CompiledShader compileGlsl(std::string_view source, const CompileOptions& option
   }
   }
   return result;
+}
+
+}  // namespace
+
+// glslang walks expression trees recursively. The caller's thread may have a
+// small stack, so the compiler runs on a thread whose stack fits the deepest
+// tree the source guard lets through (maxStatementOperators levels, about
+// 0.5 KiB a level, several times that under AddressSanitizer). The stack is
+// reserved address space; only the pages a compile touches are used.
+constexpr size_t kCompilerStackBytes = size_t(256) << 20;
+
+CompiledShader compileGlsl(std::string_view source, const CompileOptions& options) {
+  struct Job {
+    std::string_view source;
+    const CompileOptions* options;
+    CompiledShader result;
+  } job{source, &options, {}};
+  pthread_attr_t attr;
+  pthread_attr_init(&attr);
+  pthread_attr_setstacksize(&attr, kCompilerStackBytes);
+  pthread_t thread;
+  auto run = [](void* p) -> void* {
+    auto* j = static_cast<Job*>(p);
+    j->result = compileOnThisThread(j->source, *j->options);
+    return nullptr;
+  };
+  const bool started = pthread_create(&thread, &attr, run, &job) == 0;
+  pthread_attr_destroy(&attr);
+  if (!started) return compileOnThisThread(source, options);
+  pthread_join(thread, nullptr);
+  return std::move(job.result);
 }
 
 std::string disassembleSpirv(const std::vector<uint32_t>& spirv) {

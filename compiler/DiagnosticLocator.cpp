@@ -71,6 +71,23 @@ size_t nonConstantIndex(std::string_view text) {
   return std::string_view::npos;
 }
 
+// glslang's bison token names for punctuation, as its syntax errors name them.
+size_t unexpectedToken(std::string_view text, std::string_view message) {
+  static const struct { const char* name; const char* spelling; } tokens[] = {
+      {"SEMICOLON", ";"}, {"COMMA", ","}, {"DOT", "."}, {"COLON", ":"}, {"EQUAL", "="},
+      {"LEFT_PAREN", "("}, {"RIGHT_PAREN", ")"}, {"LEFT_BRACKET", "["}, {"RIGHT_BRACKET", "]"},
+      {"LEFT_BRACE", "{"}, {"RIGHT_BRACE", "}"}, {"PLUS", "+"}, {"DASH", "-"}, {"STAR", "*"},
+      {"SLASH", "/"}, {"QUESTION", "?"}, {"BANG", "!"}, {"LEFT_ANGLE", "<"}, {"RIGHT_ANGLE", ">"},
+  };
+  const size_t at = message.find("unexpected ");
+  if (at == std::string_view::npos) return std::string_view::npos;
+  std::string_view name = message.substr(at + 11);
+  name = name.substr(0, name.find_first_of(" ,"));
+  for (const auto& t : tokens)
+    if (name == t.name) return text.find(t.spelling);
+  return std::string_view::npos;
+}
+
 }  // namespace
 
 int locateColumn(std::string_view source, int line, std::string_view token, std::string_view message) {
@@ -87,6 +104,8 @@ int locateColumn(std::string_view source, int line, std::string_view token, std:
     pos = findWord(text, "for");
   } else if (message.find("Non-constant-index-expression") != std::string_view::npos) {
     pos = nonConstantIndex(text);
+  } else if (message.find("syntax error") != std::string_view::npos) {
+    pos = unexpectedToken(text, message);
   } else if (!token.empty()) {
     pos = isIdentChar(token.front()) ? findWord(text, token) : text.find(token);
   }
@@ -96,6 +115,27 @@ int locateColumn(std::string_view source, int line, std::string_view token, std:
     if (pos == text.size()) pos = 0;
   }
   return static_cast<int>(pos) + 1;
+}
+
+bool locateDeclaration(std::string_view source, std::string_view name, int& line, int& column) {
+  static const char* qualifiers[] = {"uniform", "attribute", "varying", "in", "out", "inout"};
+  int l = 1;
+  for (size_t start = 0; start <= source.size(); ++l) {
+    size_t end = source.find('\n', start);
+    if (end == std::string_view::npos) end = source.size();
+    const std::string_view text = source.substr(start, end - start);
+    if (size_t p = findWord(text, name); p != std::string_view::npos) {
+      for (const char* q : qualifiers) {
+        if (findWord(text, q) != std::string_view::npos) {
+          line = l;
+          column = static_cast<int>(p) + 1;
+          return true;
+        }
+      }
+    }
+    start = end + 1;
+  }
+  return false;
 }
 
 }  // namespace lanevm::compiler

@@ -13,4 +13,9 @@ namespace lanevm::compiler {
 int locateColumn(std::string_view source, int line, std::string_view token,
                  std::string_view message);
 
+// Where a global variable is declared: the first line that names it together
+// with a storage qualifier. glslang keeps no place for its interface
+// variables. Returns false when no such line exists.
+bool locateDeclaration(std::string_view source, std::string_view name, int& line, int& column);
+
 }  // namespace lanevm::compiler

@@ -50,13 +50,17 @@ Diagnostics translateInfoLog(std::string_view infoLog, std::string_view source,
     std::string line = log.substr(start, end - start);
     start = end + 1;
     std::smatch m;
-    if (std::regex_search(line, summary)) continue;
+    // glslang's summary lines say nothing the errors before them do not.
+    if (std::regex_search(line, summary) || line.find("compilation terminated") != std::string::npos)
+      continue;
     Diagnostic d;
     d.file = fileName;
     if (std::regex_match(line, m, located)) {
       d.severity = m[1] == "ERROR" ? Diagnostic::Severity::Error : Diagnostic::Severity::Warning;
       d.line = std::stoi(m[2]);
-      const std::string token = m[3], message = m[4];
+      const std::string token = m[3];
+      std::string message = m[4];
+      message.erase(0, message.find_first_not_of(' '));
       d.column = locateColumn(source, d.line, token, message);
       if (token == "limitation" || token == "limitations")
         d.message = describeLimitation(message);
@@ -89,7 +93,7 @@ bool parseGlsl(std::string_view source, const CompileOptions& options, ParsedSha
   parsed.shader->setStringsWithLengths(&text, &length, 1);
   // No client and no target at parse time: glslang refuses #version 100 with
   // a SPIR-V target. The SPIR-V version is given to the AST after linking.
-  const auto messages = static_cast<EShMessages>(EShMsgDebugInfo);
+  const auto messages = EShMsgDefault;
   const bool parsedOk = parsed.shader->parse(&resources, 100, ENoProfile, false, false, messages);
   Diagnostics log = translateInfoLog(parsed.shader->getInfoLog(), source, options.fileName);
   diagnostics.insert(diagnostics.end(), log.begin(), log.end());

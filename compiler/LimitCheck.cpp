@@ -29,10 +29,8 @@ struct LimitReport {
     Diagnostic d;
     d.file = file;
     if (!counted.empty()) {
-      const Variable& last = counted.back();
-      d.line = last.sourceLine;
-      const std::string base = last.name.substr(0, last.name.find_first_of(".["));
-      d.column = locateColumn(source, d.line, base, "");
+      const std::string& name = counted.back().name;
+      locateDeclaration(source, name.substr(0, name.find_first_of(".[")), d.line, d.column);
     }
     d.message = std::string(limitName) + " exceeded: the shader uses " + std::to_string(count) + " " +
                 what + ", the maximum is " + std::to_string(maximum);

@@ -27,6 +27,10 @@ struct Limits {
   uint32_t maxRegisters = 4096;       // 32-bit lane registers of temporaries
   uint32_t maxSourceBytes = 1u << 20; // GLSL source text
   uint32_t maxNestingDepth = 256;     // brackets, parentheses and braces
+  // Operators in one statement. It bounds the depth of the expression tree
+  // that glslang walks recursively; the compiler runs on a thread with a
+  // stack sized for this bound (kCompilerStackBytes).
+  uint32_t maxStatementOperators = 16384;
 
   // Empty when the limits are usable; otherwise which one is below the
   // OpenGL ES 2.0 minimum.

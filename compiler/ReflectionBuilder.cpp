@@ -48,18 +48,18 @@ BasicType toBasicType(const TType& t) {
 }
 
 // Expands one declared variable into GL's flattened entries.
-void flatten(const TType& type, const std::string& name, bool used, int line,
+void flatten(const TType& type, const std::string& name, bool used,
              std::vector<Variable>& values, std::vector<Variable>& samplers) {
   if (type.isStruct()) {
     if (type.isArray()) {
       for (int i = 0; i < type.getOuterArraySize(); ++i)
-        flatten(TType(type, i), name + "[" + std::to_string(i) + "]", used, line, values, samplers);
+        flatten(TType(type, i), name + "[" + std::to_string(i) + "]", used, values, samplers);
       return;
     }
     for (const auto& member : *type.getStruct()) {
       std::string memberName = name.empty() ? member.type->getFieldName().c_str()
                                             : name + "." + member.type->getFieldName().c_str();
-      flatten(*member.type, memberName, used, line, values, samplers);
+      flatten(*member.type, memberName, used, values, samplers);
     }
     return;
   }
@@ -69,7 +69,6 @@ void flatten(const TType& type, const std::string& name, bool used, int line,
   v.precision = toPrecision(type.getQualifier().precision);
   v.arraySize = type.isArray() ? static_cast<uint32_t>(type.getCumulativeArraySize()) : 0;
   v.staticallyUsed = used;
-  v.sourceLine = line;
   (v.type.kind == ScalarKind::Sampler ? samplers : values).push_back(std::move(v));
 }
 
@@ -160,7 +159,7 @@ Reflection buildReflection(const glslang::TIntermediate& ast, Stage stage) {
 
   const glslang::TIntermSequence* objects = linkerObjects(ast);
   if (objects == nullptr) return r;
-  std::vector<Variable> unusedSamplerSink;
+  std::vector<Variable> noSamplers;
   for (TIntermNode* node : *objects) {
     glslang::TIntermSymbol* symbol = node->getAsSymbolNode();
     if (symbol == nullptr) continue;
@@ -168,7 +167,6 @@ Reflection buildReflection(const glslang::TIntermediate& ast, Stage stage) {
     const std::string name = symbol->getName().c_str();
     if (type.getQualifier().builtIn != glslang::EbvNone || name.rfind("gl_", 0) == 0) continue;
     const bool used = uses.usedIds.count(symbol->getId()) != 0;
-    const int line = symbol->getLoc().line;
     // Members of a named block are GL-named "Block.member"; an instance name
     // plays no part in GL names.
     const std::string glName = type.getBasicType() == glslang::EbtBlock
@@ -176,14 +174,14 @@ Reflection buildReflection(const glslang::TIntermediate& ast, Stage stage) {
                                    : name;
     switch (type.getQualifier().storage) {
       case glslang::EvqUniform:
-        flatten(type, glName, used, line, r.uniforms, r.samplers);
+        flatten(type, glName, used, r.uniforms, r.samplers);
         break;
       case glslang::EvqVaryingIn:
-        flatten(type, glName, used, line, stage == Stage::Vertex ? r.attributes : r.varyingsIn,
-                unusedSamplerSink);
+        flatten(type, glName, used, stage == Stage::Vertex ? r.attributes : r.varyingsIn,
+                noSamplers);
         break;
       case glslang::EvqVaryingOut:
-        flatten(type, glName, used, line, r.varyingsOut, unusedSamplerSink);
+        flatten(type, glName, used, r.varyingsOut, noSamplers);
         break;
       default:
         break;

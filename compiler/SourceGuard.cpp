@@ -1,6 +1,7 @@
 #include "compiler/SourceGuard.h"
 
 #include <cctype>
+#include <cstring>
 #include <string>
 
 namespace lanevm::compiler {
@@ -28,6 +29,7 @@ bool checkSource(std::string_view source, const Limits& limits, const std::strin
 
   int line = 1, column = 1;
   uint32_t depth = 0;
+  uint32_t operators = 0;  // in the current statement: bounds the depth of its expression tree
   int commentLine = 0, commentColumn = 0;
   enum { Code, LineComment, BlockComment } state = Code;
   for (size_t i = 0; i < source.size(); ++i) {
@@ -49,7 +51,19 @@ bool checkSource(std::string_view source, const Limits& limits, const std::strin
           commentLine = line;
           commentColumn = column;
           ++i, ++column;
-        } else if (c == '(' || c == '[' || c == '{') {
+        } else if (c == ';' || c == '{' || c == '}') {
+          operators = 0;
+        } else if (std::strchr("+-*/%<>=!&|^?:~,", c) != nullptr ||
+                   (c == '.' && !std::isdigit(static_cast<unsigned char>(next)) &&
+                    !(i > 0 && std::isdigit(static_cast<unsigned char>(source[i - 1]))))) {
+          if (++operators > limits.maxStatementOperators) {
+            diagnostics.push_back(errorAt(file, line, column,
+                "statement has more operators than the limit maxStatementOperators = " +
+                std::to_string(limits.maxStatementOperators)));
+            return false;
+          }
+        }
+        if (c == '(' || c == '[' || c == '{') {
           if (++depth > limits.maxNestingDepth) {
             diagnostics.push_back(errorAt(file, line, column,
                 "nesting of brackets, parentheses and braces is over the limit maxNestingDepth = " +

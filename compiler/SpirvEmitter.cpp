@@ -1,5 +1,6 @@
 #include "compiler/SpirvEmitter.h"
 
+#include <algorithm>
 #include <unordered_set>
 
 #include <glslang/MachineIndependent/localintermediate.h>
@@ -13,45 +14,56 @@ namespace {
 
 constexpr uint32_t kHeaderWords = 5;
 
-uint32_t opcode(uint32_t word) { return word & 0xffffu; }
-uint32_t wordCount(uint32_t word) { return word >> 16; }
+// Calls visit(offset, opcode, wordCount) for each instruction of a module.
+template <typename Visit>
+void forEachInstruction(const std::vector<uint32_t>& words, Visit visit) {
+  for (size_t i = kHeaderWords; i < words.size();) {
+    const uint32_t count = words[i] >> 16;
+    if (count == 0 || i + count > words.size()) return;
+    visit(i, words[i] & 0xffffu, count);
+    i += count;
+  }
+}
 
 bool isOpaqueTypeOp(uint32_t op) {
   return op == spv::OpTypeImage || op == spv::OpTypeSampler || op == spv::OpTypeSampledImage;
 }
 
 // The validation copy: pointers to non-opaque UniformConstant data become
-// Private pointers. Duplicate pointer types that this creates are legal for
-// the validator (it only forbids duplicates of non-pointer, non-aggregate
-// types).
+// Private pointers.
 std::vector<uint32_t> withLooseUniformsAsPrivate(std::vector<uint32_t> words) {
-  std::unordered_set<uint32_t> opaqueTypes;
-  for (size_t i = kHeaderWords; i < words.size();) {
-    const uint32_t count = wordCount(words[i]);
-    if (count == 0 || i + count > words.size()) break;
-    const uint32_t op = opcode(words[i]);
+  std::unordered_set<uint32_t> opaqueTypes, privatePointers;
+  forEachInstruction(words, [&](size_t i, uint32_t op, uint32_t) {
     if (isOpaqueTypeOp(op)) opaqueTypes.insert(words[i + 1]);
     // Arrays of opaque types are opaque too.
     if ((op == spv::OpTypeArray || op == spv::OpTypeRuntimeArray) && opaqueTypes.count(words[i + 2]))
       opaqueTypes.insert(words[i + 1]);
     if (op == spv::OpTypePointer && words[i + 2] == spv::StorageClassUniformConstant &&
-        !opaqueTypes.count(words[i + 3]))
+        !opaqueTypes.count(words[i + 3])) {
       words[i + 2] = spv::StorageClassPrivate;
-    i += count;
-  }
-  std::unordered_set<uint32_t> privatePointers;
-  for (size_t i = kHeaderWords; i < words.size();) {
-    const uint32_t count = wordCount(words[i]);
-    if (count == 0 || i + count > words.size()) break;
-    const uint32_t op = opcode(words[i]);
-    if (op == spv::OpTypePointer && words[i + 2] == spv::StorageClassPrivate)
       privatePointers.insert(words[i + 1]);
+    }
     if (op == spv::OpVariable && words[i + 3] == spv::StorageClassUniformConstant &&
         privatePointers.count(words[i + 1]))
       words[i + 3] = spv::StorageClassPrivate;
-    i += count;
-  }
+  });
   return words;
+}
+
+// glslang puts the whole GLSL source into OpSource when it emits line
+// information; the lines are what lanevm needs, so the text goes.
+std::vector<uint32_t> withoutSourceText(const std::vector<uint32_t>& words) {
+  std::vector<uint32_t> out(words.begin(), words.begin() + std::min<size_t>(kHeaderWords, words.size()));
+  forEachInstruction(words, [&](size_t i, uint32_t op, uint32_t count) {
+    if (op == spv::OpSourceContinued) return;
+    if (op == spv::OpSource && count > 4) {
+      out.push_back((4u << 16) | op);
+      out.insert(out.end(), words.begin() + i + 1, words.begin() + i + 4);
+      return;
+    }
+    out.insert(out.end(), words.begin() + i, words.begin() + i + count);
+  });
+  return out;
 }
 
 }  // namespace
@@ -68,8 +80,11 @@ std::vector<uint32_t> emitSpirv(glslang::TIntermediate& ast, std::string& error)
   spv::SpvBuildLogger logger;
   glslang::GlslangToSpv(ast, spirv, &logger, &options);
   const std::string messages = logger.getAllMessages();
-  if (spirv.empty()) error = messages.empty() ? "SPIR-V generation failed" : messages;
-  return spirv;
+  if (spirv.empty()) {
+    error = messages.empty() ? "SPIR-V generation failed" : messages;
+    return spirv;
+  }
+  return withoutSourceText(spirv);
 }
 
 std::string validateSpirv(const std::vector<uint32_t>& spirv) {

@@ -45,7 +45,6 @@ struct Variable {
   Precision precision = Precision::None;
   uint32_t arraySize = 0;      // 0: not an array
   bool staticallyUsed = false; // referenced by code reachable from main
-  int sourceLine = 0;
 
   uint32_t elements() const { return arraySize == 0 ? 1 : arraySize; }
   bool operator==(const Variable&) const = default;

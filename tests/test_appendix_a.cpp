@@ -1,0 +1,125 @@
+// GLSL ES 1.00 Appendix A, enforced in strict mode (the default for ES 1.00):
+// each rule accepts its legal form and rejects the illegal one at its line
+// and column.
+#include "TestUtil.h"
+
+namespace lanevm::test {
+namespace {
+
+using compiler::Mode;
+
+std::string vertexMain(const std::string& globals, const std::string& body) {
+  return globals + "void main() {\n" + body + "  gl_Position = vec4(0.0);\n}\n";
+}
+
+TEST(AppendixA, ForLoopWithConstantBoundsIsLegal) {
+  EXPECT_TRUE(compiles(compile(vertexMain("", "  for (int i = 0; i < 4; i++) {}\n"))));
+  EXPECT_TRUE(compiles(compile(vertexMain("", "  for (float f = 0.0; f <= 2.0; f += 0.5) {}\n"))));
+  EXPECT_TRUE(compiles(compile(vertexMain("const int N = 3;\n", "  for (int i = N; i != 0; i -= 1) {}\n"))));
+  EXPECT_TRUE(compiles(compile(vertexMain("", "  for (int i = 8; i >= 0; i--) {}\n"))));
+}
+
+TEST(AppendixA, ConditionMustCompareTheIndexWithAConstant) {
+  const auto shader = compile(vertexMain("uniform int n;\n", "  for (int i = 0; i < n; i++) {}\n"));
+  EXPECT_TRUE(failsAt(shader, 3, 3, "inductive-loop condition"));
+  EXPECT_TRUE(failsAt(compile(vertexMain("", "  for (int i = 0; 4 > i; i++) {}\n")), 2, 3,
+                      "inductive-loop condition"));
+}
+
+TEST(AppendixA, InitMustDeclareOneIndexWithAConstant) {
+  EXPECT_TRUE(failsAt(compile(vertexMain("uniform int u;\n", "  for (int i = u; i < 4; i++) {}\n")), 3, 3,
+                      "init-declaration"));
+  EXPECT_TRUE(failsAt(compile(vertexMain("", "  int i;\n  for (i = 0; i < 4; i++) {}\n")), 3, 3,
+                      "init-declaration"));
+  EXPECT_TRUE(failsAt(compile(vertexMain("", "  for (int i = 0, j = 0; i < 4; i++) {}\n")), 2, 3,
+                      "init-declaration"));
+}
+
+TEST(AppendixA, UpdateMustStepByAConstant) {
+  EXPECT_TRUE(failsAt(compile(vertexMain("", "  for (int i = 1; i < 64; i *= 2) {}\n")), 2, 3,
+                      "inductive-loop termination"));
+  EXPECT_TRUE(failsAt(compile(vertexMain("uniform int s;\n", "  for (int i = 0; i < 64; i += s) {}\n")), 3, 3,
+                      "inductive-loop termination"));
+  // Appendix A lists the postfix forms only.
+  EXPECT_TRUE(failsAt(compile(vertexMain("", "  for (int i = 8; i >= 0; --i) {}\n")), 2, 3,
+                      "inductive-loop termination"));
+}
+
+TEST(AppendixA, IndexMustNotBeWrittenInTheBody) {
+  const auto shader = compile(vertexMain("", "  for (int i = 0; i < 4; i++) {\n    i = 2;\n  }\n"));
+  EXPECT_TRUE(failsAt(shader, 3, 5, "inductive loop index modified"));
+  EXPECT_TRUE(failsAt(compile(vertexMain("", "  for (int i = 0; i < 4; i++) {\n      ++i;\n  }\n")), 3, 7,
+                      "inductive loop index modified"));
+}
+
+TEST(AppendixA, IndexPassesToFunctionsOnlyAsIn) {
+  EXPECT_TRUE(compiles(compile(vertexMain("float f(in int x) { return float(x); }\n",
+                                          "  float s = 0.0;\n  for (int i = 0; i < 4; i++) { s += f(i); }\n"))));
+  const std::string outFn = "void g(out int x) { x = 1; }\n";
+  EXPECT_TRUE(failsAt(compile(vertexMain(outFn, "  for (int i = 0; i < 4; i++) {\n    g(i);\n  }\n")), 4, 7,
+                      "inductive loop index modified"));
+  const std::string inoutFn = "void g(inout int x) { x += 1; }\n";
+  EXPECT_TRUE(failsAt(compile(vertexMain(inoutFn, "  for (int i = 0; i < 4; i++) {\n    g(i);\n  }\n")), 4, 7,
+                      "inductive loop index modified"));
+}
+
+TEST(AppendixA, WhileAndDoWhileOnlyInRelaxedMode) {
+  const std::string whileLoop = vertexMain("", "  int i = 0;\n  while (i < 3) { i++; }\n");
+  EXPECT_TRUE(failsAt(compile(whileLoop), 3, 3, "while loops not available"));
+  EXPECT_TRUE(compiles(compile(whileLoop, Stage::Vertex, Mode::Relaxed)));
+
+  const std::string doWhile = vertexMain("", "  int i = 0;\n  do { i++; } while (i < 3);\n");
+  EXPECT_TRUE(failsAt(compile(doWhile), 3, 3, "do-while loops not available"));
+  EXPECT_TRUE(compiles(compile(doWhile, Stage::Vertex, Mode::Relaxed)));
+
+  const std::string general = vertexMain("uniform int n;\n", "  for (int i = 0; i < n; i++) {}\n");
+  EXPECT_TRUE(compiles(compile(general, Stage::Vertex, Mode::Relaxed)));
+}
+
+TEST(AppendixA, StrictIsTheDefaultOnlyForEs100) {
+  const std::string es300 = "#version 300 es\nvoid main() {\n  int i = 0;\n  while (i < 3) { i++; }\n"
+                            "  gl_Position = vec4(0.0);\n}\n";
+  EXPECT_TRUE(compiles(compile(es300)));
+  EXPECT_TRUE(failsAt(compile(es300, Stage::Vertex, Mode::Strict), 4, 3, "while loops"));
+  const std::string es100 = "#version 100\n" + vertexMain("", "  int i = 0;\n  while (i < 3) { i++; }\n");
+  EXPECT_TRUE(failsAt(compile(es100), 4, 3, "while loops"));
+}
+
+TEST(AppendixA, SamplersOnlyByConstantIndexExpressions) {
+  const std::string samplers = "uniform sampler2D s[2];\nuniform int k;\n";
+  // A literal, a const variable and a loop index are constant-index expressions.
+  EXPECT_TRUE(compiles(compile(vertexMain(samplers, "  vec4 c = texture2DLod(s[1], vec2(0.0), 0.0);\n"))));
+  EXPECT_TRUE(compiles(compile(vertexMain(samplers + "const int one = 1;\n",
+                                          "  vec4 c = texture2DLod(s[one], vec2(0.0), 0.0);\n"))));
+  EXPECT_TRUE(compiles(compile(vertexMain(
+      samplers, "  vec4 c = vec4(0.0);\n  for (int i = 0; i < 2; i++) c += texture2DLod(s[i], vec2(0.0), 0.0);\n"))));
+  EXPECT_TRUE(failsAt(compile(vertexMain(samplers, "  vec4 c = texture2DLod(s[k], vec2(0.0), 0.0);\n")), 4, 27,
+                      "Non-constant-index-expression"));
+}
+
+TEST(AppendixA, AttributesOnlyByConstantIndexExpressions) {
+  const std::string attrs = "attribute mat4 m;\nattribute vec4 v;\nuniform int k;\n";
+  EXPECT_TRUE(compiles(compile(vertexMain(attrs, "  vec4 c = m[2] + vec4(v[3]);\n"))));
+  EXPECT_TRUE(compiles(compile(vertexMain(attrs, "  vec4 c = vec4(0.0);\n  for (int i = 0; i < 4; i++) c += m[i];\n"))));
+  // A matrix column and a vector component alike.
+  EXPECT_TRUE(failsAt(compile(vertexMain(attrs, "  vec4 c = m[k];\n")), 5, 14, "Non-constant-index-expression"));
+  EXPECT_TRUE(failsAt(compile(vertexMain(attrs, "  float c = v[k];\n")), 5, 15, "Non-constant-index-expression"));
+}
+
+TEST(AppendixA, UniformsMayBeIndexedDynamically) {
+  const std::string uniforms = "uniform vec4 palette[8];\nuniform mat4 m;\nuniform int k;\nattribute float a;\n";
+  EXPECT_TRUE(compiles(compile(vertexMain(uniforms, "  vec4 c = palette[k] + palette[int(a)] + m[k];\n"))));
+}
+
+TEST(AppendixA, TextureEnableExampleInBothForms) {
+  EXPECT_TRUE(compiles(compile(readSample("texture_enable.vert"))));
+  EXPECT_TRUE(compiles(compile(readSample("texture_enable_const.vert"))));
+  // The second form's point: a const int is a constant-index expression, a
+  // plain int variable is not, for the attribute-like rule it would break.
+  const std::string withVariable = "uniform sampler2D tex[2];\nvoid main() {\n  int c_zero = 0;\n"
+                                   "  gl_Position = texture2DLod(tex[c_zero], vec2(0.0), 0.0);\n}\n";
+  EXPECT_TRUE(failsAt(compile(withVariable), 4, 34, "Non-constant-index-expression"));
+}
+
+}  // namespace
+}  // namespace lanevm::test
