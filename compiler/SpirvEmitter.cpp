@@ -30,24 +30,34 @@ bool isOpaqueTypeOp(uint32_t op) {
 }
 
 // The validation copy: pointers to non-opaque UniformConstant data become
-// Private pointers.
-std::vector<uint32_t> withLooseUniformsAsPrivate(std::vector<uint32_t> words) {
-  std::unordered_set<uint32_t> opaqueTypes, privatePointers;
+// Private pointers, and uniform blocks lose their Block decoration (lanevm
+// lays blocks out itself, so the explicit-layout rules do not apply).
+std::vector<uint32_t> asValidationCopy(const std::vector<uint32_t>& words) {
+  std::unordered_set<uint32_t> opaqueTypes, privatePointers, uniformBlocks;
   forEachInstruction(words, [&](size_t i, uint32_t op, uint32_t) {
+    if (op == spv::OpTypePointer && words[i + 2] == spv::StorageClassUniform) uniformBlocks.insert(words[i + 3]);
+  });
+  std::vector<uint32_t> out(words.begin(), words.begin() + std::min<size_t>(kHeaderWords, words.size()));
+  forEachInstruction(words, [&](size_t i, uint32_t op, uint32_t count) {
+    if (op == spv::OpDecorate && count == 3 && words[i + 2] == spv::DecorationBlock &&
+        uniformBlocks.count(words[i + 1]))
+      return;
+    const size_t at = out.size();
+    out.insert(out.end(), words.begin() + i, words.begin() + i + count);
     if (isOpaqueTypeOp(op)) opaqueTypes.insert(words[i + 1]);
     // Arrays of opaque types are opaque too.
     if ((op == spv::OpTypeArray || op == spv::OpTypeRuntimeArray) && opaqueTypes.count(words[i + 2]))
       opaqueTypes.insert(words[i + 1]);
     if (op == spv::OpTypePointer && words[i + 2] == spv::StorageClassUniformConstant &&
         !opaqueTypes.count(words[i + 3])) {
-      words[i + 2] = spv::StorageClassPrivate;
+      out[at + 2] = spv::StorageClassPrivate;
       privatePointers.insert(words[i + 1]);
     }
     if (op == spv::OpVariable && words[i + 3] == spv::StorageClassUniformConstant &&
         privatePointers.count(words[i + 1]))
-      words[i + 3] = spv::StorageClassPrivate;
+      out[at + 3] = spv::StorageClassPrivate;
   });
-  return words;
+  return out;
 }
 
 // glslang puts the whole GLSL source into OpSource when it emits line
@@ -94,7 +104,7 @@ std::string validateSpirv(const std::vector<uint32_t>& spirv) {
                                const char* text) {
     if (level <= SPV_MSG_ERROR && message.empty()) message = text;
   });
-  if (tools.Validate(withLooseUniformsAsPrivate(spirv))) return {};
+  if (tools.Validate(asValidationCopy(spirv))) return {};
   return message.empty() ? "invalid SPIR-V" : message;
 }
 

@@ -5,7 +5,9 @@
 // loose uniforms (`uniform bool enable;`) stay UniformConstant variables of
 // any type, which core SPIR-V reserves for opaque types. validateSpirv()
 // checks a copy in which those variables are Private, so that every other
-// rule of the validator still applies.
+// rule of the validator still applies. Nor are uniform blocks explicitly laid
+// out: lanevm lays them out in its own uniform space, so the copy drops their
+// Block decoration.
 #pragma once
 
 #include <cstdint>

@@ -1,29 +1,185 @@
 #include "compiler/SpirvOptimizer.h"
 
+#include <unordered_map>
+
+#include <spirv/unified1/spirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
 namespace lanevm::compiler {
 
-bool optimizeSpirv(std::vector<uint32_t>& spirv, std::string& error) {
-  spvtools::Optimizer optimizer(SPV_ENV_UNIVERSAL_1_0);
-  optimizer.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&,
-                                   const char* text) {
-    if (level <= SPV_MSG_ERROR && error.empty()) error = text;
-  });
-  // The standard performance recipe inlines, builds SSA, folds and removes
-  // dead code; full unrolling of constant-trip loops runs in between, and the
-  // recipe again after it to fold what unrolling exposed.
-  optimizer.RegisterPerformancePasses();
-  optimizer.RegisterPass(spvtools::CreateLoopUnrollPass(true));
-  optimizer.RegisterPerformancePasses();
+namespace {
+
+constexpr size_t kHeaderWords = 5;
+
+// Full unrolling is worth it for short loops: a loop is unrolled when its
+// trip count is known and at most kMaxUnrollTrips, and the copies add up to
+// at most kMaxUnrolledWords. Longer loops are better run than copied, and
+// SPIRV-Tools would take minutes to copy a 20,000-trip loop.
+constexpr int64_t kMaxUnrollTrips = 64;
+constexpr size_t kMaxUnrolledWords = 32768;
+
+bool run(spvtools::Optimizer& optimizer, std::vector<uint32_t>& spirv) {
   spvtools::OptimizerOptions options;
   options.set_run_validator(false);  // the loose-uniform dialect; validated by the caller
   std::vector<uint32_t> out;
-  if (!optimizer.Run(spirv.data(), spirv.size(), &out, options)) {
+  if (!optimizer.Run(spirv.data(), spirv.size(), &out, options)) return false;
+  spirv = std::move(out);
+  return true;
+}
+
+// A module indexed for the trip-count analysis.
+class Module {
+ public:
+  explicit Module(const std::vector<uint32_t>& words) : words_(words) {
+    for (size_t i = kHeaderWords; i < words.size();) {
+      const uint32_t count = words[i] >> 16;
+      if (count == 0 || i + count > words.size()) break;
+      offsets_.push_back(i);
+      if (const uint32_t id = resultId(i)) definitions_[id] = i;
+      i += count;
+    }
+  }
+
+  const std::vector<size_t>& instructions() const { return offsets_; }
+  uint32_t op(size_t at) const { return words_[at] & 0xffffu; }
+  uint32_t count(size_t at) const { return words_[at] >> 16; }
+  uint32_t word(size_t at, uint32_t k) const { return k < count(at) ? words_[at + k] : 0; }
+  const size_t* definition(uint32_t id) const {
+    auto it = definitions_.find(id);
+    return it == definitions_.end() ? nullptr : &it->second;
+  }
+  // The 32-bit value of an OpConstant.
+  bool constant(uint32_t id, uint32_t& bits) const {
+    const size_t* at = definition(id);
+    if (at == nullptr || op(*at) != spv::OpConstant || count(*at) != 4) return false;
+    bits = word(*at, 3);
+    return true;
+  }
+
+ private:
+  uint32_t resultId(size_t at) const {
+    switch (op(at)) {
+      case spv::OpLabel: return word(at, 1);
+      case spv::OpConstant: case spv::OpPhi: case spv::OpIAdd: case spv::OpISub:
+      case spv::OpSLessThan: case spv::OpSLessThanEqual: case spv::OpSGreaterThan:
+      case spv::OpSGreaterThanEqual:
+        return word(at, 2);
+      default: return 0;
+    }
+  }
+
+  const std::vector<uint32_t>& words_;
+  std::vector<size_t> offsets_;
+  std::unordered_map<uint32_t, size_t> definitions_;
+};
+
+// Whether `a <op> b` holds, for the comparisons SPIRV-Tools' unroller
+// understands (integer, ordered).
+bool compare(uint32_t op, int64_t a, int64_t b) {
+  switch (op) {
+    case spv::OpSLessThan: return a < b;
+    case spv::OpSLessThanEqual: return a <= b;
+    case spv::OpSGreaterThan: return a > b;
+    default: return a >= b;
+  }
+}
+
+// Trip count of the loop whose OpLoopMerge is at `merge` and whose header
+// ends in `branch`, for the shape SSA gives an Appendix A loop: a phi with a
+// constant start, compared with a constant, stepped by a constant. -1 when
+// unknown, over kMaxUnrollTrips, or a shape SPIRV-Tools does not unroll
+// (float indices, == and != conditions): those loops stay loops.
+int64_t tripCount(const Module& m, size_t merge, size_t branch) {
+  if (m.op(branch) != spv::OpBranchConditional) return -1;
+  const uint32_t mergeLabel = m.word(merge, 1);
+  const bool exitWhenTrue = m.word(branch, 2) == mergeLabel;
+  const size_t* cond = m.definition(m.word(branch, 1));
+  if (cond == nullptr || m.count(*cond) != 5) return -1;
+  const uint32_t cmp = m.op(*cond);
+  uint32_t limit = 0;
+  bool phiOnLeft = true;
+  const size_t* phi = m.definition(m.word(*cond, 3));
+  if (!m.constant(m.word(*cond, 4), limit)) {
+    phiOnLeft = false;
+    phi = m.definition(m.word(*cond, 4));
+    if (!m.constant(m.word(*cond, 3), limit)) return -1;
+  }
+  if (phi == nullptr || m.op(*phi) != spv::OpPhi || m.count(*phi) != 7) return -1;
+  // One incoming value is the constant start, the other the stepped phi.
+  uint32_t start = 0, step = 0;
+  const uint32_t phiId = m.word(*phi, 2);
+  const size_t* next = nullptr;
+  for (uint32_t k : {3u, 5u}) {
+    if (m.constant(m.word(*phi, k), start)) next = m.definition(m.word(*phi, k == 3 ? 5 : 3));
+  }
+  if (next == nullptr || m.count(*next) != 5 || m.word(*next, 3) != phiId || !m.constant(m.word(*next, 4), step))
+    return -1;
+  const uint32_t stepOp = m.op(*next);
+  if (stepOp != spv::OpIAdd && stepOp != spv::OpISub) return -1;
+  if (cmp != spv::OpSLessThan && cmp != spv::OpSLessThanEqual && cmp != spv::OpSGreaterThan &&
+      cmp != spv::OpSGreaterThanEqual)
+    return -1;
+
+  int64_t i = int32_t(start);
+  const int64_t l = int32_t(limit);
+  const int64_t d = stepOp == spv::OpIAdd ? int32_t(step) : -int64_t(int32_t(step));
+  for (int64_t trips = 0; trips <= kMaxUnrollTrips; ++trips) {
+    const bool holds = phiOnLeft ? compare(cmp, i, l) : compare(cmp, l, i);
+    if (holds == exitWhenTrue) return trips;
+    i = int32_t(uint32_t(i) + uint32_t(d));  // wraps as the shader's int does
+  }
+  return -1;
+}
+
+// SPIRV-Tools unrolls only loops that ask for it: short constant-trip loops
+// get the Unroll hint.
+void requestUnrolling(std::vector<uint32_t>& words) {
+  const Module m(words);
+  const auto& at = m.instructions();
+  std::unordered_map<uint32_t, size_t> labelOffsets;
+  for (size_t k = 0; k < at.size(); ++k)
+    if (m.op(at[k]) == spv::OpLabel) labelOffsets[m.word(at[k], 1)] = at[k];
+  size_t header = 0;
+  for (size_t k = 0; k + 1 < at.size(); ++k) {
+    if (m.op(at[k]) == spv::OpLabel) header = at[k];
+    if (m.op(at[k]) != spv::OpLoopMerge || (m.word(at[k], 3) & spv::LoopControlDontUnrollMask)) continue;
+    const int64_t trips = tripCount(m, at[k], at[k + 1]);
+    auto merge = labelOffsets.find(m.word(at[k], 1));
+    if (trips < 0 || merge == labelOffsets.end() || merge->second < header) continue;
+    if ((merge->second - header) * static_cast<size_t>(trips) > kMaxUnrolledWords) continue;
+    words[at[k] + 3] |= spv::LoopControlUnrollMask;
+  }
+}
+
+}  // namespace
+
+bool optimizeSpirv(std::vector<uint32_t>& spirv, std::string& error) {
+  auto report = [&](spv_message_level_t level, const char*, const spv_position_t&, const char* text) {
+    if (level <= SPV_MSG_ERROR && error.empty()) error = text;
+  };
+  // The standard performance recipe: inline, SSA, scalar replacement,
+  // folding, dead code and branch elimination.
+  spvtools::Optimizer simplify(SPV_ENV_UNIVERSAL_1_0);
+  simplify.SetMessageConsumer(report);
+  simplify.RegisterPerformancePasses();
+  if (!run(simplify, spirv)) {
     if (error.empty()) error = "SPIR-V optimisation failed";
     return false;
   }
-  spirv = std::move(out);
+
+  // Then full unrolling of constant-trip loops, and the recipe again to fold
+  // what unrolling exposed (loop indices become constants).
+  std::vector<uint32_t> unrolled = spirv;
+  requestUnrolling(unrolled);
+  spvtools::Optimizer unroll(SPV_ENV_UNIVERSAL_1_0);
+  unroll.SetMessageConsumer(report);
+  unroll.RegisterPass(spvtools::CreateLoopUnrollPass(true));
+  unroll.RegisterPerformancePasses();
+  if (!run(unroll, unrolled)) {
+    if (error.empty()) error = "SPIR-V loop unrolling failed";
+    return false;
+  }
+  spirv = std::move(unrolled);
   return true;
 }
 
