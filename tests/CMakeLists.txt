@@ -13,3 +13,39 @@ target_compile_definitions(lanevm_tests PRIVATE
   LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(lanevm_tests)
+
+# The public C header, used from C.
+add_executable(lanevm_c_api_test test_c_api.c)
+set_target_properties(lanevm_c_api_test PROPERTIES LINKER_LANGUAGE CXX)
+target_link_libraries(lanevm_c_api_test PRIVATE lanevm_runtime)
+add_test(NAME c_api COMMAND lanevm_c_api_test)
+
+# The command line: exit codes and what it prints.
+set(LANEVM_CLI $<TARGET_FILE:lanevm>)
+set(SHADERS ${PROJECT_SOURCE_DIR}/samples/shaders)
+set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli_compile_seed COMMAND ${LANEVM_CLI} compile ${SHADERS}/fixed_function.vert)
+add_test(NAME cli_reflect COMMAND ${LANEVM_CLI} compile ${SHADERS}/spot_light.vert --reflect)
+set_tests_properties(cli_reflect PROPERTIES PASS_REGULAR_EXPRESSION "light\\.spot_direction +highp +vec3")
+add_test(NAME cli_spirv_dis COMMAND ${LANEVM_CLI} compile ${SHADERS}/transform.vert --spirv-dis)
+set_tests_properties(cli_spirv_dis PROPERTIES PASS_REGULAR_EXPRESSION "OpMatrixTimesVector")
+add_test(NAME cli_stage_option COMMAND ${LANEVM_CLI} compile ${BAD}/no_extension.glsl --stage frag)
+
+# Exit code 1 with FILE:LINE:COL on a compile error (checked by a wrapper
+# that also wants the exit code).
+add_test(NAME cli_error_exit_code
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=compile;${BAD}/while_loop.vert"
+          -DEXPECT_CODE=1 "-DEXPECT_STDERR=while_loop.vert:4:5: error: GLSL ES 1.00 Appendix A: while loops"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_relaxed_accepts_while
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=compile;${BAD}/while_loop.vert;--relaxed"
+          -DEXPECT_CODE=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_usage_exit_code
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=compile;--no-such-flag"
+          -DEXPECT_CODE=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_unknown_stage_exit_code
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=compile;${BAD}/no_extension.glsl"
+          -DEXPECT_CODE=2 "-DEXPECT_STDERR=cannot tell the stage" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_missing_file_exit_code
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=compile;${BAD}/does_not_exist.vert"
+          -DEXPECT_CODE=1 "-DEXPECT_STDERR=cannot read the file" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
