@@ -62,11 +62,15 @@ TEST(BadInput, DeepNestingIsOverTheNestingLimit) {
   EXPECT_NE(errors(shader).find("maxNestingDepth = 256"), std::string::npos) << errors(shader);
 }
 
-TEST(BadInput, LongOperatorChainIsOverTheStatementLimit) {
+// `a+a+...+a` with n operators: a left-deep tree n levels deep.
+std::string operatorChain(int n) {
   std::string chain = "uniform float a;\nvoid main() { float x = a";
-  for (int i = 0; i < 100000; ++i) chain += "+a";
-  chain += "; gl_Position = vec4(x); }\n";
-  const auto shader = compile(chain);
+  for (int i = 0; i < n; ++i) chain += "+a";
+  return chain + "; gl_Position = vec4(x); }\n";
+}
+
+TEST(BadInput, LongOperatorChainIsOverTheStatementLimit) {
+  const auto shader = compile(operatorChain(100000));
   EXPECT_FALSE(shader.ok());
   EXPECT_NE(errors(shader).find("maxStatementOperators = 16384"), std::string::npos) << errors(shader);
 }
@@ -74,10 +78,7 @@ TEST(BadInput, LongOperatorChainIsOverTheStatementLimit) {
 TEST(BadInput, ChainJustUnderTheLimitCompiles) {
   // The deepest tree the source guard lets through: glslang recurses over it
   // on the compiler's own stack.
-  std::string chain = "uniform float a;\nvoid main() { float x = a";
-  for (int i = 0; i < 16000; ++i) chain += "+a";
-  chain += "; gl_Position = vec4(x); }\n";
-  EXPECT_TRUE(compiles(compile(chain)));
+  EXPECT_TRUE(compiles(compile(operatorChain(16000))));
 }
 
 TEST(BadInput, UnterminatedComment) {

@@ -51,29 +51,26 @@ TEST(FrontEnd, OptimisationInlinesAndCanBeSwitchedOff) {
   EXPECT_EQ(functions(compiler::disassembleSpirv(optimised.spirv)), 1u);
 }
 
-TEST(FrontEnd, ConstantTripLoopsAreUnrolled) {
-  const std::string source =
-      "uniform vec4 u[4];\nvoid main() {\n  vec4 s = vec4(0.0);\n"
-      "  for (int i = 0; i < 4; i++) s += u[i];\n  gl_Position = s;\n}\n";
+// Whether the optimised SPIR-V of `source` still has a loop.
+bool keepsALoop(const std::string& source) {
   const auto shader = compile(source);
-  ASSERT_TRUE(compiles(shader));
-  EXPECT_EQ(compiler::disassembleSpirv(shader.spirv).find("OpLoopMerge"), std::string::npos);
+  EXPECT_TRUE(compiles(shader));
+  return compiler::disassembleSpirv(shader.spirv).find("OpLoopMerge") != std::string::npos;
+}
+
+std::string sumLoop(int trips) {
+  return "uniform vec4 u[4];\nvoid main() {\n  vec4 s = vec4(0.0);\n  for (int i = 0; i < " +
+         std::to_string(trips) + "; i++) s += u[0] * float(i);\n  gl_Position = s;\n}\n";
+}
+
+TEST(FrontEnd, ConstantTripLoopsAreUnrolled) {
+  EXPECT_FALSE(keepsALoop(sumLoop(4)));
+  EXPECT_FALSE(keepsALoop(readSample("fixed_function.vert")));  // its 8-light loop
 }
 
 TEST(FrontEnd, LongLoopsStayLoops) {
   // 20,000 copies of the body would be worse than the loop.
-  const std::string source =
-      "uniform vec4 u[4];\nvoid main() {\n  vec4 s = vec4(0.0);\n"
-      "  for (int i = 0; i < 20000; i++) s += u[0] * float(i);\n  gl_Position = s;\n}\n";
-  const auto shader = compile(source);
-  ASSERT_TRUE(compiles(shader));
-  EXPECT_NE(compiler::disassembleSpirv(shader.spirv).find("OpLoopMerge"), std::string::npos);
-}
-
-TEST(FrontEnd, TheFixedFunctionLightLoopIsUnrolled) {
-  const auto shader = compile(readSample("fixed_function.vert"));
-  ASSERT_TRUE(compiles(shader));
-  EXPECT_EQ(compiler::disassembleSpirv(shader.spirv).find("OpLoopMerge"), std::string::npos);
+  EXPECT_TRUE(keepsALoop(sumLoop(20000)));
 }
 
 TEST(FrontEnd, AcceptsEveryVersion) {
