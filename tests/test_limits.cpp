@@ -121,11 +121,31 @@ TEST(Limits, VaryingVectorsArePacked) {
 TEST(Limits, SamplerUnits) {
   compiler::Limits limits;
   limits.maxVertexTextureImageUnits = 2;
+  const std::string fits = "uniform sampler2D s[2];\n"
+                           "void main() { gl_Position = texture2DLod(s[0], vec2(0.0), 0.0); }\n";
+  EXPECT_TRUE(compiles(compile(fits, Stage::Vertex, compiler::Mode::Auto, limits)));
   const std::string over = "uniform sampler2D s[2];\nuniform samplerCube c;\n"
                            "void main() { gl_Position = texture2DLod(s[0], vec2(0.0), 0.0) + "
                            "textureCubeLod(c, vec3(0.0), 0.0); }\n";
   EXPECT_TRUE(failsAt(compile(over, Stage::Vertex, compiler::Mode::Auto, limits), 2, 21,
                       "gl_MaxVertexTextureImageUnits exceeded: the shader uses 3 sampler units, the maximum is 2"));
+}
+
+TEST(Limits, FragmentUniformVectorsAndTextureUnits) {
+  compiler::Limits limits;
+  limits.maxFragmentUniformVectors = 16;
+  limits.maxTextureImageUnits = 8;
+  const std::string head = "precision mediump float;\n";
+  EXPECT_TRUE(compiles(compile(head + "uniform vec4 u[16];\nvoid main() { gl_FragColor = u[0]; }\n",
+                               Stage::Fragment, compiler::Mode::Auto, limits)));
+  EXPECT_TRUE(failsAt(compile(head + "uniform vec4 u[16];\nuniform float f;\nvoid main() { gl_FragColor = u[0] * f; }\n",
+                              Stage::Fragment, compiler::Mode::Auto, limits),
+                      3, 15, "gl_MaxFragmentUniformVectors exceeded: the shader uses 17 uniform vectors, the maximum is 16"));
+  EXPECT_TRUE(compiles(compile(head + "uniform sampler2D s[8];\nvoid main() { gl_FragColor = texture2D(s[7], vec2(0.0)); }\n",
+                               Stage::Fragment, compiler::Mode::Auto, limits)));
+  EXPECT_TRUE(failsAt(compile(head + "uniform sampler2D s[9];\nvoid main() { gl_FragColor = texture2D(s[8], vec2(0.0)); }\n",
+                              Stage::Fragment, compiler::Mode::Auto, limits),
+                      2, 19, "gl_MaxTextureImageUnits exceeded: the shader uses 9 sampler units, the maximum is 8"));
 }
 
 TEST(Limits, TheSeedShadersFitTheEs2Minimums) {
