@@ -1,5 +1,6 @@
 // The lanevm command line: compile GLSL, inspect what the compiler produced.
 // Exit codes: 0 success, 1 the input has errors, 2 bad usage.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -30,8 +31,13 @@ void printVariables(const char* title, const std::vector<Variable>& vars) {
     std::string type = glslName(v.type);
     if (v.arraySize) type += "[" + std::to_string(v.arraySize) + "]";
     const char* precision = precisionName(v.precision);
-    std::printf("  %-28s %-8s %-12s%s\n", v.name.c_str(), precision, type.c_str(),
-                v.staticallyUsed ? "" : "  (unused)");
+    std::string line = "  " + v.name;
+    line.resize(std::max<size_t>(line.size() + 1, 31), ' ');
+    line += precision;
+    line.resize(std::max<size_t>(line.size() + 1, 40), ' ');
+    line += type;
+    if (!v.staticallyUsed) line += "  (unused)";
+    std::printf("%s\n", line.c_str());
   }
 }
 
