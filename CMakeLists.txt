@@ -18,7 +18,10 @@ if(LANEVM_WERROR)
   add_compile_options(-Werror)
 endif()
 if(LANEVM_SANITIZE)
-  add_compile_options(-fsanitize=${LANEVM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # glslang is built without RTTI, so UBSan's vptr check (which needs the
+  # typeinfo of glslang's AST classes) cannot link; every other check runs.
+  add_compile_options(-fsanitize=${LANEVM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all
+                      -fno-sanitize=vptr)
   add_link_options(-fsanitize=${LANEVM_SANITIZE})
 endif()
 
