@@ -29,12 +29,7 @@ std::string describeLimitation(const std::string& message) {
   return out;
 }
 
-}  // namespace
-
-glslang::TIntermediate* ParsedShader::intermediate() const {
-  return program->getIntermediate(shader->getStage());
-}
-
+// glslang's info log as diagnostics with FILE:LINE:COL places.
 Diagnostics translateInfoLog(std::string_view infoLog, std::string_view source,
                              const std::string& fileName) {
   // ERROR: <string>:<line>: '<token>' : <message>
@@ -77,6 +72,12 @@ Diagnostics translateInfoLog(std::string_view infoLog, std::string_view source,
     out.push_back(std::move(d));
   }
   return out;
+}
+
+}  // namespace
+
+glslang::TIntermediate* ParsedShader::intermediate() const {
+  return program->getIntermediate(shader->getStage());
 }
 
 bool parseGlsl(std::string_view source, const CompileOptions& options, ParsedShader& parsed,

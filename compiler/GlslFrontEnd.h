@@ -30,8 +30,4 @@ struct ParsedShader {
 bool parseGlsl(std::string_view source, const CompileOptions& options, ParsedShader& parsed,
                Diagnostics& diagnostics);
 
-// glslang's info log as diagnostics with FILE:LINE:COL places.
-Diagnostics translateInfoLog(std::string_view infoLog, std::string_view source,
-                             const std::string& fileName);
-
 }  // namespace lanevm::compiler

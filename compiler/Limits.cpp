@@ -20,8 +20,6 @@ std::string Limits::validate() const {
     if (m.value < m.minimum)
       return std::string(m.name) + " is " + std::to_string(m.value) +
              ", below the OpenGL ES 2.0 minimum of " + std::to_string(m.minimum);
-  if (maxInstructions == 0) return "maxInstructions must be positive";
-  if (maxRegisters == 0) return "maxRegisters must be positive";
   return {};
 }
 

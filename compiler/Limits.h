@@ -22,9 +22,8 @@ struct Limits {
   int maxFragmentUniformVectors = 256;
   int maxDrawBuffers = 4;
 
-  // lanevm's own limits (the seed: "compilation error if exceeded").
-  uint32_t maxInstructions = 65536;   // bytecode instructions in one program
-  uint32_t maxRegisters = 4096;       // 32-bit lane registers of temporaries
+  // lanevm's own limits on the input, so that no source can exhaust the
+  // compiler.
   uint32_t maxSourceBytes = 1u << 20; // GLSL source text
   uint32_t maxNestingDepth = 256;     // brackets, parentheses and braces
   // Operators in one statement. It bounds the depth of the expression tree
