@@ -8,22 +8,11 @@
 #include <glslang/SPIRV/spirv.hpp>
 #include <spirv-tools/libspirv.hpp>
 
+#include "compiler/SpirvWords.h"
+
 namespace lanevm::compiler {
 
 namespace {
-
-constexpr uint32_t kHeaderWords = 5;
-
-// Calls visit(offset, opcode, wordCount) for each instruction of a module.
-template <typename Visit>
-void forEachInstruction(const std::vector<uint32_t>& words, Visit visit) {
-  for (size_t i = kHeaderWords; i < words.size();) {
-    const uint32_t count = words[i] >> 16;
-    if (count == 0 || i + count > words.size()) return;
-    visit(i, words[i] & 0xffffu, count);
-    i += count;
-  }
-}
 
 bool isOpaqueTypeOp(uint32_t op) {
   return op == spv::OpTypeImage || op == spv::OpTypeSampler || op == spv::OpTypeSampledImage;
@@ -37,7 +26,7 @@ std::vector<uint32_t> asValidationCopy(const std::vector<uint32_t>& words) {
   forEachInstruction(words, [&](size_t i, uint32_t op, uint32_t) {
     if (op == spv::OpTypePointer && words[i + 2] == spv::StorageClassUniform) uniformBlocks.insert(words[i + 3]);
   });
-  std::vector<uint32_t> out(words.begin(), words.begin() + std::min<size_t>(kHeaderWords, words.size()));
+  std::vector<uint32_t> out(words.begin(), words.begin() + std::min<size_t>(kSpirvHeaderWords, words.size()));
   forEachInstruction(words, [&](size_t i, uint32_t op, uint32_t count) {
     if (op == spv::OpDecorate && count == 3 && words[i + 2] == spv::DecorationBlock &&
         uniformBlocks.count(words[i + 1]))
@@ -63,7 +52,7 @@ std::vector<uint32_t> asValidationCopy(const std::vector<uint32_t>& words) {
 // glslang puts the whole GLSL source into OpSource when it emits line
 // information; the lines are what lanevm needs, so the text goes.
 std::vector<uint32_t> withoutSourceText(const std::vector<uint32_t>& words) {
-  std::vector<uint32_t> out(words.begin(), words.begin() + std::min<size_t>(kHeaderWords, words.size()));
+  std::vector<uint32_t> out(words.begin(), words.begin() + std::min<size_t>(kSpirvHeaderWords, words.size()));
   forEachInstruction(words, [&](size_t i, uint32_t op, uint32_t count) {
     if (op == spv::OpSourceContinued) return;
     if (op == spv::OpSource && count > 4) {

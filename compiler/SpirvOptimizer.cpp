@@ -5,11 +5,11 @@
 #include <spirv/unified1/spirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
+#include "compiler/SpirvWords.h"
+
 namespace lanevm::compiler {
 
 namespace {
-
-constexpr size_t kHeaderWords = 5;
 
 // Full unrolling is worth it for short loops: a loop is unrolled when its
 // trip count is known and at most kMaxUnrollTrips, and the copies add up to
@@ -31,13 +31,10 @@ bool run(spvtools::Optimizer& optimizer, std::vector<uint32_t>& spirv) {
 class Module {
  public:
   explicit Module(const std::vector<uint32_t>& words) : words_(words) {
-    for (size_t i = kHeaderWords; i < words.size();) {
-      const uint32_t count = words[i] >> 16;
-      if (count == 0 || i + count > words.size()) break;
+    forEachInstruction(words, [&](size_t i, uint32_t, uint32_t) {
       offsets_.push_back(i);
       if (const uint32_t id = resultId(i)) definitions_[id] = i;
-      i += count;
-    }
+    });
   }
 
   const std::vector<size_t>& instructions() const { return offsets_; }
@@ -136,17 +133,14 @@ int64_t tripCount(const Module& m, size_t merge, size_t branch) {
 void requestUnrolling(std::vector<uint32_t>& words) {
   const Module m(words);
   const auto& at = m.instructions();
-  std::unordered_map<uint32_t, size_t> labelOffsets;
-  for (size_t k = 0; k < at.size(); ++k)
-    if (m.op(at[k]) == spv::OpLabel) labelOffsets[m.word(at[k], 1)] = at[k];
   size_t header = 0;
   for (size_t k = 0; k + 1 < at.size(); ++k) {
     if (m.op(at[k]) == spv::OpLabel) header = at[k];
     if (m.op(at[k]) != spv::OpLoopMerge || (m.word(at[k], 3) & spv::LoopControlDontUnrollMask)) continue;
     const int64_t trips = tripCount(m, at[k], at[k + 1]);
-    auto merge = labelOffsets.find(m.word(at[k], 1));
-    if (trips < 0 || merge == labelOffsets.end() || merge->second < header) continue;
-    if ((merge->second - header) * static_cast<size_t>(trips) > kMaxUnrolledWords) continue;
+    const size_t* merge = m.definition(m.word(at[k], 1));
+    if (trips < 0 || merge == nullptr || *merge < header) continue;
+    if ((*merge - header) * static_cast<size_t>(trips) > kMaxUnrolledWords) continue;
     words[at[k] + 3] |= spv::LoopControlUnrollMask;
   }
 }
