@@ -51,7 +51,6 @@ Diagnostics translateInfoLog(std::string_view infoLog, std::string_view source,
     Diagnostic d;
     d.file = fileName;
     if (std::regex_match(line, m, located)) {
-      d.severity = m[1] == "ERROR" ? Diagnostic::Severity::Error : Diagnostic::Severity::Warning;
       d.line = std::stoi(m[2]);
       const std::string token = m[3];
       std::string message = m[4];
@@ -64,11 +63,11 @@ Diagnostics translateInfoLog(std::string_view infoLog, std::string_view source,
       else
         d.message = "'" + token + "' : " + message;
     } else if (std::regex_match(line, m, unlocated)) {
-      d.severity = m[1] == "ERROR" ? Diagnostic::Severity::Error : Diagnostic::Severity::Warning;
       d.message = m[2];
     } else {
       continue;
     }
+    d.severity = m[1] == "ERROR" ? Diagnostic::Severity::Error : Diagnostic::Severity::Warning;
     out.push_back(std::move(d));
   }
   return out;
