@@ -14,6 +14,9 @@ set(LANEVM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,unde
 
 # -Wno-restrict: GCC 12 warns falsely on std::string concatenation (GCC bug 105329).
 add_compile_options(-Wall -Wextra -Wno-restrict)
+# Every backend must round a * b + c twice, as the scalar reference does:
+# no silent fusing into FMA.
+add_compile_options(-ffp-contract=off)
 if(LANEVM_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -1,16 +1,25 @@
 # GLSL to SPIR-V to lanevm bytecode: one pass per file, typed data between them.
 add_library(lanevm_compiler
+  BytecodeEmitter.cpp
   Compiler.cpp
+  CopyCoalescing.cpp
   SourceGuard.cpp
   Diagnostics.cpp
   DiagnosticLocator.cpp
   GlslFrontEnd.cpp
+  InterfaceLayout.cpp
   Limits.cpp
   LimitCheck.cpp
+  LowerGlslStd450.cpp
+  Lowering.cpp
   Packing.cpp
+  ParallelCopy.cpp
   ReflectionBuilder.cpp
+  RegisterAllocator.cpp
   SpirvEmitter.cpp
+  SpirvModule.cpp
   SpirvOptimizer.cpp
+  SpirvTypes.cpp
 )
 target_include_directories(lanevm_compiler PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lanevm_compiler

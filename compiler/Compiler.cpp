@@ -5,11 +5,16 @@
 #include <glslang/MachineIndependent/localintermediate.h>
 #include <spirv-tools/libspirv.hpp>
 
+#include "compiler/BytecodeEmitter.h"
+#include "compiler/CopyCoalescing.h"
 #include "compiler/GlslFrontEnd.h"
 #include "compiler/LimitCheck.h"
+#include "compiler/Lowering.h"
 #include "compiler/ReflectionBuilder.h"
+#include "compiler/RegisterAllocator.h"
 #include "compiler/SourceGuard.h"
 #include "compiler/SpirvEmitter.h"
+#include "compiler/SpirvModule.h"
 #include "compiler/SpirvOptimizer.h"
 
 namespace lanevm::compiler {
@@ -18,7 +23,7 @@ namespace {
 
 void fail(CompiledShader& result, const std::string& file, std::string message) {
   result.diagnostics.push_back({Diagnostic::Severity::Error, file, 0, 0, std::move(message)});
-  result.spirv.clear();
+  result.program.reset();
 }
 
 CompiledShader compileOnThisThread(std::string_view source, const CompileOptions& options) {
@@ -40,27 +45,29 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
 
   std::string error;
   result.spirv = emitSpirv(ast, error);
-  if (result.spirv.empty()) {
-    fail(result, file, error);
-    return result;
-  }
+  if (result.spirv.empty()) return fail(result, file, error), result;
   if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
-    {
-    fail(result, file, "glslang produced invalid SPIR-V: " + invalid);
-    return result;
+    return fail(result, file, "glslang produced invalid SPIR-V: " + invalid), result;
+  if (options.optimize) {
+    if (!optimizeSpirv(result.spirv, error)) return fail(result, file, error), result;
+    if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
+      return fail(result, file, "optimised SPIR-V is invalid: " + invalid), result;
   }
 
-  if (options.optimize) {
-    if (!optimizeSpirv(result.spirv, error)) {
-    fail(result, file, error);
-    return result;
-  }
-    if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
-      {
-    fail(result, file, "optimised SPIR-V is invalid: " + invalid);
-    return result;
-  }
-  }
+  std::vector<uint32_t> lowerable = result.spirv;
+  if (!options.optimize && !inlineCalls(lowerable, error)) return fail(result, file, error), result;
+  SpvModule module;
+  if (!readSpirv(lowerable, module, error)) return fail(result, file, "internal: " + error), result;
+  IrProgram ir;
+  if (!lowerToIr(module, options.stage, file, ir, result.diagnostics)) return result;
+  coalesceCopies(ir);
+  const Allocation allocation = allocateRegisters(ir);
+  dropSelfCopies(ir, allocation);
+  result.program = emitBytecode(ir, allocation, options.limits, error);
+  if (!result.program) return fail(result, file, error), result;
+  result.program->reflection = result.reflection;
+  result.program->sourceName = file;
+  result.program->source = std::string(source);
   return result;
 }
 

@@ -8,15 +8,24 @@
 //   LimitCheck        -> attribute slots, packed uniform and varying vectors
 //   SpirvEmitter      -> SPIR-V from the linked AST, validated
 //   SpirvOptimizer    -> SPIRV-Tools passes (inline, SSA, fold, unroll, DCE)
+//   SpirvModule       -> the SPIR-V read into tables
+//   Lowering          -> IR: one virtual register per component, structured
+//                        control flow, phi copies (InterfaceLayout places
+//                        the variables, LowerGlslStd450 the built-ins)
+//   CopyCoalescing    -> results written where they are copied to
+//   RegisterAllocator -> virtual registers onto the temporary region
+//   BytecodeEmitter   -> vm::Program, limits checked, verified
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "compiler/Diagnostics.h"
 #include "compiler/Limits.h"
+#include "vm/Program.h"
 #include "vm/Reflection.h"
 
 namespace lanevm::compiler {
@@ -30,7 +39,7 @@ struct CompileOptions {
   Stage stage = Stage::Vertex;
   std::string fileName = "<source>";  // used in diagnostics
   Mode mode = Mode::Auto;
-  bool optimize = true;  // false keeps glslang's SPIR-V for inspection
+  bool optimize = true;  // false: glslang's SPIR-V, calls inlined, nothing else
   Limits limits;
 };
 
@@ -38,8 +47,9 @@ struct CompiledShader {
   Diagnostics diagnostics;   // errors make the result unusable; warnings do not
   Reflection reflection;
   std::vector<uint32_t> spirv;  // validated; optimised unless asked not to
+  std::optional<vm::Program> program;  // the bytecode, verified
 
-  bool ok() const { return !hasErrors(diagnostics) && !spirv.empty(); }
+  bool ok() const { return !hasErrors(diagnostics) && program.has_value(); }
 };
 
 CompiledShader compileGlsl(std::string_view source, const CompileOptions& options);

@@ -31,6 +31,11 @@ struct Limits {
   // stack sized for this bound (kCompilerStackBytes).
   uint32_t maxStatementOperators = 16384;
 
+  // Limits on the bytecode: a shader over either does not compile, and the
+  // error names the limit and by how much it is exceeded.
+  uint32_t maxInstructions = 65536;       // bytecode instructions
+  uint32_t maxTemporaryRegisters = 4096;  // registers for values and locals, after allocation
+
   // Empty when the limits are usable; otherwise which one is below the
   // OpenGL ES 2.0 minimum.
   std::string validate() const;

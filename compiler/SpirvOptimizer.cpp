@@ -145,12 +145,26 @@ void requestUnrolling(std::vector<uint32_t>& words) {
   }
 }
 
-}  // namespace
-
-bool optimizeSpirv(std::vector<uint32_t>& spirv, std::string& error) {
-  auto report = [&](spv_message_level_t level, const char*, const spv_position_t&, const char* text) {
+spvtools::MessageConsumer reportTo(std::string& error) {
+  return [&error](spv_message_level_t level, const char*, const spv_position_t&, const char* text) {
     if (level <= SPV_MSG_ERROR && error.empty()) error = text;
   };
+}
+
+}  // namespace
+
+bool inlineCalls(std::vector<uint32_t>& spirv, std::string& error) {
+  spvtools::Optimizer inliner(SPV_ENV_UNIVERSAL_1_0);
+  inliner.SetMessageConsumer(reportTo(error));
+  inliner.RegisterPass(spvtools::CreateInlineExhaustivePass());
+  inliner.RegisterPass(spvtools::CreateEliminateDeadFunctionsPass());
+  if (run(inliner, spirv)) return true;
+  if (error.empty()) error = "SPIR-V inlining failed";
+  return false;
+}
+
+bool optimizeSpirv(std::vector<uint32_t>& spirv, std::string& error) {
+  const auto report = reportTo(error);
   // The standard performance recipe: inline, SSA, scalar replacement,
   // folding, dead code and branch elimination.
   spvtools::Optimizer simplify(SPV_ENV_UNIVERSAL_1_0);

@@ -1,8 +1,9 @@
-// The lanevm command line: compile GLSL, inspect what the compiler produced.
+// The lanevm command line: compile GLSL to bytecode, inspect it, run it.
 // Exit codes: 0 success, 1 the input has errors, 2 bad usage.
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -10,6 +11,11 @@
 #include <CLI/CLI.hpp>
 
 #include "compiler/Compiler.h"
+#include "runtime/ShaderData.h"
+#include "tools/JsonData.h"
+#include "vm/Disassembler.h"
+#include "vm/Interpreter.h"
+#include "vm/Serialization.h"
 
 namespace {
 
@@ -61,35 +67,154 @@ void printReflection(const Reflection& r) {
   std::printf("%s\n", any ? "" : " none");
 }
 
-int runCompile(const std::string& file, const std::string& stageName, bool strict, bool relaxed,
-               bool noOptimize, bool spirvDis, bool reflect) {
+struct SourceOptions {
+  std::string stage;
+  bool strict = false, relaxed = false, noOptimize = false;
+};
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Compiles a GLSL file; prints the diagnostics. Exit code through `code` on failure.
+bool compileFile(const std::string& file, const SourceOptions& o, compiler::CompiledShader& shader, int& code) {
   compiler::CompileOptions options;
   options.fileName = file;
-  if (stageName == "vert") {
+  if (o.stage == "vert") {
     options.stage = Stage::Vertex;
-  } else if (stageName == "frag") {
+  } else if (o.stage == "frag") {
     options.stage = Stage::Fragment;
   } else if (!compiler::stageFromFileName(file, options.stage)) {
     std::fprintf(stderr, "lanevm: cannot tell the stage of %s: name it .vert or .frag, or give --stage\n",
                  file.c_str());
-    return 2;
+    return code = 2, false;
   }
-  options.mode = strict ? compiler::Mode::Strict : relaxed ? compiler::Mode::Relaxed : compiler::Mode::Auto;
-  options.optimize = !noOptimize;
-
+  options.mode = o.strict ? compiler::Mode::Strict : o.relaxed ? compiler::Mode::Relaxed : compiler::Mode::Auto;
+  options.optimize = !o.noOptimize;
   std::string source;
   if (!readFile(file, source)) {
     std::fprintf(stderr, "%s: error: cannot read the file\n", file.c_str());
-    return 1;
+    return code = 1, false;
   }
-  const compiler::CompiledShader shader = compiler::compileGlsl(source, options);
+  shader = compiler::compileGlsl(source, options);
   std::fputs(compiler::format(shader.diagnostics).c_str(), stderr);
-  if (!shader.ok()) return 1;
+  return shader.ok() || (code = 1, false);
+}
+
+// A verified program from a .lvm file or from GLSL source.
+std::optional<vm::VerifiedProgram> loadProgram(const std::string& file, const SourceOptions& o, int& code) {
+  vm::Program program;
+  if (endsWith(file, ".lvm")) {
+    std::string bytes, error;
+    if (!readFile(file, bytes)) {
+      std::fprintf(stderr, "%s: error: cannot read the file\n", file.c_str());
+      return code = 1, std::nullopt;
+    }
+    if (!vm::readProgram(std::vector<uint8_t>(bytes.begin(), bytes.end()), program, error)) {
+      std::fprintf(stderr, "%s: error: %s\n", file.c_str(), error.c_str());
+      return code = 1, std::nullopt;
+    }
+  } else {
+    compiler::CompiledShader shader;
+    if (!compileFile(file, o, shader, code)) return std::nullopt;
+    program = std::move(*shader.program);
+  }
+  std::string error;
+  auto verified = vm::verify(std::move(program), error);
+  if (!verified) {
+    std::fprintf(stderr, "%s: error: the bytecode is rejected by the verifier: %s\n", file.c_str(), error.c_str());
+    code = 1;
+  }
+  return verified;
+}
+
+int runCompile(const std::string& file, const SourceOptions& o, const std::string& outFile, bool spirvDis,
+               bool reflect) {
+  compiler::CompiledShader shader;
+  int code = 0;
+  if (!compileFile(file, o, shader, code)) return code;
   if (reflect) printReflection(shader.reflection);
   if (spirvDis) std::fputs(compiler::disassembleSpirv(shader.spirv).c_str(), stdout);
+  const vm::Program& p = *shader.program;
+  if (!outFile.empty()) {
+    const std::vector<uint8_t> bytes = vm::writeProgram(p);
+    std::ofstream out(outFile, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    if (!out) {
+      std::fprintf(stderr, "%s: error: cannot write the file\n", outFile.c_str());
+      return 1;
+    }
+  }
   if (!reflect && !spirvDis)
-    std::printf("%s: ok, %zu bytes of SPIR-V\n", file.c_str(), shader.spirv.size() * 4);
+    std::printf("%s: ok, bytecode %zu bytes (%zu code + %zu constants), SPIR-V %zu bytes, %u temporary registers\n",
+                file.c_str(), p.bytecodeBytes(), p.code.size() * 2, p.constants.size() * 4, shader.spirv.size() * 4,
+                unsigned(p.layout.temporaries));
   return 0;
+}
+
+int runDisasm(const std::string& file, const SourceOptions& o) {
+  int code = 0;
+  auto program = loadProgram(file, o, code);
+  if (!program) return code;
+  std::fputs(vm::disassemble(program->program()).c_str(), stdout);
+  return 0;
+}
+
+int runShader(const std::string& file, const SourceOptions& o, const std::string& dataFile,
+              const std::string& backend, const std::string& outFile, uint64_t maxIterations) {
+  int code = 0;
+  auto program = loadProgram(file, o, code);
+  if (!program) return code;
+  const vm::Program& p = program->program();
+  std::string text, error;
+  if (!readFile(dataFile, text)) {
+    std::fprintf(stderr, "%s: error: cannot read the file\n", dataFile.c_str());
+    return 1;
+  }
+  constexpr size_t kMaxCount = size_t(1) << 24;
+  size_t count = 0;
+  runtime::UniformValues uniforms(p);
+  std::vector<uint32_t> inputs;
+  if (!tools::readRunData(text, p, kMaxCount, count, uniforms, inputs, error)) {
+    std::fprintf(stderr, "%s: error: %s\n", dataFile.c_str(), error.c_str());
+    return 1;
+  }
+  if (backend != "scalar") {
+    std::fprintf(stderr, "lanevm: backend '%s' is not available yet (scalar is)\n", backend.c_str());
+    return 2;
+  }
+  std::vector<uint32_t> outputs(count * p.layout.outputs);
+  std::vector<uint8_t> killed(count);
+  vm::DrawState draw;
+  draw.uniforms = uniforms.words().data();
+  draw.limits.maxLoopIterations = maxIterations;
+  const vm::ExecResult result = vm::runScalar(*program, draw, inputs.data(), outputs.data(), killed.data(), count);
+  if (!result.ok) {
+    std::fprintf(stderr, "%s: error: %s\n", file.c_str(), result.error.c_str());
+    return 1;
+  }
+  const std::string json = tools::writeRunOutput(p, outputs, killed, count);
+  if (outFile.empty()) {
+    std::fputs(json.c_str(), stdout);
+    return 0;
+  }
+  std::ofstream out(outFile, std::ios::binary);
+  out << json;
+  if (!out) {
+    std::fprintf(stderr, "%s: error: cannot write the file\n", outFile.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+void addSourceOptions(CLI::App* command, SourceOptions& o) {
+  command->add_option("--stage", o.stage, "Shader stage, when the extension does not say")
+      ->check(CLI::IsMember({"vert", "frag"}));
+  auto* strictFlag =
+      command->add_flag("--strict", o.strict, "Enforce GLSL ES 1.00 Appendix A (default for #version 100)");
+  command->add_flag("--relaxed", o.relaxed, "Accept while/do-while and general loops and indexing")
+      ->excludes(strictFlag);
+  command->add_flag("--no-optimize", o.noOptimize, "Only inline calls; keep glslang's SPIR-V otherwise");
 }
 
 }  // namespace
@@ -98,18 +223,30 @@ int main(int argc, char** argv) {
   CLI::App app{"lanevm: OpenGL ES shaders on the CPU, without a JIT"};
   app.require_subcommand(1);
 
-  std::string file, stage;
-  bool strict = false, relaxed = false, noOptimize = false, spirvDis = false, reflect = false;
-  CLI::App* compile = app.add_subcommand("compile", "Compile a GLSL shader and report errors");
+  std::string file, outFile, dataFile, backend = "scalar";
+  SourceOptions source;
+  bool spirvDis = false, reflect = false;
+  uint64_t maxIterations = vm::ExecutionLimits{}.maxLoopIterations;
+
+  CLI::App* compile = app.add_subcommand("compile", "Compile a GLSL shader to bytecode and report errors");
   compile->add_option("file", file, "GLSL source (.vert or .frag)")->required();
-  compile->add_option("--stage", stage, "Shader stage, when the extension does not say")
-      ->check(CLI::IsMember({"vert", "frag"}));
-  auto* strictFlag = compile->add_flag("--strict", strict, "Enforce GLSL ES 1.00 Appendix A (default for #version 100)");
-  compile->add_flag("--relaxed", relaxed, "Accept while/do-while and general loops and indexing")
-      ->excludes(strictFlag);
-  compile->add_flag("--no-optimize", noOptimize, "Keep glslang's SPIR-V unoptimised");
+  addSourceOptions(compile, source);
+  compile->add_option("-o,--output", outFile, "Write the program as a .lvm file");
   compile->add_flag("--spirv-dis", spirvDis, "Print the SPIR-V assembly");
   compile->add_flag("--reflect", reflect, "Print attributes, uniforms, samplers, varyings, built-ins");
+
+  CLI::App* disasm = app.add_subcommand("disasm", "Print the bytecode of a shader or a .lvm file, with source lines");
+  disasm->add_option("file", file, "GLSL source (.vert, .frag) or a .lvm program")->required();
+  addSourceOptions(disasm, source);
+
+  CLI::App* run = app.add_subcommand("run", "Run a shader on vertices from a JSON file; print the outputs as JSON");
+  run->add_option("file", file, "GLSL source (.vert, .frag) or a .lvm program")->required();
+  addSourceOptions(run, source);
+  run->add_option("--input", dataFile, "DATA.json: {\"count\": N, \"attributes\": {...}, \"uniforms\": {...}}")
+      ->required();
+  run->add_option("--output", outFile, "Write the outputs here instead of to stdout");
+  run->add_option("--backend", backend, "Interpreter: scalar")->check(CLI::IsMember({"scalar", "sse4", "avx2", "avx512"}));
+  run->add_option("--max-loop-iterations", maxIterations, "Loop iterations one invocation may run");
 
   try {
     app.parse(argc, argv);
@@ -117,6 +254,8 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (*compile) return runCompile(file, stage, strict, relaxed, noOptimize, spirvDis, reflect);
+  if (*compile) return runCompile(file, source, outFile, spirvDis, reflect);
+  if (*disasm) return runDisasm(file, source);
+  if (*run) return runShader(file, source, dataFile, backend, outFile, maxIterations);
   return 2;
 }

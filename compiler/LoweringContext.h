@@ -1,0 +1,110 @@
+// What the lowering's files share: the values lowered so far and the helpers
+// that emit IR. Lowering.cpp lowers control flow, memory and the core
+// instructions; LowerGlslStd450.cpp the extended instruction set.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "compiler/Diagnostics.h"
+#include "compiler/InterfaceLayout.h"
+#include "compiler/Ir.h"
+#include "compiler/SpirvModule.h"
+#include "compiler/SpirvTypes.h"
+
+namespace lanevm::compiler {
+
+// Where a pointer points: register `base` of `space`, plus at most one
+// dynamic element index (clamped to `count` elements of `stride` registers).
+struct Pointer {
+  Space space = Space::Local;
+  uint32_t base = 0;
+  uint32_t type = 0;  // pointee type
+  std::optional<IrReg> index;
+  uint32_t stride = 0, count = 0;
+  uint32_t extent = 0;       // registers from base to the variable's end, for a combined index
+  int32_t samplerSlot = -1;  // pointers to samplers
+};
+
+struct Value {
+  std::vector<IrReg> comps;        // one register per component
+  std::optional<Pointer> pointer;  // OpVariable and access chains
+  int32_t samplerSlot = -1;        // a loaded sampler
+};
+
+class LoweringContext {
+ public:
+  LoweringContext(const SpvModule& m, Stage stage, const std::string& file, IrProgram& out, Diagnostics& d)
+      : m_(m), types_(m), stage_(stage), file_(file), out_(out), diagnostics_(d) {}
+
+  bool run();
+
+ private:
+  // Values and registers.
+  const Value& value(uint32_t id);
+  const std::vector<IrReg>& comps(uint32_t id) { return value(id).comps; }
+  IrReg reg(uint32_t id, size_t component = 0) { return comps(id)[component]; }
+  uint32_t typeOf(uint32_t id) const;
+  IrReg fresh() { return {Space::Virtual, out_.virtualRegisters++}; }
+  IrReg constant(uint32_t bits);
+  IrReg constantF(float f);
+  IrReg constantI(int32_t i) { return constant(uint32_t(i)); }
+
+  // Emission.
+  void emit(vm::Op op, std::vector<IrReg> regs, std::vector<uint16_t> imms = {});
+  IrReg op1(vm::Op op, IrReg a);
+  IrReg op2(vm::Op op, IrReg a, IrReg b);
+  IrReg op3(vm::Op op, IrReg a, IrReg b, IrReg c);
+  IrReg dot(const std::vector<IrReg>& a, const std::vector<IrReg>& b);
+  bool fail(const std::string& message);
+
+  // Control flow.
+  enum class EdgeKind { Stop, Break, Continue, Forward };
+  struct Construct {
+    bool isLoop = false;
+    uint32_t header = 0, merge = 0, cont = 0;
+    std::optional<IrReg> continueFlag;  // switches inside a loop: a continue leaves the switch first
+  };
+  const SpvBlock* block(uint32_t label) const;
+  EdgeKind classify(uint32_t to, uint32_t stop) const;
+  std::vector<struct Copy> phiCopies(uint32_t from, uint32_t to);
+  void emitCopies(uint32_t from, uint32_t to);
+  void emitEdge(uint32_t from, uint32_t to, uint32_t stop);
+  void emitContinue();
+  bool emitRegion(uint32_t label, uint32_t stop);
+  uint32_t emitTerminator(const SpvBlock& b, uint32_t stop);
+  void emitConditional(const SpvBlock& b, uint32_t stop);
+  void emitSwitch(const SpvBlock& b);
+
+  // Instructions.
+  bool lowerInstruction(const SpvInstruction& inst);
+  bool lowerExtInst(const SpvInstruction& inst);
+  bool lowerImage(const SpvInstruction& inst);
+  bool lowerAccessChain(const SpvInstruction& inst);
+  void load(const SpvInstruction& inst);
+  std::vector<IrReg> loadFrom(const Pointer& p);
+  void store(const Pointer& p, const std::vector<IrReg>& v);
+  std::vector<IrReg> componentwise(vm::Op op, const std::vector<uint32_t>& args);
+  std::vector<IrReg> matrixTimesVector(const std::vector<IrReg>& m, uint32_t rows, const std::vector<IrReg>& v);
+
+  const SpvModule& m_;
+  SpirvTypes types_;
+  Stage stage_;
+  const std::string& file_;
+  IrProgram& out_;
+  Diagnostics& diagnostics_;
+  VariablePlaces places_;
+  const SpvFunction* function_ = nullptr;
+  std::unordered_map<uint32_t, size_t> blockIndex_;
+  std::unordered_map<uint32_t, Value> values_;
+  std::unordered_map<uint32_t, uint32_t> valueTypes_;
+  std::unordered_map<uint32_t, uint32_t> constantIndex_;
+  std::vector<Construct> constructs_;
+  uint32_t line_ = 0;
+  size_t blocksEmitted_ = 0;
+  bool failed_ = false;
+};
+
+}  // namespace lanevm::compiler

@@ -1,0 +1,121 @@
+#include "vm/Disassembler.h"
+
+#include <bit>
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+namespace lanevm::vm {
+
+std::string registerName(const RegisterLayout& l, uint32_t reg) {
+  switch (l.regionOf(reg)) {
+    case Region::Constant: return "c" + std::to_string(reg);
+    case Region::Uniform: return "u" + std::to_string(reg - l.uniformBase());
+    case Region::Input: return "in" + std::to_string(reg - l.inputBase());
+    case Region::Output: return "out" + std::to_string(reg - l.outputBase());
+    case Region::Temporary: break;
+  }
+  return "r" + std::to_string(reg - l.temporaryBase());
+}
+
+namespace {
+
+std::string constantText(uint32_t bits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.9g", std::bit_cast<float>(bits));
+  std::string text = buf;
+  if (bits == kTrue) return text + " | true";
+  if (bits < 0x10000) text += " | " + std::to_string(bits);
+  return text;
+}
+
+std::vector<std::string> sourceLines(const std::string& source) {
+  std::vector<std::string> lines;
+  std::istringstream in(source);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::string trimmed(const std::string& line) {
+  const size_t start = line.find_first_not_of(" \t");
+  return start == std::string::npos ? std::string() : line.substr(start);
+}
+
+void describeTable(std::ostringstream& out, const char* title, const std::vector<Binding>& list,
+                   const char* prefix) {
+  if (list.empty()) return;
+  out << "; " << title << ":\n";
+  for (const auto& b : list) {
+    out << ";   " << prefix << b.first;
+    if (b.registers() > 1) out << ".." << prefix << (b.first + b.registers() - 1);
+    out << "  " << glslName(b.type);
+    if (b.arraySize) out << "[" << b.arraySize << "]";
+    out << " " << b.name << "\n";
+  }
+}
+
+}  // namespace
+
+std::string disassemble(const Program& p) {
+  std::ostringstream out;
+  const RegisterLayout& l = p.layout;
+  out << "; lanevm bytecode: " << stageName(p.stage) << " shader"
+      << (p.sourceName.empty() ? "" : " from " + p.sourceName) << "\n";
+  out << "; " << p.code.size() * 2 << " bytes of code, " << p.constants.size() * 4 << " bytes of constants; registers: "
+      << l.constants << " constant, " << l.uniforms << " uniform, " << l.inputs << " input, " << l.outputs
+      << " output, " << l.temporaries << " temporary\n";
+  describeTable(out, "uniforms", p.uniforms, "u");
+  describeTable(out, "inputs", p.inputs, "in");
+  describeTable(out, "outputs", p.outputs, "out");
+  for (size_t i = 0; i < p.samplers.size(); ++i)
+    out << "; sampler slot " << i << ": " << glslName({ScalarKind::Sampler, 1, 1, p.samplers[i].dim}) << " "
+        << p.samplers[i].name << "\n";
+  for (size_t i = 0; i < p.constants.size(); ++i) out << "; c" << i << " = " << constantText(p.constants[i]) << "\n";
+
+  const std::vector<std::string> src = sourceLines(p.source);
+  uint32_t lastLine = 0;
+  int depth = 0;
+  for (uint32_t pc = 0; pc < p.code.size();) {
+    const uint16_t word = p.code[pc];
+    if (word >= kOpCount) {
+      out << "  ; opcode " << word << " is not an instruction\n";
+      break;
+    }
+    const Op op = static_cast<Op>(word);
+    const uint32_t units = instructionUnits(op);
+    if (pc + units > p.code.size()) {
+      out << "  ; " << info(op).mnemonic << " is cut off\n";
+      break;
+    }
+    if (const uint32_t line = p.lineAt(pc); line && line != lastLine) {
+      out << "; line " << line;
+      if (line <= src.size()) out << ": " << trimmed(src[line - 1]);
+      out << "\n";
+      lastLine = line;
+    }
+    if (op == Op::ELSE || op == Op::ENDIF || op == Op::ENDLOOP || op == Op::LOOPCONT) --depth;
+    char offset[16];
+    std::snprintf(offset, sizeof offset, "%5u  ", pc);
+    out << offset << std::string(size_t(std::max(depth, 0)) * 2, ' ') << info(op).mnemonic;
+    const uint16_t* o = &p.code[pc + 1];
+    bool first = true;
+    for (const char* s = info(op).signature; *s; ++s) {
+      out << (first ? " " : ", ");
+      first = false;
+      switch (*s) {
+        case 'd': case 's': case 'r': case 'w': out << registerName(l, *o); break;
+        case 'n': out << "n=" << *o; break;
+        case 'k': out << "stride=" << *o; break;
+        case 'p': out << "slot " << *o; break;
+        case 't': out << "@" << (uint32_t(o[0]) | uint32_t(o[1]) << 16); break;
+      }
+      o += operandUnits(*s);
+    }
+    out << "\n";
+    if (op == Op::IF || op == Op::ELSE || op == Op::LOOP || op == Op::LOOPCONT) ++depth;
+    pc += units;
+  }
+  return out.str();
+}
+
+}  // namespace lanevm::vm

@@ -1,0 +1,17 @@
+// Readable bytecode: one instruction a line with its offset, registers named
+// by region (c3 = 1.5, u4, in0, out2, r7), jump targets, and the source line
+// each run of instructions came from.
+#pragma once
+
+#include <string>
+
+#include "vm/Program.h"
+
+namespace lanevm::vm {
+
+std::string disassemble(const Program& program);
+
+// The register's name in disassembly: "c3", "u4", "in0", "out2", "r7".
+std::string registerName(const RegisterLayout& layout, uint32_t reg);
+
+}  // namespace lanevm::vm

@@ -1,0 +1,33 @@
+#include "vm/Program.h"
+
+#include <algorithm>
+
+namespace lanevm::vm {
+
+Region RegisterLayout::regionOf(uint32_t reg) const {
+  if (reg < uniformBase()) return Region::Constant;
+  if (reg < inputBase()) return Region::Uniform;
+  if (reg < outputBase()) return Region::Input;
+  if (reg < temporaryBase()) return Region::Output;
+  return Region::Temporary;
+}
+
+uint32_t Program::lineAt(uint32_t offset) const {
+  auto after = std::upper_bound(lines.begin(), lines.end(), offset,
+                                [](uint32_t o, const LineEntry& e) { return o < e.offset; });
+  return after == lines.begin() ? 0 : std::prev(after)->line;
+}
+
+namespace {
+const Binding* findIn(const std::vector<Binding>& list, const std::string& name) {
+  for (const auto& b : list)
+    if (b.name == name) return &b;
+  return nullptr;
+}
+}  // namespace
+
+const Binding* Program::findUniform(const std::string& name) const { return findIn(uniforms, name); }
+const Binding* Program::findInput(const std::string& name) const { return findIn(inputs, name); }
+const Binding* Program::findOutput(const std::string& name) const { return findIn(outputs, name); }
+
+}  // namespace lanevm::vm

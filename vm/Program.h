@@ -1,0 +1,90 @@
+// A compiled shader as the VM runs it: bytecode, constant pool, register
+// layout and the interface tables that say where each attribute, uniform,
+// varying and sampler lives. See vm/README.md for the encoding.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vm/Opcodes.h"
+#include "vm/Reflection.h"
+
+namespace lanevm::vm {
+
+// The register file, in this order: constants, uniforms, inputs, outputs,
+// temporaries. Each region is a range of register numbers; the first three
+// are read-only to the code.
+enum class Region : uint8_t { Constant, Uniform, Input, Output, Temporary };
+
+struct RegisterLayout {
+  uint16_t constants = 0;
+  uint16_t uniforms = 0;
+  uint16_t inputs = 0;
+  uint16_t outputs = 0;
+  uint16_t temporaries = 0;
+
+  uint32_t uniformBase() const { return constants; }
+  uint32_t inputBase() const { return uniformBase() + uniforms; }
+  uint32_t outputBase() const { return inputBase() + inputs; }
+  uint32_t temporaryBase() const { return outputBase() + outputs; }
+  uint32_t total() const { return temporaryBase() + temporaries; }
+  Region regionOf(uint32_t reg) const;
+  bool operator==(const RegisterLayout&) const = default;
+};
+
+// Where one interface variable lives: `registers` from `first`, element e
+// component c at first + e * stride + c. A matrix's components are column
+// after column. Uniform and input bindings index their own region (0 is the
+// region's first register); output bindings too.
+struct Binding {
+  std::string name;       // GL name: "light.position", "u_palette", "gl_Position"
+  BasicType type;
+  uint32_t arraySize = 0; // 0: not an array
+  uint16_t first = 0;     // register within the region
+  uint16_t stride = 0;    // registers per element (= type.components())
+  bool operator==(const Binding&) const = default;
+  uint32_t registers() const { return (arraySize ? arraySize : 1) * stride; }
+};
+
+struct SamplerBinding {
+  std::string name;  // "s_texture", "u_tex[1]": one slot per element
+  SamplerDim dim = SamplerDim::Tex2D;
+  bool operator==(const SamplerBinding&) const = default;
+};
+
+// Code offset -> source line, sorted by offset; a line holds until the next entry.
+struct LineEntry {
+  uint32_t offset = 0;
+  uint32_t line = 0;
+  bool operator==(const LineEntry&) const = default;
+};
+
+struct Program {
+  Stage stage = Stage::Vertex;
+  RegisterLayout layout;
+  std::vector<uint32_t> constants;  // bit patterns, one per constant register
+  std::vector<uint16_t> code;       // instructions, see Opcodes.h
+  std::vector<Binding> uniforms;    // into the uniform region
+  std::vector<Binding> inputs;      // attributes (vertex) or varyings and built-ins (fragment)
+  std::vector<Binding> outputs;     // varyings and gl_Position (vertex), gl_FragColor (fragment)
+  std::vector<SamplerBinding> samplers;
+  std::vector<LineEntry> lines;
+  Reflection reflection;
+  std::string sourceName;  // file the program was compiled from
+  std::string source;      // its text, for disassembly with source lines; may be empty
+
+  bool operator==(const Program&) const = default;
+
+  // Bytes of bytecode: the code and the constant pool, what a VM must hold to run it.
+  size_t bytecodeBytes() const { return code.size() * 2 + constants.size() * 4; }
+  uint32_t lineAt(uint32_t offset) const;
+  const Binding* findUniform(const std::string& name) const;
+  const Binding* findInput(const std::string& name) const;
+  const Binding* findOutput(const std::string& name) const;
+};
+
+// Bools are all ones when true, so that a bool is a lane mask.
+constexpr uint32_t kTrue = 0xffffffffu;
+
+}  // namespace lanevm::vm

@@ -1,0 +1,114 @@
+#include "vm/Texture.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lanevm::vm {
+
+namespace {
+
+constexpr Texel kIncomplete = {0.0f, 0.0f, 0.0f, 1.0f};
+
+int wrapCoordinate(int i, int size, Wrap wrap) {
+  switch (wrap) {
+    case Wrap::ClampToEdge: return std::clamp(i, 0, size - 1);
+    case Wrap::MirroredRepeat: {
+      int period = 2 * size;
+      int m = ((i % period) + period) % period;
+      return m < size ? m : period - 1 - m;
+    }
+    case Wrap::Repeat: break;
+  }
+  return ((i % size) + size) % size;
+}
+
+// Texel coordinates, kept finite and small so the int conversion is defined.
+float texelSpace(float coordinate, uint32_t size) {
+  float u = coordinate * static_cast<float>(size);
+  if (!(u == u)) return 0.0f;
+  return std::clamp(u, -1.0e6f, 1.0e6f);
+}
+
+Texel fetch(const TextureLevel& level, int x, int y) {
+  const float* p = level.texels + (size_t(y) * level.width + size_t(x)) * 4;
+  return {p[0], p[1], p[2], p[3]};
+}
+
+Texel filterLevel(const TextureLevel& level, float s, float t, Filter filter, Wrap ws, Wrap wt) {
+  const int w = int(level.width), h = int(level.height);
+  const float u = texelSpace(s, level.width), v = texelSpace(t, level.height);
+  if (filter == Filter::Nearest)
+    return fetch(level, wrapCoordinate(int(std::floor(u)), w, ws), wrapCoordinate(int(std::floor(v)), h, wt));
+  const float uf = u - 0.5f, vf = v - 0.5f;
+  const float i0f = std::floor(uf), j0f = std::floor(vf);
+  const float a = uf - i0f, b = vf - j0f;
+  const int i0 = int(i0f), j0 = int(j0f);
+  const int x0 = wrapCoordinate(i0, w, ws), x1 = wrapCoordinate(i0 + 1, w, ws);
+  const int y0 = wrapCoordinate(j0, h, wt), y1 = wrapCoordinate(j0 + 1, h, wt);
+  Texel t00 = fetch(level, x0, y0), t10 = fetch(level, x1, y0);
+  Texel t01 = fetch(level, x0, y1), t11 = fetch(level, x1, y1);
+  Texel out;
+  for (int c = 0; c < 4; ++c)
+    out[c] = (1 - a) * (1 - b) * t00[c] + a * (1 - b) * t10[c] + (1 - a) * b * t01[c] + a * b * t11[c];
+  return out;
+}
+
+bool usable(const TextureLevel& level) { return level.texels && level.width && level.height; }
+
+// GL ES 2.0 3.7.7: magnify at lod <= 0, otherwise minify, through the mip
+// chain when the texture has one.
+Texel sampleLevels(const Texture& tex, const TextureLevel* levels, float s, float t, float lod, Wrap ws,
+                   Wrap wt) {
+  if (!usable(levels[0])) return kIncomplete;
+  if (!(lod > 0.0f)) return filterLevel(levels[0], s, t, tex.magFilter, ws, wt);
+  if (!tex.mipmapped) return filterLevel(levels[0], s, t, tex.minFilter, ws, wt);
+  const float maxLevel = float(tex.levelCount - 1);
+  const float d = std::min(lod, maxLevel);
+  if (tex.mipFilter == Filter::Nearest) {
+    const uint32_t l = d <= 0.5f ? 0 : uint32_t(std::min(std::ceil(d + 0.5f) - 1.0f, maxLevel));
+    if (!usable(levels[l])) return kIncomplete;
+    return filterLevel(levels[l], s, t, tex.minFilter, ws, wt);
+  }
+  const uint32_t l0 = uint32_t(std::floor(d));
+  const uint32_t l1 = std::min(l0 + 1, tex.levelCount - 1);
+  if (!usable(levels[l0]) || !usable(levels[l1])) return kIncomplete;
+  const float f = d - std::floor(d);
+  Texel a = filterLevel(levels[l0], s, t, tex.minFilter, ws, wt);
+  Texel b = filterLevel(levels[l1], s, t, tex.minFilter, ws, wt);
+  for (int c = 0; c < 4; ++c) a[c] = (1 - f) * a[c] + f * b[c];
+  return a;
+}
+
+bool wellFormed(const Texture* tex, SamplerDim dim) {
+  if (!tex || tex->dim != dim || tex->levelCount == 0) return false;
+  const size_t faces = dim == SamplerDim::Cube ? 6 : 1;
+  return tex->levels.size() >= faces * tex->levelCount;
+}
+
+}  // namespace
+
+Texel sample2D(const Texture* tex, float s, float t, float lod) {
+  if (!wellFormed(tex, SamplerDim::Tex2D)) return kIncomplete;
+  return sampleLevels(*tex, tex->levels.data(), s, t, lod, tex->wrapS, tex->wrapT);
+}
+
+// GL ES 2.0 table 3.21: the major axis picks the face, the other two give s, t.
+Texel sampleCube(const Texture* tex, float rx, float ry, float rz, float lod) {
+  if (!wellFormed(tex, SamplerDim::Cube)) return kIncomplete;
+  const float ax = std::fabs(rx), ay = std::fabs(ry), az = std::fabs(rz);
+  int face;
+  float sc, tc, ma;
+  if (ax >= ay && ax >= az) {
+    face = rx >= 0 ? 0 : 1, sc = rx >= 0 ? -rz : rz, tc = -ry, ma = ax;
+  } else if (ay >= az) {
+    face = ry >= 0 ? 2 : 3, sc = rx, tc = ry >= 0 ? rz : -rz, ma = ay;
+  } else {
+    face = rz >= 0 ? 4 : 5, sc = rz >= 0 ? rx : -rx, tc = -ry, ma = az;
+  }
+  if (!(ma > 0.0f)) return kIncomplete;
+  const float s = 0.5f * (sc / ma + 1.0f), t = 0.5f * (tc / ma + 1.0f);
+  return sampleLevels(*tex, tex->levels.data() + size_t(face) * tex->levelCount, s, t, lod, Wrap::ClampToEdge,
+                      Wrap::ClampToEdge);
+}
+
+}  // namespace lanevm::vm

@@ -1,0 +1,44 @@
+// A texture as the VM samples it: RGBA float texels, a mipmap chain, GL's
+// wrap and filter modes. The runtime converts uploaded formats to this; the
+// VM only reads it. Sampling is one function per lane, shared by every
+// backend, so they cannot disagree.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "vm/Reflection.h"
+
+namespace lanevm::vm {
+
+enum class Wrap : uint8_t { Repeat, ClampToEdge, MirroredRepeat };
+enum class Filter : uint8_t { Nearest, Linear };
+
+struct TextureLevel {
+  uint32_t width = 0, height = 0;
+  const float* texels = nullptr;  // width * height RGBA, row after row from t = 0
+};
+
+struct Texture {
+  SamplerDim dim = SamplerDim::Tex2D;
+  // Tex2D: levels[0..]. Cube: faces in GL order (+X, -X, +Y, -Y, +Z, -Z), each
+  // with the same number of levels: level l of face f is levels[f * levelCount + l].
+  std::vector<TextureLevel> levels;
+  uint32_t levelCount = 1;
+  Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
+  Filter magFilter = Filter::Linear;
+  Filter minFilter = Filter::Linear;
+  bool mipmapped = false;             // minification uses the mip chain
+  Filter mipFilter = Filter::Nearest; // between levels, when mipmapped
+};
+
+using Texel = std::array<float, 4>;
+
+// lod is the level of detail: the explicit one (texture2DLod), or the bias in
+// a fragment shader (there are no derivatives yet), or 0. A null or
+// incomplete texture samples as (0, 0, 0, 1), as GL says.
+Texel sample2D(const Texture* texture, float s, float t, float lod);
+Texel sampleCube(const Texture* texture, float s, float t, float r, float lod);
+
+}  // namespace lanevm::vm

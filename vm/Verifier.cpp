@@ -1,0 +1,239 @@
+#include "vm/Verifier.h"
+
+#include <vector>
+
+namespace lanevm::vm {
+
+namespace {
+
+struct Frame {
+  Frame(Op k, uint32_t s) : kind(k), start(s) {}
+  Op kind;         // IF or LOOP
+  uint32_t start;  // offset of the IF or LOOP
+  bool sawElse = false;
+  bool sawLoopCont = false;
+  // Target operands waiting for this frame to close: (operand offset, what it must point at).
+  enum class Wants { ElseOrEndif, Endif, AfterEndloop, LoopCont };
+  std::vector<std::pair<uint32_t, Wants>> pending;
+};
+
+class Checker {
+ public:
+  Checker(const Program& p, std::string& error) : p_(p), error_(error) {}
+
+  bool run(uint32_t& maxDepth) {
+    if (!checkLayout() || !checkBindings()) return false;
+    const auto& code = p_.code;
+    uint32_t pc = 0;
+    while (pc < code.size()) {
+      const uint16_t word = code[pc];
+      if (word >> 8) return fail(pc, "reserved bits of the opcode word are set (" + std::to_string(word) + ")");
+      if (word >= kOpCount) return fail(pc, "unknown opcode " + std::to_string(word));
+      const Op op = static_cast<Op>(word);
+      const uint32_t units = instructionUnits(op);
+      if (pc + units > code.size()) return fail(pc, std::string(info(op).mnemonic) + " is cut off by the end of the code");
+      if (!checkOperands(pc, op) || !checkStructure(pc, op, units)) return false;
+      if (frames_.size() > maxDepth_) maxDepth_ = uint32_t(frames_.size());
+      pc += units;
+    }
+    if (!frames_.empty())
+      return fail(uint32_t(code.size()), std::string(info(frames_.back().kind).mnemonic) + " at offset " +
+                                             std::to_string(frames_.back().start) + " is never closed");
+    for (size_t i = 0; i < p_.lines.size(); ++i)
+      if (p_.lines[i].offset > code.size() || (i && p_.lines[i].offset < p_.lines[i - 1].offset))
+        return fail(0, "the line table is not sorted within the code");
+    maxDepth = maxDepth_;
+    return true;
+  }
+
+ private:
+  bool fail(uint32_t pc, const std::string& why) {
+    error_ = "code offset " + std::to_string(pc) + ": " + why;
+    return false;
+  }
+  bool failTable(const std::string& why) {
+    error_ = why;
+    return false;
+  }
+
+  bool checkLayout() {
+    const RegisterLayout& l = p_.layout;
+    if (l.total() > 65536) return failTable("the register file has " + std::to_string(l.total()) + " registers, more than 65536");
+    if (p_.constants.size() != l.constants)
+      return failTable("the constant pool has " + std::to_string(p_.constants.size()) + " values for " +
+                       std::to_string(l.constants) + " constant registers");
+    if (p_.stage != Stage::Vertex && p_.stage != Stage::Fragment) return failTable("unknown stage");
+    return true;
+  }
+
+  bool checkList(const std::vector<Binding>& list, uint32_t regionSize, const char* what) {
+    for (const auto& b : list) {
+      const uint32_t comps = b.type.components();
+      if (b.type.rows < 1 || b.type.rows > 4 || b.type.columns < 1 || b.type.columns > 4 ||
+          b.type.kind > ScalarKind::Bool)
+        return failTable(std::string(what) + " '" + b.name + "' has an invalid type");
+      if (b.stride != comps) return failTable(std::string(what) + " '" + b.name + "' has a stride that is not its size");
+      if (uint64_t(b.first) + uint64_t(b.arraySize ? b.arraySize : 1) * b.stride > regionSize)
+        return failTable(std::string(what) + " '" + b.name + "' lies outside its register region");
+    }
+    return true;
+  }
+
+  bool checkBindings() {
+    const RegisterLayout& l = p_.layout;
+    if (!checkList(p_.uniforms, l.uniforms, "uniform") || !checkList(p_.inputs, l.inputs, "input") ||
+        !checkList(p_.outputs, l.outputs, "output"))
+      return false;
+    for (const auto& s : p_.samplers)
+      if (s.dim != SamplerDim::Tex2D && s.dim != SamplerDim::Cube)
+        return failTable("sampler '" + s.name + "' has a dimension the VM cannot sample");
+    return true;
+  }
+
+  bool checkRegister(uint32_t pc, uint32_t reg, bool write) {
+    const RegisterLayout& l = p_.layout;
+    if (reg >= l.total())
+      return fail(pc, "register " + std::to_string(reg) + " is outside the register file (" +
+                          std::to_string(l.total()) + " registers)");
+    if (write && reg < l.outputBase())
+      return fail(pc, "register " + std::to_string(reg) + " is read-only (constant, uniform or input)");
+    return true;
+  }
+
+  bool checkArray(uint32_t pc, uint32_t base, uint32_t n, uint32_t k, bool write) {
+    if (n == 0 || k == 0) return fail(pc, "an indexed access needs a count and a stride of at least 1");
+    const uint64_t last = uint64_t(base) + uint64_t(n - 1) * k;
+    const RegisterLayout& l = p_.layout;
+    if (last >= l.total()) return fail(pc, "indexed array ends at register " + std::to_string(last) + ", outside the register file");
+    if (l.regionOf(base) != l.regionOf(uint32_t(last))) return fail(pc, "indexed array spans two register regions");
+    if (write && l.regionOf(base) != Region::Output && l.regionOf(base) != Region::Temporary)
+      return fail(pc, "indexed store into a read-only region");
+    return true;
+  }
+
+  bool checkOperands(uint32_t pc, Op op) {
+    const uint16_t* o = &p_.code[pc + 1];
+    const char* sig = info(op).signature;
+    uint32_t arrayBase = 0;
+    bool arrayWrite = false;
+    std::vector<uint16_t> small;
+    for (const char* s = sig; *s; ++s) {
+      const uint16_t v = *o;
+      switch (*s) {
+        case 'd': if (!checkRegister(pc, v, true)) return false; break;
+        case 's': if (!checkRegister(pc, v, false)) return false; break;
+        case 'r': arrayBase = v; break;
+        case 'w': arrayBase = v, arrayWrite = true; break;
+        case 'n': case 'k': small.push_back(v); break;
+        case 'p': {
+          if (v >= p_.samplers.size()) return fail(pc, "sampler slot " + std::to_string(v) + " does not exist");
+          const bool cube = op == Op::TEXCUBE || op == Op::TEXCUBEBIAS || op == Op::TEXCUBELOD;
+          if ((p_.samplers[v].dim == SamplerDim::Cube) != cube)
+            return fail(pc, std::string(info(op).mnemonic) + " on sampler '" + p_.samplers[v].name + "' of the other kind");
+          break;
+        }
+        case 't': break;  // checked with the structure
+      }
+      o += operandUnits(*s);
+    }
+    if (small.size() == 2 && !checkArray(pc, arrayBase, small[0], small[1], arrayWrite)) return false;
+    if (op == Op::KILL && p_.stage != Stage::Fragment) return fail(pc, "kill outside a fragment shader");
+    return true;
+  }
+
+  uint32_t targetAt(uint32_t pc) const {
+    // The target is an instruction's last operand in every row that has one.
+    const uint32_t units = instructionUnits(static_cast<Op>(p_.code[pc]));
+    return uint32_t(p_.code[pc + units - 2]) | uint32_t(p_.code[pc + units - 1]) << 16;
+  }
+
+  Frame* innermostLoop() {
+    for (auto it = frames_.rbegin(); it != frames_.rend(); ++it)
+      if (it->kind == Op::LOOP) return &*it;
+    return nullptr;
+  }
+
+  bool resolve(Frame& f, Frame::Wants wants, uint32_t at) {
+    for (auto& [pc, w] : f.pending)
+      if (w == wants && targetAt(pc) != at)
+        return fail(pc, "jump target " + std::to_string(targetAt(pc)) + " should be " + std::to_string(at));
+    return true;
+  }
+
+  bool checkStructure(uint32_t pc, Op op, uint32_t units) {
+    switch (op) {
+      case Op::IF:
+        frames_.emplace_back(Op::IF, pc);
+        frames_.back().pending.push_back({pc, Frame::Wants::ElseOrEndif});
+        break;
+      case Op::ELSE: {
+        if (frames_.empty() || frames_.back().kind != Op::IF || frames_.back().sawElse)
+          return fail(pc, "else without a matching if");
+        Frame& f = frames_.back();
+        f.sawElse = true;
+        if (!resolve(f, Frame::Wants::ElseOrEndif, pc + units)) return false;
+        f.pending.push_back({pc, Frame::Wants::Endif});
+        break;
+      }
+      case Op::ENDIF: {
+        if (frames_.empty() || frames_.back().kind != Op::IF) return fail(pc, "endif without a matching if");
+        Frame& f = frames_.back();
+        if (!resolve(f, f.sawElse ? Frame::Wants::Endif : Frame::Wants::ElseOrEndif, pc)) return false;
+        frames_.pop_back();
+        break;
+      }
+      case Op::LOOP: frames_.emplace_back(Op::LOOP, pc); break;
+      case Op::LOOPCONT: {
+        if (frames_.empty() || frames_.back().kind != Op::LOOP || frames_.back().sawLoopCont)
+          return fail(pc, "loopcont outside its loop, or a second one");
+        Frame& f = frames_.back();
+        f.sawLoopCont = true;
+        if (!resolve(f, Frame::Wants::LoopCont, pc)) return false;
+        break;
+      }
+      case Op::ENDLOOP: {
+        if (frames_.empty() || frames_.back().kind != Op::LOOP) return fail(pc, "endloop without a matching loop");
+        Frame& f = frames_.back();
+        if (!f.sawLoopCont) return fail(pc, "loop without a loopcont");
+        if (targetAt(pc) != f.start + 1) return fail(pc, "endloop does not jump back to its loop");
+        if (!resolve(f, Frame::Wants::AfterEndloop, pc + units)) return false;
+        frames_.pop_back();
+        break;
+      }
+      case Op::BREAK: case Op::BRKIF: case Op::BRKIFNOT: {
+        Frame* loop = innermostLoop();
+        if (!loop) return fail(pc, std::string(info(op).mnemonic) + " outside a loop");
+        loop->pending.push_back({pc, Frame::Wants::AfterEndloop});
+        break;
+      }
+      case Op::CONTINUE: {
+        Frame* loop = innermostLoop();
+        if (!loop || loop->sawLoopCont) return fail(pc, "continue outside the body of a loop");
+        loop->pending.push_back({pc, Frame::Wants::LoopCont});
+        break;
+      }
+      default: break;
+    }
+    if (frames_.size() > kMaxNesting)
+      return fail(pc, "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+    return true;
+  }
+
+  const Program& p_;
+  std::string& error_;
+  std::vector<Frame> frames_;
+  uint32_t maxDepth_ = 0;
+};
+
+}  // namespace
+
+std::optional<VerifiedProgram> verify(Program program, std::string& error) {
+  uint32_t depth = 0;
+  if (!Checker(program, error).run(depth)) return std::nullopt;
+  VerifiedProgram v;
+  v.program_ = std::make_shared<const Program>(std::move(program));
+  v.maxNesting_ = depth;
+  return v;
+}
+
+}  // namespace lanevm::vm
