@@ -7,8 +7,9 @@ add_executable(lanevm_tests
   test_limits.cpp
   test_packing.cpp
   test_reflection.cpp
+  test_seed_shaders.cpp
 )
-target_link_libraries(lanevm_tests PRIVATE lanevm_compiler lanevm_vm GTest::gtest_main)
+target_link_libraries(lanevm_tests PRIVATE lanevm_compiler lanevm_runtime lanevm_vm GTest::gtest_main)
 target_compile_definitions(lanevm_tests PRIVATE
   LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
