@@ -5,6 +5,7 @@ add_executable(lanevm_tests
   test_bad_input.cpp
   test_frontend.cpp
   test_limits.cpp
+  test_opcodes.cpp
   test_packing.cpp
   test_reflection.cpp
   test_seed_shaders.cpp

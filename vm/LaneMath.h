@@ -50,6 +50,11 @@ inline float toFloat(int32_t i) { return static_cast<float>(i); }
 inline int32_t shiftRight(int32_t v, int s) { return v >> s; }
 inline int32_t shiftLeft(int32_t v, int s) { return static_cast<int32_t>(static_cast<uint32_t>(v) << s); }
 
+// v with its sign flipped when x is negative (-0 included): odd functions keep -0.
+template <class F, class I = typename LaneTraits<F>::I> F timesSignOf(F x, F v) {
+  return floatOf(bitsOf(v) ^ (bitsOf(x) & I(INT32_MIN)));
+}
+
 template <class F> F fmin(F a, F b) { return select(lt(a, b), a, b); }
 template <class F> F fmax(F a, F b) { return select(lt(b, a), a, b); }
 
@@ -186,7 +191,7 @@ template <class F> F finiteOrNaN(F x, F value) {
 template <class F> F sin(F x) {
   Reduced<F> k = reduceQuarterTurns(absF(x));
   F v = sinQuadrant(k.r, k.q);
-  return finiteOrNaN(x, select(lt(x, F(0.0f)), -v, v));
+  return finiteOrNaN(x, timesSignOf(x, v));
 }
 
 template <class F, class I = typename LaneTraits<F>::I> F cos(F x) {
@@ -197,7 +202,7 @@ template <class F, class I = typename LaneTraits<F>::I> F cos(F x) {
 template <class F, class I = typename LaneTraits<F>::I> F tan(F x) {
   Reduced<F> k = reduceQuarterTurns(absF(x));
   F t = sinQuadrant(k.r, k.q) / sinQuadrant(k.r, k.q + I(1));
-  return finiteOrNaN(x, select(lt(x, F(0.0f)), -t, t));
+  return finiteOrNaN(x, timesSignOf(x, t));
 }
 
 constexpr float kPi = 3.14159265358979323846f;
@@ -212,7 +217,7 @@ template <class F> F atan(F x) {
   F z = t * t;
   F r = base + (((F(8.05374449538e-2f) * z + F(-1.38776856032E-1f)) * z + F(1.99777106478E-1f)) * z +
                 F(-3.33329491539E-1f)) * z * t + t;
-  return select(lt(x, F(0.0f)), -r, r);
+  return timesSignOf(x, r);
 }
 
 template <class F> F atan2(F y, F x) {
@@ -236,7 +241,7 @@ template <class F> F asin(F x) {
   F s = sqrtF(F(0.5f) * (F(1.0f) - a));  // NaN when |x| > 1
   F r = select(high, F(kHalfPi) - F(2.0f) * asinSmall(s), asinSmall(a));
   r = select(lt(F(1.0f), a), F(std::numeric_limits<float>::quiet_NaN()), r);
-  return select(lt(x, F(0.0f)), -r, r);
+  return timesSignOf(x, r);
 }
 
 template <class F> F acos(F x) {
@@ -253,7 +258,7 @@ template <class F> F sinh(F x) {
   F series = ((((z * F(1.0f / 362880.0f) + F(1.0f / 5040.0f)) * z + F(1.0f / 120.0f)) * z + F(1.0f / 6.0f)) * z) * a + a;
   F e = exp(a);
   F r = select(lt(a, F(1.0f)), series, F(0.5f) * e - F(0.5f) / e);
-  return select(lt(x, F(0.0f)), -r, r);
+  return timesSignOf(x, r);
 }
 
 template <class F> F cosh(F x) {
@@ -272,7 +277,7 @@ template <class F> F asinh(F x) {
   F z = a * a;
   F small = log1p(a + z / (F(1.0f) + sqrtF(z + F(1.0f))));
   F r = select(lt(F(1e18f), a), log(a) + F(0.693147180559945309f), small);
-  return select(lt(x, F(0.0f)), -r, r);
+  return timesSignOf(x, r);
 }
 
 template <class F> F acosh(F x) {

@@ -29,6 +29,9 @@ float texelSpace(float coordinate, uint32_t size) {
   return std::clamp(u, -1.0e6f, 1.0e6f);
 }
 
+// Exact when x == y, so filtering a uniform area returns its texel unchanged.
+float lerp(float x, float y, float t) { return x + t * (y - x); }
+
 Texel fetch(const TextureLevel& level, int x, int y) {
   const float* p = level.texels + (size_t(y) * level.width + size_t(x)) * 4;
   return {p[0], p[1], p[2], p[3]};
@@ -48,8 +51,7 @@ Texel filterLevel(const TextureLevel& level, float s, float t, Filter filter, Wr
   Texel t00 = fetch(level, x0, y0), t10 = fetch(level, x1, y0);
   Texel t01 = fetch(level, x0, y1), t11 = fetch(level, x1, y1);
   Texel out;
-  for (int c = 0; c < 4; ++c)
-    out[c] = (1 - a) * (1 - b) * t00[c] + a * (1 - b) * t10[c] + (1 - a) * b * t01[c] + a * b * t11[c];
+  for (int c = 0; c < 4; ++c) out[c] = lerp(lerp(t00[c], t10[c], a), lerp(t01[c], t11[c], a), b);
   return out;
 }
 
@@ -75,7 +77,7 @@ Texel sampleLevels(const Texture& tex, const TextureLevel* levels, float s, floa
   const float f = d - std::floor(d);
   Texel a = filterLevel(levels[l0], s, t, tex.minFilter, ws, wt);
   Texel b = filterLevel(levels[l1], s, t, tex.minFilter, ws, wt);
-  for (int c = 0; c < 4; ++c) a[c] = (1 - f) * a[c] + f * b[c];
+  for (int c = 0; c < 4; ++c) a[c] = lerp(a[c], b[c], f);
   return a;
 }
 
