@@ -3,12 +3,14 @@ find_package(GTest REQUIRED)
 add_executable(lanevm_tests
   test_appendix_a.cpp
   test_bad_input.cpp
+  test_control_flow.cpp
   test_frontend.cpp
   test_limits.cpp
   test_opcodes.cpp
   test_packing.cpp
   test_reflection.cpp
   test_seed_shaders.cpp
+  test_verifier.cpp
 )
 target_link_libraries(lanevm_tests PRIVATE lanevm_compiler lanevm_runtime lanevm_vm GTest::gtest_main)
 target_compile_definitions(lanevm_tests PRIVATE
