@@ -49,6 +49,18 @@ const vm::Binding* find(const std::vector<vm::Binding>& list, const std::string&
   return nullptr;
 }
 
+// Declared in the source but optimised away: GL calls such a variable
+// inactive and ignores data for it, so this is not an error.
+bool inactive(const std::vector<Variable>& declared, const std::string& name) {
+  std::string base = name;
+  if (const size_t open = base.find('['); open != std::string::npos && base.back() == ']' &&
+                                          base.find('.', open) == std::string::npos)
+    base = base.substr(0, open);
+  for (const auto& v : declared)
+    if (v.name == name || v.name == base) return true;
+  return false;
+}
+
 }  // namespace
 
 bool toComponent(double v, ScalarKind kind, uint32_t& bits, std::string& error) {
@@ -83,7 +95,7 @@ UniformValues::UniformValues(const vm::Program& p) : program_(p), words_(p.layou
 bool UniformValues::set(const std::string& name, const Numbers& values, std::string& error) {
   uint32_t first = 0, elements = 0;
   const vm::Binding* b = find(program_.uniforms, name, first, elements, error, "uniform");
-  if (!b) return false;
+  if (!b) return inactive(program_.reflection.uniforms, name);
   const size_t expected = size_t(elements) * b->stride;
   if (values.size() != expected) {
     error = "uniform '" + name + "' is " + (elements > 1 || !b->arraySize ? "a " + typeText(*b) : "one " + glslName(b->type)) +
@@ -117,7 +129,10 @@ VertexInputs::VertexInputs(const vm::Program& p, size_t count)
 bool VertexInputs::set(const std::string& name, const std::vector<Numbers>& values, std::string& error) {
   uint32_t first = 0, elements = 0;
   const vm::Binding* b = find(program_.inputs, name, first, elements, error, "input");
-  if (!b) return false;
+  if (!b) {
+    const auto& declared = program_.stage == Stage::Vertex ? program_.reflection.attributes : program_.reflection.varyingsIn;
+    return inactive(declared, name);
+  }
   if (values.size() != count_) {
     error = "input '" + name + "' has " + std::to_string(values.size()) + " values for " + std::to_string(count_) +
             " vertices";

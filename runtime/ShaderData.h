@@ -25,7 +25,8 @@ class UniformValues {
 
   // `name` is a leaf ("light.position", "u_lights[2].color"), an array under
   // its bare name with every element in one flat list ("palette"), or one
-  // element of an array ("palette[3]").
+  // element of an array ("palette[3]"). A uniform the source declares but
+  // the optimiser removed is inactive: setting it does nothing, as in GL.
   bool set(const std::string& name, const Numbers& values, std::string& error);
   const std::vector<uint32_t>& words() const { return words_; }
 
@@ -42,6 +43,7 @@ class VertexInputs {
 
   // One list per invocation. A vector input may be given fewer components,
   // as glVertexAttribPointer allows; the rest come from (0, 0, 0, 1).
+  // Inactive inputs are accepted and ignored, as uniforms are.
   bool set(const std::string& name, const std::vector<Numbers>& perInvocation, std::string& error);
   const std::vector<uint32_t>& words() const { return words_; }
   size_t count() const { return count_; }

@@ -3,6 +3,8 @@ find_package(GTest REQUIRED)
 add_executable(lanevm_tests
   test_appendix_a.cpp
   test_bad_input.cpp
+  test_builtins.cpp
+  test_compiler_passes.cpp
   test_control_flow.cpp
   test_frontend.cpp
   test_limits.cpp
