@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test sanitize clean
+.PHONY: all deps configure build demo test sanitize docs clean
 
 all: build
 
@@ -18,8 +18,12 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS) -- --no-print-directory
 
+# Until the rasterizer lands: compile every seed shader to bytecode, show the
+# transform shader's bytecode and run it on two vertices.
 demo: build
-	@$(BUILD)/tools/lanevm compile samples/shaders/transform.vert --reflect --spirv-dis
+	@for f in samples/shaders/*.vert samples/shaders/*.frag; do $(BUILD)/tools/lanevm compile $$f; done
+	@$(BUILD)/tools/lanevm disasm samples/shaders/transform.vert
+	@$(BUILD)/tools/lanevm run samples/shaders/transform.vert --input samples/data/transform.json
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
@@ -29,6 +33,11 @@ sanitize: deps
 	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=Debug -DLANEVM_SANITIZE=address,undefined >/dev/null
 	@cmake --build $(BUILD)-asan -j $(JOBS) -- --no-print-directory
 	@cd $(BUILD)-asan && ctest --output-on-failure -j $(JOBS)
+
+# Rewrites the generated opcode list in vm/README.md from the opcode table.
+docs: build
+	@{ sed '/<!-- opcodes begin -->/q' vm/README.md; $(BUILD)/tools/lanevm opcodes; \
+	   sed -n '/<!-- opcodes end -->/,$$p' vm/README.md; } > vm/README.md.new && mv vm/README.md.new vm/README.md
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-asan

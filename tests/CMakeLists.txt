@@ -55,3 +55,43 @@ add_test(NAME cli_unknown_stage_exit_code
 add_test(NAME cli_missing_file_exit_code
   COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=compile;${BAD}/does_not_exist.vert"
           -DEXPECT_CODE=1 "-DEXPECT_STDERR=cannot read the file" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+
+# compile -o, disasm and run, on GLSL and on .lvm files.
+set(LVM ${CMAKE_CURRENT_BINARY_DIR}/transform.lvm)
+add_test(NAME cli_compile_to_lvm COMMAND ${LANEVM_CLI} compile ${SHADERS}/transform.vert -o ${LVM})
+set_tests_properties(cli_compile_to_lvm PROPERTIES FIXTURES_SETUP transform_lvm
+                     PASS_REGULAR_EXPRESSION "bytecode [0-9]+ bytes .*SPIR-V [0-9]+ bytes")
+add_test(NAME cli_disasm_lvm COMMAND ${LANEVM_CLI} disasm ${LVM})
+set_tests_properties(cli_disasm_lvm PROPERTIES FIXTURES_REQUIRED transform_lvm
+                     PASS_REGULAR_EXPRESSION "line 15: gl_Position = u_mvp_matrix \\* a_position;\n +12  dp4 out4, u0, u4, u8, u12, in4, in5, in6, in7")
+add_test(NAME cli_disasm_source COMMAND ${LANEVM_CLI} disasm ${SHADERS}/spot_light.vert)
+set_tests_properties(cli_disasm_source PROPERTIES
+                     PASS_REGULAR_EXPRESSION "; line 69: if \\(spot_factor >= cos\\(radians\\(light.spot_cutoff_angle\\)\\)\\)")
+add_test(NAME cli_run COMMAND ${LANEVM_CLI} run ${SHADERS}/transform.vert --input ${BAD}/transform.json)
+set_tests_properties(cli_run PROPERTIES
+                     PASS_REGULAR_EXPRESSION "\"gl_Position\": \\[\\[2.1, 4.2, 6.3, 1\\], \\[0.1, 0.2, 0.3, 1\\]\\]")
+add_test(NAME cli_run_lvm COMMAND ${LANEVM_CLI} run ${LVM} --input ${BAD}/transform.json --backend scalar)
+set_tests_properties(cli_run_lvm PROPERTIES FIXTURES_REQUIRED transform_lvm
+                     PASS_REGULAR_EXPRESSION "\"v_color\": \\[\\[1, 0, 0, 1\\], \\[0, 1, 0, 1\\]\\]")
+add_test(NAME cli_run_bad_uniform
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=run;${SHADERS}/transform.vert;--input;${BAD}/bad_uniform.json"
+          -DEXPECT_CODE=1 "-DEXPECT_STDERR=uniform 'u_mvp_matrix' is a mat4: expected 16 numbers, got 2"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_run_unknown_attribute
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=run;${SHADERS}/transform.vert;--input;${BAD}/bad_attribute.json"
+          -DEXPECT_CODE=1 "-DEXPECT_STDERR=no input named 'a_positon' (inputs: a_color, a_position)"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_run_loop_budget
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI}
+          "-DARGS=run;${BAD}/runaway.vert;--input;${BAD}/runaway.json;--max-loop-iterations;100"
+          -DEXPECT_CODE=1 "-DEXPECT_STDERR=ran more than 100 loop iterations"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_corrupt_lvm
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=disasm;${BAD}/corrupt.lvm"
+          -DEXPECT_CODE=1 "-DEXPECT_STDERR=corrupt.lvm: error: unsupported .lvm format version"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+
+# The docs' opcode list comes from the opcode table.
+add_test(NAME docs_opcode_table
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} -DREADME=${PROJECT_SOURCE_DIR}/vm/README.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_opcode_docs.cmake)

@@ -248,6 +248,8 @@ int main(int argc, char** argv) {
   run->add_option("--backend", backend, "Interpreter: scalar")->check(CLI::IsMember({"scalar", "sse4", "avx2", "avx512"}));
   run->add_option("--max-loop-iterations", maxIterations, "Loop iterations one invocation may run");
 
+  CLI::App* opcodes = app.add_subcommand("opcodes", "Print the instruction set as a Markdown table");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -257,5 +259,6 @@ int main(int argc, char** argv) {
   if (*compile) return runCompile(file, source, outFile, spirvDis, reflect);
   if (*disasm) return runDisasm(file, source);
   if (*run) return runShader(file, source, dataFile, backend, outFile, maxIterations);
+  if (*opcodes) return std::fputs(vm::opcodeTableMarkdown().c_str(), stdout) < 0;
   return 2;
 }

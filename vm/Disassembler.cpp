@@ -56,6 +56,20 @@ void describeTable(std::ostringstream& out, const char* title, const std::vector
 
 }  // namespace
 
+std::string opcodeTableMarkdown() {
+  static const char* const kClass[] = {"unary", "binary", "ternary", "special"};
+  std::ostringstream out;
+  out << "| # | mnemonic | operands | kind | meaning |\n|---|---|---|---|---|\n";
+  for (uint32_t op = 0; op < kOpCount; ++op) {
+    const OpInfo& i = kOpInfo[op];
+    out << "| " << op << " | `" << i.mnemonic << "` | `" << (*i.signature ? i.signature : "-") << "` | "
+        << kClass[uint8_t(i.opClass)] << " | ";
+    for (const char* c = i.description; *c; ++c) out << (*c == '|' ? "\\|" : std::string(1, *c));
+    out << " |\n";
+  }
+  return out.str();
+}
+
 std::string disassemble(const Program& p) {
   std::ostringstream out;
   const RegisterLayout& l = p.layout;

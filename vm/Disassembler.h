@@ -11,6 +11,9 @@ namespace lanevm::vm {
 
 std::string disassemble(const Program& program);
 
+// The opcode table as Markdown, for vm/README.md (`lanevm opcodes`).
+std::string opcodeTableMarkdown();
+
 // The register's name in disassembly: "c3", "u4", "in0", "out2", "r7".
 std::string registerName(const RegisterLayout& layout, uint32_t reg);
 
