@@ -37,24 +37,22 @@ add_test(NAME cli_spirv_dis COMMAND ${LANEVM_CLI} compile ${SHADERS}/transform.v
 set_tests_properties(cli_spirv_dis PROPERTIES PASS_REGULAR_EXPRESSION "OpMatrixTimesVector")
 add_test(NAME cli_stage_option COMMAND ${LANEVM_CLI} compile ${BAD}/no_extension.glsl --stage frag)
 
-# Exit code 1 with FILE:LINE:COL on a compile error (checked by a wrapper
-# that also wants the exit code).
-add_test(NAME cli_error_exit_code
-  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=compile;${BAD}/while_loop.vert"
-          -DEXPECT_CODE=1 "-DEXPECT_STDERR=while_loop.vert:4:5: error: GLSL ES 1.00 Appendix A: while loops"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
-add_test(NAME cli_relaxed_accepts_while
-  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=compile;${BAD}/while_loop.vert;--relaxed"
-          -DEXPECT_CODE=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
-add_test(NAME cli_usage_exit_code
-  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=compile;--no-such-flag"
-          -DEXPECT_CODE=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
-add_test(NAME cli_unknown_stage_exit_code
-  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=compile;${BAD}/no_extension.glsl"
-          -DEXPECT_CODE=2 "-DEXPECT_STDERR=cannot tell the stage" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
-add_test(NAME cli_missing_file_exit_code
-  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=compile;${BAD}/does_not_exist.vert"
-          -DEXPECT_CODE=1 "-DEXPECT_STDERR=cannot read the file" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# A command line that must exit with CODE and, if given, print STDERR on
+# standard error (checked by a wrapper, since CTest sees only pass or fail).
+function(add_exit_test name code stderr)
+  list(JOIN ARGN ";" args)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=${args}" -DEXPECT_CODE=${code} "-DEXPECT_STDERR=${stderr}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endfunction()
+
+# Exit code 1 with FILE:LINE:COL on a compile error.
+add_exit_test(cli_error_exit_code 1 "while_loop.vert:4:5: error: GLSL ES 1.00 Appendix A: while loops"
+              compile ${BAD}/while_loop.vert)
+add_exit_test(cli_relaxed_accepts_while 0 "" compile ${BAD}/while_loop.vert --relaxed)
+add_exit_test(cli_usage_exit_code 2 "" compile --no-such-flag)
+add_exit_test(cli_unknown_stage_exit_code 2 "cannot tell the stage" compile ${BAD}/no_extension.glsl)
+add_exit_test(cli_missing_file_exit_code 1 "cannot read the file" compile ${BAD}/does_not_exist.vert)
 
 # compile -o, disasm and run, on GLSL and on .lvm files.
 set(LVM ${CMAKE_CURRENT_BINARY_DIR}/transform.lvm)
@@ -73,23 +71,13 @@ set_tests_properties(cli_run PROPERTIES
 add_test(NAME cli_run_lvm COMMAND ${LANEVM_CLI} run ${LVM} --input ${BAD}/transform.json --backend scalar)
 set_tests_properties(cli_run_lvm PROPERTIES FIXTURES_REQUIRED transform_lvm
                      PASS_REGULAR_EXPRESSION "\"v_color\": \\[\\[1, 0, 0, 1\\], \\[0, 1, 0, 1\\]\\]")
-add_test(NAME cli_run_bad_uniform
-  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=run;${SHADERS}/transform.vert;--input;${BAD}/bad_uniform.json"
-          -DEXPECT_CODE=1 "-DEXPECT_STDERR=uniform 'u_mvp_matrix' is a mat4: expected 16 numbers, got 2"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
-add_test(NAME cli_run_unknown_attribute
-  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=run;${SHADERS}/transform.vert;--input;${BAD}/bad_attribute.json"
-          -DEXPECT_CODE=1 "-DEXPECT_STDERR=no input named 'a_positon' (inputs: a_color, a_position)"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
-add_test(NAME cli_run_loop_budget
-  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI}
-          "-DARGS=run;${BAD}/runaway.vert;--input;${BAD}/runaway.json;--max-loop-iterations;100"
-          -DEXPECT_CODE=1 "-DEXPECT_STDERR=ran more than 100 loop iterations"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
-add_test(NAME cli_corrupt_lvm
-  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=disasm;${BAD}/corrupt.lvm"
-          -DEXPECT_CODE=1 "-DEXPECT_STDERR=corrupt.lvm: error: unsupported .lvm format version"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_exit_test(cli_run_bad_uniform 1 "uniform 'u_mvp_matrix' is a mat4: expected 16 numbers, got 2"
+              run ${SHADERS}/transform.vert --input ${BAD}/bad_uniform.json)
+add_exit_test(cli_run_unknown_attribute 1 "no input named 'a_positon' (inputs: a_color, a_position)"
+              run ${SHADERS}/transform.vert --input ${BAD}/bad_attribute.json)
+add_exit_test(cli_run_loop_budget 1 "ran more than 100 loop iterations"
+              run ${BAD}/runaway.vert --input ${BAD}/runaway.json --max-loop-iterations 100)
+add_exit_test(cli_corrupt_lvm 1 "corrupt.lvm: error: unsupported .lvm format version" disasm ${BAD}/corrupt.lvm)
 
 # The docs' opcode list comes from the opcode table.
 add_test(NAME docs_opcode_table

@@ -106,23 +106,24 @@ TEST(RegisterAllocator, KeepsValuesAliveAcrossTheLoopsTheyCross) {
   EXPECT_EQ(a.temporaries, 3u);
 }
 
+::testing::AssertionResult failsWith(const char* sample, const compiler::Limits& limits, const std::string& text) {
+  auto shader = compile(readSample(sample), Stage::Vertex, compiler::Mode::Auto, limits);
+  const std::string log = compiler::format(shader.diagnostics);
+  if (!shader.ok() && log.find(text) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << (shader.ok() ? "compiled" : log);
+}
+
 TEST(BytecodeLimits, ProgramLengthOverTheLimitIsACompileError) {
   compiler::Limits limits;
   limits.maxInstructions = 10;
-  auto shader = compile(readSample("spot_light.vert"), Stage::Vertex, compiler::Mode::Auto, limits);
-  ASSERT_FALSE(shader.ok());
-  const std::string log = compiler::format(shader.diagnostics);
-  EXPECT_NE(log.find("instructions, over the limit of 10 by"), std::string::npos) << log;
+  EXPECT_TRUE(failsWith("spot_light.vert", limits, "instructions, over the limit of 10 by"));
 }
 
 TEST(BytecodeLimits, TemporaryRegistersOverTheLimitIsACompileError) {
   compiler::Limits limits;
   limits.maxTemporaryRegisters = 8;
-  auto shader = compile(readSample("fixed_function.vert"), Stage::Vertex, compiler::Mode::Auto, limits);
-  ASSERT_FALSE(shader.ok());
-  const std::string log = compiler::format(shader.diagnostics);
-  EXPECT_NE(log.find("temporary registers, over the limit of 8 by"), std::string::npos) << log;
-  limits.maxTemporaryRegisters = 64;
+  EXPECT_TRUE(failsWith("fixed_function.vert", limits, "needs 28 temporary registers, over the limit of 8 by 20"));
+  limits.maxTemporaryRegisters = 28;
   EXPECT_TRUE(compiles(compile(readSample("fixed_function.vert"), Stage::Vertex, compiler::Mode::Auto, limits)));
 }
 

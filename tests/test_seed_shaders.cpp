@@ -98,6 +98,19 @@ template <class V> std::vector<V> generate(size_t n, const std::function<V()>& m
   return v;
 }
 
+// Random positions and unit normals, set as a_position and a_normal.
+struct Geometry {
+  std::vector<glm::vec4> positions;
+  std::vector<glm::vec3> normals;
+};
+
+Geometry randomGeometry(ShaderRun& run, Random& r, size_t n) {
+  Geometry g{generate<glm::vec4>(n, [&] { return r.position(); }), generate<glm::vec3>(n, [&] { return r.unit(); })};
+  run.input("a_position", g.positions);
+  run.input("a_normal", g.normals);
+  return g;
+}
+
 // --- The seed shaders in C++ ------------------------------------------------
 
 struct Material {
@@ -151,10 +164,7 @@ TEST(SeedShaders, DirectionalLight) {
   run.uniform("light.ambient_color", la);
   run.uniform("light.diffuse_color", ld);
   run.uniform("light.specular_color", ls);
-  auto positions = generate<glm::vec4>(kVertices, [&] { return r.position(); });
-  auto normals = generate<glm::vec3>(kVertices, [&] { return r.unit(); });
-  run.input("a_position", positions);
-  run.input("a_normal", normals);
+  const auto [positions, normals] = randomGeometry(run, r, kVertices);
   ASSERT_TRUE(run.run());
   Comparison cmp;
   for (size_t v = 0; v < kVertices; ++v) {
@@ -239,10 +249,7 @@ TEST(SeedShaders, SpotLight) {
     run.uniform("light.compute_distance_attenuation", l.distanceAttenuation);
     run.uniform("light.spot_exponent", l.exponent);
     run.uniform("light.spot_cutoff_angle", l.cutoff);
-    auto positions = generate<glm::vec4>(n, [&] { return r.position(); });
-    auto normals = generate<glm::vec3>(n, [&] { return r.unit(); });
-    run.input("a_position", positions);
-    run.input("a_normal", normals);
+    const auto [positions, normals] = randomGeometry(run, r, n);
     ASSERT_TRUE(run.run());
     for (size_t v = 0; v < n; ++v) {
       float margin = 1.0f;
@@ -267,10 +274,7 @@ TEST(SeedShaders, CubeMapTexgen) {
   run.uniform("u_mvp_matrix", mvp);
   run.uniform("u_modelview_matrix", modelview);
   run.uniform("u_normal_matrix", normalMatrix);
-  auto positions = generate<glm::vec4>(kVertices, [&] { return r.position(); });
-  auto normals = generate<glm::vec3>(kVertices, [&] { return r.unit(); });
-  run.input("a_position", positions);
-  run.input("a_normal", normals);
+  const auto [positions, normals] = randomGeometry(run, r, kVertices);
   ASSERT_TRUE(run.run());
   Comparison cmp;
   for (size_t v = 0; v < kVertices; ++v) {
