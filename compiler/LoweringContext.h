@@ -82,6 +82,7 @@ class LoweringContext {
   bool lowerInstruction(const SpvInstruction& inst);
   bool lowerExtInst(const SpvInstruction& inst);
   bool lowerImage(const SpvInstruction& inst);
+  bool lowerImageQuery(const SpvInstruction& inst);
   bool lowerAccessChain(const SpvInstruction& inst);
   void load(const SpvInstruction& inst);
   std::vector<IrReg> loadFrom(const Pointer& p);

@@ -21,9 +21,9 @@ namespace lanevm::test {
 class ShaderRun {
  public:
   ShaderRun(const std::string& source, size_t count, Stage stage = Stage::Vertex,
-            compiler::Mode mode = compiler::Mode::Auto)
+            compiler::Mode mode = compiler::Mode::Auto, bool optimize = true)
       : count_(count) {
-    compiler::CompiledShader shader = compile(source, stage, mode);
+    compiler::CompiledShader shader = compile(source, stage, mode, {}, optimize);
     EXPECT_TRUE(compiles(shader));
     if (!shader.ok()) return;
     std::string error;

@@ -13,8 +13,9 @@ namespace lanevm::test {
 
 inline compiler::CompiledShader compile(const std::string& source, Stage stage = Stage::Vertex,
                                         compiler::Mode mode = compiler::Mode::Auto,
-                                        const compiler::Limits& limits = {}) {
+                                        const compiler::Limits& limits = {}, bool optimize = true) {
   compiler::CompileOptions options;
+  options.optimize = optimize;
   options.stage = stage;
   options.mode = mode;
   options.fileName = "test.glsl";

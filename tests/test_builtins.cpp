@@ -201,5 +201,33 @@ void main() {
   EXPECT_EQ(run.vec4("v_cube", 1), glm::vec4(1.0f, 0.5f, 0.25f, 2.0f));
 }
 
+TEST(Builtins, Es300TextureFunctionsInAVertexShader) {
+  const float texels[16] = {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 1, 1, 1, 1};
+  vm::Texture tex;
+  tex.levels = {{2, 2, texels}};
+  tex.magFilter = tex.minFilter = vm::Filter::Nearest;
+  ShaderRun run(R"(#version 300 es
+uniform highp sampler2D s_tex;
+in vec2 a_uv;
+out vec4 v_texture;
+out vec4 v_lod;
+out vec4 v_fetch;
+flat out ivec2 v_size;
+void main() {
+  v_texture = texture(s_tex, a_uv);
+  v_lod = textureLod(s_tex, a_uv, 0.0) + textureProj(s_tex, vec3(a_uv, 1.0));
+  v_fetch = texelFetch(s_tex, ivec2(a_uv * 2.0), 0);
+  v_size = textureSize(s_tex, 0);
+  gl_Position = vec4(a_uv, 0.0, 1.0);
+})", 1);
+  run.input("a_uv", std::vector<glm::vec2>{{0.75f, 0.75f}});
+  ASSERT_TRUE(run.run(vm::ExecutionLimits{}.maxLoopIterations, {&tex}));
+  EXPECT_EQ(run.vec4("v_texture", 0), glm::vec4(1, 1, 1, 1));
+  EXPECT_EQ(run.vec4("v_lod", 0), glm::vec4(2, 2, 2, 2));
+  EXPECT_EQ(run.vec4("v_fetch", 0), glm::vec4(1, 1, 1, 1));
+  EXPECT_EQ(run.i("v_size", 0, 0), 2);
+  EXPECT_EQ(run.i("v_size", 0, 1), 2);
+}
+
 }  // namespace
 }  // namespace lanevm::test

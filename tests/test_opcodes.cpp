@@ -334,6 +334,29 @@ TEST(Opcodes, TextureLookups) {
   EXPECT_EQ(rgba(0, 20), (C{0, 0, 0, 1}));  // unbound: GL's incomplete texture
 }
 
+TEST(Opcodes, TextureSizeAndTexelFetch) {
+  const float level0[4 * 4 * 2] = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3,
+                                   4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 6, 7, 7, 7, 7};  // 4x2
+  const float level1[4 * 2] = {8, 8, 8, 8, 9, 9, 9, 9};                            // 2x1
+  vm::Texture tex;
+  tex.levels = {{4, 2, level0}, {2, 1, level1}};
+  tex.levelCount = 2;
+  ProgramBuilder b(3, 6, 0);
+  b.program().samplers = {{"s", SamplerDim::Tex2D}};
+  b.op(Op::TEXSIZE, {b.out(0), b.out(1), 0, b.in(2)});
+  b.op(Op::TEXFETCH, {b.out(2), b.out(3), b.out(4), b.out(5), 0, b.in(0), b.in(1), b.in(2)});
+  const auto out = b.run({1, 1, 0, 1, 0, 1, 4, 0, 0, 0, 0, 7}, 4, {}, {&tex});
+  EXPECT_EQ(out[0], 4u);
+  EXPECT_EQ(out[1], 2u);
+  EXPECT_EQ(floatOf(out[2]), 5.0f);  // (1, 1) of level 0
+  EXPECT_EQ(out[6], 2u);
+  EXPECT_EQ(out[7], 1u);
+  EXPECT_EQ(floatOf(out[8]), 9.0f);  // (1, 0) of level 1
+  EXPECT_EQ(floatOf(out[14]), 0.0f);  // x = 4 is outside level 0
+  EXPECT_EQ(out[18], 0u);  // level 7 does not exist
+  EXPECT_EQ(floatOf(out[23]), 0.0f);
+}
+
 TEST(Opcodes, LinearFilteringAndWrapModes) {
   const float texels[8] = {0, 0, 0, 0, 1, 1, 1, 1};  // 2x1: black, white
   vm::Texture tex;
@@ -452,7 +475,7 @@ TEST(Opcodes, EveryOpcodeIsTested) {
       "fmul", "fdiv", "fmod", "fmin", "fmax", "pow", "atan2", "step", "feq", "fne", "flt", "fle", "iadd", "isub",
       "imul", "idiv", "irem", "imod", "udiv", "umod", "imin", "imax", "umin", "umax", "ieq", "ine", "ilt", "ile",
       "ult", "ule", "and", "or", "xor", "shl", "shr", "ushr", "mad", "mix", "clamp", "smoothstep", "select", "dp3",
-      "dp4", "ldx", "stx", "tex2d", "tex2d.bias", "tex2d.lod", "texcube", "texcube.bias", "texcube.lod", "if",
+      "dp4", "ldx", "stx", "tex2d", "tex2d.bias", "tex2d.lod", "texcube", "texcube.bias", "texcube.lod", "texsize", "texfetch", "if",
       "else", "endif", "loop", "break", "break.if", "break.ifnot", "continue", "loopcont", "endloop", "ret", "kill"};
   for (uint32_t op = 0; op < vm::kOpCount; ++op)
     EXPECT_TRUE(tested.count(vm::kOpInfo[op].mnemonic)) << vm::kOpInfo[op].mnemonic << " has no test";

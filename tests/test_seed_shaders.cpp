@@ -11,6 +11,10 @@
 // So each comparison allows |vm - glm| <= abs + rel * |glm| with the
 // abs/rel stated per output, ten times those bounds.
 //
+// Each test runs twice: on the optimised pipeline, and on glslang's SPIR-V
+// with only calls inlined (locals in memory, loops not unrolled, so the
+// fixed-function pipeline indexes u_lights[i] dynamically).
+//
 // Branches on a computed value (a spot cone's edge, ndotl > 0 gating the
 // specular term) are discontinuous: a vertex within 1e-4 of such an edge may
 // legitimately go either way when the two sides round differently, so the
@@ -92,6 +96,16 @@ class Comparison {
   std::string first_;
 };
 
+class SeedShaders : public ::testing::TestWithParam<bool> {
+ protected:
+  ShaderRun shader(const char* file, size_t count) {
+    return ShaderRun(readSample(file), count, Stage::Vertex, compiler::Mode::Auto, GetParam());
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(Pipelines, SeedShaders, ::testing::Values(true, false),
+                         [](const auto& info) { return info.param ? "Optimised" : "Unoptimised"; });
+
 template <class V> std::vector<V> generate(size_t n, const std::function<V()>& make) {
   std::vector<V> v(n);
   for (auto& x : v) x = make();
@@ -130,9 +144,9 @@ void setMaterial(ShaderRun& run, const std::string& name, const Material& m, boo
   if (emissive) run.uniform(name + ".emissive_color", m.emissive);
 }
 
-TEST(SeedShaders, Transform) {
+TEST_P(SeedShaders, Transform) {
   Random r(1);
-  ShaderRun run(readSample("transform.vert"), kVertices);
+  ShaderRun run = shader("transform.vert", kVertices);
   const glm::mat4 mvp = r.mat4(-1, 1);
   auto positions = generate<glm::vec4>(kVertices, [&] { return r.position(); });
   auto colors = generate<glm::vec4>(kVertices, [&] { return r.color(); });
@@ -148,9 +162,9 @@ TEST(SeedShaders, Transform) {
   cmp.expectAllClose(kVertices);
 }
 
-TEST(SeedShaders, DirectionalLight) {
+TEST_P(SeedShaders, DirectionalLight) {
   Random r(2);
-  ShaderRun run(readSample("directional_light.vert"), kVertices);
+  ShaderRun run = shader("directional_light.vert", kVertices);
   const glm::mat4 mvp = r.mat4(-1, 1);
   const glm::mat3 normalMatrix = r.mat3(-1, 1);
   const Material m = randomMaterial(r);
@@ -223,13 +237,13 @@ glm::vec4 spotLightColor(const SpotLight& l, const Material& m, glm::vec3 normal
   return color;
 }
 
-TEST(SeedShaders, SpotLight) {
+TEST_P(SeedShaders, SpotLight) {
   Random r(3);
   Comparison cmp;
   // Four lights: with and without distance attenuation, with and without a cone.
   for (int config = 0; config < 4; ++config) {
     const size_t n = kVertices / 4;
-    ShaderRun run(readSample("spot_light.vert"), n);
+    ShaderRun run = shader("spot_light.vert", n);
     const glm::mat4 mvp = r.mat4(-1, 1), modelview = r.mat4(-1, 1);
     const glm::mat3 normalMatrix = r.mat3(-1, 1);
     const Material m = randomMaterial(r);
@@ -266,9 +280,9 @@ TEST(SeedShaders, SpotLight) {
   cmp.expectAllClose(kVertices);
 }
 
-TEST(SeedShaders, CubeMapTexgen) {
+TEST_P(SeedShaders, CubeMapTexgen) {
   Random r(4);
-  ShaderRun run(readSample("cube_map_texgen.vert"), kVertices);
+  ShaderRun run = shader("cube_map_texgen.vert", kVertices);
   const glm::mat4 mvp = r.mat4(-1, 1), modelview = r.mat4(-1, 1);
   const glm::mat3 normalMatrix = r.mat3(-1, 1);
   run.uniform("u_mvp_matrix", mvp);
@@ -292,9 +306,8 @@ glm::vec4 paletteRow(const std::vector<glm::vec4>& palette, int index) {
   return palette[size_t(std::clamp(index, 0, int(palette.size()) - 1))];
 }
 
-void skinningCase(uint32_t seed, int maxIndex) {
+void skinningCase(ShaderRun run, uint32_t seed, int maxIndex) {
   Random r(seed);
-  ShaderRun run(readSample("skinning.vert"), kVertices);
   const glm::mat4 mvp = r.mat4(-1, 1);
   std::vector<glm::vec4> palette(96);
   std::vector<double> flat;
@@ -342,16 +355,16 @@ void skinningCase(uint32_t seed, int maxIndex) {
   cmp.expectAllClose(kVertices);
 }
 
-TEST(SeedShaders, SkinningWithAMatrixPalette) { skinningCase(5, 31); }
+TEST_P(SeedShaders, SkinningWithAMatrixPalette) { skinningCase(shader("skinning.vert", kVertices), 5, 31); }
 
 // Bone indices up to 40 index rows up to 122 of a 96-row palette: clamped, never a wild read.
-TEST(SeedShaders, SkinningClampsPaletteIndicesPastTheEnd) { skinningCase(6, 40); }
+TEST_P(SeedShaders, SkinningClampsPaletteIndicesPastTheEnd) { skinningCase(shader("skinning.vert", kVertices), 6, 40); }
 
-void textureEnableCase(const char* file) {
+void textureEnableCase(const std::function<ShaderRun(size_t)>& shader) {
   Random r(7);
   for (int config = 0; config < 16; ++config) {
     const size_t n = 200;
-    ShaderRun run(readSample(file), n);
+    ShaderRun run = shader(n);
     const bool tex[2] = {bool(config & 1), bool(config & 2)}, texMatrix[2] = {bool(config & 4), bool(config & 8)};
     const glm::mat4 mvp = r.mat4(-1, 1), m0 = r.mat4(-1, 1), m1 = r.mat4(-1, 1);
     run.uniform("u_mvp_matrix", mvp);
@@ -384,8 +397,12 @@ void textureEnableCase(const char* file) {
   }
 }
 
-TEST(SeedShaders, TextureEnableWithLiteralIndices) { textureEnableCase("texture_enable.vert"); }
-TEST(SeedShaders, TextureEnableWithConstIntIndices) { textureEnableCase("texture_enable_const.vert"); }
+TEST_P(SeedShaders, TextureEnableWithLiteralIndices) {
+  textureEnableCase([&](size_t n) { return shader("texture_enable.vert", n); });
+}
+TEST_P(SeedShaders, TextureEnableWithConstIntIndices) {
+  textureEnableCase([&](size_t n) { return shader("texture_enable_const.vert", n); });
+}
 
 // --- The GLES 1.1 fixed-function pipeline ------------------------------------
 
@@ -566,7 +583,7 @@ void setState(ShaderRun& run, const FixedFunctionState& s) {
   run.uniform("u_point_size_range", {s.pointRange.x, s.pointRange.y});
 }
 
-TEST(SeedShaders, FixedFunctionPipeline) {
+TEST_P(SeedShaders, FixedFunctionPipeline) {
   Random r(8);
   Comparison cmp;
   const int configs = 6;
@@ -574,7 +591,7 @@ TEST(SeedShaders, FixedFunctionPipeline) {
   for (int config = 0; config < configs; ++config) {
     SCOPED_TRACE("configuration " + std::to_string(config));
     const FixedFunctionState s = randomState(r, config);
-    ShaderRun run(readSample("fixed_function.vert"), n);
+    ShaderRun run = shader("fixed_function.vert", n);
     setState(run, s);
     auto positions = generate<glm::vec4>(n, [&] { return r.position(); });
     auto colors = generate<glm::vec4>(n, [&] { return r.color(); });

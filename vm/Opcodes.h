@@ -123,6 +123,8 @@
   X(TEXCUBE, "texcube", "ddddpsss", "rgba = textureCube(slot, s, t, r)")                       \
   X(TEXCUBEBIAS, "texcube.bias", "ddddpssss", "rgba = textureCube(slot, s, t, r, bias)")       \
   X(TEXCUBELOD, "texcube.lod", "ddddpssss", "rgba = textureCubeLod(slot, s, t, r, lod)")       \
+  X(TEXSIZE, "texsize", "ddps", "width, height = textureSize(slot, lod) (ints)")                 \
+  X(TEXFETCH, "texfetch", "ddddpsss", "rgba = texelFetch(slot, x, y, lod) (ints); 0 outside the level") \
   X(IF, "if", "st", "if (a): else jump to the target (after the matching else, or the endif)") \
   X(ELSE, "else", "t", "end of the then side: jump to the target (after the endif)")           \
   X(ENDIF, "endif", "", "end of an if")                                                        \

@@ -106,6 +106,14 @@ class Invocation {
           putTexel(o, sampleCube(texture(o[4]), get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
                                  op == Op::TEXCUBEBIAS && !fragment ? 0.0f : get<float>(o[8])));
           break;
+        case Op::TEXSIZE: {
+          const auto size = levelSize(texture(o[2]), get<int32_t>(o[3]));
+          put<int32_t>(o[0], size[0]), put<int32_t>(o[1], size[1]);
+          break;
+        }
+        case Op::TEXFETCH:
+          putTexel(o, fetchTexel(texture(o[4]), get<int32_t>(o[5]), get<int32_t>(o[6]), get<int32_t>(o[7])));
+          break;
         case Op::IF: if (!regs_[o[0]]) next = target(o + 1); break;
         case Op::ELSE: next = target(o); break;
         case Op::BREAK: next = target(o); break;

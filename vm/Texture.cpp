@@ -94,6 +94,20 @@ Texel sample2D(const Texture* tex, float s, float t, float lod) {
   return sampleLevels(*tex, tex->levels.data(), s, t, lod, tex->wrapS, tex->wrapT);
 }
 
+std::array<int32_t, 2> levelSize(const Texture* tex, int32_t lod) {
+  const bool cube = tex && tex->dim == SamplerDim::Cube;
+  if (!wellFormed(tex, cube ? SamplerDim::Cube : SamplerDim::Tex2D) || lod < 0 || uint32_t(lod) >= tex->levelCount)
+    return {0, 0};
+  const TextureLevel& level = tex->levels[size_t(lod)];
+  return {int32_t(level.width), int32_t(level.height)};
+}
+
+Texel fetchTexel(const Texture* tex, int32_t x, int32_t y, int32_t lod) {
+  const auto [w, h] = levelSize(tex, lod);
+  if (x < 0 || y < 0 || x >= w || y >= h || !usable(tex->levels[size_t(lod)])) return {0, 0, 0, 0};
+  return fetch(tex->levels[size_t(lod)], x, y);
+}
+
 // GL ES 2.0 table 3.21: the major axis picks the face, the other two give s, t.
 Texel sampleCube(const Texture* tex, float rx, float ry, float rz, float lod) {
   if (!wellFormed(tex, SamplerDim::Cube)) return kIncomplete;

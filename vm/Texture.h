@@ -41,4 +41,9 @@ using Texel = std::array<float, 4>;
 Texel sample2D(const Texture* texture, float s, float t, float lod);
 Texel sampleCube(const Texture* texture, float s, float t, float r, float lod);
 
+// textureSize: a level's width and height, (0, 0) for a level or texture that is not there.
+std::array<int32_t, 2> levelSize(const Texture* texture, int32_t lod);
+// texelFetch: one texel of a 2D level, unfiltered; (0, 0, 0, 0) outside it.
+Texel fetchTexel(const Texture* texture, int32_t x, int32_t y, int32_t lod);
+
 }  // namespace lanevm::vm

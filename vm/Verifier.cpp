@@ -128,7 +128,7 @@ class Checker {
         case 'p': {
           if (v >= p_.samplers.size()) return fail(pc, "sampler slot " + std::to_string(v) + " does not exist");
           const bool cube = op == Op::TEXCUBE || op == Op::TEXCUBEBIAS || op == Op::TEXCUBELOD;
-          if ((p_.samplers[v].dim == SamplerDim::Cube) != cube)
+          if (op != Op::TEXSIZE && (p_.samplers[v].dim == SamplerDim::Cube) != cube)
             return fail(pc, std::string(info(op).mnemonic) + " on sampler '" + p_.samplers[v].name + "' of the other kind");
           break;
         }
