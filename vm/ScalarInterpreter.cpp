@@ -12,11 +12,13 @@ namespace lanevm::vm {
 
 namespace {
 
+// The table's value types on one lane: floats, and 32-bit words for the rest.
 using T_F = float;
 using T_I = int32_t;
-using T_U = uint32_t;
-using T_B = uint32_t;
-using T_W = uint32_t;
+using T_U = int32_t;
+using T_B = int32_t;
+using T_W = int32_t;
+using Lane = Ops<float>;
 
 class Invocation {
  public:
@@ -65,11 +67,11 @@ class Invocation {
       uint32_t next = pc + instructionUnits(op);
       switch (op) {
 #define LANEVM_RUN1(name, mn, R, A, doc) \
-  case Op::name: put<T_##R>(o[0], ops::name(get<T_##A>(o[1]))); break;
+  case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]))); break;
 #define LANEVM_RUN2(name, mn, R, A, B, doc) \
-  case Op::name: put<T_##R>(o[0], ops::name(get<T_##A>(o[1]), get<T_##B>(o[2]))); break;
+  case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]))); break;
 #define LANEVM_RUN3(name, mn, R, A, B, C, doc) \
-  case Op::name: put<T_##R>(o[0], ops::name(get<T_##A>(o[1]), get<T_##B>(o[2]), get<T_##C>(o[3]))); break;
+  case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), get<T_##C>(o[3]))); break;
         LANEVM_UNARY_OPS(LANEVM_RUN1)
         LANEVM_BINARY_OPS(LANEVM_RUN2)
         LANEVM_TERNARY_OPS(LANEVM_RUN3)
@@ -79,13 +81,13 @@ class Invocation {
         case Op::DP3: {
           const float a[3] = {get<float>(o[1]), get<float>(o[2]), get<float>(o[3])};
           const float b[3] = {get<float>(o[4]), get<float>(o[5]), get<float>(o[6])};
-          put<float>(o[0], ops::DP3(a, b));
+          put<float>(o[0], Lane::DP3(a, b));
           break;
         }
         case Op::DP4: {
           const float a[4] = {get<float>(o[1]), get<float>(o[2]), get<float>(o[3]), get<float>(o[4])};
           const float b[4] = {get<float>(o[5]), get<float>(o[6]), get<float>(o[7]), get<float>(o[8])};
-          put<float>(o[0], ops::DP4(a, b));
+          put<float>(o[0], Lane::DP4(a, b));
           break;
         }
         case Op::LDX: regs_[o[0]] = regs_[o[1] + arrayIndex(o[2], o[3]) * o[4]]; break;
