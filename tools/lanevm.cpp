@@ -14,6 +14,7 @@
 #include "runtime/ShaderData.h"
 #include "tools/JsonData.h"
 #include "vm/Disassembler.h"
+#include "vm/Backend.h"
 #include "vm/Interpreter.h"
 #include "vm/Serialization.h"
 
@@ -179,8 +180,9 @@ int runShader(const std::string& file, const SourceOptions& o, const std::string
     std::fprintf(stderr, "%s: error: %s\n", dataFile.c_str(), error.c_str());
     return 1;
   }
-  if (backend != "scalar") {
-    std::fprintf(stderr, "lanevm: backend '%s' is not available yet (scalar is)\n", backend.c_str());
+  vm::Backend chosen;
+  if (!vm::chooseBackend(backend, chosen, error)) {
+    std::fprintf(stderr, "lanevm: %s\n", error.c_str());
     return 2;
   }
   std::vector<uint32_t> outputs(count * p.layout.outputs);
@@ -188,7 +190,7 @@ int runShader(const std::string& file, const SourceOptions& o, const std::string
   vm::DrawState draw;
   draw.uniforms = uniforms.words().data();
   draw.limits.maxLoopIterations = maxIterations;
-  const vm::ExecResult result = vm::runScalar(*program, draw, inputs.data(), outputs.data(), killed.data(), count);
+  const vm::ExecResult result = vm::run(chosen, *program, draw, inputs.data(), outputs.data(), killed.data(), count);
   if (!result.ok) {
     std::fprintf(stderr, "%s: error: %s\n", file.c_str(), result.error.c_str());
     return 1;
@@ -223,7 +225,7 @@ int main(int argc, char** argv) {
   CLI::App app{"lanevm: OpenGL ES shaders on the CPU, without a JIT"};
   app.require_subcommand(1);
 
-  std::string file, outFile, dataFile, backend = "scalar";
+  std::string file, outFile, dataFile, backend;
   SourceOptions source;
   bool spirvDis = false, reflect = false;
   uint64_t maxIterations = vm::ExecutionLimits{}.maxLoopIterations;
@@ -245,7 +247,8 @@ int main(int argc, char** argv) {
   run->add_option("--input", dataFile, "DATA.json: {\"count\": N, \"attributes\": {...}, \"uniforms\": {...}}")
       ->required();
   run->add_option("--output", outFile, "Write the outputs here instead of to stdout");
-  run->add_option("--backend", backend, "Interpreter: scalar")->check(CLI::IsMember({"scalar", "sse4", "avx2", "avx512"}));
+  run->add_option("--backend", backend, "scalar, sse4, avx2 or avx512 (default: LANEVM_BACKEND, else the best this CPU has)")
+      ->check(CLI::IsMember({"scalar", "sse4", "avx2", "avx512"}));
   run->add_option("--max-loop-iterations", maxIterations, "Loop iterations one invocation may run");
 
   CLI::App* opcodes = app.add_subcommand("opcodes", "Print the instruction set as a Markdown table");

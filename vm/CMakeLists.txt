@@ -1,6 +1,7 @@
 # The VM depends on nothing but the C++ standard library: it is what an
 # embedder links when programs are compiled ahead of time.
 add_library(lanevm_vm
+  Backend.cpp
   Disassembler.cpp
   LaneOps.cpp
   Program.cpp
@@ -9,5 +10,19 @@ add_library(lanevm_vm
   Serialization.cpp
   Texture.cpp
   Verifier.cpp
+  simd/BackendSse4.cpp
+  simd/BackendAvx2.cpp
+  simd/BackendAvx512.cpp
 )
 target_include_directories(lanevm_vm PUBLIC ${PROJECT_SOURCE_DIR})
+
+# Each SIMD backend is compiled for its own instruction set and nothing else
+# is, so the library runs on any x86-64 and picks a backend at run time.
+# They are optimised even in Debug builds: at -O0 the small inline helpers
+# they share with other files would be emitted with these flags, and the
+# linker could keep that copy for code that runs on every CPU.
+set_source_files_properties(simd/BackendSse4.cpp PROPERTIES COMPILE_OPTIONS "-msse4.1;-O2")
+set_source_files_properties(simd/BackendAvx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-O2")
+# GCC 12's own avx512fintrin.h trips -Wuninitialized (GCC bug 105593).
+set_source_files_properties(simd/BackendAvx512.cpp PROPERTIES COMPILE_OPTIONS
+                            "-mavx512f;-mavx512dq;-O2;-Wno-uninitialized;-Wno-maybe-uninitialized")

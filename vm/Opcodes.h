@@ -147,6 +147,10 @@ enum class Op : uint8_t {
 #undef LANEVM_ENUM1
 };
 
+// Deepest if/loop nesting a program may have (the verifier checks it); the
+// SIMD backends size their mask stacks by it.
+constexpr uint32_t kMaxNesting = 64;
+
 enum class OpClass : uint8_t { Unary, Binary, Ternary, Special };
 
 struct OpInfo {

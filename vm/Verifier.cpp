@@ -231,6 +231,9 @@ std::optional<VerifiedProgram> verify(Program program, std::string& error) {
   uint32_t depth = 0;
   if (!Checker(program, error).run(depth)) return std::nullopt;
   VerifiedProgram v;
+  auto terminated = std::make_shared<std::vector<uint16_t>>(program.code);
+  terminated->push_back(uint16_t(kOpCount));
+  v.terminated_ = std::move(terminated);
   v.program_ = std::make_shared<const Program>(std::move(program));
   v.maxNesting_ = depth;
   return v;

@@ -15,18 +15,18 @@
 
 namespace lanevm::vm {
 
-// Deepest if/loop nesting a program may have; the SIMD backends size their
-// mask stacks by it.
-constexpr uint32_t kMaxNesting = 64;
-
 class VerifiedProgram {
  public:
   const Program& program() const { return *program_; }
   uint32_t maxNesting() const { return maxNesting_; }
+  // The code followed by one word of kOpCount, which no instruction uses: the
+  // SIMD interpreters dispatch on it to stop, with no bounds check per step.
+  const uint16_t* terminatedCode() const { return terminated_->data(); }
 
  private:
   friend std::optional<VerifiedProgram> verify(Program program, std::string& error);
   std::shared_ptr<const Program> program_;
+  std::shared_ptr<const std::vector<uint16_t>> terminated_;
   uint32_t maxNesting_ = 0;
 };
 

@@ -1,0 +1,394 @@
+// The SIMD interpreter, written once over a lane type F (8 or 16 lanes) and
+// instantiated by each backend's file. A register is one SoA column of W
+// lanes; a batch is W invocations run together.
+//
+// Divergence: an execution mask says which lanes are active. Writes under a
+// partial mask blend into the old register value, so inactive lanes keep
+// theirs. if/else splits the mask and restores it at endif; a loop runs
+// while any lane is active, with per-lane break and continue masks; ret and
+// kill remove lanes for the rest of the invocation. Two things keep
+// coherent code cheap:
+//   - an if whose condition is a constant or uniform register (uniform by
+//     construction: the preshader moved every uniform computation there)
+//     is a plain jump that never touches the mask;
+//   - any other if whose condition is the same for every active lane takes
+//     one side without masking (all on) or skips the other (all off); a
+//     break or continue that leaves no lane active jumps out at once.
+//
+// Dispatch: direct threading with computed goto (GCC's labels as values).
+// Every handler ends in its own indirect jump, which the branch predictor
+// learns per opcode pair, instead of one shared switch jump; the handlers
+// are written once, in step(), and each label calls it with a constant
+// opcode so that the compiler folds the switch away. `job.threaded = false`
+// runs the same step() from a plain switch loop, for the benchmark.
+#pragma once
+
+#include <cstring>
+#include <new>
+#include <type_traits>
+
+#include "vm/Opcodes.h"
+#include "vm/simd/SimdJob.h"
+
+namespace lanevm::vm::simd {
+
+// Small helpers of this file's own (internal linkage), so that nothing
+// compiled here with a backend's instruction set is shared with other files.
+namespace {
+inline uint32_t unitsOf(uint16_t op) {
+  uint32_t n = 1;
+  for (const char* s = kOpInfo[op].signature; *s; ++s) n += *s == 't' ? 2 : 1;
+  return n;
+}
+inline float asFloat(uint32_t bits) {
+  float f;
+  std::memcpy(&f, &bits, 4);
+  return f;
+}
+inline int32_t clampTo(int32_t v, int32_t lo, int32_t hi) { return v < lo ? lo : v > hi ? hi : v; }
+}  // namespace
+
+template <class F> class SimdInterpreter {
+  using I = typename math::LaneTraits<F>::I;
+  using Lane = Ops<F>;
+  static constexpr uint32_t W = math::LaneTraits<F>::kLanes;
+
+ public:
+  explicit SimdInterpreter(const SimdJob& job) : job_(job) {
+    total_ = job.constantRegisters + job.uniformRegisters + job.inputRegisters + job.outputRegisters +
+             job.temporaryRegisters;
+    inputBase_ = job.constantRegisters + job.uniformRegisters;
+    outputBase_ = inputBase_ + job.inputRegisters;
+    for (uint16_t op = 0; op < kOpCount; ++op) units_[op] = unitsOf(op);
+    end_ = 0;
+    while (job.code[end_] != kOpCount) end_ += units_[job.code[end_]];
+    file_ = static_cast<uint32_t*>(::operator new(size_t(total_) * W * 4 + 64, std::align_val_t(64)));
+    // Constants and uniforms: broadcast once per draw.
+    for (uint32_t r = 0; r < inputBase_; ++r) {
+      const uint32_t v = r < job.constantRegisters ? job.constants[r] : job.uniforms[r - job.constantRegisters];
+      for (uint32_t l = 0; l < W; ++l) reg(uint16_t(r))[l] = v;
+    }
+  }
+  ~SimdInterpreter() { ::operator delete(file_, std::align_val_t(64)); }
+  SimdInterpreter(const SimdInterpreter&) = delete;
+  SimdInterpreter& operator=(const SimdInterpreter&) = delete;
+
+  // SIZE_MAX, or the first invocation of the batch that ran past the budget.
+  size_t run() {
+    for (size_t first = 0; first < job_.count; first += W) {
+      const uint32_t n = job_.count - first < W ? uint32_t(job_.count - first) : W;
+      loadBatch(first, n);
+      if (!execute()) return first;
+      storeBatch(first, n);
+    }
+    return SIZE_MAX;
+  }
+
+ private:
+  struct Frame {
+    I saved;        // the mask when the if or loop began
+    I pending;      // if: the lanes waiting for the else side; loop: lanes that continued
+    I broken;       // loop: lanes that broke out
+    int outerLoop;  // loop: the frame of the enclosing loop, -1 if none
+    bool uniform;   // if: a uniform condition, decided for all lanes at once
+  };
+
+  uint32_t* reg(uint16_t r) const { return file_ + size_t(r) * W; }
+  F getF(uint16_t r) const { return F::load(reg(r)); }
+  I getI(uint16_t r) const { return I::load(reg(r)); }
+  template <class T> T get(uint16_t r) const {
+    if constexpr (std::is_same_v<T, F>) return getF(r);
+    else return getI(r);
+  }
+  void put(uint16_t r, I v) {
+    if (full_) v.store(reg(r));
+    else select(exec_, v, getI(r)).store(reg(r));
+  }
+  void put(uint16_t r, F v) { put(r, bitsOf(v)); }
+  static uint32_t target(const uint16_t* o) { return uint32_t(o[0]) | uint32_t(o[1]) << 16; }
+
+  void setExec(I mask) {
+    exec_ = mask;
+    const uint32_t bits = laneBits(mask);
+    full_ = bits == batchBits_;
+    any_ = bits != 0;
+  }
+  // Lanes an if or loop may hand back: alive, and not gone from the innermost loop.
+  I live(I mask) const {
+    I m = mask & alive_;
+    if (loop_ >= 0) m = m & notBits(frames_[loop_].broken | frames_[loop_].pending);
+    return m;
+  }
+  // True when no lane is left in this iteration of the innermost loop: not
+  // active, and not waiting in an if to be handed back at its else or endif.
+  // (Every lane of the iteration was in the outermost such if's saved mask.)
+  bool iterationEmpty() const {
+    const I rest = depth_ > loop_ + 1 ? live(frames_[loop_ + 1].saved) : live(exec_);
+    return !laneBits(rest);
+  }
+
+  void loadBatch(size_t first, uint32_t n) {
+    batchBits_ = (1u << n) - 1;
+    alignas(64) int32_t lanes[W];
+    for (uint32_t l = 0; l < W; ++l) lanes[l] = l < n ? -1 : 0;
+    alive_ = I::load(lanes);
+    setExec(alive_);
+    killedBits_ = 0;
+    depth_ = 0, loop_ = -1, iterations_ = 0;
+    for (uint32_t r = 0; r < job_.inputRegisters; ++r) {
+      uint32_t* dst = reg(uint16_t(inputBase_ + r));
+      for (uint32_t l = 0; l < W; ++l) dst[l] = l < n ? job_.inputs[(first + l) * job_.inputRegisters + r] : 0;
+    }
+    std::memset(reg(uint16_t(outputBase_)), 0, size_t(total_ - outputBase_) * W * 4);
+  }
+
+  void storeBatch(size_t first, uint32_t n) {
+    for (uint32_t r = 0; r < job_.outputRegisters; ++r) {
+      const uint32_t* src = reg(uint16_t(outputBase_ + r));
+      for (uint32_t l = 0; l < n; ++l) job_.outputs[(first + l) * job_.outputRegisters + r] = src[l];
+    }
+    if (job_.killed)
+      for (uint32_t l = 0; l < n; ++l) job_.killed[first + l] = (killedBits_ >> l) & 1;
+  }
+
+  const Texture* texture(uint16_t slot) const { return slot < job_.textureCount ? job_.textures[slot] : nullptr; }
+
+  // Texture lookups run lane by lane through the shared sampling code.
+  template <class Sample> void lookup(const uint16_t* d, Sample sample) {
+    alignas(64) float out[4][W];
+    for (uint32_t l = 0; l < W; ++l) {
+      const Texel t = sample(l);
+      for (int c = 0; c < 4; ++c) out[c][l] = t[c];
+    }
+    for (int c = 0; c < 4; ++c) put(d[c], F::load(out[c]));
+  }
+  float laneF(uint16_t r, uint32_t l) const { return asFloat(reg(r)[l]); }
+  int32_t laneI(uint16_t r, uint32_t l) const { return int32_t(reg(r)[l]); }
+  uint32_t clampIndex(uint16_t r, uint32_t l, uint16_t n) const {
+    return uint32_t(clampTo(laneI(r, l), 0, int32_t(n) - 1));
+  }
+
+  // One instruction; returns the offset of the next, or end_ to stop.
+  [[gnu::always_inline]] inline uint32_t step(Op op, uint32_t pc, const uint16_t* o) {
+    switch (op) {
+#define LANEVM_SIMD1(name, mn, R, A, doc) \
+  case Op::name: put(o[0], Lane::name(get<T_##A>(o[1]))); break;
+#define LANEVM_SIMD2(name, mn, R, A, B, doc) \
+  case Op::name: put(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]))); break;
+#define LANEVM_SIMD3(name, mn, R, A, B, C, doc) \
+  case Op::name: put(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), get<T_##C>(o[3]))); break;
+      LANEVM_UNARY_OPS(LANEVM_SIMD1)
+      LANEVM_BINARY_OPS(LANEVM_SIMD2)
+      LANEVM_TERNARY_OPS(LANEVM_SIMD3)
+#undef LANEVM_SIMD1
+#undef LANEVM_SIMD2
+#undef LANEVM_SIMD3
+      case Op::DP3: {
+        const F a[3] = {getF(o[1]), getF(o[2]), getF(o[3])}, b[3] = {getF(o[4]), getF(o[5]), getF(o[6])};
+        put(o[0], Lane::DP3(a, b));
+        break;
+      }
+      case Op::DP4: {
+        const F a[4] = {getF(o[1]), getF(o[2]), getF(o[3]), getF(o[4])};
+        const F b[4] = {getF(o[5]), getF(o[6]), getF(o[7]), getF(o[8])};
+        put(o[0], Lane::DP4(a, b));
+        break;
+      }
+      case Op::LDX: {
+        // A gather; an inactive lane's index may be anything, and is clamped like the rest.
+        alignas(64) uint32_t v[W];
+        for (uint32_t l = 0; l < W; ++l) v[l] = reg(uint16_t(o[1] + clampIndex(o[2], l, o[3]) * o[4]))[l];
+        put(o[0], I::load(v));
+        break;
+      }
+      case Op::STX: {
+        const uint32_t active = laneBits(exec_);
+        for (uint32_t l = 0; l < W; ++l)
+          if ((active >> l) & 1) reg(uint16_t(o[0] + clampIndex(o[1], l, o[3]) * o[4]))[l] = reg(o[2])[l];
+        break;
+      }
+      case Op::TEX2D:
+        lookup(o, [&](uint32_t l) { return sample2D(texture(o[4]), laneF(o[5], l), laneF(o[6], l), 0.0f); });
+        break;
+      case Op::TEX2DBIAS: case Op::TEX2DLOD: {
+        const bool lod = op == Op::TEX2DLOD || job_.fragment;
+        lookup(o, [&](uint32_t l) {
+          return sample2D(texture(o[4]), laneF(o[5], l), laneF(o[6], l), lod ? laneF(o[7], l) : 0.0f);
+        });
+        break;
+      }
+      case Op::TEXCUBE:
+        lookup(o, [&](uint32_t l) {
+          return sampleCube(texture(o[4]), laneF(o[5], l), laneF(o[6], l), laneF(o[7], l), 0.0f);
+        });
+        break;
+      case Op::TEXCUBEBIAS: case Op::TEXCUBELOD: {
+        const bool lod = op == Op::TEXCUBELOD || job_.fragment;
+        lookup(o, [&](uint32_t l) {
+          return sampleCube(texture(o[4]), laneF(o[5], l), laneF(o[6], l), laneF(o[7], l),
+                            lod ? laneF(o[8], l) : 0.0f);
+        });
+        break;
+      }
+      case Op::TEXSIZE: {
+        alignas(64) int32_t w[W], h[W];
+        for (uint32_t l = 0; l < W; ++l) {
+          const auto size = levelSize(texture(o[2]), laneI(o[3], l));
+          w[l] = size[0], h[l] = size[1];
+        }
+        put(o[0], I::load(w)), put(o[1], I::load(h));
+        break;
+      }
+      case Op::TEXFETCH:
+        lookup(o, [&](uint32_t l) {
+          return fetchTexel(texture(o[4]), laneI(o[5], l), laneI(o[6], l), laneI(o[7], l));
+        });
+        break;
+
+      case Op::IF: {
+        Frame& f = frames_[depth_++];
+        f.saved = exec_;
+        f.uniform = o[0] < inputBase_;
+        if (f.uniform) {
+          f.pending = I(0);
+          if (!reg(o[0])[0]) return target(o + 1);
+          break;
+        }
+        const I c = getI(o[0]);
+        const I taken = exec_ & c;
+        f.pending = exec_ & notBits(c);
+        const uint32_t takenBits = laneBits(taken);
+        if (takenBits == 0) {  // all off: straight to the else side
+          setExec(f.pending);
+          return target(o + 1);
+        }
+        if (takenBits != laneBits(exec_)) setExec(taken);  // all on: nothing to mask
+        break;
+      }
+      case Op::ELSE: {
+        Frame& f = frames_[depth_ - 1];
+        if (f.uniform) return target(o);
+        setExec(live(f.pending));
+        if (!any_) return target(o);
+        break;
+      }
+      case Op::ENDIF: {
+        Frame& f = frames_[--depth_];
+        if (!f.uniform) setExec(live(f.saved));
+        break;
+      }
+      case Op::LOOP: {
+        Frame& f = frames_[depth_];
+        f.saved = exec_, f.pending = I(0), f.broken = I(0), f.outerLoop = loop_, f.uniform = false;
+        loop_ = depth_++;
+        break;
+      }
+      case Op::BREAK: case Op::BRKIF: case Op::BRKIFNOT: {
+        Frame& loop = frames_[loop_];
+        I leaving = exec_;
+        if (op != Op::BREAK) leaving = op == Op::BRKIF ? exec_ & getI(o[0]) : exec_ & notBits(getI(o[0]));
+        if (!laneBits(leaving)) break;
+        loop.broken = loop.broken | leaving;
+        setExec(exec_ & notBits(leaving));
+        // Every lane of the loop gone at once: leave it now.
+        if (!laneBits(loop.pending) && iterationEmpty()) {
+          depth_ = loop_;
+          loop_ = loop.outerLoop;
+          setExec(live(loop.saved));
+          return target(o + (op == Op::BREAK ? 0 : 1));
+        }
+        break;
+      }
+      case Op::CONTINUE: {
+        Frame& loop = frames_[loop_];
+        loop.pending = loop.pending | exec_;
+        setExec(I(0));
+        if (iterationEmpty()) {
+          depth_ = loop_ + 1;
+          return target(o);
+        }
+        break;
+      }
+      case Op::LOOPCONT: {
+        Frame& loop = frames_[loop_];
+        setExec((exec_ | loop.pending) & alive_);
+        loop.pending = I(0);
+        break;
+      }
+      case Op::ENDLOOP: {
+        Frame& loop = frames_[loop_];
+        if (any_) {
+          if (++iterations_ > job_.maxLoopIterations) {
+            budgetExceeded_ = true;
+            return end_;
+          }
+          return target(o);
+        }
+        depth_ = loop_;
+        loop_ = loop.outerLoop;
+        setExec(live(loop.saved));
+        break;
+      }
+      case Op::RET: case Op::KILL:
+        if (op == Op::KILL) killedBits_ |= laneBits(exec_);
+        alive_ = alive_ & notBits(exec_);
+        setExec(I(0));
+        if (!laneBits(alive_)) return end_;
+        break;
+    }
+    return pc + units_[uint16_t(op)];
+  }
+
+  bool execute() {
+    const uint16_t* code = job_.code;
+    budgetExceeded_ = false;
+    uint32_t pc = 0;
+    if (!job_.threaded) {
+      while (code[pc] != kOpCount) pc = step(static_cast<Op>(code[pc]), pc, code + pc + 1);
+      return !budgetExceeded_;
+    }
+#define LANEVM_LABEL(name, ...) &&op_##name,
+    static const void* const kLabels[] = {LANEVM_UNARY_OPS(LANEVM_LABEL) LANEVM_BINARY_OPS(LANEVM_LABEL)
+                                              LANEVM_TERNARY_OPS(LANEVM_LABEL) LANEVM_SPECIAL_OPS(LANEVM_LABEL) &&done};
+#undef LANEVM_LABEL
+    goto *kLabels[code[pc]];
+#define LANEVM_HANDLER(name, ...)                     \
+  op_##name : pc = step(Op::name, pc, code + pc + 1); \
+  goto *kLabels[code[pc]];
+    LANEVM_UNARY_OPS(LANEVM_HANDLER)
+    LANEVM_BINARY_OPS(LANEVM_HANDLER)
+    LANEVM_TERNARY_OPS(LANEVM_HANDLER)
+    LANEVM_SPECIAL_OPS(LANEVM_HANDLER)
+#undef LANEVM_HANDLER
+  done:
+    return !budgetExceeded_;
+  }
+
+  // The table's value types: floats, and 32-bit words for the rest.
+  using T_F = F;
+  using T_I = I;
+  using T_U = I;
+  using T_B = I;
+  using T_W = I;
+
+  const SimdJob& job_;
+  uint32_t total_ = 0, inputBase_ = 0, outputBase_ = 0, end_ = 0;
+  uint32_t units_[kOpCount];
+  uint32_t* file_ = nullptr;
+  I exec_{}, alive_{};
+  bool full_ = true, any_ = true;
+  uint32_t batchBits_ = 0, killedBits_ = 0;
+  Frame frames_[kMaxNesting + 1];
+  int depth_ = 0, loop_ = -1;
+  uint64_t iterations_ = 0;
+  bool budgetExceeded_ = false;
+};
+
+}  // namespace lanevm::vm::simd
+
+// A backend's entry point, for its own file: LANEVM_SIMD_BACKEND(runAvx2, avx2::F8).
+#define LANEVM_SIMD_BACKEND(function, lanes)                          \
+  size_t lanevm::vm::simd::function(const SimdJob& job) {             \
+    lanevm::vm::simd::SimdInterpreter<lanevm::vm::lanes> i(job);       \
+    return i.run();                                                   \
+  }
