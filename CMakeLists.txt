@@ -39,6 +39,7 @@ add_subdirectory(vm)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
 add_subdirectory(tools)
+add_subdirectory(bench)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -23,6 +23,8 @@
 // runs the same step() from a plain switch loop, for the benchmark.
 #pragma once
 
+#include <xmmintrin.h>
+
 #include <cstring>
 #include <new>
 #include <type_traits>
@@ -46,6 +48,34 @@ inline float asFloat(uint32_t bits) {
   return f;
 }
 inline int32_t clampTo(int32_t v, int32_t lo, int32_t hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+// AoS to SoA and back, four lanes by four registers at a time: each lane's
+// four consecutive words are one unaligned load, and a 4x4 transpose turns
+// four of them into four registers' worth of four lanes. `aos` is lane 0's
+// first word, `stride` words from one lane to the next; `soa` is the first
+// register's lane 0, `lanes` words from one register to the next.
+inline void transposeIn(const uint32_t* aos, size_t stride, uint32_t* soa, uint32_t lanes) {
+  __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(aos));
+  __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(aos + stride));
+  __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(aos + 2 * stride));
+  __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(aos + 3 * stride));
+  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+  _mm_storeu_ps(reinterpret_cast<float*>(soa), r0);
+  _mm_storeu_ps(reinterpret_cast<float*>(soa + lanes), r1);
+  _mm_storeu_ps(reinterpret_cast<float*>(soa + 2 * lanes), r2);
+  _mm_storeu_ps(reinterpret_cast<float*>(soa + 3 * lanes), r3);
+}
+inline void transposeOut(const uint32_t* soa, uint32_t lanes, uint32_t* aos, size_t stride) {
+  __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(soa));
+  __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(soa + lanes));
+  __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(soa + 2 * lanes));
+  __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(soa + 3 * lanes));
+  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+  _mm_storeu_ps(reinterpret_cast<float*>(aos), r0);
+  _mm_storeu_ps(reinterpret_cast<float*>(aos + stride), r1);
+  _mm_storeu_ps(reinterpret_cast<float*>(aos + 2 * stride), r2);
+  _mm_storeu_ps(reinterpret_cast<float*>(aos + 3 * stride), r3);
+}
 }  // namespace
 
 template <class F> class SimdInterpreter {
@@ -135,17 +165,29 @@ template <class F> class SimdInterpreter {
     setExec(alive_);
     killedBits_ = 0;
     depth_ = 0, loop_ = -1, iterations_ = 0;
-    for (uint32_t r = 0; r < job_.inputRegisters; ++r) {
+    const uint32_t nin = job_.inputRegisters;
+    const uint32_t* in = job_.inputs + first * nin;
+    uint32_t r = 0;
+    if (n == W)  // a whole batch: never reads past the last invocation's words
+      for (; r + 4 <= nin; r += 4)
+        for (uint32_t l = 0; l < W; l += 4) transposeIn(in + size_t(l) * nin + r, nin, reg(uint16_t(inputBase_ + r)) + l, W);
+    for (; r < nin; ++r) {
       uint32_t* dst = reg(uint16_t(inputBase_ + r));
-      for (uint32_t l = 0; l < W; ++l) dst[l] = l < n ? job_.inputs[(first + l) * job_.inputRegisters + r] : 0;
+      for (uint32_t l = 0; l < W; ++l) dst[l] = l < n ? in[size_t(l) * nin + r] : 0;
     }
     std::memset(reg(uint16_t(outputBase_)), 0, size_t(total_ - outputBase_) * W * 4);
   }
 
   void storeBatch(size_t first, uint32_t n) {
-    for (uint32_t r = 0; r < job_.outputRegisters; ++r) {
+    const uint32_t nout = job_.outputRegisters;
+    uint32_t* out = job_.outputs + first * nout;
+    uint32_t r = 0;
+    if (n == W)
+      for (; r + 4 <= nout; r += 4)
+        for (uint32_t l = 0; l < W; l += 4) transposeOut(reg(uint16_t(outputBase_ + r)) + l, W, out + size_t(l) * nout + r, nout);
+    for (; r < nout; ++r) {
       const uint32_t* src = reg(uint16_t(outputBase_ + r));
-      for (uint32_t l = 0; l < n; ++l) job_.outputs[(first + l) * job_.outputRegisters + r] = src[l];
+      for (uint32_t l = 0; l < n; ++l) out[size_t(l) * nout + r] = src[l];
     }
     if (job_.killed)
       for (uint32_t l = 0; l < n; ++l) job_.killed[first + l] = (killedBits_ >> l) & 1;

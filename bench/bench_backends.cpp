@@ -1,0 +1,89 @@
+// Vertices per second for each backend on the seed's transform and spot
+// light shaders, through vm::run (AoS inputs in, AoS outputs out), one
+// thread; and computed-goto dispatch against a plain switch. The full
+// harness (native baselines, divergence, Mesa) is bench_*.cpp's next issue.
+#include <benchmark/benchmark.h>
+
+#include <bit>
+#include <map>
+#include <optional>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "compiler/Compiler.h"
+#include "vm/Backend.h"
+
+namespace {
+
+using namespace lanevm;
+
+std::string readSample(const std::string& name) {
+  std::ifstream in(std::string(LANEVM_SOURCE_DIR) + "/samples/shaders/" + name);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Fixture {
+  std::optional<vm::VerifiedProgram> program;
+  std::vector<uint32_t> uniforms, inputs, outputs;
+};
+
+// Random floats in [-1, 1] everywhere; lights and materials get sensible
+// values only through chance, which is fine for timing straight-line code.
+Fixture& fixture(const std::string& shader, size_t count) {
+  static std::map<std::pair<std::string, size_t>, Fixture> cache;
+  Fixture& f = cache[{shader, count}];
+  if (f.program) return f;
+  compiler::CompileOptions options;
+  options.fileName = shader;
+  auto compiled = compiler::compileGlsl(readSample(shader), options);
+  std::string error;
+  f.program = vm::verify(*compiled.program, error);
+  const vm::Program& p = f.program->program();
+  std::mt19937 gen(1);
+  std::uniform_real_distribution<float> d(-1, 1);
+  f.uniforms.resize(p.layout.uniforms);
+  for (auto& u : f.uniforms) u = std::bit_cast<uint32_t>(d(gen));
+  f.inputs.resize(count * p.layout.inputs);
+  for (auto& i : f.inputs) i = std::bit_cast<uint32_t>(d(gen));
+  f.outputs.resize(count * p.layout.outputs);
+  return f;
+}
+
+void runShader(benchmark::State& state, const char* shader, vm::Backend backend, bool threaded) {
+  if (!vm::cpuSupports(backend)) {
+    state.SkipWithError("this CPU lacks the backend");
+    return;
+  }
+  const size_t count = size_t(state.range(0));
+  Fixture& f = fixture(shader, count);
+  vm::DrawState draw;
+  draw.uniforms = f.uniforms.data();
+  for (auto _ : state) {
+    auto r = vm::run(backend, *f.program, draw, f.inputs.data(), f.outputs.data(), nullptr, count, threaded);
+    benchmark::DoNotOptimize(r.ok);
+  }
+  state.counters["vertices/s"] = benchmark::Counter(double(count) * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void registerAll() {
+  for (const char* shader : {"transform.vert", "spot_light.vert"})
+    for (vm::Backend b : vm::kAllBackends) {
+      const std::string name = std::string(shader) + "/" + vm::backendName(b);
+      benchmark::RegisterBenchmark(name.c_str(), runShader, shader, b, true)->Arg(4096)->Unit(benchmark::kMicrosecond);
+      if (b == vm::Backend::Avx2)
+        benchmark::RegisterBenchmark((name + "/switch").c_str(), runShader, shader, b, false)
+            ->Arg(4096)->Unit(benchmark::kMicrosecond);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  registerAll();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}
