@@ -7,6 +7,7 @@
 #include <bit>
 #include <map>
 #include <optional>
+#include <tuple>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -32,12 +33,13 @@ struct Fixture {
 
 // Random floats in [-1, 1] everywhere; lights and materials get sensible
 // values only through chance, which is fine for timing straight-line code.
-Fixture& fixture(const std::string& shader, size_t count) {
-  static std::map<std::pair<std::string, size_t>, Fixture> cache;
-  Fixture& f = cache[{shader, count}];
+Fixture& fixture(const std::string& shader, size_t count, bool preshader) {
+  static std::map<std::tuple<std::string, size_t, bool>, Fixture> cache;
+  Fixture& f = cache[{shader, count, preshader}];
   if (f.program) return f;
   compiler::CompileOptions options;
   options.fileName = shader;
+  options.preshader = preshader;
   auto compiled = compiler::compileGlsl(readSample(shader), options);
   std::string error;
   f.program = vm::verify(*compiled.program, error);
@@ -52,13 +54,13 @@ Fixture& fixture(const std::string& shader, size_t count) {
   return f;
 }
 
-void runShader(benchmark::State& state, const char* shader, vm::Backend backend, bool threaded) {
+void runShader(benchmark::State& state, const char* shader, vm::Backend backend, bool threaded, bool preshader) {
   if (!vm::cpuSupports(backend)) {
     state.SkipWithError("this CPU lacks the backend");
     return;
   }
   const size_t count = size_t(state.range(0));
-  Fixture& f = fixture(shader, count);
+  Fixture& f = fixture(shader, count, preshader);
   vm::DrawState draw;
   draw.uniforms = f.uniforms.data();
   for (auto _ : state) {
@@ -68,15 +70,21 @@ void runShader(benchmark::State& state, const char* shader, vm::Backend backend,
   state.counters["vertices/s"] = benchmark::Counter(double(count) * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// Every backend on transform and spot light; on AVX2 also the switch
+// dispatch, and the fixed-function pipeline with and without the preshader.
 void registerAll() {
+  auto add = [](const std::string& name, const char* shader, vm::Backend b, bool threaded, bool preshader) {
+    benchmark::RegisterBenchmark(name.c_str(), runShader, shader, b, threaded, preshader)
+        ->Arg(4096)->Unit(benchmark::kMicrosecond);
+  };
   for (const char* shader : {"transform.vert", "spot_light.vert"})
     for (vm::Backend b : vm::kAllBackends) {
       const std::string name = std::string(shader) + "/" + vm::backendName(b);
-      benchmark::RegisterBenchmark(name.c_str(), runShader, shader, b, true)->Arg(4096)->Unit(benchmark::kMicrosecond);
-      if (b == vm::Backend::Avx2)
-        benchmark::RegisterBenchmark((name + "/switch").c_str(), runShader, shader, b, false)
-            ->Arg(4096)->Unit(benchmark::kMicrosecond);
+      add(name, shader, b, true, true);
+      if (b == vm::Backend::Avx2) add(name + "/switch", shader, b, false, true);
     }
+  add("fixed_function.vert/avx2", "fixed_function.vert", vm::Backend::Avx2, true, true);
+  add("fixed_function.vert/avx2/no-preshader", "fixed_function.vert", vm::Backend::Avx2, true, false);
 }
 
 }  // namespace

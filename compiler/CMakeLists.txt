@@ -13,6 +13,7 @@ add_library(lanevm_compiler
   LowerGlslStd450.cpp
   Lowering.cpp
   Packing.cpp
+  Preshader.cpp
   ParallelCopy.cpp
   ReflectionBuilder.cpp
   RegisterAllocator.cpp
@@ -20,6 +21,7 @@ add_library(lanevm_compiler
   SpirvModule.cpp
   SpirvOptimizer.cpp
   SpirvTypes.cpp
+  UniformityAnalysis.cpp
 )
 target_include_directories(lanevm_compiler PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lanevm_compiler

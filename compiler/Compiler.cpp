@@ -9,6 +9,7 @@
 #include "compiler/CopyCoalescing.h"
 #include "compiler/GlslFrontEnd.h"
 #include "compiler/LimitCheck.h"
+#include "compiler/Preshader.h"
 #include "compiler/Lowering.h"
 #include "compiler/ReflectionBuilder.h"
 #include "compiler/RegisterAllocator.h"
@@ -60,6 +61,7 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
   if (!readSpirv(lowerable, module, error)) return fail(result, file, "internal: " + error), result;
   IrProgram ir;
   if (!lowerToIr(module, options.stage, file, ir, result.diagnostics)) return result;
+  if (options.preshader) splitPreshader(ir);
   coalesceCopies(ir);
   const Allocation allocation = allocateRegisters(ir);
   dropSelfCopies(ir, allocation);

@@ -12,6 +12,7 @@
 //   Lowering          -> IR: one virtual register per component, structured
 //                        control flow, phi copies (InterfaceLayout places
 //                        the variables, LowerGlslStd450 the built-ins)
+//   Preshader         -> uniform values (UniformityAnalysis) computed once per draw
 //   CopyCoalescing    -> results written where they are copied to
 //   RegisterAllocator -> virtual registers onto the temporary region
 //   BytecodeEmitter   -> vm::Program, limits checked, verified
@@ -40,6 +41,7 @@ struct CompileOptions {
   std::string fileName = "<source>";  // used in diagnostics
   Mode mode = Mode::Auto;
   bool optimize = true;  // false: glslang's SPIR-V, calls inlined, nothing else
+  bool preshader = true; // false: uniform values are computed per invocation (for comparison)
   Limits limits;
 };
 

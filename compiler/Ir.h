@@ -33,6 +33,8 @@ struct IrInst {
 struct IrProgram {
   Stage stage = Stage::Vertex;
   std::vector<IrInst> code;
+  std::vector<IrInst> preshader;  // run once per draw; writes the derived uniforms
+  uint32_t derivedUniforms = 0;   // the last registers of the uniform region
   std::vector<uint32_t> constants;  // the pool; Space::Constant indexes it
   uint32_t uniformRegisters = 0, inputRegisters = 0, outputRegisters = 0, localRegisters = 0;
   uint32_t virtualRegisters = 0;

@@ -11,6 +11,7 @@
 
 #include "TestUtil.h"
 #include "vm/Backend.h"
+#include "vm/Disassembler.h"
 
 namespace lanevm::test {
 namespace {
@@ -245,6 +246,72 @@ TEST(BackendChoice, UnknownNamesAndTheEnvironment) {
   unsetenv("LANEVM_BACKEND");
   ASSERT_TRUE(vm::chooseBackend("", chosen, error));
   EXPECT_EQ(chosen, vm::bestBackend());
+}
+
+}  // namespace
+}  // namespace lanevm::test
+
+namespace lanevm::test {
+namespace {
+
+std::optional<vm::VerifiedProgram> compileWithPreshader(const char* sample, bool preshader) {
+  compiler::CompileOptions options;
+  options.preshader = preshader;
+  auto shader = compiler::compileGlsl(readSample(sample), options);
+  EXPECT_TRUE(compiles(shader));
+  if (!shader.ok()) return std::nullopt;
+  std::string error;
+  return vm::verify(*shader.program, error);
+}
+
+// The preshader only moves work: the outputs are the same bits with it and without it.
+TEST(Preshader, ComputesTheSameAsPerInvocationCode) {
+  for (const char* s : {"spot_light.vert", "fixed_function.vert"}) {
+    SCOPED_TRACE(s);
+    auto with = compileWithPreshader(s, true), without = compileWithPreshader(s, false);
+    ASSERT_TRUE(with && without);
+    EXPECT_GT(with->program().derivedUniforms, 0u);
+    EXPECT_EQ(without->program().derivedUniforms, 0u);
+    EXPECT_LT(with->program().code.size(), without->program().code.size());
+    for (uint32_t seed = 0; seed < 10; ++seed) {
+      const Data data = randomData(without->program(), 64, Divergence::Random, seed);
+      Data padded = data;
+      padded.uniforms.resize(with->program().layout.uniforms, 0);
+      const Outcome a = runOn(Backend::Scalar, *with, padded, 64), b = runOn(Backend::Scalar, *without, data, 64);
+      ASSERT_TRUE(a.result.ok && b.result.ok);
+      EXPECT_EQ(a.outputs, b.outputs);
+    }
+  }
+}
+
+TEST(Preshader, DisassemblyShowsBothPartsAndUniformBranches) {
+  auto program = compileWithPreshader("spot_light.vert", true);
+  ASSERT_TRUE(program);
+  const std::string text = vm::disassemble(program->program());
+  const size_t pre = text.find("; preshader: once per draw"), per = text.find("; per-invocation code");
+  ASSERT_NE(pre, std::string::npos) << text;
+  ASSERT_NE(per, std::string::npos);
+  const size_t cos = text.find("  cos u");
+  EXPECT_TRUE(cos > pre && cos < per) << "cos(radians(light.spot_cutoff_angle)) is not in the preshader:\n" << text;
+  EXPECT_NE(text.find("if (uniform) u"), std::string::npos) << text;  // the cutoff test and the attenuation switch
+}
+
+TEST(Preshader, TheVerifierKeepsItStraightAndInItsRegisters) {
+  auto program = compileWithPreshader("spot_light.vert", true);
+  ASSERT_TRUE(program);
+  std::string error;
+  vm::Program p = program->program();
+  p.preshader[1] = uint16_t(p.layout.outputBase());  // the first instruction's destination
+  EXPECT_FALSE(vm::verify(p, error));
+  EXPECT_NE(error.find("not a derived uniform"), std::string::npos) << error;
+  p = program->program();
+  p.preshader[2] = uint16_t(p.layout.inputBase());  // a source: an input
+  EXPECT_FALSE(vm::verify(p, error));
+  EXPECT_NE(error.find("not a constant or a uniform"), std::string::npos) << error;
+  p = program->program();
+  p.preshader[0] = uint16_t(vm::Op::RET);
+  EXPECT_FALSE(vm::verify(p, error));
+  EXPECT_NE(error.find("ret is not allowed there"), std::string::npos) << error;
 }
 
 }  // namespace

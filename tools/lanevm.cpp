@@ -147,9 +147,10 @@ int runCompile(const std::string& file, const SourceOptions& o, const std::strin
     }
   }
   if (!reflect && !spirvDis)
-    std::printf("%s: ok, bytecode %zu bytes (%zu code + %zu constants), SPIR-V %zu bytes, %u temporary registers\n",
-                file.c_str(), p.bytecodeBytes(), p.code.size() * 2, p.constants.size() * 4, shader.spirv.size() * 4,
-                unsigned(p.layout.temporaries));
+    std::printf("%s: ok, bytecode %zu bytes (%zu code + %zu preshader + %zu constants), SPIR-V %zu bytes, "
+                "%u temporary registers\n",
+                file.c_str(), p.bytecodeBytes(), p.code.size() * 2, p.preshader.size() * 2, p.constants.size() * 4,
+                shader.spirv.size() * 4, unsigned(p.layout.temporaries));
   return 0;
 }
 

@@ -77,7 +77,8 @@ ExecResult run(Backend backend, const VerifiedProgram& verified, const DrawState
   job.inputRegisters = p.layout.inputs, job.outputRegisters = p.layout.outputs;
   job.temporaryRegisters = p.layout.temporaries;
   job.fragment = p.stage == Stage::Fragment;
-  job.uniforms = draw.uniforms;
+  const std::vector<uint32_t> uniforms = uniformsAfterPreshader(verified, draw);
+  job.uniforms = uniforms.data();
   job.textures = draw.textures, job.textureCount = draw.textureCount;
   job.maxLoopIterations = draw.limits.maxLoopIterations;
   job.inputs = inputs, job.outputs = outputs, job.killed = killed, job.count = count;

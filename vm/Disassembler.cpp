@@ -54,6 +54,57 @@ void describeTable(std::ostringstream& out, const char* title, const std::vector
   }
 }
 
+// One code listing with its source lines; a branch on a constant or
+// uniform register is marked uniform: every backend takes it for all lanes.
+void listCode(std::ostringstream& out, const Program& p, const std::vector<uint16_t>& code,
+              const std::vector<LineEntry>& lines, const std::vector<std::string>& src) {
+  const RegisterLayout& l = p.layout;
+  uint32_t lastLine = 0;
+  int depth = 0;
+  for (uint32_t pc = 0; pc < code.size();) {
+    const uint16_t word = code[pc];
+    if (word >= kOpCount) {
+      out << "  ; opcode " << word << " is not an instruction\n";
+      break;
+    }
+    const Op op = static_cast<Op>(word);
+    const uint32_t units = instructionUnits(op);
+    if (pc + units > code.size()) {
+      out << "  ; " << info(op).mnemonic << " is cut off\n";
+      break;
+    }
+    if (const uint32_t line = Program::lineAt(lines, pc); line && line != lastLine) {
+      out << "; line " << line;
+      if (line <= src.size()) out << ": " << trimmed(src[line - 1]);
+      out << "\n";
+      lastLine = line;
+    }
+    if (op == Op::ELSE || op == Op::ENDIF || op == Op::ENDLOOP || op == Op::LOOPCONT) --depth;
+    char offset[16];
+    std::snprintf(offset, sizeof offset, "%5u  ", pc);
+    out << offset << std::string(size_t(std::max(depth, 0)) * 2, ' ') << info(op).mnemonic;
+    const bool conditional = op == Op::IF || op == Op::BRKIF || op == Op::BRKIFNOT;
+    if (conditional && code[pc + 1] < l.inputBase()) out << " (uniform)";
+    const uint16_t* o = &code[pc + 1];
+    bool first = true;
+    for (const char* s = info(op).signature; *s; ++s) {
+      out << (first ? " " : ", ");
+      first = false;
+      switch (*s) {
+        case 'd': case 's': case 'r': case 'w': out << registerName(l, *o); break;
+        case 'n': out << "n=" << *o; break;
+        case 'k': out << "stride=" << *o; break;
+        case 'p': out << "slot " << *o; break;
+        case 't': out << "@" << (uint32_t(o[0]) | uint32_t(o[1]) << 16); break;
+      }
+      o += operandUnits(*s);
+    }
+    out << "\n";
+    if (op == Op::IF || op == Op::ELSE || op == Op::LOOP || op == Op::LOOPCONT) ++depth;
+    pc += units;
+  }
+}
+
 }  // namespace
 
 std::string opcodeTableMarkdown() {
@@ -87,48 +138,13 @@ std::string disassemble(const Program& p) {
   for (size_t i = 0; i < p.constants.size(); ++i) out << "; c" << i << " = " << constantText(p.constants[i]) << "\n";
 
   const std::vector<std::string> src = sourceLines(p.source);
-  uint32_t lastLine = 0;
-  int depth = 0;
-  for (uint32_t pc = 0; pc < p.code.size();) {
-    const uint16_t word = p.code[pc];
-    if (word >= kOpCount) {
-      out << "  ; opcode " << word << " is not an instruction\n";
-      break;
-    }
-    const Op op = static_cast<Op>(word);
-    const uint32_t units = instructionUnits(op);
-    if (pc + units > p.code.size()) {
-      out << "  ; " << info(op).mnemonic << " is cut off\n";
-      break;
-    }
-    if (const uint32_t line = p.lineAt(pc); line && line != lastLine) {
-      out << "; line " << line;
-      if (line <= src.size()) out << ": " << trimmed(src[line - 1]);
-      out << "\n";
-      lastLine = line;
-    }
-    if (op == Op::ELSE || op == Op::ENDIF || op == Op::ENDLOOP || op == Op::LOOPCONT) --depth;
-    char offset[16];
-    std::snprintf(offset, sizeof offset, "%5u  ", pc);
-    out << offset << std::string(size_t(std::max(depth, 0)) * 2, ' ') << info(op).mnemonic;
-    const uint16_t* o = &p.code[pc + 1];
-    bool first = true;
-    for (const char* s = info(op).signature; *s; ++s) {
-      out << (first ? " " : ", ");
-      first = false;
-      switch (*s) {
-        case 'd': case 's': case 'r': case 'w': out << registerName(l, *o); break;
-        case 'n': out << "n=" << *o; break;
-        case 'k': out << "stride=" << *o; break;
-        case 'p': out << "slot " << *o; break;
-        case 't': out << "@" << (uint32_t(o[0]) | uint32_t(o[1]) << 16); break;
-      }
-      o += operandUnits(*s);
-    }
-    out << "\n";
-    if (op == Op::IF || op == Op::ELSE || op == Op::LOOP || op == Op::LOOPCONT) ++depth;
-    pc += units;
+  if (!p.preshader.empty()) {
+    out << "; preshader: once per draw, into u" << (p.layout.uniforms - p.derivedUniforms) << "..u"
+        << (p.layout.uniforms - 1) << "\n";
+    listCode(out, p, p.preshader, p.preshaderLines, src);
+    out << "; per-invocation code\n";
   }
+  listCode(out, p, p.code, p.lines, src);
   return out.str();
 }
 

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "vm/Texture.h"
 #include "vm/Verifier.h"
@@ -18,7 +19,9 @@ struct ExecutionLimits {
 
 // What stays the same across one draw.
 struct DrawState {
-  const uint32_t* uniforms = nullptr;  // layout.uniforms words, as the uniform region holds them
+  // The uniform region's words; the last derivedUniforms of them are ignored
+  // (the preshader computes them).
+  const uint32_t* uniforms = nullptr;
   const Texture* const* textures = nullptr;  // one per sampler slot; null samples as incomplete
   size_t textureCount = 0;
   ExecutionLimits limits;
@@ -35,6 +38,9 @@ struct ExecResult {
 // invocation and `outputs` receives layout.outputs words per invocation;
 // outputs the shader does not write are 0. `killed` (fragment shaders; may
 // be null) receives 1 for a discarded invocation and 0 otherwise.
+// The whole uniform region after the preshader has run on draw.uniforms.
+std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram& program, const DrawState& draw);
+
 ExecResult runScalar(const VerifiedProgram& program, const DrawState& draw, const uint32_t* inputs,
                      uint32_t* outputs, uint8_t* killed, size_t count);
 

@@ -12,7 +12,7 @@ Region RegisterLayout::regionOf(uint32_t reg) const {
   return Region::Temporary;
 }
 
-uint32_t Program::lineAt(uint32_t offset) const {
+uint32_t Program::lineAt(const std::vector<LineEntry>& lines, uint32_t offset) {
   auto after = std::upper_bound(lines.begin(), lines.end(), offset,
                                 [](uint32_t o, const LineEntry& e) { return o < e.offset; });
   return after == lines.begin() ? 0 : std::prev(after)->line;

@@ -65,11 +65,17 @@ struct Program {
   RegisterLayout layout;
   std::vector<uint32_t> constants;  // bit patterns, one per constant register
   std::vector<uint16_t> code;       // instructions, see Opcodes.h
+  // Run once per draw before the code: computes the values that depend only
+  // on uniforms and constants into the last `derivedUniforms` registers of
+  // the uniform region. Straight-line ALU, dp3, dp4 and ldx only.
+  std::vector<uint16_t> preshader;
+  uint16_t derivedUniforms = 0;
   std::vector<Binding> uniforms;    // into the uniform region
   std::vector<Binding> inputs;      // attributes (vertex) or varyings and built-ins (fragment)
   std::vector<Binding> outputs;     // varyings and gl_Position (vertex), gl_FragColor (fragment)
   std::vector<SamplerBinding> samplers;
   std::vector<LineEntry> lines;
+  std::vector<LineEntry> preshaderLines;
   Reflection reflection;
   std::string sourceName;  // file the program was compiled from
   std::string source;      // its text, for disassembly with source lines; may be empty
@@ -77,8 +83,10 @@ struct Program {
   bool operator==(const Program&) const = default;
 
   // Bytes of bytecode: the code and the constant pool, what a VM must hold to run it.
-  size_t bytecodeBytes() const { return code.size() * 2 + constants.size() * 4; }
-  uint32_t lineAt(uint32_t offset) const;
+  size_t bytecodeBytes() const { return (code.size() + preshader.size()) * 2 + constants.size() * 4; }
+  // The first register the preshader writes; the runtime sets those below it.
+  uint32_t derivedUniformBase() const { return layout.uniformBase() + layout.uniforms - derivedUniforms; }
+  static uint32_t lineAt(const std::vector<LineEntry>& lines, uint32_t offset);
   const Binding* findUniform(const std::string& name) const;
   const Binding* findInput(const std::string& name) const;
   const Binding* findOutput(const std::string& name) const;

@@ -22,10 +22,17 @@ using Lane = Ops<float>;
 
 class Invocation {
  public:
+  // Loads the constants and the uniforms the runtime set, then runs the
+  // preshader once to compute the derived uniforms.
   Invocation(const Program& p, const DrawState& draw) : p_(p), draw_(draw), regs_(p.layout.total()) {
     std::copy(p.constants.begin(), p.constants.end(), regs_.begin());
-    if (p.layout.uniforms) std::copy_n(draw.uniforms, p.layout.uniforms, regs_.begin() + p.layout.uniformBase());
+    const uint32_t set = p.layout.uniforms - p.derivedUniforms;
+    if (set) std::copy_n(draw.uniforms, set, regs_.begin() + p.layout.uniformBase());
+    bool killed = false;
+    execute(p.preshader, killed);
   }
+
+  const uint32_t* uniforms() const { return regs_.data() + p_.layout.uniformBase(); }
 
   // Returns false when the loop budget ran out.
   bool run(const uint32_t* in, uint32_t* out, bool& killed) {
@@ -34,7 +41,7 @@ class Invocation {
     std::fill(regs_.begin() + l.outputBase(), regs_.end(), 0u);
     killed = false;
     iterations_ = 0;
-    const bool finished = execute(killed);
+    const bool finished = execute(p_.code, killed);
     std::copy_n(regs_.begin() + l.outputBase(), l.outputs, out);
     return finished;
   }
@@ -56,9 +63,9 @@ class Invocation {
     return uint32_t(std::clamp<int32_t>(get<int32_t>(indexReg), 0, int32_t(count) - 1));
   }
 
-  bool execute(bool& killed) {
-    const uint16_t* code = p_.code.data();
-    const uint32_t size = uint32_t(p_.code.size());
+  bool execute(const std::vector<uint16_t>& program, bool& killed) {
+    const uint16_t* code = program.data();
+    const uint32_t size = uint32_t(program.size());
     const bool fragment = p_.stage == Stage::Fragment;
     uint32_t pc = 0;
     while (pc < size) {
@@ -142,6 +149,12 @@ class Invocation {
 };
 
 }  // namespace
+
+std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram& verified, const DrawState& draw) {
+  const Program& p = verified.program();
+  Invocation invocation(p, draw);
+  return std::vector<uint32_t>(invocation.uniforms(), invocation.uniforms() + p.layout.uniforms);
+}
 
 ExecResult runScalar(const VerifiedProgram& verified, const DrawState& draw, const uint32_t* inputs,
                      uint32_t* outputs, uint8_t* killed, size_t count) {

@@ -122,9 +122,12 @@ std::vector<uint8_t> writeProgram(const Program& p) {
   w.u16(l.constants), w.u16(l.uniforms), w.u16(l.inputs), w.u16(l.outputs), w.u16(l.temporaries);
   w.list(p.constants, [&](uint32_t c) { w.u32(c); });
   w.list(p.code, [&](uint16_t c) { w.u16(c); });
+  w.list(p.preshader, [&](uint16_t c) { w.u16(c); });
+  w.u16(p.derivedUniforms);
   for (const auto* list : {&p.uniforms, &p.inputs, &p.outputs}) w.list(*list, [&](const Binding& b) { w.binding(b); });
   w.list(p.samplers, [&](const SamplerBinding& s) { w.str(s.name), w.u8(uint8_t(s.dim)); });
-  w.list(p.lines, [&](const LineEntry& e) { w.u32(e.offset), w.u32(e.line); });
+  for (const auto* lines : {&p.lines, &p.preshaderLines})
+    w.list(*lines, [&](const LineEntry& e) { w.u32(e.offset), w.u32(e.line); });
   writeReflection(w, p.reflection);
   w.str(p.sourceName), w.str(p.source);
 
@@ -167,12 +170,15 @@ bool readProgram(const std::vector<uint8_t>& bytes, Program& p, std::string& err
   l.constants = in.u16(), l.uniforms = in.u16(), l.inputs = in.u16(), l.outputs = in.u16(), l.temporaries = in.u16();
   in.list(p.constants, 4, [&](uint32_t& c) { c = in.u32(); });
   in.list(p.code, 2, [&](uint16_t& c) { c = in.u16(); });
+  in.list(p.preshader, 2, [&](uint16_t& c) { c = in.u16(); });
+  p.derivedUniforms = in.u16();
   for (auto* list : {&p.uniforms, &p.inputs, &p.outputs}) in.list(*list, 16, [&](Binding& b) { in.binding(b); });
   in.list(p.samplers, 5, [&](SamplerBinding& s) {
     s.name = in.str();
     s.dim = in.enumOf<SamplerDim>(uint8_t(SamplerDim::Tex2DArray), "sampler dimension");
   });
-  in.list(p.lines, 8, [&](LineEntry& e) { e.offset = in.u32(), e.line = in.u32(); });
+  for (auto* lines : {&p.lines, &p.preshaderLines})
+    in.list(*lines, 8, [&](LineEntry& e) { e.offset = in.u32(), e.line = in.u32(); });
   readReflection(in, p.reflection);
   p.sourceName = in.str(), p.source = in.str();
   if (in.ok() && !in.atEnd()) in.fail("bytes left over after the program");

@@ -1,5 +1,6 @@
 #include "vm/Verifier.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace lanevm::vm {
@@ -22,7 +23,7 @@ class Checker {
   Checker(const Program& p, std::string& error) : p_(p), error_(error) {}
 
   bool run(uint32_t& maxDepth) {
-    if (!checkLayout() || !checkBindings()) return false;
+    if (!checkLayout() || !checkBindings() || !checkPreshader()) return false;
     const auto& code = p_.code;
     uint32_t pc = 0;
     while (pc < code.size()) {
@@ -87,6 +88,41 @@ class Checker {
     for (const auto& s : p_.samplers)
       if (s.dim != SamplerDim::Tex2D && s.dim != SamplerDim::Cube)
         return failTable("sampler '" + s.name + "' has a dimension the VM cannot sample");
+    return true;
+  }
+
+  // Straight-line pure code that reads constants and uniforms and writes
+  // only the derived uniforms.
+  bool checkPreshader() {
+    const RegisterLayout& l = p_.layout;
+    if (p_.derivedUniforms > l.uniforms) return failTable("more derived uniforms than uniform registers");
+    const uint32_t first = p_.derivedUniformBase(), end = l.inputBase();
+    const auto& code = p_.preshader;
+    for (uint32_t pc = 0; pc < code.size();) {
+      const uint16_t word = code[pc];
+      if (word >= kOpCount) return failTable("preshader offset " + std::to_string(pc) + ": unknown opcode");
+      const Op op = static_cast<Op>(word);
+      const OpClass c = info(op).opClass;
+      if (c == OpClass::Special && op != Op::DP3 && op != Op::DP4 && op != Op::LDX)
+        return failTable("preshader offset " + std::to_string(pc) + ": " + info(op).mnemonic + " is not allowed there");
+      const uint32_t units = instructionUnits(op);
+      if (pc + units > code.size()) return failTable("the preshader is cut off");
+      const uint16_t* o = &code[pc + 1];
+      for (const char* s = info(op).signature; *s; ++s, ++o) {
+        if (*s == 'd' && (*o < first || *o >= end))
+          return failTable("preshader offset " + std::to_string(pc) + ": writes register " + std::to_string(*o) +
+                           ", not a derived uniform");
+        if ((*s == 's' || *s == 'r') && *o >= end)
+          return failTable("preshader offset " + std::to_string(pc) + ": reads register " + std::to_string(*o) +
+                           ", which is not a constant or a uniform");
+      }
+      if (op == Op::LDX) {
+        const uint64_t last = uint64_t(code[pc + 2]) + uint64_t(std::max<uint16_t>(code[pc + 4], 1) - 1) * code[pc + 5];
+        if (code[pc + 4] == 0 || code[pc + 5] == 0 || last >= end)
+          return failTable("preshader offset " + std::to_string(pc) + ": an indexed load outside the uniforms");
+      }
+      pc += units;
+    }
     return true;
   }
 
