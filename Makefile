@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test sanitize docs clean
+.PHONY: all deps configure build demo test bench sanitize docs clean
 
 all: build
 
@@ -19,14 +19,19 @@ build: configure
 	@cmake --build $(BUILD) -j $(JOBS) -- --no-print-directory
 
 # Until the rasterizer lands: compile every seed shader to bytecode, show the
-# transform shader's bytecode and run it on two vertices.
+# transform shader's bytecode, run it on two vertices, and time it briefly.
 demo: build
 	@for f in samples/shaders/*.vert samples/shaders/*.frag; do $(BUILD)/tools/lanevm compile $$f; done
 	@$(BUILD)/tools/lanevm disasm samples/shaders/transform.vert
 	@$(BUILD)/tools/lanevm run samples/shaders/transform.vert --input samples/data/transform.json
+	@$(BUILD)/bench/lanevm_bench --benchmark_filter='transform' --benchmark_min_time=0.1
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# Vertices per second per backend (Google Benchmark, Release build).
+bench: build
+	@$(BUILD)/bench/lanevm_bench --benchmark_min_time=0.5
 
 # The whole suite under AddressSanitizer (with LeakSanitizer) and UBSan.
 sanitize: deps

@@ -44,12 +44,14 @@ Fixture& fixture(const std::string& shader, size_t count, bool preshader) {
   std::string error;
   f.program = vm::verify(*compiled.program, error);
   const vm::Program& p = f.program->program();
-  std::mt19937 gen(1);
+  // Separate streams, so that two builds of one shader (with and without the
+  // preshader: more uniform registers) run on the same uniforms and vertices.
+  std::mt19937 uniformGen(1), inputGen(2);
   std::uniform_real_distribution<float> d(-1, 1);
   f.uniforms.resize(p.layout.uniforms);
-  for (auto& u : f.uniforms) u = std::bit_cast<uint32_t>(d(gen));
+  for (auto& u : f.uniforms) u = std::bit_cast<uint32_t>(d(uniformGen));
   f.inputs.resize(count * p.layout.inputs);
-  for (auto& i : f.inputs) i = std::bit_cast<uint32_t>(d(gen));
+  for (auto& i : f.inputs) i = std::bit_cast<uint32_t>(d(inputGen));
   f.outputs.resize(count * p.layout.outputs);
   return f;
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 #include <set>
 
 #include "ProgramBuilder.h"
@@ -479,6 +480,68 @@ TEST(Opcodes, EveryOpcodeIsTested) {
       "else", "endif", "loop", "break", "break.if", "break.ifnot", "continue", "loopcont", "endloop", "ret", "kill"};
   for (uint32_t op = 0; op < vm::kOpCount; ++op)
     EXPECT_TRUE(tested.count(vm::kOpInfo[op].mnemonic)) << vm::kOpInfo[op].mnemonic << " has no test";
+}
+
+}  // namespace
+}  // namespace lanevm::test
+
+#include "vm/Backend.h"
+
+namespace lanevm::test {
+namespace {
+
+// Every ALU opcode on every backend, bit for bit against the scalar
+// reference: special values (±0, subnormals, ±inf, NaN, huge, integer
+// extremes) and random words, in every lane position of a batch. The one
+// allowance, documented in vm/README.md: a float result that is NaN on one
+// backend is NaN on all, but its sign and payload are not specified.
+bool floatResult(vm::Op op) {
+#define LANEVM_IS_F(name, mn, R, ...) #R[0] == 'F',
+  static const bool kFloat[] = {LANEVM_UNARY_OPS(LANEVM_IS_F) LANEVM_BINARY_OPS(LANEVM_IS_F)
+                                    LANEVM_TERNARY_OPS(LANEVM_IS_F)};
+#undef LANEVM_IS_F
+  return uint32_t(op) < sizeof(kFloat) && kFloat[uint32_t(op)];
+}
+
+class OpcodesOnBackends : public ::testing::TestWithParam<vm::Backend> {};
+
+INSTANTIATE_TEST_SUITE_P(Forced, OpcodesOnBackends, ::testing::ValuesIn(vm::kAllBackends),
+                         [](const auto& info) { return std::string(vm::backendName(info.param)); });
+
+TEST_P(OpcodesOnBackends, EveryAluOpcodeMatchesTheScalarReference) {
+  if (!vm::cpuSupports(GetParam())) GTEST_SKIP() << "this CPU lacks " << vm::backendName(GetParam());
+  std::vector<uint32_t> values;
+  for (float f : kSpecialFloats) values.push_back(bits(f));
+  for (uint32_t w : {0u, 1u, 2u, 31u, 32u, 33u, 0x7fffffffu, 0x80000000u, 0xffffffffu, 0xfffffffeu, 0x3c00u, 0x7c01u})
+    values.push_back(w);
+  std::mt19937 gen(5);
+  for (int i = 0; i < 200; ++i) values.push_back(i % 2 ? uint32_t(gen()) : bits(std::ldexp(float(gen() % 2000) / 1000.0f - 1.0f, int(gen() % 40) - 20)));
+  std::vector<uint32_t> inputs;
+  size_t count = 0;
+  for (size_t i = 0; i < values.size(); ++i, ++count)
+    inputs.insert(inputs.end(), {values[i], values[(i * 7 + 3) % values.size()], values[(i * 13 + 5) % values.size()]});
+  for (uint32_t op = 0; op < vm::kOpCount; ++op) {
+    if (vm::kOpInfo[op].opClass == vm::OpClass::Special) continue;
+    ProgramBuilder b(3, 1, 0);
+    const vm::Op o = vm::Op(op);
+    switch (vm::kOpInfo[op].opClass) {
+      case vm::OpClass::Unary: b.op(o, {b.out(0), b.in(0)}); break;
+      case vm::OpClass::Binary: b.op(o, {b.out(0), b.in(0), b.in(1)}); break;
+      default: b.op(o, {b.out(0), b.in(0), b.in(1), b.in(2)}); break;
+    }
+    std::string error;
+    auto verified = b.verify(error);
+    ASSERT_TRUE(verified) << error;
+    std::vector<uint32_t> want(count), got(count);
+    vm::DrawState draw;
+    ASSERT_TRUE(vm::run(vm::Backend::Scalar, *verified, draw, inputs.data(), want.data(), nullptr, count).ok);
+    ASSERT_TRUE(vm::run(GetParam(), *verified, draw, inputs.data(), got.data(), nullptr, count).ok);
+    for (size_t i = 0; i < count; ++i) {
+      if (floatResult(o) && std::isnan(floatOf(got[i])) && std::isnan(floatOf(want[i]))) continue;
+      ASSERT_EQ(got[i], want[i]) << vm::kOpInfo[op].mnemonic << "(" << inputs[3 * i] << ", " << inputs[3 * i + 1]
+                                 << ", " << inputs[3 * i + 2] << ")";
+    }
+  }
 }
 
 }  // namespace

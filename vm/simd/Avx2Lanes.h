@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "vm/LaneOps.h"
+#include "vm/simd/LaneCommon.h"
 
 namespace lanevm::vm::avx2 {
 
@@ -78,18 +79,7 @@ inline I8 shlv(I8 a, I8 s) { return I8(_mm256_sllv_epi32(a.v, countMask(s).v)); 
 inline I8 sarv(I8 a, I8 s) { return I8(_mm256_srav_epi32(a.v, countMask(s).v)); }
 inline I8 shrv(I8 a, I8 s) { return I8(_mm256_srlv_epi32(a.v, countMask(s).v)); }
 
-inline I8 mapLanes(I8 a, uint32_t (*f)(uint32_t)) {
-  alignas(32) uint32_t x[8];
-  a.store(x);
-  for (uint32_t& e : x) e = f(e);
-  return I8::load(x);
-}
-inline I8 mapLanes(I8 a, I8 b, uint32_t (*f)(uint32_t, uint32_t)) {
-  alignas(32) uint32_t x[8], y[8];
-  a.store(x), b.store(y);
-  for (int i = 0; i < 8; ++i) x[i] = f(x[i], y[i]);
-  return I8::load(x);
-}
+using simd::mapLanes;
 
 // For the interpreter: which lanes of a mask are set, one bit each.
 inline uint32_t laneBits(I8 m) { return uint32_t(_mm256_movemask_ps(_mm256_castsi256_ps(m.v))); }

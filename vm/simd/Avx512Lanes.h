@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "vm/LaneOps.h"
+#include "vm/simd/LaneCommon.h"
 
 namespace lanevm::vm::avx512 {
 
@@ -78,18 +79,7 @@ inline I16 shlv(I16 a, I16 s) { return I16(_mm512_sllv_epi32(a.v, countMask(s).v
 inline I16 sarv(I16 a, I16 s) { return I16(_mm512_srav_epi32(a.v, countMask(s).v)); }
 inline I16 shrv(I16 a, I16 s) { return I16(_mm512_srlv_epi32(a.v, countMask(s).v)); }
 
-inline I16 mapLanes(I16 a, uint32_t (*f)(uint32_t)) {
-  alignas(64) uint32_t x[16];
-  a.store(x);
-  for (uint32_t& e : x) e = f(e);
-  return I16::load(x);
-}
-inline I16 mapLanes(I16 a, I16 b, uint32_t (*f)(uint32_t, uint32_t)) {
-  alignas(64) uint32_t x[16], y[16];
-  a.store(x), b.store(y);
-  for (int i = 0; i < 16; ++i) x[i] = f(x[i], y[i]);
-  return I16::load(x);
-}
+using simd::mapLanes;
 
 inline uint32_t laneBits(I16 m) { return uint32_t(toMask(m)); }
 

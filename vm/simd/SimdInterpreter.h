@@ -49,32 +49,20 @@ inline float asFloat(uint32_t bits) {
 }
 inline int32_t clampTo(int32_t v, int32_t lo, int32_t hi) { return v < lo ? lo : v > hi ? hi : v; }
 
-// AoS to SoA and back, four lanes by four registers at a time: each lane's
-// four consecutive words are one unaligned load, and a 4x4 transpose turns
-// four of them into four registers' worth of four lanes. `aos` is lane 0's
-// first word, `stride` words from one lane to the next; `soa` is the first
-// register's lane 0, `lanes` words from one register to the next.
-inline void transposeIn(const uint32_t* aos, size_t stride, uint32_t* soa, uint32_t lanes) {
-  __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(aos));
-  __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(aos + stride));
-  __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(aos + 2 * stride));
-  __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(aos + 3 * stride));
+// AoS to SoA and back, four lanes by four registers at a time: four
+// unaligned loads `fromStride` words apart, a 4x4 transpose, four stores
+// `toStride` words apart. Vertex input is one lane's four consecutive words
+// per load; output is the same with the roles swapped.
+inline void transpose4(const uint32_t* from, size_t fromStride, uint32_t* to, size_t toStride) {
+  __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(from));
+  __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(from + fromStride));
+  __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(from + 2 * fromStride));
+  __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(from + 3 * fromStride));
   _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-  _mm_storeu_ps(reinterpret_cast<float*>(soa), r0);
-  _mm_storeu_ps(reinterpret_cast<float*>(soa + lanes), r1);
-  _mm_storeu_ps(reinterpret_cast<float*>(soa + 2 * lanes), r2);
-  _mm_storeu_ps(reinterpret_cast<float*>(soa + 3 * lanes), r3);
-}
-inline void transposeOut(const uint32_t* soa, uint32_t lanes, uint32_t* aos, size_t stride) {
-  __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(soa));
-  __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(soa + lanes));
-  __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(soa + 2 * lanes));
-  __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(soa + 3 * lanes));
-  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-  _mm_storeu_ps(reinterpret_cast<float*>(aos), r0);
-  _mm_storeu_ps(reinterpret_cast<float*>(aos + stride), r1);
-  _mm_storeu_ps(reinterpret_cast<float*>(aos + 2 * stride), r2);
-  _mm_storeu_ps(reinterpret_cast<float*>(aos + 3 * stride), r3);
+  _mm_storeu_ps(reinterpret_cast<float*>(to), r0);
+  _mm_storeu_ps(reinterpret_cast<float*>(to + toStride), r1);
+  _mm_storeu_ps(reinterpret_cast<float*>(to + 2 * toStride), r2);
+  _mm_storeu_ps(reinterpret_cast<float*>(to + 3 * toStride), r3);
 }
 }  // namespace
 
@@ -170,7 +158,7 @@ template <class F> class SimdInterpreter {
     uint32_t r = 0;
     if (n == W)  // a whole batch: never reads past the last invocation's words
       for (; r + 4 <= nin; r += 4)
-        for (uint32_t l = 0; l < W; l += 4) transposeIn(in + size_t(l) * nin + r, nin, reg(uint16_t(inputBase_ + r)) + l, W);
+        for (uint32_t l = 0; l < W; l += 4) transpose4(in + size_t(l) * nin + r, nin, reg(uint16_t(inputBase_ + r)) + l, W);
     for (; r < nin; ++r) {
       uint32_t* dst = reg(uint16_t(inputBase_ + r));
       for (uint32_t l = 0; l < W; ++l) dst[l] = l < n ? in[size_t(l) * nin + r] : 0;
@@ -184,7 +172,7 @@ template <class F> class SimdInterpreter {
     uint32_t r = 0;
     if (n == W)
       for (; r + 4 <= nout; r += 4)
-        for (uint32_t l = 0; l < W; l += 4) transposeOut(reg(uint16_t(outputBase_ + r)) + l, W, out + size_t(l) * nout + r, nout);
+        for (uint32_t l = 0; l < W; l += 4) transpose4(reg(uint16_t(outputBase_ + r)) + l, W, out + size_t(l) * nout + r, nout);
     for (; r < nout; ++r) {
       const uint32_t* src = reg(uint16_t(outputBase_ + r));
       for (uint32_t l = 0; l < n; ++l) out[size_t(l) * nout + r] = src[l];

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "vm/LaneOps.h"
+#include "vm/simd/LaneCommon.h"
 
 namespace lanevm::vm::sse4 {
 
@@ -140,18 +141,7 @@ inline I8 iadd(I8 a, I8 b) { return a + b; }
 inline I8 isub(I8 a, I8 b) { return a - b; }
 inline I8 ult(I8 a, I8 b) { return ilt(a ^ I8(INT32_MIN), b ^ I8(INT32_MIN)); }
 
-inline I8 mapLanes(I8 a, uint32_t (*f)(uint32_t)) {
-  alignas(16) uint32_t x[8];
-  a.store(x);
-  for (uint32_t& e : x) e = f(e);
-  return I8::load(x);
-}
-inline I8 mapLanes(I8 a, I8 b, uint32_t (*f)(uint32_t, uint32_t)) {
-  alignas(16) uint32_t x[8], y[8];
-  a.store(x), b.store(y);
-  for (int i = 0; i < 8; ++i) x[i] = f(x[i], y[i]);
-  return I8::load(x);
-}
+using simd::mapLanes;
 // SSE4.1 has no per-lane shift counts; the scalar definition, lane by lane.
 inline I8 shlv(I8 a, I8 s) {
   return mapLanes(a, s, [](uint32_t x, uint32_t n) { return uint32_t(math::shlv(int32_t(x), int32_t(n))); });

@@ -1,0 +1,28 @@
+// What every SIMD lane type builds the same way from its own loads and
+// stores: applying a scalar word function lane by lane (integer division,
+// half floats: what no vector instruction set has). Each lane header brings
+// these into its namespace with a using-declaration, for argument-dependent
+// lookup.
+#pragma once
+
+#include <cstdint>
+
+namespace lanevm::vm::simd {
+
+template <class I> constexpr int kWordsOf = sizeof(I) / 4;
+
+template <class I> I mapLanes(I a, uint32_t (*f)(uint32_t)) {
+  alignas(64) uint32_t x[kWordsOf<I>];
+  a.store(x);
+  for (uint32_t& e : x) e = f(e);
+  return I::load(x);
+}
+
+template <class I> I mapLanes(I a, I b, uint32_t (*f)(uint32_t, uint32_t)) {
+  alignas(64) uint32_t x[kWordsOf<I>], y[kWordsOf<I>];
+  a.store(x), b.store(y);
+  for (int i = 0; i < kWordsOf<I>; ++i) x[i] = f(x[i], y[i]);
+  return I::load(x);
+}
+
+}  // namespace lanevm::vm::simd
