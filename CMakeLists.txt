@@ -38,6 +38,7 @@ find_package(CLI11 CONFIG REQUIRED)
 add_subdirectory(vm)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
+add_subdirectory(conform)
 add_subdirectory(tools)
 add_subdirectory(bench)
 

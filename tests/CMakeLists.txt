@@ -7,6 +7,7 @@ add_executable(lanevm_tests
   test_builtins.cpp
   test_compiler_passes.cpp
   test_control_flow.cpp
+  test_deqp.cpp
   test_frontend.cpp
   test_limits.cpp
   test_opcodes.cpp
@@ -15,7 +16,7 @@ add_executable(lanevm_tests
   test_seed_shaders.cpp
   test_verifier.cpp
 )
-target_link_libraries(lanevm_tests PRIVATE lanevm_compiler lanevm_runtime lanevm_vm GTest::gtest_main)
+target_link_libraries(lanevm_tests PRIVATE lanevm_compiler lanevm_conform lanevm_runtime lanevm_vm GTest::gtest_main)
 target_compile_definitions(lanevm_tests PRIVATE
   LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
@@ -84,3 +85,8 @@ add_exit_test(cli_corrupt_lvm 1 "corrupt.lvm: error: unsupported .lvm format ver
 add_test(NAME docs_opcode_table
   COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} -DREADME=${PROJECT_SOURCE_DIR}/vm/README.md
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_opcode_docs.cmake)
+
+# The dEQP shader-library cases on every backend (skipped when absent).
+add_test(NAME deqp_conformance
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.cmake)
+set_tests_properties(deqp_conformance PROPERTIES SKIP_RETURN_CODE 77)

@@ -2,7 +2,9 @@
 // Exit codes: 0 success, 1 the input has errors, 2 bad usage.
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <iostream>
 #include <sstream>
@@ -11,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "compiler/Compiler.h"
+#include "conform/DeqpRunner.h"
 #include "runtime/ShaderData.h"
 #include "tools/JsonData.h"
 #include "vm/Disassembler.h"
@@ -210,6 +213,99 @@ int runShader(const std::string& file, const SourceOptions& o, const std::string
   return 0;
 }
 
+// Every .test file under `path` (a file, or a folder searched recursively), sorted.
+std::vector<std::string> testFiles(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    for (const auto& e : fs::recursive_directory_iterator(path, ec))
+      if (e.is_regular_file() && e.path().extension() == ".test") files.push_back(e.path().string());
+  } else {
+    files.push_back(path);
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// name -> reason, from lines "NAME  # REASON"; blank lines and lines starting with # are comments.
+std::map<std::string, std::string> readExpectedFailures(const std::string& file, bool& ok) {
+  std::map<std::string, std::string> list;
+  std::string text;
+  ok = file.empty() || readFile(file, text);
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line[start] == '#') continue;
+    const size_t hash = line.find('#', start);
+    std::string name = line.substr(start, hash == std::string::npos ? std::string::npos : hash - start);
+    name.erase(name.find_last_not_of(" \t") + 1);
+    list[name] = hash == std::string::npos ? "" : line.substr(hash + 1);
+  }
+  return list;
+}
+
+int runConform(const std::vector<std::string>& paths, const std::string& backendName, bool allBackends,
+               const std::string& expectedFile) {
+  std::vector<vm::Backend> backends;
+  if (allBackends) {
+    for (vm::Backend b : vm::kAllBackends)
+      if (vm::cpuSupports(b)) backends.push_back(b);
+  } else {
+    vm::Backend b;
+    std::string error;
+    if (!vm::chooseBackend(backendName, b, error)) {
+      std::fprintf(stderr, "lanevm: %s\n", error.c_str());
+      return 2;
+    }
+    backends.push_back(b);
+  }
+  bool listOk = true;
+  const auto expected = readExpectedFailures(expectedFile, listOk);
+  if (!listOk) {
+    std::fprintf(stderr, "%s: error: cannot read the file\n", expectedFile.c_str());
+    return 1;
+  }
+  std::vector<conform::DeqpCase> cases;
+  for (const auto& path : paths)
+    for (const auto& file : testFiles(path)) {
+      std::string text, error;
+      if (!readFile(file, text)) {
+        std::fprintf(stderr, "%s: error: cannot read the file\n", file.c_str());
+        return 1;
+      }
+      std::vector<conform::DeqpCase> parsed;
+      if (!conform::parseDeqp(text, file, parsed, error)) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        return 1;
+      }
+      cases.insert(cases.end(), parsed.begin(), parsed.end());
+    }
+  size_t passed = 0, failed = 0, skipped = 0, expectedFailures = 0;
+  for (vm::Backend b : backends)
+    for (const auto& c : cases)
+      for (const auto& r : conform::runCase(c, b)) {
+        const std::string tag = backends.size() > 1 ? std::string("[") + vm::backendName(b) + "] " : "";
+        using O = conform::CaseResult::Outcome;
+        if (r.outcome == O::Pass) {
+          ++passed;
+          std::printf("PASS %s%s\n", tag.c_str(), r.name.c_str());
+        } else if (r.outcome == O::Skip) {
+          ++skipped;
+          std::printf("SKIP %s%s: %s\n", tag.c_str(), r.name.c_str(), r.reason.c_str());
+        } else if (auto it = expected.find(r.name); it != expected.end()) {
+          ++expectedFailures;
+          std::printf("XFAIL %s%s: %s (listed:%s)\n", tag.c_str(), r.name.c_str(), r.reason.c_str(), it->second.c_str());
+        } else {
+          ++failed;
+          std::printf("FAIL %s%s: %s\n", tag.c_str(), r.name.c_str(), r.reason.c_str());
+        }
+      }
+  if (expectedFailures) std::printf("%zu expected failures (listed in %s)\n", expectedFailures, expectedFile.c_str());
+  std::printf("%zu passed, %zu failed, %zu skipped\n", passed, failed, skipped);
+  return failed ? 1 : 0;
+}
+
 void addSourceOptions(CLI::App* command, SourceOptions& o) {
   command->add_option("--stage", o.stage, "Shader stage, when the extension does not say")
       ->check(CLI::IsMember({"vert", "frag"}));
@@ -254,6 +350,16 @@ int main(int argc, char** argv) {
 
   CLI::App* opcodes = app.add_subcommand("opcodes", "Print the instruction set as a Markdown table");
 
+  std::vector<std::string> conformPaths;
+  std::string expectedFailures;
+  bool allBackends = false;
+  CLI::App* conform = app.add_subcommand("conform", "Run dEQP shader-library .test files on the VM");
+  conform->add_option("paths", conformPaths, ".test files, or folders of them")->required();
+  auto* backendOption = conform->add_option("--backend", backend, "scalar, sse4, avx2 or avx512 (default: the best)")
+      ->check(CLI::IsMember({"scalar", "sse4", "avx2", "avx512"}));
+  conform->add_flag("--all-backends", allBackends, "Run every case on every backend this CPU has")->excludes(backendOption);
+  conform->add_option("--expected-failures", expectedFailures, "Cases allowed to fail, one a line: NAME # WHY");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -264,5 +370,6 @@ int main(int argc, char** argv) {
   if (*disasm) return runDisasm(file, source);
   if (*run) return runShader(file, source, dataFile, backend, outFile, maxIterations);
   if (*opcodes) return std::fputs(vm::opcodeTableMarkdown().c_str(), stdout) < 0;
+  if (*conform) return runConform(conformPaths, backend, allBackends, expectedFailures);
   return 2;
 }

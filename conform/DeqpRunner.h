@@ -1,0 +1,33 @@
+// Runs dEQP shader-library cases on the VM, building each case's programs
+// the way dEQP's ShaderLibrary does:
+//   - a `both` case becomes a vertex variant (the case's source as the
+//     vertex shader, inputs as attributes, outputs through varyings) and a
+//     fragment variant (a generated pass-through vertex shader, the case's
+//     source as the fragment shader comparing its outputs with `ref_`
+//     uniforms);
+//   - a case with `vertex` and `fragment` sources is one program: inputs
+//     enter the vertex shader, outputs are compared in the fragment shader.
+// Comparisons are dEQP's: floats within 0.05 * |expected| + 0.05, matrix
+// components within 0.05, ints and bools exact (rounded from the float
+// varyings a vertex variant carries them in).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "conform/DeqpParser.h"
+#include "vm/Backend.h"
+
+namespace lanevm::conform {
+
+struct CaseResult {
+  enum class Outcome { Pass, Fail, Skip };
+  std::string name;  // "group.case.vertex", "group.case.fragment", or "group.case" for a program case
+  Outcome outcome = Outcome::Pass;
+  std::string reason;
+};
+
+// The results of one case: one per variant.
+std::vector<CaseResult> runCase(const DeqpCase& c, vm::Backend backend);
+
+}  // namespace lanevm::conform

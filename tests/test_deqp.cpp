@@ -1,0 +1,174 @@
+// The dEQP shader-library format and the runner, on cases written here:
+// every part of the format parses, syntax errors name their line, a right
+// case passes, and a wrong expectation or a wrong result fails.
+#include <gtest/gtest.h>
+
+#include "conform/DeqpRunner.h"
+
+namespace lanevm::test {
+namespace {
+
+using conform::CaseResult;
+using conform::DeqpCase;
+using conform::DeqpValue;
+
+std::vector<DeqpCase> parse(const std::string& text) {
+  std::vector<DeqpCase> cases;
+  std::string error;
+  EXPECT_TRUE(conform::parseDeqp(text, "inline.test", cases, error)) << error;
+  return cases;
+}
+
+const char* kLibrary = R"(
+# a comment
+group outer "Outer"
+    group inner "Inner"
+        case sums
+            desc "a description"
+            values
+            {
+                input vec2 in0 = [ vec2(1.0, 2.0) | vec2(-0.5) ];
+                input int in1 = [ 3 | -4 ];
+                input bvec2 in2 = [ bvec2(true, false) | bvec2(false) ];
+                uniform mat2 u_m = mat2(2.0);
+                output float out0 = [ 9.0 | -9.0 ];
+                output ivec2 out1 = [ ivec2(3, 1) | ivec2(-4, 0) ];
+            }
+            both ""
+                precision mediump float;
+                ${DECLARATIONS}
+                uniform mat2 u_m;
+                void main()
+                {
+                    ${SETUP}
+                    // (2, 4): 6 + 3 = 9; (-1, -1): -2 - 4 - 3 = -9
+                    out0 = (u_m * in0).x + (u_m * in0).y + float(in1) - 3.0 * float(in0.x < 0.0);
+                    out1 = ivec2(in1, in2.x ? 1 : 0);
+                    ${OUTPUT}
+                }
+            ""
+        end
+    end
+    case bad_syntax
+        expect compile_fail
+        both ""
+            precision mediump float;
+            ${DECLARATIONS}
+            void main() { float x = ; ${OUTPUT} }
+        ""
+    end
+    case program
+        version 100 es
+        require full_glsl_es_100_support
+        values { uniform bool u_b = true; output float out0 = 4.0; }
+        vertex ""
+            ${VERTEX_DECLARATIONS}
+            varying mediump float v;
+            void main() { v = u_b ? 4.0 : 0.0; ${VERTEX_OUTPUT} }
+        ""
+        fragment ""
+            precision mediump float;
+            ${FRAGMENT_DECLARATIONS}
+            varying mediump float v;
+            void main() { out0 = v; ${FRAGMENT_OUTPUT} }
+        ""
+    end
+    case mismatch
+        expect link_fail
+        vertex ""
+            ${VERTEX_DECLARATIONS}
+            varying mediump float v;
+            void main() { v = 1.0; ${VERTEX_OUTPUT} }
+        ""
+        fragment ""
+            precision mediump float;
+            varying mediump vec2 v;
+            void main() { gl_FragColor = vec4(v, 0.0, 1.0); }
+        ""
+    end
+end
+)";
+
+TEST(DeqpFormat, ParsesGroupsValuesSourcesAndExpectations) {
+  const auto cases = parse(kLibrary);
+  ASSERT_EQ(cases.size(), 4u);
+  const DeqpCase& sums = cases[0];
+  EXPECT_EQ(sums.name, "outer.inner.sums");
+  EXPECT_EQ(sums.description, "a description");
+  ASSERT_EQ(sums.values.size(), 6u);
+  EXPECT_EQ(sums.values[0].samples, (std::vector<std::vector<double>>{{1.0, 2.0}, {-0.5, -0.5}}));
+  EXPECT_EQ(sums.values[2].samples[0], (std::vector<double>{1.0, 0.0}));
+  EXPECT_EQ(sums.values[3].storage, DeqpValue::Storage::Uniform);
+  EXPECT_EQ(sums.values[3].samples[0], (std::vector<double>{2.0, 0.0, 0.0, 2.0}));  // mat2(2.0): the diagonal
+  EXPECT_TRUE(sums.both.has_value());
+  EXPECT_EQ(cases[1].expect, DeqpCase::Expect::CompileFail);
+  EXPECT_EQ(cases[2].version, "100 es");
+  EXPECT_EQ(cases[2].requirements, std::vector<std::string>{"full_glsl_es_100_support"});
+  EXPECT_TRUE(cases[2].vertex && cases[2].fragment);
+  EXPECT_EQ(cases[3].expect, DeqpCase::Expect::LinkFail);
+}
+
+TEST(DeqpFormat, SyntaxErrorsNameTheirLine) {
+  std::vector<DeqpCase> cases;
+  std::string error;
+  EXPECT_FALSE(conform::parseDeqp("case a\n  values { input float x = [ 1.0 | ]; }\n  both \"\"x\"\"\nend\n", "f.test",
+                                  cases, error));
+  EXPECT_NE(error.find("f.test:2: expected a number"), std::string::npos) << error;
+  EXPECT_FALSE(conform::parseDeqp("group g \"G\"\ncase a\nboth \"\"x\"\"\nend\n", "f.test", cases, error));
+  EXPECT_NE(error.find("group 'g' has no end"), std::string::npos) << error;
+  EXPECT_FALSE(conform::parseDeqp("case a\nvalues { input vec3 x = vec2(1.0, 2.0); }\nboth \"\"x\"\"\nend", "f.test", cases,
+                                  error));
+  EXPECT_NE(error.find("f.test:2: a vec2 value for a vec3"), std::string::npos) << error;
+}
+
+std::vector<CaseResult> runAll(const std::string& text, vm::Backend backend = vm::Backend::Scalar) {
+  std::vector<CaseResult> all;
+  for (const auto& c : parse(text))
+    for (const auto& r : conform::runCase(c, backend)) all.push_back(r);
+  return all;
+}
+
+TEST(DeqpRunner, RightCasesPassInEveryVariant) {
+  const auto results = runAll(kLibrary);
+  ASSERT_EQ(results.size(), 6u);  // sums and bad_syntax twice (vertex, fragment), program, mismatch
+  for (const auto& r : results) EXPECT_EQ(r.outcome, CaseResult::Outcome::Pass) << r.name << ": " << r.reason;
+  EXPECT_EQ(results[0].name, "outer.inner.sums.vertex");
+  EXPECT_EQ(results[1].name, "outer.inner.sums.fragment");
+}
+
+TEST(DeqpRunner, WrongResultsAndWrongExpectationsFail) {
+  const auto results = runAll(R"(
+case wrong_value
+    values { input float in0 = [ 1.0 | 2.0 ]; output float out0 = [ 2.0 | 9.0 ]; }
+    both ""
+        precision mediump float;
+        ${DECLARATIONS}
+        void main() { out0 = in0 * 2.0; ${OUTPUT} }
+    ""
+end
+case compiles_after_all
+    expect compile_fail
+    both ""
+        precision mediump float;
+        ${DECLARATIONS}
+        void main() { ${OUTPUT} }
+    ""
+end
+)");
+  ASSERT_EQ(results.size(), 4u);
+  for (const auto& r : results) EXPECT_EQ(r.outcome, CaseResult::Outcome::Fail) << r.name;
+  EXPECT_NE(results[0].reason.find("sample 1: out0 is (4.000000), expected (9.000000)"), std::string::npos)
+      << results[0].reason;
+  EXPECT_NE(results[2].reason.find("expected compilation to fail"), std::string::npos) << results[2].reason;
+}
+
+TEST(DeqpRunner, UnmetRequirementsSkipWithTheReason) {
+  const auto results = runAll("case a\nrequire exactly_one_draw_buffer\nvertex \"\"void main() {}\"\"\n"
+                              "fragment \"\"void main() { gl_FragColor = vec4(1.0); }\"\"\nend\n");
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_EQ(results[0].outcome, CaseResult::Outcome::Skip);
+  EXPECT_EQ(results[0].reason, "lanevm has 4 draw buffers");
+}
+
+}  // namespace
+}  // namespace lanevm::test
