@@ -10,10 +10,14 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(LANEVM_WERROR "Treat warnings as errors" OFF)
+option(LANEVM_FUZZ "Build the libFuzzer targets (needs clang; make fuzz)" OFF)
 set(LANEVM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
-# -Wno-restrict: GCC 12 warns falsely on std::string concatenation (GCC bug 105329).
-add_compile_options(-Wall -Wextra -Wno-restrict)
+add_compile_options(-Wall -Wextra)
+# GCC 12 warns falsely on std::string concatenation (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 # Every backend must round a * b + c twice, as the scalar reference does:
 # no silent fusing into FMA.
 add_compile_options(-ffp-contract=off)
@@ -26,6 +30,11 @@ if(LANEVM_SANITIZE)
   add_compile_options(-fsanitize=${LANEVM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all
                       -fno-sanitize=vptr)
   add_link_options(-fsanitize=${LANEVM_SANITIZE})
+endif()
+
+if(LANEVM_FUZZ)
+  # Coverage for libFuzzer in every library; the drivers add the fuzzer main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Debian's glslang 12 package needs Threads found before it configures.
@@ -41,6 +50,7 @@ add_subdirectory(runtime)
 add_subdirectory(conform)
 add_subdirectory(tools)
 add_subdirectory(bench)
+add_subdirectory(fuzz)
 
 include(CTest)
 if(BUILD_TESTING)

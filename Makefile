@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test bench sanitize docs clean
+.PHONY: all deps configure build demo test bench sanitize sanitize-thread fuzz docs clean
 
 all: build
 
@@ -39,10 +39,26 @@ sanitize: deps
 	@cmake --build $(BUILD)-asan -j $(JOBS) -- --no-print-directory
 	@cd $(BUILD)-asan && ctest --output-on-failure -j $(JOBS)
 
+# ThreadSanitizer over the tests that run threads (compiles and draws from
+# several threads at once).
+sanitize-thread: deps
+	@cmake -S . -B $(BUILD)-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLANEVM_SANITIZE=thread >/dev/null
+	@cmake --build $(BUILD)-tsan -j $(JOBS) --target lanevm_tests -- --no-print-directory
+	@$(BUILD)-tsan/tests/lanevm_tests --gtest_filter='Threads.*'
+
+# libFuzzer (clang, with ASan and UBSan): each target for FUZZ_SECONDS.
+# CI runs the short default; `make fuzz FUZZ_SECONDS=3600` is a long run.
+FUZZ_SECONDS ?= 20
+fuzz: deps
+	@cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+	  -DCMAKE_CXX_COMPILER=clang++ -DLANEVM_FUZZ=ON -DLANEVM_SANITIZE=address,undefined -DBUILD_TESTING=OFF >/dev/null
+	@cmake --build $(BUILD)-fuzz -j $(JOBS) --target lanevm fuzz_compile fuzz_bytecode fuzz_rundata -- --no-print-directory
+	@bash scripts/fuzz.sh $(BUILD)-fuzz $(FUZZ_SECONDS)
+
 # Rewrites the generated opcode list in vm/README.md from the opcode table.
 docs: build
 	@{ sed '/<!-- opcodes begin -->/q' vm/README.md; $(BUILD)/tools/lanevm opcodes; \
 	   sed -n '/<!-- opcodes end -->/,$$p' vm/README.md; } > vm/README.md.new && mv vm/README.md.new vm/README.md
 
 clean:
-	rm -rf $(BUILD) $(BUILD)-asan
+	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-tsan $(BUILD)-fuzz

@@ -8,6 +8,7 @@ packages=(
   glslang-dev glslang-tools spirv-tools spirv-headers
   libglm-dev libbenchmark-dev libgtest-dev libgmock-dev
   nlohmann-json3-dev libcli11-dev
+  clang libclang-rt-14-dev   # libFuzzer, for make fuzz
 )
 
 missing=()

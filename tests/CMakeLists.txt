@@ -9,14 +9,17 @@ add_executable(lanevm_tests
   test_control_flow.cpp
   test_deqp.cpp
   test_frontend.cpp
+  test_fuzz_regressions.cpp
   test_limits.cpp
   test_opcodes.cpp
   test_packing.cpp
   test_reflection.cpp
   test_seed_shaders.cpp
+  test_threads.cpp
   test_verifier.cpp
 )
-target_link_libraries(lanevm_tests PRIVATE lanevm_compiler lanevm_conform lanevm_runtime lanevm_vm GTest::gtest_main)
+target_link_libraries(lanevm_tests PRIVATE lanevm_compiler lanevm_conform lanevm_fuzz_targets lanevm_runtime lanevm_vm
+                      GTest::gtest_main)
 target_compile_definitions(lanevm_tests PRIVATE
   LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
@@ -79,6 +82,8 @@ add_exit_test(cli_run_unknown_attribute 1 "no input named 'a_positon' (inputs: a
               run ${SHADERS}/transform.vert --input ${BAD}/bad_attribute.json)
 add_exit_test(cli_run_loop_budget 1 "ran more than 100 loop iterations"
               run ${BAD}/runaway.vert --input ${BAD}/runaway.json --max-loop-iterations 100)
+add_exit_test(cli_run_draw_too_large 1 "'count' is 1000000000000, more than the 16777216 this command runs"
+              run ${SHADERS}/transform.vert --input ${BAD}/huge_count.json)
 add_exit_test(cli_corrupt_lvm 1 "corrupt.lvm: error: unsupported .lvm format version" disasm ${BAD}/corrupt.lvm)
 
 # The docs' opcode list comes from the opcode table.

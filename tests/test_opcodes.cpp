@@ -546,3 +546,30 @@ TEST_P(OpcodesOnBackends, EveryAluOpcodeMatchesTheScalarReference) {
 
 }  // namespace
 }  // namespace lanevm::test
+
+namespace lanevm::test {
+namespace {
+
+// Denormals are kept, not flushed, and the same on every backend:
+// 1e-20 * 1e-20 is the subnormal 1e-40, and subnormal + subnormal adds up.
+TEST_P(OpcodesOnBackends, DenormalsAreKept) {
+  if (!vm::cpuSupports(GetParam())) GTEST_SKIP();
+  ProgramBuilder b(2, 2, 0);
+  b.op(vm::Op::FMUL, {b.out(0), b.in(0), b.in(0)});
+  b.op(vm::Op::FADD, {b.out(1), b.in(1), b.in(1)});
+  std::string error;
+  auto verified = b.verify(error);
+  ASSERT_TRUE(verified) << error;
+  std::vector<uint32_t> in, out(2 * 9);
+  for (int i = 0; i < 9; ++i) in.insert(in.end(), {bits(1e-20f), bits(std::numeric_limits<float>::denorm_min())});
+  vm::DrawState draw;
+  ASSERT_TRUE(vm::run(GetParam(), *verified, draw, in.data(), out.data(), nullptr, 9).ok);
+  for (int i = 0; i < 9; ++i) {
+    EXPECT_EQ(floatOf(out[2 * i]), 1e-20f * 1e-20f) << "lane " << i;
+    EXPECT_GT(floatOf(out[2 * i]), 0.0f);
+    EXPECT_EQ(out[2 * i + 1], 2u) << "lane " << i;  // two times the smallest subnormal
+  }
+}
+
+}  // namespace
+}  // namespace lanevm::test

@@ -179,9 +179,17 @@ int runShader(const std::string& file, const SourceOptions& o, const std::string
   constexpr size_t kMaxCount = size_t(1) << 24;
   size_t count = 0;
   runtime::UniformValues uniforms(p);
-  std::vector<uint32_t> inputs;
-  if (!tools::readRunData(text, p, kMaxCount, count, uniforms, inputs, error)) {
-    std::fprintf(stderr, "%s: error: %s\n", dataFile.c_str(), error.c_str());
+  std::vector<uint32_t> inputs, outputs;
+  std::vector<uint8_t> killed;
+  try {
+    if (!tools::readRunData(text, p, kMaxCount, count, uniforms, inputs, error)) {
+      std::fprintf(stderr, "%s: error: %s\n", dataFile.c_str(), error.c_str());
+      return 1;
+    }
+    outputs.resize(count * p.layout.outputs);
+    killed.resize(count);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "%s: error: out of memory for a draw of %zu vertices\n", dataFile.c_str(), count);
     return 1;
   }
   vm::Backend chosen;
@@ -189,8 +197,6 @@ int runShader(const std::string& file, const SourceOptions& o, const std::string
     std::fprintf(stderr, "lanevm: %s\n", error.c_str());
     return 2;
   }
-  std::vector<uint32_t> outputs(count * p.layout.outputs);
-  std::vector<uint8_t> killed(count);
   vm::DrawState draw;
   draw.uniforms = uniforms.words().data();
   draw.limits.maxLoopIterations = maxIterations;

@@ -1,0 +1,15 @@
+# The fuzz targets' bodies, in the normal build too: the regression test
+# replays every saved input through them.
+add_library(lanevm_fuzz_targets FuzzTargets.cpp ${PROJECT_SOURCE_DIR}/tools/JsonData.cpp)
+target_include_directories(lanevm_fuzz_targets PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lanevm_fuzz_targets PUBLIC lanevm_compiler lanevm_runtime lanevm_vm nlohmann_json::nlohmann_json)
+target_compile_definitions(lanevm_fuzz_targets PRIVATE LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# libFuzzer drivers, with -DLANEVM_FUZZ=ON and clang (make fuzz).
+if(LANEVM_FUZZ)
+  foreach(target compile bytecode rundata)
+    add_executable(fuzz_${target} fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE lanevm_fuzz_targets)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Runs each libFuzzer target for SECONDS from seed corpora made of the
+# project's own inputs. Usage: scripts/fuzz.sh BUILD_DIR SECONDS
+# A crash leaves its input in BUILD_DIR/findings/TARGET/; copy it into
+# tests/fuzz/TARGET/ and the regression test replays it in every build.
+set -euo pipefail
+build=$(cd "$1" && pwd)
+seconds=$2
+root=$(cd "$(dirname "$0")/.." && pwd)
+corpus=$build/corpus
+mkdir -p "$corpus"/{compile,bytecode,rundata}
+
+# compile: each shader with its first byte picking the stage (0 vertex, 1 fragment).
+for f in "$root"/samples/shaders/*.vert "$root"/tests/data/*.vert; do
+  { printf '\x00'; cat "$f"; } > "$corpus/compile/$(basename "$f")"
+done
+for f in "$root"/samples/shaders/*.frag; do
+  { printf '\x01'; cat "$f"; } > "$corpus/compile/$(basename "$f")"
+done
+# bytecode: the seed shaders compiled to .lvm.
+for f in "$root"/samples/shaders/*.vert "$root"/samples/shaders/*.frag; do
+  "$build/tools/lanevm" compile "$f" -o "$corpus/bytecode/$(basename "$f").lvm" > /dev/null
+done
+# rundata: the JSON inputs of lanevm run.
+for f in "$root"/samples/data/*.json "$root"/tests/data/*.json; do
+  cp "$f" "$corpus/rundata/$(basename "$(dirname "$f")")-$(basename "$f")"
+done
+
+status=0
+for target in compile bytecode rundata; do
+  cp "$root"/tests/fuzz/$target/* "$corpus/$target/" 2>/dev/null || true
+  mkdir -p "$build/findings/$target"
+  echo "fuzz_$target: $seconds s"
+  if ! (cd "$build/findings/$target" &&
+        "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
+          -print_final_stats=1 "$corpus/$target" 2>&1 | tail -n 12); then
+    status=1
+  fi
+  if ls "$build/findings/$target"/crash-* "$build/findings/$target"/timeout-* > /dev/null 2>&1; then
+    echo "fuzz_$target found inputs that fail: $build/findings/$target"
+    status=1
+  fi
+done
+exit $status

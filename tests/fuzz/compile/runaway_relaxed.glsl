@@ -1,0 +1,1 @@
+void main() { int i = 0; while (true) { i++; } gl_Position = vec4(float(i)); }

@@ -1,0 +1,1 @@
+precision mediump float; uniform sampler2D s[2]; uniform int k; void main() { gl_FragColor = texture2D(s[k], vec2(0.5)); }
