@@ -52,8 +52,6 @@ inline I8 eq(F8 a, F8 b) { return bitsOf(F8(_mm256_cmp_ps(a.v, b.v, _CMP_EQ_OQ))
 inline I8 isNaN(F8 a) { return bitsOf(F8(_mm256_cmp_ps(a.v, a.v, _CMP_UNORD_Q))); }
 inline I8 ilt(I8 a, I8 b) { return I8(_mm256_cmpgt_epi32(b.v, a.v)); }
 inline I8 ieq(I8 a, I8 b) { return I8(_mm256_cmpeq_epi32(a.v, b.v)); }
-inline I8 andMask(I8 a, I8 b) { return a & b; }
-inline I8 maskBits(I8 m) { return m; }
 inline F8 select(I8 m, F8 a, F8 b) { return F8(_mm256_blendv_ps(b.v, a.v, _mm256_castsi256_ps(m.v))); }
 inline I8 select(I8 m, I8 a, I8 b) { return I8(_mm256_blendv_epi8(b.v, a.v, m.v)); }
 inline F8 floorF(F8 a) { return F8(_mm256_round_ps(a.v, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)); }
@@ -65,9 +63,6 @@ inline I8 toInt(F8 a) { return I8(_mm256_cvttps_epi32(a.v)); }
 inline F8 toFloat(I8 a) { return F8(_mm256_cvtepi32_ps(a.v)); }
 inline I8 shiftRight(I8 a, int s) { return I8(_mm256_srai_epi32(a.v, s)); }
 inline I8 shiftLeft(I8 a, int s) { return I8(_mm256_slli_epi32(a.v, s)); }
-inline I8 notBits(I8 a) { return a ^ I8(-1); }
-inline I8 iadd(I8 a, I8 b) { return a + b; }
-inline I8 isub(I8 a, I8 b) { return a - b; }
 inline I8 imul(I8 a, I8 b) { return I8(_mm256_mullo_epi32(a.v, b.v)); }
 inline I8 imin(I8 a, I8 b) { return I8(_mm256_min_epi32(a.v, b.v)); }
 inline I8 imax(I8 a, I8 b) { return I8(_mm256_max_epi32(a.v, b.v)); }
@@ -79,7 +74,12 @@ inline I8 shlv(I8 a, I8 s) { return I8(_mm256_sllv_epi32(a.v, countMask(s).v)); 
 inline I8 sarv(I8 a, I8 s) { return I8(_mm256_srav_epi32(a.v, countMask(s).v)); }
 inline I8 shrv(I8 a, I8 s) { return I8(_mm256_srlv_epi32(a.v, countMask(s).v)); }
 
+using simd::andMask;
+using simd::iadd;
+using simd::isub;
 using simd::mapLanes;
+using simd::maskBits;
+using simd::notBits;
 
 // For the interpreter: which lanes of a mask are set, one bit each.
 inline uint32_t laneBits(I8 m) { return uint32_t(_mm256_movemask_ps(_mm256_castsi256_ps(m.v))); }

@@ -52,8 +52,6 @@ inline I16 eq(F16 a, F16 b) { return fromMask(_mm512_cmp_ps_mask(a.v, b.v, _CMP_
 inline I16 isNaN(F16 a) { return fromMask(_mm512_cmp_ps_mask(a.v, a.v, _CMP_UNORD_Q)); }
 inline I16 ilt(I16 a, I16 b) { return fromMask(_mm512_cmplt_epi32_mask(a.v, b.v)); }
 inline I16 ieq(I16 a, I16 b) { return fromMask(_mm512_cmpeq_epi32_mask(a.v, b.v)); }
-inline I16 andMask(I16 a, I16 b) { return a & b; }
-inline I16 maskBits(I16 m) { return m; }
 inline F16 select(I16 m, F16 a, F16 b) { return F16(_mm512_mask_blend_ps(toMask(m), b.v, a.v)); }
 inline I16 select(I16 m, I16 a, I16 b) { return I16(_mm512_mask_blend_epi32(toMask(m), b.v, a.v)); }
 inline F16 floorF(F16 a) { return F16(_mm512_roundscale_ps(a.v, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)); }
@@ -65,9 +63,6 @@ inline I16 toInt(F16 a) { return I16(_mm512_cvttps_epi32(a.v)); }
 inline F16 toFloat(I16 a) { return F16(_mm512_cvtepi32_ps(a.v)); }
 inline I16 shiftRight(I16 a, int s) { return I16(_mm512_srai_epi32(a.v, unsigned(s))); }
 inline I16 shiftLeft(I16 a, int s) { return I16(_mm512_slli_epi32(a.v, unsigned(s))); }
-inline I16 notBits(I16 a) { return a ^ I16(-1); }
-inline I16 iadd(I16 a, I16 b) { return a + b; }
-inline I16 isub(I16 a, I16 b) { return a - b; }
 inline I16 imul(I16 a, I16 b) { return I16(_mm512_mullo_epi32(a.v, b.v)); }
 inline I16 imin(I16 a, I16 b) { return I16(_mm512_min_epi32(a.v, b.v)); }
 inline I16 imax(I16 a, I16 b) { return I16(_mm512_max_epi32(a.v, b.v)); }
@@ -79,7 +74,12 @@ inline I16 shlv(I16 a, I16 s) { return I16(_mm512_sllv_epi32(a.v, countMask(s).v
 inline I16 sarv(I16 a, I16 s) { return I16(_mm512_srav_epi32(a.v, countMask(s).v)); }
 inline I16 shrv(I16 a, I16 s) { return I16(_mm512_srlv_epi32(a.v, countMask(s).v)); }
 
+using simd::andMask;
+using simd::iadd;
+using simd::isub;
 using simd::mapLanes;
+using simd::maskBits;
+using simd::notBits;
 
 inline uint32_t laneBits(I16 m) { return uint32_t(toMask(m)); }
 

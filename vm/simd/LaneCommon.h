@@ -1,8 +1,9 @@
-// What every SIMD lane type builds the same way from its own loads and
-// stores: applying a scalar word function lane by lane (integer division,
-// half floats: what no vector instruction set has). Each lane header brings
-// these into its namespace with a using-declaration, for argument-dependent
-// lookup.
+// What every SIMD lane type builds the same way from its own operators,
+// loads and stores: masks that are already vectors, wrapping add and
+// subtract, and applying a scalar word function lane by lane (integer
+// division, half floats: what no vector instruction set has). Each lane
+// header brings these into its namespace with a using-declaration, for
+// argument-dependent lookup.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +11,12 @@
 namespace lanevm::vm::simd {
 
 template <class I> constexpr int kWordsOf = sizeof(I) / 4;
+
+template <class I> I notBits(I a) { return a ^ I(-1); }
+template <class I> I iadd(I a, I b) { return a + b; }
+template <class I> I isub(I a, I b) { return a - b; }
+template <class I> I andMask(I a, I b) { return a & b; }
+template <class I> I maskBits(I m) { return m; }
 
 template <class I> I mapLanes(I a, uint32_t (*f)(uint32_t)) {
   alignas(64) uint32_t x[kWordsOf<I>];

@@ -134,14 +134,14 @@ inline F8 select(I8 m, F8 a, F8 b) { return {select(m.lo, a.lo, b.lo), select(m.
 inline I8 select(I8 m, I8 a, I8 b) { return {select(m.lo, a.lo, b.lo), select(m.hi, a.hi, b.hi)}; }
 inline I8 shiftRight(I8 a, int s) { return {shiftRight(a.lo, s), shiftRight(a.hi, s)}; }
 inline I8 shiftLeft(I8 a, int s) { return {shiftLeft(a.lo, s), shiftLeft(a.hi, s)}; }
-inline I8 andMask(I8 a, I8 b) { return a & b; }
-inline I8 maskBits(I8 m) { return m; }
-inline I8 notBits(I8 a) { return a ^ I8(-1); }
-inline I8 iadd(I8 a, I8 b) { return a + b; }
-inline I8 isub(I8 a, I8 b) { return a - b; }
 inline I8 ult(I8 a, I8 b) { return ilt(a ^ I8(INT32_MIN), b ^ I8(INT32_MIN)); }
 
+using simd::andMask;
+using simd::iadd;
+using simd::isub;
 using simd::mapLanes;
+using simd::maskBits;
+using simd::notBits;
 // SSE4.1 has no per-lane shift counts; the scalar definition, lane by lane.
 inline I8 shlv(I8 a, I8 s) {
   return mapLanes(a, s, [](uint32_t x, uint32_t n) { return uint32_t(math::shlv(int32_t(x), int32_t(n))); });
