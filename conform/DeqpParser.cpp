@@ -145,13 +145,28 @@ class Parser {
     return {v};
   }
 
-  DeqpValue parseValue(DeqpValue::Storage storage) {
+  // Skips the rest of a value the runner cannot use, up to its ';'.
+  void skipValue() {
+    while (!atEnd() && peek() != ';') advance();
+    expect(";");
+  }
+
+  // A value, or nothing with `unsupported` set (the case is then skipped).
+  std::optional<DeqpValue> parseValue(DeqpValue::Storage storage, std::string& unsupported) {
     DeqpValue v;
     v.storage = storage;
     v.type = identifier();
-    if (!componentCount(v.type)) fail("value type '" + v.type + "' is not a basic GLSL type");
+    if (!componentCount(v.type)) {
+      unsupported = "values of type '" + v.type + "' are not supported by this runner";
+      skipValue();
+      return std::nullopt;
+    }
     v.name = identifier();
-    if (lookingAt("[")) fail("array values are not supported by this runner");
+    if (lookingAt("[")) {
+      unsupported = "array values ('" + v.name + "[...]') are not supported by this runner";
+      skipValue();
+      return std::nullopt;
+    }
     expect("=");
     if (lookingAt("[")) {
       expect("[");
@@ -195,10 +210,12 @@ class Parser {
         expect("{");
         while (!lookingAt("}")) {
           const std::string storage = identifier();
-          if (storage == "input") c.values.push_back(parseValue(DeqpValue::Storage::Input));
-          else if (storage == "output") c.values.push_back(parseValue(DeqpValue::Storage::Output));
-          else if (storage == "uniform") c.values.push_back(parseValue(DeqpValue::Storage::Uniform));
+          std::optional<DeqpValue> v;
+          if (storage == "input") v = parseValue(DeqpValue::Storage::Input, c.unsupported);
+          else if (storage == "output") v = parseValue(DeqpValue::Storage::Output, c.unsupported);
+          else if (storage == "uniform") v = parseValue(DeqpValue::Storage::Uniform, c.unsupported);
           else fail("expected input, output or uniform, found '" + storage + "'");
+          if (v) c.values.push_back(std::move(*v));
         }
         expect("}");
       } else if (word == "both") {

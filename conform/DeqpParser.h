@@ -32,6 +32,7 @@ struct DeqpCase {
   std::vector<std::string> requirements;
   std::vector<DeqpValue> values;
   std::optional<std::string> both, vertex, fragment;
+  std::string unsupported;  // set when the case uses what the runner cannot run: it is skipped
 };
 
 // Parses a whole file; on a syntax error returns false with "FILE:LINE: why".

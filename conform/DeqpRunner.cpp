@@ -409,12 +409,14 @@ std::optional<std::string> unmet(const std::string& requirement) {
 }  // namespace
 
 std::vector<CaseResult> runCase(const DeqpCase& c, vm::Backend backend) {
+  auto skip = [&](const std::string& why) -> std::vector<CaseResult> {
+    if (c.both) return {{c.name + ".vertex", Outcome::Skip, why}, {c.name + ".fragment", Outcome::Skip, why}};
+    return {{c.name, Outcome::Skip, why}};
+  };
+  if (!c.unsupported.empty()) return skip(c.unsupported);
   compiler::Mode mode = compiler::Mode::Auto;
   for (const auto& r : c.requirements) {
-    if (auto why = unmet(r)) {
-      if (c.both) return {{c.name + ".vertex", Outcome::Skip, *why}, {c.name + ".fragment", Outcome::Skip, *why}};
-      return {{c.name, Outcome::Skip, *why}};
-    }
+    if (auto why = unmet(r)) return skip(*why);
     mode = compiler::Mode::Relaxed;
   }
   if (!c.both) {

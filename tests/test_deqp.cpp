@@ -162,6 +162,33 @@ end
   EXPECT_NE(results[2].reason.find("expected compilation to fail"), std::string::npos) << results[2].reason;
 }
 
+TEST(DeqpRunner, ValuesTheRunnerCannotUseSkipTheCaseNotTheFile) {
+  const auto results = runAll(R"(
+case arrays
+    values { uniform float u_a[2] = [ 1.0 | 2.0 ]; output float out0 = 1.0; }
+    both ""x""
+end
+case samplers
+    values { uniform sampler2D s = 0; }
+    both ""x""
+end
+case fine
+    values { output float out0 = 1.0; }
+    both ""
+        precision mediump float;
+        ${DECLARATIONS}
+        void main() { out0 = 1.0; ${OUTPUT} }
+    ""
+end
+)");
+  ASSERT_EQ(results.size(), 6u);
+  EXPECT_EQ(results[0].outcome, CaseResult::Outcome::Skip);
+  EXPECT_NE(results[0].reason.find("array values ('u_a[...]')"), std::string::npos) << results[0].reason;
+  EXPECT_EQ(results[2].outcome, CaseResult::Outcome::Skip);
+  EXPECT_NE(results[2].reason.find("type 'sampler2D'"), std::string::npos) << results[2].reason;
+  EXPECT_EQ(results[4].outcome, CaseResult::Outcome::Pass) << results[4].reason;
+}
+
 TEST(DeqpRunner, UnmetRequirementsSkipWithTheReason) {
   const auto results = runAll("case a\nrequire exactly_one_draw_buffer\nvertex \"\"void main() {}\"\"\n"
                               "fragment \"\"void main() { gl_FragColor = vec4(1.0); }\"\"\nend\n");
