@@ -94,4 +94,4 @@ add_test(NAME docs_opcode_table
 # The dEQP shader-library cases on every backend (skipped when absent).
 add_test(NAME deqp_conformance
   COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.cmake)
-set_tests_properties(deqp_conformance PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(deqp_conformance PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: no dEQP cases")

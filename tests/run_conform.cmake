@@ -1,6 +1,6 @@
 # Runs `lanevm conform` on the dEQP cases: LANEVM_DEQP_DIR if set, else
-# ../shared/deqp-gles2 beside the project. Exits 77 (CTest: skipped) with a
-# message when neither exists, as on a fresh clone.
+# ../shared/deqp-gles2 beside the project. When neither exists, as on a
+# fresh clone, it prints a SKIP line, which CTest reports as a skipped test.
 if(DEFINED ENV{LANEVM_DEQP_DIR})
   set(dir "$ENV{LANEVM_DEQP_DIR}")
 else()
@@ -8,7 +8,7 @@ else()
 endif()
 if(NOT IS_DIRECTORY "${dir}")
   message("SKIP: no dEQP cases at ${dir} (set LANEVM_DEQP_DIR to run them)")
-  cmake_language(EXIT 77)
+  return()
 endif()
 execute_process(COMMAND ${CMD} conform "${dir}" --all-backends
                         --expected-failures ${SOURCE_DIR}/conform/expected-failures.txt
