@@ -1,8 +1,8 @@
 # The fuzz targets' bodies, in the normal build too: the regression test
 # replays every saved input through them.
-add_library(lanevm_fuzz_targets FuzzTargets.cpp ${PROJECT_SOURCE_DIR}/tools/JsonData.cpp)
+add_library(lanevm_fuzz_targets FuzzTargets.cpp)
 target_include_directories(lanevm_fuzz_targets PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lanevm_fuzz_targets PUBLIC lanevm_compiler lanevm_runtime lanevm_vm nlohmann_json::nlohmann_json)
+target_link_libraries(lanevm_fuzz_targets PUBLIC lanevm_compiler lanevm_run_data lanevm_runtime lanevm_vm)
 target_compile_definitions(lanevm_fuzz_targets PRIVATE LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # libFuzzer drivers, with -DLANEVM_FUZZ=ON and clang (make fuzz).

@@ -56,14 +56,6 @@ bool chooseBackend(std::string_view requested, Backend& chosen, std::string& err
   return true;
 }
 
-uint32_t batchLanes(Backend b) {
-  switch (b) {
-    case Backend::Scalar: return 1;
-    case Backend::Avx512: return 16;
-    default: return 8;
-  }
-}
-
 ExecResult run(Backend backend, const VerifiedProgram& verified, const DrawState& draw, const uint32_t* inputs,
                uint32_t* outputs, uint8_t* killed, size_t count, bool threaded) {
   if (backend == Backend::Scalar) return runScalar(verified, draw, inputs, outputs, killed, count);

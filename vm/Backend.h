@@ -26,9 +26,6 @@ Backend bestBackend();  // the widest this CPU supports
 // best. False with a reason for an unknown name or one this CPU lacks.
 bool chooseBackend(std::string_view requested, Backend& chosen, std::string& error);
 
-// Invocations per batch.
-uint32_t batchLanes(Backend backend);
-
 // Runs `count` invocations on `backend`, as runScalar does (same inputs,
 // outputs and results, bit for bit). `threaded` false dispatches with a
 // plain switch instead of computed goto; it exists for the benchmark.

@@ -18,16 +18,10 @@ uint32_t Program::lineAt(const std::vector<LineEntry>& lines, uint32_t offset) {
   return after == lines.begin() ? 0 : std::prev(after)->line;
 }
 
-namespace {
-const Binding* findIn(const std::vector<Binding>& list, const std::string& name) {
-  for (const auto& b : list)
+const Binding* Program::findOutput(const std::string& name) const {
+  for (const auto& b : outputs)
     if (b.name == name) return &b;
   return nullptr;
 }
-}  // namespace
-
-const Binding* Program::findUniform(const std::string& name) const { return findIn(uniforms, name); }
-const Binding* Program::findInput(const std::string& name) const { return findIn(inputs, name); }
-const Binding* Program::findOutput(const std::string& name) const { return findIn(outputs, name); }
 
 }  // namespace lanevm::vm

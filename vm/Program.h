@@ -87,8 +87,6 @@ struct Program {
   // The first register the preshader writes; the runtime sets those below it.
   uint32_t derivedUniformBase() const { return layout.uniformBase() + layout.uniforms - derivedUniforms; }
   static uint32_t lineAt(const std::vector<LineEntry>& lines, uint32_t offset);
-  const Binding* findUniform(const std::string& name) const;
-  const Binding* findInput(const std::string& name) const;
   const Binding* findOutput(const std::string& name) const;
 };
 

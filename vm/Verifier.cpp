@@ -22,7 +22,7 @@ class Checker {
  public:
   Checker(const Program& p, std::string& error) : p_(p), error_(error) {}
 
-  bool run(uint32_t& maxDepth) {
+  bool run() {
     if (!checkLayout() || !checkBindings() || !checkPreshader()) return false;
     const auto& code = p_.code;
     uint32_t pc = 0;
@@ -34,7 +34,6 @@ class Checker {
       const uint32_t units = instructionUnits(op);
       if (pc + units > code.size()) return fail(pc, std::string(info(op).mnemonic) + " is cut off by the end of the code");
       if (!checkOperands(pc, op) || !checkStructure(pc, op, units)) return false;
-      if (frames_.size() > maxDepth_) maxDepth_ = uint32_t(frames_.size());
       pc += units;
     }
     if (!frames_.empty())
@@ -43,7 +42,6 @@ class Checker {
     for (size_t i = 0; i < p_.lines.size(); ++i)
       if (p_.lines[i].offset > code.size() || (i && p_.lines[i].offset < p_.lines[i - 1].offset))
         return fail(0, "the line table is not sorted within the code");
-    maxDepth = maxDepth_;
     return true;
   }
 
@@ -258,20 +256,17 @@ class Checker {
   const Program& p_;
   std::string& error_;
   std::vector<Frame> frames_;
-  uint32_t maxDepth_ = 0;
 };
 
 }  // namespace
 
 std::optional<VerifiedProgram> verify(Program program, std::string& error) {
-  uint32_t depth = 0;
-  if (!Checker(program, error).run(depth)) return std::nullopt;
+  if (!Checker(program, error).run()) return std::nullopt;
   VerifiedProgram v;
   auto terminated = std::make_shared<std::vector<uint16_t>>(program.code);
   terminated->push_back(uint16_t(kOpCount));
   v.terminated_ = std::move(terminated);
   v.program_ = std::make_shared<const Program>(std::move(program));
-  v.maxNesting_ = depth;
   return v;
 }
 

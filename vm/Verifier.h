@@ -18,7 +18,6 @@ namespace lanevm::vm {
 class VerifiedProgram {
  public:
   const Program& program() const { return *program_; }
-  uint32_t maxNesting() const { return maxNesting_; }
   // The code followed by one word of kOpCount, which no instruction uses: the
   // SIMD interpreters dispatch on it to stop, with no bounds check per step.
   const uint16_t* terminatedCode() const { return terminated_->data(); }
@@ -27,7 +26,6 @@ class VerifiedProgram {
   friend std::optional<VerifiedProgram> verify(Program program, std::string& error);
   std::shared_ptr<const Program> program_;
   std::shared_ptr<const std::vector<uint16_t>> terminated_;
-  uint32_t maxNesting_ = 0;
 };
 
 // On failure, returns nothing and says why in `error` ("code offset 12:
