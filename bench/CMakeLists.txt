@@ -1,5 +1,7 @@
 find_package(benchmark REQUIRED)
 
-add_executable(lanevm_bench bench_backends.cpp)
-target_link_libraries(lanevm_bench PRIVATE lanevm_compiler lanevm_vm benchmark::benchmark)
+# One binary, so that every figure of a run comes from the same run.
+add_executable(lanevm_bench BenchSupport.cpp bench_backends.cpp bench_compile.cpp bench_divergence.cpp)
+target_link_libraries(lanevm_bench PRIVATE lanevm_compiler lanevm_vm benchmark::benchmark benchmark::benchmark_main)
+target_include_directories(lanevm_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lanevm_bench PRIVATE LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

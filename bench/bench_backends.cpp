@@ -1,34 +1,23 @@
 // Vertices per second for each backend on the seed's transform and spot
 // light shaders, through vm::run (AoS inputs in, AoS outputs out), one
-// thread; and computed-goto dispatch against a plain switch. The full
-// harness (native baselines, divergence, Mesa) is bench_*.cpp's next issue.
-#include <benchmark/benchmark.h>
-
+// thread; computed-goto dispatch against a plain switch; the preshader on
+// the fixed-function pipeline.
 #include <bit>
 #include <map>
 #include <optional>
-#include <tuple>
-#include <fstream>
 #include <random>
-#include <sstream>
+#include <tuple>
 
-#include "compiler/Compiler.h"
-#include "vm/Backend.h"
+#include "bench/BenchSupport.h"
 
 namespace {
 
 using namespace lanevm;
-
-std::string readSample(const std::string& name) {
-  std::ifstream in(std::string(LANEVM_SOURCE_DIR) + "/samples/shaders/" + name);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using bench::readSample;
 
 struct Fixture {
   std::optional<vm::VerifiedProgram> program;
-  std::vector<uint32_t> uniforms, inputs, outputs;
+  std::vector<uint32_t> uniforms, inputs;
 };
 
 // Random floats in [-1, 1] everywhere; lights and materials get sensible
@@ -40,9 +29,7 @@ Fixture& fixture(const std::string& shader, size_t count, bool preshader) {
   compiler::CompileOptions options;
   options.fileName = shader;
   options.preshader = preshader;
-  auto compiled = compiler::compileGlsl(readSample(shader), options);
-  std::string error;
-  f.program = vm::verify(*compiled.program, error);
+  f.program = bench::compileProgram(readSample(shader), options);
   const vm::Program& p = f.program->program();
   // Separate streams, so that two builds of one shader (with and without the
   // preshader: more uniform registers) run on the same uniforms and vertices.
@@ -52,24 +39,13 @@ Fixture& fixture(const std::string& shader, size_t count, bool preshader) {
   for (auto& u : f.uniforms) u = std::bit_cast<uint32_t>(d(uniformGen));
   f.inputs.resize(count * p.layout.inputs);
   for (auto& i : f.inputs) i = std::bit_cast<uint32_t>(d(inputGen));
-  f.outputs.resize(count * p.layout.outputs);
   return f;
 }
 
 void runShader(benchmark::State& state, const char* shader, vm::Backend backend, bool threaded, bool preshader) {
-  if (!vm::cpuSupports(backend)) {
-    state.SkipWithError("this CPU lacks the backend");
-    return;
-  }
   const size_t count = size_t(state.range(0));
   Fixture& f = fixture(shader, count, preshader);
-  vm::DrawState draw;
-  draw.uniforms = f.uniforms.data();
-  for (auto _ : state) {
-    auto r = vm::run(backend, *f.program, draw, f.inputs.data(), f.outputs.data(), nullptr, count, threaded);
-    benchmark::DoNotOptimize(r.ok);
-  }
-  state.counters["vertices/s"] = benchmark::Counter(double(count) * double(state.iterations()), benchmark::Counter::kIsRate);
+  bench::runDraws(state, backend, *f.program, f.uniforms, f.inputs, count, threaded);
 }
 
 // Every backend on transform and spot light; on AVX2 also the switch
@@ -91,9 +67,4 @@ void registerAll() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  registerAll();
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-}
+const int kRegistered = (registerAll(), 0);

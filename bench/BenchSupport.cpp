@@ -1,0 +1,48 @@
+#include "bench/BenchSupport.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace lanevm::bench {
+
+std::string readSample(const std::string& name) {
+  std::ifstream in(std::string(LANEVM_SOURCE_DIR) + "/samples/shaders/" + name);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+vm::VerifiedProgram compileProgram(const std::string& source, const compiler::CompileOptions& options) {
+  const compiler::CompiledShader shader = compiler::compileGlsl(source, options);
+  std::string error;
+  std::optional<vm::VerifiedProgram> program;
+  if (shader.ok()) program = vm::verify(*shader.program, error);
+  if (!program) {
+    std::fprintf(stderr, "benchmark shader does not compile:\n%s%s\n", compiler::format(shader.diagnostics).c_str(),
+                 error.c_str());
+    std::exit(1);
+  }
+  return *program;
+}
+
+void runDraws(benchmark::State& state, vm::Backend backend, const vm::VerifiedProgram& program,
+              const std::vector<uint32_t>& uniforms, const std::vector<uint32_t>& inputs, size_t count,
+              bool threaded) {
+  if (!vm::cpuSupports(backend)) {
+    state.SkipWithError("this CPU lacks the backend");
+    return;
+  }
+  std::vector<uint32_t> outputs(count * program.program().layout.outputs);
+  vm::DrawState draw;
+  draw.uniforms = uniforms.data();
+  for (auto _ : state) {
+    const vm::ExecResult r = vm::run(backend, program, draw, inputs.data(), outputs.data(), nullptr, count, threaded);
+    benchmark::DoNotOptimize(r.ok);
+  }
+  state.counters["vertices/s"] =
+      benchmark::Counter(double(count) * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+}  // namespace lanevm::bench
