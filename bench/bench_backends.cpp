@@ -3,6 +3,8 @@
 // thread; computed-goto dispatch against a plain switch; the preshader on
 // the fixed-function pipeline.
 #include <bit>
+#include <cmath>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <random>
@@ -68,3 +70,48 @@ void registerAll() {
 }  // namespace
 
 const int kRegistered = (registerAll(), 0);
+
+#include "bench/Native.h"
+
+namespace {
+
+// The hand-written transform shader on the same AoS buffers as the VM's.
+void runNative(benchmark::State& state, bool avx2) {
+  if (avx2 && !vm::cpuSupports(vm::Backend::Avx2)) {
+    state.SkipWithError("this CPU lacks AVX2");
+    return;
+  }
+  const size_t count = size_t(state.range(0));
+  Fixture& f = fixture("transform.vert", count, true);
+  const vm::Program& p = f.program->program();
+  float mvp[16];
+  for (const auto& b : p.uniforms)
+    if (b.name == "u_mvp_matrix") std::memcpy(mvp, f.uniforms.data() + b.first, sizeof mvp);
+  std::vector<float> out(count * 8);
+  const float* in = reinterpret_cast<const float*>(f.inputs.data());
+  // The baseline must compute what the shader computes: checked against the VM once.
+  std::vector<uint32_t> vmOut(count * 8);
+  vm::DrawState draw;
+  draw.uniforms = f.uniforms.data();
+  vm::run(vm::Backend::Scalar, *f.program, draw, f.inputs.data(), vmOut.data(), nullptr, count);
+  (avx2 ? lanevm::bench::transformAvx2 : lanevm::bench::transformScalar)(mvp, in, out.data(), count);
+  for (size_t i = 0; i < out.size(); ++i)
+    if (std::fabs(out[i] - std::bit_cast<float>(vmOut[i])) > 1e-5f * (1.0f + std::fabs(out[i]))) {
+      state.SkipWithError("the native transform disagrees with the VM");
+      return;
+    }
+  for (auto _ : state) {
+    (avx2 ? lanevm::bench::transformAvx2 : lanevm::bench::transformScalar)(mvp, in, out.data(), count);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["vertices/s"] =
+      benchmark::Counter(double(count) * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+const int kNativeRegistered = [] {
+  benchmark::RegisterBenchmark("transform.vert/native-scalar", runNative, false)->Arg(4096)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("transform.vert/native-avx2", runNative, true)->Arg(4096)->Unit(benchmark::kMicrosecond);
+  return 0;
+}();
+
+}  // namespace
