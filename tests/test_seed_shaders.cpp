@@ -193,6 +193,22 @@ TEST_P(SeedShaders, DirectionalLight) {
   cmp.expectAllClose(kVertices);
 }
 
+// The seed's distance attenuation, 1 / (K0 + K1 d + K2 d^2), for the vector
+// from the vertex to the light.
+float distanceAttenuation(glm::vec3 toLight, glm::vec3 factors) {
+  const float d2 = glm::dot(toLight, toLight);
+  return 1.0f / glm::dot(glm::vec3(1.0f, std::sqrt(d2), d2), factors);
+}
+
+// The spot cone's factor; `margin` receives how close the vertex came to the
+// cone's edge, where the two sides of the test may round differently.
+float spotFactor(glm::vec3 lightdir, glm::vec3 direction, float exponent, float cutoff, float& margin) {
+  const float spot = glm::dot(-lightdir, direction);
+  const float edge = std::cos(glm::radians(cutoff));
+  margin = std::min(margin, std::fabs(spot - edge));
+  return spot >= edge ? std::pow(spot, exponent) : 0.0f;
+}
+
 struct SpotLight {
   glm::vec4 position, ambient, diffuse, specular;
   glm::vec3 direction, attenuation;
@@ -214,18 +230,9 @@ glm::vec4 spotLightColor(const SpotLight& l, const Material& m, glm::vec3 normal
   glm::vec4 color(0.0f);
   float att = 1.0f;
   glm::vec3 lightdir = glm::vec3(l.position) - glm::vec3(position);
-  if (l.distanceAttenuation) {
-    const float d2 = glm::dot(lightdir, lightdir);
-    att = 1.0f / glm::dot(glm::vec3(1.0f, std::sqrt(d2), d2), l.attenuation);
-  }
+  if (l.distanceAttenuation) att = distanceAttenuation(lightdir, l.attenuation);
   lightdir = glm::normalize(lightdir);
-  if (l.cutoff < 180.0f) {
-    float spot = glm::dot(-lightdir, l.direction);
-    const float edge = std::cos(glm::radians(l.cutoff));
-    margin = std::min(margin, std::fabs(spot - edge));
-    spot = spot >= edge ? std::pow(spot, l.exponent) : 0.0f;
-    att *= spot;
-  }
+  if (l.cutoff < 180.0f) att *= spotFactor(lightdir, l.direction, l.exponent, l.cutoff, margin);
   if (att > 0.0f) {
     color += l.ambient * m.ambient;
     const float ndotl = std::max(0.0f, glm::dot(normal, lightdir));
@@ -440,16 +447,9 @@ glm::vec4 lightingEquation(const FixedFunctionState& s, const Light& l, glm::vec
   float att = 1.0f;
   if (l.position.w != 0.0f) {
     lightdir = glm::vec3(l.position) - glm::vec3(eye);
-    const float d2 = glm::dot(lightdir, lightdir);
-    att = 1.0f / glm::dot(glm::vec3(1.0f, std::sqrt(d2), d2), l.attenuation);
+    att = distanceAttenuation(lightdir, l.attenuation);
     lightdir = glm::normalize(lightdir);
-    if (l.cutoff < 180.0f) {
-      float spot = glm::dot(-lightdir, l.direction);
-      const float edge = std::cos(glm::radians(l.cutoff));
-      margin = std::min(margin, std::fabs(spot - edge));
-      spot = spot >= edge ? std::pow(spot, l.exponent) : 0.0f;
-      att *= spot;
-    }
+    if (l.cutoff < 180.0f) att *= spotFactor(lightdir, l.direction, l.exponent, l.cutoff, margin);
   } else {
     lightdir = glm::normalize(glm::vec3(l.position));
   }
