@@ -69,8 +69,10 @@ ExecResult run(Backend backend, const VerifiedProgram& verified, const DrawState
   job.inputRegisters = p.layout.inputs, job.outputRegisters = p.layout.outputs;
   job.temporaryRegisters = p.layout.temporaries;
   job.fragment = p.stage == Stage::Fragment;
-  const std::vector<uint32_t> uniforms = uniformsAfterPreshader(verified, draw);
-  job.uniforms = uniforms.data();
+  // The preshader, when there is one, runs once for the draw on the scalar interpreter.
+  std::vector<uint32_t> derived;
+  if (!p.preshader.empty()) derived = uniformsAfterPreshader(verified, draw);
+  job.uniforms = p.preshader.empty() ? draw.uniforms : derived.data();
   job.textures = draw.textures, job.textureCount = draw.textureCount;
   job.maxLoopIterations = draw.limits.maxLoopIterations;
   job.inputs = inputs, job.outputs = outputs, job.killed = killed, job.count = count;
