@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "runtime/ShaderData.h"
+
 namespace lanevm::bench {
 
 std::string readSample(const std::string& name) {
@@ -25,6 +27,44 @@ vm::VerifiedProgram compileProgram(const std::string& source, const compiler::Co
     std::exit(1);
   }
   return *program;
+}
+
+namespace {
+
+[[noreturn]] void fail(const std::string& what) {
+  std::fprintf(stderr, "benchmark scene: %s\n", what.c_str());
+  std::exit(1);
+}
+
+}  // namespace
+
+VmDraw prepareDraw(const Scene& scene, const compiler::CompileOptions& options) {
+  compiler::CompileOptions o = options;
+  o.fileName = scene.shader;
+  VmDraw d;
+  d.program = compileProgram(readSample(scene.shader), o);
+  const vm::Program& p = d.program->program();
+  std::string error;
+  runtime::UniformValues uniforms(p);
+  for (const auto& u : scene.uniforms)
+    if (!uniforms.set(u.name, u.values, error)) fail(scene.shader + ": " + error);
+  runtime::VertexInputs inputs(p, scene.count);
+  for (const auto& a : scene.attributes) {
+    runtime::AttributeFormat format;
+    format.components = a.components;
+    if (!inputs.setAttribute(a.name, format, a.data.data(), a.data.size() * sizeof(float), error))
+      fail(scene.shader + ": " + error);
+  }
+  d.uniforms = uniforms.words();
+  d.inputs = inputs.words();
+  d.count = scene.count;
+  return d;
+}
+
+const std::vector<double>& sceneUniform(const Scene& scene, const std::string& name) {
+  for (const auto& u : scene.uniforms)
+    if (u.name == name) return u.values;
+  fail(scene.shader + " sets no uniform " + name);
 }
 
 void runDraws(benchmark::State& state, vm::Backend backend, const vm::VerifiedProgram& program,

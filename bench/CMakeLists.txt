@@ -1,10 +1,28 @@
 find_package(benchmark REQUIRED)
 
-# One binary, so that every figure of a run comes from the same run.
-add_executable(lanevm_bench BenchSupport.cpp NativeScalar.cpp NativeAvx2.cpp bench_backends.cpp bench_compile.cpp
-                            bench_divergence.cpp)
-target_link_libraries(lanevm_bench PRIVATE lanevm_compiler lanevm_vm benchmark::benchmark benchmark::benchmark_main)
-target_include_directories(lanevm_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(lanevm_bench PRIVATE LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# What both benchmark binaries share: the scenes and the VM-side set-up.
+add_library(lanevm_bench_support STATIC BenchSupport.cpp Scenes.cpp)
+target_link_libraries(lanevm_bench_support PUBLIC lanevm_compiler lanevm_runtime lanevm_vm benchmark::benchmark)
+target_include_directories(lanevm_bench_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(lanevm_bench_support PUBLIC LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# One binary, so that every lanevm and native figure of a run comes from the same run.
+add_executable(lanevm_bench NativeScalar.cpp NativeAvx2.cpp bench_backends.cpp bench_compile.cpp bench_divergence.cpp
+                            bench_fetch.cpp)
+target_link_libraries(lanevm_bench PRIVATE lanevm_bench_support benchmark::benchmark_main)
 # The native AVX2 baseline alone is built for AVX2 (and may fuse into FMA).
 set_source_files_properties(NativeAvx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=fast")
+
+# Mesa's llvmpipe and softpipe on the same scenes, when EGL and GLES 3 are
+# installed (Debian: libegl-dev, libgles-dev, libgl1-mesa-dri). Without
+# them the benchmark report says the Mesa peers were skipped.
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(MESA_PEERS IMPORTED_TARGET egl glesv2)
+endif()
+if(MESA_PEERS_FOUND)
+  add_executable(lanevm_mesa_bench mesa/MesaBench.cpp)
+  target_link_libraries(lanevm_mesa_bench PRIVATE lanevm_bench_support PkgConfig::MESA_PEERS)
+else()
+  message(STATUS "lanevm: EGL or GLES headers absent; the Mesa peer benchmark is not built")
+endif()

@@ -126,13 +126,18 @@ VertexInputs::VertexInputs(const vm::Program& p, size_t count)
   }
 }
 
+const vm::Binding* VertexInputs::lookup(const std::string& name, uint32_t& first, uint32_t& elements,
+                                        std::string& error) const {
+  if (const vm::Binding* b = find(program_.inputs, name, first, elements, error, "input")) return b;
+  const auto& declared = program_.stage == Stage::Vertex ? program_.reflection.attributes : program_.reflection.varyingsIn;
+  if (inactive(declared, name)) error.clear();
+  return nullptr;
+}
+
 bool VertexInputs::set(const std::string& name, const std::vector<Numbers>& values, std::string& error) {
   uint32_t first = 0, elements = 0;
-  const vm::Binding* b = find(program_.inputs, name, first, elements, error, "input");
-  if (!b) {
-    const auto& declared = program_.stage == Stage::Vertex ? program_.reflection.attributes : program_.reflection.varyingsIn;
-    return inactive(declared, name);
-  }
+  const vm::Binding* b = lookup(name, first, elements, error);
+  if (!b) return error.empty();
   if (values.size() != count_) {
     error = "input '" + name + "' has " + std::to_string(values.size()) + " values for " + std::to_string(count_) +
             " vertices";
@@ -155,6 +160,17 @@ bool VertexInputs::set(const std::string& name, const std::vector<Numbers>& valu
       }
   }
   return true;
+}
+
+bool VertexInputs::setAttribute(const std::string& name, const AttributeFormat& format, const void* buffer,
+                                size_t bufferBytes, std::string& error) {
+  uint32_t first = 0, elements = 0;
+  const vm::Binding* b = lookup(name, first, elements, error);
+  if (!b) return error.empty();
+  vm::Binding target = *b;
+  target.first = uint16_t(b->first + first * b->stride);
+  target.arraySize = elements > 1 ? elements : 0;
+  return fetchAttribute(target, program_.layout.inputs, format, buffer, bufferBytes, count_, words_.data(), error);
 }
 
 std::vector<OutputColumn> readOutputs(const vm::Program& p, const std::vector<uint32_t>& words, size_t count) {

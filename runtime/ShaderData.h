@@ -10,6 +10,7 @@
 
 #include "vm/Interpreter.h"
 #include "vm/Program.h"
+#include "runtime/VertexFetch.h"
 
 namespace lanevm::runtime {
 
@@ -45,10 +46,18 @@ class VertexInputs {
   // as glVertexAttribPointer allows; the rest come from (0, 0, 0, 1).
   // Inactive inputs are accepted and ignored, as uniforms are.
   bool set(const std::string& name, const std::vector<Numbers>& perInvocation, std::string& error);
+  // The same from a vertex buffer in any GL attribute format, as
+  // glVertexAttribPointer points at one (runtime/VertexFetch.h).
+  bool setAttribute(const std::string& name, const AttributeFormat& format, const void* buffer, size_t bufferBytes,
+                    std::string& error);
   const std::vector<uint32_t>& words() const { return words_; }
   size_t count() const { return count_; }
 
  private:
+  // The binding `name` refers to, or null: with `error` empty for an input
+  // the source declares but the optimiser removed.
+  const vm::Binding* lookup(const std::string& name, uint32_t& first, uint32_t& elements, std::string& error) const;
+
   const vm::Program& program_;
   size_t count_;
   std::vector<uint32_t> words_;

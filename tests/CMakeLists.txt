@@ -17,6 +17,7 @@ add_executable(lanevm_tests
   test_seed_shaders.cpp
   test_threads.cpp
   test_verifier.cpp
+  test_vertex_fetch.cpp
 )
 target_link_libraries(lanevm_tests PRIVATE lanevm_compiler lanevm_conform lanevm_fuzz_targets lanevm_runtime lanevm_vm
                       GTest::gtest_main)

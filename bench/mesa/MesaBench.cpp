@@ -1,0 +1,251 @@
+// Mesa's vertex processing on the same scenes as lanevm's benchmarks
+// (bench/Scenes.h): headless through EGL's surfaceless platform, outputs
+// captured with transform feedback and the rasterizer discarded. The driver
+// is Mesa's choice from the environment: GALLIUM_DRIVER=llvmpipe (the LLVM
+// JIT) or softpipe (the interpreter); scripts/bench.sh runs this binary once
+// for each. Before timing, every shader's captured outputs are compared
+// with lanevm's, so that both are known to do the same work.
+//
+// Two things Mesa needs: a bound framebuffer object even with rasterizer
+// discard on a surfaceless context (a 1x1 one), and independent triangles
+// rather than points (softpipe sends points through its point-sprite stage).
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GLES3/gl3.h>
+
+#include <algorithm>
+#include <bit>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "bench/BenchSupport.h"
+
+namespace {
+
+using namespace lanevm;
+
+constexpr size_t kVertices = 1000000 / 3 * 3;  // whole triangles
+
+const char* const kPassThrough = "attribute vec4 a_position;\nvoid main() { gl_Position = a_position; }\n";
+const char* const kFragment = "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n";
+
+std::string driverName;  // from GL_RENDERER: "llvmpipe", "softpipe"
+
+bool initialise(std::string& error) {
+  auto getPlatformDisplay =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  if (!getPlatformDisplay) return error = "no eglGetPlatformDisplayEXT", false;
+  EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  EGLint major = 0, minor = 0;
+  if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor))
+    return error = "no surfaceless EGL display", false;
+  // The surfaceless platform offers pbuffer configs only (EGL_SURFACE_TYPE defaults to windows).
+  const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_NONE};
+  EGLConfig config;
+  EGLint configs = 0;
+  if (!eglChooseConfig(display, configAttributes, &config, 1, &configs) || configs == 0)
+    return error = "no OpenGL ES 3 config", false;
+  eglBindAPI(EGL_OPENGL_ES_API);
+  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_NONE};
+  EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
+  if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
+    return error = "no surfaceless OpenGL ES 3 context", false;
+  const std::string renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  for (char c : renderer) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) break;
+    driverName += char(std::tolower(static_cast<unsigned char>(c)));
+  }
+  GLuint framebuffer, colour;
+  glGenFramebuffers(1, &framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glGenRenderbuffers(1, &colour);
+  glBindRenderbuffer(GL_RENDERBUFFER, colour);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 1, 1);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+  glEnable(GL_RASTERIZER_DISCARD);
+  return true;
+}
+
+GLuint compileShader(GLenum stage, const std::string& source, std::string& error) {
+  const GLuint s = glCreateShader(stage);
+  const char* text = source.c_str();
+  glShaderSource(s, 1, &text, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    error = std::string("Mesa does not compile it: ") + log;
+  }
+  return s;
+}
+
+// One scene on Mesa: its program with transform feedback of `varyings`,
+// uniforms set by name, one buffer per attribute.
+struct MesaDraw {
+  GLuint program = 0, vertexArray = 0, capture = 0;
+  size_t captureFloats = 0;  // per vertex
+};
+
+bool setUniforms(GLuint program, const bench::Scene& scene, std::string& error) {
+  std::map<std::string, GLenum> types;
+  GLint count = 0;
+  glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    char name[256];
+    GLint size;
+    GLenum type;
+    glGetActiveUniform(program, GLuint(i), sizeof name, nullptr, &size, &type, name);
+    std::string n = name;
+    if (n.size() > 3 && n.compare(n.size() - 3, 3, "[0]") == 0) n.resize(n.size() - 3);
+    types[n] = type;
+  }
+  for (const auto& u : scene.uniforms) {
+    const auto t = types.find(u.name);
+    if (t == types.end()) continue;  // inactive in Mesa's compile
+    const GLint location = glGetUniformLocation(program, u.name.c_str());
+    std::vector<float> f(u.values.begin(), u.values.end());
+    std::vector<GLint> i(u.values.begin(), u.values.end());
+    const GLsizei n = GLsizei(u.values.size());
+    switch (t->second) {
+      case GL_FLOAT: glUniform1fv(location, n, f.data()); break;
+      case GL_FLOAT_VEC2: glUniform2fv(location, n / 2, f.data()); break;
+      case GL_FLOAT_VEC3: glUniform3fv(location, n / 3, f.data()); break;
+      case GL_FLOAT_VEC4: glUniform4fv(location, n / 4, f.data()); break;
+      case GL_FLOAT_MAT3: glUniformMatrix3fv(location, n / 9, GL_FALSE, f.data()); break;
+      case GL_FLOAT_MAT4: glUniformMatrix4fv(location, n / 16, GL_FALSE, f.data()); break;
+      case GL_INT: case GL_BOOL: glUniform1iv(location, n, i.data()); break;
+      default: error = "uniform " + u.name + " has a type this harness does not set"; return false;
+    }
+  }
+  return glGetError() == GL_NO_ERROR || (error = "setting the uniforms failed", false);
+}
+
+bool prepare(const bench::Scene& scene, const std::string& source, const std::vector<std::string>& varyings,
+             MesaDraw& d, std::string& error) {
+  const GLuint vs = compileShader(GL_VERTEX_SHADER, source, error), fs = compileShader(GL_FRAGMENT_SHADER, kFragment, error);
+  if (!error.empty()) return false;
+  d.program = glCreateProgram();
+  glAttachShader(d.program, vs);
+  glAttachShader(d.program, fs);
+  std::vector<const char*> names;
+  for (const auto& v : varyings) names.push_back(v.c_str());
+  glTransformFeedbackVaryings(d.program, GLsizei(names.size()), names.data(), GL_INTERLEAVED_ATTRIBS);
+  glLinkProgram(d.program);
+  GLint ok = 0;
+  glGetProgramiv(d.program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    glGetProgramInfoLog(d.program, sizeof log, nullptr, log);
+    return error = std::string("Mesa does not link it: ") + log, false;
+  }
+  glUseProgram(d.program);
+  if (!setUniforms(d.program, scene, error)) return false;
+  glGenVertexArrays(1, &d.vertexArray);
+  glBindVertexArray(d.vertexArray);
+  for (const auto& a : scene.attributes) {
+    const GLint location = glGetAttribLocation(d.program, a.name.c_str());
+    if (location < 0) continue;
+    GLuint buffer;
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(a.data.size() * sizeof(float)), a.data.data(), GL_STATIC_DRAW);
+    glVertexAttribPointer(GLuint(location), a.components, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(GLuint(location));
+  }
+  GLint captured = 0;
+  glGetProgramiv(d.program, GL_TRANSFORM_FEEDBACK_VARYINGS, &captured);
+  for (GLint i = 0; i < captured; ++i) {
+    GLsizei size;
+    GLenum type;
+    char name[256];
+    glGetTransformFeedbackVarying(d.program, GLuint(i), sizeof name, nullptr, &size, &type, name);
+    d.captureFloats += size_t(size) * (type == GL_FLOAT ? 1 : type == GL_FLOAT_VEC2 ? 2 : type == GL_FLOAT_VEC3 ? 3 : 4);
+  }
+  glGenBuffers(1, &d.capture);
+  glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, d.capture);
+  glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, GLsizeiptr(scene.count * d.captureFloats * sizeof(float)), nullptr,
+               GL_DYNAMIC_COPY);
+  return glGetError() == GL_NO_ERROR || (error = "setting up the draw failed", false);
+}
+
+void draw(size_t count) {
+  glBeginTransformFeedback(GL_TRIANGLES);
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(count));
+  glEndTransformFeedback();
+  glFinish();
+}
+
+// lanevm's outputs in the order of its output registers, which is the
+// order the varyings are captured in; compared on the first vertices.
+bool sameAsLanevm(const bench::Scene& scene, const bench::VmDraw& vm, const MesaDraw& d, std::string& error) {
+  const vm::Program& p = vm.program->program();
+  if (d.captureFloats != p.layout.outputs) return error = "Mesa captures a different number of outputs", false;
+  const size_t checked = std::min<size_t>(scene.count, 3000);
+  std::vector<uint32_t> expected(checked * p.layout.outputs);
+  vm::DrawState state;
+  state.uniforms = vm.uniforms.data();
+  vm::run(vm::Backend::Scalar, *vm.program, state, vm.inputs.data(), expected.data(), nullptr, checked);
+  draw(checked / 3 * 3);
+  const auto* got = static_cast<const float*>(
+      glMapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(checked / 3 * 3 * d.captureFloats * 4), GL_MAP_READ_BIT));
+  if (!got) return error = "cannot read back the captured outputs", false;
+  bool same = true;
+  for (size_t i = 0; i < checked / 3 * 3 * d.captureFloats && same; ++i) {
+    const float e = std::bit_cast<float>(expected[i]);
+    same = std::fabs(got[i] - e) <= 2e-3f * (1.0f + std::fabs(e));
+    if (!same) error = "Mesa's output " + std::to_string(i) + " is " + std::to_string(got[i]) + ", lanevm's " + std::to_string(e);
+  }
+  glUnmapBuffer(GL_TRANSFORM_FEEDBACK_BUFFER);
+  return same;
+}
+
+void runMesa(benchmark::State& state, std::string shader) {
+  const bool passThrough = shader == "passthrough.vert";
+  bench::Scene scene = bench::makeScene(passThrough ? "transform.vert" : shader, kVertices);
+  if (passThrough) scene = bench::Scene{shader, {}, {scene.attributes.front()}, kVertices};
+  const std::string source = passThrough ? kPassThrough : bench::readSample(shader);
+  compiler::CompileOptions options;
+  options.fileName = shader;
+  const bench::VmDraw vm = passThrough ? bench::VmDraw{} : bench::prepareDraw(scene, options);
+  std::vector<std::string> varyings = {"gl_Position"};
+  if (vm.program) {
+    varyings.clear();
+    for (const auto& b : vm.program->program().outputs)
+      for (uint32_t e = 0; e < std::max(1u, b.arraySize); ++e)
+        varyings.push_back(b.arraySize ? b.name + "[" + std::to_string(e) + "]" : b.name);
+  }
+  MesaDraw d;
+  std::string error;
+  if (!prepare(scene, source, varyings, d, error) || (vm.program && !sameAsLanevm(scene, vm, d, error))) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  for (auto _ : state) draw(kVertices);
+  state.counters["vertices/s"] =
+      benchmark::Counter(double(kVertices) * double(state.iterations()), benchmark::Counter::kIsRate);
+  glDeleteProgram(d.program);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string error;
+  if (!initialise(error)) {
+    std::printf("Mesa peers skipped: %s\n", error.c_str());
+    return 0;
+  }
+  std::vector<std::string> shaders = bench::seedVertexShaders();
+  shaders.insert(shaders.begin(), "passthrough.vert");
+  for (const std::string& s : shaders)
+    benchmark::RegisterBenchmark((s + "/mesa-" + driverName + "/" + std::to_string(kVertices)).c_str(), runMesa, s)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

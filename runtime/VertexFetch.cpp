@@ -1,0 +1,120 @@
+#include "runtime/VertexFetch.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+
+#include "vm/LaneOps.h"
+
+namespace lanevm::runtime {
+
+namespace {
+
+template <typename T>
+T load(const unsigned char* p) {
+  T v;
+  std::memcpy(&v, p, sizeof v);  // vertex buffers need not be aligned
+  return v;
+}
+
+// One component to the input word, for each component type: a template per
+// type so that the per-vertex loop holds no switch.
+template <ComponentType kType>
+uint32_t convert(const unsigned char* p, bool normalized, ScalarKind kind) {
+  if constexpr (kType == ComponentType::Float32) {
+    return load<uint32_t>(p);
+  } else if constexpr (kType == ComponentType::Float16) {
+    return vm::lanes::h2f(load<uint16_t>(p));
+  } else {
+    using T = std::conditional_t<kType == ComponentType::Int8, int8_t,
+              std::conditional_t<kType == ComponentType::UInt8, uint8_t,
+              std::conditional_t<kType == ComponentType::Int16, int16_t,
+              std::conditional_t<kType == ComponentType::UInt16, uint16_t,
+              std::conditional_t<kType == ComponentType::Int32, int32_t, uint32_t>>>>>;
+    const T c = load<T>(p);
+    if (kind != ScalarKind::Float) return uint32_t(c);  // int inputs keep their value (and uint their bits)
+    if (!normalized) return std::bit_cast<uint32_t>(float(c));
+    // One correctly rounded division: in float when c and 2^b - 1 are
+    // exact in float (b <= 16), else in double, whose quotient is then rounded.
+    using Wide = std::conditional_t<(sizeof(T) <= 2), float, double>;
+    const Wide q = Wide(c) / Wide(std::numeric_limits<T>::max());
+    return std::bit_cast<uint32_t>(float(std::max(q, Wide(-1))));
+  }
+}
+
+template <ComponentType kType>
+void fetch(const vm::Binding& b, uint32_t wordsPerInvocation, const AttributeFormat& f, const unsigned char* base,
+           size_t stride, size_t count, uint32_t* words) {
+  const size_t bytes = componentBytes(kType);
+  const uint32_t columns = b.type.columns * (b.arraySize ? b.arraySize : 1);
+  for (size_t v = 0; v < count; ++v) {
+    const unsigned char* vertex = base + v * stride;
+    uint32_t* row = words + v * wordsPerInvocation + b.first;
+    for (uint32_t c = 0; c < columns; ++c)
+      for (int k = 0; k < f.components; ++k)
+        row[c * b.type.rows + k] = convert<kType>(vertex + (c * f.components + k) * bytes, f.normalized, b.type.kind);
+  }
+}
+
+}  // namespace
+
+size_t componentBytes(ComponentType type) {
+  switch (type) {
+    case ComponentType::Int8: case ComponentType::UInt8: return 1;
+    case ComponentType::Float16: case ComponentType::Int16: case ComponentType::UInt16: return 2;
+    case ComponentType::Float32: case ComponentType::Int32: case ComponentType::UInt32: return 4;
+  }
+  return 4;
+}
+
+std::string formatName(const AttributeFormat& f) {
+  static const char* const kNames[] = {"float32", "float16", "int8", "uint8", "int16", "uint16", "int32", "uint32"};
+  std::string name = kNames[size_t(f.type)];
+  if (f.normalized && f.type != ComponentType::Float32 && f.type != ComponentType::Float16)
+    name = (name[0] == 'u' ? "unorm" : "snorm") + name.substr(name[0] == 'u' ? 4 : 3);
+  return name + "x" + std::to_string(f.components);
+}
+
+bool fetchAttribute(const vm::Binding& b, uint32_t wordsPerInvocation, const AttributeFormat& f, const void* buffer,
+                    size_t bufferBytes, size_t count, uint32_t* inputWords, std::string& error) {
+  const bool isFloat = f.type == ComponentType::Float32 || f.type == ComponentType::Float16;
+  if (f.components < 1 || f.components > int(b.type.rows)) {
+    error = "input '" + b.name + "' has " + std::to_string(b.type.rows) + " components a column; the format gives " +
+            std::to_string(f.components);
+    return false;
+  }
+  if (b.type.kind != ScalarKind::Float && (isFloat || f.normalized)) {
+    error = "input '" + b.name + "' is an integer input: it takes integer formats only, not normalized (got " +
+            formatName(f) + ")";
+    return false;
+  }
+  if (b.type.kind != ScalarKind::Float && b.type.kind != ScalarKind::Int && b.type.kind != ScalarKind::UInt) {
+    error = "input '" + b.name + "' cannot be fed from a vertex buffer";
+    return false;
+  }
+  const size_t columns = size_t(b.type.columns) * (b.arraySize ? b.arraySize : 1);
+  const size_t vertexBytes = columns * size_t(f.components) * componentBytes(f.type);
+  const size_t stride = f.stride ? f.stride : vertexBytes;
+  // The last vertex ends at offset + (count - 1) * stride + vertexBytes; checked without overflow.
+  const bool fits = count == 0 || (f.offset <= bufferBytes && vertexBytes <= bufferBytes - f.offset &&
+                                   (count - 1) <= (bufferBytes - f.offset - vertexBytes) / stride);
+  if (!fits) {
+    error = "input '" + b.name + "': " + std::to_string(count) + " vertices of " + formatName(f) + " at offset " +
+            std::to_string(f.offset) + ", stride " + std::to_string(stride) + " need more than the buffer's " +
+            std::to_string(bufferBytes) + " bytes";
+    return false;
+  }
+  const auto* base = static_cast<const unsigned char*>(buffer) + f.offset;
+  switch (f.type) {
+#define LANEVM_FETCH(T) \
+  case ComponentType::T: fetch<ComponentType::T>(b, wordsPerInvocation, f, base, stride, count, inputWords); break;
+    LANEVM_FETCH(Float32) LANEVM_FETCH(Float16) LANEVM_FETCH(Int8) LANEVM_FETCH(UInt8)
+    LANEVM_FETCH(Int16) LANEVM_FETCH(UInt16) LANEVM_FETCH(Int32) LANEVM_FETCH(UInt32)
+#undef LANEVM_FETCH
+  }
+  return true;
+}
+
+}  // namespace lanevm::runtime
