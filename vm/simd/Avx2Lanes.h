@@ -73,6 +73,9 @@ inline I8 countMask(I8 s) { return s & I8(31); }
 inline I8 shlv(I8 a, I8 s) { return I8(_mm256_sllv_epi32(a.v, countMask(s).v)); }
 inline I8 sarv(I8 a, I8 s) { return I8(_mm256_srav_epi32(a.v, countMask(s).v)); }
 inline I8 shrv(I8 a, I8 s) { return I8(_mm256_srlv_epi32(a.v, countMask(s).v)); }
+inline I8 gatherWords(const uint32_t* base, I8 offsets) {
+  return I8(_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), offsets.v, 4));
+}
 
 using simd::andMask;
 using simd::iadd;

@@ -73,6 +73,9 @@ inline I16 countMask(I16 s) { return s & I16(31); }
 inline I16 shlv(I16 a, I16 s) { return I16(_mm512_sllv_epi32(a.v, countMask(s).v)); }
 inline I16 sarv(I16 a, I16 s) { return I16(_mm512_srav_epi32(a.v, countMask(s).v)); }
 inline I16 shrv(I16 a, I16 s) { return I16(_mm512_srlv_epi32(a.v, countMask(s).v)); }
+inline I16 gatherWords(const uint32_t* base, I16 offsets) {
+  return I16(_mm512_i32gather_epi32(offsets.v, base, 4));
+}
 
 using simd::andMask;
 using simd::iadd;

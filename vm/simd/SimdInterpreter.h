@@ -78,6 +78,9 @@ template <class F> class SimdInterpreter {
     inputBase_ = job.constantRegisters + job.uniformRegisters;
     outputBase_ = inputBase_ + job.inputRegisters;
     for (uint16_t op = 0; op < kOpCount; ++op) units_[op] = unitsOf(op);
+    alignas(64) int32_t lanes[W];
+    for (uint32_t l = 0; l < W; ++l) lanes[l] = int32_t(l);
+    laneIndex_ = I::load(lanes);
     end_ = 0;
     while (job.code[end_] != kOpCount) end_ += units_[job.code[end_]];
     file_ = static_cast<uint32_t*>(::operator new(size_t(total_) * W * 4 + 64, std::align_val_t(64)));
@@ -225,10 +228,11 @@ template <class F> class SimdInterpreter {
         break;
       }
       case Op::LDX: {
-        // A gather; an inactive lane's index may be anything, and is clamped like the rest.
-        alignas(64) uint32_t v[W];
-        for (uint32_t l = 0; l < W; ++l) v[l] = reg(uint16_t(o[1] + clampIndex(o[2], l, o[3]) * o[4]))[l];
-        put(o[0], I::load(v));
+        // A gather: lane l reads word l of register o[1] + index * o[4]. An
+        // inactive lane's index may be anything, and is clamped like the rest.
+        const I index = Lane::IMIN(Lane::IMAX(getI(o[2]), I(0)), I(int32_t(o[3]) - 1));
+        const I offsets = Lane::IADD(Lane::IMUL(index, I(int32_t(o[4] * W))), Lane::IADD(I(int32_t(o[1] * W)), laneIndex_));
+        put(o[0], gatherWords(file_, offsets));
         break;
       }
       case Op::STX: {
@@ -406,6 +410,7 @@ template <class F> class SimdInterpreter {
   uint32_t units_[kOpCount];
   uint32_t* file_ = nullptr;
   I exec_{}, alive_{};
+  I laneIndex_{};  // 0, 1, … W - 1
   bool full_ = true, any_ = true;
   uint32_t batchBits_ = 0, killedBits_ = 0;
   Frame frames_[kMaxNesting + 1];

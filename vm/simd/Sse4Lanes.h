@@ -137,6 +137,7 @@ inline I8 shiftLeft(I8 a, int s) { return {shiftLeft(a.lo, s), shiftLeft(a.hi, s
 inline I8 ult(I8 a, I8 b) { return ilt(a ^ I8(INT32_MIN), b ^ I8(INT32_MIN)); }
 
 using simd::andMask;
+using simd::gatherWords;
 using simd::iadd;
 using simd::isub;
 using simd::mapLanes;
