@@ -24,14 +24,18 @@ demo: build
 	@for f in samples/shaders/*.vert samples/shaders/*.frag; do $(BUILD)/tools/lanevm compile $$f; done
 	@$(BUILD)/tools/lanevm disasm samples/shaders/transform.vert
 	@$(BUILD)/tools/lanevm run samples/shaders/transform.vert --input samples/data/transform.json
-	@$(BUILD)/bench/lanevm_bench --benchmark_filter='transform' --benchmark_min_time=0.1
+	@$(BUILD)/bench/lanevm_bench --benchmark_filter='^transform.vert/(scalar|avx2|native-avx2)/4096' --benchmark_min_time=0.1
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# Vertices per second per backend (Google Benchmark, Release build).
-bench: build
-	@$(BUILD)/bench/lanevm_bench --benchmark_min_time=0.5
+# Every benchmark in one run (lanevm on every backend, native code, Mesa's
+# llvmpipe and softpipe), then the report: JSON, Markdown table and plot in
+# bench/results, the table printed. Installs Mesa, python3 and gnuplot too.
+bench:
+	@bash scripts/install-deps.sh --bench
+	@$(MAKE) --no-print-directory build
+	@bash scripts/bench.sh $(BUILD) bench/results
 
 # The whole suite under AddressSanitizer (with LeakSanitizer) and UBSan.
 sanitize: deps

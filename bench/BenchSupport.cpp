@@ -67,6 +67,21 @@ const std::vector<double>& sceneUniform(const Scene& scene, const std::string& n
   fail(scene.shader + " sets no uniform " + name);
 }
 
+void describeMachine() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line, model = "unknown x86-64", flags;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0 && model == "unknown x86-64") model = line.substr(line.find(':') + 2);
+    if (line.rfind("flags", 0) == 0 && flags.empty()) flags = line.substr(line.find(':') + 1) + " ";
+  }
+  // The flags the backends are chosen by.
+  std::string vector;
+  for (const char* f : {"sse4_1", "avx2", "fma", "avx512f", "avx512dq"})
+    if (flags.find(std::string(" ") + f + " ") != std::string::npos) vector += (vector.empty() ? "" : " ") + std::string(f);
+  benchmark::AddCustomContext("cpu_model", model);
+  benchmark::AddCustomContext("cpu_features", vector.empty() ? "no SSE4.1" : vector);
+}
+
 void runDraws(benchmark::State& state, vm::Backend backend, const vm::VerifiedProgram& program,
               const std::vector<uint32_t>& uniforms, const std::vector<uint32_t>& inputs, size_t count,
               bool threaded) {

@@ -32,6 +32,10 @@ VmDraw prepareDraw(const Scene& scene, const compiler::CompileOptions& options =
 // A uniform's values as the scene sets them; a missing one stops the run.
 const std::vector<double>& sceneUniform(const Scene& scene, const std::string& name);
 
+// Puts the CPU's model and the backends it can run into the benchmark
+// output's context, for the report's title.
+void describeMachine();
+
 // Runs `count` invocations per iteration on `backend` and reports vertices/s.
 void runDraws(benchmark::State& state, vm::Backend backend, const vm::VerifiedProgram& program,
               const std::vector<uint32_t>& uniforms, const std::vector<uint32_t>& inputs, size_t count,

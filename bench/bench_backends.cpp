@@ -138,6 +138,7 @@ void runNative(benchmark::State& state, const Native* native, bool avx2) {
 }
 
 void registerAll() {
+  bench::describeMachine();
   auto add = [](const std::string& name, const std::string& shader, vm::Backend b, bool threaded, bool preshader,
                 size_t count) {
     benchmark::RegisterBenchmark(name.c_str(), runShader, shader, b, threaded, preshader)

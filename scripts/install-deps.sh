@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages lanevm builds with, skipping those already present.
 # A fresh machine has empty package lists, so `apt-get update` runs before any install.
+# `--bench` adds what make bench uses: Mesa (llvmpipe, softpipe) with EGL and
+# GLES headers for the peer benchmark, python3 and gnuplot for the report.
 set -euo pipefail
 
 packages=(
@@ -10,6 +12,9 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   clang libclang-rt-14-dev   # libFuzzer, for make fuzz
 )
+if [ "${1:-}" = "--bench" ]; then
+  packages+=(libegl-dev libgles-dev libgl1-mesa-dri python3 gnuplot-nox)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

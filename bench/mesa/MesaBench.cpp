@@ -57,6 +57,8 @@ bool initialise(std::string& error) {
     if (!std::isalnum(static_cast<unsigned char>(c))) break;
     driverName += char(std::tolower(static_cast<unsigned char>(c)));
   }
+  benchmark::AddCustomContext("mesa_" + driverName,
+                              renderer + ", " + reinterpret_cast<const char*>(glGetString(GL_VERSION)));
   GLuint framebuffer, colour;
   glGenFramebuffers(1, &framebuffer);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);

@@ -1,0 +1,244 @@
+#!/usr/bin/env python3
+"""The benchmark report: Google Benchmark JSON in, a Markdown table and a
+plot out.
+
+    report.py OUT_DIR lanevm.json [mesa-llvmpipe.json mesa-softpipe.json]
+
+Every figure is the median over the run's repetitions, and every ratio sets
+two medians of the same run side by side. Writes OUT_DIR/report.md and
+OUT_DIR/divergence.svg (with gnuplot, when it is installed), and prints the
+report.
+"""
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+SHADERS = ["transform.vert", "directional_light.vert", "spot_light.vert", "cube_map_texgen.vert", "skinning.vert",
+           "texture_enable.vert", "texture_enable_const.vert", "fixed_function.vert"]
+BACKENDS = ["scalar", "sse4", "avx2", "avx512"]
+NATIVE = {"transform.vert", "directional_light.vert", "skinning.vert"}
+FRACTIONS = ["0.000", "0.125", "0.500", "1.000"]
+BIG = "1000000"
+MESA_VERTICES = "999999"  # whole triangles
+
+
+def load(paths):
+    """{run_name: median entry}, and the contexts by file."""
+    medians, contexts = {}, []
+    for path in paths:
+        with open(path) as f:
+            data = json.load(f)
+        contexts.append(data.get("context", {}))
+        for b in data["benchmarks"]:
+            if b.get("aggregate_name", "median") == "median" and not b.get("error_occurred"):
+                medians[b.get("run_name", b["name"])] = b
+    return medians, contexts
+
+
+def rate(m, name):
+    b = m.get(name)
+    return b.get("vertices/s") if b else None
+
+
+def mega(v):
+    if v is None:
+        return "–"
+    return f"{v / 1e6:.1f} M" if v >= 1e6 else f"{v / 1e3:.0f} k"
+
+
+def times(v):
+    return "–" if v is None else f"{v:.2f}×"
+
+
+def ratio(a, b):
+    return a / b if a and b else None
+
+
+def context_value(contexts, key):
+    for c in contexts:
+        if key in c:
+            return c[key]
+    return None
+
+
+def machine(contexts):
+    cpu = context_value(contexts, "cpu_model") or "unknown CPU"
+    features = context_value(contexts, "cpu_features") or ""
+    mhz = context_value(contexts, "mhz_per_cpu")
+    return f"{cpu}{f' ({mhz} MHz)' if mhz else ''}, {features}".strip(", ")
+
+
+def throughput_table(m, size, out):
+    mesa = size == BIG
+    header = ["shader"] + BACKENDS + ["native scalar", "native AVX2"]
+    if mesa:
+        header += ["llvmpipe", "softpipe", "avx2 / llvmpipe", "avx2 / softpipe"]
+    out.append("| " + " | ".join(header) + " |")
+    out.append("|" + " --- |" * len(header))
+    rows = SHADERS + (["passthrough.vert"] if mesa else [])
+    for s in rows:
+        native = rate(m, f"{s}/native-avx2/{size}")
+        cells = [s]
+        for b in BACKENDS:
+            v = rate(m, f"{s}/{b}/{size}")
+            cells.append(mega(v) + (f" ({times(ratio(v, native))})" if native and v else ""))
+        cells += [mega(rate(m, f"{s}/native-scalar/{size}")), mega(native)]
+        if mesa:
+            llvm = rate(m, f"{s}/mesa-llvmpipe/{MESA_VERTICES}/real_time")
+            soft = rate(m, f"{s}/mesa-softpipe/{MESA_VERTICES}/real_time")
+            avx2 = rate(m, f"{s}/avx2/{size}")
+            cells += [mega(llvm), mega(soft), times(ratio(avx2, llvm)), times(ratio(avx2, soft))]
+        out.append("| " + " | ".join(cells) + " |")
+
+
+def seconds_per_vertex(m, name):
+    v = rate(m, name)
+    return 1.0 / v if v else None
+
+
+def divergence_costs(m, backend):
+    t = lambda variant: seconds_per_vertex(m, f"divergence/{backend}/{variant}")
+    then, other, uniform = t("then"), t("else"), t("uniform")
+    mixed_all, coherent = t("mixed:1.000"), t("mixed:0.000")
+    return {
+        "mixed / (then + else)": ratio(mixed_all, then + other) if then and other else None,
+        "uniform / then": ratio(uniform, then),
+        "coherent / uniform": ratio(coherent, uniform),
+    }
+
+
+def targets(m, backend="avx2"):
+    """(target, measured, met) rows; None measured when a figure is missing."""
+    rows = []
+    for s in sorted(NATIVE, key=SHADERS.index):
+        r = ratio(rate(m, f"{s}/{backend}/{BIG}"), rate(m, f"{s}/native-avx2/{BIG}"))
+        rows.append((f"{s}: AVX2 ≥ 0.5× native AVX2", r, r is not None and r >= 0.5))
+    for s in SHADERS:
+        llvm = ratio(rate(m, f"{s}/{backend}/{BIG}"), rate(m, f"{s}/mesa-llvmpipe/{MESA_VERTICES}/real_time"))
+        soft = ratio(rate(m, f"{s}/{backend}/{BIG}"), rate(m, f"{s}/mesa-softpipe/{MESA_VERTICES}/real_time"))
+        rows.append((f"{s}: ≥ 2× llvmpipe", llvm, llvm is not None and llvm >= 2))
+        rows.append((f"{s}: ≥ 30× softpipe", soft, soft is not None and soft >= 30))
+    d = divergence_costs(m, backend)
+    for name, limit in (("mixed / (then + else)", 1.1), ("uniform / then", 1.05), ("coherent / uniform", 1.1)):
+        rows.append((f"divergence, {name} ≤ {limit}", d[name], d[name] is not None and d[name] <= limit))
+    for s in SHADERS:
+        b = m.get(f"compile/{s}/real_time")
+        limit = 50 if s == "fixed_function.vert" else 5
+        ms = b["real_time"] if b else None
+        rows.append((f"compile {s} ≤ {limit} ms", ms, ms is not None and ms <= limit))
+    return rows
+
+
+def report(m, contexts):
+    out = [f"Machine: {machine(contexts)}; one thread; medians of "
+           f"{context_value(contexts, 'repetitions') or 'several'} repetitions."]
+    renderer = context_value(contexts, "mesa_llvmpipe")
+    if renderer:
+        out.append(f"Mesa: {renderer}; softpipe: {context_value(contexts, 'mesa_softpipe') or 'not run'}.")
+    else:
+        out.append("Mesa peers: not run (EGL, GLES or Mesa's drivers are absent).")
+    out.append("")
+    out.append(f"### Vertices per second, {int(BIG):,} vertices")
+    out.append("")
+    out.append("In brackets: the ratio to native AVX2 code on the same rows, where there is a native version.")
+    out.append("Mesa draws 999,999 vertices (whole triangles) with transform feedback and the rasterizer discarded; "
+               "passthrough.vert (gl_Position = a_position) shows its fixed cost per vertex.")
+    out.append("")
+    throughput_table(m, BIG, out)
+    out.append("")
+    out.append("### Vertices per second, 4,096 vertices")
+    out.append("")
+    throughput_table(m, "4096", out)
+    out.append("")
+    out.append("### Targets (AVX2 backend, 1,000,000 vertices)")
+    out.append("")
+    out.append("| target | measured | |")
+    out.append("| --- | --- | --- |")
+    for name, value, met in targets(m):
+        shown = "–" if value is None else (f"{value:.2f} ms" if "compile" in name else times(value))
+        out.append(f"| {name} | {shown} | {'met' if met else ('missed' if value is not None else 'not measured')} |")
+    out.append("")
+    out.append("### Divergence (4,096 vertices)")
+    out.append("")
+    header = ["backend", "then", "else", "uniform"] + [f"mixed {p}" for p in FRACTIONS] + \
+             ["mixed / (then + else)", "uniform / then", "coherent / uniform"]
+    out.append("| " + " | ".join(header) + " |")
+    out.append("|" + " --- |" * len(header))
+    for b in BACKENDS[1:]:
+        cells = [b] + [mega(rate(m, f"divergence/{b}/{v}")) for v in ["then", "else", "uniform"]]
+        cells += [mega(rate(m, f"divergence/{b}/mixed:{p}")) for p in FRACTIONS]
+        cells += [times(v) for v in divergence_costs(m, b).values()]
+        out.append("| " + " | ".join(cells) + " |")
+    out.append("")
+    out.append("Loops (vertices per second): " + "; ".join(
+        f"{b}: constant {mega(rate(m, f'divergence/{b}/loop_constant'))}, "
+        f"uniform {mega(rate(m, f'divergence/{b}/loop_uniform'))}, "
+        f"per vertex {mega(rate(m, f'divergence/{b}/loop_vertex'))}" for b in BACKENDS[1:]) + ".")
+    out.append("")
+    out.append("### Dispatch and the preshader (AVX2, 4,096 vertices)")
+    out.append("")
+    for s in ("transform.vert", "spot_light.vert"):
+        goto, switch = rate(m, f"{s}/avx2/4096"), rate(m, f"{s}/avx2-switch/4096")
+        out.append(f"- {s}: computed goto {mega(goto)}, switch {mega(switch)}: {times(ratio(goto, switch))}")
+    on, off = rate(m, "fixed_function.vert/avx2/4096"), rate(m, "fixed_function.vert/avx2-no-preshader/4096")
+    out.append(f"- fixed_function.vert: preshader {mega(on)}, without {mega(off)}: {times(ratio(on, off))}")
+    out.append("")
+    out.append("### Compile time and size")
+    out.append("")
+    out.append("| shader | GLSL to verified bytecode | bytecode | SPIR-V |")
+    out.append("| --- | --- | --- | --- |")
+    for s in SHADERS + ["color.frag"]:
+        b = m.get(f"compile/{s}/real_time")
+        if b:
+            out.append(f"| {s} | {b['real_time']:.2f} ms | {int(b['bytecode_bytes']):,} B | {int(b['spirv_bytes']):,} B |")
+    out.append("")
+    out.append("### Vertex fetch, 1,000,000 vertices of one attribute")
+    out.append("")
+    out.append("| input | format | vertices/s | bytes/s |")
+    out.append("| --- | --- | --- | --- |")
+    for name, b in m.items():
+        if name.startswith("fetch/"):
+            _, target, fmt = name.split("/")
+            out.append(f"| {target} | {fmt} | {mega(b['vertices/s'])} | {b['bytes/s'] / 1e9:.2f} GB |")
+    return "\n".join(out) + "\n"
+
+
+def plot(m, contexts, path):
+    """Throughput against the fraction of mixed batches, one line per backend."""
+    if not shutil.which("gnuplot"):
+        print("report: gnuplot is not installed; no plot", file=sys.stderr)
+        return False
+    data = path + ".dat"
+    with open(data, "w") as f:
+        for p in FRACTIONS:
+            f.write(p + " " + " ".join(str((rate(m, f"divergence/{b}/mixed:{p}") or 0) / 1e6) for b in BACKENDS[1:]) + "\n")
+    title = machine(contexts).replace('"', "'")
+    lines = ", ".join(f"'{data}' using 1:{i + 2} with linespoints title '{b}'" for i, b in enumerate(BACKENDS[1:]))
+    script = (f"set terminal svg size 900,540 dynamic font 'sans,12'\nset output '{path}'\n"
+              f"set title \"Divergent if/else, 4,096 vertices\\n{title}\" noenhanced\n"
+              "set xlabel 'fraction of 16-vertex batches whose lanes disagree'\n"
+              "set ylabel 'M vertices/s'\nset yrange [0:*]\nset grid\nset key top right\n"
+              f"plot {lines}\n")
+    subprocess.run(["gnuplot"], input=script, text=True, check=True)
+    os.remove(data)
+    return True
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    out_dir, paths = sys.argv[1], [p for p in sys.argv[2:] if os.path.exists(p)]
+    m, contexts = load(paths)
+    text = report(m, contexts)
+    os.makedirs(out_dir, exist_ok=True)
+    with open(os.path.join(out_dir, "report.md"), "w") as f:
+        f.write(text)
+    plot(m, contexts, os.path.join(out_dir, "divergence.svg"))
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
