@@ -130,8 +130,9 @@ int64_t tripCount(const Module& m, size_t merge, size_t branch) {
 
 // SPIRV-Tools unrolls only loops that ask for it: short constant-trip loops
 // get the Unroll hint.
-void requestUnrolling(std::vector<uint32_t>& words) {
+bool requestUnrolling(std::vector<uint32_t>& words) {
   const Module m(words);
+  bool any = false;
   const auto& at = m.instructions();
   size_t header = 0;
   for (size_t k = 0; k + 1 < at.size(); ++k) {
@@ -142,7 +143,9 @@ void requestUnrolling(std::vector<uint32_t>& words) {
     if (trips < 0 || merge == nullptr || *merge < header) continue;
     if ((*merge - header) * static_cast<size_t>(trips) > kMaxUnrolledWords) continue;
     words[at[k] + 3] |= spv::LoopControlUnrollMask;
+    any = true;
   }
+  return any;
 }
 
 spvtools::MessageConsumer reportTo(std::string& error) {
@@ -163,26 +166,57 @@ bool inlineCalls(std::vector<uint32_t>& spirv, std::string& error) {
   return false;
 }
 
+// What the lowering wants from SPIRV-Tools: calls inlined, locals in SSA
+// form, constants folded, dead code and branches gone, small if/else turned
+// into selects. SPIRV-Tools' own performance recipe does the same with
+// twice the passes (eight rounds of dead-code elimination): the seed
+// shaders compiled 1.2 to 1.7 times slower with it, to the same bytecode.
+void registerRecipe(spvtools::Optimizer& o) {
+  o.RegisterPass(spvtools::CreateWrapOpKillPass())
+      .RegisterPass(spvtools::CreateDeadBranchElimPass())
+      .RegisterPass(spvtools::CreateMergeReturnPass())
+      .RegisterPass(spvtools::CreateInlineExhaustivePass())
+      .RegisterPass(spvtools::CreateEliminateDeadFunctionsPass())
+      .RegisterPass(spvtools::CreatePrivateToLocalPass())
+      .RegisterPass(spvtools::CreateScalarReplacementPass())
+      .RegisterPass(spvtools::CreateLocalAccessChainConvertPass())
+      .RegisterPass(spvtools::CreateLocalSingleBlockLoadStoreElimPass())
+      .RegisterPass(spvtools::CreateLocalSingleStoreElimPass())
+      .RegisterPass(spvtools::CreateSSARewritePass())
+      .RegisterPass(spvtools::CreateCCPPass())
+      .RegisterPass(spvtools::CreateSimplificationPass())
+      .RegisterPass(spvtools::CreateDeadBranchElimPass())
+      .RegisterPass(spvtools::CreateRedundancyEliminationPass())
+      .RegisterPass(spvtools::CreateVectorDCEPass())
+      .RegisterPass(spvtools::CreateDeadInsertElimPass())
+      .RegisterPass(spvtools::CreateIfConversionPass())
+      .RegisterPass(spvtools::CreateCopyPropagateArraysPass())
+      .RegisterPass(spvtools::CreateAggressiveDCEPass())
+      .RegisterPass(spvtools::CreateBlockMergePass())
+      .RegisterPass(spvtools::CreateSimplificationPass())
+      .RegisterPass(spvtools::CreateRedundancyEliminationPass())
+      .RegisterPass(spvtools::CreateAggressiveDCEPass());
+}
+
 bool optimizeSpirv(std::vector<uint32_t>& spirv, std::string& error) {
   const auto report = reportTo(error);
-  // The standard performance recipe: inline, SSA, scalar replacement,
-  // folding, dead code and branch elimination.
   spvtools::Optimizer simplify(SPV_ENV_UNIVERSAL_1_0);
   simplify.SetMessageConsumer(report);
-  simplify.RegisterPerformancePasses();
+  registerRecipe(simplify);
   if (!run(simplify, spirv)) {
     if (error.empty()) error = "SPIR-V optimisation failed";
     return false;
   }
 
   // Then full unrolling of constant-trip loops, and the recipe again to fold
-  // what unrolling exposed (loop indices become constants).
+  // what unrolling exposed (loop indices become constants); a shader with
+  // no such loop skips the second round.
   std::vector<uint32_t> unrolled = spirv;
-  requestUnrolling(unrolled);
+  if (!requestUnrolling(unrolled)) return true;
   spvtools::Optimizer unroll(SPV_ENV_UNIVERSAL_1_0);
   unroll.SetMessageConsumer(report);
   unroll.RegisterPass(spvtools::CreateLoopUnrollPass(true));
-  unroll.RegisterPerformancePasses();
+  registerRecipe(unroll);
   if (!run(unroll, unrolled)) {
     if (error.empty()) error = "SPIR-V loop unrolling failed";
     return false;
