@@ -8,7 +8,8 @@ target_compile_definitions(lanevm_bench_support PUBLIC LANEVM_SOURCE_DIR="${PROJ
 
 # One binary, so that every lanevm and native figure of a run comes from the same run.
 add_executable(lanevm_bench NativeScalar.cpp NativeAvx2.cpp bench_backends.cpp bench_compile.cpp bench_divergence.cpp
-                            bench_fetch.cpp)
+                            bench_fetch.cpp
+                            bench_interpreter.cpp)
 target_link_libraries(lanevm_bench PRIVATE lanevm_bench_support benchmark::benchmark_main)
 # The native AVX2 baseline alone is built for AVX2 (and may fuse into FMA).
 set_source_files_properties(NativeAvx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=fast")

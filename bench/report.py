@@ -178,6 +178,26 @@ def report(m, contexts):
         f"uniform {mega(rate(m, f'divergence/{b}/loop_uniform'))}, "
         f"per vertex {mega(rate(m, f'divergence/{b}/loop_vertex'))}" for b in BACKENDS[1:]) + ".")
     out.append("")
+    out.append("### Cost of one bytecode instruction")
+    out.append("")
+    out.append("Straight-line multiply-adds, as one dependent chain and as eight independent chains; "
+               "time per instruction per batch (8 lanes on SSE4.1 and AVX2, 16 on AVX-512).")
+    out.append("")
+    mhz = context_value(contexts, "mhz_per_cpu")
+    out.append("| backend | dependent | independent |")
+    out.append("| --- | --- | --- |")
+    for b in BACKENDS[1:]:
+        cells = [b]
+        for kind in ("dependent", "independent"):
+            e = m.get(f"interpreter/{b}/{kind}")
+            if not e:
+                cells.append("–")
+                continue
+            lanes = 16 if b == "avx512" else 8
+            ns = 1e9 / e["vertices/s"] * lanes / e["instructions"]
+            cells.append(f"{ns:.2f} ns" + (f" ({ns * mhz / 1000:.1f} cycles at {mhz} MHz)" if mhz else ""))
+        out.append("| " + " | ".join(cells) + " |")
+    out.append("")
     out.append("### Dispatch and the preshader (AVX2, 4,096 vertices)")
     out.append("")
     for s in ("transform.vert", "spot_light.vert"):
