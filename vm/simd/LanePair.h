@@ -1,8 +1,7 @@
 // Two lane vectors run as one batch twice as wide, every operation on both
-// halves: SSE4.1's batch of eight is a pair of four-lane registers. (A pair
-// of AVX2 registers, 16 lanes per dispatch, measured only about 6% faster
-// than 8 on the seed shaders, not worth batches twice as likely to diverge.)
-// Include after the half's own lane header.
+// halves: SSE4.1's batch of eight is a pair of four-lane registers, and
+// AVX2's batch of 16 a pair of eight-lane ones. Include after the half's
+// own lane header.
 #pragma once
 
 #include <cstdint>
