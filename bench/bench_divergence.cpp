@@ -48,9 +48,9 @@ const std::vector<Variant>& variants() {
 }
 
 // Inputs per vertex: a_position, a_select, a_n (registers in declaration
-// order after layout). `mixedFraction` of the batches of 16 get a random
-// a_select per vertex; the rest the same for all 16 (8-lane batches are then
-// coherent too).
+// order after layout). `mixedFraction` of the blocks of 32 vertices (the
+// widest batch, AVX-512's) get a random a_select per vertex; the rest the
+// same for all 32 (narrower batches are then coherent too).
 std::vector<uint32_t> inputsFor(const vm::Program& p, double mixedFraction) {
   std::mt19937 gen(7);
   std::uniform_real_distribution<float> d(-1, 1);
@@ -64,9 +64,9 @@ std::vector<uint32_t> inputsFor(const vm::Program& p, double mixedFraction) {
   for (size_t v = 0; v < kCount; ++v) {
     uint32_t* row = in.data() + v * p.layout.inputs;
     for (uint32_t r = 0; r < p.layout.inputs; ++r) row[r] = std::bit_cast<uint32_t>(d(gen));
-    const size_t batch = v / 16;
-    const bool mixed = double(batch % 64) < mixedFraction * 64.0;
-    if (select) row[select->first] = std::bit_cast<uint32_t>(mixed ? float(gen() & 1) : float(batch & 1));
+    const size_t block = v / 32;
+    const bool mixed = double(block % 64) < mixedFraction * 64.0;
+    if (select) row[select->first] = std::bit_cast<uint32_t>(mixed ? float(gen() & 1) : float(block & 1));
     if (trips) row[trips->first] = std::bit_cast<uint32_t>(float(gen() % 200));  // 100 on average
   }
   return in;

@@ -239,7 +239,7 @@ def plot(m, contexts, path):
     lines = ", ".join(f"'{data}' using 1:{i + 2} with linespoints title '{b}'" for i, b in enumerate(BACKENDS[1:]))
     script = (f"set terminal svg size 900,540 dynamic font 'sans,12'\nset output '{path}'\n"
               f"set title \"Divergent if/else, 4,096 vertices\\n{title}\" noenhanced\n"
-              "set xlabel 'fraction of 16-vertex batches whose lanes disagree'\n"
+              "set xlabel 'fraction of 32-vertex blocks whose vertices disagree'\n"
               "set ylabel 'M vertices/s'\nset yrange [0:*]\nset grid\nset key top right\n"
               f"plot {lines}\n")
     subprocess.run(["gnuplot"], input=script, text=True, check=True)

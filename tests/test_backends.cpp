@@ -22,8 +22,8 @@ enum class Divergence { Random, Coherent, Mixed };
 
 // Random words for every input and uniform, by type: floats in [-4, 4],
 // ints in [-3, 40] (past the end of small arrays), bools. Under Coherent the
-// first input is the same for all lanes of each batch of 16; under Mixed for
-// every other batch.
+// first input is the same for all lanes of each block of 32 (the widest
+// batch, AVX-512's); under Mixed for every other block.
 struct Data {
   std::vector<uint32_t> uniforms, inputs;
 };
@@ -51,9 +51,9 @@ Data randomData(const vm::Program& p, size_t count, Divergence divergence, uint3
   fill(d.inputs, p.layout.inputs, count, p.inputs, gen);
   if (divergence != Divergence::Random && p.layout.inputs)
     for (size_t v = 0; v < count; ++v) {
-      const size_t batch = v / 16;
-      if (divergence == Divergence::Mixed && batch % 2) continue;
-      d.inputs[v * p.layout.inputs] = d.inputs[batch * 16 * p.layout.inputs];
+      const size_t block = v / 32;
+      if (divergence == Divergence::Mixed && block % 2) continue;
+      d.inputs[v * p.layout.inputs] = d.inputs[block * 32 * p.layout.inputs];
     }
   return d;
 }
@@ -106,7 +106,8 @@ class Backends : public ::testing::TestWithParam<Backend> {
   void everyDivergence(const std::string& source, Stage stage = Stage::Vertex) {
     uint32_t seed = 1;
     for (Divergence d : {Divergence::Random, Divergence::Coherent, Divergence::Mixed})
-      for (size_t count : {size_t(1), size_t(7), size_t(8), size_t(9), size_t(15), size_t(16), size_t(17), size_t(100)})
+      for (size_t count : {size_t(1), size_t(7), size_t(8), size_t(9), size_t(15), size_t(16), size_t(17), size_t(31),
+                           size_t(32), size_t(33), size_t(100)})
         expectSameAsScalar(source, stage, count, d, seed++);
   }
 };

@@ -70,6 +70,7 @@ template <class F> class SimdInterpreter {
   using I = typename math::LaneTraits<F>::I;
   using Lane = Ops<F>;
   static constexpr uint32_t W = math::LaneTraits<F>::kLanes;
+  static_assert(W <= 32, "lane masks are 32-bit words");
 
  public:
   explicit SimdInterpreter(const SimdJob& job) : job_(job) {
@@ -149,7 +150,7 @@ template <class F> class SimdInterpreter {
   }
 
   void loadBatch(size_t first, uint32_t n) {
-    batchBits_ = (1u << n) - 1;
+    batchBits_ = n == 32 ? ~0u : (1u << n) - 1;
     alignas(64) int32_t lanes[W];
     for (uint32_t l = 0; l < W; ++l) lanes[l] = l < n ? -1 : 0;
     alive_ = I::load(lanes);
