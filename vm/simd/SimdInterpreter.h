@@ -25,6 +25,7 @@
 
 #include <xmmintrin.h>
 
+#include <array>
 #include <cstring>
 #include <new>
 #include <type_traits>
@@ -37,11 +38,13 @@ namespace lanevm::vm::simd {
 // Small helpers of this file's own (internal linkage), so that nothing
 // compiled here with a backend's instruction set is shared with other files.
 namespace {
-inline uint32_t unitsOf(uint16_t op) {
-  uint32_t n = 1;
-  for (const char* s = kOpInfo[op].signature; *s; ++s) n += *s == 't' ? 2 : 1;
-  return n;
-}
+// Each opcode's length, as data computed by the compiler: a handler's
+// `pc + kUnits[op]` is an add of a constant.
+constexpr auto kUnits = [] {
+  std::array<uint8_t, kOpCount> units{};
+  for (uint16_t op = 0; op < kOpCount; ++op) units[op] = uint8_t(instructionUnits(static_cast<Op>(op)));
+  return units;
+}();
 inline float asFloat(uint32_t bits) {
   float f;
   std::memcpy(&f, &bits, 4);
@@ -78,12 +81,11 @@ template <class F> class SimdInterpreter {
              job.temporaryRegisters;
     inputBase_ = job.constantRegisters + job.uniformRegisters;
     outputBase_ = inputBase_ + job.inputRegisters;
-    for (uint16_t op = 0; op < kOpCount; ++op) units_[op] = unitsOf(op);
     alignas(64) int32_t lanes[W];
     for (uint32_t l = 0; l < W; ++l) lanes[l] = int32_t(l);
     laneIndex_ = I::load(lanes);
     end_ = 0;
-    while (job.code[end_] != kOpCount) end_ += units_[job.code[end_]];
+    while (job.code[end_] != kOpCount) end_ += kUnits[job.code[end_]];
     file_ = static_cast<uint32_t*>(::operator new(size_t(total_) * W * 4 + 64, std::align_val_t(64)));
     // Constants and uniforms: broadcast once per draw.
     for (uint32_t r = 0; r < inputBase_; ++r) {
@@ -371,7 +373,7 @@ template <class F> class SimdInterpreter {
         if (!laneBits(alive_)) return end_;
         break;
     }
-    return pc + units_[uint16_t(op)];
+    return pc + kUnits[uint16_t(op)];
   }
 
   bool execute() {
@@ -408,7 +410,6 @@ template <class F> class SimdInterpreter {
 
   const SimdJob& job_;
   uint32_t total_ = 0, inputBase_ = 0, outputBase_ = 0, end_ = 0;
-  uint32_t units_[kOpCount];
   uint32_t* file_ = nullptr;
   I exec_{}, alive_{};
   I laneIndex_{};  // 0, 1, … W - 1
