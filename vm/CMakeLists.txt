@@ -10,6 +10,7 @@ add_library(lanevm_vm
   Serialization.cpp
   Texture.cpp
   Verifier.cpp
+  CodeStructure.cpp
   simd/BackendSse4.cpp
   simd/BackendAvx2.cpp
   simd/BackendAvx512.cpp

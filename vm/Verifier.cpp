@@ -1,26 +1,26 @@
 #include "vm/Verifier.h"
 
+#include "vm/CodeStructure.h"
+
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 namespace lanevm::vm {
 
 namespace {
 
-struct Frame {
-  Frame(Op k, uint32_t s) : kind(k), start(s) {}
-  Op kind;         // IF or LOOP
-  uint32_t start;  // offset of the IF or LOOP
-  bool sawElse = false;
-  bool sawLoopCont = false;
-  // Target operands waiting for this frame to close: (operand offset, what it must point at).
-  enum class Wants { ElseOrEndif, Endif, AfterEndloop, LoopCont };
-  std::vector<std::pair<uint32_t, Wants>> pending;
-};
-
 class Checker {
  public:
-  Checker(const Program& p, std::string& error) : p_(p), error_(error) {}
+  Checker(const Program& p, std::string& error)
+      : p_(p), error_(error), structure_([this](uint32_t pc, uint32_t target, std::string& why) {
+          if (targetAt(pc) == target) return true;
+          jumpAt_ = pc;
+          why = static_cast<Op>(p_.code[pc]) == Op::ENDLOOP
+                    ? "endloop does not jump back to its loop"
+                    : "jump target " + std::to_string(targetAt(pc)) + " should be " + std::to_string(target);
+          return false;
+        }) {}
 
   bool run() {
     if (!checkLayout() || !checkBindings() || !checkPreshader()) return false;
@@ -36,9 +36,7 @@ class Checker {
       if (!checkOperands(pc, op) || !checkStructure(pc, op, units)) return false;
       pc += units;
     }
-    if (!frames_.empty())
-      return fail(uint32_t(code.size()), std::string(info(frames_.back().kind).mnemonic) + " at offset " +
-                                             std::to_string(frames_.back().start) + " is never closed");
+    if (std::string why; !structure_.finish(why)) return fail(uint32_t(code.size()), why);
     for (size_t i = 0; i < p_.lines.size(); ++i)
       if (p_.lines[i].offset > code.size() || (i && p_.lines[i].offset < p_.lines[i - 1].offset))
         return fail(0, "the line table is not sorted within the code");
@@ -181,81 +179,19 @@ class Checker {
     return uint32_t(p_.code[pc + units - 2]) | uint32_t(p_.code[pc + units - 1]) << 16;
   }
 
-  Frame* innermostLoop() {
-    for (auto it = frames_.rbegin(); it != frames_.rend(); ++it)
-      if (it->kind == Op::LOOP) return &*it;
-    return nullptr;
-  }
-
-  bool resolve(Frame& f, Frame::Wants wants, uint32_t at) {
-    for (auto& [pc, w] : f.pending)
-      if (w == wants && targetAt(pc) != at)
-        return fail(pc, "jump target " + std::to_string(targetAt(pc)) + " should be " + std::to_string(at));
-    return true;
-  }
-
+  // The nesting, and every jump's target against it (vm/CodeStructure.h).
   bool checkStructure(uint32_t pc, Op op, uint32_t units) {
-    switch (op) {
-      case Op::IF:
-        frames_.emplace_back(Op::IF, pc);
-        frames_.back().pending.push_back({pc, Frame::Wants::ElseOrEndif});
-        break;
-      case Op::ELSE: {
-        if (frames_.empty() || frames_.back().kind != Op::IF || frames_.back().sawElse)
-          return fail(pc, "else without a matching if");
-        Frame& f = frames_.back();
-        f.sawElse = true;
-        if (!resolve(f, Frame::Wants::ElseOrEndif, pc + units)) return false;
-        f.pending.push_back({pc, Frame::Wants::Endif});
-        break;
-      }
-      case Op::ENDIF: {
-        if (frames_.empty() || frames_.back().kind != Op::IF) return fail(pc, "endif without a matching if");
-        Frame& f = frames_.back();
-        if (!resolve(f, f.sawElse ? Frame::Wants::Endif : Frame::Wants::ElseOrEndif, pc)) return false;
-        frames_.pop_back();
-        break;
-      }
-      case Op::LOOP: frames_.emplace_back(Op::LOOP, pc); break;
-      case Op::LOOPCONT: {
-        if (frames_.empty() || frames_.back().kind != Op::LOOP || frames_.back().sawLoopCont)
-          return fail(pc, "loopcont outside its loop, or a second one");
-        Frame& f = frames_.back();
-        f.sawLoopCont = true;
-        if (!resolve(f, Frame::Wants::LoopCont, pc)) return false;
-        break;
-      }
-      case Op::ENDLOOP: {
-        if (frames_.empty() || frames_.back().kind != Op::LOOP) return fail(pc, "endloop without a matching loop");
-        Frame& f = frames_.back();
-        if (!f.sawLoopCont) return fail(pc, "loop without a loopcont");
-        if (targetAt(pc) != f.start + 1) return fail(pc, "endloop does not jump back to its loop");
-        if (!resolve(f, Frame::Wants::AfterEndloop, pc + units)) return false;
-        frames_.pop_back();
-        break;
-      }
-      case Op::BREAK: case Op::BRKIF: case Op::BRKIFNOT: {
-        Frame* loop = innermostLoop();
-        if (!loop) return fail(pc, std::string(info(op).mnemonic) + " outside a loop");
-        loop->pending.push_back({pc, Frame::Wants::AfterEndloop});
-        break;
-      }
-      case Op::CONTINUE: {
-        Frame* loop = innermostLoop();
-        if (!loop || loop->sawLoopCont) return fail(pc, "continue outside the body of a loop");
-        loop->pending.push_back({pc, Frame::Wants::LoopCont});
-        break;
-      }
-      default: break;
-    }
-    if (frames_.size() > kMaxNesting)
-      return fail(pc, "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
-    return true;
+    std::string why;
+    if (structure_.step(pc, op, units, why)) return true;
+    const uint32_t at = jumpAt_.value_or(pc);
+    jumpAt_.reset();
+    return fail(at, why);
   }
 
   const Program& p_;
   std::string& error_;
-  std::vector<Frame> frames_;
+  CodeStructure structure_;
+  std::optional<uint32_t> jumpAt_;  // the jump whose target is wrong
 };
 
 }  // namespace
