@@ -16,6 +16,7 @@ add_executable(lanevm_tests
   test_reflection.cpp
   test_seed_shaders.cpp
   test_threads.cpp
+  test_uniform_branches.cpp
   test_verifier.cpp
   test_vertex_fetch.cpp
 )

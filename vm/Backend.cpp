@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "vm/UniformBranches.h"
 #include "vm/simd/SimdJob.h"
 
 namespace lanevm::vm {
@@ -73,6 +74,9 @@ ExecResult run(Backend backend, const VerifiedProgram& verified, const DrawState
   std::vector<uint32_t> derived;
   if (!p.preshader.empty()) derived = uniformsAfterPreshader(verified, draw);
   job.uniforms = p.preshader.empty() ? draw.uniforms : derived.data();
+  const std::vector<uint16_t> decided = resolveUniformBranches(
+      p.code, {p.constants.data(), p.layout.constants, job.uniforms, p.layout.uniforms});
+  if (!decided.empty()) job.code = decided.data();
   job.textures = draw.textures, job.textureCount = draw.textureCount;
   job.maxLoopIterations = draw.limits.maxLoopIterations;
   job.inputs = inputs, job.outputs = outputs, job.killed = killed, job.count = count;

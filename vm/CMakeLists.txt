@@ -9,6 +9,7 @@ add_library(lanevm_vm
   ScalarInterpreter.cpp
   Serialization.cpp
   Texture.cpp
+  UniformBranches.cpp
   Verifier.cpp
   CodeStructure.cpp
   simd/BackendSse4.cpp

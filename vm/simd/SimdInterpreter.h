@@ -8,12 +8,11 @@
 // while any lane is active, with per-lane break and continue masks; ret and
 // kill remove lanes for the rest of the invocation. Two things keep
 // coherent code cheap:
-//   - an if whose condition is a constant or uniform register (uniform by
-//     construction: the preshader moved every uniform computation there)
-//     is a plain jump that never touches the mask;
-//   - any other if whose condition is the same for every active lane takes
-//     one side without masking (all on) or skips the other (all off); a
-//     break or continue that leaves no lane active jumps out at once.
+//   - an if on a constant or uniform register never gets here: each draw
+//     runs a copy of the code with those decided (vm/UniformBranches.h);
+//   - an if whose condition is the same for every active lane takes one
+//     side without masking (all on) or skips the other (all off); a break
+//     or continue that leaves no lane active jumps out at once.
 //
 // Dispatch: direct threading with computed goto (GCC's labels as values).
 // Every handler ends in its own indirect jump, which the branch predictor
@@ -114,7 +113,6 @@ template <class F> class SimdInterpreter {
     I pending;      // if: the lanes waiting for the else side; loop: lanes that continued
     I broken;       // loop: lanes that broke out
     int outerLoop;  // loop: the frame of the enclosing loop, -1 if none
-    bool uniform;   // if: a uniform condition, decided for all lanes at once
   };
 
   uint32_t* reg(uint16_t r) const { return file_ + size_t(r) * W; }
@@ -285,12 +283,6 @@ template <class F> class SimdInterpreter {
       case Op::IF: {
         Frame& f = frames_[depth_++];
         f.saved = exec_;
-        f.uniform = o[0] < inputBase_;
-        if (f.uniform) {
-          f.pending = I(0);
-          if (!reg(o[0])[0]) return target(o + 1);
-          break;
-        }
         const I c = getI(o[0]);
         const I taken = exec_ & c;
         f.pending = exec_ & notBits(c);
@@ -304,19 +296,18 @@ template <class F> class SimdInterpreter {
       }
       case Op::ELSE: {
         Frame& f = frames_[depth_ - 1];
-        if (f.uniform) return target(o);
         setExec(live(f.pending));
         if (!any_) return target(o);
         break;
       }
       case Op::ENDIF: {
         Frame& f = frames_[--depth_];
-        if (!f.uniform) setExec(live(f.saved));
+        setExec(live(f.saved));
         break;
       }
       case Op::LOOP: {
         Frame& f = frames_[depth_];
-        f.saved = exec_, f.pending = I(0), f.broken = I(0), f.outerLoop = loop_, f.uniform = false;
+        f.saved = exec_, f.pending = I(0), f.broken = I(0), f.outerLoop = loop_;
         loop_ = depth_++;
         break;
       }

@@ -1,0 +1,106 @@
+#include "vm/UniformBranches.h"
+
+#include <string>
+
+#include "vm/CodeStructure.h"
+#include "vm/Opcodes.h"
+
+namespace lanevm::vm {
+
+namespace {
+
+class Resolver {
+ public:
+  Resolver(const std::vector<uint16_t>& code, const UniformRegisters& r) : code_(code), r_(r) {}
+
+  std::vector<uint16_t> run() {
+    for (uint32_t pc = 0; pc < code_.size(); pc += instructionUnits(opAt(pc))) visit(pc);
+    // Cut verified code relinks by construction; were it ever not to, the
+    // code as it is still runs correctly (a uniform if is merely coherent).
+    if (!decidedAny_ || !relink()) return {};
+    out_.push_back(uint16_t(kOpCount));
+    return std::move(out_);
+  }
+
+ private:
+  // An open if or loop: kept as it is, or an if decided for the draw.
+  enum class Open { Kept, Taken, NotTaken };
+
+  Op opAt(uint32_t pc) const { return static_cast<Op>(code_[pc]); }
+  bool isUniform(uint16_t reg) const { return reg < r_.constantCount + r_.uniformCount; }
+  bool truth(uint16_t reg) const {
+    return (reg < r_.constantCount ? r_.constants[reg] : r_.uniforms[reg - r_.constantCount]) != 0;
+  }
+  void emit(uint32_t pc) {
+    out_.insert(out_.end(), code_.begin() + pc, code_.begin() + pc + instructionUnits(opAt(pc)));
+  }
+  void emitBreak() { out_.insert(out_.end(), {uint16_t(Op::BREAK), 0, 0}); }
+
+  void visit(uint32_t pc) {
+    const Op op = opAt(pc);
+    if (skipNesting_ >= 0) {  // inside the side not taken
+      if (op == Op::IF || op == Op::LOOP) ++skipNesting_;
+      else if ((op == Op::ENDIF || op == Op::ENDLOOP) && skipNesting_ > 0) --skipNesting_;
+      else if (skipNesting_ == 0 && op == Op::ELSE) skipNesting_ = -1;  // the else side was the one taken
+      else if (skipNesting_ == 0 && op == Op::ENDIF) skipNesting_ = -1, open_.pop_back();
+      return;
+    }
+    switch (op) {
+      case Op::IF:
+        if (!isUniform(code_[pc + 1])) {
+          open_.push_back(Open::Kept);
+          return emit(pc);
+        }
+        decidedAny_ = true;
+        open_.push_back(truth(code_[pc + 1]) ? Open::Taken : Open::NotTaken);
+        if (open_.back() == Open::NotTaken) skipNesting_ = 0;
+        return;
+      case Op::ELSE:
+        if (open_.back() == Open::Kept) return emit(pc);
+        skipNesting_ = 0;  // the then side was taken: cut the else side
+        return;
+      case Op::ENDIF: {
+        const Open o = open_.back();
+        open_.pop_back();
+        if (o == Open::Kept) emit(pc);
+        return;
+      }
+      case Op::LOOP: open_.push_back(Open::Kept); return emit(pc);
+      case Op::ENDLOOP: open_.pop_back(); return emit(pc);
+      case Op::BRKIF: case Op::BRKIFNOT:
+        if (!isUniform(code_[pc + 1])) return emit(pc);
+        decidedAny_ = true;
+        if (truth(code_[pc + 1]) == (op == Op::BRKIF)) emitBreak();
+        return;
+      default: return emit(pc);
+    }
+  }
+
+  // Every jump of the cut code points where the nesting says.
+  bool relink() {
+    CodeStructure structure([this](uint32_t pc, uint32_t target, std::string&) {
+      const uint32_t end = pc + instructionUnits(static_cast<Op>(out_[pc]));
+      out_[end - 2] = uint16_t(target), out_[end - 1] = uint16_t(target >> 16);
+      return true;
+    });
+    std::string why;
+    for (uint32_t pc = 0; pc < out_.size(); pc += instructionUnits(static_cast<Op>(out_[pc])))
+      if (!structure.step(pc, static_cast<Op>(out_[pc]), instructionUnits(static_cast<Op>(out_[pc])), why)) return false;
+    return structure.finish(why);
+  }
+
+  const std::vector<uint16_t>& code_;
+  const UniformRegisters& r_;
+  std::vector<uint16_t> out_;
+  std::vector<Open> open_;
+  int skipNesting_ = -1;  // -1: emitting; else the nesting depth within the cut side
+  bool decidedAny_ = false;
+};
+
+}  // namespace
+
+std::vector<uint16_t> resolveUniformBranches(const std::vector<uint16_t>& code, const UniformRegisters& registers) {
+  return Resolver(code, registers).run();
+}
+
+}  // namespace lanevm::vm
