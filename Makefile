@@ -35,7 +35,7 @@ test: build
 bench:
 	@bash scripts/install-deps.sh --bench
 	@$(MAKE) --no-print-directory build
-	@bash scripts/bench.sh $(BUILD) bench/results
+	@README=README.md bash scripts/bench.sh $(BUILD) bench/results
 
 # The whole suite under AddressSanitizer (with LeakSanitizer) and UBSan.
 sanitize: deps

@@ -2,12 +2,13 @@
 """The benchmark report: Google Benchmark JSON in, a Markdown table and a
 plot out.
 
-    report.py OUT_DIR lanevm.json [mesa-llvmpipe.json mesa-softpipe.json]
+    report.py OUT_DIR lanevm.json [mesa-llvmpipe.json mesa-softpipe.json] [--readme README.md]
 
 Every figure is the median over the run's repetitions, and every ratio sets
 two medians of the same run side by side. Writes OUT_DIR/report.md and
 OUT_DIR/divergence.svg (with gnuplot, when it is installed), and prints the
-report.
+report. With --readme, the README's block between the bench markers gets
+the machine, the 1,000,000-vertex table and the targets.
 """
 import json
 import os
@@ -19,6 +20,7 @@ import sys
 SHADERS = ["transform.vert", "directional_light.vert", "spot_light.vert", "cube_map_texgen.vert", "skinning.vert",
            "texture_enable.vert", "texture_enable_const.vert", "fixed_function.vert"]
 BACKENDS = ["scalar", "sse4", "avx2", "avx512"]
+LANES = {"scalar": 1, "sse4": 8, "avx2": 16, "avx512": 32}  # invocations per batch
 NATIVE = {"transform.vert", "directional_light.vert", "skinning.vert"}
 FRACTIONS = ["0.000", "0.125", "0.500", "1.000"]
 BIG = "1000000"
@@ -132,7 +134,12 @@ def targets(m, backend="avx2"):
     return rows
 
 
+README_BEGIN = "<!-- bench results begin: written by make bench (bench/report.py) -->"
+README_END = "<!-- bench results end -->"
+
+
 def report(m, contexts):
+    """The whole report, and the part of it the README shows."""
     out = [f"Machine: {machine(contexts)}; one thread; medians of "
            f"{context_value(contexts, 'repetitions') or 'several'} repetitions."]
     renderer = context_value(contexts, "mesa_llvmpipe")
@@ -149,6 +156,7 @@ def report(m, contexts):
     out.append("")
     throughput_table(m, BIG, out)
     out.append("")
+    readme_tables = len(out)
     out.append("### Vertices per second, 4,096 vertices")
     out.append("")
     throughput_table(m, "4096", out)
@@ -161,6 +169,7 @@ def report(m, contexts):
         shown = "–" if value is None else (f"{value:.2f} ms" if "compile" in name else times(value))
         out.append(f"| {name} | {shown} | {'met' if met else ('missed' if value is not None else 'not measured')} |")
     out.append("")
+    targets_end = len(out)
     out.append("### Divergence (4,096 vertices)")
     out.append("")
     header = ["backend", "then", "else", "uniform"] + [f"mixed {p}" for p in FRACTIONS] + \
@@ -181,7 +190,7 @@ def report(m, contexts):
     out.append("### Cost of one bytecode instruction")
     out.append("")
     out.append("Straight-line multiply-adds, as one dependent chain and as eight independent chains; "
-               "time per instruction per batch (8 lanes on SSE4.1 and AVX2, 16 on AVX-512).")
+               "time per instruction per batch (8 lanes on SSE4.1, 16 on AVX2, 32 on AVX-512).")
     out.append("")
     mhz = context_value(contexts, "mhz_per_cpu")
     out.append("| backend | dependent | independent |")
@@ -193,7 +202,7 @@ def report(m, contexts):
             if not e:
                 cells.append("–")
                 continue
-            lanes = 16 if b == "avx512" else 8
+            lanes = LANES[b]
             ns = 1e9 / e["vertices/s"] * lanes / e["instructions"]
             cells.append(f"{ns:.2f} ns" + (f" ({ns * mhz / 1000:.1f} cycles at {mhz} MHz)" if mhz else ""))
         out.append("| " + " | ".join(cells) + " |")
@@ -223,7 +232,9 @@ def report(m, contexts):
         if name.startswith("fetch/"):
             _, target, fmt = name.split("/")
             out.append(f"| {target} | {fmt} | {mega(b['vertices/s'])} | {b['bytes/s'] / 1e9:.2f} GB |")
-    return "\n".join(out) + "\n"
+    targets_start = next(i for i, line in enumerate(out) if line.startswith("### Targets"))
+    readme = out[:readme_tables] + out[targets_start:targets_end]
+    return "\n".join(out) + "\n", "\n".join(readme) + "\n"
 
 
 def plot(m, contexts, path):
@@ -232,11 +243,19 @@ def plot(m, contexts, path):
         print("report: gnuplot is not installed; no plot", file=sys.stderr)
         return False
     data = path + ".dat"
+    simd = BACKENDS[1:]
     with open(data, "w") as f:
         for p in FRACTIONS:
-            f.write(p + " " + " ".join(str((rate(m, f"divergence/{b}/mixed:{p}") or 0) / 1e6) for b in BACKENDS[1:]) + "\n")
+            f.write(p + " " + " ".join(str((rate(m, f"divergence/{b}/mixed:{p}") or 0) / 1e6) for b in simd) + "\n")
     title = machine(contexts).replace('"', "'")
-    lines = ", ".join(f"'{data}' using 1:{i + 2} with linespoints title '{b}'" for i, b in enumerate(BACKENDS[1:]))
+    lines = [f"'{data}' using 1:{i + 2} with linespoints lc {i + 1} title '{b}'" for i, b in enumerate(simd)]
+    # Dashed: what running both sides one after the other costs, the bound a
+    # batch whose lanes all disagree should stay near.
+    for i, b in enumerate(simd):
+        then, other = seconds_per_vertex(m, f"divergence/{b}/then"), seconds_per_vertex(m, f"divergence/{b}/else")
+        if then and other:
+            lines.append(f"{1e-6 / (then + other)} with lines dt 2 lc {i + 1} title '{b}: then + else'")
+    lines = ", ".join(lines)
     script = (f"set terminal svg size 900,540 dynamic font 'sans,12'\nset output '{path}'\n"
               f"set title \"Divergent if/else, 4,096 vertices\\n{title}\" noenhanced\n"
               "set xlabel 'fraction of 32-vertex blocks whose vertices disagree'\n"
@@ -247,12 +266,31 @@ def plot(m, contexts, path):
     return True
 
 
+def update_readme(path, block):
+    with open(path) as f:
+        text = f.read()
+    begin, end = text.find(README_BEGIN), text.find(README_END)
+    if begin < 0 or end < begin:
+        print(f"report: {path} has no bench markers; left alone", file=sys.stderr)
+        return
+    with open(path, "w") as f:
+        f.write(text[:begin + len(README_BEGIN)] + "\n" + block + text[end:])
+
+
 def main():
-    if len(sys.argv) < 3:
+    args = sys.argv[1:]
+    readme = None
+    if "--readme" in args:
+        k = args.index("--readme")
+        readme = args[k + 1]
+        del args[k:k + 2]
+    if len(args) < 2:
         sys.exit(__doc__)
-    out_dir, paths = sys.argv[1], [p for p in sys.argv[2:] if os.path.exists(p)]
+    out_dir, paths = args[0], [p for p in args[1:] if os.path.exists(p)]
     m, contexts = load(paths)
-    text = report(m, contexts)
+    text, block = report(m, contexts)
+    if readme:
+        update_readme(readme, block)
     os.makedirs(out_dir, exist_ok=True)
     with open(os.path.join(out_dir, "report.md"), "w") as f:
         f.write(text)

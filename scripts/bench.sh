@@ -2,16 +2,20 @@
 # make bench: every benchmark, lanevm's and (when installed) Mesa's llvmpipe
 # and softpipe, in one run; then the report (bench/report.py): Google
 # Benchmark JSON, a Markdown table and the divergence plot in OUT, the
-# table printed. Medians over REPETITIONS.
+# table printed; with README set, that file's results block too. Medians
+# over REPETITIONS.
 set -euo pipefail
 BUILD=${1:-build}
 OUT=${2:-bench/results}
-REPETITIONS=${REPETITIONS:-3}
+REPETITIONS=${REPETITIONS:-5}
 mkdir -p "$OUT"
+# Repetitions of different benchmarks interleave at random, so that a slow
+# spell of a shared machine does not land on one benchmark alone.
 common=(--benchmark_repetitions="$REPETITIONS" --benchmark_report_aggregates_only=true
+        --benchmark_enable_random_interleaving=true
         --benchmark_context=repetitions="$REPETITIONS" --benchmark_out_format=json)
 
-"$BUILD/bench/lanevm_bench" "${common[@]}" --benchmark_min_time=0.2 --benchmark_out="$OUT/lanevm.json"
+"$BUILD/bench/lanevm_bench" "${common[@]}" --benchmark_min_time=0.1 --benchmark_out="$OUT/lanevm.json"
 
 reports=("$OUT/lanevm.json")
 if [ -x "$BUILD/bench/lanevm_mesa_bench" ]; then
@@ -28,4 +32,4 @@ else
   rm -f "$OUT"/mesa-*.json
 fi
 
-python3 bench/report.py "$OUT" "${reports[@]}"
+python3 bench/report.py "$OUT" "${reports[@]}" ${README:+--readme "$README"}
