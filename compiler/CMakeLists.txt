@@ -3,6 +3,8 @@ add_library(lanevm_compiler
   BytecodeEmitter.cpp
   Compiler.cpp
   CopyCoalescing.cpp
+  IrUses.cpp
+  MadFusion.cpp
   SourceGuard.cpp
   Diagnostics.cpp
   DiagnosticLocator.cpp

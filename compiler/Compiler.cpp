@@ -7,6 +7,7 @@
 
 #include "compiler/BytecodeEmitter.h"
 #include "compiler/CopyCoalescing.h"
+#include "compiler/MadFusion.h"
 #include "compiler/GlslFrontEnd.h"
 #include "compiler/LimitCheck.h"
 #include "compiler/Preshader.h"
@@ -62,6 +63,7 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
   IrProgram ir;
   if (!lowerToIr(module, options.stage, file, ir, result.diagnostics)) return result;
   if (options.preshader) splitPreshader(ir);
+  fuseMultiplyAdds(ir);
   coalesceCopies(ir);
   const Allocation allocation = allocateRegisters(ir);
   dropSelfCopies(ir, allocation);

@@ -2,50 +2,19 @@
 
 #include <algorithm>
 
+#include "compiler/IrUses.h"
+
 namespace lanevm::compiler {
 
-namespace {
-
-bool isMarker(vm::Op op) { return vm::info(op).signature[0] != 'd' && op != vm::Op::STX; }
-
-bool writes(const IrInst& inst, const IrReg& r) {
-  size_t k = 0;
-  for (const char* s = vm::info(inst.op).signature; *s; ++s) {
-    if (*s == 'n' || *s == 'k' || *s == 'p' || *s == 't') continue;
-    if ((*s == 'd' || *s == 'w') && inst.regs[k] == r) return true;
-    ++k;
-  }
-  return false;
-}
-
-bool mentions(const IrInst& inst, const IrReg& r) {
-  return std::find(inst.regs.begin(), inst.regs.end(), r) != inst.regs.end();
-}
-
-}  // namespace
-
 void coalesceCopies(IrProgram& p) {
-  // Definitions and uses of each virtual register.
-  std::vector<uint32_t> defs(p.virtualRegisters, 0), uses(p.virtualRegisters, 0);
-  std::vector<size_t> defAt(p.virtualRegisters, 0);
-  for (size_t i = 0; i < p.code.size(); ++i) {
-    const IrInst& inst = p.code[i];
-    size_t k = 0;
-    for (const char* s = vm::info(inst.op).signature; *s; ++s) {
-      if (*s == 'n' || *s == 'k' || *s == 'p' || *s == 't') continue;
-      const IrReg& r = inst.regs[k++];
-      if (r.space != Space::Virtual) continue;
-      if (*s == 'd') ++defs[r.index], defAt[r.index] = i;
-      else ++uses[r.index];
-    }
-  }
+  const DefsAndUses du = countDefsAndUses(p);
   std::vector<bool> dropped(p.code.size(), false);
   for (size_t m = 0; m < p.code.size(); ++m) {
     IrInst& mov = p.code[m];
     if (mov.op != vm::Op::MOV || mov.regs[1].space != Space::Virtual) continue;
     const IrReg src = mov.regs[1], dst = mov.regs[0];
-    if (defs[src.index] != 1 || uses[src.index] != 1 || defAt[src.index] >= m) continue;
-    const size_t d = defAt[src.index];
+    if (du.defs[src.index] != 1 || du.uses[src.index] != 1 || du.lastDef[src.index] >= m) continue;
+    const size_t d = du.lastDef[src.index];
     bool clear = !dropped[d];
     for (size_t i = d + 1; clear && i < m; ++i)
       clear = dropped[i] || (!isMarker(p.code[i].op) && !mentions(p.code[i], dst));

@@ -7,6 +7,7 @@
 
 #include "TestUtil.h"
 #include "compiler/CopyCoalescing.h"
+#include "compiler/MadFusion.h"
 #include "compiler/ParallelCopy.h"
 #include "compiler/RegisterAllocator.h"
 
@@ -77,6 +78,36 @@ TEST(CopyCoalescing, KeepsTheCopyAcrossControlFlowOrAnInterveningUse) {
   const size_t before = p.code.size();
   compiler::coalesceCopies(p);
   EXPECT_EQ(p.code.size(), before);
+}
+
+TEST(MadFusion, AProductUsedOnlyByASumBecomesOneMad) {
+  IrProgram p;
+  p.virtualRegisters = 4;
+  p.code = {inst(Op::FMUL, {v(0), k(0), k(1)}), inst(Op::FADD, {v(1), v(0), k(2)}),   // t + c
+            inst(Op::FMUL, {v(2), k(1), k(2)}), inst(Op::FADD, {v(3), k(0), v(2)}),   // c + t
+            inst(Op::MOV, {out(0), v(1)}), inst(Op::MOV, {out(1), v(3)})};
+  compiler::fuseMultiplyAdds(p);
+  ASSERT_EQ(p.code.size(), 4u);
+  EXPECT_EQ(p.code[0].op, Op::MAD);
+  EXPECT_EQ(p.code[0].regs, (std::vector<IrReg>{v(1), k(0), k(1), k(2)}));
+  EXPECT_EQ(p.code[1].op, Op::MAD);
+  EXPECT_EQ(p.code[1].regs, (std::vector<IrReg>{v(3), k(1), k(2), k(0)}));
+}
+
+TEST(MadFusion, KeepsAProductWithOtherUsesOrAcrossControlFlowOrAChangedOperand) {
+  IrProgram p;
+  p.virtualRegisters = 7;
+  p.code = {inst(Op::FMUL, {v(0), k(0), k(1)}), inst(Op::FADD, {v(1), v(0), k(2)}),   // v0 used twice
+            inst(Op::MOV, {out(0), v(0)}),
+            inst(Op::FMUL, {v(2), k(0), k(1)}), inst(Op::IF, {k(0)}),                 // across an if
+            inst(Op::FADD, {v(3), v(2), k(2)}), inst(Op::ENDIF, {}),
+            inst(Op::FMUL, {v(4), out(1), k(1)}), inst(Op::FMUL, {out(1), k(0), k(0)}),  // out1 rewritten
+            inst(Op::FADD, {v(5), v(4), k(2)}),
+            inst(Op::MOV, {out(2), v(1)}), inst(Op::MOV, {out(3), v(3)}), inst(Op::MOV, {out(4), v(5)})};
+  const auto before = p.code;
+  compiler::fuseMultiplyAdds(p);
+  ASSERT_EQ(p.code.size(), before.size());
+  for (size_t i = 0; i < before.size(); ++i) EXPECT_EQ(p.code[i].op, before[i].op) << i;
 }
 
 TEST(RegisterAllocator, ReusesRegistersOfDeadValues) {
