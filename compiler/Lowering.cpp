@@ -427,7 +427,12 @@ std::vector<IrReg> LoweringContext::loadFrom(const Pointer& p) {
   const bool readOnly = p.space == Space::Uniform || p.space == Space::Input;
   for (uint32_t c = 0; c < n; ++c) {
     IrReg at{p.space, p.base + c};
-    if (p.index) {
+    if (p.index && c + 4 <= n) {  // four components in one instruction: a vec4, a matrix column
+      const IrReg d[4] = {fresh(), fresh(), fresh(), fresh()};
+      emit(Op::LDX4, {d[0], d[1], d[2], d[3], at, *p.index}, {uint16_t(p.count), uint16_t(p.stride)});
+      v.insert(v.end(), d, d + 4);
+      c += 3;
+    } else if (p.index) {
       IrReg d = fresh();
       emit(Op::LDX, {d, at, *p.index}, {uint16_t(p.count), uint16_t(p.stride)});
       v.push_back(d);

@@ -2,15 +2,6 @@
 
 namespace lanevm::compiler {
 
-namespace {
-
-bool isPure(vm::Op op) {
-  const vm::OpClass c = vm::info(op).opClass;
-  return c != vm::OpClass::Special || op == vm::Op::DP3 || op == vm::Op::DP4 || op == vm::Op::LDX;
-}
-
-}  // namespace
-
 std::vector<bool> findUniformValues(const IrProgram& p) {
   std::vector<uint32_t> defs(p.virtualRegisters, 0);
   for (const IrInst& inst : p.code)
@@ -24,7 +15,7 @@ std::vector<bool> findUniformValues(const IrProgram& p) {
   // Definitions come before their uses in the structured code, except the
   // copies into phi registers, which have several definitions and are never uniform.
   for (const IrInst& inst : p.code) {
-    if (!isPure(inst.op) || inst.regs.empty()) continue;
+    if (!vm::isPure(inst.op) || inst.regs.empty()) continue;
     const IrReg& d = inst.regs[0];
     if (d.space != Space::Virtual || defs[d.index] != 1) continue;
     bool all = true;

@@ -4,6 +4,8 @@
 // (against double-precision libm); array clamping, textures and control flow.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -11,6 +13,7 @@
 #include <set>
 
 #include "ProgramBuilder.h"
+#include "vm/Backend.h"
 
 namespace lanevm::test {
 namespace {
@@ -283,6 +286,47 @@ TEST(Opcodes, IndexedLoadsAndStoresClampTheirIndex) {
   }
 }
 
+// ldx4 reads a whole element, index clamped, from a uniform array (the
+// SIMD backends' table path) and from a local one (their gather path),
+// also when a destination is the index register itself; bit for bit the
+// same on every backend.
+TEST(Opcodes, Ldx4ReadsAWholeElementWithItsIndexClamped) {
+  // Uniforms: 3 elements of 5 registers (a vec4 and a pad); element e's
+  // component c is 100 e + c. The local array copies them to r4..r18.
+  ProgramBuilder b(1, 12, 19, {}, 15);
+  for (uint32_t r = 0; r < 15; ++r) b.op(Op::MOV, {b.r(4 + r), b.u(r)});
+  b.op(Op::LDX4, {b.out(0), b.out(1), b.out(2), b.out(3), b.u(0), b.in(0), 3, 5});
+  b.op(Op::LDX4, {b.out(4), b.out(5), b.out(6), b.out(7), b.r(4), b.in(0), 3, 5});
+  b.op(Op::MOV, {b.r(0), b.in(0)});
+  b.op(Op::LDX4, {b.r(0), b.r(1), b.r(2), b.r(3), b.u(0), b.r(0), 3, 5});  // d0 is the index
+  for (uint32_t c = 0; c < 4; ++c) b.op(Op::MOV, {b.out(8 + c), b.r(c)});
+  std::vector<uint32_t> uniforms(15);
+  for (uint32_t e = 0; e < 3; ++e)
+    for (uint32_t c = 0; c < 5; ++c) uniforms[e * 5 + c] = bits(float(100 * e + c));
+  const std::vector<int32_t> indices = {0, 1, 2, 3, -1, 1000, std::numeric_limits<int32_t>::min(), 2, 1, 0, 2, 1,
+                                        0, 1, 2, 0, 1, 2, 2, 1, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 1, 0, 2};
+  std::vector<uint32_t> in;
+  for (int32_t i : indices) in.push_back(uint32_t(i));
+  const auto out = b.run(in, indices.size(), uniforms);
+  for (size_t v = 0; v < indices.size(); ++v) {
+    const int32_t e = std::clamp(indices[v], 0, 2);
+    for (uint32_t c = 0; c < 4; ++c)
+      for (uint32_t copy = 0; copy < 3; ++copy)
+        EXPECT_EQ(floatOf(out[v * 12 + copy * 4 + c]), float(100 * e + int32_t(c))) << "index " << indices[v];
+  }
+  std::string error;
+  const auto verified = b.verify(error);
+  ASSERT_TRUE(verified) << error;
+  vm::DrawState draw;
+  draw.uniforms = uniforms.data();
+  for (vm::Backend backend : {vm::Backend::Sse4, vm::Backend::Avx2, vm::Backend::Avx512}) {
+    if (!vm::cpuSupports(backend)) continue;
+    std::vector<uint32_t> got(out.size());
+    ASSERT_TRUE(vm::run(backend, *verified, draw, in.data(), got.data(), nullptr, indices.size()).ok);
+    EXPECT_EQ(got, out) << vm::backendName(backend);
+  }
+}
+
 TEST(Opcodes, TextureLookups) {
   // A 2x2 texture, row t = 0 first: red, green / blue, white. A cube whose
   // face f is (f, f + 0.1, f + 0.2, f + 0.3).
@@ -476,7 +520,7 @@ TEST(Opcodes, EveryOpcodeIsTested) {
       "fmul", "fdiv", "fmod", "fmin", "fmax", "pow", "atan2", "step", "feq", "fne", "flt", "fle", "iadd", "isub",
       "imul", "idiv", "irem", "imod", "udiv", "umod", "imin", "imax", "umin", "umax", "ieq", "ine", "ilt", "ile",
       "ult", "ule", "and", "or", "xor", "shl", "shr", "ushr", "mad", "mix", "clamp", "smoothstep", "select", "dp3",
-      "dp4", "ldx", "stx", "tex2d", "tex2d.bias", "tex2d.lod", "texcube", "texcube.bias", "texcube.lod", "texsize", "texfetch", "if",
+      "dp4", "ldx", "ldx4", "stx", "tex2d", "tex2d.bias", "tex2d.lod", "texcube", "texcube.bias", "texcube.lod", "texsize", "texfetch", "if",
       "else", "endif", "loop", "break", "break.if", "break.ifnot", "continue", "loopcont", "endloop", "ret", "kill"};
   for (uint32_t op = 0; op < vm::kOpCount; ++op)
     EXPECT_TRUE(tested.count(vm::kOpInfo[op].mnemonic)) << vm::kOpInfo[op].mnemonic << " has no test";

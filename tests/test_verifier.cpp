@@ -119,6 +119,15 @@ TEST(Verifier, RejectsIndexedAccessesOutsideTheirRegion) {
   ProgramBuilder zero(1, 1, 1, {});
   zero.op(Op::LDX, {zero.out(0), zero.r(0), zero.in(0), 0, 1});
   EXPECT_TRUE(rejected(zero.program(), "at least 1"));
+  // ldx4 reads four registers of the last element too: u0 + 4 + 3 = u7 is
+  // the last uniform; with a stride of 5 the last element ends in the inputs.
+  ProgramBuilder fits(1, 4, 0, {}, 8);
+  fits.op(Op::LDX4, {fits.out(0), fits.out(1), fits.out(2), fits.out(3), fits.u(0), fits.in(0), 2, 4});
+  std::string error;
+  EXPECT_TRUE(fits.verify(error)) << error;
+  ProgramBuilder past(1, 4, 0, {}, 8);
+  past.op(Op::LDX4, {past.out(0), past.out(1), past.out(2), past.out(3), past.u(0), past.in(0), 2, 5});
+  EXPECT_TRUE(rejected(past.program(), "spans two register regions"));
 }
 
 TEST(Verifier, RejectsBadSamplerSlots) {

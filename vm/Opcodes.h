@@ -107,7 +107,7 @@
 // Rows whose operands are not one component in and one out. The signature
 // spells the operands in order:
 //   d  destination register        s  source register
-//   r  first register of an array an LDX reads (any region)
+//   r  first register of an array an LDX or LDX4 reads (any region)
 //   w  first register of an array an STX writes (a writable region)
 //   n  element count (16 bits)     k  element stride in registers (16 bits)
 //   p  sampler slot (16 bits)      t  jump target: code offset (32 bits)
@@ -136,7 +136,8 @@
   X(LOOPCONT, "loopcont", "", "start of the loop's continue part; continued lanes resume here") \
   X(ENDLOOP, "endloop", "t", "jump back to the target (after the matching loop)")             \
   X(RET, "ret", "", "return from main")                                                        \
-  X(KILL, "kill", "", "discard the fragment (fragment shaders only)")
+  X(KILL, "kill", "", "discard the fragment (fragment shaders only)")                          \
+  X(LDX4, "ldx4", "ddddrsnk", "d0..d3 = the four registers from r + index * k, index clamped to 0..n-1 (superinstruction: a vec4 of a uniform array)")
 
 namespace lanevm::vm {
 
@@ -176,6 +177,22 @@ constexpr OpInfo kOpInfo[] = {
 constexpr uint32_t kOpCount = sizeof(kOpInfo) / sizeof(kOpInfo[0]);
 
 inline const OpInfo& info(Op op) { return kOpInfo[static_cast<uint8_t>(op)]; }
+
+// Computes its destinations from its sources and nothing else (no texture,
+// no control flow, no store): what uniformity analysis may hoist and the
+// preshader may run.
+constexpr bool isPure(Op op) {
+  return kOpInfo[static_cast<uint8_t>(op)].opClass != OpClass::Special || op == Op::DP3 || op == Op::DP4 ||
+         op == Op::LDX || op == Op::LDX4;
+}
+
+// How many consecutive registers of each element an indexed load reads:
+// one per destination of its signature.
+constexpr uint32_t indexedWidth(Op op) {
+  uint32_t width = 0;
+  for (const char* s = kOpInfo[static_cast<uint8_t>(op)].signature; *s == 'd'; ++s) ++width;
+  return width ? width : 1;
+}
 
 // Code units (16-bit words) an operand letter takes.
 constexpr uint32_t operandUnits(char letter) { return letter == 't' ? 2 : 1; }

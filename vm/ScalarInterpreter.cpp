@@ -98,6 +98,12 @@ class Invocation {
           break;
         }
         case Op::LDX: regs_[o[0]] = regs_[o[1] + arrayIndex(o[2], o[3]) * o[4]]; break;
+        case Op::LDX4: {
+          const uint32_t at = o[4] + arrayIndex(o[5], o[6]) * o[7];
+          const uint32_t v[4] = {regs_[at], regs_[at + 1], regs_[at + 2], regs_[at + 3]};  // all read before any write
+          for (int c = 0; c < 4; ++c) regs_[o[c]] = v[c];
+          break;
+        }
         case Op::STX: regs_[o[0] + arrayIndex(o[1], o[3]) * o[4]] = regs_[o[2]]; break;
         case Op::TEX2D:
           putTexel(o, sample2D(texture(o[4]), get<float>(o[5]), get<float>(o[6]), 0.0f));

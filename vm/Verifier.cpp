@@ -98,8 +98,7 @@ class Checker {
       const uint16_t word = code[pc];
       if (word >= kOpCount) return failTable("preshader offset " + std::to_string(pc) + ": unknown opcode");
       const Op op = static_cast<Op>(word);
-      const OpClass c = info(op).opClass;
-      if (c == OpClass::Special && op != Op::DP3 && op != Op::DP4 && op != Op::LDX)
+      if (!isPure(op))
         return failTable("preshader offset " + std::to_string(pc) + ": " + info(op).mnemonic + " is not allowed there");
       const uint32_t units = instructionUnits(op);
       if (pc + units > code.size()) return failTable("the preshader is cut off");
@@ -112,9 +111,10 @@ class Checker {
           return failTable("preshader offset " + std::to_string(pc) + ": reads register " + std::to_string(*o) +
                            ", which is not a constant or a uniform");
       }
-      if (op == Op::LDX) {
-        const uint64_t last = uint64_t(code[pc + 2]) + uint64_t(std::max<uint16_t>(code[pc + 4], 1) - 1) * code[pc + 5];
-        if (code[pc + 4] == 0 || code[pc + 5] == 0 || last >= end)
+      if (op == Op::LDX || op == Op::LDX4) {
+        const uint16_t* x = &code[pc + indexedWidth(op) + 1];  // r, s, n, k
+        const uint64_t last = uint64_t(x[0]) + indexedWidth(op) - 1 + uint64_t(std::max<uint16_t>(x[2], 1) - 1) * x[3];
+        if (x[2] == 0 || x[3] == 0 || last >= end)
           return failTable("preshader offset " + std::to_string(pc) + ": an indexed load outside the uniforms");
       }
       pc += units;
@@ -132,9 +132,9 @@ class Checker {
     return true;
   }
 
-  bool checkArray(uint32_t pc, uint32_t base, uint32_t n, uint32_t k, bool write) {
+  bool checkArray(uint32_t pc, uint32_t base, uint32_t n, uint32_t k, uint32_t width, bool write) {
     if (n == 0 || k == 0) return fail(pc, "an indexed access needs a count and a stride of at least 1");
-    const uint64_t last = uint64_t(base) + uint64_t(n - 1) * k;
+    const uint64_t last = uint64_t(base) + width - 1 + uint64_t(n - 1) * k;
     const RegisterLayout& l = p_.layout;
     if (last >= l.total()) return fail(pc, "indexed array ends at register " + std::to_string(last) + ", outside the register file");
     if (l.regionOf(base) != l.regionOf(uint32_t(last))) return fail(pc, "indexed array spans two register regions");
@@ -168,7 +168,7 @@ class Checker {
       }
       o += operandUnits(*s);
     }
-    if (small.size() == 2 && !checkArray(pc, arrayBase, small[0], small[1], arrayWrite)) return false;
+    if (small.size() == 2 && !checkArray(pc, arrayBase, small[0], small[1], indexedWidth(op), arrayWrite)) return false;
     if (op == Op::KILL && p_.stage != Stage::Fragment) return fail(pc, "kill outside a fragment shader");
     return true;
   }

@@ -236,6 +236,33 @@ template <class F> class SimdInterpreter {
         put(o[0], gatherWords(file_, offsets));
         break;
       }
+      case Op::LDX4: {
+        const I index = Lane::IMIN(Lane::IMAX(getI(o[5]), I(0)), I(int32_t(o[6]) - 1));
+        alignas(64) uint32_t columns[4][W];
+        if (o[4] >= job_.constantRegisters && o[4] < inputBase_) {
+          // From a uniform array (a bone palette): each lane's element is four
+          // consecutive words of the uniform table, so one 128-bit load per
+          // lane and a 4x4 transpose instead of four gathers.
+          alignas(64) int32_t at[W];
+          Lane::IADD(Lane::IMUL(index, I(int32_t(o[7]))), I(int32_t(o[4] - job_.constantRegisters))).store(at);
+          for (uint32_t l = 0; l < W; l += 4) {
+            __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(job_.uniforms + at[l]));
+            __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(job_.uniforms + at[l + 1]));
+            __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(job_.uniforms + at[l + 2]));
+            __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(job_.uniforms + at[l + 3]));
+            _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+            _mm_store_ps(reinterpret_cast<float*>(&columns[0][l]), r0);
+            _mm_store_ps(reinterpret_cast<float*>(&columns[1][l]), r1);
+            _mm_store_ps(reinterpret_cast<float*>(&columns[2][l]), r2);
+            _mm_store_ps(reinterpret_cast<float*>(&columns[3][l]), r3);
+          }
+        } else {
+          const I offsets = Lane::IADD(Lane::IMUL(index, I(int32_t(o[7] * W))), Lane::IADD(I(int32_t(o[4] * W)), laneIndex_));
+          for (int c = 0; c < 4; ++c) gatherWords(file_ + c * W, offsets).store(columns[c]);
+        }
+        for (int c = 0; c < 4; ++c) put(o[c], I::load(columns[c]));  // all read before any write
+        break;
+      }
       case Op::STX: {
         const uint32_t active = laneBits(exec_);
         for (uint32_t l = 0; l < W; ++l)
