@@ -100,6 +100,11 @@ bool LoweringContext::lowerExtInst(const SpvInstruction& inst) {
     case GLSLstd450Distance: return set({length(sub(comps(args[0]), comps(args[1])))});
     case GLSLstd450Normalize: {
       const auto& v = comps(args[0]);
+      if (v.size() == 3) {  // the usual case, one superinstruction
+        const std::vector<IrReg> d = {fresh(), fresh(), fresh()};
+        emit(Op::NRM3, {d[0], d[1], d[2], v[0], v[1], v[2]});
+        return set(d);
+      }
       const IrReg lengthSquared = v.size() == 1 ? op2(Op::FMUL, v[0], v[0]) : dot(v, v);
       return set(scaleAll(v, op1(Op::RSQ, lengthSquared)));
     }

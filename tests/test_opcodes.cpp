@@ -286,6 +286,46 @@ TEST(Opcodes, IndexedLoadsAndStoresClampTheirIndex) {
   }
 }
 
+// nrm3 is exactly dp3, rsq and three fmul, bit for bit, on every backend:
+// also for a zero vector (NaN), infinities, subnormals, and in place.
+TEST(Opcodes, Nrm3IsTheDp3RsqFmulSequence) {
+  ProgramBuilder b(3, 9, 4);
+  b.op(Op::NRM3, {b.out(0), b.out(1), b.out(2), b.in(0), b.in(1), b.in(2)});
+  b.op(Op::DP3, {b.r(0), b.in(0), b.in(1), b.in(2), b.in(0), b.in(1), b.in(2)});
+  b.op(Op::RSQ, {b.r(0), b.r(0)});
+  for (uint32_t c = 0; c < 3; ++c) b.op(Op::FMUL, {b.out(3 + c), b.in(c), b.r(0)});
+  for (uint32_t c = 0; c < 3; ++c) b.op(Op::MOV, {b.r(1 + c), b.in(c)});
+  b.op(Op::NRM3, {b.r(1), b.r(2), b.r(3), b.r(1), b.r(2), b.r(3)});  // in place
+  for (uint32_t c = 0; c < 3; ++c) b.op(Op::MOV, {b.out(6 + c), b.r(1 + c)});
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<float> values = {0.0f, -0.0f, 1.0f, -2.5f, 1e-40f, 3e38f, inf, -inf, 1e-20f, 7.0f};
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<float> d(-100, 100);
+  for (int i = 0; i < 30; ++i) values.push_back(d(gen));
+  std::vector<uint32_t> in;
+  for (size_t v = 0; v + 2 < values.size(); ++v)
+    for (size_t c = 0; c < 3; ++c) in.push_back(bits(values[(v * 7 + c * 3) % values.size()]));
+  const size_t count = in.size() / 3;
+  const auto out = b.run(in, count);
+  for (size_t v = 0; v < count; ++v)
+    for (uint32_t c = 0; c < 3; ++c) {
+      EXPECT_EQ(out[v * 9 + c], out[v * 9 + 3 + c]) << "vertex " << v << " component " << c;
+      EXPECT_EQ(out[v * 9 + 6 + c], out[v * 9 + c]) << "in place, vertex " << v;
+    }
+  std::string error;
+  const auto verified = b.verify(error);
+  ASSERT_TRUE(verified) << error;
+  for (vm::Backend backend : {vm::Backend::Sse4, vm::Backend::Avx2, vm::Backend::Avx512}) {
+    if (!vm::cpuSupports(backend)) continue;
+    std::vector<uint32_t> got(out.size());
+    ASSERT_TRUE(vm::run(backend, *verified, {}, in.data(), got.data(), nullptr, count).ok);
+    for (size_t i = 0; i < out.size(); ++i) {
+      if (std::isnan(floatOf(out[i]))) continue;  // a NaN's payload may differ (vm/README.md)
+      EXPECT_EQ(got[i], out[i]) << vm::backendName(backend) << " word " << i;
+    }
+  }
+}
+
 // ldx4 reads a whole element, index clamped, from a uniform array (the
 // SIMD backends' table path) and from a local one (their gather path),
 // also when a destination is the index register itself; bit for bit the
@@ -520,7 +560,7 @@ TEST(Opcodes, EveryOpcodeIsTested) {
       "fmul", "fdiv", "fmod", "fmin", "fmax", "pow", "atan2", "step", "feq", "fne", "flt", "fle", "iadd", "isub",
       "imul", "idiv", "irem", "imod", "udiv", "umod", "imin", "imax", "umin", "umax", "ieq", "ine", "ilt", "ile",
       "ult", "ule", "and", "or", "xor", "shl", "shr", "ushr", "mad", "mix", "clamp", "smoothstep", "select", "dp3",
-      "dp4", "ldx", "ldx4", "stx", "tex2d", "tex2d.bias", "tex2d.lod", "texcube", "texcube.bias", "texcube.lod", "texsize", "texfetch", "if",
+      "dp4", "nrm3", "ldx", "ldx4", "stx", "tex2d", "tex2d.bias", "tex2d.lod", "texcube", "texcube.bias", "texcube.lod", "texsize", "texfetch", "if",
       "else", "endif", "loop", "break", "break.if", "break.ifnot", "continue", "loopcont", "endloop", "ret", "kill"};
   for (uint32_t op = 0; op < vm::kOpCount; ++op)
     EXPECT_TRUE(tested.count(vm::kOpInfo[op].mnemonic)) << vm::kOpInfo[op].mnemonic << " has no test";

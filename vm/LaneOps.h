@@ -169,6 +169,11 @@ template <class F> struct Ops {
   // The superinstructions, as sums in a fixed order.
   static F DP3(const F* a, const F* b) { return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]; }
   static F DP4(const F* a, const F* b) { return ((a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]) + a[3] * b[3]; }
+  // normalize(a), exactly as DP3, RSQ and three FMULs would compute it.
+  static void NRM3(const F* a, F* d) {
+    const F scale = RSQ(DP3(a, a));
+    for (int c = 0; c < 3; ++c) d[c] = FMUL(a[c], scale);
+  }
 };
 
 }  // namespace math

@@ -137,7 +137,8 @@
   X(ENDLOOP, "endloop", "t", "jump back to the target (after the matching loop)")             \
   X(RET, "ret", "", "return from main")                                                        \
   X(KILL, "kill", "", "discard the fragment (fragment shaders only)")                          \
-  X(LDX4, "ldx4", "ddddrsnk", "d0..d3 = the four registers from r + index * k, index clamped to 0..n-1 (superinstruction: a vec4 of a uniform array)")
+  X(LDX4, "ldx4", "ddddrsnk", "d0..d3 = the four registers from r + index * k, index clamped to 0..n-1 (superinstruction: a vec4 of a uniform array)") \
+  X(NRM3, "nrm3", "dddsss", "d0..d2 = normalize(a0, a1, a2): exactly dp3, rsq and three fmul (superinstruction)")
 
 namespace lanevm::vm {
 
@@ -183,7 +184,7 @@ inline const OpInfo& info(Op op) { return kOpInfo[static_cast<uint8_t>(op)]; }
 // preshader may run.
 constexpr bool isPure(Op op) {
   return kOpInfo[static_cast<uint8_t>(op)].opClass != OpClass::Special || op == Op::DP3 || op == Op::DP4 ||
-         op == Op::LDX || op == Op::LDX4;
+         op == Op::LDX || op == Op::LDX4 || op == Op::NRM3;
 }
 
 // How many consecutive registers of each element an indexed load reads:

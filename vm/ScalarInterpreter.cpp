@@ -91,6 +91,13 @@ class Invocation {
           put<float>(o[0], Lane::DP3(a, b));
           break;
         }
+        case Op::NRM3: {
+          const float a[3] = {get<float>(o[3]), get<float>(o[4]), get<float>(o[5])};
+          float d[3];
+          Lane::NRM3(a, d);  // all read before any write
+          for (int c = 0; c < 3; ++c) put<float>(o[c], d[c]);
+          break;
+        }
         case Op::DP4: {
           const float a[4] = {get<float>(o[1]), get<float>(o[2]), get<float>(o[3]), get<float>(o[4])};
           const float b[4] = {get<float>(o[5]), get<float>(o[6]), get<float>(o[7]), get<float>(o[8])};

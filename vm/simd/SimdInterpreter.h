@@ -228,6 +228,13 @@ template <class F> class SimdInterpreter {
         put(o[0], Lane::DP4(a, b));
         break;
       }
+      case Op::NRM3: {
+        const F a[3] = {getF(o[3]), getF(o[4]), getF(o[5])};
+        F d[3];
+        Lane::NRM3(a, d);  // all read before any write
+        for (int c = 0; c < 3; ++c) put(o[c], d[c]);
+        break;
+      }
       case Op::LDX: {
         // A gather: lane l reads word l of register o[1] + index * o[4]. An
         // inactive lane's index may be anything, and is clamped like the rest.
