@@ -31,11 +31,12 @@ bool mentions(const IrInst& inst, const IrReg& r) {
 
 DefsAndUses countDefsAndUses(const IrProgram& p) {
   DefsAndUses du{std::vector<uint32_t>(p.virtualRegisters, 0), std::vector<uint32_t>(p.virtualRegisters, 0),
-                 std::vector<size_t>(p.virtualRegisters, 0)};
+                 std::vector<size_t>(p.virtualRegisters, 0), std::vector<size_t>(p.virtualRegisters, 0)};
   for (size_t i = 0; i < p.code.size(); ++i)
     forEachRegister(p.code[i], [&](const IrReg& r, bool written) {
       if (r.space != Space::Virtual) return;
-      if (written) ++du.defs[r.index], du.lastDef[r.index] = i;
+      if (written && du.defs[r.index]++ == 0) du.firstDef[r.index] = i;
+      if (written) du.lastDef[r.index] = i;
       else ++du.uses[r.index];
     });
   return du;

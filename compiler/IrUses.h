@@ -18,7 +18,7 @@ bool mentions(const IrInst& inst, const IrReg& r);
 
 struct DefsAndUses {
   std::vector<uint32_t> defs, uses;  // per virtual register
-  std::vector<size_t> lastDef;       // the instruction that last defines it
+  std::vector<size_t> firstDef, lastDef;  // the instructions that first and last define it
 };
 DefsAndUses countDefsAndUses(const IrProgram& program);
 

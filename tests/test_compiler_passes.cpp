@@ -110,6 +110,47 @@ TEST(MadFusion, KeepsAProductWithOtherUsesOrAcrossControlFlowOrAChangedOperand) 
   for (size_t i = 0; i < before.size(); ++i) EXPECT_EQ(p.code[i].op, before[i].op) << i;
 }
 
+// A phi (a value defined on both sides of an if) copied into an output:
+// both sides write the output instead, unless something could see the
+// difference.
+TEST(CopyCoalescing, APhiCopiedIntoAnOutputIsWrittenThereOnBothSides) {
+  auto phiProgram = [](std::vector<IrInst> before) {
+    IrProgram p;
+    p.virtualRegisters = 1;
+    p.outputRegisters = 2;
+    p.code = std::move(before);
+    for (IrInst i : {inst(Op::IF, {k(0)}), inst(Op::FADD, {v(0), k(0), k(1)}), inst(Op::ELSE, {}),
+                     inst(Op::FMUL, {v(0), k(0), k(1)}), inst(Op::ENDIF, {}), inst(Op::MOV, {out(0), v(0)})})
+      p.code.push_back(i);
+    return p;
+  };
+  IrProgram merged = phiProgram({});
+  compiler::coalesceCopies(merged);
+  ASSERT_EQ(merged.code.size(), 5u);
+  EXPECT_EQ(merged.code[1].regs[0], out(0));
+  EXPECT_EQ(merged.code[3].regs[0], out(0));
+  // The output read first (its old value matters), or a ret first (it would
+  // see the output early): the copy stays.
+  for (auto before : {std::vector<IrInst>{inst(Op::FADD, {out(1), out(0), k(0)})},
+                      std::vector<IrInst>{inst(Op::IF, {k(1)}), inst(Op::RET, {}), inst(Op::ENDIF, {})}}) {
+    IrProgram kept = phiProgram(before);
+    const size_t size = kept.code.size();
+    compiler::coalesceCopies(kept);
+    EXPECT_EQ(kept.code.size(), size) << vm::info(before.front().op).mnemonic;
+  }
+  // Nor with a loop between the sides and the copy: the copy resets the
+  // output on every trip, and the loop goes on to change it.
+  IrProgram looped = phiProgram({});
+  const IrInst copy = looped.code.back();
+  looped.code.pop_back();
+  for (IrInst i : {inst(Op::LOOP, {}), copy, inst(Op::FADD, {out(0), out(0), k(0)}), inst(Op::LOOPCONT, {}),
+                   inst(Op::ENDLOOP, {})})
+    looped.code.push_back(i);
+  const size_t size = looped.code.size();
+  compiler::coalesceCopies(looped);
+  EXPECT_EQ(looped.code.size(), size);
+}
+
 TEST(RegisterAllocator, ReusesRegistersOfDeadValues) {
   IrProgram p;
   p.virtualRegisters = 4;
