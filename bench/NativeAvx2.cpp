@@ -12,20 +12,25 @@ namespace lanevm::bench {
 
 namespace {
 
-// Components 0..3 of one variable in eight consecutive rows, to one
-// register per component: two 4x4 transposes side by side. A vec3 reads
-// one float past itself, which is why the loops below leave the last
-// vertex (at least) to the scalar version.
-void gather(const Rows& r, size_t v, int k, __m256 out[4]) {
-  const float* p = r.in + v * r.inStride + r.inputs[k];
+// Four consecutive floats at each of eight addresses, to four registers of
+// eight lanes: two 4x4 transposes side by side.
+void columnsOf(const float* const at[8], __m256 out[4]) {
   __m256 a[4];
   for (int l = 0; l < 4; ++l)
-    a[l] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p + l * r.inStride)),
-                                _mm_loadu_ps(p + (l + 4) * r.inStride), 1);
+    a[l] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(at[l])), _mm_loadu_ps(at[l + 4]), 1);
   const __m256 t0 = _mm256_unpacklo_ps(a[0], a[1]), t1 = _mm256_unpackhi_ps(a[0], a[1]);
   const __m256 t2 = _mm256_unpacklo_ps(a[2], a[3]), t3 = _mm256_unpackhi_ps(a[2], a[3]);
   out[0] = _mm256_shuffle_ps(t0, t2, 0x44), out[1] = _mm256_shuffle_ps(t0, t2, 0xee);
   out[2] = _mm256_shuffle_ps(t1, t3, 0x44), out[3] = _mm256_shuffle_ps(t1, t3, 0xee);
+}
+
+// Components 0..3 of one variable in eight consecutive rows. A vec3 reads
+// one float past itself, which is why the loops below leave the last
+// vertex (at least) to the scalar version.
+void gather(const Rows& r, size_t v, int k, __m256 out[4]) {
+  const float* at[8];
+  for (int l = 0; l < 8; ++l) at[l] = r.in + (v + size_t(l)) * r.inStride + r.inputs[k];
+  columnsOf(at, out);
 }
 
 // The way back, writing `components` (3 or 4) floats a row.
@@ -80,20 +85,27 @@ Rows tail(const Rows& r, size_t done) {
   return t;
 }
 
+// `batch(v)` on every eight vertices from v while the loads stay inside the
+// rows, then the scalar version on the rest.
+template <class Uniforms, class Batch>
+void inBatches(const Uniforms& u, const Rows& r, void (*scalar)(const Uniforms&, const Rows&), Batch batch) {
+  const size_t n = vectorVertices(r.count);
+  for (size_t v = 0; v < n; v += 8) batch(v);
+  scalar(u, tail(r, n));
+}
+
 }  // namespace
 
 void transformAvx2(const TransformUniforms& u, const Rows& r) {
   const Splatted m(u.mvp);
-  const size_t n = vectorVertices(r.count);
-  for (size_t v = 0; v < n; v += 8) {
+  inBatches(u, r, transformScalar, [&](size_t v) {
     __m256 p[4], color[4], o[4];
     gather(r, v, 0, p);
     gather(r, v, 1, color);
     transform4(m.mvp, p, o);
     scatter(r, v, 0, o, 4);
     scatter(r, v, 1, color, 4);
-  }
-  transformScalar(u, tail(r, n));
+  });
 }
 
 void directionalLightAvx2(const DirectionalLightUniforms& u, const Rows& r) {
@@ -103,8 +115,7 @@ void directionalLightAvx2(const DirectionalLightUniforms& u, const Rows& r) {
   for (int c = 0; c < 3; ++c) direction[c] = splat(u.direction[c]), halfplane[c] = splat(u.halfplane[c]);
   for (int c = 0; c < 4; ++c) ambient[c] = splat(u.ambient[c]), diffuse[c] = splat(u.diffuse[c]), specular[c] = splat(u.specular[c]);
   const vm::avx2::F8 exponent(u.specularExponent);
-  const size_t count = vectorVertices(r.count);
-  for (size_t v = 0; v < count; v += 8) {
+  inBatches(u, r, directionalLightScalar, [&](size_t v) {
     __m256 p[4], a[4], o[4], n[3], color[4];
     gather(r, v, 0, p);
     gather(r, v, 1, a);
@@ -122,15 +133,15 @@ void directionalLightAvx2(const DirectionalLightUniforms& u, const Rows& r) {
     transform4(m.mvp, p, o);
     scatter(r, v, 0, o, 4);
     scatter(r, v, 1, color, 4);
-  }
-  directionalLightScalar(u, tail(r, count));
+  });
 }
 
+// Each lane's palette rows are loaded whole, four floats at a time, and
+// transposed: cheaper than a gather per component.
 void skinningAvx2(const SkinningUniforms& u, const Rows& r) {
   const Splatted m(u.mvp);
-  const size_t count = vectorVertices(r.count);
   const __m256i lastBone = _mm256_set1_epi32(SkinningUniforms::kBones - 1);
-  for (size_t v = 0; v < count; v += 8) {
+  inBatches(u, r, skinningScalar, [&](size_t v) {
     __m256 p[4], a[4], indices[4], weights[4], o[4];
     gather(r, v, 0, p);
     gather(r, v, 1, a);
@@ -139,10 +150,13 @@ void skinningAvx2(const SkinningUniforms& u, const Rows& r) {
     __m256 position[4] = {}, normal[4] = {};
     for (int k = 0; k < 4; ++k) {
       const __m256i bone = _mm256_min_epi32(_mm256_max_epi32(_mm256_cvttps_epi32(indices[k]), _mm256_setzero_si256()), lastBone);
-      const __m256i base = _mm256_mullo_epi32(bone, _mm256_set1_epi32(12));
+      alignas(32) int32_t first[8];
+      _mm256_store_si256(reinterpret_cast<__m256i*>(first), _mm256_mullo_epi32(bone, _mm256_set1_epi32(12)));
       for (int row = 0; row < 3; ++row) {
+        const float* at[8];
+        for (int l = 0; l < 8; ++l) at[l] = u.palette + first[l] + row * 4;
         __m256 e[4];
-        for (int c = 0; c < 4; ++c) e[c] = _mm256_i32gather_ps(u.palette + row * 4 + c, base, 4);
+        columnsOf(at, e);
         const __m256 pr = _mm256_fmadd_ps(e[3], p[3], dot3(e, p[0], p[1], p[2]));
         position[row] = _mm256_fmadd_ps(weights[k], pr, position[row]);
         normal[row] = _mm256_fmadd_ps(weights[k], dot3(e, a[0], a[1], a[2]), normal[row]);
@@ -153,8 +167,7 @@ void skinningAvx2(const SkinningUniforms& u, const Rows& r) {
     transform4(m.mvp, position, o);
     scatter(r, v, 0, o, 4);
     scatter(r, v, 1, normal, 3);
-  }
-  skinningScalar(u, tail(r, count));
+  });
 }
 
 }  // namespace lanevm::bench
