@@ -89,11 +89,16 @@ def throughput_table(m, size, out):
             cells.append(mega(v) + (f" ({times(ratio(v, native))})" if native and v else ""))
         cells += [mega(rate(m, f"{s}/native-scalar/{size}")), mega(native)]
         if mesa:
-            llvm = rate(m, f"{s}/mesa-llvmpipe/{MESA_VERTICES}/real_time")
-            soft = rate(m, f"{s}/mesa-softpipe/{MESA_VERTICES}/real_time")
-            avx2 = rate(m, f"{s}/avx2/{size}")
-            cells += [mega(llvm), mega(soft), times(ratio(avx2, llvm)), times(ratio(avx2, soft))]
+            llvm, soft = rate(m, f"{s}/mesa-llvmpipe/{MESA_VERTICES}/real_time"), rate(m, f"{s}/mesa-softpipe/{MESA_VERTICES}/real_time")
+            cells += [mega(llvm), mega(soft), times(mesa_ratio(m, s, "llvmpipe")), times(mesa_ratio(m, s, "softpipe"))]
         out.append("| " + " | ".join(cells) + " |")
+
+
+def mesa_ratio(m, shader, driver, backend="avx2"):
+    """lanevm against Mesa: from the lanevm run interleaved with Mesa's in the
+    Mesa binary when there is one, else from lanevm's own binary."""
+    beside = rate(m, f"{shader}/{backend}-beside-{driver}/{MESA_VERTICES}/real_time")
+    return ratio(beside or rate(m, f"{shader}/{backend}/{BIG}"), rate(m, f"{shader}/mesa-{driver}/{MESA_VERTICES}/real_time"))
 
 
 def seconds_per_vertex(m, name):
@@ -119,8 +124,7 @@ def targets(m, backend="avx2"):
         r = ratio(rate(m, f"{s}/{backend}/{BIG}"), rate(m, f"{s}/native-avx2/{BIG}"))
         rows.append((f"{s}: AVX2 ≥ 0.5× native AVX2", r, r is not None and r >= 0.5))
     for s in SHADERS:
-        llvm = ratio(rate(m, f"{s}/{backend}/{BIG}"), rate(m, f"{s}/mesa-llvmpipe/{MESA_VERTICES}/real_time"))
-        soft = ratio(rate(m, f"{s}/{backend}/{BIG}"), rate(m, f"{s}/mesa-softpipe/{MESA_VERTICES}/real_time"))
+        llvm, soft = mesa_ratio(m, s, "llvmpipe", backend), mesa_ratio(m, s, "softpipe", backend)
         rows.append((f"{s}: ≥ 2× llvmpipe", llvm, llvm is not None and llvm >= 2))
         rows.append((f"{s}: ≥ 30× softpipe", soft, soft is not None and soft >= 30))
     d = divergence_costs(m, backend)
@@ -152,7 +156,8 @@ def report(m, contexts):
     out.append("")
     out.append("In brackets: the ratio to native AVX2 code on the same rows, where there is a native version.")
     out.append("Mesa draws 999,999 vertices (whole triangles) with transform feedback and the rasterizer discarded; "
-               "passthrough.vert (gl_Position = a_position) shows its fixed cost per vertex.")
+               "passthrough.vert (gl_Position = a_position) shows its fixed cost per vertex. "
+               "The ratios to Mesa pair each Mesa figure with lanevm's AVX2 run interleaved with it in the same process.")
     out.append("")
     throughput_table(m, BIG, out)
     out.append("")

@@ -232,6 +232,16 @@ void runMesa(benchmark::State& state, std::string shader) {
   glDeleteProgram(d.program);
 }
 
+// lanevm's AVX2 backend on the same scene in this same process, its
+// repetitions interleaved with Mesa's: the ratio to Mesa pairs figures
+// taken side by side, not minutes apart in another binary.
+void runLanevm(benchmark::State& state, std::string shader) {
+  compiler::CompileOptions options;
+  options.fileName = shader;
+  const bench::VmDraw vm = bench::prepareDraw(bench::makeScene(shader, kVertices), options);
+  bench::runDraws(state, vm::Backend::Avx2, *vm.program, vm.uniforms, vm.inputs, kVertices);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -242,10 +252,16 @@ int main(int argc, char** argv) {
   }
   std::vector<std::string> shaders = bench::seedVertexShaders();
   shaders.insert(shaders.begin(), "passthrough.vert");
-  for (const std::string& s : shaders)
-    benchmark::RegisterBenchmark((s + "/mesa-" + driverName + "/" + std::to_string(kVertices)).c_str(), runMesa, s)
+  const std::string count = "/" + std::to_string(kVertices);
+  for (const std::string& s : shaders) {
+    benchmark::RegisterBenchmark((s + "/mesa-" + driverName + count).c_str(), runMesa, s)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
+    if (s != "passthrough.vert")
+      benchmark::RegisterBenchmark((s + "/avx2-beside-" + driverName + count).c_str(), runLanevm, s)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+  }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
