@@ -7,9 +7,9 @@
 
 #include "compiler/BytecodeEmitter.h"
 #include "compiler/CopyCoalescing.h"
-#include "compiler/MadFusion.h"
 #include "compiler/GlslFrontEnd.h"
 #include "compiler/LimitCheck.h"
+#include "compiler/MadFusion.h"
 #include "compiler/Preshader.h"
 #include "compiler/Lowering.h"
 #include "compiler/ReflectionBuilder.h"

@@ -427,7 +427,7 @@ std::vector<IrReg> LoweringContext::loadFrom(const Pointer& p) {
   const bool readOnly = p.space == Space::Uniform || p.space == Space::Input;
   for (uint32_t c = 0; c < n; ++c) {
     IrReg at{p.space, p.base + c};
-    if (p.index && c + 4 <= n) {  // four components in one instruction: a vec4, a matrix column
+    if (p.index && c + 4 <= n) {  // four consecutive components in one instruction (a vec4, a palette row)
       const IrReg d[4] = {fresh(), fresh(), fresh(), fresh()};
       emit(Op::LDX4, {d[0], d[1], d[2], d[3], at, *p.index}, {uint16_t(p.count), uint16_t(p.stride)});
       v.insert(v.end(), d, d + 4);

@@ -198,6 +198,13 @@ template <class F> class SimdInterpreter {
   }
   float laneF(uint16_t r, uint32_t l) const { return asFloat(reg(r)[l]); }
   int32_t laneI(uint16_t r, uint32_t l) const { return int32_t(reg(r)[l]); }
+  // An indexed access's index in every lane, clamped to 0..n-1 (an inactive
+  // lane's index may be anything, and is clamped like the rest), and the
+  // word each lane reads of register `first` + index * `stride`.
+  I clampedIndex(uint16_t r, uint16_t n) const { return Lane::IMIN(Lane::IMAX(getI(r), I(0)), I(int32_t(n) - 1)); }
+  I laneWords(I index, uint32_t first, uint32_t stride) const {
+    return Lane::IADD(Lane::IMUL(index, I(int32_t(stride * W))), Lane::IADD(I(int32_t(first * W)), laneIndex_));
+  }
   uint32_t clampIndex(uint16_t r, uint32_t l, uint16_t n) const {
     return uint32_t(clampTo(laneI(r, l), 0, int32_t(n) - 1));
   }
@@ -236,15 +243,11 @@ template <class F> class SimdInterpreter {
         break;
       }
       case Op::LDX: {
-        // A gather: lane l reads word l of register o[1] + index * o[4]. An
-        // inactive lane's index may be anything, and is clamped like the rest.
-        const I index = Lane::IMIN(Lane::IMAX(getI(o[2]), I(0)), I(int32_t(o[3]) - 1));
-        const I offsets = Lane::IADD(Lane::IMUL(index, I(int32_t(o[4] * W))), Lane::IADD(I(int32_t(o[1] * W)), laneIndex_));
-        put(o[0], gatherWords(file_, offsets));
+        put(o[0], gatherWords(file_, laneWords(clampedIndex(o[2], o[3]), o[1], o[4])));
         break;
       }
       case Op::LDX4: {
-        const I index = Lane::IMIN(Lane::IMAX(getI(o[5]), I(0)), I(int32_t(o[6]) - 1));
+        const I index = clampedIndex(o[5], o[6]);
         alignas(64) uint32_t columns[4][W];
         if (o[4] >= job_.constantRegisters && o[4] < inputBase_) {
           // From a uniform array (a bone palette): each lane's element is four
@@ -264,8 +267,8 @@ template <class F> class SimdInterpreter {
             _mm_store_ps(reinterpret_cast<float*>(&columns[3][l]), r3);
           }
         } else {
-          const I offsets = Lane::IADD(Lane::IMUL(index, I(int32_t(o[7] * W))), Lane::IADD(I(int32_t(o[4] * W)), laneIndex_));
-          for (int c = 0; c < 4; ++c) gatherWords(file_ + c * W, offsets).store(columns[c]);
+          const I words = laneWords(index, o[4], o[7]);
+          for (int c = 0; c < 4; ++c) gatherWords(file_ + c * W, words).store(columns[c]);
         }
         for (int c = 0; c < 4; ++c) put(o[c], I::load(columns[c]));  // all read before any write
         break;
