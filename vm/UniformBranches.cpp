@@ -14,10 +14,11 @@ class Resolver {
   Resolver(const std::vector<uint16_t>& code, const UniformRegisters& r) : code_(code), r_(r) {}
 
   std::vector<uint16_t> run() {
+    if (!anyUniformBranch()) return {};  // most draws of most shaders: no copy at all
     for (uint32_t pc = 0; pc < code_.size(); pc += instructionUnits(opAt(pc))) visit(pc);
     // Cut verified code relinks by construction; were it ever not to, the
     // code as it is still runs correctly (a uniform if is merely coherent).
-    if (!decidedAny_ || !relink()) return {};
+    if (!relink()) return {};
     out_.push_back(uint16_t(kOpCount));
     return std::move(out_);
   }
@@ -27,6 +28,13 @@ class Resolver {
   enum class Open { Kept, Taken, NotTaken };
 
   Op opAt(uint32_t pc) const { return static_cast<Op>(code_[pc]); }
+  bool anyUniformBranch() const {
+    for (uint32_t pc = 0; pc < code_.size(); pc += instructionUnits(opAt(pc))) {
+      const Op op = opAt(pc);
+      if ((op == Op::IF || op == Op::BRKIF || op == Op::BRKIFNOT) && isUniform(code_[pc + 1])) return true;
+    }
+    return false;
+  }
   bool isUniform(uint16_t reg) const { return reg < r_.constantCount + r_.uniformCount; }
   bool truth(uint16_t reg) const {
     return (reg < r_.constantCount ? r_.constants[reg] : r_.uniforms[reg - r_.constantCount]) != 0;
@@ -51,7 +59,6 @@ class Resolver {
           open_.push_back(Open::Kept);
           return emit(pc);
         }
-        decidedAny_ = true;
         open_.push_back(truth(code_[pc + 1]) ? Open::Taken : Open::NotTaken);
         if (open_.back() == Open::NotTaken) skipNesting_ = 0;
         return;
@@ -69,7 +76,6 @@ class Resolver {
       case Op::ENDLOOP: open_.pop_back(); return emit(pc);
       case Op::BRKIF: case Op::BRKIFNOT:
         if (!isUniform(code_[pc + 1])) return emit(pc);
-        decidedAny_ = true;
         if (truth(code_[pc + 1]) == (op == Op::BRKIF)) emitBreak();
         return;
       default: return emit(pc);
@@ -94,7 +100,6 @@ class Resolver {
   std::vector<uint16_t> out_;
   std::vector<Open> open_;
   int skipNesting_ = -1;  // -1: emitting; else the nesting depth within the cut side
-  bool decidedAny_ = false;
 };
 
 }  // namespace
