@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <tuple>
 
@@ -36,13 +37,20 @@ void runShader(benchmark::State& state, std::string shader, vm::Backend backend,
   bench::runDraws(state, backend, *d.program, d.uniforms, d.inputs, count, threaded);
 }
 
-// A native version: its uniforms from the scene, its rows where the VM's are.
+// A native version: its rows where the VM's are; `bind` reads its uniforms
+// from the scene once, before timing, and returns the kernel to time.
+using Kernel = std::function<void(const bench::Rows&)>;
 struct Native {
   const char* shader;
   std::vector<const char*> inputs, outputs;
-  void (*scalar)(const bench::Scene&, const bench::Rows&);
-  void (*avx2)(const bench::Scene&, const bench::Rows&);
+  Kernel (*bind)(const bench::Scene&, bool avx2);
 };
+
+template <class Uniforms>
+Kernel bindKernel(Uniforms u, bool avx2, void (*scalar)(const Uniforms&, const bench::Rows&),
+                  void (*vector)(const Uniforms&, const bench::Rows&)) {
+  return [u, f = avx2 ? vector : scalar](const bench::Rows& r) { f(u, r); };
+}
 
 void copyUniform(const bench::Scene& s, const char* name, float* to, size_t n) {
   const std::vector<double>& v = bench::sceneUniform(s, name);
@@ -83,14 +91,17 @@ bench::SkinningUniforms skinningUniforms(const bench::Scene& s) {
 
 const Native kNatives[] = {
     {"transform.vert", {"a_position", "a_color"}, {"gl_Position", "v_color"},
-     [](const bench::Scene& s, const bench::Rows& r) { bench::transformScalar(transformUniforms(s), r); },
-     [](const bench::Scene& s, const bench::Rows& r) { bench::transformAvx2(transformUniforms(s), r); }},
+     [](const bench::Scene& s, bool avx2) {
+       return bindKernel(transformUniforms(s), avx2, bench::transformScalar, bench::transformAvx2);
+     }},
     {"directional_light.vert", {"a_position", "a_normal"}, {"gl_Position", "v_color"},
-     [](const bench::Scene& s, const bench::Rows& r) { bench::directionalLightScalar(directionalUniforms(s), r); },
-     [](const bench::Scene& s, const bench::Rows& r) { bench::directionalLightAvx2(directionalUniforms(s), r); }},
+     [](const bench::Scene& s, bool avx2) {
+       return bindKernel(directionalUniforms(s), avx2, bench::directionalLightScalar, bench::directionalLightAvx2);
+     }},
     {"skinning.vert", {"a_position", "a_normal", "a_matrix_indices", "a_matrix_weights"}, {"gl_Position", "v_normal"},
-     [](const bench::Scene& s, const bench::Rows& r) { bench::skinningScalar(skinningUniforms(s), r); },
-     [](const bench::Scene& s, const bench::Rows& r) { bench::skinningAvx2(skinningUniforms(s), r); }},
+     [](const bench::Scene& s, bool avx2) {
+       return bindKernel(skinningUniforms(s), avx2, bench::skinningScalar, bench::skinningAvx2);
+     }},
 };
 
 size_t firstRegister(const std::vector<vm::Binding>& list, const char* name) {
@@ -115,13 +126,13 @@ void runNative(benchmark::State& state, const Native* native, bool avx2) {
   std::vector<float> out(count * p.layout.outputs);
   const bench::Rows rows{reinterpret_cast<const float*>(d.inputs.data()), p.layout.inputs, inputs.data(),
                          out.data(), p.layout.outputs, outputs.data(), count};
-  const auto body = avx2 ? native->avx2 : native->scalar;
+  const Kernel body = native->bind(scene, avx2);
   // The baseline must compute what the shader computes: checked against the VM once.
   std::vector<uint32_t> vmOut(out.size());
   vm::DrawState state0;
   state0.uniforms = d.uniforms.data();
-  vm::run(vm::Backend::Avx2, *d.program, state0, d.inputs.data(), vmOut.data(), nullptr, count);
-  body(scene, rows);
+  vm::run(vm::bestBackend(), *d.program, state0, d.inputs.data(), vmOut.data(), nullptr, count);
+  body(rows);
   for (size_t i = 0; i < out.size(); ++i) {
     const float expected = std::bit_cast<float>(vmOut[i]);
     if (!(std::fabs(out[i] - expected) <= 1e-4f * (1.0f + std::fabs(expected)))) {
@@ -130,7 +141,7 @@ void runNative(benchmark::State& state, const Native* native, bool avx2) {
     }
   }
   for (auto _ : state) {
-    body(scene, rows);
+    body(rows);
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["vertices/s"] =
