@@ -96,8 +96,8 @@ std::optional<vm::Program> emitBytecode(const IrProgram& ir, const Allocation& a
   auto& l = p.layout;
   const uint64_t total = uint64_t(ir.constants.size()) + ir.uniformRegisters + ir.inputRegisters +
                          ir.outputRegisters + allocation.temporaries;
-  if (total > 65536) {
-    error = over("registers in all", uint32_t(total), 65536);
+  if (total > vm::kRegisterFileSize) {
+    error = over("registers in all", uint32_t(std::min<uint64_t>(total, UINT32_MAX)), vm::kRegisterFileSize);
     return std::nullopt;
   }
   l.constants = uint16_t(ir.constants.size()), l.uniforms = uint16_t(ir.uniformRegisters);

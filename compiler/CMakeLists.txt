@@ -5,6 +5,7 @@ add_library(lanevm_compiler
   CopyCoalescing.cpp
   IrUses.cpp
   MadFusion.cpp
+  SizeCheck.cpp
   SourceGuard.cpp
   Diagnostics.cpp
   DiagnosticLocator.cpp
@@ -15,7 +16,11 @@ add_library(lanevm_compiler
   LowerGlslStd450.cpp
   Lowering.cpp
   Packing.cpp
+  PredefinedMacros.cpp
   Preshader.cpp
+  Preprocessor.cpp
+  PpExpression.cpp
+  PpLexer.cpp
   ParallelCopy.cpp
   ReflectionBuilder.cpp
   RegisterAllocator.cpp
@@ -25,6 +30,8 @@ add_library(lanevm_compiler
   SpirvTypes.cpp
   UniformityAnalysis.cpp
 )
+# It derives from a glslang class, and Debian's glslang has no RTTI.
+set_source_files_properties(PredefinedMacros.cpp PROPERTIES COMPILE_OPTIONS "-fno-rtti")
 target_include_directories(lanevm_compiler PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lanevm_compiler
   PUBLIC lanevm_vm

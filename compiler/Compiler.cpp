@@ -10,10 +10,12 @@
 #include "compiler/GlslFrontEnd.h"
 #include "compiler/LimitCheck.h"
 #include "compiler/MadFusion.h"
+#include "compiler/Preprocessor.h"
 #include "compiler/Preshader.h"
 #include "compiler/Lowering.h"
 #include "compiler/ReflectionBuilder.h"
 #include "compiler/RegisterAllocator.h"
+#include "compiler/SizeCheck.h"
 #include "compiler/SourceGuard.h"
 #include "compiler/SpirvEmitter.h"
 #include "compiler/SpirvModule.h"
@@ -37,9 +39,20 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
   }
   if (!checkSource(source, options.limits, file, result.diagnostics)) return result;
 
+  PreprocessOptions preprocessing;
+  preprocessing.fileName = file;
+  preprocessing.limits = options.limits;
+  preprocessing.predefinedMacros = [&](const GlslVersion& v) { return predefinedMacros(v, options.stage); };
+  PreprocessedSource preprocessed;
+  if (!preprocess(source, preprocessing, preprocessed, result.diagnostics)) return result;
+  if (!checkText(preprocessed.text, options.limits, file, result.diagnostics) ||
+      !checkStructs(preprocessed.text, options.limits, file, result.diagnostics))
+    return result;
+
   ParsedShader parsed;
-  if (!parseGlsl(source, options, parsed, result.diagnostics)) return result;
+  if (!parseGlsl(preprocessed, source, options, parsed, result.diagnostics)) return result;
   glslang::TIntermediate& ast = *parsed.intermediate();
+  if (!checkVariableSizes(ast, options.limits, source, file, result.diagnostics)) return result;
 
   result.reflection = buildReflection(ast, options.stage);
   checkLimits(result.reflection, options.limits, source, file, result.diagnostics);
@@ -50,8 +63,12 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
   if (result.spirv.empty()) return fail(result, file, error), result;
   if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
     return fail(result, file, "glslang produced invalid SPIR-V: " + invalid), result;
+  if (int line = 0; !checkInlinedSize(result.spirv, options.limits, error, line)) {
+    result.diagnostics.push_back({Diagnostic::Severity::Error, file, line, 0, error});
+    return result;
+  }
   if (options.optimize) {
-    if (!optimizeSpirv(result.spirv, error)) return fail(result, file, error), result;
+    if (!optimizeSpirv(result.spirv, options.limits, error)) return fail(result, file, error), result;
     if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
       return fail(result, file, "optimised SPIR-V is invalid: " + invalid), result;
   }
@@ -61,7 +78,7 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
   SpvModule module;
   if (!readSpirv(lowerable, module, error)) return fail(result, file, "internal: " + error), result;
   IrProgram ir;
-  if (!lowerToIr(module, options.stage, file, ir, result.diagnostics)) return result;
+  if (!lowerToIr(module, options.stage, options.limits, file, ir, result.diagnostics)) return result;
   if (options.preshader) splitPreshader(ir);
   fuseMultiplyAdds(ir);
   coalesceCopies(ir);

@@ -79,17 +79,17 @@ glslang::TIntermediate* ParsedShader::intermediate() const {
   return program->getIntermediate(shader->getStage());
 }
 
-bool parseGlsl(std::string_view source, const CompileOptions& options, ParsedShader& parsed,
-               Diagnostics& diagnostics) {
+bool parseGlsl(const PreprocessedSource& preprocessed, std::string_view source, const CompileOptions& options,
+               ParsedShader& parsed, Diagnostics& diagnostics) {
   initializeGlslangOnce();
-  parsed.version = sniffVersion(source);
+  parsed.version = preprocessed.version;
   parsed.strict = options.mode == Mode::Strict ||
                   (options.mode == Mode::Auto && parsed.version.number == 100);
   const TBuiltInResource resources = toGlslangResources(options.limits, parsed.strict);
 
   parsed.shader = std::make_unique<glslang::TShader>(toGlslang(options.stage));
-  const char* text = source.data();
-  const int length = static_cast<int>(source.size());
+  const char* text = preprocessed.text.data();
+  const int length = static_cast<int>(preprocessed.text.size());
   parsed.shader->setStringsWithLengths(&text, &length, 1);
   // No client and no target at parse time: glslang refuses #version 100 with
   // a SPIR-V target. The SPIR-V version is given to the AST after linking.

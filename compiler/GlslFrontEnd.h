@@ -1,4 +1,4 @@
-// Pass 1: GLSL source to glslang's linked AST. In strict mode glslang's own
+// Pass 3: preprocessed GLSL to glslang's linked AST. In strict mode glslang's own
 // GLSL ES 1.00 Appendix A checks run (loop form, while/do-while, constant-index
 // sampler and attribute access); its line-only messages get columns from the
 // DiagnosticLocator.
@@ -10,7 +10,7 @@
 #include <glslang/Public/ShaderLang.h>
 
 #include "compiler/Compiler.h"
-#include "compiler/SourceGuard.h"
+#include "compiler/Preprocessor.h"
 
 namespace glslang {
 class TIntermediate;
@@ -27,7 +27,14 @@ struct ParsedShader {
   glslang::TIntermediate* intermediate() const;
 };
 
-bool parseGlsl(std::string_view source, const CompileOptions& options, ParsedShader& parsed,
-               Diagnostics& diagnostics);
+// `text` is the preprocessor's output; `source` the original, where
+// diagnostics find their columns.
+bool parseGlsl(const PreprocessedSource& text, std::string_view source, const CompileOptions& options,
+               ParsedShader& parsed, Diagnostics& diagnostics);
+
+// The #define lines of what glslang predefines for a version and stage:
+// GL_ES, GL_FRAGMENT_PRECISION_HIGH, GL_core_profile and a macro for each
+// extension it knows, so that lanevm's preprocessor agrees with glslang's.
+std::string predefinedMacros(const GlslVersion& version, Stage stage);
 
 }  // namespace lanevm::compiler

@@ -2,6 +2,8 @@
 
 #include <spirv/unified1/spirv.hpp>
 
+#include "vm/CheckedMath.h"
+
 namespace lanevm::compiler {
 
 namespace {
@@ -79,6 +81,13 @@ bool layoutInterface(const SpvModule& m, const SpirvTypes& t, IrProgram& p, Vari
     std::string name = m.name(v.result);
     if (auto b = m.builtins.find(v.result); b != m.builtins.end() && builtinName(b->second)) name = builtinName(b->second);
     const uint32_t size = t.components(type);
+    // No variable can be larger than the register file; checked before its
+    // bindings are listed one array element at a time.
+    if (size > vm::kRegisterFileSize) {
+      error = "variable '" + name + "' takes " + std::to_string(size) + " registers, more than the " +
+              std::to_string(vm::kRegisterFileSize) + " of the whole register file";
+      return false;
+    }
     VariablePlace place;
     bool ok = true;
     switch (storage) {
@@ -104,21 +113,21 @@ bool layoutInterface(const SpvModule& m, const SpirvTypes& t, IrProgram& p, Vari
         place.space = Space::Uniform, place.base = p.uniformRegisters;
         // A block's members are named after the block ("Transform.mvp"), loose uniforms after themselves.
         ok = layout.add(p.uniforms, storage == spv::StorageClassUniform ? m.name(type) : name, type, place.base);
-        p.uniformRegisters += size;
+        p.uniformRegisters = saturatingAdd(p.uniformRegisters, size);
         break;
       case spv::StorageClassInput:
         place.space = Space::Input, place.base = p.inputRegisters;
         ok = layout.add(p.inputs, name, type, place.base);
-        p.inputRegisters += size;
+        p.inputRegisters = saturatingAdd(p.inputRegisters, size);
         break;
       case spv::StorageClassOutput:
         place.space = Space::Output, place.base = p.outputRegisters;
         ok = layout.add(p.outputs, name, type, place.base);
-        p.outputRegisters += size;
+        p.outputRegisters = saturatingAdd(p.outputRegisters, size);
         break;
       case spv::StorageClassPrivate:
         place.space = Space::Local, place.base = p.localRegisters;
-        p.localRegisters += size;
+        p.localRegisters = saturatingAdd(p.localRegisters, size);
         break;
       default:
         error = "variable '" + name + "' is in a storage class the VM does not support";

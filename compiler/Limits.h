@@ -31,6 +31,23 @@ struct Limits {
   // stack sized for this bound (kCompilerStackBytes).
   uint32_t maxStatementOperators = 16384;
 
+  // The compile budget: bounds on the work a hostile source can ask of the
+  // compiler, each counted before (or while) the work is done, so that no
+  // source makes a compile hang or exhaust memory. Exceeding one is a compile
+  // error that names it, with the shader's line and the figure.
+  uint32_t maxPreprocessorTokens = 1u << 20;  // tokens produced by macro substitution, all expansions together
+  uint32_t maxReflectionEntries = 65536;      // interface entries once structs and arrays of structs are flattened
+  uint32_t maxStructMembers = 65536;          // members of a struct, every nested struct's members counted
+  uint32_t maxInlinedWords = 1u << 18;        // SPIR-V words of the shader once every call is inlined
+  // Function calls once every call is inlined: SPIRV-Tools' inliner takes
+  // time quadratic in them (2,000 calls take 2.6 s, 4,000 take 8 s).
+  uint32_t maxInlinedCalls = 1024;
+  uint32_t maxIrInstructions = 1u << 18;      // instructions the lowering may emit
+  // Not an error: a constant-trip loop nest is fully unrolled only while the
+  // copies stay under this many SPIR-V words (the product over the nest);
+  // longer nests stay loops.
+  uint32_t maxUnrolledWords = 32768;
+
   // Limits on the bytecode: a shader over either does not compile, and the
   // error names the limit and by how much it is exceeded.
   uint32_t maxInstructions = 65536;       // bytecode instructions

@@ -13,11 +13,11 @@ namespace lanevm::compiler {
 
 using vm::Op;
 
-bool lowerToIr(const SpvModule& module, Stage stage, const std::string& fileName, IrProgram& program,
-               Diagnostics& diagnostics) {
+bool lowerToIr(const SpvModule& module, Stage stage, const Limits& limits, const std::string& fileName,
+               IrProgram& program, Diagnostics& diagnostics) {
   program = IrProgram{};
   program.stage = stage;
-  return LoweringContext(module, stage, fileName, program, diagnostics).run();
+  return LoweringContext(module, stage, limits, fileName, program, diagnostics).run();
 }
 
 // ---------------------------------------------------------------------------
@@ -67,6 +67,10 @@ const Value& LoweringContext::value(uint32_t id) {
       }
       break;
     default:  // OpConstantNull, OpUndef: zero, so that results are reproducible
+      if (types_.components(k.type) > vm::kRegisterFileSize) {
+        fail("a constant takes more registers than the register file has");
+        break;
+      }
       v.comps.assign(types_.components(k.type), constant(0));
       break;
   }
@@ -74,6 +78,12 @@ const Value& LoweringContext::value(uint32_t id) {
 }
 
 void LoweringContext::emit(Op op, std::vector<IrReg> regs, std::vector<uint16_t> imms) {
+  if (failed_) return;
+  if (out_.code.size() >= limits_.maxIrInstructions) {
+    fail("the shader lowers to more than maxIrInstructions = " + std::to_string(limits_.maxIrInstructions) +
+         " instructions");
+    return;
+  }
   out_.code.push_back({op, std::move(regs), std::move(imms), line_});
 }
 
@@ -414,6 +424,10 @@ bool LoweringContext::lowerAccessChain(const SpvInstruction& inst) {
     } else {
       p.index = index, p.count = n, p.stride = stride;
     }
+    // ldx and stx take the count and stride as 16-bit immediates.
+    if (p.count > UINT16_MAX || p.stride > UINT16_MAX)
+      return fail("an array of " + std::to_string(p.count) + " elements of " + std::to_string(p.stride) +
+                  " registers is indexed dynamically; the bytecode indexes at most 65535 of at most 65535");
     p.extent = stride;  // what follows indexes within one element
     p.type = element;
   }
@@ -836,6 +850,11 @@ bool LoweringContext::run() {
     if (types_.storage(v.type) == spv::StorageClassPrivate) initialise(v);
   for (const SpvInstruction& v : function_->variables) {
     const uint32_t type = types_.pointee(v.type);
+    line_ = v.line;
+    if (types_.components(type) > limits_.maxTemporaryRegisters)
+      return fail("local variable '" + m_.name(v.result) + "' needs " + std::to_string(types_.components(type)) +
+                  " temporary registers, over the limit maxTemporaryRegisters = " +
+                  std::to_string(limits_.maxTemporaryRegisters));
     values_[v.result].pointer = Pointer{Space::Local, out_.localRegisters, type, std::nullopt, 0, 0,
                                         types_.components(type), -1};
     out_.localRegisters += types_.components(type);

@@ -12,11 +12,14 @@
 
 #include "compiler/Diagnostics.h"
 #include "compiler/Ir.h"
+#include "compiler/Limits.h"
 #include "compiler/SpirvModule.h"
 
 namespace lanevm::compiler {
 
-bool lowerToIr(const SpvModule& module, Stage stage, const std::string& fileName, IrProgram& program,
-               Diagnostics& diagnostics);
+// Stops with an error past limits.maxIrInstructions, and for a local
+// variable larger than limits.maxTemporaryRegisters.
+bool lowerToIr(const SpvModule& module, Stage stage, const Limits& limits, const std::string& fileName,
+               IrProgram& program, Diagnostics& diagnostics);
 
 }  // namespace lanevm::compiler

@@ -11,6 +11,7 @@
 #include "compiler/Diagnostics.h"
 #include "compiler/InterfaceLayout.h"
 #include "compiler/Ir.h"
+#include "compiler/Limits.h"
 #include "compiler/SpirvModule.h"
 #include "compiler/SpirvTypes.h"
 
@@ -36,8 +37,9 @@ struct Value {
 
 class LoweringContext {
  public:
-  LoweringContext(const SpvModule& m, Stage stage, const std::string& file, IrProgram& out, Diagnostics& d)
-      : m_(m), types_(m), stage_(stage), file_(file), out_(out), diagnostics_(d) {}
+  LoweringContext(const SpvModule& m, Stage stage, const Limits& limits, const std::string& file, IrProgram& out,
+                  Diagnostics& d)
+      : m_(m), types_(m), stage_(stage), limits_(limits), file_(file), out_(out), diagnostics_(d) {}
 
   bool run();
 
@@ -93,6 +95,7 @@ class LoweringContext {
   const SpvModule& m_;
   SpirvTypes types_;
   Stage stage_;
+  const Limits& limits_;
   const std::string& file_;
   IrProgram& out_;
   Diagnostics& diagnostics_;

@@ -1,9 +1,12 @@
 #include "compiler/ReflectionBuilder.h"
 
+#include <algorithm>
 #include <set>
 #include <string>
 
 #include <glslang/MachineIndependent/localintermediate.h>
+
+#include "compiler/SizeCheck.h"
 
 namespace lanevm::compiler {
 
@@ -67,7 +70,7 @@ void flatten(const TType& type, const std::string& name, bool used,
   v.name = name;
   v.type = toBasicType(type);
   v.precision = toPrecision(type.getQualifier().precision);
-  v.arraySize = type.isArray() ? static_cast<uint32_t>(type.getCumulativeArraySize()) : 0;
+  v.arraySize = type.isArray() ? uint32_t(std::min<uint64_t>(arrayElements(type), UINT32_MAX)) : 0;
   v.staticallyUsed = used;
   (v.type.kind == ScalarKind::Sampler ? samplers : values).push_back(std::move(v));
 }

@@ -3,6 +3,11 @@
 #include <cctype>
 #include <cstring>
 #include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "compiler/PpLexer.h"
+#include "vm/CheckedMath.h"
 
 namespace lanevm::compiler {
 
@@ -26,7 +31,10 @@ bool checkSource(std::string_view source, const Limits& limits, const std::strin
         std::to_string(limits.maxSourceBytes)));
     return false;
   }
+  return checkText(source, limits, file, diagnostics);
+}
 
+bool checkText(std::string_view source, const Limits& limits, const std::string& file, Diagnostics& diagnostics) {
   int line = 1, column = 1;
   uint32_t depth = 0;
   uint32_t operators = 0;  // in the current statement: bounds the depth of its expression tree
@@ -98,35 +106,82 @@ bool checkSource(std::string_view source, const Limits& limits, const std::strin
   return true;
 }
 
-GlslVersion sniffVersion(std::string_view s) {
-  size_t i = 0;
-  // #version may only follow white space and comments.
-  while (i < s.size()) {
-    if (std::isspace(static_cast<unsigned char>(s[i]))) {
-      ++i;
-    } else if (s.compare(i, 2, "//") == 0) {
-      while (i < s.size() && s[i] != '\n') ++i;
-    } else if (s.compare(i, 2, "/*") == 0) {
-      size_t end = s.find("*/", i + 2);
-      i = end == std::string_view::npos ? s.size() : end + 2;
-    } else {
-      break;
-    }
+namespace {
+
+// Members of each struct declared in the text, nested ones counted.
+class StructCounter {
+ public:
+  StructCounter(std::string_view text, uint32_t limit) : limit_(limit) {
+    pp::Lexer lexer(text, false);
+    while (lexer.peek().kind != pp::TokenKind::End) tokens_.push_back(lexer.next());
   }
-  GlslVersion v;
-  if (s.compare(i, 1, "#") != 0) return v;
-  ++i;
-  while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
-  if (s.compare(i, 7, "version") != 0) return v;
-  i += 7;
-  while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
-  int number = 0;
-  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])) && number < 100000)
-    number = number * 10 + (s[i++] - '0');
-  while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
-  v.number = number;
-  v.es = number == 100 || s.compare(i, 2, "es") == 0;
-  return v;
+
+  // The first struct over the limit, or null.
+  const pp::Token* run() {
+    for (pos_ = 0; pos_ < tokens_.size() && over_ == nullptr;)
+      if (tokens_[pos_++].is("struct")) members();
+    return over_;
+  }
+  uint64_t count() const { return overCount_; }
+  const std::string& name() const { return overName_; }
+
+ private:
+  // After `struct`: its members, each nested struct's counted in.
+  uint64_t members() {
+    const pp::Token& keyword = tokens_[pos_ - 1];
+    std::string name;
+    if (pos_ < tokens_.size() && tokens_[pos_].kind == pp::TokenKind::Identifier) name = tokens_[pos_++].text;
+    if (pos_ >= tokens_.size() || !tokens_[pos_].is("{")) return known(name);
+    ++pos_;
+    uint64_t total = 0;
+    while (pos_ < tokens_.size() && !tokens_[pos_].is("}") && over_ == nullptr) {
+      // One member declaration: its type's members, once per declarator.
+      uint64_t each = 0, declarators = 1;
+      int brackets = 0;
+      bool typed = false;
+      while (pos_ < tokens_.size() && !tokens_[pos_].is(";") && !tokens_[pos_].is("}") && over_ == nullptr) {
+        const pp::Token& t = tokens_[pos_++];
+        if (t.is("struct")) each = members(), typed = true;
+        else if (!typed && t.kind == pp::TokenKind::Identifier && counts_.count(std::string(t.text)))
+          each = counts_[std::string(t.text)], typed = true;
+        else if (t.is("[")) ++brackets;
+        else if (t.is("]")) --brackets;
+        else if (t.is(",") && brackets == 0) ++declarators;
+      }
+      total = saturatingAdd(total, saturatingMul(declarators, saturatingAdd(each, uint64_t(1))));
+      if (pos_ < tokens_.size() && tokens_[pos_].is(";")) ++pos_;
+    }
+    if (pos_ < tokens_.size()) ++pos_;  // '}'
+    if (total > limit_ && over_ == nullptr) over_ = &keyword, overCount_ = total, overName_ = name;
+    if (!name.empty()) counts_[name] = total;
+    return total;
+  }
+  uint64_t known(const std::string& name) const {
+    auto it = counts_.find(name);
+    return it == counts_.end() ? 0 : it->second;
+  }
+
+  uint32_t limit_;
+  std::vector<pp::Token> tokens_;
+  std::unordered_map<std::string, uint64_t> counts_;
+  size_t pos_ = 0;
+  const pp::Token* over_ = nullptr;
+  uint64_t overCount_ = 0;
+  std::string overName_;
+};
+
+}  // namespace
+
+bool checkStructs(std::string_view text, const Limits& limits, const std::string& file, Diagnostics& diagnostics) {
+  StructCounter counter(text, limits.maxStructMembers);
+  const pp::Token* over = counter.run();
+  if (over == nullptr) return true;
+  diagnostics.push_back(errorAt(file, int(over->line), int(over->column),
+      "struct " + (counter.name().empty() ? std::string() : "'" + counter.name() + "' ") + "has " +
+      std::to_string(counter.count()) +
+      " members, those of its nested structs counted, over the limit maxStructMembers = " +
+      std::to_string(limits.maxStructMembers)));
+  return false;
 }
 
 }  // namespace lanevm::compiler

@@ -1,6 +1,7 @@
 #include "compiler/SpirvEmitter.h"
 
 #include <algorithm>
+#include <string>
 #include <unordered_set>
 
 #include <glslang/MachineIndependent/localintermediate.h>
@@ -20,9 +21,13 @@ bool isOpaqueTypeOp(uint32_t op) {
 
 // The validation copy: pointers to non-opaque UniformConstant data become
 // Private pointers, and uniform blocks lose their Block decoration (lanevm
-// lays blocks out itself, so the explicit-layout rules do not apply).
+// lays blocks out itself, so the explicit-layout rules do not apply). A
+// name that repeats (glslang calls every copy of a parameter "param") keeps
+// only its first OpName: the validator's name mapper takes time quadratic in
+// the copies of one name (2,000 calls took 2.5 s).
 std::vector<uint32_t> asValidationCopy(const std::vector<uint32_t>& words) {
   std::unordered_set<uint32_t> opaqueTypes, privatePointers, uniformBlocks;
+  std::unordered_set<std::string> names;
   forEachInstruction(words, [&](size_t i, uint32_t op, uint32_t) {
     if (op == spv::OpTypePointer && words[i + 2] == spv::StorageClassUniform) uniformBlocks.insert(words[i + 3]);
   });
@@ -30,6 +35,9 @@ std::vector<uint32_t> asValidationCopy(const std::vector<uint32_t>& words) {
   forEachInstruction(words, [&](size_t i, uint32_t op, uint32_t count) {
     if (op == spv::OpDecorate && count == 3 && words[i + 2] == spv::DecorationBlock &&
         uniformBlocks.count(words[i + 1]))
+      return;
+    if (op == spv::OpName && count >= 3 &&
+        !names.insert(std::string(reinterpret_cast<const char*>(&words[i + 2]), (count - 2) * 4).c_str()).second)
       return;
     const size_t at = out.size();
     out.insert(out.end(), words.begin() + i, words.begin() + i + count);

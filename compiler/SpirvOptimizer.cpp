@@ -1,22 +1,23 @@
 #include "compiler/SpirvOptimizer.h"
 
+#include <functional>
 #include <unordered_map>
 
 #include <spirv/unified1/spirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
 #include "compiler/SpirvWords.h"
+#include "vm/CheckedMath.h"
 
 namespace lanevm::compiler {
 
 namespace {
 
 // Full unrolling is worth it for short loops: a loop is unrolled when its
-// trip count is known and at most kMaxUnrollTrips, and the copies add up to
-// at most kMaxUnrolledWords. Longer loops are better run than copied, and
-// SPIRV-Tools would take minutes to copy a 20,000-trip loop.
+// trip count is known and at most kMaxUnrollTrips, and its copies add up to
+// at most Limits::maxUnrolledWords. Longer loops are better run than copied,
+// and SPIRV-Tools would take minutes to copy a 20,000-trip loop.
 constexpr int64_t kMaxUnrollTrips = 64;
-constexpr size_t kMaxUnrolledWords = 32768;
 
 bool run(spvtools::Optimizer& optimizer, std::vector<uint32_t>& spirv) {
   spvtools::OptimizerOptions options;
@@ -129,21 +130,63 @@ int64_t tripCount(const Module& m, size_t merge, size_t branch) {
 }
 
 // SPIRV-Tools unrolls only loops that ask for it: short constant-trip loops
-// get the Unroll hint.
-bool requestUnrolling(std::vector<uint32_t>& words) {
+// get the Unroll hint. A loop's copies hold its inner loops as they will be,
+// unrolled or not, so a nest is judged by the product of its trip counts,
+// innermost first; and the whole module may grow only to maxInlinedWords.
+bool requestUnrolling(std::vector<uint32_t>& words, const Limits& limits) {
   const Module m(words);
-  bool any = false;
+  struct Loop {
+    size_t mergeInstruction = 0, header = 0, end = 0;  // word offsets: the OpLoopMerge, the header, the merge block
+    int64_t trips = -1;
+    uint64_t grown = 0;     // its words once the loops inside are unrolled as decided
+    bool unroll = false;
+    int parent = -1;
+  };
+  std::vector<Loop> loops;
   const auto& at = m.instructions();
   size_t header = 0;
   for (size_t k = 0; k + 1 < at.size(); ++k) {
     if (m.op(at[k]) == spv::OpLabel) header = at[k];
-    if (m.op(at[k]) != spv::OpLoopMerge || (m.word(at[k], 3) & spv::LoopControlDontUnrollMask)) continue;
-    const int64_t trips = tripCount(m, at[k], at[k + 1]);
+    if (m.op(at[k]) != spv::OpLoopMerge) continue;
     const size_t* merge = m.definition(m.word(at[k], 1));
-    if (trips < 0 || merge == nullptr || *merge < header) continue;
-    if ((*merge - header) * static_cast<size_t>(trips) > kMaxUnrolledWords) continue;
-    words[at[k] + 3] |= spv::LoopControlUnrollMask;
-    any = true;
+    if (merge == nullptr || *merge < header) continue;
+    Loop loop{at[k], header, *merge};
+    if (!(m.word(at[k], 3) & spv::LoopControlDontUnrollMask)) loop.trips = tripCount(m, at[k], at[k + 1]);
+    // Loops come in module order, so every enclosing loop is already listed.
+    for (int p = int(loops.size()) - 1; p >= 0; p = loops[size_t(p)].parent)
+      if (loops[size_t(p)].end >= loop.end) {
+        loop.parent = p;
+        break;
+      }
+    loops.push_back(loop);
+  }
+  // Innermost first: each loop's grown size counts its children as decided.
+  for (Loop& l : loops) l.grown = l.end - l.header;
+  for (size_t i = loops.size(); i-- > 0;) {
+    Loop& l = loops[i];
+    const uint64_t unrolled = saturatingMul(l.grown, uint64_t(std::max<int64_t>(l.trips, 0)));
+    l.unroll = l.trips >= 0 && unrolled <= limits.maxUnrolledWords;
+    const uint64_t after = l.unroll ? unrolled : l.grown;
+    if (l.parent >= 0) {
+      Loop& p = loops[size_t(l.parent)];
+      p.grown = saturatingAdd(p.grown - (l.end - l.header), after);
+    } else {
+      l.grown = after;  // top level: what the nest becomes
+    }
+  }
+  // Whole nests, in order, while the module stays within its budget.
+  uint64_t size = words.size();
+  bool any = false;
+  for (size_t i = 0; i < loops.size(); ++i) {
+    if (loops[i].parent >= 0) continue;
+    const uint64_t grown = saturatingAdd(size - (loops[i].end - loops[i].header), loops[i].grown);
+    const bool fits = grown <= limits.maxInlinedWords;
+    if (fits) size = grown;
+    for (size_t j = i; j < loops.size() && (j == i || loops[j].header < loops[i].end); ++j) {
+      if (!fits || !loops[j].unroll) continue;
+      words[loops[j].mergeInstruction + 3] |= spv::LoopControlUnrollMask;
+      any = true;
+    }
   }
   return any;
 }
@@ -155,6 +198,67 @@ spvtools::MessageConsumer reportTo(std::string& error) {
 }
 
 }  // namespace
+
+bool checkInlinedSize(const std::vector<uint32_t>& spirv, const Limits& limits, std::string& error, int& line) {
+  struct Function {
+    uint64_t words = 0;
+    std::vector<std::pair<uint32_t, uint32_t>> calls;  // callee, source line
+  };
+  std::unordered_map<uint32_t, Function> functions;
+  std::unordered_map<uint32_t, std::string> names;
+  uint32_t entry = 0, current = 0, sourceLine = 0;
+  uint64_t outside = 0;  // words outside any function
+  forEachInstruction(spirv, [&](size_t i, uint32_t op, uint32_t count) {
+    if (op == spv::OpFunction) current = spirv[i + 2];
+    if (op == spv::OpLine && count >= 3) sourceLine = spirv[i + 2];
+    if (op == spv::OpEntryPoint && count >= 3) entry = spirv[i + 2];
+    if (op == spv::OpName && count >= 3) names[spirv[i + 1]] = reinterpret_cast<const char*>(&spirv[i + 2]);
+    if (current == 0) outside += count;
+    else functions[current].words += count;
+    if (op == spv::OpFunctionCall && count >= 4) functions[current].calls.push_back({spirv[i + 3], sourceLine});
+    if (op == spv::OpFunctionEnd) current = 0;
+  });
+  // Each function's words and calls once inlined, callees first. GLSL has
+  // no recursion and the validator has checked the call graph; `visiting`
+  // keeps a cycle finite all the same.
+  struct Inlined {
+    uint64_t words = 0, calls = 0;
+  };
+  std::unordered_map<uint32_t, Inlined> inlined;
+  std::unordered_map<uint32_t, bool> visiting;
+  std::function<Inlined(uint32_t)> measure = [&](uint32_t f) -> Inlined {
+    if (auto it = inlined.find(f); it != inlined.end()) return it->second;
+    if (visiting[f]) return {};
+    visiting[f] = true;
+    Inlined total{functions[f].words, 0};
+    for (const auto& call : functions[f].calls) {
+      const Inlined callee = measure(call.first);
+      total.words = saturatingAdd(total.words, callee.words);
+      total.calls = saturatingAdd(total.calls, saturatingAdd(callee.calls, uint64_t(1)));
+    }
+    return inlined[f] = total;
+  };
+  const Inlined main = measure(entry);
+  const uint64_t words = saturatingAdd(outside, main.words);
+  const char* limit = words > limits.maxInlinedWords ? "maxInlinedWords"
+                      : main.calls > limits.maxInlinedCalls ? "maxInlinedCalls"
+                                                            : nullptr;
+  if (limit == nullptr) return true;
+  // Name the call of main's that weighs most.
+  std::pair<uint32_t, uint32_t> heaviest{0, 0};
+  for (const auto& call : functions[entry].calls)
+    if (heaviest.first == 0 || measure(call.first).words > measure(heaviest.first).words) heaviest = call;
+  std::string callee = names[heaviest.first];
+  callee = callee.substr(0, callee.find('('));
+  line = int(heaviest.second);
+  const bool byWords = limit == std::string("maxInlinedWords");
+  error = "inlining every function call gives " +
+          (byWords ? std::to_string(words) + " SPIR-V words" : std::to_string(main.calls) + " calls") +
+          ", over the limit " + limit + " = " +
+          std::to_string(byWords ? limits.maxInlinedWords : limits.maxInlinedCalls) +
+          (callee.empty() ? std::string() : " (most of it through the call of '" + callee + "')");
+  return false;
+}
 
 bool inlineCalls(std::vector<uint32_t>& spirv, std::string& error) {
   spvtools::Optimizer inliner(SPV_ENV_UNIVERSAL_1_0);
@@ -198,7 +302,7 @@ void registerRecipe(spvtools::Optimizer& o) {
       .RegisterPass(spvtools::CreateAggressiveDCEPass());
 }
 
-bool optimizeSpirv(std::vector<uint32_t>& spirv, std::string& error) {
+bool optimizeSpirv(std::vector<uint32_t>& spirv, const Limits& limits, std::string& error) {
   const auto report = reportTo(error);
   spvtools::Optimizer simplify(SPV_ENV_UNIVERSAL_1_0);
   simplify.SetMessageConsumer(report);
@@ -212,7 +316,7 @@ bool optimizeSpirv(std::vector<uint32_t>& spirv, std::string& error) {
   // what unrolling exposed (loop indices become constants); a shader with
   // no such loop skips the second round.
   std::vector<uint32_t> unrolled = spirv;
-  if (!requestUnrolling(unrolled)) return true;
+  if (!requestUnrolling(unrolled, limits)) return true;
   spvtools::Optimizer unroll(SPV_ENV_UNIVERSAL_1_0);
   unroll.SetMessageConsumer(report);
   unroll.RegisterPass(spvtools::CreateLoopUnrollPass(true));

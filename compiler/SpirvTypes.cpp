@@ -2,6 +2,8 @@
 
 #include <spirv/unified1/spirv.hpp>
 
+#include "vm/CheckedMath.h"
+
 namespace lanevm::compiler {
 
 uint32_t SpirvTypes::opcode(uint32_t type) const {
@@ -23,8 +25,10 @@ uint32_t SpirvTypes::arrayLength(uint32_t type) const {
   const SpvType* t = m_.type(type);
   if (!t) return 0;
   if (t->opcode == spv::OpTypeArray) {
+    // The true length, however large: a size is checked against the limits
+    // where it is used, never cut short here.
     auto n = constantInt(t->count);
-    return n && *n > 0 && *n < (1 << 20) ? uint32_t(*n) : 0;
+    return n && *n > 0 ? uint32_t(std::min<int64_t>(*n, UINT32_MAX)) : 0;
   }
   if (t->opcode == spv::OpTypeVector || t->opcode == spv::OpTypeMatrix) return t->count;
   return 0;
@@ -43,23 +47,28 @@ uint32_t SpirvTypes::memberType(uint32_t type, uint32_t member) const {
 uint32_t SpirvTypes::components(uint32_t type) const {
   const SpvType* t = m_.type(type);
   if (!t) return 0;
+  // Remembered: a struct of two structs of two structs... is a DAG whose
+  // paths double with every level.
+  if (auto it = components_.find(type); it != components_.end()) return it->second;
+  uint32_t n = 0;
   switch (t->opcode) {
-    case spv::OpTypeBool: case spv::OpTypeInt: case spv::OpTypeFloat: return 1;
+    case spv::OpTypeBool: case spv::OpTypeInt: case spv::OpTypeFloat: n = 1; break;
     case spv::OpTypeVector: case spv::OpTypeMatrix: case spv::OpTypeArray:
-      return arrayLength(type) * components(t->element);
-    case spv::OpTypeStruct: {
-      uint32_t n = 0;
-      for (uint32_t member : t->members) n += components(member);
-      return n;
-    }
-    default: return 0;
+      n = saturatingMul(arrayLength(type), components(t->element));
+      break;
+    case spv::OpTypeStruct:
+      for (uint32_t member : t->members) n = saturatingAdd(n, components(member));
+      break;
+    default: break;
   }
+  return components_[type] = n;
 }
 
 uint32_t SpirvTypes::memberOffset(uint32_t type, uint32_t member) const {
   const SpvType* t = m_.type(type);
   uint32_t offset = 0;
-  for (uint32_t i = 0; t && i < member && i < t->members.size(); ++i) offset += components(t->members[i]);
+  for (uint32_t i = 0; t && i < member && i < t->members.size(); ++i)
+    offset = saturatingAdd(offset, components(t->members[i]));
   return offset;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
 
 #include "compiler/SpirvModule.h"
 #include "vm/Reflection.h"
@@ -17,7 +18,8 @@ class SpirvTypes {
   explicit SpirvTypes(const SpvModule& m) : m_(m) {}
 
   uint32_t opcode(uint32_t type) const;
-  uint32_t components(uint32_t type) const;  // registers a value of the type takes
+  // Registers a value of the type takes; UINT32_MAX when that does not fit.
+  uint32_t components(uint32_t type) const;
   uint32_t arrayLength(uint32_t type) const; // arrays: element count; vectors: size; matrices: columns
   uint32_t element(uint32_t type) const;     // the element type an index selects
   uint32_t memberType(uint32_t type, uint32_t member) const;
@@ -35,6 +37,7 @@ class SpirvTypes {
 
  private:
   const SpvModule& m_;
+  mutable std::unordered_map<uint32_t, uint32_t> components_;
 };
 
 }  // namespace lanevm::compiler

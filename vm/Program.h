@@ -17,6 +17,9 @@ namespace lanevm::vm {
 // are read-only to the code.
 enum class Region : uint8_t { Constant, Uniform, Input, Output, Temporary };
 
+// Register numbers are 16 bits: no program has more registers than this.
+constexpr uint32_t kRegisterFileSize = 65536;
+
 struct RegisterLayout {
   uint16_t constants = 0;
   uint16_t uniforms = 0;

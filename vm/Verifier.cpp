@@ -55,7 +55,9 @@ class Checker {
 
   bool checkLayout() {
     const RegisterLayout& l = p_.layout;
-    if (l.total() > 65536) return failTable("the register file has " + std::to_string(l.total()) + " registers, more than 65536");
+    if (l.total() > kRegisterFileSize)
+      return failTable("the register file has " + std::to_string(l.total()) + " registers, more than " +
+                       std::to_string(kRegisterFileSize));
     if (p_.constants.size() != l.constants)
       return failTable("the constant pool has " + std::to_string(p_.constants.size()) + " values for " +
                        std::to_string(l.constants) + " constant registers");
