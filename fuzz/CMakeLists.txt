@@ -7,7 +7,7 @@ target_compile_definitions(lanevm_fuzz_targets PRIVATE LANEVM_SOURCE_DIR="${PROJ
 
 # libFuzzer drivers, with -DLANEVM_FUZZ=ON and clang (make fuzz).
 if(LANEVM_FUZZ)
-  foreach(target compile bytecode rundata)
+  foreach(target compile preprocess bytecode rundata)
     add_executable(fuzz_${target} fuzz_${target}.cpp)
     target_link_libraries(fuzz_${target} PRIVATE lanevm_fuzz_targets)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

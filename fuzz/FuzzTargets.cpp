@@ -5,6 +5,8 @@
 #include <string>
 
 #include "compiler/Compiler.h"
+#include "compiler/GlslFrontEnd.h"
+#include "compiler/Preprocessor.h"
 #include "runtime/ShaderData.h"
 #include "tools/JsonData.h"
 #include "vm/Backend.h"
@@ -41,6 +43,26 @@ void compileSource(const uint8_t* data, size_t size) {
   std::string error;
   if (!vm::readProgram(vm::writeProgram(*shader.program), back, error) || !(back == *shader.program)) __builtin_trap();
   if (!vm::verify(back, error)) __builtin_trap();  // the compiler's own output must verify
+}
+
+void preprocessSource(const uint8_t* data, size_t size) {
+  if (size == 0) return;
+  const Stage stage = data[0] & 1 ? Stage::Fragment : Stage::Vertex;
+  compiler::PreprocessOptions options;
+  options.predefinedMacros = [stage](const compiler::GlslVersion& v) { return compiler::predefinedMacros(v, stage); };
+  compiler::PreprocessedSource out;
+  compiler::Diagnostics diagnostics;
+  if (!compiler::preprocess(std::string_view(reinterpret_cast<const char*>(data + 1), size - 1), options, out,
+                            diagnostics))
+    return;
+  std::istringstream lines(out.text);
+  for (std::string line; std::getline(lines, line);) {
+    const size_t hash = line.find('#');
+    if (hash == std::string::npos) continue;
+    const bool passedOn = hash == 0 && (line.rfind("#version", 0) == 0 || line.rfind("#extension", 0) == 0 ||
+                                        line.rfind("#pragma", 0) == 0 || line.rfind("#line", 0) == 0);
+    if (!passedOn) __builtin_trap();  // a directive the preprocessor should have handled, or made
+  }
 }
 
 void runBytecode(const uint8_t* data, size_t size) {

@@ -14,6 +14,11 @@ namespace lanevm::fuzz {
 // compiler; what compiles is verified, written to .lvm and read back.
 void compileSource(const uint8_t* data, size_t size);
 
+// GLSL source (the first byte picks the stage) through lanevm's preprocessor
+// alone: what it accepts must hold no directive but the ones it passes on
+// for glslang (#version, #extension, #pragma, #line), each alone on its line.
+void preprocessSource(const uint8_t* data, size_t size);
+
 // Bytes as a .lvm file: read, verify, and if the verifier accepts, run on
 // every backend the CPU has with a small loop budget and random data.
 void runBytecode(const uint8_t* data, size_t size);

@@ -9,10 +9,12 @@ add_executable(lanevm_tests
   test_control_flow.cpp
   test_deqp.cpp
   test_frontend.cpp
+  test_hostile.cpp
   test_fuzz_regressions.cpp
   test_limits.cpp
   test_opcodes.cpp
   test_packing.cpp
+  test_preprocessor.cpp
   test_reflection.cpp
   test_seed_shaders.cpp
   test_threads.cpp

@@ -26,6 +26,7 @@ void replay(const std::string& target, void (*run)(const uint8_t*, size_t)) {
 }
 
 TEST(FuzzRegressions, Compile) { replay("compile", fuzz::compileSource); }
+TEST(FuzzRegressions, Preprocess) { replay("preprocess", fuzz::preprocessSource); }
 TEST(FuzzRegressions, Bytecode) { replay("bytecode", fuzz::runBytecode); }
 TEST(FuzzRegressions, RunData) { replay("rundata", fuzz::setRunData); }
 
