@@ -1,5 +1,6 @@
 #include "vm/Backend.h"
 
+#include <atomic>
 #include <cstdlib>
 
 #include "vm/UniformBranches.h"
@@ -57,36 +58,86 @@ bool chooseBackend(std::string_view requested, Backend& chosen, std::string& err
   return true;
 }
 
-ExecResult run(Backend backend, const VerifiedProgram& verified, const DrawState& draw, const uint32_t* inputs,
-               uint32_t* outputs, uint8_t* killed, size_t count, bool threaded) {
-  if (backend == Backend::Scalar) return runScalar(verified, draw, inputs, outputs, killed, count);
-  if (!cpuSupports(backend))
-    return {false, 0, std::string("this CPU cannot run the ") + backendName(backend) + " backend"};
-  const Program& p = verified.program();
-  simd::SimdJob job;
-  job.code = verified.terminatedCode();
-  job.constants = p.constants.data();
-  job.constantRegisters = p.layout.constants, job.uniformRegisters = p.layout.uniforms;
-  job.inputRegisters = p.layout.inputs, job.outputRegisters = p.layout.outputs;
-  job.temporaryRegisters = p.layout.temporaries;
-  job.fragment = p.stage == Stage::Fragment;
-  // The preshader, when there is one, runs once for the draw on the scalar interpreter.
-  std::vector<uint32_t> derived;
-  if (!p.preshader.empty()) derived = uniformsAfterPreshader(verified, draw);
-  job.uniforms = p.preshader.empty() ? draw.uniforms : derived.data();
-  const std::vector<uint16_t> decided = resolveUniformBranches(
-      p.code, {p.constants.data(), p.layout.constants, job.uniforms, p.layout.uniforms});
-  if (!decided.empty()) job.code = decided.data();
-  job.textures = draw.textures, job.textureCount = draw.textureCount;
-  job.maxLoopIterations = draw.limits.maxLoopIterations;
-  job.inputs = inputs, job.outputs = outputs, job.killed = killed, job.count = count;
-  job.threaded = threaded;
-  const simd::SimdRun runs[] = {nullptr, simd::runSse4, simd::runAvx2, simd::runAvx512};
-  const size_t failed = runs[size_t(backend)](job);
+namespace {
+
+const simd::SimdBackend* simdBackend(Backend b) {
+  switch (b) {
+    case Backend::Sse4: return &simd::kSse4;
+    case Backend::Avx2: return &simd::kAvx2;
+    case Backend::Avx512: return &simd::kAvx512;
+    case Backend::Scalar: break;
+  }
+  return nullptr;
+}
+
+std::atomic<uint64_t> nextPlanId{1};
+
+}  // namespace
+
+std::shared_ptr<const DrawPlan> makeDrawPlan(Backend backend, const VerifiedProgram& program,
+                                             const uint32_t* uniforms, bool threaded) {
+  auto plan = std::make_shared<DrawPlan>();
+  plan->backend_ = backend;
+  plan->program_ = program;
+  plan->id_ = nextPlanId++;
+  plan->threaded_ = threaded;
+  const Program& p = program.program();
+  // The preshader, when there is one, runs once for the plan on the scalar interpreter.
+  if (p.preshader.empty()) plan->uniforms_.assign(uniforms, uniforms + p.layout.uniforms);
+  else plan->uniforms_ = uniformsAfterPreshader(program, uniforms);
+  // The scalar reference runs the code as compiled; the SIMD backends with
+  // its uniform branches decided.
+  if (backend != Backend::Scalar)
+    plan->decidedCode_ = resolveUniformBranches(
+        p.code, {p.constants.data(), p.layout.constants, plan->uniforms_.data(), p.layout.uniforms});
+  return plan;
+}
+
+Executor::Executor(Backend backend) : backend_(backend) {
+  if (const simd::SimdBackend* b = simdBackend(backend)) simd_ = b->create();
+}
+
+Executor::~Executor() {
+  if (simd_ != nullptr) simdBackend(backend_)->destroy(simd_);
+}
+
+ExecResult Executor::run(const DrawPlan& plan, const DrawResources& resources, const uint32_t* inputs,
+                         uint32_t* outputs, uint8_t* killed, size_t count) {
+  if (plan.backend_ != backend_)
+    return {false, 0, std::string("a plan for the ") + backendName(plan.backend_) + " backend given to the " +
+                          backendName(backend_) + " executor"};
+  const Program& p = plan.program_.program();
+  if (backend_ == Backend::Scalar) {
+    if (loaded_ != plan.id_) scalar_.load(p, plan.uniforms_.data()), loaded_ = plan.id_;
+    return scalar_.run(resources, inputs, outputs, killed, count);
+  }
+  simd::SimdPlan sp;
+  sp.id = plan.id_;
+  sp.code = plan.decidedCode_.empty() ? plan.program_.terminatedCode() : plan.decidedCode_.data();
+  sp.constants = p.constants.data();
+  sp.uniforms = plan.uniforms_.data();
+  sp.constantRegisters = p.layout.constants, sp.uniformRegisters = p.layout.uniforms;
+  sp.inputRegisters = p.layout.inputs, sp.outputRegisters = p.layout.outputs;
+  sp.temporaryRegisters = p.layout.temporaries;
+  sp.fragment = p.stage == Stage::Fragment;
+  sp.threaded = plan.threaded_;
+  simd::SimdBatch batch;
+  batch.textures = resources.textures, batch.textureCount = resources.textureCount;
+  batch.maxLoopIterations = resources.limits.maxLoopIterations;
+  batch.inputs = inputs, batch.outputs = outputs, batch.killed = killed, batch.count = count;
+  const size_t failed = simdBackend(backend_)->run(simd_, sp, batch);
   if (failed == SIZE_MAX) return {};
   return {false, failed,
           "the batch from invocation " + std::to_string(failed) + " ran more than " +
-              std::to_string(draw.limits.maxLoopIterations) + " loop iterations (the execution budget)"};
+              std::to_string(resources.limits.maxLoopIterations) + " loop iterations (the execution budget)"};
+}
+
+ExecResult run(Backend backend, const VerifiedProgram& program, const DrawState& draw, const uint32_t* inputs,
+               uint32_t* outputs, uint8_t* killed, size_t count, bool threaded) {
+  if (!cpuSupports(backend))
+    return {false, 0, std::string("this CPU cannot run the ") + backendName(backend) + " backend"};
+  Executor executor(backend);
+  return executor.run(*makeDrawPlan(backend, program, draw.uniforms, threaded), draw, inputs, outputs, killed, count);
 }
 
 }  // namespace lanevm::vm

@@ -2,12 +2,23 @@
 // time (CPUID); LANEVM_BACKEND=scalar|sse4|avx2|avx512 or an explicit
 // request forces one, and a CPU without it is a clear error, never an
 // illegal instruction.
+//
+// A draw is split in two. A DrawPlan holds what is the same for every
+// invocation of one program with one set of uniform values: the uniform
+// registers after the preshader and the code with its uniform branches
+// decided. It is immutable, made once per change of uniforms, and shared by
+// all threads. An Executor is one thread's machine for one backend: its
+// register file and mask stacks are reused from call to call, and the
+// plan's registers are broadcast into them only when the plan changes, so
+// that a call costs no set-up per batch or per call.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "vm/Interpreter.h"
 
@@ -26,9 +37,53 @@ Backend bestBackend();  // the widest this CPU supports
 // best. False with a reason for an unknown name or one this CPU lacks.
 bool chooseBackend(std::string_view requested, Backend& chosen, std::string& error);
 
-// Runs `count` invocations on `backend`, as runScalar does (same inputs,
-// outputs and results, bit for bit). `threaded` false dispatches with a
-// plain switch instead of computed goto; it exists for the benchmark.
+class DrawPlan {
+ public:
+  Backend backend() const { return backend_; }
+  const VerifiedProgram& program() const { return program_; }
+  // The uniform region after the preshader.
+  const std::vector<uint32_t>& uniforms() const { return uniforms_; }
+
+ private:
+  friend std::shared_ptr<const DrawPlan> makeDrawPlan(Backend, const VerifiedProgram&, const uint32_t*, bool);
+  friend class Executor;
+  Backend backend_ = Backend::Scalar;
+  VerifiedProgram program_;
+  std::vector<uint32_t> uniforms_;
+  std::vector<uint16_t> decidedCode_;  // empty: the program's own code
+  uint64_t id_ = 0;
+  bool threaded_ = true;
+};
+
+// `uniforms` holds the words the runtime set (layout.uniforms of them; the
+// derived ones are ignored). `threaded` false dispatches with a plain switch
+// instead of computed goto; it exists for the benchmark. The backend must
+// be one the CPU supports.
+std::shared_ptr<const DrawPlan> makeDrawPlan(Backend backend, const VerifiedProgram& program,
+                                             const uint32_t* uniforms, bool threaded = true);
+
+class Executor {
+ public:
+  explicit Executor(Backend backend);
+  ~Executor();
+  Executor(const Executor&) = delete;
+  Executor& operator=(const Executor&) = delete;
+  Backend backend() const { return backend_; }
+
+  // Runs `count` invocations of a plan for this executor's backend, with the
+  // inputs, outputs and results of ScalarMachine::run, bit for bit.
+  ExecResult run(const DrawPlan& plan, const DrawResources& resources, const uint32_t* inputs, uint32_t* outputs,
+                 uint8_t* killed, size_t count);
+
+ private:
+  Backend backend_;
+  ScalarMachine scalar_;
+  void* simd_ = nullptr;  // the SIMD backend's machine
+  uint64_t loaded_ = 0;   // the plan the scalar machine holds
+};
+
+// A whole draw on a fresh plan and executor, as runScalar does: for tests
+// and one-off runs.
 ExecResult run(Backend backend, const VerifiedProgram& program, const DrawState& draw, const uint32_t* inputs,
                uint32_t* outputs, uint8_t* killed, size_t count, bool threaded = true);
 

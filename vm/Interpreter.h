@@ -1,6 +1,8 @@
-// Running a verified program: what every backend takes and returns.
+// Running a verified program: what every backend takes and returns, and the
+// scalar reference machine.
 #pragma once
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -17,14 +19,19 @@ struct ExecutionLimits {
   uint64_t maxLoopIterations = uint64_t(1) << 20;
 };
 
-// What stays the same across one draw.
-struct DrawState {
-  // The uniform region's words; the last derivedUniforms of them are ignored
-  // (the preshader computes them).
-  const uint32_t* uniforms = nullptr;
-  const Texture* const* textures = nullptr;  // one per sampler slot; null samples as incomplete
+// What a draw reads besides its uniforms and inputs: the textures, one per
+// sampler slot (null samples as incomplete), and the loop budget.
+struct DrawResources {
+  const Texture* const* textures = nullptr;
   size_t textureCount = 0;
   ExecutionLimits limits;
+};
+
+// A whole draw for the one-call entry points (vm::run, runScalar): the
+// uniform region's words as the runtime set them (the last derivedUniforms
+// are ignored: the preshader computes them) and the resources.
+struct DrawState : DrawResources {
+  const uint32_t* uniforms = nullptr;
 };
 
 struct ExecResult {
@@ -33,14 +40,40 @@ struct ExecResult {
   std::string error;
 };
 
-// Runs `count` invocations one after another, one lane at a time: the golden
-// model for the SIMD backends. `inputs` holds layout.inputs words per
-// invocation and `outputs` receives layout.outputs words per invocation;
-// outputs the shader does not write are 0. `killed` (fragment shaders; may
-// be null) receives 1 for a discarded invocation and 0 otherwise.
-// The whole uniform region after the preshader has run on draw.uniforms.
-std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram& program, const DrawState& draw);
+// The whole uniform region after the preshader has run on `uniforms` (the
+// words the runtime set), on the scalar interpreter.
+std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram& program, const uint32_t* uniforms);
 
+// The scalar reference: one invocation at a time, the golden model for the
+// SIMD backends. A machine is one thread's: its registers are reused from
+// call to call, loaded once per program and uniform values.
+class ScalarMachine {
+ public:
+  // The program's constants and its uniform region, after the preshader.
+  void load(const Program& program, const uint32_t* uniforms);
+
+  // Runs `count` invocations of the loaded program: `inputs` holds
+  // layout.inputs words per invocation and `outputs` receives layout.outputs
+  // words per invocation (0 for outputs the shader does not write); `killed`
+  // (may be null) 1 for a discarded invocation and 0 otherwise.
+  ExecResult run(const DrawResources& resources, const uint32_t* inputs, uint32_t* outputs, uint8_t* killed,
+                 size_t count);
+
+ private:
+  friend std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram&, const uint32_t*);
+  // False when the loop budget ran out.
+  bool execute(const std::vector<uint16_t>& code, const DrawResources& resources, bool& killed);
+  template <class T> T get(uint16_t r) const { return std::bit_cast<T>(regs_[r]); }
+  template <class T> void put(uint16_t r, T v) { regs_[r] = std::bit_cast<uint32_t>(v); }
+  void putTexel(const uint16_t* d, const Texel& t);
+  uint32_t arrayIndex(uint16_t indexReg, uint16_t count) const;
+
+  const Program* program_ = nullptr;
+  std::vector<uint32_t> regs_;
+  uint64_t iterations_ = 0;
+};
+
+// A whole draw on a fresh machine: the preshader, then every invocation.
 ExecResult runScalar(const VerifiedProgram& program, const DrawState& draw, const uint32_t* inputs,
                      uint32_t* outputs, uint8_t* killed, size_t count);
 

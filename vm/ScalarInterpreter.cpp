@@ -20,169 +20,158 @@ using T_B = int32_t;
 using T_W = int32_t;
 using Lane = Ops<float>;
 
-class Invocation {
- public:
-  // Loads the constants and the uniforms the runtime set, then runs the
-  // preshader once to compute the derived uniforms.
-  Invocation(const Program& p, const DrawState& draw) : p_(p), draw_(draw), regs_(p.layout.total()) {
-    std::copy(p.constants.begin(), p.constants.end(), regs_.begin());
-    const uint32_t set = p.layout.uniforms - p.derivedUniforms;
-    if (set) std::copy_n(draw.uniforms, set, regs_.begin() + p.layout.uniformBase());
-    bool killed = false;
-    execute(p.preshader, killed);
-  }
+uint32_t target(const uint16_t* o) { return uint32_t(o[0]) | uint32_t(o[1]) << 16; }
 
-  const uint32_t* uniforms() const { return regs_.data() + p_.layout.uniformBase(); }
-
-  // Returns false when the loop budget ran out.
-  bool run(const uint32_t* in, uint32_t* out, bool& killed) {
-    const RegisterLayout& l = p_.layout;
-    std::copy_n(in, l.inputs, regs_.begin() + l.inputBase());
-    std::fill(regs_.begin() + l.outputBase(), regs_.end(), 0u);
-    killed = false;
-    iterations_ = 0;
-    const bool finished = execute(p_.code, killed);
-    std::copy_n(regs_.begin() + l.outputBase(), l.outputs, out);
-    return finished;
-  }
-
- private:
-  template <class T> T get(uint16_t r) const { return std::bit_cast<T>(regs_[r]); }
-  template <class T> void put(uint16_t r, T v) { regs_[r] = std::bit_cast<uint32_t>(v); }
-  static uint32_t target(const uint16_t* o) { return uint32_t(o[0]) | uint32_t(o[1]) << 16; }
-
-  const Texture* texture(uint16_t slot) const {
-    return slot < draw_.textureCount ? draw_.textures[slot] : nullptr;
-  }
-
-  void putTexel(const uint16_t* d, const Texel& t) {
-    for (int c = 0; c < 4; ++c) put<float>(d[c], t[c]);
-  }
-
-  uint32_t arrayIndex(uint16_t indexReg, uint16_t count) const {
-    return uint32_t(std::clamp<int32_t>(get<int32_t>(indexReg), 0, int32_t(count) - 1));
-  }
-
-  bool execute(const std::vector<uint16_t>& program, bool& killed) {
-    const uint16_t* code = program.data();
-    const uint32_t size = uint32_t(program.size());
-    const bool fragment = p_.stage == Stage::Fragment;
-    uint32_t pc = 0;
-    while (pc < size) {
-      const Op op = static_cast<Op>(code[pc]);
-      const uint16_t* o = code + pc + 1;
-      uint32_t next = pc + instructionUnits(op);
-      switch (op) {
-#define LANEVM_RUN1(name, mn, R, A, doc) \
-  case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]))); break;
-#define LANEVM_RUN2(name, mn, R, A, B, doc) \
-  case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]))); break;
-#define LANEVM_RUN3(name, mn, R, A, B, C, doc) \
-  case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), get<T_##C>(o[3]))); break;
-        LANEVM_UNARY_OPS(LANEVM_RUN1)
-        LANEVM_BINARY_OPS(LANEVM_RUN2)
-        LANEVM_TERNARY_OPS(LANEVM_RUN3)
-#undef LANEVM_RUN1
-#undef LANEVM_RUN2
-#undef LANEVM_RUN3
-        case Op::DP3: {
-          const float a[3] = {get<float>(o[1]), get<float>(o[2]), get<float>(o[3])};
-          const float b[3] = {get<float>(o[4]), get<float>(o[5]), get<float>(o[6])};
-          put<float>(o[0], Lane::DP3(a, b));
-          break;
-        }
-        case Op::NRM3: {
-          const float a[3] = {get<float>(o[3]), get<float>(o[4]), get<float>(o[5])};
-          float d[3];
-          Lane::NRM3(a, d);  // all read before any write
-          for (int c = 0; c < 3; ++c) put<float>(o[c], d[c]);
-          break;
-        }
-        case Op::DP4: {
-          const float a[4] = {get<float>(o[1]), get<float>(o[2]), get<float>(o[3]), get<float>(o[4])};
-          const float b[4] = {get<float>(o[5]), get<float>(o[6]), get<float>(o[7]), get<float>(o[8])};
-          put<float>(o[0], Lane::DP4(a, b));
-          break;
-        }
-        case Op::LDX: regs_[o[0]] = regs_[o[1] + arrayIndex(o[2], o[3]) * o[4]]; break;
-        case Op::LDX4: {
-          const uint32_t at = o[4] + arrayIndex(o[5], o[6]) * o[7];
-          const uint32_t v[4] = {regs_[at], regs_[at + 1], regs_[at + 2], regs_[at + 3]};  // all read before any write
-          for (int c = 0; c < 4; ++c) regs_[o[c]] = v[c];
-          break;
-        }
-        case Op::STX: regs_[o[0] + arrayIndex(o[1], o[3]) * o[4]] = regs_[o[2]]; break;
-        case Op::TEX2D:
-          putTexel(o, sample2D(texture(o[4]), get<float>(o[5]), get<float>(o[6]), 0.0f));
-          break;
-        case Op::TEX2DBIAS:
-        case Op::TEX2DLOD:
-          putTexel(o, sample2D(texture(o[4]), get<float>(o[5]), get<float>(o[6]),
-                               op == Op::TEX2DBIAS && !fragment ? 0.0f : get<float>(o[7])));
-          break;
-        case Op::TEXCUBE:
-          putTexel(o, sampleCube(texture(o[4]), get<float>(o[5]), get<float>(o[6]), get<float>(o[7]), 0.0f));
-          break;
-        case Op::TEXCUBEBIAS:
-        case Op::TEXCUBELOD:
-          putTexel(o, sampleCube(texture(o[4]), get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
-                                 op == Op::TEXCUBEBIAS && !fragment ? 0.0f : get<float>(o[8])));
-          break;
-        case Op::TEXSIZE: {
-          const auto size = levelSize(texture(o[2]), get<int32_t>(o[3]));
-          put<int32_t>(o[0], size[0]), put<int32_t>(o[1], size[1]);
-          break;
-        }
-        case Op::TEXFETCH:
-          putTexel(o, fetchTexel(texture(o[4]), get<int32_t>(o[5]), get<int32_t>(o[6]), get<int32_t>(o[7])));
-          break;
-        case Op::IF: if (!regs_[o[0]]) next = target(o + 1); break;
-        case Op::ELSE: next = target(o); break;
-        case Op::BREAK: next = target(o); break;
-        case Op::BRKIF: if (regs_[o[0]]) next = target(o + 1); break;
-        case Op::BRKIFNOT: if (!regs_[o[0]]) next = target(o + 1); break;
-        case Op::CONTINUE: next = target(o); break;
-        case Op::ENDLOOP:
-          if (++iterations_ > draw_.limits.maxLoopIterations) return false;
-          next = target(o);
-          break;
-        case Op::ENDIF: case Op::LOOP: case Op::LOOPCONT: break;
-        case Op::RET: return true;
-        case Op::KILL: killed = true; return true;
-      }
-      pc = next;
-    }
-    return true;
-  }
-
-  const Program& p_;
-  const DrawState& draw_;
-  std::vector<uint32_t> regs_;
-  uint64_t iterations_ = 0;
-};
+const Texture* texture(const DrawResources& resources, uint16_t slot) {
+  return slot < resources.textureCount ? resources.textures[slot] : nullptr;
+}
 
 }  // namespace
 
-std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram& verified, const DrawState& draw) {
+void ScalarMachine::putTexel(const uint16_t* d, const Texel& t) {
+  for (int c = 0; c < 4; ++c) put<float>(d[c], t[c]);
+}
+
+uint32_t ScalarMachine::arrayIndex(uint16_t indexReg, uint16_t count) const {
+  return uint32_t(std::clamp<int32_t>(get<int32_t>(indexReg), 0, int32_t(count) - 1));
+}
+
+bool ScalarMachine::execute(const std::vector<uint16_t>& program, const DrawResources& resources, bool& killed) {
+  const uint16_t* code = program.data();
+  const uint32_t size = uint32_t(program.size());
+  const bool fragment = program_->stage == Stage::Fragment;
+  uint32_t pc = 0;
+  while (pc < size) {
+    const Op op = static_cast<Op>(code[pc]);
+    const uint16_t* o = code + pc + 1;
+    uint32_t next = pc + instructionUnits(op);
+    switch (op) {
+#define LANEVM_RUN1(name, mn, R, A, doc) \
+case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]))); break;
+#define LANEVM_RUN2(name, mn, R, A, B, doc) \
+case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]))); break;
+#define LANEVM_RUN3(name, mn, R, A, B, C, doc) \
+case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), get<T_##C>(o[3]))); break;
+      LANEVM_UNARY_OPS(LANEVM_RUN1)
+      LANEVM_BINARY_OPS(LANEVM_RUN2)
+      LANEVM_TERNARY_OPS(LANEVM_RUN3)
+#undef LANEVM_RUN1
+#undef LANEVM_RUN2
+#undef LANEVM_RUN3
+      case Op::DP3: {
+        const float a[3] = {get<float>(o[1]), get<float>(o[2]), get<float>(o[3])};
+        const float b[3] = {get<float>(o[4]), get<float>(o[5]), get<float>(o[6])};
+        put<float>(o[0], Lane::DP3(a, b));
+        break;
+      }
+      case Op::NRM3: {
+        const float a[3] = {get<float>(o[3]), get<float>(o[4]), get<float>(o[5])};
+        float d[3];
+        Lane::NRM3(a, d);  // all read before any write
+        for (int c = 0; c < 3; ++c) put<float>(o[c], d[c]);
+        break;
+      }
+      case Op::DP4: {
+        const float a[4] = {get<float>(o[1]), get<float>(o[2]), get<float>(o[3]), get<float>(o[4])};
+        const float b[4] = {get<float>(o[5]), get<float>(o[6]), get<float>(o[7]), get<float>(o[8])};
+        put<float>(o[0], Lane::DP4(a, b));
+        break;
+      }
+      case Op::LDX: regs_[o[0]] = regs_[o[1] + arrayIndex(o[2], o[3]) * o[4]]; break;
+      case Op::LDX4: {
+        const uint32_t at = o[4] + arrayIndex(o[5], o[6]) * o[7];
+        const uint32_t v[4] = {regs_[at], regs_[at + 1], regs_[at + 2], regs_[at + 3]};  // all read before any write
+        for (int c = 0; c < 4; ++c) regs_[o[c]] = v[c];
+        break;
+      }
+      case Op::STX: regs_[o[0] + arrayIndex(o[1], o[3]) * o[4]] = regs_[o[2]]; break;
+      case Op::TEX2D:
+        putTexel(o, sample2D(texture(resources, o[4]), get<float>(o[5]), get<float>(o[6]), 0.0f));
+        break;
+      case Op::TEX2DBIAS:
+      case Op::TEX2DLOD:
+        putTexel(o, sample2D(texture(resources, o[4]), get<float>(o[5]), get<float>(o[6]),
+                             op == Op::TEX2DBIAS && !fragment ? 0.0f : get<float>(o[7])));
+        break;
+      case Op::TEXCUBE:
+        putTexel(o, sampleCube(texture(resources, o[4]), get<float>(o[5]), get<float>(o[6]), get<float>(o[7]), 0.0f));
+        break;
+      case Op::TEXCUBEBIAS:
+      case Op::TEXCUBELOD:
+        putTexel(o, sampleCube(texture(resources, o[4]), get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
+                               op == Op::TEXCUBEBIAS && !fragment ? 0.0f : get<float>(o[8])));
+        break;
+      case Op::TEXSIZE: {
+        const auto size = levelSize(texture(resources, o[2]), get<int32_t>(o[3]));
+        put<int32_t>(o[0], size[0]), put<int32_t>(o[1], size[1]);
+        break;
+      }
+      case Op::TEXFETCH:
+        putTexel(o, fetchTexel(texture(resources, o[4]), get<int32_t>(o[5]), get<int32_t>(o[6]), get<int32_t>(o[7])));
+        break;
+      case Op::IF: if (!regs_[o[0]]) next = target(o + 1); break;
+      case Op::ELSE: next = target(o); break;
+      case Op::BREAK: next = target(o); break;
+      case Op::BRKIF: if (regs_[o[0]]) next = target(o + 1); break;
+      case Op::BRKIFNOT: if (!regs_[o[0]]) next = target(o + 1); break;
+      case Op::CONTINUE: next = target(o); break;
+      case Op::ENDLOOP:
+        if (++iterations_ > resources.limits.maxLoopIterations) return false;
+        next = target(o);
+        break;
+      case Op::ENDIF: case Op::LOOP: case Op::LOOPCONT: break;
+      case Op::RET: return true;
+      case Op::KILL: killed = true; return true;
+    }
+    pc = next;
+  }
+  return true;
+}
+
+std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram& verified, const uint32_t* uniforms) {
   const Program& p = verified.program();
-  Invocation invocation(p, draw);
-  return std::vector<uint32_t>(invocation.uniforms(), invocation.uniforms() + p.layout.uniforms);
+  std::vector<uint32_t> region(p.layout.uniforms, 0u);
+  std::copy_n(uniforms, p.layout.uniforms - p.derivedUniforms, region.begin());
+  ScalarMachine machine;
+  machine.load(p, region.data());
+  bool killed = false;
+  machine.execute(p.preshader, DrawResources{}, killed);
+  return std::vector<uint32_t>(machine.regs_.begin() + p.layout.uniformBase(),
+                               machine.regs_.begin() + p.layout.inputBase());
+}
+
+void ScalarMachine::load(const Program& program, const uint32_t* uniforms) {
+  program_ = &program;
+  const RegisterLayout& l = program.layout;
+  regs_.assign(l.total(), 0u);
+  std::copy(program.constants.begin(), program.constants.end(), regs_.begin());
+  std::copy_n(uniforms, l.uniforms, regs_.begin() + l.uniformBase());
+}
+
+ExecResult ScalarMachine::run(const DrawResources& resources, const uint32_t* inputs, uint32_t* outputs,
+                              uint8_t* killed, size_t count) {
+  const RegisterLayout& l = program_->layout;
+  for (size_t i = 0; i < count; ++i) {
+    std::copy_n(inputs + i * l.inputs, l.inputs, regs_.begin() + l.inputBase());
+    std::fill(regs_.begin() + l.outputBase(), regs_.end(), 0u);
+    iterations_ = 0;
+    bool k = false;
+    const bool finished = execute(program_->code, resources, k);
+    std::copy_n(regs_.begin() + l.outputBase(), l.outputs, outputs + i * l.outputs);
+    if (killed) killed[i] = k;
+    if (!finished)
+      return {false, i,
+              "invocation " + std::to_string(i) + " ran more than " + std::to_string(resources.limits.maxLoopIterations) +
+                  " loop iterations (the execution budget)"};
+  }
+  return {};
 }
 
 ExecResult runScalar(const VerifiedProgram& verified, const DrawState& draw, const uint32_t* inputs,
                      uint32_t* outputs, uint8_t* killed, size_t count) {
-  const Program& p = verified.program();
-  Invocation invocation(p, draw);
-  for (size_t i = 0; i < count; ++i) {
-    bool k = false;
-    const bool finished = invocation.run(inputs + i * p.layout.inputs, outputs + i * p.layout.outputs, k);
-    if (killed) killed[i] = k;
-    if (!finished)
-      return {false, i,
-              "invocation " + std::to_string(i) + " ran more than " + std::to_string(draw.limits.maxLoopIterations) +
-                  " loop iterations (the execution budget)"};
-  }
-  return {};
+  ScalarMachine machine;
+  machine.load(verified.program(), uniformsAfterPreshader(verified, draw.uniforms).data());
+  return machine.run(draw, inputs, outputs, killed, count);
 }
 
 }  // namespace lanevm::vm

@@ -8,4 +8,4 @@
 // (1.05 to 1.4 times faster on the seed shaders, best of 5 side by side;
 // a dependent chain 1.8 times). The price is coarser divergence: a branch
 // splits if any of 16 vertices disagrees.
-LANEVM_SIMD_BACKEND(runAvx2, simd::Pair<avx2::F8>)
+LANEVM_SIMD_BACKEND(kAvx2, simd::Pair<avx2::F8>)

@@ -6,4 +6,4 @@
 
 // Wider batches: 32 lanes as a pair of 16-lane registers, for the reason
 // BackendAvx2.cpp gives (1.0 to 1.3 times faster than 16 on the seed shaders).
-LANEVM_SIMD_BACKEND(runAvx512, simd::Pair<avx512::F16>)
+LANEVM_SIMD_BACKEND(kAvx512, simd::Pair<avx512::F16>)

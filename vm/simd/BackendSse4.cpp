@@ -2,4 +2,4 @@
 #include "vm/simd/Sse4Lanes.h"
 #include "vm/simd/SimdInterpreter.h"
 
-LANEVM_SIMD_BACKEND(runSse4, sse4::F8)
+LANEVM_SIMD_BACKEND(kSse4, sse4::F8)

@@ -18,7 +18,7 @@
 // Every handler ends in its own indirect jump, which the branch predictor
 // learns per opcode pair, instead of one shared switch jump; the handlers
 // are written once, in step(), and each label calls it with a constant
-// opcode so that the compiler folds the switch away. `job.threaded = false`
+// opcode so that the compiler folds the switch away. `plan.threaded = false`
 // runs the same step() from a plain switch loop, for the benchmark.
 #pragma once
 
@@ -75,31 +75,21 @@ template <class F> class SimdInterpreter {
   static_assert(W <= 32, "lane masks are 32-bit words");
 
  public:
-  explicit SimdInterpreter(const SimdJob& job) : job_(job) {
-    total_ = job.constantRegisters + job.uniformRegisters + job.inputRegisters + job.outputRegisters +
-             job.temporaryRegisters;
-    inputBase_ = job.constantRegisters + job.uniformRegisters;
-    outputBase_ = inputBase_ + job.inputRegisters;
+  SimdInterpreter() {
     alignas(64) int32_t lanes[W];
     for (uint32_t l = 0; l < W; ++l) lanes[l] = int32_t(l);
     laneIndex_ = I::load(lanes);
-    end_ = 0;
-    while (job.code[end_] != kOpCount) end_ += kUnits[job.code[end_]];
-    file_ = static_cast<uint32_t*>(::operator new(size_t(total_) * W * 4 + 64, std::align_val_t(64)));
-    // Constants and uniforms: broadcast once per draw.
-    for (uint32_t r = 0; r < inputBase_; ++r) {
-      const uint32_t v = r < job.constantRegisters ? job.constants[r] : job.uniforms[r - job.constantRegisters];
-      for (uint32_t l = 0; l < W; ++l) reg(uint16_t(r))[l] = v;
-    }
   }
   ~SimdInterpreter() { ::operator delete(file_, std::align_val_t(64)); }
   SimdInterpreter(const SimdInterpreter&) = delete;
   SimdInterpreter& operator=(const SimdInterpreter&) = delete;
 
   // SIZE_MAX, or the first invocation of the batch that ran past the budget.
-  size_t run() {
-    for (size_t first = 0; first < job_.count; first += W) {
-      const uint32_t n = job_.count - first < W ? uint32_t(job_.count - first) : W;
+  size_t run(const SimdPlan& plan, const SimdBatch& batch) {
+    if (plan.id != loaded_) load(plan);
+    plan_ = &plan, batch_ = &batch;
+    for (size_t first = 0; first < batch.count; first += W) {
+      const uint32_t n = batch.count - first < W ? uint32_t(batch.count - first) : W;
       loadBatch(first, n);
       if (!execute()) return first;
       storeBatch(first, n);
@@ -149,6 +139,29 @@ template <class F> class SimdInterpreter {
     return !laneBits(rest);
   }
 
+  // A plan's registers below the inputs, broadcast to every lane once: the
+  // machine keeps them from one call to the next while the plan is the same.
+  void load(const SimdPlan& plan) {
+    const uint32_t total = plan.constantRegisters + plan.uniformRegisters + plan.inputRegisters +
+                           plan.outputRegisters + plan.temporaryRegisters;
+    if (total > capacity_) {
+      ::operator delete(file_, std::align_val_t(64));
+      file_ = nullptr, capacity_ = 0;
+      file_ = static_cast<uint32_t*>(::operator new(size_t(total) * W * 4 + 64, std::align_val_t(64)));
+      capacity_ = total;
+    }
+    total_ = total;
+    inputBase_ = plan.constantRegisters + plan.uniformRegisters;
+    outputBase_ = inputBase_ + plan.inputRegisters;
+    end_ = 0;
+    while (plan.code[end_] != kOpCount) end_ += kUnits[plan.code[end_]];
+    for (uint32_t r = 0; r < inputBase_; ++r) {
+      const uint32_t v = r < plan.constantRegisters ? plan.constants[r] : plan.uniforms[r - plan.constantRegisters];
+      for (uint32_t l = 0; l < W; ++l) reg(uint16_t(r))[l] = v;
+    }
+    loaded_ = plan.id;
+  }
+
   void loadBatch(size_t first, uint32_t n) {
     batchBits_ = n == 32 ? ~0u : (1u << n) - 1;
     alignas(64) int32_t lanes[W];
@@ -157,8 +170,8 @@ template <class F> class SimdInterpreter {
     setExec(alive_);
     killedBits_ = 0;
     depth_ = 0, loop_ = -1, iterations_ = 0;
-    const uint32_t nin = job_.inputRegisters;
-    const uint32_t* in = job_.inputs + first * nin;
+    const uint32_t nin = plan_->inputRegisters;
+    const uint32_t* in = batch_->inputs + first * nin;
     uint32_t r = 0;
     if (n == W)  // a whole batch: never reads past the last invocation's words
       for (; r + 4 <= nin; r += 4)
@@ -171,8 +184,8 @@ template <class F> class SimdInterpreter {
   }
 
   void storeBatch(size_t first, uint32_t n) {
-    const uint32_t nout = job_.outputRegisters;
-    uint32_t* out = job_.outputs + first * nout;
+    const uint32_t nout = plan_->outputRegisters;
+    uint32_t* out = batch_->outputs + first * nout;
     uint32_t r = 0;
     if (n == W)
       for (; r + 4 <= nout; r += 4)
@@ -181,11 +194,13 @@ template <class F> class SimdInterpreter {
       const uint32_t* src = reg(uint16_t(outputBase_ + r));
       for (uint32_t l = 0; l < n; ++l) out[size_t(l) * nout + r] = src[l];
     }
-    if (job_.killed)
-      for (uint32_t l = 0; l < n; ++l) job_.killed[first + l] = (killedBits_ >> l) & 1;
+    if (batch_->killed)
+      for (uint32_t l = 0; l < n; ++l) batch_->killed[first + l] = (killedBits_ >> l) & 1;
   }
 
-  const Texture* texture(uint16_t slot) const { return slot < job_.textureCount ? job_.textures[slot] : nullptr; }
+  const Texture* texture(uint16_t slot) const {
+    return slot < batch_->textureCount ? batch_->textures[slot] : nullptr;
+  }
 
   // Texture lookups run lane by lane through the shared sampling code.
   template <class Sample> void lookup(const uint16_t* d, Sample sample) {
@@ -249,17 +264,17 @@ template <class F> class SimdInterpreter {
       case Op::LDX4: {
         const I index = clampedIndex(o[5], o[6]);
         alignas(64) uint32_t columns[4][W];
-        if (o[4] >= job_.constantRegisters && o[4] < inputBase_) {
+        if (o[4] >= plan_->constantRegisters && o[4] < inputBase_) {
           // From a uniform array (a bone palette): each lane's element is four
           // consecutive words of the uniform table, so one 128-bit load per
           // lane and a 4x4 transpose instead of four gathers.
           alignas(64) int32_t at[W];
-          Lane::IADD(Lane::IMUL(index, I(int32_t(o[7]))), I(int32_t(o[4] - job_.constantRegisters))).store(at);
+          Lane::IADD(Lane::IMUL(index, I(int32_t(o[7]))), I(int32_t(o[4] - plan_->constantRegisters))).store(at);
           for (uint32_t l = 0; l < W; l += 4) {
-            __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(job_.uniforms + at[l]));
-            __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(job_.uniforms + at[l + 1]));
-            __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(job_.uniforms + at[l + 2]));
-            __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(job_.uniforms + at[l + 3]));
+            __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(plan_->uniforms + at[l]));
+            __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(plan_->uniforms + at[l + 1]));
+            __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(plan_->uniforms + at[l + 2]));
+            __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(plan_->uniforms + at[l + 3]));
             _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
             _mm_store_ps(reinterpret_cast<float*>(&columns[0][l]), r0);
             _mm_store_ps(reinterpret_cast<float*>(&columns[1][l]), r1);
@@ -283,7 +298,7 @@ template <class F> class SimdInterpreter {
         lookup(o, [&](uint32_t l) { return sample2D(texture(o[4]), laneF(o[5], l), laneF(o[6], l), 0.0f); });
         break;
       case Op::TEX2DBIAS: case Op::TEX2DLOD: {
-        const bool lod = op == Op::TEX2DLOD || job_.fragment;
+        const bool lod = op == Op::TEX2DLOD || plan_->fragment;
         lookup(o, [&](uint32_t l) {
           return sample2D(texture(o[4]), laneF(o[5], l), laneF(o[6], l), lod ? laneF(o[7], l) : 0.0f);
         });
@@ -295,7 +310,7 @@ template <class F> class SimdInterpreter {
         });
         break;
       case Op::TEXCUBEBIAS: case Op::TEXCUBELOD: {
-        const bool lod = op == Op::TEXCUBELOD || job_.fragment;
+        const bool lod = op == Op::TEXCUBELOD || plan_->fragment;
         lookup(o, [&](uint32_t l) {
           return sampleCube(texture(o[4]), laneF(o[5], l), laneF(o[6], l), laneF(o[7], l),
                             lod ? laneF(o[8], l) : 0.0f);
@@ -383,7 +398,7 @@ template <class F> class SimdInterpreter {
       case Op::ENDLOOP: {
         Frame& loop = frames_[loop_];
         if (any_) {
-          if (++iterations_ > job_.maxLoopIterations) {
+          if (++iterations_ > batch_->maxLoopIterations) {
             budgetExceeded_ = true;
             return end_;
           }
@@ -405,10 +420,10 @@ template <class F> class SimdInterpreter {
   }
 
   bool execute() {
-    const uint16_t* code = job_.code;
+    const uint16_t* code = plan_->code;
     budgetExceeded_ = false;
     uint32_t pc = 0;
-    if (!job_.threaded) {
+    if (!plan_->threaded) {
       while (code[pc] != kOpCount) pc = step(static_cast<Op>(code[pc]), pc, code + pc + 1);
       return !budgetExceeded_;
     }
@@ -436,8 +451,10 @@ template <class F> class SimdInterpreter {
   using T_B = I;
   using T_W = I;
 
-  const SimdJob& job_;
-  uint32_t total_ = 0, inputBase_ = 0, outputBase_ = 0, end_ = 0;
+  const SimdPlan* plan_ = nullptr;
+  const SimdBatch* batch_ = nullptr;
+  uint64_t loaded_ = 0;  // the plan whose registers the file holds
+  uint32_t total_ = 0, capacity_ = 0, inputBase_ = 0, outputBase_ = 0, end_ = 0;
   uint32_t* file_ = nullptr;
   I exec_{}, alive_{};
   I laneIndex_{};  // 0, 1, … W - 1
@@ -451,9 +468,14 @@ template <class F> class SimdInterpreter {
 
 }  // namespace lanevm::vm::simd
 
-// A backend's entry point, for its own file: LANEVM_SIMD_BACKEND(runAvx2, avx2::F8).
-#define LANEVM_SIMD_BACKEND(function, lanes)                          \
-  size_t lanevm::vm::simd::function(const SimdJob& job) {             \
-    lanevm::vm::simd::SimdInterpreter<lanevm::vm::lanes> i(job);       \
-    return i.run();                                                   \
+// A backend's entry points, for its own file: LANEVM_SIMD_BACKEND(kAvx2, avx2::F8).
+#define LANEVM_SIMD_BACKEND(name, lanes)                                                   \
+  namespace lanevm::vm::simd {                                                          \
+  namespace {                                                                           \
+  using Machine = SimdInterpreter<lanes>;                                               \
+  }                                                                                     \
+  const SimdBackend name = {                                                            \
+      [] { return static_cast<void*>(new Machine()); },                                 \
+      [](void* m) { delete static_cast<Machine*>(m); },                                 \
+      [](void* m, const SimdPlan& plan, const SimdBatch& batch) { return static_cast<Machine*>(m)->run(plan, batch); }}; \
   }

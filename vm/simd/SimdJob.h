@@ -1,7 +1,7 @@
 // What a SIMD backend is given: plain pointers and counts only. The backends
 // are compiled with their own instruction-set flags, and any inline function
 // they emitted (a std::vector member, say) could be picked by the linker for
-// code that must run on every x86-64; so nothing but this struct, the lane
+// code that must run on every x86-64; so nothing but these structs, the lane
 // headers and the out-of-line texture sampling crosses into them.
 #pragma once
 
@@ -12,15 +12,22 @@
 
 namespace lanevm::vm::simd {
 
-struct SimdJob {
-  // The verified program: its code with a terminating word of kOpCount.
+// One draw's plan, the same for every batch: the code to run and the
+// registers below the inputs.
+struct SimdPlan {
+  uint64_t id = 0;  // unique to the plan: a machine that has loaded it skips loading it again
+  // The code with a terminating word of kOpCount (uniform branches decided).
   const uint16_t* code = nullptr;
   const uint32_t* constants = nullptr;
+  const uint32_t* uniforms = nullptr;  // after the preshader
   uint32_t constantRegisters = 0, uniformRegisters = 0, inputRegisters = 0, outputRegisters = 0;
   uint32_t temporaryRegisters = 0;
   bool fragment = false;
-  // The draw.
-  const uint32_t* uniforms = nullptr;  // after the preshader
+  bool threaded = true;  // computed-goto dispatch; false: a plain switch (for the benchmark)
+};
+
+// The invocations of one call.
+struct SimdBatch {
   const Texture* const* textures = nullptr;
   size_t textureCount = 0;
   uint64_t maxLoopIterations = 0;
@@ -28,14 +35,17 @@ struct SimdJob {
   uint32_t* outputs = nullptr;       // outputRegisters words per invocation
   uint8_t* killed = nullptr;         // may be null
   size_t count = 0;
-  bool threaded = true;  // computed-goto dispatch; false: a plain switch (for the benchmark)
 };
 
-// The invocation whose batch ran past the loop budget, or SIZE_MAX when all ran.
-using SimdRun = size_t (*)(const SimdJob& job);
+// A backend's machine: an interpreter with its register file and mask
+// stacks, made and run only by the backend's own file.
+struct SimdBackend {
+  void* (*create)();
+  void (*destroy)(void* machine);
+  // The first invocation of the batch that ran past the loop budget, or SIZE_MAX.
+  size_t (*run)(void* machine, const SimdPlan& plan, const SimdBatch& batch);
+};
 
-size_t runSse4(const SimdJob& job);
-size_t runAvx2(const SimdJob& job);
-size_t runAvx512(const SimdJob& job);
+extern const SimdBackend kSse4, kAvx2, kAvx512;
 
 }  // namespace lanevm::vm::simd
