@@ -56,7 +56,7 @@ FUZZ_SECONDS ?= 20
 fuzz: deps
 	@cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
 	  -DCMAKE_CXX_COMPILER=clang++ -DLANEVM_FUZZ=ON -DLANEVM_SANITIZE=address,undefined -DBUILD_TESTING=OFF >/dev/null
-	@cmake --build $(BUILD)-fuzz -j $(JOBS) --target lanevm fuzz_compile fuzz_preprocess fuzz_bytecode fuzz_rundata -- --no-print-directory
+	@cmake --build $(BUILD)-fuzz -j $(JOBS) --target lanevm fuzz_compile fuzz_preprocess fuzz_bytecode fuzz_rundata fuzz_api -- --no-print-directory
 	@bash scripts/fuzz.sh $(BUILD)-fuzz $(FUZZ_SECONDS)
 
 # Rewrites the generated opcode list in vm/README.md from the opcode table.

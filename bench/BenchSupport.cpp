@@ -5,29 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "runtime/ShaderData.h"
-
 namespace lanevm::bench {
-
-std::string readSample(const std::string& name) {
-  std::ifstream in(std::string(LANEVM_SOURCE_DIR) + "/samples/shaders/" + name);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-vm::VerifiedProgram compileProgram(const std::string& source, const compiler::CompileOptions& options) {
-  const compiler::CompiledShader shader = compiler::compileGlsl(source, options);
-  std::string error;
-  std::optional<vm::VerifiedProgram> program;
-  if (shader.ok()) program = vm::verify(*shader.program, error);
-  if (!program) {
-    std::fprintf(stderr, "benchmark shader does not compile:\n%s%s\n", compiler::format(shader.diagnostics).c_str(),
-                 error.c_str());
-    std::exit(1);
-  }
-  return *program;
-}
 
 namespace {
 
@@ -36,28 +14,62 @@ namespace {
   std::exit(1);
 }
 
+uint32_t componentsOf(lvm_type t) {
+  switch (t) {
+    case LVM_FLOAT: case LVM_INT: case LVM_UNSIGNED_INT: case LVM_BOOL: return 1;
+    case LVM_FLOAT_VEC2: case LVM_INT_VEC2: case LVM_UNSIGNED_INT_VEC2: case LVM_BOOL_VEC2: return 2;
+    case LVM_FLOAT_VEC3: case LVM_INT_VEC3: case LVM_UNSIGNED_INT_VEC3: case LVM_BOOL_VEC3: return 3;
+    case LVM_FLOAT_MAT2: return 4;
+    case LVM_FLOAT_MAT3: return 9;
+    case LVM_FLOAT_MAT4: return 16;
+    default: return 4;
+  }
+}
+
 }  // namespace
 
-VmDraw prepareDraw(const Scene& scene, const compiler::CompileOptions& options) {
-  compiler::CompileOptions o = options;
-  o.fileName = scene.shader;
-  VmDraw d;
-  d.program = compileProgram(readSample(scene.shader), o);
-  const vm::Program& p = d.program->program();
-  std::string error;
-  runtime::UniformValues uniforms(p);
-  for (const auto& u : scene.uniforms)
-    if (!uniforms.set(u.name, u.values, error)) fail(scene.shader + ": " + error);
-  runtime::VertexInputs inputs(p, scene.count);
-  for (const auto& a : scene.attributes) {
-    runtime::AttributeFormat format;
-    format.components = a.components;
-    if (!inputs.setAttribute(a.name, format, a.data.data(), a.data.size() * sizeof(float), error))
-      fail(scene.shader + ": " + error);
+std::string readSample(const std::string& name) {
+  std::ifstream in(std::string(LANEVM_SOURCE_DIR) + "/samples/shaders/" + name);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::unique_ptr<ApiDraw> prepareDraw(const Scene& scene, const char* backend, uint32_t threads, uint32_t flags) {
+  auto d = std::make_unique<ApiDraw>();
+  try {
+    d->context.emplace(threads, backend);
+  } catch (const Error&) {
+    return nullptr;  // this CPU lacks the backend
   }
-  d.uniforms = uniforms.words();
-  d.inputs = inputs.words();
-  d.count = scene.count;
+  try {
+    const bool fragment = scene.shader.size() > 5 && scene.shader.substr(scene.shader.size() - 5) == ".frag";
+    if (fragment) fail(scene.shader + ": the scenes are vertex shaders");
+    d->program.emplace(*d->context, Shader::glsl(readSample(scene.shader), scene.shader), Shader(), LVM_MODE_AUTO, flags);
+    d->state.emplace(*d->program);
+    for (const auto& u : scene.uniforms) {
+      if (d->program->uniformLocation(u.name.c_str()) < 0) fail(scene.shader + " has no active uniform " + u.name);
+      d->state->set(u.name.c_str(), u.values.data(), u.values.size());
+    }
+    d->count = scene.count;
+    for (const auto& a : scene.attributes) d->inputOffset[a.name] = d->vertexFloats, d->vertexFloats += size_t(a.components);
+    d->vertices.resize(d->count * d->vertexFloats);
+    for (const auto& a : scene.attributes)
+      for (size_t v = 0; v < d->count; ++v)
+        for (int c = 0; c < a.components; ++c)
+          d->vertices[v * d->vertexFloats + d->inputOffset[a.name] + size_t(c)] = a.data[v * size_t(a.components) + size_t(c)];
+    for (const auto& a : scene.attributes)
+      d->state->input(LVM_STAGE_VERTEX, a.name.c_str(), a.components, LVM_COMPONENT_FLOAT, false, d->vertexFloats * 4,
+                      d->vertices.data(), d->vertices.size() * 4, d->inputOffset[a.name] * 4);
+    for (const auto& o : d->program->outputs(LVM_STAGE_VERTEX))
+      d->outputOffset[o.name] = d->outputFloats, d->outputFloats += componentsOf(o.type) * (o.array_size ? o.array_size : 1);
+    d->outputs.resize(d->count * d->outputFloats);
+    for (const auto& o : d->program->outputs(LVM_STAGE_VERTEX))
+      d->state->output(LVM_STAGE_VERTEX, o.name, d->outputs.data() + d->outputOffset[o.name], d->outputFloats * 4,
+                       d->outputs.size() * 4 - d->outputOffset[o.name] * 4);
+  } catch (const Error& e) {
+    fail(scene.shader + ": " + e.what());
+  }
   return d;
 }
 
@@ -82,22 +94,13 @@ void describeMachine() {
   benchmark::AddCustomContext("cpu_features", vector.empty() ? "no SSE4.1" : vector);
 }
 
-void runDraws(benchmark::State& state, vm::Backend backend, const vm::VerifiedProgram& program,
-              const std::vector<uint32_t>& uniforms, const std::vector<uint32_t>& inputs, size_t count,
-              bool threaded) {
-  if (!vm::cpuSupports(backend)) {
-    state.SkipWithError("this CPU lacks the backend");
-    return;
-  }
-  std::vector<uint32_t> outputs(count * program.program().layout.outputs);
-  vm::DrawState draw;
-  draw.uniforms = uniforms.data();
+void runDraws(benchmark::State& state, ApiDraw& d) {
   for (auto _ : state) {
-    const vm::ExecResult r = vm::run(backend, program, draw, inputs.data(), outputs.data(), nullptr, count, threaded);
-    benchmark::DoNotOptimize(r.ok);
+    d.state->draw(LVM_STAGE_VERTEX, 0, d.count);
+    benchmark::DoNotOptimize(d.outputs.data());
   }
   state.counters["vertices/s"] =
-      benchmark::Counter(double(count) * double(state.iterations()), benchmark::Counter::kIsRate);
+      benchmark::Counter(double(d.count) * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 }  // namespace lanevm::bench

@@ -1,33 +1,39 @@
-// What the benchmark files share: reading the seed shaders, compiling to a
-// verified program, and reporting vertices per second.
+// What the benchmark files share: reading the seed shaders, drawing a scene
+// through the public API as an embedder would, and reporting vertices per
+// second.
 #pragma once
 
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "bench/Scenes.h"
-#include "compiler/Compiler.h"
-#include "vm/Backend.h"
+#include "lanevm/lanevm.hpp"
 
 namespace lanevm::bench {
 
 std::string readSample(const std::string& name);
 
-// Compiles and verifies; a shader that does not compile stops the benchmark run.
-vm::VerifiedProgram compileProgram(const std::string& source, const compiler::CompileOptions& options = {});
-
-// A scene made ready for the VM through the runtime's setters, as a user
-// would: uniforms by name, each attribute from a float32 vertex buffer.
-struct VmDraw {
-  std::optional<vm::VerifiedProgram> program;
-  std::vector<uint32_t> uniforms, inputs;
-  size_t count = 0;
+// A scene ready to draw through the API: the scene's attributes interleaved
+// in one vertex buffer, every output of the program interleaved in one
+// output buffer, the uniforms set by GL name. The native baselines read and
+// write the same two buffers.
+struct ApiDraw {
+  std::optional<Context> context;
+  std::optional<Program> program;
+  std::optional<State> state;
+  std::vector<float> vertices, outputs;
+  size_t vertexFloats = 0, outputFloats = 0, count = 0;
+  std::map<std::string, size_t> inputOffset, outputOffset;  // floats into a vertex
 };
-// A scene the program does not accept (a misspelt name) stops the run.
-VmDraw prepareDraw(const Scene& scene, const compiler::CompileOptions& options = {});
+
+// The scene on `backend` ("avx2") with `threads`; nullopt when this CPU
+// lacks the backend. A scene the program does not accept stops the run.
+std::unique_ptr<ApiDraw> prepareDraw(const Scene& scene, const char* backend, uint32_t threads = 1, uint32_t flags = 0);
 
 // A uniform's values as the scene sets them; a missing one stops the run.
 const std::vector<double>& sceneUniform(const Scene& scene, const std::string& name);
@@ -36,9 +42,7 @@ const std::vector<double>& sceneUniform(const Scene& scene, const std::string& n
 // output's context, for the report's title.
 void describeMachine();
 
-// Runs `count` invocations per iteration on `backend` and reports vertices/s.
-void runDraws(benchmark::State& state, vm::Backend backend, const vm::VerifiedProgram& program,
-              const std::vector<uint32_t>& uniforms, const std::vector<uint32_t>& inputs, size_t count,
-              bool threaded = true);
+// Draws all the scene's vertices per iteration and reports vertices/s.
+void runDraws(benchmark::State& state, ApiDraw& draw);
 
 }  // namespace lanevm::bench

@@ -1,16 +1,17 @@
 find_package(benchmark REQUIRED)
 
-# What both benchmark binaries share: the scenes and the VM-side set-up.
+# What both benchmark binaries share: the scenes, drawn through the public API.
 add_library(lanevm_bench_support STATIC BenchSupport.cpp Scenes.cpp)
-target_link_libraries(lanevm_bench_support PUBLIC lanevm_compiler lanevm_runtime lanevm_vm benchmark::benchmark)
+target_link_libraries(lanevm_bench_support PUBLIC lanevm_runtime benchmark::benchmark)
 target_include_directories(lanevm_bench_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lanevm_bench_support PUBLIC LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # One binary, so that every lanevm and native figure of a run comes from the same run.
-add_executable(lanevm_bench NativeScalar.cpp NativeAvx2.cpp bench_backends.cpp bench_compile.cpp bench_divergence.cpp
-                            bench_fetch.cpp
-                            bench_interpreter.cpp)
-target_link_libraries(lanevm_bench PRIVATE lanevm_bench_support benchmark::benchmark_main)
+add_executable(lanevm_bench NativeScalar.cpp NativeAvx2.cpp bench_api.cpp bench_backends.cpp bench_compile.cpp
+                            bench_divergence.cpp bench_fetch.cpp bench_interpreter.cpp)
+# bench_interpreter measures the interpreter beneath the API, and the
+# native AVX2 baseline borrows the VM's lane maths: those two see the internals.
+target_link_libraries(lanevm_bench PRIVATE lanevm_bench_support lanevm_compiler lanevm_vm benchmark::benchmark_main)
 # The native AVX2 baseline alone is built for AVX2 (and may fuse into FMA).
 set_source_files_properties(NativeAvx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=fast")
 

@@ -1,8 +1,8 @@
 // Vertices per second for every seed shader on every backend, at 4,096 and
-// 1,000,000 vertices, through vm::run (AoS inputs in, AoS outputs out), one
-// thread; beside them the hand-written native versions (bench/Native.h) on
-// the same rows. On AVX2 also computed-goto dispatch against a plain
-// switch, and the fixed-function pipeline without the preshader.
+// 1,000,000 vertices, through the public API (one interleaved vertex buffer
+// in, one interleaved output buffer out), one thread; beside them the
+// hand-written native versions (bench/Native.h) on the same two buffers.
+// Also the fixed-function pipeline without the preshader.
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -19,22 +19,20 @@ using namespace lanevm;
 
 constexpr size_t kSizes[] = {4096, 1000000};
 
-const bench::VmDraw& draw(const std::string& shader, size_t count, bool preshader) {
-  static std::map<std::tuple<std::string, size_t, bool>, bench::VmDraw> cache;
-  auto key = std::make_tuple(shader, count, preshader);
+// The draws, made once per shader, size, backend and flags.
+bench::ApiDraw* draw(const std::string& shader, size_t count, const std::string& backend, uint32_t flags = 0) {
+  static std::map<std::tuple<std::string, size_t, std::string, uint32_t>, std::unique_ptr<bench::ApiDraw>> cache;
+  auto key = std::make_tuple(shader, count, backend, flags);
   auto it = cache.find(key);
-  if (it == cache.end()) {
-    compiler::CompileOptions options;
-    options.preshader = preshader;
-    it = cache.emplace(key, bench::prepareDraw(bench::makeScene(shader, count), options)).first;
-  }
-  return it->second;
+  if (it == cache.end())
+    it = cache.emplace(key, bench::prepareDraw(bench::makeScene(shader, count), backend.c_str(), 1, flags)).first;
+  return it->second.get();
 }
 
-void runShader(benchmark::State& state, std::string shader, vm::Backend backend, bool threaded, bool preshader) {
-  const size_t count = size_t(state.range(0));
-  const bench::VmDraw& d = draw(shader, count, preshader);
-  bench::runDraws(state, backend, *d.program, d.uniforms, d.inputs, count, threaded);
+void runShader(benchmark::State& state, std::string shader, std::string backend, uint32_t flags) {
+  bench::ApiDraw* d = draw(shader, size_t(state.range(0)), backend, flags);
+  if (!d) return state.SkipWithError("this CPU lacks the backend");
+  bench::runDraws(state, *d);
 }
 
 // A native version: its rows where the VM's are; `bind` reads its uniforms
@@ -104,42 +102,29 @@ const Native kNatives[] = {
      }},
 };
 
-size_t firstRegister(const std::vector<vm::Binding>& list, const char* name) {
-  for (const auto& b : list)
-    if (b.name == name) return b.first;
-  std::fprintf(stderr, "native baseline: the program has no %s\n", name);
-  std::exit(1);
-}
-
 void runNative(benchmark::State& state, const Native* native, bool avx2) {
-  if (avx2 && !vm::cpuSupports(vm::Backend::Avx2)) {
-    state.SkipWithError("this CPU lacks AVX2");
-    return;
-  }
   const size_t count = size_t(state.range(0));
+  bench::ApiDraw* d = draw(native->shader, count, "");  // the best backend: the check
+  if (avx2 && d->context->backend() != "avx2" && d->context->backend() != "avx512")
+    return state.SkipWithError("this CPU lacks AVX2");
   const bench::Scene scene = bench::makeScene(native->shader, count);
-  const bench::VmDraw& d = draw(native->shader, count, true);
-  const vm::Program& p = d.program->program();
   std::vector<size_t> inputs, outputs;
-  for (const char* name : native->inputs) inputs.push_back(firstRegister(p.inputs, name));
-  for (const char* name : native->outputs) outputs.push_back(firstRegister(p.outputs, name));
-  std::vector<float> out(count * p.layout.outputs);
-  const bench::Rows rows{reinterpret_cast<const float*>(d.inputs.data()), p.layout.inputs, inputs.data(),
-                         out.data(), p.layout.outputs, outputs.data(), count};
+  for (const char* name : native->inputs) inputs.push_back(d->inputOffset.at(name));
+  for (const char* name : native->outputs) outputs.push_back(d->outputOffset.at(name));
+  std::vector<float> out(d->outputs.size());
+  const bench::Rows rows{d->vertices.data(), d->vertexFloats, inputs.data(), out.data(), d->outputFloats,
+                         outputs.data(), count};
   const Kernel body = native->bind(scene, avx2);
   // The baseline must compute what the shader computes: checked against the VM once.
-  std::vector<uint32_t> vmOut(out.size());
-  vm::DrawState state0;
-  state0.uniforms = d.uniforms.data();
-  vm::run(vm::bestBackend(), *d.program, state0, d.inputs.data(), vmOut.data(), nullptr, count);
+  d->state->draw(LVM_STAGE_VERTEX, 0, count);
   body(rows);
-  for (size_t i = 0; i < out.size(); ++i) {
-    const float expected = std::bit_cast<float>(vmOut[i]);
-    if (!(std::fabs(out[i] - expected) <= 1e-4f * (1.0f + std::fabs(expected)))) {
-      state.SkipWithError("the native version disagrees with the VM");
-      return;
-    }
-  }
+  for (size_t v = 0; v < count; ++v)
+    for (size_t k = 0; k < outputs.size(); ++k)
+      for (size_t c = 0; c < 3; ++c) {
+        const size_t at = v * d->outputFloats + outputs[k] + c;
+        if (!(std::fabs(out[at] - d->outputs[at]) <= 1e-4f * (1.0f + std::fabs(d->outputs[at]))))
+          return state.SkipWithError("the native version disagrees with the VM");
+      }
   for (auto _ : state) {
     body(rows);
     benchmark::DoNotOptimize(out.data());
@@ -150,14 +135,13 @@ void runNative(benchmark::State& state, const Native* native, bool avx2) {
 
 void registerAll() {
   bench::describeMachine();
-  auto add = [](const std::string& name, const std::string& shader, vm::Backend b, bool threaded, bool preshader,
-                size_t count) {
-    benchmark::RegisterBenchmark(name.c_str(), runShader, shader, b, threaded, preshader)
+  auto add = [](const std::string& name, const std::string& shader, const char* backend, uint32_t flags, size_t count) {
+    benchmark::RegisterBenchmark(name.c_str(), runShader, shader, backend, flags)
         ->Arg(int64_t(count))->Unit(benchmark::kMicrosecond);
   };
   for (const std::string& shader : bench::seedVertexShaders())
     for (size_t count : kSizes) {
-      for (vm::Backend b : vm::kAllBackends) add(shader + "/" + vm::backendName(b), shader, b, true, true, count);
+      for (const char* b : {"scalar", "sse4", "avx2", "avx512"}) add(shader + "/" + b, shader, b, 0, count);
       for (const Native& n : kNatives)
         if (n.shader == shader) {
           benchmark::RegisterBenchmark((shader + "/native-scalar").c_str(), runNative, &n, false)
@@ -166,9 +150,7 @@ void registerAll() {
               ->Arg(int64_t(count))->Unit(benchmark::kMicrosecond);
         }
     }
-  for (const char* shader : {"transform.vert", "spot_light.vert"})
-    add(std::string(shader) + "/avx2-switch", shader, vm::Backend::Avx2, false, true, 4096);
-  add("fixed_function.vert/avx2-no-preshader", "fixed_function.vert", vm::Backend::Avx2, true, false, 4096);
+  add("fixed_function.vert/avx2-no-preshader", "fixed_function.vert", "avx2", LVM_PROGRAM_NO_PRESHADER, 4096);
 }
 
 const int kRegistered = (registerAll(), 0);

@@ -6,7 +6,7 @@
 // A mixed batch runs both sides under masks, so mixed 1 is the one to
 // set against then + else; uniform against `then`; coherent against uniform.
 // And loops: a constant, a uniform and a per-vertex trip count, with break.
-#include <bit>
+// All through the public API.
 #include <map>
 #include <random>
 
@@ -47,57 +47,69 @@ const std::vector<Variant>& variants() {
   return v;
 }
 
-// Inputs per vertex: a_position, a_select, a_n (registers in declaration
-// order after layout). `mixedFraction` of the blocks of 32 vertices (the
-// widest batch, AVX-512's) get a random a_select per vertex; the rest the
-// same for all 32 (narrower batches are then coherent too).
-std::vector<uint32_t> inputsFor(const vm::Program& p, double mixedFraction) {
+// One draw's data: `mixedFraction` of the blocks of 32 vertices (the widest
+// batch, AVX-512's) get a random a_select per vertex; the rest the same for
+// all 32 (narrower batches are then coherent too).
+struct Data {
+  std::vector<float> position, select, trips, color, clip;
+};
+
+Data dataFor(double mixedFraction) {
   std::mt19937 gen(7);
   std::uniform_real_distribution<float> d(-1, 1);
-  std::vector<uint32_t> in(kCount * p.layout.inputs);
-  const vm::Binding* select = nullptr;
-  const vm::Binding* trips = nullptr;
-  for (const auto& b : p.inputs) {
-    if (b.name == "a_select") select = &b;
-    if (b.name == "a_n") trips = &b;
-  }
+  Data data;
   for (size_t v = 0; v < kCount; ++v) {
-    uint32_t* row = in.data() + v * p.layout.inputs;
-    for (uint32_t r = 0; r < p.layout.inputs; ++r) row[r] = std::bit_cast<uint32_t>(d(gen));
+    for (int c = 0; c < 4; ++c) data.position.push_back(d(gen));
     const size_t block = v / 32;
     const bool mixed = double(block % 64) < mixedFraction * 64.0;
-    if (select) row[select->first] = std::bit_cast<uint32_t>(mixed ? float(gen() & 1) : float(block & 1));
-    if (trips) row[trips->first] = std::bit_cast<uint32_t>(float(gen() % 200));  // 100 on average
+    data.select.push_back(mixed ? float(gen() & 1) : float(block & 1));
+    data.trips.push_back(float(gen() % 200));  // 100 on average
   }
-  return in;
+  data.color.resize(kCount * 4), data.clip.resize(kCount * 4);
+  return data;
 }
 
-void runVariant(benchmark::State& state, const Variant* variant, vm::Backend backend, double mixed) {
-  static std::map<const Variant*, vm::VerifiedProgram> programs;
-  auto it = programs.find(variant);
-  if (it == programs.end()) it = programs.emplace(variant, bench::compileProgram(variant->source)).first;
-  const vm::Program& p = it->second.program();
-  std::vector<uint32_t> uniforms(p.layout.uniforms, 0);
-  for (const auto& b : p.uniforms) {
-    if (b.name == "u_take") uniforms[b.first] = vm::kTrue;
-    if (b.name == "u_n") uniforms[b.first] = 100;
+void runVariant(benchmark::State& state, const Variant* variant, const char* backend, double mixed) {
+  static std::map<std::string, std::unique_ptr<Context>> contexts;
+  auto& context = contexts[backend];
+  if (!context) {
+    try {
+      context = std::make_unique<Context>(1, backend);
+    } catch (const Error&) {
+      return state.SkipWithError("this CPU lacks the backend");
+    }
   }
-  bench::runDraws(state, backend, it->second, uniforms, inputsFor(p, mixed), kCount);
+  const Program program(*context, Shader::glsl(variant->source));
+  State s(program);
+  s.set("u_take", {1});
+  s.set("u_n", {100});
+  Data data = dataFor(mixed);
+  auto input = [&](const char* name, int size, std::vector<float>& v) {
+    if (program.inputLocation(LVM_STAGE_VERTEX, name) >= 0)
+      s.input(LVM_STAGE_VERTEX, name, size, LVM_COMPONENT_FLOAT, false, 0, v.data(), v.size() * 4);
+  };
+  input("a_position", 4, data.position), input("a_select", 1, data.select), input("a_n", 1, data.trips);
+  s.output(LVM_STAGE_VERTEX, "v_color", data.color.data(), 0, data.color.size() * 4);
+  s.output(LVM_STAGE_VERTEX, "gl_Position", data.clip.data(), 0, data.clip.size() * 4);
+  for (auto _ : state) {
+    s.draw(LVM_STAGE_VERTEX, 0, kCount);
+    benchmark::DoNotOptimize(data.color.data());
+  }
+  state.counters["vertices/s"] = benchmark::Counter(double(kCount) * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void registerAll() {
-  for (vm::Backend b : {vm::Backend::Sse4, vm::Backend::Avx2, vm::Backend::Avx512}) {
-    const std::string backend = vm::backendName(b);
+  for (const char* backend : {"sse4", "avx2", "avx512"}) {
     for (const Variant& v : variants()) {
       if (std::string(v.name) == "attribute") {
         for (double p : {0.0, 0.125, 0.5, 1.0}) {
-          const std::string name = "divergence/" + backend + "/mixed:" + std::to_string(p).substr(0, 5);
-          benchmark::RegisterBenchmark(name.c_str(), runVariant, &v, b, p)->Unit(benchmark::kMicrosecond);
+          const std::string name = "divergence/" + std::string(backend) + "/mixed:" + std::to_string(p).substr(0, 5);
+          benchmark::RegisterBenchmark(name.c_str(), runVariant, &v, backend, p)->Unit(benchmark::kMicrosecond);
         }
         continue;
       }
-      const std::string name = "divergence/" + backend + "/" + v.name;
-      benchmark::RegisterBenchmark(name.c_str(), runVariant, &v, b, 0.0)->Unit(benchmark::kMicrosecond);
+      const std::string name = "divergence/" + std::string(backend) + "/" + v.name;
+      benchmark::RegisterBenchmark(name.c_str(), runVariant, &v, backend, 0.0)->Unit(benchmark::kMicrosecond);
     }
   }
 }

@@ -1,40 +1,42 @@
 // Vertex fetch per attribute format: 1,000,000 vertices of one attribute
-// from a tightly packed buffer into the VM's input rows
-// (runtime::VertexInputs::setAttribute), the conversion a draw from a
-// user's vertex buffer pays before the shader runs.
+// from a tightly packed buffer, drawn through the public API by a shader
+// that passes it on (gl_Position = the attribute): the conversion a draw
+// from a user's vertex buffer pays, with the least shader beside it.
 #include <random>
 
 #include "bench/BenchSupport.h"
-#include "runtime/ShaderData.h"
 
 namespace {
 
 using namespace lanevm;
-using runtime::AttributeFormat;
-using runtime::ComponentType;
 
 constexpr size_t kCount = 1000000;
 
-const vm::VerifiedProgram& program() {
-  static const vm::VerifiedProgram p = bench::compileProgram(
-      "#version 300 es\nin vec4 a_float;\nin ivec4 a_int;\n"
-      "void main() { gl_Position = a_float + vec4(a_int); }\n");
-  return p;
+size_t bytesOf(lvm_component_type t) {
+  switch (t) {
+    case LVM_COMPONENT_BYTE: case LVM_COMPONENT_UNSIGNED_BYTE: return 1;
+    case LVM_COMPONENT_SHORT: case LVM_COMPONENT_UNSIGNED_SHORT: case LVM_COMPONENT_HALF_FLOAT: return 2;
+    default: return 4;
+  }
 }
 
-void fetch(benchmark::State& state, const char* input, AttributeFormat format) {
-  const size_t bytes = kCount * size_t(format.components) * runtime::componentBytes(format.type);
+void fetch(benchmark::State& state, bool integer, lvm_component_type type, int components, bool normalized) {
+  static Context context(1);
+  static const Program floats(context, Shader::glsl("#version 300 es\nin vec4 a;\nvoid main() { gl_Position = a; }\n"));
+  static const Program ints(context,
+                            Shader::glsl("#version 300 es\nin ivec4 a;\nvoid main() { gl_Position = vec4(a); }\n"));
+  const Program& program = integer ? ints : floats;
+  const size_t bytes = kCount * size_t(components) * bytesOf(type);
   std::vector<unsigned char> buffer(bytes);
   std::mt19937 gen(3);
   for (auto& b : buffer) b = static_cast<unsigned char>(gen() & 0x3f);  // half floats stay finite
-  runtime::VertexInputs inputs(program().program(), kCount);
-  std::string error;
+  std::vector<float> clip(kCount * 4);
+  State s(program);
+  s.input(LVM_STAGE_VERTEX, "a", components, type, normalized, 0, buffer.data(), buffer.size());
+  s.output(LVM_STAGE_VERTEX, "gl_Position", clip.data(), 0, clip.size() * 4);
   for (auto _ : state) {
-    if (!inputs.setAttribute(input, format, buffer.data(), buffer.size(), error)) {
-      state.SkipWithError(error.c_str());
-      return;
-    }
-    benchmark::DoNotOptimize(inputs.words().data());
+    s.draw(LVM_STAGE_VERTEX, 0, kCount);
+    benchmark::DoNotOptimize(clip.data());
   }
   state.counters["vertices/s"] = benchmark::Counter(double(kCount) * double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["bytes/s"] = benchmark::Counter(double(bytes) * double(state.iterations()), benchmark::Counter::kIsRate);
@@ -42,25 +44,25 @@ void fetch(benchmark::State& state, const char* input, AttributeFormat format) {
 
 const int kRegistered = [] {
   struct Case {
-    const char* input;
-    ComponentType type;
+    const char* name;
+    bool integer;
+    lvm_component_type type;
     int components;
     bool normalized;
   };
   const Case cases[] = {
-      {"a_float", ComponentType::Float32, 4, false}, {"a_float", ComponentType::Float32, 3, false},
-      {"a_float", ComponentType::Float32, 2, false}, {"a_float", ComponentType::Float16, 4, false},
-      {"a_float", ComponentType::UInt8, 4, true},    {"a_float", ComponentType::Int8, 4, true},
-      {"a_float", ComponentType::UInt16, 4, true},   {"a_float", ComponentType::Int16, 4, true},
-      {"a_float", ComponentType::Int16, 4, false},   {"a_float", ComponentType::Int32, 4, false},
-      {"a_int", ComponentType::Int32, 4, false},     {"a_int", ComponentType::UInt8, 4, false},
+      {"vec4/float32x4", false, LVM_COMPONENT_FLOAT, 4, false},  {"vec4/float32x3", false, LVM_COMPONENT_FLOAT, 3, false},
+      {"vec4/float32x2", false, LVM_COMPONENT_FLOAT, 2, false},  {"vec4/float16x4", false, LVM_COMPONENT_HALF_FLOAT, 4, false},
+      {"vec4/unorm8x4", false, LVM_COMPONENT_UNSIGNED_BYTE, 4, true}, {"vec4/snorm8x4", false, LVM_COMPONENT_BYTE, 4, true},
+      {"vec4/unorm16x4", false, LVM_COMPONENT_UNSIGNED_SHORT, 4, true}, {"vec4/snorm16x4", false, LVM_COMPONENT_SHORT, 4, true},
+      {"vec4/int16x4", false, LVM_COMPONENT_SHORT, 4, false},    {"vec4/int32x4", false, LVM_COMPONENT_INT, 4, false},
+      {"vec4/fixedx4", false, LVM_COMPONENT_FIXED, 4, false},    {"ivec4/int32x4", true, LVM_COMPONENT_INT, 4, false},
+      {"ivec4/uint8x4", true, LVM_COMPONENT_UNSIGNED_BYTE, 4, false},
   };
-  for (const Case& c : cases) {
-    AttributeFormat f;
-    f.type = c.type, f.components = c.components, f.normalized = c.normalized;
-    const std::string name = std::string("fetch/") + (c.input[2] == 'i' ? "ivec4/" : "vec4/") + runtime::formatName(f);
-    benchmark::RegisterBenchmark(name.c_str(), fetch, c.input, f)->Unit(benchmark::kMicrosecond);
-  }
+  for (const Case& c : cases)
+    benchmark::RegisterBenchmark((std::string("fetch/") + c.name).c_str(), fetch, c.integer, c.type, c.components,
+                                 c.normalized)
+        ->Unit(benchmark::kMicrosecond);
   return 0;
 }();
 

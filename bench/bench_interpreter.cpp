@@ -1,12 +1,16 @@
-// What one bytecode instruction costs on each SIMD backend, the floor under
-// every shader's figure: straight-line code of 64 multiply-adds (a mad and
-// its operands per instruction), once as one dependent chain, once as
-// eight independent chains. The report divides by the instruction count:
-// nanoseconds per instruction per batch. The gap between the two is the
-// round trip of each result through the in-memory register file.
+// The interpreter's floor, beneath the API (vm::Executor on prepared input
+// rows, no fetch and no output layout): what one bytecode instruction costs
+// on each SIMD backend, from straight-line code of 64 multiply-adds (a mad
+// and its operands per instruction), once as one dependent chain, once as
+// eight independent chains; the report divides by the instruction count.
+// The gap between the two is the round trip of each result through the
+// in-memory register file. And dispatch: computed goto against a plain
+// switch, on two seed shaders.
 #include <map>
 
 #include "bench/BenchSupport.h"
+#include "compiler/Compiler.h"
+#include "vm/Backend.h"
 
 namespace {
 
@@ -23,17 +27,47 @@ std::string chainShader(int chains) {
   return s + ");\n}\n";
 }
 
-void runChains(benchmark::State& state, int chains, vm::Backend backend) {
-  static std::map<int, vm::VerifiedProgram>* programs = new std::map<int, vm::VerifiedProgram>;
-  auto it = programs->find(chains);
-  if (it == programs->end()) it = programs->emplace(chains, bench::compileProgram(chainShader(chains))).first;
-  const vm::Program& p = it->second.program();
+const vm::VerifiedProgram& compiled(const std::string& source) {
+  static auto* programs = new std::map<std::string, vm::VerifiedProgram>;
+  auto it = programs->find(source);
+  if (it != programs->end()) return it->second;
+  compiler::CompiledShader shader = compiler::compileGlsl(source, {});
+  if (!shader.ok()) {
+    std::fprintf(stderr, "benchmark shader does not compile:\n%s", compiler::format(shader.diagnostics).c_str());
+    std::exit(1);
+  }
+  return programs->emplace(source, *shader.program).first->second;
+}
+
+// `count` invocations per iteration on the executor, inputs all 1.0.
+void runExecutor(benchmark::State& state, const vm::VerifiedProgram& program, vm::Backend backend, bool threaded) {
+  if (!vm::cpuSupports(backend)) return state.SkipWithError("this CPU lacks the backend");
   constexpr size_t kCount = 4096;
+  const vm::Program& p = program.program();
   std::vector<uint32_t> uniforms(p.layout.uniforms, 0), inputs(kCount * p.layout.inputs, 0x3f800000u);
-  bench::runDraws(state, backend, it->second, uniforms, inputs, kCount);
+  std::vector<uint32_t> outputs(kCount * p.layout.outputs);
+  const auto plan = vm::makeDrawPlan(backend, program, uniforms.data(), threaded);
+  vm::Executor executor(backend);
+  vm::RowStreams streams;
+  const vm::Invocations calls = vm::rows(p, inputs.data(), outputs.data(), nullptr, kCount, streams);
+  for (auto _ : state) {
+    const vm::ExecResult r = executor.run(*plan, {}, calls);
+    benchmark::DoNotOptimize(r.ok);
+  }
+  state.counters["vertices/s"] = benchmark::Counter(double(kCount) * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void runChains(benchmark::State& state, int chains, vm::Backend backend) {
+  const vm::VerifiedProgram& program = compiled(chainShader(chains));
+  runExecutor(state, program, backend, true);
+  const vm::Program& p = program.program();
   size_t instructions = 0;
   for (size_t pc = 0; pc < p.code.size(); pc += vm::instructionUnits(static_cast<vm::Op>(p.code[pc]))) ++instructions;
   state.counters["instructions"] = double(instructions);
+}
+
+void runDispatch(benchmark::State& state, const char* shader, bool threaded) {
+  runExecutor(state, compiled(bench::readSample(shader)), vm::Backend::Avx2, threaded);
 }
 
 const int kRegistered = [] {
@@ -42,6 +76,11 @@ const int kRegistered = [] {
       benchmark::RegisterBenchmark(("interpreter/" + std::string(vm::backendName(b)) +
                                     (chains == 1 ? "/dependent" : "/independent")).c_str(),
                                    runChains, chains, b)
+          ->Unit(benchmark::kMicrosecond);
+  for (const char* shader : {"transform.vert", "spot_light.vert"})
+    for (bool threaded : {true, false})
+      benchmark::RegisterBenchmark((std::string("dispatch/") + shader + (threaded ? "/goto" : "/switch")).c_str(),
+                                   runDispatch, shader, threaded)
           ->Unit(benchmark::kMicrosecond);
   return 0;
 }();

@@ -81,8 +81,8 @@ void encode(const std::vector<IrInst>& ir, const Physical& physical, std::vector
 
 }  // namespace
 
-std::optional<vm::Program> emitBytecode(const IrProgram& ir, const Allocation& allocation,
-                                        const Limits& limits, std::string& error) {
+std::optional<vm::VerifiedProgram> emitBytecode(const IrProgram& ir, const Allocation& allocation,
+                                                const Limits& limits, const ProgramInfo& info, std::string& error) {
   if (ir.code.size() + ir.preshader.size() > limits.maxInstructions) {
     error = over("instructions", uint32_t(ir.code.size() + ir.preshader.size()), limits.maxInstructions);
     return std::nullopt;
@@ -105,6 +105,7 @@ std::optional<vm::Program> emitBytecode(const IrProgram& ir, const Allocation& a
   l.temporaries = uint16_t(allocation.temporaries);
   p.constants = ir.constants;
   p.uniforms = ir.uniforms, p.inputs = ir.inputs, p.outputs = ir.outputs, p.samplers = ir.samplers;
+  p.uniformBlocks = ir.uniformBlocks, p.blockMembers = ir.blockMembers;
 
   auto physical = [&](const IrReg& r) -> uint16_t {
     switch (r.space) {
@@ -122,13 +123,13 @@ std::optional<vm::Program> emitBytecode(const IrProgram& ir, const Allocation& a
   encode(ir.preshader, physical, p.preshader, p.preshaderLines);
   p.derivedUniforms = uint16_t(ir.derivedUniforms);
 
+  p.reflection = info.reflection;
+  p.sourceName = info.sourceName;
+  p.source = info.source;
   std::string why;
-  auto verified = vm::verify(p, why);
-  if (!verified) {
-    error = "internal compiler error: the verifier rejects the bytecode: " + why;
-    return std::nullopt;
-  }
-  return p;
+  auto verified = vm::verify(std::move(p), why);
+  if (!verified) error = "internal compiler error: the verifier rejects the bytecode: " + why;
+  return verified;
 }
 
 }  // namespace lanevm::compiler

@@ -13,8 +13,15 @@
 
 namespace lanevm::compiler {
 
+// What the program carries beside its code: for reflection and disassembly.
+struct ProgramInfo {
+  Reflection reflection;
+  std::string sourceName;
+  std::string source;
+};
+
 // On a limit or verifier failure returns nothing and sets `error`.
-std::optional<vm::Program> emitBytecode(const IrProgram& ir, const Allocation& allocation,
-                                        const Limits& limits, std::string& error);
+std::optional<vm::VerifiedProgram> emitBytecode(const IrProgram& ir, const Allocation& allocation,
+                                                const Limits& limits, const ProgramInfo& info, std::string& error);
 
 }  // namespace lanevm::compiler

@@ -2,8 +2,11 @@
 
 #include <pthread.h>
 
+#include <functional>
+
 #include <glslang/MachineIndependent/localintermediate.h>
 #include <spirv-tools/libspirv.hpp>
+#include <spirv/unified1/spirv.hpp>
 
 #include "compiler/BytecodeEmitter.h"
 #include "compiler/CopyCoalescing.h"
@@ -20,6 +23,7 @@
 #include "compiler/SpirvEmitter.h"
 #include "compiler/SpirvModule.h"
 #include "compiler/SpirvOptimizer.h"
+#include "compiler/SpirvWords.h"
 
 namespace lanevm::compiler {
 
@@ -28,6 +32,63 @@ namespace {
 void fail(CompiledShader& result, const std::string& file, std::string message) {
   result.diagnostics.push_back({Diagnostic::Severity::Error, file, 0, 0, std::move(message)});
   result.program.reset();
+}
+
+// From validated SPIR-V to verified bytecode: optimisation, lowering, the
+// IR passes, allocation and emission.
+// A program from SPIR-V has no AST to reflect: its reflection is its interface.
+Reflection reflectionOfBindings(const IrProgram& ir, const SpvModule& module) {
+  Reflection r;
+  r.stage = ir.stage;
+  r.glslVersion = module.sourceVersion;
+  r.es = module.sourceEs;
+  auto list = [](const std::vector<vm::Binding>& bindings, std::vector<Variable>& out) {
+    for (const vm::Binding& b : bindings)
+      if (b.name.rfind("gl_", 0) != 0) out.push_back({b.name, b.type, Precision::None, b.arraySize, true});
+  };
+  list(ir.uniforms, r.uniforms);
+  list(ir.inputs, ir.stage == Stage::Vertex ? r.attributes : r.varyingsIn);
+  list(ir.outputs, r.varyingsOut);
+  for (const vm::SamplerBinding& s : ir.samplers) {
+    BasicType t;
+    t.kind = ScalarKind::Sampler, t.sampler = s.dim;
+    r.samplers.push_back({s.name, t, Precision::None, 0, true});
+  }
+  for (const vm::Binding& b : ir.outputs) {
+    if (b.name == "gl_Position") r.builtins |= kWritesPosition;
+    if (b.name == "gl_PointSize") r.builtins |= kWritesPointSize;
+    if (b.name == "gl_FragColor") r.builtins |= kWritesFragColor;
+    if (b.name == "gl_FragDepth") r.builtins |= kWritesFragDepth;
+  }
+  return r;
+}
+
+void lowerSpirv(CompiledShader& result, std::string_view source, const CompileOptions& options, bool fromSpirv) {
+  const std::string& file = options.fileName;
+  std::string error;
+  if (int line = 0; !checkInlinedSize(result.spirv, options.limits, error, line)) {
+    result.diagnostics.push_back({Diagnostic::Severity::Error, file, line, 0, error});
+    return;
+  }
+  if (options.optimize) {
+    if (!optimizeSpirv(result.spirv, options.limits, error)) return fail(result, file, error);
+    if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
+      return fail(result, file, "optimised SPIR-V is invalid: " + invalid);
+  }
+  std::vector<uint32_t> lowerable = result.spirv;
+  if (!options.optimize && !inlineCalls(lowerable, error)) return fail(result, file, error);
+  SpvModule module;
+  if (!readSpirv(lowerable, module, error)) return fail(result, file, "internal: " + error);
+  IrProgram ir;
+  if (!lowerToIr(module, options.stage, options.limits, file, ir, result.diagnostics)) return;
+  if (options.preshader) splitPreshader(ir);
+  fuseMultiplyAdds(ir);
+  coalesceCopies(ir);
+  const Allocation allocation = allocateRegisters(ir);
+  dropSelfCopies(ir, allocation);
+  if (fromSpirv) result.reflection = reflectionOfBindings(ir, module);
+  result.program = emitBytecode(ir, allocation, options.limits, {result.reflection, file, std::string(source)}, error);
+  if (!result.program) fail(result, file, error);
 }
 
 CompiledShader compileOnThisThread(std::string_view source, const CompileOptions& options) {
@@ -63,32 +124,41 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
   if (result.spirv.empty()) return fail(result, file, error), result;
   if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
     return fail(result, file, "glslang produced invalid SPIR-V: " + invalid), result;
-  if (int line = 0; !checkInlinedSize(result.spirv, options.limits, error, line)) {
-    result.diagnostics.push_back({Diagnostic::Severity::Error, file, line, 0, error});
-    return result;
-  }
-  if (options.optimize) {
-    if (!optimizeSpirv(result.spirv, options.limits, error)) return fail(result, file, error), result;
-    if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
-      return fail(result, file, "optimised SPIR-V is invalid: " + invalid), result;
-  }
+  lowerSpirv(result, source, options, false);
+  return result;
+}
 
-  std::vector<uint32_t> lowerable = result.spirv;
-  if (!options.optimize && !inlineCalls(lowerable, error)) return fail(result, file, error), result;
-  SpvModule module;
-  if (!readSpirv(lowerable, module, error)) return fail(result, file, "internal: " + error), result;
-  IrProgram ir;
-  if (!lowerToIr(module, options.stage, options.limits, file, ir, result.diagnostics)) return result;
-  if (options.preshader) splitPreshader(ir);
-  fuseMultiplyAdds(ir);
-  coalesceCopies(ir);
-  const Allocation allocation = allocateRegisters(ir);
-  dropSelfCopies(ir, allocation);
-  result.program = emitBytecode(ir, allocation, options.limits, error);
-  if (!result.program) return fail(result, file, error), result;
-  result.program->reflection = result.reflection;
-  result.program->sourceName = file;
-  result.program->source = std::string(source);
+// The entry point's stage, from its execution model.
+bool spirvStage(const std::vector<uint32_t>& words, Stage& stage) {
+  bool found = false;
+  forEachInstruction(words, [&](size_t i, uint32_t op, uint32_t count) {
+    if (op != spv::OpEntryPoint || count < 2 || found) return;
+    found = words[i + 1] == spv::ExecutionModelVertex || words[i + 1] == spv::ExecutionModelFragment;
+    stage = words[i + 1] == spv::ExecutionModelVertex ? Stage::Vertex : Stage::Fragment;
+  });
+  return found;
+}
+
+CompiledShader compileSpirvOnThisThread(const std::vector<uint32_t>& words, const CompileOptions& options) {
+  CompiledShader result;
+  const std::string& file = options.fileName;
+  if (std::string bad = options.limits.validate(); !bad.empty()) return fail(result, file, "invalid limits: " + bad), result;
+  if (words.size() < kSpirvHeaderWords || words[0] != spv::MagicNumber)
+    return fail(result, file, "not a SPIR-V module: bad magic number"), result;
+  if (words.size() > options.limits.maxInlinedWords)
+    return fail(result, file, "the module is " + std::to_string(words.size()) +
+                                  " words, over the limit maxInlinedWords = " + std::to_string(options.limits.maxInlinedWords)),
+           result;
+  Stage stage;
+  if (!spirvStage(words, stage)) return fail(result, file, "the module has no vertex or fragment entry point"), result;
+  if (stage != options.stage)
+    return fail(result, file, std::string("the module's entry point is a ") + stageName(stage) + " shader, not a " +
+                                  stageName(options.stage) + " shader"),
+           result;
+  if (std::string invalid = validateSpirv(words); !invalid.empty())
+    return fail(result, file, "invalid SPIR-V: " + invalid), result;
+  result.spirv = words;
+  lowerSpirv(result, "", options, true);
   return result;
 }
 
@@ -101,26 +171,37 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
 // reserved address space; only the pages a compile touches are used.
 constexpr size_t kCompilerStackBytes = size_t(256) << 20;
 
-CompiledShader compileGlsl(std::string_view source, const CompileOptions& options) {
-  struct Job {
-    std::string_view source;
-    const CompileOptions* options;
-    CompiledShader result;
-  } job{source, &options, {}};
+namespace {
+
+// Runs `work` on a thread with kCompilerStackBytes of stack (on this thread
+// if no thread can be made).
+void onCompilerStack(const std::function<void()>& work) {
   pthread_attr_t attr;
   pthread_attr_init(&attr);
   pthread_attr_setstacksize(&attr, kCompilerStackBytes);
   pthread_t thread;
   auto run = [](void* p) -> void* {
-    auto* j = static_cast<Job*>(p);
-    j->result = compileOnThisThread(j->source, *j->options);
+    (*static_cast<const std::function<void()>*>(p))();
     return nullptr;
   };
-  const bool started = pthread_create(&thread, &attr, run, &job) == 0;
+  const bool started = pthread_create(&thread, &attr, run, const_cast<std::function<void()>*>(&work)) == 0;
   pthread_attr_destroy(&attr);
-  if (!started) return compileOnThisThread(source, options);
+  if (!started) return work();
   pthread_join(thread, nullptr);
-  return std::move(job.result);
+}
+
+}  // namespace
+
+CompiledShader compileGlsl(std::string_view source, const CompileOptions& options) {
+  CompiledShader result;
+  onCompilerStack([&] { result = compileOnThisThread(source, options); });
+  return result;
+}
+
+CompiledShader compileSpirv(const std::vector<uint32_t>& spirv, const CompileOptions& options) {
+  CompiledShader result;
+  onCompilerStack([&] { result = compileSpirvOnThisThread(spirv, options); });
+  return result;
 }
 
 std::string disassembleSpirv(const std::vector<uint32_t>& spirv) {

@@ -26,7 +26,7 @@
 
 #include "compiler/Diagnostics.h"
 #include "compiler/Limits.h"
-#include "vm/Program.h"
+#include "vm/Verifier.h"
 #include "vm/Reflection.h"
 
 namespace lanevm::compiler {
@@ -49,12 +49,18 @@ struct CompiledShader {
   Diagnostics diagnostics;   // errors make the result unusable; warnings do not
   Reflection reflection;
   std::vector<uint32_t> spirv;  // validated; optimised unless asked not to
-  std::optional<vm::Program> program;  // the bytecode, verified
+  std::optional<vm::VerifiedProgram> program;  // the bytecode, verified once, by the emitter
 
   bool ok() const { return !hasErrors(diagnostics) && program.has_value(); }
 };
 
 CompiledShader compileGlsl(std::string_view source, const CompileOptions& options);
+
+// The same from a SPIR-V module (the OpenGL dialect glslang emits, or
+// Vulkan's): validated, then optimised and lowered as GLSL's SPIR-V is. Its
+// reflection is its interface, without precisions or unused variables.
+// options.stage must be the entry point's.
+CompiledShader compileSpirv(const std::vector<uint32_t>& spirv, const CompileOptions& options);
 
 // Readable SPIR-V assembly, for --spirv-dis.
 std::string disassembleSpirv(const std::vector<uint32_t>& spirv);

@@ -40,6 +40,8 @@ struct IrProgram {
   uint32_t virtualRegisters = 0;
   std::vector<vm::Binding> uniforms, inputs, outputs;
   std::vector<vm::SamplerBinding> samplers;
+  std::vector<vm::UniformBlock> uniformBlocks;
+  std::vector<vm::BlockMember> blockMembers;
 };
 
 // After allocation: each virtual register's place in the temporary region,

@@ -1,25 +1,71 @@
 #include "compiler/Limits.h"
 
+#include <cstdint>
+
 #include <glslang/Public/ResourceLimits.h>
 
 namespace lanevm::compiler {
 
-std::string Limits::validate() const {
-  struct Minimum { const char* name; int value; int minimum; };
-  const Minimum minimums[] = {
-      {"gl_MaxVertexAttribs", maxVertexAttribs, 8},
-      {"gl_MaxVertexUniformVectors", maxVertexUniformVectors, 128},
-      {"gl_MaxVaryingVectors", maxVaryingVectors, 8},
-      {"gl_MaxVertexTextureImageUnits", maxVertexTextureImageUnits, 0},
-      {"gl_MaxCombinedTextureImageUnits", maxCombinedTextureImageUnits, 8},
-      {"gl_MaxTextureImageUnits", maxTextureImageUnits, 8},
-      {"gl_MaxFragmentUniformVectors", maxFragmentUniformVectors, 16},
-      {"gl_MaxDrawBuffers", maxDrawBuffers, 1},
+const std::vector<LimitField>& limitFields() {
+  static const std::vector<LimitField> fields = {
+      {"gl_MaxVertexAttribs", &Limits::maxVertexAttribs, nullptr, 8},
+      {"gl_MaxVertexUniformVectors", &Limits::maxVertexUniformVectors, nullptr, 128},
+      {"gl_MaxVaryingVectors", &Limits::maxVaryingVectors, nullptr, 8},
+      {"gl_MaxVertexTextureImageUnits", &Limits::maxVertexTextureImageUnits, nullptr, 0},
+      {"gl_MaxCombinedTextureImageUnits", &Limits::maxCombinedTextureImageUnits, nullptr, 8},
+      {"gl_MaxTextureImageUnits", &Limits::maxTextureImageUnits, nullptr, 8},
+      {"gl_MaxFragmentUniformVectors", &Limits::maxFragmentUniformVectors, nullptr, 16},
+      {"gl_MaxDrawBuffers", &Limits::maxDrawBuffers, nullptr, 1},
+      {"maxSourceBytes", nullptr, &Limits::maxSourceBytes},
+      {"maxNestingDepth", nullptr, &Limits::maxNestingDepth},
+      {"maxStatementOperators", nullptr, &Limits::maxStatementOperators},
+      {"maxPreprocessorTokens", nullptr, &Limits::maxPreprocessorTokens},
+      {"maxReflectionEntries", nullptr, &Limits::maxReflectionEntries},
+      {"maxStructMembers", nullptr, &Limits::maxStructMembers},
+      {"maxInlinedWords", nullptr, &Limits::maxInlinedWords},
+      {"maxInlinedCalls", nullptr, &Limits::maxInlinedCalls},
+      {"maxIrInstructions", nullptr, &Limits::maxIrInstructions},
+      {"maxUnrolledWords", nullptr, &Limits::maxUnrolledWords},
+      {"maxInstructions", nullptr, &Limits::maxInstructions},
+      {"maxTemporaryRegisters", nullptr, &Limits::maxTemporaryRegisters},
   };
-  for (const auto& m : minimums)
-    if (m.value < m.minimum)
-      return std::string(m.name) + " is " + std::to_string(m.value) +
-             ", below the OpenGL ES 2.0 minimum of " + std::to_string(m.minimum);
+  return fields;
+}
+
+bool setLimit(Limits& limits, std::string_view name, int64_t value, std::string& error) {
+  for (const LimitField& f : limitFields()) {
+    if (name != f.name) continue;
+    const int64_t max = f.glsl ? INT32_MAX : UINT32_MAX;
+    if (value < 0 || value > max) {
+      error = "limit " + std::string(name) + " takes 0 to " + std::to_string(max) + ", not " + std::to_string(value);
+      return false;
+    }
+    if (f.glsl) limits.*f.glsl = int(value);
+    else limits.*f.own = uint32_t(value);
+    return true;
+  }
+  error = "no limit named '" + std::string(name) + "'";
+  return false;
+}
+
+bool getLimit(const Limits& limits, std::string_view name, int64_t& value) {
+  for (const LimitField& f : limitFields())
+    if (name == f.name) return value = f.glsl ? limits.*f.glsl : limits.*f.own, true;
+  return false;
+}
+
+Limits Limits::es2Minimum() {
+  Limits l;
+  for (const LimitField& f : limitFields())
+    if (f.glsl) l.*f.glsl = f.es2Minimum;
+  return l;
+}
+
+std::string Limits::validate() const {
+  for (const LimitField& f : limitFields())
+    if (f.glsl && this->*f.glsl < f.es2Minimum)
+      return std::string(f.name) + " is " + std::to_string(this->*f.glsl) + ", below the OpenGL ES 2.0 minimum of " +
+             std::to_string(f.es2Minimum);
   return {};
 }
 

@@ -5,21 +5,25 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <vector>
 
 struct TBuiltInResource;
 
 namespace lanevm::compiler {
 
 struct Limits {
-  // GLSL ES built-in constants. The defaults are what lanevm supports; none
-  // may be set below the OpenGL ES 2.0 minimum (see validate()).
+  // GLSL ES built-in constants. The defaults are what the VM affords (Mesa
+  // offers 4,096 uniform vectors too; raylib's skinning example needs 260);
+  // none may be set below the OpenGL ES 2.0 minimum (see validate()), and
+  // es2Minimum() sets each to it.
   int maxVertexAttribs = 16;
-  int maxVertexUniformVectors = 256;
-  int maxVaryingVectors = 15;
+  int maxVertexUniformVectors = 4096;
+  int maxVaryingVectors = 32;
   int maxVertexTextureImageUnits = 16;
   int maxCombinedTextureImageUnits = 32;
   int maxTextureImageUnits = 16;
-  int maxFragmentUniformVectors = 256;
+  int maxFragmentUniformVectors = 4096;
   int maxDrawBuffers = 4;
 
   // lanevm's own limits on the input, so that no source can exhaust the
@@ -56,7 +60,25 @@ struct Limits {
   // Empty when the limits are usable; otherwise which one is below the
   // OpenGL ES 2.0 minimum.
   std::string validate() const;
+
+  // Every GLSL constant at the OpenGL ES 2.0 minimum, for portability checks.
+  static Limits es2Minimum();
 };
+
+// Every limit by name: the GLSL built-in constant's for those a shader sees
+// (gl_MaxVertexUniformVectors), the field's for lanevm's own
+// (maxTemporaryRegisters). The names `lanevm --limit NAME=VALUE` and the
+// API take.
+struct LimitField {
+  const char* name;
+  int Limits::*glsl = nullptr;      // one of the two
+  uint32_t Limits::*own = nullptr;
+  int es2Minimum = 0;               // GLSL constants: the OpenGL ES 2.0 minimum
+};
+const std::vector<LimitField>& limitFields();
+// False, with the reason, for an unknown name or a value out of the field's range.
+bool setLimit(Limits& limits, std::string_view name, int64_t value, std::string& error);
+bool getLimit(const Limits& limits, std::string_view name, int64_t& value);
 
 // glslang's resource struct for `limits`. `strict` turns on glslang's GLSL
 // ES 1.00 Appendix A checks (as glslang's own Test/100.conf does for the

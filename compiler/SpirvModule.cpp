@@ -81,6 +81,9 @@ bool readSpirv(const std::vector<uint32_t>& words, SpvModule& m, std::string& er
       case spv::OpEntryPoint:
         if (need(2) && !m.entryPoint) m.entryPoint = o[1];
         return;
+      case spv::OpSource:
+        if (n >= 2) m.sourceEs = w[0] == spv::SourceLanguageESSL, m.sourceVersion = int(w[1]);
+        return;
       case spv::OpName:
         if (n >= 1) m.names[w[0]] = literalString(w + 1, n - 1);
         return;
@@ -89,9 +92,14 @@ bool readSpirv(const std::vector<uint32_t>& words, SpvModule& m, std::string& er
         return;
       case spv::OpDecorate:
         if (n >= 3 && w[1] == spv::DecorationBuiltIn) m.builtins[w[0]] = w[2];
+        if (n >= 3 && w[1] == spv::DecorationArrayStride) m.arrayStrides[w[0]] = w[2];
         return;
       case spv::OpMemberDecorate:
+        if (n < 3) return;
         if (n >= 4 && w[2] == spv::DecorationBuiltIn) m.memberBuiltins[{w[0], w[1]}] = w[3];
+        if (n >= 4 && w[2] == spv::DecorationOffset) m.memberOffsets[{w[0], w[1]}] = w[3];
+        if (n >= 4 && w[2] == spv::DecorationMatrixStride) m.memberMatrixStrides[{w[0], w[1]}] = w[3];
+        if (w[2] == spv::DecorationRowMajor) m.memberRowMajor[{w[0], w[1]}] = true;
         return;
       case spv::OpTypeVoid: case spv::OpTypeBool: case spv::OpTypeFloat: case spv::OpTypeSampler:
         m.types[inst.result] = {opcode, 0, 0, 0, {}};

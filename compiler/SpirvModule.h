@@ -44,6 +44,8 @@ struct SpvFunction {
 struct SpvModule {
   uint32_t glslStd450 = 0;  // OpExtInstImport id of GLSL.std.450
   uint32_t entryPoint = 0;
+  int sourceVersion = 100;  // OpSource: the GLSL version it was compiled from, and whether ES
+  bool sourceEs = true;
   std::unordered_map<uint32_t, SpvType> types;
   std::unordered_map<uint32_t, SpvInstruction> constants;  // OpConstant*, OpUndef, OpSpecConstant*
   std::vector<SpvInstruction> globals;                     // module-scope OpVariable, in order
@@ -51,6 +53,11 @@ struct SpvModule {
   std::map<std::pair<uint32_t, uint32_t>, std::string> memberNames;
   std::unordered_map<uint32_t, uint32_t> builtins;  // id -> BuiltIn
   std::map<std::pair<uint32_t, uint32_t>, uint32_t> memberBuiltins;
+  // The explicit layout of uniform blocks (std140): a struct member's byte
+  // Offset, a matrix member's MatrixStride and RowMajor, an array type's ArrayStride.
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> memberOffsets, memberMatrixStrides;
+  std::map<std::pair<uint32_t, uint32_t>, bool> memberRowMajor;
+  std::unordered_map<uint32_t, uint32_t> arrayStrides;
   std::unordered_map<uint32_t, SpvFunction> functions;
 
   const SpvType* type(uint32_t id) const;

@@ -6,8 +6,6 @@
 #include <functional>
 #include <optional>
 
-#include "compiler/Compiler.h"
-#include "runtime/ShaderData.h"
 
 namespace lanevm::conform {
 
@@ -182,95 +180,69 @@ std::pair<std::string, std::string> programVariant(const DeqpCase& c) {
   return {apply(*c.vertex, vs, "VERTEX_", fragColor(c)), apply(*c.fragment, fs, "FRAGMENT_", fragColor(c))};
 }
 
-struct Compiled {
-  std::optional<vm::VerifiedProgram> program;
-  Reflection reflection;
+// A program, or why it could not be made: which stage failed to compile, or the link.
+struct Built {
+  std::optional<Program> program;
+  lvm_status status = LVM_OK;
   std::string log;
 };
 
-Compiled compileStage(const std::string& source, Stage stage, compiler::Mode mode, const std::string& name) {
-  compiler::CompileOptions options;
-  options.stage = stage;
-  options.mode = mode;
-  options.fileName = name;
-  compiler::CompiledShader shader = compiler::compileGlsl(source, options);
-  Compiled c;
-  c.log = compiler::format(shader.diagnostics);
-  c.reflection = shader.reflection;
-  if (shader.ok()) {
-    std::string error;
-    c.program = vm::verify(*shader.program, error);
-    if (!c.program) c.log += "verifier: " + error;
+Built build(Context& context, const std::string& vertex, const std::string* fragment, lvm_mode mode,
+            const std::string& name) {
+  Built b;
+  try {
+    b.program.emplace(context, Shader::glsl(vertex, name + (fragment ? " (vertex)" : "")),
+                      fragment ? Shader::glsl(*fragment, name + " (fragment)") : Shader(), mode);
+  } catch (const Error& e) {
+    b.status = e.status();
+    b.log = e.what();
   }
-  return c;
+  return b;
 }
 
 std::string firstLine(const std::string& log) { return log.substr(0, log.find('\n')); }
 
-// GLSL ES 1.00 linking: varyings by name and type, a varying the fragment
-// shader uses must be written by the vertex shader, and uniforms of the same
-// name (struct members included) must agree in type and precision.
-std::string linkError(const Reflection& vs, const Reflection& fs) {
-  for (const auto& in : fs.varyingsIn) {
-    const Variable* out = nullptr;
-    for (const auto& v : vs.varyingsOut)
-      if (v.name == in.name) out = &v;
-    if (!out && in.staticallyUsed) return "varying '" + in.name + "' is used by the fragment shader but not declared by the vertex shader";
-    if (out && (out->type != in.type || out->arraySize != in.arraySize))
-      return "varying '" + in.name + "' has different types in the two shaders";
-  }
-  auto root = [](const std::string& n) { return n.substr(0, n.find_first_of(".[")); };
-  for (const auto& a : vs.uniforms)
-    for (const auto& b : fs.uniforms) {
-      if (root(a.name) != root(b.name)) continue;
-      bool matched = false;
-      for (const auto& c : fs.uniforms)
-        if (c.name == a.name) matched = c.type == a.type && c.arraySize == a.arraySize && c.precision == a.precision;
-      for (const auto& c : vs.uniforms)
-        if (c.name == b.name) matched = matched && c.type == b.type && c.precision == b.precision;
-      if (!matched) return "uniform '" + root(a.name) + "' differs between the two shaders";
-    }
-  return {};
-}
-
-// Runs one invocation; `set` fills in uniforms and inputs.
-bool runOnce(const vm::VerifiedProgram& p, vm::Backend backend,
-             const std::function<bool(runtime::UniformValues&, runtime::VertexInputs&, std::string&)>& set,
-             std::vector<uint32_t>& outputs, bool& killed, std::string& error) {
-  runtime::UniformValues uniforms(p.program());
-  runtime::VertexInputs inputs(p.program(), 1);
-  if (!set(uniforms, inputs, error)) return false;
-  outputs.assign(p.program().layout.outputs, 0);
-  uint8_t kill = 0;
-  vm::DrawState draw;
-  draw.uniforms = uniforms.words().data();
-  const vm::ExecResult r = vm::run(backend, p, draw, inputs.words().data(), outputs.data(), &kill, 1);
-  killed = kill != 0;
-  if (!r.ok) error = r.error;
-  return r.ok;
-}
-
-// A program has a uniform when its source declares it (active or not).
-bool declares(const vm::Program& p, const std::string& name) {
-  const std::string root = name.substr(0, name.find_first_of(".["));
-  for (const auto& u : p.reflection.uniforms)
-    if (u.name == name || u.name.substr(0, u.name.find_first_of(".[")) == root) return true;
-  return false;
-}
-
-// Sets the case's uniforms that this stage declares (GL sets them per
-// program; a stage without one simply does not see it), and the ref_ values.
-bool setUniforms(const DeqpCase& c, size_t i, const vm::Program& p, runtime::UniformValues& u, std::string& error,
-                 bool refs) {
+// Sets the case's uniforms the program has (GL sets them per program; an
+// inactive or undeclared one takes no value), and the ref_ values.
+void setUniforms(const DeqpCase& c, size_t i, State& state, bool refs) {
   for (const auto& v : c.values) {
-    if (v.storage == Storage::Uniform && declares(p, v.name) && !u.set(v.name, sample(v, i), error)) return false;
-    if (refs && v.storage == Storage::Output && !u.set("ref_" + v.name, sample(v, i), error)) return false;
+    if (v.storage == Storage::Uniform) state.set(v.name.c_str(), sample(v, i).data(), sample(v, i).size());
+    if (refs && v.storage == Storage::Output) state.set(("ref_" + v.name).c_str(), sample(v, i).data(), sample(v, i).size());
   }
-  return true;
+}
+
+// Points a vertex input at one vertex of floats (dEQP's attributes are all
+// float vectors); the data must live until the draw.
+// Components a column of a type: a matrix's rows ("mat2x3": 3), a vector's size.
+int32_t columnSize(const std::string& type) {
+  return isMatrix(type) ? type.back() - '0' : componentCount(type);
+}
+
+void setInput(const Program& program, State& state, const std::string& name, std::vector<float>& data) {
+  const int32_t index = program.inputLocation(LVM_STAGE_VERTEX, name.c_str());
+  if (index < 0) return;  // declared but unused
+  const std::string type = lvm_type_name(program.inputs(LVM_STAGE_VERTEX)[size_t(index)].type);
+  check(lvm_input_pointer(state.get(), LVM_STAGE_VERTEX, uint32_t(index), columnSize(type), LVM_COMPONENT_FLOAT, 0, 0,
+                          data.data(), data.size() * 4, 0));
+}
+
+// Runs one invocation of a stage with every output into a buffer of its own.
+std::vector<std::vector<uint32_t>> runOnce(const Program& program, State& state, lvm_stage stage, bool& discarded) {
+  const auto outputs = program.outputs(stage);
+  std::vector<std::vector<uint32_t>> words(outputs.size());
+  for (size_t o = 0; o < outputs.size(); ++o) {
+    words[o].resize(64);  // more than any output's components
+    check(lvm_output_buffer(state.get(), stage, uint32_t(o), words[o].data(), 0, words[o].size() * 4));
+  }
+  uint8_t discard = 0;
+  if (stage == LVM_STAGE_FRAGMENT) state.discards(&discard, 1);
+  state.draw(stage, 0, 1);
+  discarded = discard != 0;
+  return words;
 }
 
 // dEQP's comparison of a value that came back through a float varying.
-bool closeEnough(const DeqpValue& v, const std::vector<double>& expected, const std::vector<uint32_t>& bits) {
+bool closeEnough(const DeqpValue& v, const std::vector<double>& expected, const uint32_t* bits) {
   for (size_t k = 0; k < expected.size(); ++k) {
     const double a = std::bit_cast<float>(bits[k]), b = expected[k];
     bool ok;
@@ -289,110 +261,125 @@ std::string describe(const std::vector<double>& values) {
   return "(" + s + ")";
 }
 
-// Feeds the vertex shader's outputs to the fragment shader's inputs of the same name.
-bool feedVaryings(const vm::Program& vs, const std::vector<uint32_t>& vsOut, const vm::Program& fs,
-                  runtime::VertexInputs& fsIn, std::string& error) {
-  for (const auto& in : fs.inputs) {
-    if (in.name == "gl_FrontFacing") {
-      if (!fsIn.set(in.name, {{1.0}}, error)) return false;
-      continue;
-    }
-    const vm::Binding* out = vs.findOutput(in.name);
-    if (!out || out->registers() != in.registers()) continue;
-    std::vector<double> values;
-    for (uint32_t k = 0; k < in.registers(); ++k) {
-      const uint32_t b = vsOut[out->first + k];
-      values.push_back(in.type.kind == ScalarKind::Float ? double(std::bit_cast<float>(b)) : double(int32_t(b)));
-    }
-    if (!fsIn.set(in.name, {values}, error)) return false;
-  }
-  return true;
-}
-
 CaseResult fail(const std::string& name, const std::string& why) { return {name, Outcome::Fail, why}; }
 
-CaseResult checkCompileFailure(const std::string& name, const std::vector<const Compiled*>& stages) {
-  for (const Compiled* s : stages)
-    if (!s->program) return {name, Outcome::Pass, ""};
-  return fail(name, "expected compilation to fail, but the shaders compiled");
+// A build that failed: a pass where the case expects that failure.
+std::optional<CaseResult> expectedFailure(const DeqpCase& c, const std::string& name, const Built& b) {
+  using E = DeqpCase::Expect;
+  if (c.expect == E::CompileFail)
+    return b.status == LVM_ERROR_COMPILE ? CaseResult{name, Outcome::Pass, ""}
+                                         : fail(name, b.program ? "expected compilation to fail, but the shaders compiled"
+                                                                : "expected compilation to fail: " + firstLine(b.log));
+  if (c.expect == E::LinkFail)
+    return b.status == LVM_ERROR_LINK ? CaseResult{name, Outcome::Pass, ""}
+                                      : fail(name, b.program ? "expected linking to fail, but it passed"
+                                                             : "expected linking to fail: " + firstLine(b.log));
+  if (!b.program)
+    return fail(name, std::string(b.status == LVM_ERROR_LINK ? "expected the program to link: "
+                                                             : "expected the shaders to compile: ") +
+                          firstLine(b.log));
+  return std::nullopt;
 }
 
-CaseResult runVertexVariant(const DeqpCase& c, compiler::Mode mode, vm::Backend backend) {
+CaseResult runVertexVariant(const DeqpCase& c, Context& context, lvm_mode mode) {
   const std::string name = c.name + ".vertex";
-  const Compiled vs = compileStage(vertexVariant(c), Stage::Vertex, mode, name);
-  if (c.expect == DeqpCase::Expect::CompileFail) return checkCompileFailure(name, {&vs});
-  if (!vs.program) return fail(name, "expected the shader to compile: " + firstLine(vs.log));
-  const vm::Program& p = vs.program->program();
+  const Built b = build(context, vertexVariant(c), nullptr, mode, name);
+  if (auto r = expectedFailure(c, name, b)) return *r;
+  const Program& p = *b.program;
   for (size_t i = 0; i < sampleCount(c); ++i) {
-    std::vector<uint32_t> out;
-    bool killed = false;
-    std::string error;
-    auto set = [&](runtime::UniformValues& u, runtime::VertexInputs& in, std::string& e) {
-      if (!in.set("dEQP_Position", {{0.0, 0.0, 0.0, 1.0}}, e)) return false;
+    try {
+      State state(p);
+      std::vector<std::vector<float>> data;
+      data.reserve(c.values.size() + 1);
+      setInput(p, state, "dEQP_Position", data.emplace_back(std::vector<float>{0, 0, 0, 1}));
       for (const auto& v : c.values)
-        if (v.storage == Storage::Input && !in.set(isFloatBased(v.type) ? v.name : "a_" + v.name, {sample(v, i)}, e))
-          return false;
-      return setUniforms(c, i, p, u, e, false);
-    };
-    if (!runOnce(*vs.program, backend, set, out, killed, error)) return fail(name, error);
-    for (const auto& v : c.values) {
-      if (v.storage != Storage::Output) continue;
-      const vm::Binding* b = p.findOutput(isFloatBased(v.type) ? v.name : "v_" + v.name);
-      if (!b) return fail(name, "output " + v.name + " is not written");
-      const std::vector<uint32_t> got(out.begin() + b->first, out.begin() + b->first + b->registers());
-      if (!closeEnough(v, sample(v, i), got)) {
-        std::vector<double> shown;
-        for (uint32_t bits : got) shown.push_back(std::bit_cast<float>(bits));
-        return fail(name, "sample " + std::to_string(i) + ": " + v.name + " is " + describe(shown) + ", expected " +
-                              describe(sample(v, i)));
+        if (v.storage == Storage::Input)
+          setInput(p, state, isFloatBased(v.type) ? v.name : "a_" + v.name,
+                   data.emplace_back(sample(v, i).begin(), sample(v, i).end()));
+      setUniforms(c, i, state, false);
+      bool discarded = false;
+      const auto out = runOnce(p, state, LVM_STAGE_VERTEX, discarded);
+      for (const auto& v : c.values) {
+        if (v.storage != Storage::Output) continue;
+        const int32_t o = p.outputLocation(LVM_STAGE_VERTEX, (isFloatBased(v.type) ? v.name : "v_" + v.name).c_str());
+        if (o < 0) return fail(name, "output " + v.name + " is not written");
+        if (!closeEnough(v, sample(v, i), out[size_t(o)].data())) {
+          std::vector<double> shown;
+          for (size_t k = 0; k < sample(v, i).size(); ++k) shown.push_back(std::bit_cast<float>(out[size_t(o)][k]));
+          return fail(name, "sample " + std::to_string(i) + ": " + v.name + " is " + describe(shown) + ", expected " +
+                                describe(sample(v, i)));
+        }
       }
+    } catch (const Error& e) {
+      return fail(name, e.what());
     }
   }
   return {name, Outcome::Pass, ""};
 }
 
+// Feeds the vertex shader's outputs to the fragment shader's inputs of the
+// same name, as a rasterizer would at a vertex; the data must live until the draw.
+void feedVaryings(const Program& p, const std::vector<std::vector<uint32_t>>& vsOut, State& state,
+                  std::vector<std::vector<uint32_t>>& data) {
+  const auto inputs = p.inputs(LVM_STAGE_FRAGMENT);
+  for (uint32_t k = 0; k < inputs.size(); ++k) {
+    const std::string in = inputs[k].name;
+    if (in == "gl_FrontFacing") {
+      check(lvm_input_value4f(state.get(), LVM_STAGE_FRAGMENT, k, 1, 1, 1, 1));
+      continue;
+    }
+    const int32_t o = p.outputLocation(LVM_STAGE_VERTEX, in.c_str());
+    if (o < 0) continue;
+    const bool isInt = inputs[k].type == LVM_INT || (inputs[k].type >= LVM_INT_VEC2 && inputs[k].type <= LVM_INT_VEC4);
+    const bool isUInt = inputs[k].type == LVM_UNSIGNED_INT ||
+                        (inputs[k].type >= LVM_UNSIGNED_INT_VEC2 && inputs[k].type <= LVM_UNSIGNED_INT_VEC4);
+    const std::string type = lvm_type_name(inputs[k].type);
+    const uint32_t elements = inputs[k].array_size ? inputs[k].array_size : 1;
+    std::vector<uint32_t>& words =
+        data.emplace_back(vsOut[size_t(o)].begin(), vsOut[size_t(o)].begin() + componentCount(type) * elements);
+    check(lvm_input_pointer(state.get(), LVM_STAGE_FRAGMENT, k, columnSize(type),
+                            isInt ? LVM_COMPONENT_INT : isUInt ? LVM_COMPONENT_UNSIGNED_INT : LVM_COMPONENT_FLOAT, 0, 0,
+                            words.data(), words.size() * 4, 0));
+  }
+}
+
 // A vertex and a fragment shader run as a pipeline: the fragment shader
 // checks the outputs and writes white when all are right.
 CaseResult runPipeline(const DeqpCase& c, const std::string& name, const std::string& vsSource,
-                       const std::string& fsSource, compiler::Mode mode, vm::Backend backend, bool inputsAsA) {
-  const Compiled vs = compileStage(vsSource, Stage::Vertex, mode, name + " (vertex)");
-  const Compiled fs = compileStage(fsSource, Stage::Fragment, mode, name + " (fragment)");
-  if (c.expect == DeqpCase::Expect::CompileFail) return checkCompileFailure(name, {&vs, &fs});
-  if (!vs.program) return fail(name, "expected the vertex shader to compile: " + firstLine(vs.log));
-  if (!fs.program) return fail(name, "expected the fragment shader to compile: " + firstLine(fs.log));
-  const std::string link = linkError(vs.reflection, fs.reflection);
-  if (c.expect == DeqpCase::Expect::LinkFail)
-    return link.empty() ? fail(name, "expected linking to fail, but it passed") : CaseResult{name, Outcome::Pass, ""};
-  if (!link.empty()) return fail(name, "expected the program to link: " + link);
+                       const std::string& fsSource, Context& context, lvm_mode mode, bool inputsAsA) {
+  const Built b = build(context, vsSource, &fsSource, mode, name);
+  if (auto r = expectedFailure(c, name, b)) return *r;
+  const Program& p = *b.program;
   for (size_t i = 0; i < sampleCount(c); ++i) {
-    std::vector<uint32_t> vsOut, fsOut;
-    bool killed = false;
-    std::string error;
-    auto setVertex = [&](runtime::UniformValues& u, runtime::VertexInputs& in, std::string& e) {
-      if (!in.set("dEQP_Position", {{0.0, 0.0, 0.0, 1.0}}, e)) return false;
-      for (const auto& v : c.values) {
-        if (v.storage != Storage::Input) continue;
-        const std::string attribute = inputsAsA || !isFloatBased(v.type) ? "a_" + v.name : v.name;
-        if (!in.set(attribute, {sample(v, i)}, e)) return false;
+    try {
+      State state(p);
+      std::vector<std::vector<float>> data;
+      data.reserve(c.values.size() + 1);
+      setInput(p, state, "dEQP_Position", data.emplace_back(std::vector<float>{0, 0, 0, 1}));
+      for (const auto& v : c.values)
+        if (v.storage == Storage::Input)
+          setInput(p, state, inputsAsA || !isFloatBased(v.type) ? "a_" + v.name : v.name,
+                   data.emplace_back(sample(v, i).begin(), sample(v, i).end()));
+      setUniforms(c, i, state, true);
+      bool discarded = false;
+      const auto vsOut = runOnce(p, state, LVM_STAGE_VERTEX, discarded);
+      std::vector<std::vector<uint32_t>> varyings;
+      varyings.reserve(p.inputs(LVM_STAGE_FRAGMENT).size());
+      feedVaryings(p, vsOut, state, varyings);
+      const auto fsOut = runOnce(p, state, LVM_STAGE_FRAGMENT, discarded);
+      if (discarded) return fail(name, "sample " + std::to_string(i) + ": the fragment was discarded");
+      const int32_t color = p.outputLocation(LVM_STAGE_FRAGMENT, fragColor(c).c_str());
+      if (color < 0) return fail(name, "the fragment shader writes no colour");
+      // Read as dEQP reads its RGBA8 framebuffer: clamped to [0, 1], and white
+      // when every colour channel rounds to 255.
+      for (uint32_t k = 0; k < 3; ++k) {
+        const float v = std::bit_cast<float>(fsOut[size_t(color)][k]);
+        if (!(std::round(std::clamp(v, 0.0f, 1.0f) * 255.0f) == 255.0f))
+          return fail(name, "sample " + std::to_string(i) + ": the fragment shader's comparison failed (channel " +
+                                std::to_string(k) + " is " + std::to_string(v) + ")");
       }
-      return setUniforms(c, i, vs.program->program(), u, e, false);
-    };
-    if (!runOnce(*vs.program, backend, setVertex, vsOut, killed, error)) return fail(name, "vertex shader: " + error);
-    auto setFragment = [&](runtime::UniformValues& u, runtime::VertexInputs& in, std::string& e) {
-      return feedVaryings(vs.program->program(), vsOut, fs.program->program(), in, e) &&
-             setUniforms(c, i, fs.program->program(), u, e, true);
-    };
-    if (!runOnce(*fs.program, backend, setFragment, fsOut, killed, error)) return fail(name, "fragment shader: " + error);
-    if (killed) return fail(name, "sample " + std::to_string(i) + ": the fragment was discarded");
-    const vm::Binding* color = fs.program->program().findOutput(fragColor(c));
-    if (!color) return fail(name, "the fragment shader writes no colour");
-    // Read as dEQP reads its RGBA8 framebuffer: clamped to [0, 1], and white
-    // when every colour channel rounds to 255.
-    for (uint32_t k = 0; k < 3; ++k) {
-      const float v = std::bit_cast<float>(fsOut[color->first + k]);
-      if (!(std::round(std::clamp(v, 0.0f, 1.0f) * 255.0f) == 255.0f))
-        return fail(name, "sample " + std::to_string(i) + ": the fragment shader's comparison failed (channel " +
-                              std::to_string(k) + " is " + std::to_string(v) + ")");
+    } catch (const Error& e) {
+      return fail(name, e.what());
     }
   }
   return {name, Outcome::Pass, ""};
@@ -408,23 +395,23 @@ std::optional<std::string> unmet(const std::string& requirement) {
 
 }  // namespace
 
-std::vector<CaseResult> runCase(const DeqpCase& c, vm::Backend backend) {
+std::vector<CaseResult> runCase(const DeqpCase& c, Context& context) {
   auto skip = [&](const std::string& why) -> std::vector<CaseResult> {
     if (c.both) return {{c.name + ".vertex", Outcome::Skip, why}, {c.name + ".fragment", Outcome::Skip, why}};
     return {{c.name, Outcome::Skip, why}};
   };
   if (!c.unsupported.empty()) return skip(c.unsupported);
-  compiler::Mode mode = compiler::Mode::Auto;
+  lvm_mode mode = LVM_MODE_AUTO;
   for (const auto& r : c.requirements) {
     if (auto why = unmet(r)) return skip(*why);
-    mode = compiler::Mode::Relaxed;
+    mode = LVM_MODE_RELAXED;
   }
   if (!c.both) {
     auto [vs, fs] = programVariant(c);
-    return {runPipeline(c, c.name, vs, fs, mode, backend, false)};
+    return {runPipeline(c, c.name, vs, fs, context, mode, false)};
   }
   auto [vs, fs] = fragmentVariant(c);
-  return {runVertexVariant(c, mode, backend), runPipeline(c, c.name + ".fragment", vs, fs, mode, backend, true)};
+  return {runVertexVariant(c, context, mode), runPipeline(c, c.name + ".fragment", vs, fs, context, mode, true)};
 }
 
 }  // namespace lanevm::conform

@@ -9,14 +9,15 @@
 //     enter the vertex shader, outputs are compared in the fragment shader.
 // Comparisons are dEQP's: floats within 0.05 * |expected| + 0.05, matrix
 // components within 0.05, ints and bools exact (rounded from the float
-// varyings a vertex variant carries them in).
+// varyings a vertex variant carries them in). Compiling, linking and
+// running all go through the public API (lanevm.hpp), as an embedder's would.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "conform/DeqpParser.h"
-#include "vm/Backend.h"
+#include "lanevm/lanevm.hpp"
 
 namespace lanevm::conform {
 
@@ -27,7 +28,8 @@ struct CaseResult {
   std::string reason;
 };
 
-// The results of one case: one per variant.
-std::vector<CaseResult> runCase(const DeqpCase& c, vm::Backend backend);
+// The results of one case: one per variant, run through the public API on
+// the context's backend.
+std::vector<CaseResult> runCase(const DeqpCase& c, Context& context);
 
 }  // namespace lanevm::conform

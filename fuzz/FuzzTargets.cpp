@@ -1,48 +1,111 @@
 #include "fuzz/FuzzTargets.h"
 
+#include <bit>
+#include <cctype>
+#include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 
-#include "compiler/Compiler.h"
 #include "compiler/GlslFrontEnd.h"
 #include "compiler/Preprocessor.h"
-#include "runtime/ShaderData.h"
+#include "lanevm/lanevm.hpp"
 #include "tools/JsonData.h"
-#include "vm/Backend.h"
 #include "vm/Serialization.h"
 
 namespace lanevm::fuzz {
 
 namespace {
 
-void runEverywhere(const vm::VerifiedProgram& program, const std::vector<uint32_t>& uniforms,
-                   const std::vector<uint32_t>& inputs, size_t count) {
-  const vm::Program& p = program.program();
-  std::vector<uint32_t> outputs(count * p.layout.outputs);
-  std::vector<uint8_t> killed(count);
-  vm::DrawState draw;
-  draw.uniforms = uniforms.data();
-  draw.limits.maxLoopIterations = 256;
-  for (vm::Backend b : vm::kAllBackends)
-    if (vm::cpuSupports(b)) vm::run(b, program, draw, inputs.data(), outputs.data(), killed.data(), count);
+// The contexts of every backend this CPU has, made once.
+std::vector<Context>& everyBackend() {
+  static std::vector<Context> contexts = [] {
+    std::vector<Context> list;
+    for (const char* b : {"scalar", "sse4", "avx2", "avx512"}) try {
+        list.emplace_back(1, b);
+        list.back().setLimit("maxLoopIterations", 256);
+      } catch (const Error&) {
+      }
+    return list;
+  }();
+  return contexts;
+}
+
+// Components of a GL type, and the setter kind its words go through.
+uint32_t componentsOf(lvm_type t) {
+  const std::string name = lvm_type_name(t);
+  if (name.rfind("mat", 0) == 0) return uint32_t(name[3] - '0') * uint32_t(name.back() - '0');
+  return std::isdigit(static_cast<unsigned char>(name.back())) ? uint32_t(name.back() - '0') : 1;
+}
+
+// Every uniform and input of a program from words (the fuzzer's own bytes),
+// through the typed setters and input pointers, then a draw of each stage.
+void drawWithWords(const Program& program, const std::vector<uint32_t>& words, size_t count) {
+  State state(program);
+  size_t at = 0;
+  auto next = [&](size_t n) {
+    std::vector<uint32_t> v(n);
+    for (auto& w : v) w = words.empty() ? 0 : words[at++ % words.size()];
+    return v;
+  };
+  for (const auto& u : program.uniforms()) {
+    if (u.location < 0) continue;
+    const std::string type = lvm_type_name(u.type);
+    const uint32_t elements = u.array_size ? u.array_size : 1;
+    std::vector<double> numbers;
+    for (uint32_t w : next(size_t(componentsOf(u.type)) * elements)) {
+      if (type.rfind("sampler", 0) == 0) numbers.push_back(double(w % 4));  // a valid unit
+      else if (type[0] == 'u') numbers.push_back(double(w));
+      else if (type[0] == 'i' || type[0] == 'b') numbers.push_back(double(int32_t(w)));
+      else numbers.push_back(double(std::bit_cast<float>(w)));
+    }
+    lvm_uniform_numbers(state.get(), u.location, numbers.size(), numbers.data());
+  }
+  std::vector<std::vector<uint32_t>> buffers;
+  for (lvm_stage stage : {LVM_STAGE_VERTEX, LVM_STAGE_FRAGMENT}) {
+    if (!program.hasStage(stage)) continue;
+    const auto inputs = program.inputs(stage);
+    for (uint32_t k = 0; k < inputs.size(); ++k) {
+      const std::string type = lvm_type_name(inputs[k].type);
+      const uint32_t n = componentsOf(inputs[k].type) * (inputs[k].array_size ? inputs[k].array_size : 1);
+      buffers.push_back(next(size_t(n) * count));
+      const int32_t rows = type.rfind("mat", 0) == 0 ? type.back() - '0' : int32_t(componentsOf(inputs[k].type));
+      lvm_input_pointer(state.get(), stage, k, rows,
+                        type[0] == 'u' ? LVM_COMPONENT_UNSIGNED_INT : type[0] == 'i' ? LVM_COMPONENT_INT : LVM_COMPONENT_FLOAT,
+                        0, 0, buffers.back().data(), buffers.back().size() * 4, 0);
+    }
+    const auto outputs = program.outputs(stage);
+    for (uint32_t k = 0; k < outputs.size(); ++k) {
+      buffers.emplace_back(size_t(componentsOf(outputs[k].type)) * (outputs[k].array_size ? outputs[k].array_size : 1) * count);
+      lvm_output_buffer(state.get(), stage, k, buffers.back().data(), 0, buffers.back().size() * 4);
+    }
+    lvm_draw(state.get(), stage, 0, count);
+  }
 }
 
 }  // namespace
 
 void compileSource(const uint8_t* data, size_t size) {
   if (size == 0) return;
-  compiler::CompileOptions options;
-  options.stage = data[0] & 1 ? Stage::Fragment : Stage::Vertex;
-  options.mode = data[0] & 2 ? compiler::Mode::Relaxed : compiler::Mode::Auto;
-  options.optimize = !(data[0] & 4);
-  const compiler::CompiledShader shader =
-      compiler::compileGlsl(std::string_view(reinterpret_cast<const char*>(data + 1), size - 1), options);
-  if (!shader.ok()) return;
-  vm::Program back;
-  std::string error;
-  if (!vm::readProgram(vm::writeProgram(*shader.program), back, error) || !(back == *shader.program)) __builtin_trap();
-  if (!vm::verify(back, error)) __builtin_trap();  // the compiler's own output must verify
+  static Context context(1);
+  const bool fragment = data[0] & 1;
+  const lvm_mode mode = data[0] & 2 ? LVM_MODE_RELAXED : LVM_MODE_AUTO;
+  const uint32_t flags = data[0] & 4 ? LVM_PROGRAM_NO_OPTIMIZE : 0;
+  const Shader shader = Shader::glsl(std::string_view(reinterpret_cast<const char*>(data + 1), size - 1));
+  std::optional<Program> program;
+  try {
+    program.emplace(context, fragment ? Shader() : shader, fragment ? shader : Shader(), mode, flags);
+  } catch (const Error& e) {
+    if (e.status() != LVM_ERROR_COMPILE) __builtin_trap();  // a source is compiled or refused, nothing else
+    return;
+  }
+  // What compiles round-trips through .lvm, verified again, to the same code.
+  const lvm_stage stage = fragment ? LVM_STAGE_FRAGMENT : LVM_STAGE_VERTEX;
+  const std::vector<uint8_t> lvm = program->lvmFile(stage);
+  const Shader file = Shader::lvm(lvm.data(), lvm.size());
+  const Program back(context, fragment ? Shader() : file, fragment ? file : Shader());
+  if (back.disassembly(stage) != program->disassembly(stage)) __builtin_trap();
 }
 
 void preprocessSource(const uint8_t* data, size_t size) {
@@ -73,39 +136,228 @@ void runBytecode(const uint8_t* data, size_t size) {
     const uint32_t payload = uint32_t(bytes.size() - 16), crc = vm::crc32(bytes.data() + 16, payload);
     for (int k = 0; k < 4; ++k) bytes[8 + k] = uint8_t(payload >> (8 * k)), bytes[12 + k] = uint8_t(crc >> (8 * k));
   }
-  vm::Program program;
-  std::string error;
-  if (!vm::readProgram(bytes, program, error)) return;
-  auto verified = vm::verify(program, error);
-  if (!verified) return;
-  const auto& l = program.layout;
+  lvm_stage stage;
+  if (lvm_file_stage(bytes.data(), bytes.size(), &stage) != LVM_OK) return;
   // Data from the input's own bytes, so that the fuzzer steers it too.
-  auto word = [&](size_t i) { return size ? uint32_t(data[i % size]) * 0x01010101u ^ uint32_t(i) : 0u; };
-  std::vector<uint32_t> uniforms(l.uniforms), inputs(size_t(l.inputs) * 19);
-  for (size_t i = 0; i < uniforms.size(); ++i) uniforms[i] = word(i);
-  for (size_t i = 0; i < inputs.size(); ++i) inputs[i] = word(i + 7);
-  runEverywhere(*verified, uniforms, inputs, 19);
+  std::vector<uint32_t> words(64);
+  for (size_t i = 0; i < words.size(); ++i) words[i] = size ? uint32_t(data[i % size]) * 0x01010101u ^ uint32_t(i) : 0u;
+  for (Context& context : everyBackend()) {
+    const Shader file = Shader::lvm(bytes.data(), bytes.size());
+    try {
+      const Program program(context, stage == LVM_STAGE_VERTEX ? file : Shader(), stage == LVM_STAGE_FRAGMENT ? file : Shader());
+      drawWithWords(program, words, 19);
+    } catch (const Error& e) {
+      if (e.status() != LVM_ERROR_INVALID_PROGRAM) __builtin_trap();  // the reader or the verifier refuses it, or it runs
+      return;
+    }
+  }
 }
 
 void setRunData(const uint8_t* data, size_t size) {
-  static const std::optional<vm::VerifiedProgram> program = [] {
+  static Context context(1);
+  static const Program program = [] {
     std::ifstream in(std::string(LANEVM_SOURCE_DIR) + "/samples/shaders/fixed_function.vert");
     std::ostringstream s;
     s << in.rdbuf();
-    compiler::CompileOptions options;
-    const compiler::CompiledShader shader = compiler::compileGlsl(s.str(), options);
-    std::string error;
-    return shader.ok() ? vm::verify(*shader.program, error) : std::nullopt;
+    return Program(context, Shader::glsl(s.str()));
   }();
-  if (!program) __builtin_trap();
-  const vm::Program& p = program->program();
-  runtime::UniformValues uniforms(p);
-  std::vector<uint32_t> inputs;
-  size_t count = 0;
-  std::string error;
-  if (!tools::readRunData(std::string(reinterpret_cast<const char*>(data), size), p, 64, count, uniforms, inputs, error))
+  State state(program);
+  tools::RunData run;
+  std::string error, json;
+  if (!run.read(std::string(reinterpret_cast<const char*>(data), size), program, state, LVM_STAGE_VERTEX, 64, error))
     return;
-  runEverywhere(*program, uniforms.words(), inputs, count);
+  tools::runAndWrite(program, state, LVM_STAGE_VERTEX, run.count(), json, error);
+}
+
+namespace {
+
+// The bytes a call takes its arguments from; zeros once they run out.
+class Bytes {
+ public:
+  Bytes(const uint8_t* data, size_t size) : data_(data), size_(size) {}
+  bool done() const { return at_ >= size_; }
+  uint8_t u8() { return at_ < size_ ? data_[at_++] : 0; }
+  uint32_t u32() { return uint32_t(u8()) | uint32_t(u8()) << 8 | uint32_t(u8()) << 16 | uint32_t(u8()) << 24; }
+  // Small numbers mostly, now and then a large or an extreme one.
+  uint64_t size(uint64_t usual) {
+    const uint8_t kind = u8();
+    if (kind < 200) return u8() % (usual + 1);
+    if (kind < 250) return u32();
+    return kind & 1 ? UINT64_MAX - u8() : uint64_t(1) << (u8() % 64);
+  }
+  template <class T> T pick(std::initializer_list<T> list) { return list.begin()[u8() % list.size()]; }
+
+ private:
+  const uint8_t* data_;
+  size_t size_, at_ = 0;
+};
+
+const char* const kSources[] = {
+    "uniform mat4 m;\nuniform vec4 c[3];\nuniform struct { vec3 d; float e; } s;\nattribute vec4 p;\nattribute vec2 t;\n"
+    "varying vec4 v;\nvoid main() { v = c[int(t.x)] + vec4(s.d, s.e); gl_Position = m * p; gl_PointSize = t.y; }\n",
+    "#version 300 es\nlayout(std140) uniform B { mat3 n; vec2 q[2]; bool f; };\nin ivec3 i;\nin uvec2 u;\nin mat2 w;\n"
+    "flat out ivec3 o;\nvoid main() { o = i + ivec3(u, 1); gl_Position = vec4(n[0] * float(f), q[1].x) + w[1].xyxy; }\n",
+    "attribute vec4 p;\nvoid main() { float x = p.x; while (x < 1e30) x = x * 2.0 + 1.0; gl_Position = vec4(x); }\n",
+    "void main() { gl_Position = undefined; }\n",
+};
+const char* const kFragment =
+    "precision mediump float;\nuniform sampler2D tex;\nuniform samplerCube cube;\nvarying vec4 v;\n"
+    "void main() { if (v.x > 0.5) discard; gl_FragColor = texture2D(tex, v.xy) + textureCube(cube, v.xyz); }\n";
+
+}  // namespace
+
+void callApi(const uint8_t* data, size_t size) {
+  Bytes in(data, size);
+  lvm_context* context = nullptr;
+  const lvm_context_desc desc{uint32_t(1 + in.u8() % 2), in.pick<const char*>({nullptr, "scalar", "sse4", "avx512", "bogus"})};
+  if (lvm_context_create(&desc, &context) != LVM_OK) return;
+  lvm_context_set_limit(context, "maxLoopIterations", 64);
+  std::vector<lvm_program*> programs;
+  std::vector<lvm_state*> states;
+  std::vector<lvm_texture*> textures;
+  alignas(16) static uint8_t buffer[4096];   // inputs, indices, texels, blocks and uniform values
+  alignas(16) static uint8_t outputs[4096];
+  for (size_t i = 0; i < sizeof buffer; ++i) buffer[i] = uint8_t(in.u8() ^ i);
+  auto program = [&]() { return programs.empty() ? nullptr : programs[in.u8() % programs.size()]; };
+  auto state = [&]() { return states.empty() ? nullptr : states[in.u8() % states.size()]; };
+  auto stage = [&]() { return in.pick({LVM_STAGE_VERTEX, LVM_STAGE_FRAGMENT, lvm_stage(7)}); };
+  auto bytes = [&](size_t& n) {  // a part of `buffer`, its true size
+    const size_t offset = in.size(sizeof buffer) % sizeof buffer;
+    n = std::min<size_t>(in.size(sizeof buffer), sizeof buffer - offset);
+    return buffer + offset;
+  };
+  for (int calls = 0; calls < 64 && !in.done(); ++calls) {
+    size_t n = 0;
+    switch (in.u8() % 16) {
+      case 0: {
+        lvm_program_desc d{};
+        d.vertex = {LVM_SOURCE_GLSL, kSources[in.u8() % 4], 0, nullptr};
+        if (in.u8() & 1) d.fragment = {LVM_SOURCE_GLSL, kFragment, 0, nullptr};
+        d.mode = lvm_mode(in.u8() % 4), d.flags = in.u8() % 5;
+        lvm_program* p = nullptr;
+        if (lvm_program_create(context, &d, &p) == LVM_OK) programs.push_back(p);
+        break;
+      }
+      case 1: {
+        lvm_state* s = nullptr;
+        if (lvm_state_create(program(), &s) == LVM_OK) states.push_back(s);
+        break;
+      }
+      case 2: {
+        const int32_t location = int32_t(int8_t(in.u8()));
+        const uint32_t count = uint32_t(in.size(8));
+        // Each setter reads at most count * 16 words of `buffer`.
+        const auto* f = reinterpret_cast<const float*>(buffer);
+        const auto* i = reinterpret_cast<const int32_t*>(buffer);
+        const auto* u = reinterpret_cast<const uint32_t*>(buffer);
+        if (count > 8) break;
+        switch (in.u8() % 8) {
+          case 0: lvm_uniform4fv(state(), location, count, f); break;
+          case 1: lvm_uniform1iv(state(), location, count, i); break;
+          case 2: lvm_uniform2uiv(state(), location, count, u); break;
+          case 3: lvm_uniform_matrix4fv(state(), location, count, in.u8() & 1, f); break;
+          case 4: lvm_uniform_matrix3fv(state(), location, count, 0, f); break;
+          case 5: lvm_uniform3f(state(), location, f[0], f[1], f[2]); break;
+          case 6: lvm_uniform1i(state(), location, int32_t(in.u32())); break;
+          default: {
+            const double numbers[4] = {double(f[0]), double(i[1]), double(int8_t(in.u8())), 1e300};
+            lvm_uniform_numbers(state(), location, in.u8() % 5, numbers);
+          }
+        }
+        break;
+      }
+      case 3: {
+        const uint8_t* p = bytes(n);
+        lvm_input_pointer(state(), stage(), in.u8() % 6, int32_t(int8_t(in.u8())) % 6,
+                          in.pick({LVM_COMPONENT_FLOAT, LVM_COMPONENT_BYTE, LVM_COMPONENT_UNSIGNED_SHORT, LVM_COMPONENT_INT,
+                                   LVM_COMPONENT_HALF_FLOAT, LVM_COMPONENT_FIXED, lvm_component_type(0)}),
+                          in.u8() & 1, in.size(64), in.u8() & 7 ? p : nullptr, n, in.size(64));
+        break;
+      }
+      case 4: {
+        const size_t offset = in.size(sizeof outputs) % sizeof outputs;
+        const size_t limit = std::min<size_t>(in.size(sizeof outputs), sizeof outputs - offset);
+        lvm_output_buffer(state(), stage(), in.u8() % 6, in.u8() & 7 ? outputs + offset : nullptr, in.size(128), limit);
+        break;
+      }
+      case 5: lvm_draw(state(), stage(), in.size(300), in.size(300)); break;
+      case 6: {
+        const uint8_t* p = bytes(n);
+        const lvm_index_type type = in.pick({LVM_INDEX_UINT8, LVM_INDEX_UINT16, LVM_INDEX_UINT32, lvm_index_type(5)});
+        const size_t width = type == LVM_INDEX_UINT8 ? 1 : type == LVM_INDEX_UINT16 ? 2 : 4;
+        lvm_draw_indexed(state(), p, type, std::min<size_t>(in.size(64), n / width));
+        break;
+      }
+      case 7: {
+        lvm_texture* t = nullptr;
+        if (lvm_texture_create(context, in.pick({LVM_TEXTURE_2D, LVM_TEXTURE_CUBE_MAP, lvm_texture_target(1)}), &t) == LVM_OK)
+          textures.push_back(t);
+        break;
+      }
+      case 8: {
+        if (textures.empty()) break;
+        const uint8_t* p = bytes(n);
+        lvm_texture_image(textures[in.u8() % textures.size()],
+                          in.pick({LVM_FACE_2D, LVM_FACE_POSITIVE_X, LVM_FACE_NEGATIVE_Z, lvm_face(3)}), uint32_t(in.size(4)),
+                          in.pick({LVM_RGBA8, LVM_RGB565, LVM_ALPHA, LVM_RGBA16F, LVM_RGBA32F, lvm_texture_format(9)}),
+                          uint32_t(in.size(8)), uint32_t(in.size(8)), in.u8() & 7 ? p : nullptr, n);
+        break;
+      }
+      case 9:
+        if (!textures.empty()) {
+          lvm_texture* t = textures[in.u8() % textures.size()];
+          if (in.u8() & 1) lvm_texture_generate_mipmap(t);
+          lvm_texture_parameter(t, in.pick({LVM_TEXTURE_MIN_FILTER, LVM_TEXTURE_WRAP_S, lvm_texture_param(0)}),
+                                int32_t(in.pick<int>({LVM_LINEAR_MIPMAP_LINEAR, LVM_NEAREST, LVM_REPEAT, 0})));
+          lvm_bind_texture(state(), uint32_t(in.size(40)), t);
+        }
+        break;
+      case 10: {
+        const uint8_t* p = bytes(n);
+        lvm_uniform_block(state(), uint32_t(in.size(2)), in.u8() & 7 ? p : nullptr, n);
+        break;
+      }
+      case 11:
+        lvm_context_set_limit(context, in.pick<const char*>({"gl_MaxVertexUniformVectors", "maxTemporaryRegisters",
+                                                             "maxLoopIterations", "gl_MaxCombinedTextureImageUnits", "x"}),
+                              int64_t(in.size(5000)) - 10);
+        break;
+      case 12: lvm_depth_range(state(), float(int8_t(in.u8())) / 50, float(int8_t(in.u8())) / 50); break;
+      case 13: {
+        size_t s = 0;
+        lvm_variable_info info;
+        lvm_program_stats stats;
+        const lvm_program* p = program();
+        lvm_uniform_location(p, in.pick<const char*>({"m", "c[2]", "c[3]", "s.d", "tex", "q", "", "B.n"}));
+        lvm_active_uniform(p, in.u8() % 8, &info);
+        lvm_input(p, stage(), in.u8() % 4, &info);
+        lvm_output(p, stage(), in.u8() % 4, &info);
+        lvm_program_disassembly(p, stage());
+        lvm_program_lvm(p, stage(), &s);
+        lvm_program_stats_get(p, stage(), &stats);
+        lvm_uniform_block_size(p, in.u8() % 2, &s);
+        break;
+      }
+      case 14:
+        if (!states.empty() && (in.u8() & 3) == 0) {
+          const size_t k = in.u8() % states.size();
+          lvm_state_destroy(states[k]);
+          states.erase(states.begin() + long(k));
+        }
+        break;
+      default:
+        if (!programs.empty() && (in.u8() & 3) == 0) {  // a state keeps its program alive
+          const size_t k = in.u8() % programs.size();
+          lvm_program_destroy(programs[k]);
+          programs.erase(programs.begin() + long(k));
+        }
+        break;
+    }
+  }
+  for (auto* s : states) lvm_state_destroy(s);
+  for (auto* p : programs) lvm_program_destroy(p);
+  for (auto* t : textures) lvm_texture_destroy(t);
+  lvm_context_destroy(context);
 }
 
 }  // namespace lanevm::fuzz

@@ -27,4 +27,11 @@ void runBytecode(const uint8_t* data, size_t size);
 // set every uniform and attribute it names, then run.
 void setRunData(const uint8_t* data, size_t size);
 
+// Bytes as a sequence of C API calls with arguments taken from the bytes:
+// programs, states, uniforms, inputs, outputs, textures, draws, limits and
+// destruction in any order. Buffers are the target's own; every size given
+// is true of the buffer given, which is the API's contract with its caller.
+// Every call must return a status, never crash or read past a buffer.
+void callApi(const uint8_t* data, size_t size);
+
 }  // namespace lanevm::fuzz

@@ -1,9 +1,19 @@
-# The embedding API: a C interface over the compiler and the VM, and the
-# C++ pieces it is built from (setting data by GL name, reading outputs).
+# The embedding API: the C interface (include/lanevm/lanevm.h), the C++
+# wrapper over it (lanevm.hpp), and the runtime objects behind them.
 add_library(lanevm_runtime
-  lanevm.cpp
-  ShaderData.cpp
+  CApi.cpp
+  Context.cpp
+  Draw.cpp
+  LinkedProgram.cpp
+  Linker.cpp
+  State.cpp
+  TextureObject.cpp
+  ThreadPool.cpp
   VertexFetch.cpp
 )
-target_include_directories(lanevm_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR})
-target_link_libraries(lanevm_runtime PUBLIC lanevm_vm PRIVATE lanevm_compiler)
+# Only the public headers are visible to a consumer; the runtime's own and
+# the libraries behind it stay private.
+target_include_directories(lanevm_runtime
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(lanevm_runtime PRIVATE lanevm_compiler lanevm_vm Threads::Threads)

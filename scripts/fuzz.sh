@@ -10,7 +10,7 @@ build=$(cd "$1" && pwd)
 seconds=$2
 root=$(cd "$(dirname "$0")/.." && pwd)
 corpus=$build/corpus
-targets=(compile preprocess bytecode rundata)
+targets=(compile preprocess bytecode rundata api)
 mkdir -p "${targets[@]/#/$corpus/}"
 
 # compile and preprocess: each shader with its first byte picking the stage
@@ -36,6 +36,8 @@ cp "$corpus"/compile/* "$corpus/preprocess/"
 for f in "$root"/samples/shaders/*.vert "$root"/samples/shaders/*.frag; do
   "$build/tools/lanevm" compile "$f" -o "$corpus/bytecode/$(basename "$f").lvm" > /dev/null
 done
+# api: a few call sequences (any bytes are one).
+printf '\x00\x00\x00\x00\x01\x00\x05\x00\x00\x00\x10' > "$corpus/api/seed"
 # rundata: the JSON inputs of lanevm run.
 for f in "$root"/samples/data/*.json "$root"/tests/data/*.json; do
   cp "$f" "$corpus/rundata/$(basename "$(dirname "$f")")-$(basename "$f")"

@@ -88,7 +88,7 @@ class Backends : public ::testing::TestWithParam<Backend> {
     auto shader = compile(source, stage, compiler::Mode::Relaxed);
     ASSERT_TRUE(compiles(shader));
     std::string error;
-    auto program = vm::verify(*shader.program, error);
+    std::optional<vm::VerifiedProgram> program = shader.program;
     ASSERT_TRUE(program) << error;
     const Data data = randomData(program->program(), count, divergence, seed);
     const Outcome want = runOn(Backend::Scalar, *program, data, count);
@@ -224,7 +224,7 @@ TEST_P(Backends, ARunawayLoopStopsAtTheBudget) {
                         Stage::Vertex, compiler::Mode::Relaxed);
   ASSERT_TRUE(compiles(shader));
   std::string error;
-  auto program = vm::verify(*shader.program, error);
+  std::optional<vm::VerifiedProgram> program = shader.program;
   const Data data = randomData(program->program(), 40, Divergence::Random, 3);
   const Outcome got = runOn(GetParam(), *program, data, 40, 1000);
   EXPECT_FALSE(got.result.ok);
@@ -262,7 +262,7 @@ std::optional<vm::VerifiedProgram> compileWithPreshader(const char* sample, bool
   EXPECT_TRUE(compiles(shader));
   if (!shader.ok()) return std::nullopt;
   std::string error;
-  return vm::verify(*shader.program, error);
+  return shader.program;
 }
 
 // The preshader only moves work: the outputs are the same bits with it and without it.

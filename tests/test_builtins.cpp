@@ -167,17 +167,25 @@ TEST(Builtins, Es300Additions) {
                2e-3f, {-1, 1}, es3);
 }
 
-// texture2D, the projective forms and the cube map, from GLSL, with the
-// sampler slots in declaration order.
-TEST(Builtins, TextureLookups) {
+// Red, green, blue and white in a 2x2 texture, sampled nearest.
+Texture rgbTexture(Context& context) {
   const float texels[16] = {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 1, 1, 1, 1};
-  vm::Texture tex;
-  tex.levels = {{2, 2, texels}};
-  tex.magFilter = tex.minFilter = vm::Filter::Nearest;
+  Texture tex(context, LVM_TEXTURE_2D);
+  tex.image(LVM_FACE_2D, 0, LVM_RGBA32F, 2, 2, texels, sizeof texels);
+  tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
+  tex.parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
+  return tex;
+}
+
+// texture2D, the projective forms and the cube map, from GLSL, with the
+// sampler uniforms on units in declaration order.
+TEST(Builtins, TextureLookups) {
+  Context context(1);
+  const Texture tex = rgbTexture(context);
   const float face[4] = {0.5f, 0.25f, 0.125f, 1.0f};
-  vm::Texture cube;
-  cube.dim = SamplerDim::Cube;
-  for (int f = 0; f < 6; ++f) cube.levels.push_back({1, 1, face});
+  Texture cube(context, LVM_TEXTURE_CUBE_MAP);
+  for (int f = 0; f < 6; ++f) cube.image(lvm_face(LVM_FACE_POSITIVE_X + f), 0, LVM_RGBA32F, 1, 1, face, sizeof face);
+  cube.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
   ShaderRun run(R"(
 uniform sampler2D s_tex;
 uniform samplerCube s_cube;
@@ -194,7 +202,7 @@ void main() {
   gl_Position = a;
 })", 2);
   run.input("a", std::vector<glm::vec4>{{0.75f, 0.25f, 0.5f, 1}, {0.25f, 0.75f, -0.5f, 1}});
-  ASSERT_TRUE(run.run(vm::ExecutionLimits{}.maxLoopIterations, {&tex, &cube}));
+  ASSERT_TRUE(run.run(1u << 20, {&tex, &cube}));
   EXPECT_EQ(run.vec4("v_proj3", 0), glm::vec4(0, 1, 0, 1));  // (0.75, 0.25): green
   EXPECT_EQ(run.vec4("v_proj4", 0), glm::vec4(0, 1, 0, 1));
   EXPECT_EQ(run.vec4("v_lod", 1), glm::vec4(0, 0, 1, 1));  // (0.25, 0.75): blue
@@ -202,10 +210,8 @@ void main() {
 }
 
 TEST(Builtins, Es300TextureFunctionsInAVertexShader) {
-  const float texels[16] = {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 1, 1, 1, 1};
-  vm::Texture tex;
-  tex.levels = {{2, 2, texels}};
-  tex.magFilter = tex.minFilter = vm::Filter::Nearest;
+  Context context(1);
+  const Texture tex = rgbTexture(context);
   ShaderRun run(R"(#version 300 es
 uniform highp sampler2D s_tex;
 in vec2 a_uv;
@@ -221,7 +227,7 @@ void main() {
   gl_Position = vec4(a_uv, 0.0, 1.0);
 })", 1);
   run.input("a_uv", std::vector<glm::vec2>{{0.75f, 0.75f}});
-  ASSERT_TRUE(run.run(vm::ExecutionLimits{}.maxLoopIterations, {&tex}));
+  ASSERT_TRUE(run.run(1u << 20, {&tex}));
   EXPECT_EQ(run.vec4("v_texture", 0), glm::vec4(1, 1, 1, 1));
   EXPECT_EQ(run.vec4("v_lod", 0), glm::vec4(2, 2, 2, 2));
   EXPECT_EQ(run.vec4("v_fetch", 0), glm::vec4(1, 1, 1, 1));

@@ -1,5 +1,7 @@
-/* The public header compiles as C and its functions work from C: a good
- * shader gives SPIR-V, a bad one gives a FILE:LINE:COL log and no SPIR-V. */
+/* The public header compiles as C and works from C: a program compiled,
+ * a matrix set, a vertex buffer drawn, gl_Position read back; and misuse
+ * (NULL handles, the wrong setter, short buffers) answered with a status
+ * and a message, never a crash. */
 #include <lanevm/lanevm.h>
 
 #include <stdio.h>
@@ -7,46 +9,70 @@
 
 static int failures = 0, passes = 0;
 
-#define CHECK(cond)                                              \
-  do {                                                           \
-    if (!(cond)) {                                               \
+#define CHECK(cond)                                                             \
+  do {                                                                          \
+    if (!(cond)) {                                                              \
       fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++failures;                                                \
-    } else {                                                     \
-      ++passes;                                                  \
-    }                                                            \
+      ++failures;                                                               \
+    } else {                                                                    \
+      ++passes;                                                                 \
+    }                                                                           \
   } while (0)
 
 int main(void) {
-  const char* good = "attribute vec4 p;\nvoid main() { gl_Position = p; }\n";
-  lvm_shader* shader = lvm_shader_compile(good, strlen(good), LVM_STAGE_VERTEX, LVM_MODE_AUTO, "good.vert");
-  size_t words = 0;
-  CHECK(shader != NULL);
-  CHECK(lvm_shader_ok(shader) == 1);
-  CHECK(strcmp(lvm_shader_log(shader), "") == 0);
-  const uint32_t* spirv = lvm_shader_spirv(shader, &words);
-  CHECK(spirv != NULL && words > 5 && spirv[0] == 0x07230203u);
-  lvm_shader_destroy(shader);
+  lvm_context* context = NULL;
+  lvm_context_desc desc = {1, "scalar"};
+  CHECK(lvm_context_create(&desc, &context) == LVM_OK);
 
+  const char* source =
+      "uniform mat4 u_mvp;\nattribute vec4 a_position;\nvoid main() { gl_Position = u_mvp * a_position; }\n";
+  lvm_program_desc pd;
+  memset(&pd, 0, sizeof pd);
+  pd.vertex.kind = LVM_SOURCE_GLSL, pd.vertex.data = source, pd.vertex.name = "scale.vert";
+  lvm_program* program = NULL;
+  CHECK(lvm_program_create(context, &pd, &program) == LVM_OK);
+
+  lvm_state* state = NULL;
+  CHECK(lvm_state_create(program, &state) == LVM_OK);
+  const float scale[16] = {2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 4, 0, 1, 1, 1, 1};
+  CHECK(lvm_uniform_matrix4fv(state, lvm_uniform_location(program, "u_mvp"), 1, 0, scale) == LVM_OK);
+  const float positions[8] = {1, 1, 1, 1, 0, 0, 0, 1};
+  const int32_t position = lvm_input_location(program, LVM_STAGE_VERTEX, "a_position");
+  CHECK(position == 0);
+  CHECK(lvm_input_pointer(state, LVM_STAGE_VERTEX, (uint32_t)position, 4, LVM_COMPONENT_FLOAT, 0, 0, positions,
+                          sizeof positions, 0) == LVM_OK);
+  float clip[8] = {0};
+  const int32_t out = lvm_output_location(program, LVM_STAGE_VERTEX, "gl_Position");
+  CHECK(lvm_output_buffer(state, LVM_STAGE_VERTEX, (uint32_t)out, clip, 0, sizeof clip) == LVM_OK);
+  CHECK(lvm_draw(state, LVM_STAGE_VERTEX, 0, 2) == LVM_OK);
+  CHECK(clip[0] == 3 && clip[1] == 4 && clip[2] == 5 && clip[3] == 1);
+  CHECK(clip[4] == 1 && clip[5] == 1 && clip[6] == 1 && clip[7] == 1);
+
+  /* Misuse: a status and a message, nothing changed. */
+  CHECK(lvm_uniform4f(state, lvm_uniform_location(program, "u_mvp"), 1, 2, 3, 4) == LVM_ERROR_INVALID_OPERATION);
+  CHECK(strstr(lvm_last_error(), "mat4") != NULL);
+  CHECK(lvm_draw(state, LVM_STAGE_VERTEX, 0, 3) == LVM_ERROR_OUT_OF_RANGE);
+  CHECK(clip[0] == 3);
+  CHECK(lvm_draw(state, LVM_STAGE_FRAGMENT, 0, 1) == LVM_ERROR_INVALID_OPERATION);
+  CHECK(lvm_draw(NULL, LVM_STAGE_VERTEX, 0, 1) == LVM_ERROR_INVALID_ARGUMENT);
+  CHECK(lvm_uniform1f(state, -1, 1.0f) == LVM_OK); /* location -1 is ignored, as in GL */
+  CHECK(lvm_uniform_location(NULL, "u_mvp") == -1);
+  lvm_program* none = program;
+  CHECK(lvm_program_create(context, NULL, &none) == LVM_ERROR_INVALID_ARGUMENT && none == NULL);
+
+  /* A shader that does not compile: the log, FILE:LINE:COL. */
   const char* bad = "void main() {\n  int i = 0;\n  while (i < 2) i++;\n  gl_Position = vec4(0.0);\n}\n";
-  shader = lvm_shader_compile(bad, strlen(bad), LVM_STAGE_VERTEX, LVM_MODE_AUTO, "bad.vert");
-  CHECK(lvm_shader_ok(shader) == 0);
-  CHECK(strstr(lvm_shader_log(shader), "bad.vert:3:3: error:") != NULL);
-  CHECK(lvm_shader_spirv(shader, &words) == NULL && words == 0);
-  lvm_shader_destroy(shader);
+  pd.vertex.data = bad, pd.vertex.name = "bad.vert";
+  none = program;
+  CHECK(lvm_program_create(context, &pd, &none) == LVM_ERROR_COMPILE && none == NULL);
+  CHECK(strstr(lvm_last_error(), "bad.vert:3:3: error:") != NULL);
 
-  shader = lvm_shader_compile(bad, strlen(bad), LVM_STAGE_VERTEX, LVM_MODE_RELAXED, NULL);
-  CHECK(lvm_shader_ok(shader) == 1);
-  lvm_shader_destroy(shader);
-
-  /* NULL handles and NULL source are safe. */
-  CHECK(lvm_shader_ok(NULL) == 0);
-  CHECK(strcmp(lvm_shader_log(NULL), "") == 0);
-  CHECK(lvm_shader_spirv(NULL, &words) == NULL && words == 0);
-  lvm_shader_destroy(NULL);
-  shader = lvm_shader_compile(NULL, 10, LVM_STAGE_VERTEX, LVM_MODE_AUTO, NULL);
-  CHECK(lvm_shader_ok(shader) == 0 && strstr(lvm_shader_log(shader), "NULL") != NULL);
-  lvm_shader_destroy(shader);
+  lvm_state_destroy(state);
+  lvm_program_destroy(program);
+  lvm_context_destroy(context);
+  lvm_state_destroy(NULL);
+  lvm_program_destroy(NULL);
+  lvm_context_destroy(NULL);
 
   printf("%d passed, %d failed\n", passes, failures);
   return failures == 0 ? 0 : 1;

@@ -284,8 +284,7 @@ TEST(ControlFlow, ARunawayLoopStopsAtTheBudgetWithAnError) {
                 2);
   run.input("a_x", scalars({-1.0, 1.0}));
   EXPECT_FALSE(run.run(5000));
-  EXPECT_EQ(run.result().invocation, 1u);
-  EXPECT_NE(run.result().error.find("5000 loop iterations"), std::string::npos) << run.result().error;
+  EXPECT_NE(run.error().find("vertex 1: ran more than 5000 loop iterations"), std::string::npos) << run.error();
 }
 
 }  // namespace

@@ -121,10 +121,11 @@ TEST(DeqpFormat, SyntaxErrorsNameTheirLine) {
   EXPECT_NE(error.find("f.test:2: a vec2 value for a vec3"), std::string::npos) << error;
 }
 
-std::vector<CaseResult> runAll(const std::string& text, vm::Backend backend = vm::Backend::Scalar) {
+std::vector<CaseResult> runAll(const std::string& text, const char* backend = "scalar") {
+  Context context(1, backend);
   std::vector<CaseResult> all;
   for (const auto& c : parse(text))
-    for (const auto& r : conform::runCase(c, backend)) all.push_back(r);
+    for (const auto& r : conform::runCase(c, context)) all.push_back(r);
   return all;
 }
 

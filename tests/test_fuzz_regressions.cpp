@@ -29,6 +29,7 @@ TEST(FuzzRegressions, Compile) { replay("compile", fuzz::compileSource); }
 TEST(FuzzRegressions, Preprocess) { replay("preprocess", fuzz::preprocessSource); }
 TEST(FuzzRegressions, Bytecode) { replay("bytecode", fuzz::runBytecode); }
 TEST(FuzzRegressions, RunData) { replay("rundata", fuzz::setRunData); }
+TEST(FuzzRegressions, Api) { replay("api", fuzz::callApi); }
 
 }  // namespace
 }  // namespace lanevm::test

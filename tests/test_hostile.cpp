@@ -125,17 +125,21 @@ TEST(Hostile, ThousandsOfFunctions) {
 }
 
 TEST(Hostile, ThousandsOfUniformsAndVaryings) {
-  std::string uniforms, varyings, sum = "0.0", writes;
-  for (int i = 0; i < 3000; ++i) {
+  // 20,000 floats pack into 5,000 rows: over the 4,096 uniform vectors (and
+  // 3,000 varyings into 750, over 32); summed in statements of 100 terms.
+  std::string uniforms, varyings, sum = "vec4 s = vec4(0.0);\n", writes;
+  for (int i = 0; i < 20000; ++i) {
     uniforms += "uniform float u" + std::to_string(i) + ";\n";
+    sum += (i % 100 == 0 ? "s.x += 0.0" : "") + std::string(" + u") + std::to_string(i) + (i % 100 == 99 ? ";\n" : "");
+  }
+  for (int i = 0; i < 3000; ++i) {
     varyings += "varying float v" + std::to_string(i) + ";\n";
-    sum += " + u" + std::to_string(i);
     writes += "v" + std::to_string(i) + " = 1.0; ";
   }
-  expectBounded(uniforms + "void main() { gl_Position = vec4(" + sum + "); }\n",
-                "gl_MaxVertexUniformVectors exceeded: the shader uses 750 uniform vectors");
+  expectBounded(uniforms + "void main() {\n" + sum + "gl_Position = s; }\n",
+                "gl_MaxVertexUniformVectors exceeded: the shader uses 5000 uniform vectors, the maximum is 4096");
   expectBounded(varyings + "void main() { " + writes + "gl_Position = vec4(0.0); }\n",
-                "gl_MaxVaryingVectors exceeded: the shader uses 750 varying vectors");
+                "gl_MaxVaryingVectors exceeded: the shader uses 750 varying vectors, the maximum is 32");
 }
 
 TEST(Hostile, ThousandsOfCalls) {

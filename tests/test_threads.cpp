@@ -15,7 +15,7 @@ std::vector<uint32_t> compileAndRun(const std::string& sample, vm::Backend backe
   auto shader = compile(readSample(sample));
   if (!shader.ok()) return {};
   std::string error;
-  auto program = vm::verify(*shader.program, error);
+  std::optional<vm::VerifiedProgram> program = shader.program;
   const vm::Program& p = program->program();
   std::vector<uint32_t> uniforms(p.layout.uniforms, 0x3f000000u), inputs(64 * p.layout.inputs, 0x3e800000u);
   std::vector<uint32_t> outputs(64 * p.layout.outputs);

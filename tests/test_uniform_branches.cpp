@@ -8,7 +8,6 @@
 #include <random>
 
 #include "TestUtil.h"
-#include "runtime/ShaderData.h"
 #include "vm/Backend.h"
 #include "vm/UniformBranches.h"
 
@@ -48,7 +47,7 @@ const vm::VerifiedProgram& program() {
     const compiler::CompiledShader s = test::compile(kShader);
     EXPECT_TRUE(test::compiles(s));
     std::string error;
-    auto v = vm::verify(*s.program, error);
+    std::optional<vm::VerifiedProgram> v = s.program;
     EXPECT_TRUE(v) << error;
     return *v;
   }();
@@ -57,11 +56,9 @@ const vm::VerifiedProgram& program() {
 
 Decided decide(bool a, bool b, bool c) {
   const vm::Program& p = program().program();
-  runtime::UniformValues values(p);
-  std::string error;
-  EXPECT_TRUE(values.set("u_a", {double(a)}, error) && values.set("u_b", {double(b)}, error) &&
-              values.set("u_c", {double(c)}, error)) << error;
-  Decided d{{}, values.words()};
+  Decided d{{}, std::vector<uint32_t>(p.layout.uniforms, 0u)};
+  for (const vm::Binding& u : p.uniforms)
+    d.uniforms[u.first] = (u.name == "u_a" ? a : u.name == "u_b" ? b : c) ? vm::kTrue : 0u;
   d.code = vm::resolveUniformBranches(p.code, {p.constants.data(), p.layout.constants, d.uniforms.data(),
                                                p.layout.uniforms});
   return d;
@@ -114,7 +111,7 @@ TEST(UniformBranches, NothingToDecideLeavesTheCodeAlone) {
   const compiler::CompiledShader s = test::compile(
       "attribute vec4 a_p;\nvoid main() { gl_Position = a_p.x > 0.0 ? a_p : -a_p; if (a_p.y > 0.0) gl_Position.x = 1.0; }\n");
   ASSERT_TRUE(test::compiles(s));
-  const vm::Program& p = *s.program;
+  const vm::Program& p = s.program->program();
   std::vector<uint32_t> uniforms(p.layout.uniforms, 0);
   EXPECT_TRUE(vm::resolveUniformBranches(p.code, {p.constants.data(), p.layout.constants, uniforms.data(),
                                                   p.layout.uniforms}).empty());

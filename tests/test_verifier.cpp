@@ -18,7 +18,7 @@ vm::Program compiled(const std::string& sample) {
   compiler::stageFromFileName(sample, stage);
   auto shader = compile(readSample(sample), stage);
   EXPECT_TRUE(compiles(shader));
-  return shader.ok() ? *shader.program : vm::Program{};
+  return shader.ok() ? shader.program->program() : vm::Program{};
 }
 
 ::testing::AssertionResult rejected(const vm::Program& p, const std::string& reason) {

@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "TestUtil.h"
-#include "runtime/ShaderData.h"
+#include "runtime/VertexFetch.h"
 
 namespace lanevm {
 namespace {
@@ -23,7 +23,7 @@ const vm::Program& program() {
       "in vec4 a_unused;\nout vec4 v_out;\n"
       "void main() { v_out = vec4(a_int.xy, a_uint) + vec4(a_pair, a_matrix[1]); gl_Position = a_float; }\n");
   EXPECT_TRUE(test::compiles(shader));
-  return *shader.program;
+  return shader.program->program();
 }
 
 const vm::Binding& input(const char* name) {
@@ -41,16 +41,19 @@ AttributeFormat format(ComponentType type, int components, bool normalized = fal
 }
 
 // The components of `name` for each vertex after fetching `data`.
+// (Components a format does not give keep what the rows held: 0xdead.)
 template <typename T>
 std::vector<std::vector<uint32_t>> fetched(const char* name, const AttributeFormat& f, const std::vector<T>& data,
                                            size_t count) {
-  runtime::VertexInputs inputs(program(), count);
+  std::vector<uint32_t> words(count * program().layout.inputs, 0xdeadu);
   std::string error;
-  EXPECT_TRUE(inputs.setAttribute(name, f, data.data(), data.size() * sizeof(T), error)) << error;
+  EXPECT_TRUE(runtime::fetchAttribute(input(name), program().layout.inputs, f, data.data(), data.size() * sizeof(T),
+                                      count, words.data(), error))
+      << error;
   const vm::Binding& b = input(name);
   std::vector<std::vector<uint32_t>> rows;
   for (size_t v = 0; v < count; ++v) {
-    const uint32_t* row = inputs.words().data() + v * program().layout.inputs + b.first;
+    const uint32_t* row = words.data() + v * program().layout.inputs + b.first;
     rows.emplace_back(row, row + b.registers());
   }
   return rows;
@@ -62,9 +65,9 @@ TEST(VertexFetch, FloatFormatsAndTheDefaultComponents) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   auto rows = fetched("a_float", format(ComponentType::Float32, 4), std::vector<float>{1.5f, -0.0f, nan, 1e-40f}, 1);
   EXPECT_EQ(rows[0], (std::vector<uint32_t>{bits(1.5f), bits(-0.0f), bits(nan), bits(1e-40f)}));
-  // Two components given: z and w come from (0, 0, 0, 1), as in GL.
+  // Two components given: the rest are not touched (a draw gives them (0, 0, 0, 1): Api.* tests that).
   rows = fetched("a_float", format(ComponentType::Float32, 2), std::vector<float>{3, 4, 5, 6}, 2);
-  EXPECT_EQ(rows[1], (std::vector<uint32_t>{bits(5), bits(6), bits(0), bits(1)}));
+  EXPECT_EQ(rows[1], (std::vector<uint32_t>{bits(5), bits(6), 0xdeadu, 0xdeadu}));
   // Half floats: 1, -2, 65504 (the largest), and the smallest subnormal.
   rows = fetched("a_float", format(ComponentType::Float16, 4), std::vector<uint16_t>{0x3c00, 0xc000, 0x7bff, 0x0001}, 1);
   EXPECT_EQ(rows[0], (std::vector<uint32_t>{bits(1), bits(-2), bits(65504), bits(0x1p-24f)}));
@@ -77,7 +80,7 @@ TEST(VertexFetch, NormalizedIntegersByTheEs30Rules) {
   rows = fetched("a_float", format(ComponentType::Int8, 4, true), std::vector<int8_t>{-128, -127, 127, 64}, 1);
   EXPECT_EQ(rows[0], (std::vector<uint32_t>{bits(-1), bits(-1), bits(1), bits(64.0f / 127.0f)}));
   rows = fetched("a_float", format(ComponentType::UInt16, 2, true), std::vector<uint16_t>{65535, 1000}, 1);
-  EXPECT_EQ(rows[0], (std::vector<uint32_t>{bits(1), bits(1000.0f / 65535.0f), bits(0), bits(1)}));
+  EXPECT_EQ(rows[0], (std::vector<uint32_t>{bits(1), bits(1000.0f / 65535.0f), 0xdeadu, 0xdeadu}));
   rows = fetched("a_float", format(ComponentType::Int16, 2, true), std::vector<int16_t>{-32768, -16384}, 1);
   EXPECT_EQ(rows[0][0], bits(-1));
   EXPECT_EQ(rows[0][1], bits(-16384.0f / 32767.0f));
@@ -89,7 +92,7 @@ TEST(VertexFetch, NormalizedIntegersByTheEs30Rules) {
 
 TEST(VertexFetch, IntegersUnnormalizedAndIntegerInputs) {
   auto rows = fetched("a_float", format(ComponentType::Int16, 3), std::vector<int16_t>{-5, 300, 0}, 1);
-  EXPECT_EQ(rows[0], (std::vector<uint32_t>{bits(-5), bits(300), bits(0), bits(1)}));
+  EXPECT_EQ(rows[0], (std::vector<uint32_t>{bits(-5), bits(300), bits(0), 0xdeadu}));
   // An int input keeps the value, sign-extended; a uint input keeps the bits.
   rows = fetched("a_int", format(ComponentType::Int8, 3), std::vector<int8_t>{-3, 7, -128}, 1);
   EXPECT_EQ(rows[0], (std::vector<uint32_t>{uint32_t(-3), 7u, uint32_t(-128)}));
@@ -119,13 +122,15 @@ TEST(VertexFetch, InterleavedBuffersAndMatrixColumns) {
 
 // Refused, with the reason, and the inputs left as they were.
 void expectRefused(const char* name, const AttributeFormat& f, size_t bufferBytes, size_t count, const std::string& text) {
-  runtime::VertexInputs inputs(program(), count);
-  const std::vector<uint32_t> before = inputs.words();
+  std::vector<uint32_t> words(count * program().layout.inputs, 0xdeadu);
+  const std::vector<uint32_t> before = words;
   std::vector<unsigned char> buffer(bufferBytes, 0x7f);
   std::string error;
-  EXPECT_FALSE(inputs.setAttribute(name, f, buffer.data(), buffer.size(), error)) << name;
+  EXPECT_FALSE(runtime::fetchAttribute(input(name), program().layout.inputs, f, buffer.data(), buffer.size(), count,
+                                       words.data(), error))
+      << name;
   EXPECT_NE(error.find(text), std::string::npos) << error;
-  EXPECT_EQ(inputs.words(), before);
+  EXPECT_EQ(words, before);
 }
 
 TEST(VertexFetch, ShortBuffersAndMismatchedFormatsAreRefused) {
@@ -142,15 +147,6 @@ TEST(VertexFetch, ShortBuffersAndMismatchedFormatsAreRefused) {
   expectRefused("a_pair", format(ComponentType::Float32, 3), 1024, 1, "has 2 components");
   expectRefused("a_int", format(ComponentType::Float32, 3), 1024, 1, "integer formats only");
   expectRefused("a_int", format(ComponentType::Int8, 3, true), 1024, 1, "not normalized");
-  expectRefused("a_nothing", format(ComponentType::Float32, 4), 1024, 1, "no input named 'a_nothing'");
-}
-
-TEST(VertexFetch, InactiveInputsAreIgnored) {
-  runtime::VertexInputs inputs(program(), 1);
-  std::string error;
-  const float data[4] = {1, 2, 3, 4};
-  EXPECT_TRUE(inputs.setAttribute("a_unused", format(ComponentType::Float32, 4), data, sizeof data, error)) << error;
-  EXPECT_TRUE(error.empty());
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 #include "tools/JsonData.h"
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 
 #include <nlohmann/json.hpp>
 
@@ -12,7 +14,7 @@ using nlohmann::json;
 
 namespace {
 
-bool numbers(const json& j, runtime::Numbers& out, const std::string& where, std::string& error) {
+bool numbers(const json& j, std::vector<double>& out, const std::string& where, std::string& error) {
   if (j.is_number() || j.is_boolean()) {
     out = {j.is_boolean() ? double(j.get<bool>()) : j.get<double>()};
     return true;
@@ -40,90 +42,210 @@ std::string floatText(float f) {
   return std::string(buf, end);
 }
 
-std::string componentText(uint32_t bits, ScalarKind kind) {
+// The scalar kind and the shape of a GL type number.
+struct Shape {
+  char kind;  // 'f' float, 'i' int, 'u' uint, 'b' bool
+  uint32_t columns, rows;
+  uint32_t components() const { return columns * rows; }
+};
+Shape shapeOf(lvm_type t) {
+  switch (t) {
+    case LVM_FLOAT: return {'f', 1, 1};
+    case LVM_FLOAT_VEC2: return {'f', 1, 2};
+    case LVM_FLOAT_VEC3: return {'f', 1, 3};
+    case LVM_FLOAT_VEC4: return {'f', 1, 4};
+    case LVM_INT: return {'i', 1, 1};
+    case LVM_INT_VEC2: return {'i', 1, 2};
+    case LVM_INT_VEC3: return {'i', 1, 3};
+    case LVM_INT_VEC4: return {'i', 1, 4};
+    case LVM_UNSIGNED_INT: return {'u', 1, 1};
+    case LVM_UNSIGNED_INT_VEC2: return {'u', 1, 2};
+    case LVM_UNSIGNED_INT_VEC3: return {'u', 1, 3};
+    case LVM_UNSIGNED_INT_VEC4: return {'u', 1, 4};
+    case LVM_BOOL: return {'b', 1, 1};
+    case LVM_BOOL_VEC2: return {'b', 1, 2};
+    case LVM_BOOL_VEC3: return {'b', 1, 3};
+    case LVM_BOOL_VEC4: return {'b', 1, 4};
+    case LVM_FLOAT_MAT2: return {'f', 2, 2};
+    case LVM_FLOAT_MAT3: return {'f', 3, 3};
+    case LVM_FLOAT_MAT4: return {'f', 4, 4};
+    case LVM_FLOAT_MAT2x3: return {'f', 2, 3};
+    case LVM_FLOAT_MAT3x2: return {'f', 3, 2};
+    case LVM_FLOAT_MAT2x4: return {'f', 2, 4};
+    case LVM_FLOAT_MAT4x2: return {'f', 4, 2};
+    case LVM_FLOAT_MAT3x4: return {'f', 3, 4};
+    case LVM_FLOAT_MAT4x3: return {'f', 4, 3};
+    default: return {'i', 1, 1};
+  }
+}
+
+std::string componentText(uint32_t bits, char kind) {
   switch (kind) {
-    case ScalarKind::Float: return floatText(std::bit_cast<float>(bits));
-    case ScalarKind::Int: return std::to_string(int32_t(bits));
-    case ScalarKind::Bool: return bits ? "true" : "false";
+    case 'f': return floatText(std::bit_cast<float>(bits));
+    case 'i': return std::to_string(int32_t(bits));
+    case 'b': return bits ? "true" : "false";
     default: return std::to_string(bits);
   }
 }
 
+std::string namesOf(const std::vector<lvm_variable_info>& list) {
+  std::string names;
+  for (const auto& v : list) names += (names.empty() ? "" : ", ") + std::string(v.name);
+  return names.empty() ? "none" : names;
+}
+
+// Why a name with no location is not an inactive variable: a struct to be
+// set member by member, or no such variable at all.
+std::string unknownName(const std::string& kind, const std::string& name, const std::vector<lvm_variable_info>& list) {
+  std::string members;
+  for (const auto& v : list)
+    if (std::string(v.name).rfind(name + ".", 0) == 0 || std::string(v.name).rfind(name + "[", 0) == 0)
+      members += (members.empty() ? "" : ", ") + std::string(v.name);
+  if (!members.empty()) return "'" + name + "' is a struct or an array of structs: set its members (" + members + ")";
+  return "no " + kind + " named '" + name + "' (" + kind + "s: " + namesOf(list) + ")";
+}
+
 }  // namespace
 
-bool readRunData(const std::string& text, const vm::Program& program, size_t maxCount, size_t& count,
-                 runtime::UniformValues& uniforms, std::vector<uint32_t>& inputWords, std::string& error) {
+bool RunData::read(const std::string& text, const Program& program, State& state, lvm_stage stage, size_t maxCount,
+                   std::string& error) {
   const json data = json::parse(text, nullptr, false);
-  if (data.is_discarded() || !data.is_object()) {
-    error = "the data is not a JSON object";
-    return false;
-  }
+  if (data.is_discarded() || !data.is_object()) return error = "the data is not a JSON object", false;
   for (auto it = data.begin(); it != data.end(); ++it)
-    if (it.key() != "count" && it.key() != "attributes" && it.key() != "inputs" && it.key() != "uniforms") {
-      error = "unknown key '" + it.key() + "' (expected count, attributes, uniforms)";
-      return false;
-    }
-  if (!data.contains("count") || !data["count"].is_number_integer() || data["count"].get<int64_t>() < 0) {
-    error = "'count' must be a whole number of vertices, 0 or more";
-    return false;
-  }
-  if (data["count"].get<uint64_t>() > maxCount) {
-    error = "'count' is " + std::to_string(data["count"].get<uint64_t>()) + ", more than the " +
-            std::to_string(maxCount) + " this command runs";
-    return false;
-  }
-  count = data["count"].get<size_t>();
-  runtime::VertexInputs inputs(program, count);
-  for (const char* key : {"attributes", "inputs"}) {
-    if (!data.contains(key)) continue;
-    const json& list = data[key];
-    if (!list.is_object()) return error = std::string("'") + key + "' must be an object", false;
-    for (auto it = list.begin(); it != list.end(); ++it) {
-      const std::string where = std::string(key) + "." + it.key();
-      if (!it->is_array()) return error = where + ": expected one list per vertex", false;
-      std::vector<runtime::Numbers> perVertex;
-      for (size_t v = 0; v < it->size(); ++v) {
-        perVertex.emplace_back();
-        if (!numbers((*it)[v], perVertex.back(), where + "[" + std::to_string(v) + "]", error)) return false;
+    if (it.key() != "count" && it.key() != "attributes" && it.key() != "inputs" && it.key() != "uniforms")
+      return error = "unknown key '" + it.key() + "' (expected count, attributes, uniforms)", false;
+  if (!data.contains("count") || !data["count"].is_number_integer() || data["count"].get<int64_t>() < 0)
+    return error = "'count' must be a whole number of vertices, 0 or more", false;
+  if (data["count"].get<uint64_t>() > maxCount)
+    return error = "'count' is " + std::to_string(data["count"].get<uint64_t>()) + ", more than the " +
+                   std::to_string(maxCount) + " this command runs",
+           false;
+  count_ = data["count"].get<size_t>();
+  const auto inputs = program.inputs(stage);
+  try {
+    for (const char* key : {"attributes", "inputs"}) {
+      if (!data.contains(key)) continue;
+      const json& list = data[key];
+      if (!list.is_object()) return error = std::string("'") + key + "' must be an object", false;
+      for (auto it = list.begin(); it != list.end(); ++it) {
+        const std::string where = std::string(key) + "." + it.key();
+        const int32_t index = program.inputLocation(stage, it.key().c_str());
+        if (index < 0) {
+          if (lvm_declares_input(program.get(), stage, it.key().c_str())) continue;  // inactive
+          return error = "no input named '" + it.key() + "' (inputs: " + namesOf(inputs) + ")", false;
+        }
+        const lvm_variable_info& info = inputs[size_t(index)];
+        const Shape shape = shapeOf(info.type);
+        if (!it->is_array()) return error = where + ": expected one list per vertex", false;
+        if (it->size() != count_)
+          return error = "input '" + it.key() + "' has " + std::to_string(it->size()) + " values for " +
+                         std::to_string(count_) + " vertices",
+                 false;
+        // A vector may be given fewer components, as glVertexAttribPointer
+        // allows; the rest come from (0, 0, 0, 1). A matrix is given whole.
+        const bool partial = shape.columns == 1;
+        const uint32_t size = shape.components();
+        std::vector<uint32_t>& buffer = buffers_.emplace_back(count_ * size);
+        for (size_t v = 0; v < count_; ++v) {
+          std::vector<double> n;
+          if (!numbers((*it)[v], n, where + "[" + std::to_string(v) + "]", error)) return false;
+          if (n.size() > size || n.empty() || (!partial && n.size() != size))
+            return error = "input '" + it.key() + "': vertex " + std::to_string(v) + " has " + std::to_string(n.size()) +
+                           " numbers, expected " + (partial ? "1 to " : "") + std::to_string(size),
+                   false;
+          for (uint32_t c = 0; c < size; ++c) {
+            const double value = c < n.size() ? n[c] : c == 3 ? 1.0 : 0.0;
+            if (shape.kind == 'f' || shape.kind == 'b') {
+              buffer[v * size + c] = std::bit_cast<uint32_t>(float(value));
+            } else if (value != std::floor(value) || (shape.kind == 'u' ? value < 0 || value > 4294967295.0
+                                                                          : value < -2147483648.0 || value > 2147483647.0)) {
+              return error = "input '" + it.key() + "' vertex " + std::to_string(v) + ": " + std::to_string(value) +
+                             " is not " + (shape.kind == 'u' ? "a uint" : "an int"),
+                     false;
+            } else {
+              buffer[v * size + c] = shape.kind == 'u' ? uint32_t(value) : uint32_t(int32_t(value));
+            }
+          }
+        }
+        const lvm_component_type type = shape.kind == 'f' || shape.kind == 'b' ? LVM_COMPONENT_FLOAT
+                                        : shape.kind == 'u'                    ? LVM_COMPONENT_UNSIGNED_INT
+                                                                               : LVM_COMPONENT_INT;
+        check(lvm_input_pointer(state.get(), stage, uint32_t(index), int32_t(shape.rows), type, 0, 0, buffer.data(),
+                                buffer.size() * 4, 0));
       }
-      if (!inputs.set(it.key(), perVertex, error)) return false;
     }
-  }
-  if (data.contains("uniforms")) {
-    const json& list = data["uniforms"];
-    if (!list.is_object()) return error = "'uniforms' must be an object", false;
-    for (auto it = list.begin(); it != list.end(); ++it) {
-      runtime::Numbers values;
-      if (!numbers(*it, values, "uniforms." + it.key(), error) || !uniforms.set(it.key(), values, error)) return false;
+    if (data.contains("uniforms")) {
+      const json& list = data["uniforms"];
+      if (!list.is_object()) return error = "'uniforms' must be an object", false;
+      const auto uniforms = program.uniforms();
+      for (auto it = list.begin(); it != list.end(); ++it) {
+        std::vector<double> values;
+        if (!numbers(*it, values, "uniforms." + it.key(), error)) return false;
+        const int32_t location = program.uniformLocation(it.key().c_str());
+        if (location < 0) {
+          const std::string why = unknownName("uniform", it.key(), uniforms);
+          const bool structRoot = why.rfind("no ", 0) != 0;
+          if (!structRoot && lvm_declares_uniform(program.get(), it.key().c_str())) continue;  // inactive
+          return error = why, false;
+        }
+        check(lvm_uniform_numbers(state.get(), location, values.size(), values.data()));
+      }
     }
+  } catch (const Error& e) {
+    error = e.what();
+    return false;
   }
-  inputWords = inputs.words();
   return true;
 }
 
-std::string writeRunOutput(const vm::Program& program, const std::vector<uint32_t>& outputWords,
-                           const std::vector<uint8_t>& killed, size_t count) {
-  std::string out = "{\"count\": " + std::to_string(count) + ", \"outputs\": {";
-  bool firstColumn = true;
-  for (const auto& column : runtime::readOutputs(program, outputWords, count)) {
-    out += std::string(firstColumn ? "\n" : ",\n") + "  \"" + column.name + "\": [";
-    firstColumn = false;
-    for (size_t v = 0; v < column.values.size(); ++v) {
-      const auto& comps = column.values[v];
-      out += v ? ", " : "";
-      if (comps.size() > 1) out += "[";
-      for (size_t c = 0; c < comps.size(); ++c) out += (c ? ", " : "") + componentText(comps[c], column.type.kind);
-      if (comps.size() > 1) out += "]";
+bool runAndWrite(const Program& program, State& state, lvm_stage stage, size_t count, std::string& out,
+                 std::string& error) {
+  const auto outputs = program.outputs(stage);
+  std::vector<std::vector<uint32_t>> buffers;
+  std::vector<uint8_t> discarded(count);
+  try {
+    for (size_t o = 0; o < outputs.size(); ++o) {
+      const uint32_t words = shapeOf(outputs[o].type).components() * (outputs[o].array_size ? outputs[o].array_size : 1);
+      buffers.emplace_back(count * words);
+      check(lvm_output_buffer(state.get(), stage, uint32_t(o), buffers.back().data(), 0, buffers.back().size() * 4));
     }
-    out += "]";
+    if (stage == LVM_STAGE_FRAGMENT) state.discards(discarded.data(), discarded.size());
+    state.draw(stage, 0, count);
+  } catch (const Error& e) {
+    error = e.what();
+    return false;
+  } catch (const std::bad_alloc&) {
+    error = "out of memory for a draw of " + std::to_string(count) + " invocations";
+    return false;
+  }
+  out = "{\"count\": " + std::to_string(count) + ", \"outputs\": {";
+  bool firstColumn = true;
+  for (size_t o = 0; o < outputs.size(); ++o) {
+    const Shape shape = shapeOf(outputs[o].type);
+    const uint32_t elements = outputs[o].array_size ? outputs[o].array_size : 1;
+    for (uint32_t e = 0; e < elements; ++e) {
+      const std::string name = outputs[o].array_size ? std::string(outputs[o].name) + "[" + std::to_string(e) + "]"
+                                                     : std::string(outputs[o].name);
+      out += std::string(firstColumn ? "\n" : ",\n") + "  \"" + name + "\": [";
+      firstColumn = false;
+      for (size_t v = 0; v < count; ++v) {
+        const uint32_t* comps = buffers[o].data() + (v * elements + e) * shape.components();
+        out += v ? ", " : "";
+        if (shape.components() > 1) out += "[";
+        for (uint32_t c = 0; c < shape.components(); ++c) out += (c ? ", " : "") + componentText(comps[c], shape.kind);
+        if (shape.components() > 1) out += "]";
+      }
+      out += "]";
+    }
   }
   out += "\n}";
-  if (program.stage == Stage::Fragment) {
+  if (stage == LVM_STAGE_FRAGMENT) {
     out += ", \"discarded\": [";
-    for (size_t v = 0; v < count; ++v) out += std::string(v ? ", " : "") + (killed[v] ? "true" : "false");
+    for (size_t v = 0; v < count; ++v) out += std::string(v ? ", " : "") + (discarded[v] ? "true" : "false");
     out += "]";
   }
-  return out + "}\n";
+  out += "}\n";
+  return true;
 }
 
 }  // namespace lanevm::tools

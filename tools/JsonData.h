@@ -1,21 +1,36 @@
-// `lanevm run`'s files: DATA.json in (count, attributes, uniforms), the
-// outputs out. Every mistake in the input is an error naming the key.
+// `lanevm run`'s files, through the public API: DATA.json in (count,
+// inputs, uniforms), the outputs out. Every mistake in the input is an
+// error naming the key; a name the shader declares but the optimiser
+// removed is inactive, and its data is ignored, as GL ignores it.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
-#include "runtime/ShaderData.h"
+#include "lanevm/lanevm.hpp"
 
 namespace lanevm::tools {
 
+class RunData {
+ public:
+  // Parses `text` and sets the state's uniforms and the stage's inputs from
+  // it; the input buffers live in this object, so it must outlive the draw.
+  bool read(const std::string& text, const Program& program, State& state, lvm_stage stage, size_t maxCount,
+            std::string& error);
+  size_t count() const { return count_; }
 
-// Parses `text` and applies it to `uniforms` and the inputs it creates.
-bool readRunData(const std::string& text, const vm::Program& program, size_t maxCount, size_t& count,
-                 runtime::UniformValues& uniforms, std::vector<uint32_t>& inputWords, std::string& error);
+ private:
+  std::vector<std::vector<uint32_t>> buffers_;
+  size_t count_ = 0;
+};
 
-// {"count": N, "outputs": {...}} with floats written so that they read back
-// to the same float32 (NaN and infinities as the strings "nan", "inf", "-inf").
-std::string writeRunOutput(const vm::Program& program, const std::vector<uint32_t>& outputWords,
-                           const std::vector<uint8_t>& killed, size_t count);
+// Runs `count` invocations of the stage with every output written to a
+// buffer of its own, and formats them: {"count": N, "outputs": {...}} with
+// floats written so that they read back to the same float32 (NaN and the
+// infinities as the strings "nan", "inf", "-inf"), and "discarded" for a
+// fragment shader.
+bool runAndWrite(const Program& program, State& state, lvm_stage stage, size_t count, std::string& json,
+                 std::string& error);
 
 }  // namespace lanevm::tools

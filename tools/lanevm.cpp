@@ -1,4 +1,5 @@
-// The lanevm command line: compile GLSL to bytecode, inspect it, run it.
+// The lanevm command line: compile GLSL to bytecode, inspect it, run it,
+// run dEQP's cases. Everything goes through the public API (lanevm.hpp).
 // Exit codes: 0 success, 1 the input has errors, 2 bad usage.
 #include <algorithm>
 #include <cstdio>
@@ -6,20 +7,14 @@
 #include <fstream>
 #include <map>
 #include <optional>
-#include <iostream>
 #include <sstream>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
-#include "compiler/Compiler.h"
 #include "conform/DeqpRunner.h"
-#include "runtime/ShaderData.h"
+#include "lanevm/lanevm.hpp"
 #include "tools/JsonData.h"
-#include "vm/Disassembler.h"
-#include "vm/Backend.h"
-#include "vm/Interpreter.h"
-#include "vm/Serialization.h"
 
 namespace {
 
@@ -34,114 +29,124 @@ bool readFile(const std::string& path, std::string& text) {
   return true;
 }
 
-void printVariables(const char* title, const std::vector<Variable>& vars) {
-  if (vars.empty()) return;
-  std::printf("%s:\n", title);
-  for (const auto& v : vars) {
-    std::string type = glslName(v.type);
-    if (v.arraySize) type += "[" + std::to_string(v.arraySize) + "]";
-    const char* precision = precisionName(v.precision);
-    std::string line = "  " + v.name;
-    line.resize(std::max<size_t>(line.size() + 1, 31), ' ');
-    line += precision;
-    line.resize(std::max<size_t>(line.size() + 1, 40), ' ');
-    line += type;
-    if (!v.staticallyUsed) line += "  (unused)";
-    std::printf("%s\n", line.c_str());
-  }
-}
-
-void printReflection(const Reflection& r) {
-  std::printf("stage: %s, GLSL %s%d\n", stageName(r.stage), r.es ? "ES " : "", r.glslVersion);
-  printVariables("attributes", r.attributes);
-  printVariables("uniforms", r.uniforms);
-  printVariables("samplers", r.samplers);
-  printVariables("varyings in", r.varyingsIn);
-  printVariables(r.stage == Stage::Vertex ? "varyings out" : "outputs", r.varyingsOut);
-  struct Bit { uint32_t bit; const char* name; };
-  const Bit bits[] = {{kWritesPosition, "writes gl_Position"}, {kWritesPointSize, "writes gl_PointSize"},
-                      {kWritesFragColor, "writes gl_FragColor"}, {kWritesFragData, "writes gl_FragData"},
-                      {kWritesFragDepth, "writes gl_FragDepth"}, {kUsesDiscard, "uses discard"},
-                      {kReadsDepthRange, "reads gl_DepthRange"}, {kReadsFragCoord, "reads gl_FragCoord"},
-                      {kReadsFrontFacing, "reads gl_FrontFacing"}, {kReadsPointCoord, "reads gl_PointCoord"}};
-  std::printf("built-ins:");
-  bool any = false;
-  for (const auto& b : bits)
-    if (r.builtins & b.bit) std::printf("%s %s", any ? "," : "", b.name), any = true;
-  std::printf("%s\n", any ? "" : " none");
-}
-
-struct SourceOptions {
-  std::string stage;
-  bool strict = false, relaxed = false, noOptimize = false;
-};
-
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Compiles a GLSL file; prints the diagnostics. Exit code through `code` on failure.
-bool compileFile(const std::string& file, const SourceOptions& o, compiler::CompiledShader& shader, int& code) {
-  compiler::CompileOptions options;
-  options.fileName = file;
-  if (o.stage == "vert") {
-    options.stage = Stage::Vertex;
-  } else if (o.stage == "frag") {
-    options.stage = Stage::Fragment;
-  } else if (!compiler::stageFromFileName(file, options.stage)) {
-    std::fprintf(stderr, "lanevm: cannot tell the stage of %s: name it .vert or .frag, or give --stage\n",
-                 file.c_str());
-    return code = 2, false;
-  }
-  options.mode = o.strict ? compiler::Mode::Strict : o.relaxed ? compiler::Mode::Relaxed : compiler::Mode::Auto;
-  options.optimize = !o.noOptimize;
-  std::string source;
-  if (!readFile(file, source)) {
-    std::fprintf(stderr, "%s: error: cannot read the file\n", file.c_str());
-    return code = 1, false;
-  }
-  shader = compiler::compileGlsl(source, options);
-  std::fputs(compiler::format(shader.diagnostics).c_str(), stderr);
-  return shader.ok() || (code = 1, false);
+// What every command that reads a shader takes.
+struct SourceOptions {
+  std::string stage;
+  bool strict = false, relaxed = false, noOptimize = false;
+  std::vector<std::string> limits;  // NAME=VALUE
+};
+
+// The stage a file's extension names: .vert, .vs, .frag, .fs.
+std::optional<lvm_stage> stageOfName(const std::string& file) {
+  if (endsWith(file, ".vert") || endsWith(file, ".vs")) return LVM_STAGE_VERTEX;
+  if (endsWith(file, ".frag") || endsWith(file, ".fs")) return LVM_STAGE_FRAGMENT;
+  return std::nullopt;
 }
 
-// A verified program from a .lvm file or from GLSL source.
-std::optional<vm::VerifiedProgram> loadProgram(const std::string& file, const SourceOptions& o, int& code) {
-  vm::Program program;
-  if (endsWith(file, ".lvm")) {
-    std::string bytes, error;
-    if (!readFile(file, bytes)) {
-      std::fprintf(stderr, "%s: error: cannot read the file\n", file.c_str());
+// Applies --limit NAME=VALUE; false (usage) with a message for a bad one.
+bool applyLimits(Context& context, const std::vector<std::string>& limits) {
+  for (const auto& l : limits) {
+    const size_t eq = l.find('=');
+    int64_t value = 0;
+    try {
+      if (eq == std::string::npos) throw std::invalid_argument(l);
+      size_t used = 0;
+      value = std::stoll(l.substr(eq + 1), &used);
+      if (used != l.size() - eq - 1) throw std::invalid_argument(l);
+    } catch (const std::exception&) {
+      std::fprintf(stderr, "lanevm: --limit takes NAME=VALUE, not '%s'\n", l.c_str());
+      return false;
+    }
+    try {
+      context.setLimit(l.substr(0, eq).c_str(), value);
+    } catch (const Error& e) {
+      std::fprintf(stderr, "lanevm: --limit %s: %s\n", l.c_str(), e.what());
+      return false;
+    }
+  }
+  return true;
+}
+
+// A program of one stage from a GLSL or .lvm file, its diagnostics on
+// stderr. The exit code through `code` on failure.
+struct Loaded {
+  Program program;
+  lvm_stage stage;
+};
+std::optional<Loaded> load(Context& context, const std::string& file, const SourceOptions& o, int& code) {
+  std::string bytes;
+  if (!readFile(file, bytes)) {
+    std::fprintf(stderr, "%s: error: cannot read the file\n", file.c_str());
+    return code = 1, std::nullopt;
+  }
+  const bool lvm = endsWith(file, ".lvm");
+  lvm_stage stage = LVM_STAGE_VERTEX;
+  if (lvm) {
+    if (lvm_file_stage(bytes.data(), bytes.size(), &stage) != LVM_OK) {
+      std::fprintf(stderr, "%s: error: %s\n", file.c_str(), lvm_last_error());
       return code = 1, std::nullopt;
     }
-    if (!vm::readProgram(std::vector<uint8_t>(bytes.begin(), bytes.end()), program, error)) {
-      std::fprintf(stderr, "%s: error: %s\n", file.c_str(), error.c_str());
-      return code = 1, std::nullopt;
-    }
+  } else if (o.stage == "vert" || o.stage == "frag") {
+    stage = o.stage == "vert" ? LVM_STAGE_VERTEX : LVM_STAGE_FRAGMENT;
+  } else if (auto s = stageOfName(file)) {
+    stage = *s;
   } else {
-    compiler::CompiledShader shader;
-    if (!compileFile(file, o, shader, code)) return std::nullopt;
-    program = std::move(*shader.program);
+    std::fprintf(stderr, "lanevm: cannot tell the stage of %s: name it .vert or .frag, or give --stage\n", file.c_str());
+    return code = 2, std::nullopt;
   }
-  std::string error;
-  auto verified = vm::verify(std::move(program), error);
-  if (!verified) {
-    std::fprintf(stderr, "%s: error: the bytecode is rejected by the verifier: %s\n", file.c_str(), error.c_str());
-    code = 1;
+  const Shader shader = lvm ? Shader::lvm(bytes.data(), bytes.size(), file) : Shader::glsl(bytes, file);
+  const lvm_mode mode = o.strict ? LVM_MODE_STRICT : o.relaxed ? LVM_MODE_RELAXED : LVM_MODE_AUTO;
+  const uint32_t flags = o.noOptimize ? LVM_PROGRAM_NO_OPTIMIZE : 0;
+  try {
+    Program program = stage == LVM_STAGE_VERTEX ? Program(context, shader, {}, mode, flags)
+                                                : Program(context, {}, shader, mode, flags);
+    std::fputs(program.log().c_str(), stderr);  // warnings
+    return Loaded{std::move(program), stage};
+  } catch (const Error& e) {
+    std::string message = e.what();
+    if (e.status() == LVM_ERROR_INVALID_PROGRAM) message = file + ": error: " + message + "\n";
+    std::fputs(message.c_str(), stderr);
+    return code = 1, std::nullopt;
   }
-  return verified;
+}
+
+void printVariables(const char* title, const std::vector<lvm_variable_info>& vars) {
+  if (vars.empty()) return;
+  static const char* const kPrecisions[] = {"", "lowp", "mediump", "highp"};
+  std::printf("%s:\n", title);
+  for (const auto& v : vars) {
+    std::string line = "  " + std::string(v.name);
+    line.resize(std::max<size_t>(line.size() + 1, 31), ' ');
+    line += kPrecisions[v.precision];
+    line.resize(std::max<size_t>(line.size() + 1, 40), ' ');
+    line += lvm_type_name(v.type);
+    if (v.array_size) line += "[" + std::to_string(v.array_size) + "]";
+    std::printf("%s\n", line.c_str());
+  }
 }
 
 int runCompile(const std::string& file, const SourceOptions& o, const std::string& outFile, bool spirvDis,
                bool reflect) {
-  compiler::CompiledShader shader;
+  Context context(1);
+  if (!applyLimits(context, o.limits)) return 2;
   int code = 0;
-  if (!compileFile(file, o, shader, code)) return code;
-  if (reflect) printReflection(shader.reflection);
-  if (spirvDis) std::fputs(compiler::disassembleSpirv(shader.spirv).c_str(), stdout);
-  const vm::Program& p = *shader.program;
+  auto loaded = load(context, file, o, code);
+  if (!loaded) return code;
+  const Program& p = loaded->program;
+  const lvm_stage stage = loaded->stage;
+  if (reflect) {
+    std::printf("stage: %s\n", stage == LVM_STAGE_VERTEX ? "vertex" : "fragment");
+    printVariables(stage == LVM_STAGE_VERTEX ? "attributes" : "inputs", p.inputs(stage));
+    printVariables("uniforms", p.uniforms());
+    printVariables(stage == LVM_STAGE_VERTEX ? "varyings out" : "outputs", p.outputs(stage));
+  }
+  if (spirvDis) std::fputs(p.spirvAssembly(stage).c_str(), stdout);
   if (!outFile.empty()) {
-    const std::vector<uint8_t> bytes = vm::writeProgram(p);
+    const std::vector<uint8_t> bytes = p.lvmFile(stage);
     std::ofstream out(outFile, std::ios::binary);
     out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
     if (!out) {
@@ -149,63 +154,57 @@ int runCompile(const std::string& file, const SourceOptions& o, const std::strin
       return 1;
     }
   }
-  if (!reflect && !spirvDis)
+  if (!reflect && !spirvDis) {
+    lvm_program_stats s{};
+    check(lvm_program_stats_get(p.get(), stage, &s));
     std::printf("%s: ok, bytecode %zu bytes (%zu code + %zu preshader + %zu constants), SPIR-V %zu bytes, "
                 "%u temporary registers\n",
-                file.c_str(), p.bytecodeBytes(), p.code.size() * 2, p.preshader.size() * 2, p.constants.size() * 4,
-                shader.spirv.size() * 4, unsigned(p.layout.temporaries));
+                file.c_str(), s.code_bytes + s.preshader_bytes + s.constant_bytes, s.code_bytes, s.preshader_bytes,
+                s.constant_bytes, s.spirv_bytes, s.temporary_registers);
+  }
   return 0;
 }
 
 int runDisasm(const std::string& file, const SourceOptions& o) {
+  Context context(1);
+  if (!applyLimits(context, o.limits)) return 2;
   int code = 0;
-  auto program = loadProgram(file, o, code);
-  if (!program) return code;
-  std::fputs(vm::disassemble(program->program()).c_str(), stdout);
+  auto loaded = load(context, file, o, code);
+  if (!loaded) return code;
+  std::fputs(loaded->program.disassembly(loaded->stage).c_str(), stdout);
   return 0;
 }
 
 int runShader(const std::string& file, const SourceOptions& o, const std::string& dataFile,
-              const std::string& backend, const std::string& outFile, uint64_t maxIterations) {
+              const std::string& backend, const std::string& outFile, uint64_t maxIterations, uint32_t threads) {
+  std::optional<Context> context;
+  try {
+    context.emplace(threads, backend.empty() ? nullptr : backend.c_str());
+    context->setLimit("maxLoopIterations", int64_t(maxIterations));
+  } catch (const Error& e) {
+    std::fprintf(stderr, "lanevm: %s\n", e.what());
+    return 2;
+  }
+  if (!applyLimits(*context, o.limits)) return 2;
   int code = 0;
-  auto program = loadProgram(file, o, code);
-  if (!program) return code;
-  const vm::Program& p = program->program();
-  std::string text, error;
+  auto loaded = load(*context, file, o, code);
+  if (!loaded) return code;
+  std::string text, error, json;
   if (!readFile(dataFile, text)) {
     std::fprintf(stderr, "%s: error: cannot read the file\n", dataFile.c_str());
     return 1;
   }
   constexpr size_t kMaxCount = size_t(1) << 24;
-  size_t count = 0;
-  runtime::UniformValues uniforms(p);
-  std::vector<uint32_t> inputs, outputs;
-  std::vector<uint8_t> killed;
-  try {
-    if (!tools::readRunData(text, p, kMaxCount, count, uniforms, inputs, error)) {
-      std::fprintf(stderr, "%s: error: %s\n", dataFile.c_str(), error.c_str());
-      return 1;
-    }
-    outputs.resize(count * p.layout.outputs);
-    killed.resize(count);
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "%s: error: out of memory for a draw of %zu vertices\n", dataFile.c_str(), count);
+  State state(loaded->program);
+  tools::RunData data;
+  if (!data.read(text, loaded->program, state, loaded->stage, kMaxCount, error)) {
+    std::fprintf(stderr, "%s: error: %s\n", dataFile.c_str(), error.c_str());
     return 1;
   }
-  vm::Backend chosen;
-  if (!vm::chooseBackend(backend, chosen, error)) {
-    std::fprintf(stderr, "lanevm: %s\n", error.c_str());
-    return 2;
-  }
-  vm::DrawState draw;
-  draw.uniforms = uniforms.words().data();
-  draw.limits.maxLoopIterations = maxIterations;
-  const vm::ExecResult result = vm::run(chosen, *program, draw, inputs.data(), outputs.data(), killed.data(), count);
-  if (!result.ok) {
-    std::fprintf(stderr, "%s: error: %s\n", file.c_str(), result.error.c_str());
+  if (!tools::runAndWrite(loaded->program, state, loaded->stage, data.count(), json, error)) {
+    std::fprintf(stderr, "%s: error: %s\n", file.c_str(), error.c_str());
     return 1;
   }
-  const std::string json = tools::writeRunOutput(p, outputs, killed, count);
   if (outFile.empty()) {
     std::fputs(json.c_str(), stdout);
     return 0;
@@ -253,18 +252,23 @@ std::map<std::string, std::string> readExpectedFailures(const std::string& file,
 
 int runConform(const std::vector<std::string>& paths, const std::string& backendName, bool allBackends,
                const std::string& expectedFile) {
-  std::vector<vm::Backend> backends;
+  std::vector<std::string> backends;
   if (allBackends) {
-    for (vm::Backend b : vm::kAllBackends)
-      if (vm::cpuSupports(b)) backends.push_back(b);
-  } else {
-    vm::Backend b;
-    std::string error;
-    if (!vm::chooseBackend(backendName, b, error)) {
-      std::fprintf(stderr, "lanevm: %s\n", error.c_str());
-      return 2;
+    for (const char* b : {"scalar", "sse4", "avx2", "avx512"}) {
+      lvm_context* probe = nullptr;
+      const lvm_context_desc desc{1, b};
+      if (lvm_context_create(&desc, &probe) == LVM_OK) backends.push_back(b);
+      lvm_context_destroy(probe);
     }
-    backends.push_back(b);
+  } else {
+    backends.push_back(backendName);
+  }
+  std::vector<Context> contexts;
+  try {
+    for (const auto& b : backends) contexts.emplace_back(1, b.empty() ? nullptr : b.c_str());
+  } catch (const Error& e) {
+    std::fprintf(stderr, "lanevm: %s\n", e.what());
+    return 2;
   }
   bool listOk = true;
   const auto expected = readExpectedFailures(expectedFile, listOk);
@@ -288,10 +292,10 @@ int runConform(const std::vector<std::string>& paths, const std::string& backend
       cases.insert(cases.end(), parsed.begin(), parsed.end());
     }
   size_t passed = 0, failed = 0, skipped = 0, expectedFailures = 0;
-  for (vm::Backend b : backends)
+  for (Context& context : contexts)
     for (const auto& c : cases)
-      for (const auto& r : conform::runCase(c, b)) {
-        const std::string tag = backends.size() > 1 ? std::string("[") + vm::backendName(b) + "] " : "";
+      for (const auto& r : conform::runCase(c, context)) {
+        const std::string tag = contexts.size() > 1 ? "[" + context.backend() + "] " : "";
         using O = conform::CaseResult::Outcome;
         if (r.outcome == O::Pass) {
           ++passed;
@@ -320,6 +324,8 @@ void addSourceOptions(CLI::App* command, SourceOptions& o) {
   command->add_flag("--relaxed", o.relaxed, "Accept while/do-while and general loops and indexing")
       ->excludes(strictFlag);
   command->add_flag("--no-optimize", o.noOptimize, "Only inline calls; keep glslang's SPIR-V otherwise");
+  command->add_option("--limit", o.limits,
+                      "A resource limit, NAME=VALUE (gl_MaxVertexUniformVectors=4096, maxTemporaryRegisters=8192)");
 }
 
 }  // namespace
@@ -331,14 +337,20 @@ int main(int argc, char** argv) {
   std::string file, outFile, dataFile, backend;
   SourceOptions source;
   bool spirvDis = false, reflect = false;
-  uint64_t maxIterations = vm::ExecutionLimits{}.maxLoopIterations;
+  int64_t defaultIterations = 0;
+  {
+    Context probe(1);
+    defaultIterations = probe.limit("maxLoopIterations");
+  }
+  uint64_t maxIterations = uint64_t(defaultIterations);
+  uint32_t threads = 1;
 
   CLI::App* compile = app.add_subcommand("compile", "Compile a GLSL shader to bytecode and report errors");
   compile->add_option("file", file, "GLSL source (.vert or .frag)")->required();
   addSourceOptions(compile, source);
   compile->add_option("-o,--output", outFile, "Write the program as a .lvm file");
   compile->add_flag("--spirv-dis", spirvDis, "Print the SPIR-V assembly");
-  compile->add_flag("--reflect", reflect, "Print attributes, uniforms, samplers, varyings, built-ins");
+  compile->add_flag("--reflect", reflect, "Print the inputs, uniforms and outputs");
 
   CLI::App* disasm = app.add_subcommand("disasm", "Print the bytecode of a shader or a .lvm file, with source lines");
   disasm->add_option("file", file, "GLSL source (.vert, .frag) or a .lvm program")->required();
@@ -352,7 +364,10 @@ int main(int argc, char** argv) {
   run->add_option("--output", outFile, "Write the outputs here instead of to stdout");
   run->add_option("--backend", backend, "scalar, sse4, avx2 or avx512 (default: LANEVM_BACKEND, else the best this CPU has)")
       ->check(CLI::IsMember({"scalar", "sse4", "avx2", "avx512"}));
-  run->add_option("--max-loop-iterations", maxIterations, "Loop iterations one invocation may run");
+  run->add_option("--max-loop-iterations", maxIterations, "Loop iterations one invocation may run")
+      ->check(CLI::Range(uint64_t(1), uint64_t(INT64_MAX)));
+  run->add_option("--threads", threads, "Threads the draw is split across; 0 is one per core")
+      ->check(CLI::Range(0, 256));
 
   CLI::App* opcodes = app.add_subcommand("opcodes", "Print the instruction set as a Markdown table");
 
@@ -374,8 +389,8 @@ int main(int argc, char** argv) {
   }
   if (*compile) return runCompile(file, source, outFile, spirvDis, reflect);
   if (*disasm) return runDisasm(file, source);
-  if (*run) return runShader(file, source, dataFile, backend, outFile, maxIterations);
-  if (*opcodes) return std::fputs(vm::opcodeTableMarkdown().c_str(), stdout) < 0;
+  if (*run) return runShader(file, source, dataFile, backend, outFile, maxIterations, threads);
+  if (*opcodes) return std::fputs(lvm_opcode_table(), stdout) < 0;
   if (*conform) return runConform(conformPaths, backend, allBackends, expectedFailures);
   return 2;
 }

@@ -101,15 +101,14 @@ Executor::~Executor() {
   if (simd_ != nullptr) simdBackend(backend_)->destroy(simd_);
 }
 
-ExecResult Executor::run(const DrawPlan& plan, const DrawResources& resources, const uint32_t* inputs,
-                         uint32_t* outputs, uint8_t* killed, size_t count) {
+ExecResult Executor::run(const DrawPlan& plan, const DrawResources& resources, const Invocations& calls) {
   if (plan.backend_ != backend_)
     return {false, 0, std::string("a plan for the ") + backendName(plan.backend_) + " backend given to the " +
                           backendName(backend_) + " executor"};
   const Program& p = plan.program_.program();
   if (backend_ == Backend::Scalar) {
     if (loaded_ != plan.id_) scalar_.load(p, plan.uniforms_.data()), loaded_ = plan.id_;
-    return scalar_.run(resources, inputs, outputs, killed, count);
+    return scalar_.run(resources, calls);
   }
   simd::SimdPlan sp;
   sp.id = plan.id_;
@@ -124,7 +123,7 @@ ExecResult Executor::run(const DrawPlan& plan, const DrawResources& resources, c
   simd::SimdBatch batch;
   batch.textures = resources.textures, batch.textureCount = resources.textureCount;
   batch.maxLoopIterations = resources.limits.maxLoopIterations;
-  batch.inputs = inputs, batch.outputs = outputs, batch.killed = killed, batch.count = count;
+  batch.calls = calls;
   const size_t failed = simdBackend(backend_)->run(simd_, sp, batch);
   if (failed == SIZE_MAX) return {};
   return {false, failed,
@@ -137,7 +136,9 @@ ExecResult run(Backend backend, const VerifiedProgram& program, const DrawState&
   if (!cpuSupports(backend))
     return {false, 0, std::string("this CPU cannot run the ") + backendName(backend) + " backend"};
   Executor executor(backend);
-  return executor.run(*makeDrawPlan(backend, program, draw.uniforms, threaded), draw, inputs, outputs, killed, count);
+  RowStreams streams;
+  return executor.run(*makeDrawPlan(backend, program, draw.uniforms, threaded), draw,
+                      rows(program.program(), inputs, outputs, killed, count, streams));
 }
 
 }  // namespace lanevm::vm

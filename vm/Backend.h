@@ -70,10 +70,9 @@ class Executor {
   Executor& operator=(const Executor&) = delete;
   Backend backend() const { return backend_; }
 
-  // Runs `count` invocations of a plan for this executor's backend, with the
-  // inputs, outputs and results of ScalarMachine::run, bit for bit.
-  ExecResult run(const DrawPlan& plan, const DrawResources& resources, const uint32_t* inputs, uint32_t* outputs,
-                 uint8_t* killed, size_t count);
+  // Runs the invocations of a plan for this executor's backend, with the
+  // results of ScalarMachine::run, bit for bit.
+  ExecResult run(const DrawPlan& plan, const DrawResources& resources, const Invocations& invocations);
 
  private:
   Backend backend_;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "vm/Streams.h"
 #include "vm/Texture.h"
 #include "vm/Verifier.h"
 
@@ -34,6 +35,16 @@ struct DrawState : DrawResources {
   const uint32_t* uniforms = nullptr;
 };
 
+// Invocations whose inputs and outputs are rows of words, invocation after
+// invocation (layout.inputs and layout.outputs words each): the form tests
+// and one-off runs use. The streams live in `storage`.
+struct RowStreams {
+  InputStream input;
+  OutputStream output;
+};
+Invocations rows(const Program& program, const uint32_t* inputs, uint32_t* outputs, uint8_t* killed, size_t count,
+                 RowStreams& storage);
+
 struct ExecResult {
   bool ok = true;
   size_t invocation = 0;  // the first invocation that failed
@@ -52,12 +63,9 @@ class ScalarMachine {
   // The program's constants and its uniform region, after the preshader.
   void load(const Program& program, const uint32_t* uniforms);
 
-  // Runs `count` invocations of the loaded program: `inputs` holds
-  // layout.inputs words per invocation and `outputs` receives layout.outputs
-  // words per invocation (0 for outputs the shader does not write); `killed`
-  // (may be null) 1 for a discarded invocation and 0 otherwise.
-  ExecResult run(const DrawResources& resources, const uint32_t* inputs, uint32_t* outputs, uint8_t* killed,
-                 size_t count);
+  // Runs the invocations of the loaded program (outputs the shader does not
+  // write are 0).
+  ExecResult run(const DrawResources& resources, const Invocations& invocations);
 
  private:
   friend std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram&, const uint32_t*);

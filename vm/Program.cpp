@@ -18,6 +18,11 @@ uint32_t Program::lineAt(const std::vector<LineEntry>& lines, uint32_t offset) {
   return after == lines.begin() ? 0 : std::prev(after)->line;
 }
 
+uint64_t blockMemberEnd(const BlockMember& m, const Binding& b) {
+  const uint32_t elements = b.arraySize ? b.arraySize : 1;
+  return m.byteOffset(elements - 1, b.type.columns - 1, b.type.rows - 1) + 4;
+}
+
 const Binding* Program::findOutput(const std::string& name) const {
   for (const auto& b : outputs)
     if (b.name == name) return &b;

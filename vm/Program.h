@@ -56,6 +56,33 @@ struct SamplerBinding {
   bool operator==(const SamplerBinding&) const = default;
 };
 
+// A uniform block (GLSL ES 3.00), which the caller gives as one buffer of
+// at least `size` bytes in its std140 layout.
+struct UniformBlock {
+  std::string name;  // the block's name, as GL names it ("Transform")
+  uint32_t size = 0; // bytes
+  bool operator==(const UniformBlock&) const = default;
+};
+
+// Where one uniform binding of a block lies in the block's buffer: element
+// e, column c, row r (column-major) at offset + e * arrayStride +
+// c * matrixStride + r * 4, the row and column swapped when rowMajor.
+struct BlockMember {
+  uint32_t block = 0;    // into uniformBlocks
+  uint32_t uniform = 0;  // into uniforms
+  uint32_t offset = 0, arrayStride = 0, matrixStride = 0;
+  bool rowMajor = false;
+  bool operator==(const BlockMember&) const = default;
+  // Byte offset of a component in the block's buffer (a vector is one column).
+  uint64_t byteOffset(uint32_t element, uint32_t column, uint32_t row) const {
+    const uint32_t major = rowMajor ? row : column, minor = rowMajor ? column : row;
+    return uint64_t(offset) + uint64_t(element) * arrayStride + uint64_t(major) * matrixStride + uint64_t(minor) * 4;
+  }
+};
+
+// One past the last byte a block member's binding reads of the buffer.
+uint64_t blockMemberEnd(const BlockMember& member, const Binding& binding);
+
 // Code offset -> source line, sorted by offset; a line holds until the next entry.
 struct LineEntry {
   uint32_t offset = 0;
@@ -77,6 +104,8 @@ struct Program {
   std::vector<Binding> inputs;      // attributes (vertex) or varyings and built-ins (fragment)
   std::vector<Binding> outputs;     // varyings and gl_Position (vertex), gl_FragColor (fragment)
   std::vector<SamplerBinding> samplers;
+  std::vector<UniformBlock> uniformBlocks;
+  std::vector<BlockMember> blockMembers;
   std::vector<LineEntry> lines;
   std::vector<LineEntry> preshaderLines;
   Reflection reflection;

@@ -148,17 +148,31 @@ void ScalarMachine::load(const Program& program, const uint32_t* uniforms) {
   std::copy_n(uniforms, l.uniforms, regs_.begin() + l.uniformBase());
 }
 
-ExecResult ScalarMachine::run(const DrawResources& resources, const uint32_t* inputs, uint32_t* outputs,
-                              uint8_t* killed, size_t count) {
+Invocations rows(const Program& p, const uint32_t* inputs, uint32_t* outputs, uint8_t* killed, size_t count,
+                 RowStreams& storage) {
+  storage.input = {inputs, size_t(p.layout.inputs) * 4, nullptr, 0, p.layout.inputs};
+  storage.output = {outputs, size_t(p.layout.outputs) * 4, nullptr, 0, p.layout.outputs};
+  return {count, &storage.input, 1, &storage.output, 1, killed};
+}
+
+ExecResult ScalarMachine::run(const DrawResources& resources, const Invocations& calls) {
   const RegisterLayout& l = program_->layout;
-  for (size_t i = 0; i < count; ++i) {
-    std::copy_n(inputs + i * l.inputs, l.inputs, regs_.begin() + l.inputBase());
-    std::fill(regs_.begin() + l.outputBase(), regs_.end(), 0u);
+  for (size_t i = 0; i < calls.count; ++i) {
+    std::fill(regs_.begin() + l.inputBase(), regs_.end(), 0u);
+    for (size_t k = 0; k < calls.inputCount; ++k) {
+      const InputStream& s = calls.inputs[k];
+      const auto* from = static_cast<const uint8_t*>(s.base) + (s.ids ? s.ids[i] : i) * s.stride;
+      std::memcpy(&regs_[l.inputBase() + s.firstRegister], from, size_t(s.components) * 4);
+    }
     iterations_ = 0;
     bool k = false;
     const bool finished = execute(program_->code, resources, k);
-    std::copy_n(regs_.begin() + l.outputBase(), l.outputs, outputs + i * l.outputs);
-    if (killed) killed[i] = k;
+    for (size_t o = 0; o < calls.outputCount; ++o) {
+      const OutputStream& s = calls.outputs[o];
+      auto* to = static_cast<uint8_t*>(s.base) + (s.ids ? s.ids[i] : i) * s.stride;
+      std::memcpy(to, &regs_[l.outputBase() + s.firstRegister], size_t(s.components) * 4);
+    }
+    if (calls.killed) calls.killed[i] = k;
     if (!finished)
       return {false, i,
               "invocation " + std::to_string(i) + " ran more than " + std::to_string(resources.limits.maxLoopIterations) +
@@ -171,7 +185,8 @@ ExecResult runScalar(const VerifiedProgram& verified, const DrawState& draw, con
                      uint32_t* outputs, uint8_t* killed, size_t count) {
   ScalarMachine machine;
   machine.load(verified.program(), uniformsAfterPreshader(verified, draw.uniforms).data());
-  return machine.run(draw, inputs, outputs, killed, count);
+  RowStreams streams;
+  return machine.run(draw, rows(verified.program(), inputs, outputs, killed, count, streams));
 }
 
 }  // namespace lanevm::vm

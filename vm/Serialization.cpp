@@ -126,6 +126,10 @@ std::vector<uint8_t> writeProgram(const Program& p) {
   w.u16(p.derivedUniforms);
   for (const auto* list : {&p.uniforms, &p.inputs, &p.outputs}) w.list(*list, [&](const Binding& b) { w.binding(b); });
   w.list(p.samplers, [&](const SamplerBinding& s) { w.str(s.name), w.u8(uint8_t(s.dim)); });
+  w.list(p.uniformBlocks, [&](const UniformBlock& b) { w.str(b.name), w.u32(b.size); });
+  w.list(p.blockMembers, [&](const BlockMember& m) {
+    w.u32(m.block), w.u32(m.uniform), w.u32(m.offset), w.u32(m.arrayStride), w.u32(m.matrixStride), w.u8(m.rowMajor);
+  });
   for (const auto* lines : {&p.lines, &p.preshaderLines})
     w.list(*lines, [&](const LineEntry& e) { w.u32(e.offset), w.u32(e.line); });
   writeReflection(w, p.reflection);
@@ -176,6 +180,11 @@ bool readProgram(const std::vector<uint8_t>& bytes, Program& p, std::string& err
   in.list(p.samplers, 5, [&](SamplerBinding& s) {
     s.name = in.str();
     s.dim = in.enumOf<SamplerDim>(uint8_t(SamplerDim::Tex2DArray), "sampler dimension");
+  });
+  in.list(p.uniformBlocks, 8, [&](UniformBlock& b) { b.name = in.str(), b.size = in.u32(); });
+  in.list(p.blockMembers, 21, [&](BlockMember& m) {
+    m.block = in.u32(), m.uniform = in.u32(), m.offset = in.u32(), m.arrayStride = in.u32(), m.matrixStride = in.u32();
+    m.rowMajor = in.u8() != 0;
   });
   for (auto* lines : {&p.lines, &p.preshaderLines})
     in.list(*lines, 8, [&](LineEntry& e) { e.offset = in.u32(), e.line = in.u32(); });

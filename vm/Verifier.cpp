@@ -86,6 +86,15 @@ class Checker {
     for (const auto& s : p_.samplers)
       if (s.dim != SamplerDim::Tex2D && s.dim != SamplerDim::Cube)
         return failTable("sampler '" + s.name + "' has a dimension the VM cannot sample");
+    // A block member reads the caller's buffer of the block's size, never past it.
+    for (const auto& m : p_.blockMembers) {
+      if (m.block >= p_.uniformBlocks.size() || m.uniform >= p_.uniforms.size())
+        return failTable("a uniform block member names a block or uniform that does not exist");
+      const Binding& b = p_.uniforms[m.uniform];
+      if (blockMemberEnd(m, b) > p_.uniformBlocks[m.block].size)
+        return failTable("uniform '" + b.name + "' lies outside its block's " +
+                         std::to_string(p_.uniformBlocks[m.block].size) + " bytes");
+    }
     return true;
   }
 

@@ -181,23 +181,21 @@ void draw(size_t count) {
   glFinish();
 }
 
-// lanevm's outputs in the order of its output registers, which is the
-// order the varyings are captured in; compared on the first vertices.
-bool sameAsLanevm(const bench::Scene& scene, const bench::VmDraw& vm, const MesaDraw& d, std::string& error) {
-  const vm::Program& p = vm.program->program();
-  if (d.captureFloats != p.layout.outputs) return error = "Mesa captures a different number of outputs", false;
-  const size_t checked = std::min<size_t>(scene.count, 3000);
-  std::vector<uint32_t> expected(checked * p.layout.outputs);
-  vm::DrawState state;
-  state.uniforms = vm.uniforms.data();
-  vm::run(vm::Backend::Scalar, *vm.program, state, vm.inputs.data(), expected.data(), nullptr, checked);
-  draw(checked / 3 * 3);
+// lanevm's outputs (interleaved in the order of its outputs, which is the
+// order the varyings are captured in) on the scalar reference, compared on
+// the first vertices.
+bool sameAsLanevm(const bench::Scene& scene, const MesaDraw& d, std::string& error) {
+  const auto reference = bench::prepareDraw(scene, "scalar");
+  if (d.captureFloats != reference->outputFloats) return error = "Mesa captures a different number of outputs", false;
+  const size_t checked = std::min<size_t>(scene.count, 3000) / 3 * 3;
+  reference->state->draw(LVM_STAGE_VERTEX, 0, checked);
+  draw(checked);
   const auto* got = static_cast<const float*>(
-      glMapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(checked / 3 * 3 * d.captureFloats * 4), GL_MAP_READ_BIT));
+      glMapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(checked * d.captureFloats * 4), GL_MAP_READ_BIT));
   if (!got) return error = "cannot read back the captured outputs", false;
   bool same = true;
-  for (size_t i = 0; i < checked / 3 * 3 * d.captureFloats && same; ++i) {
-    const float e = std::bit_cast<float>(expected[i]);
+  for (size_t i = 0; i < checked * d.captureFloats && same; ++i) {
+    const float e = reference->outputs[i];
     same = std::fabs(got[i] - e) <= 2e-3f * (1.0f + std::fabs(e));
     if (!same) error = "Mesa's output " + std::to_string(i) + " is " + std::to_string(got[i]) + ", lanevm's " + std::to_string(e);
   }
@@ -210,19 +208,18 @@ void runMesa(benchmark::State& state, std::string shader) {
   bench::Scene scene = bench::makeScene(passThrough ? "transform.vert" : shader, kVertices);
   if (passThrough) scene = bench::Scene{shader, {}, {scene.attributes.front()}, kVertices};
   const std::string source = passThrough ? kPassThrough : bench::readSample(shader);
-  compiler::CompileOptions options;
-  options.fileName = shader;
-  const bench::VmDraw vm = passThrough ? bench::VmDraw{} : bench::prepareDraw(scene, options);
   std::vector<std::string> varyings = {"gl_Position"};
-  if (vm.program) {
+  if (!passThrough) {
+    Context context(1);
+    const Program program(context, Shader::glsl(source, shader));
     varyings.clear();
-    for (const auto& b : vm.program->program().outputs)
-      for (uint32_t e = 0; e < std::max(1u, b.arraySize); ++e)
-        varyings.push_back(b.arraySize ? b.name + "[" + std::to_string(e) + "]" : b.name);
+    for (const auto& o : program.outputs(LVM_STAGE_VERTEX))
+      for (uint32_t e = 0; e < std::max(1u, o.array_size); ++e)
+        varyings.push_back(o.array_size ? std::string(o.name) + "[" + std::to_string(e) + "]" : std::string(o.name));
   }
   MesaDraw d;
   std::string error;
-  if (!prepare(scene, source, varyings, d, error) || (vm.program && !sameAsLanevm(scene, vm, d, error))) {
+  if (!prepare(scene, source, varyings, d, error) || (!passThrough && !sameAsLanevm(scene, d, error))) {
     state.SkipWithError(error.c_str());
     return;
   }
@@ -236,10 +233,9 @@ void runMesa(benchmark::State& state, std::string shader) {
 // repetitions interleaved with Mesa's: the ratio to Mesa pairs figures
 // taken side by side, not minutes apart in another binary.
 void runLanevm(benchmark::State& state, std::string shader) {
-  compiler::CompileOptions options;
-  options.fileName = shader;
-  const bench::VmDraw vm = bench::prepareDraw(bench::makeScene(shader, kVertices), options);
-  bench::runDraws(state, vm::Backend::Avx2, *vm.program, vm.uniforms, vm.inputs, kVertices);
+  const auto d = bench::prepareDraw(bench::makeScene(shader, kVertices), "avx2");
+  if (!d) return state.SkipWithError("this CPU lacks AVX2");
+  bench::runDraws(state, *d);
 }
 
 }  // namespace

@@ -51,20 +51,32 @@ inline float asFloat(uint32_t bits) {
 }
 inline int32_t clampTo(int32_t v, int32_t lo, int32_t hi) { return v < lo ? lo : v > hi ? hi : v; }
 
-// AoS to SoA and back, four lanes by four registers at a time: four
-// unaligned loads `fromStride` words apart, a 4x4 transpose, four stores
-// `toStride` words apart. Vertex input is one lane's four consecutive words
-// per load; output is the same with the roles swapped.
-inline void transpose4(const uint32_t* from, size_t fromStride, uint32_t* to, size_t toStride) {
-  __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(from));
-  __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(from + fromStride));
-  __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(from + 2 * fromStride));
-  __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(from + 3 * fromStride));
+// Rows to registers and back, four lanes by four registers at a time: four
+// unaligned 16-byte loads from four rows, a 4x4 transpose, four stores of
+// four lanes `toStride` words apart; storing is the same with the roles
+// swapped. Vertex input reads four consecutive components of four
+// invocations' rows at a time.
+inline void rowsToLanes(const uint8_t* const rows[4], uint32_t* to, size_t toStride) {
+  __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(rows[0]));
+  __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(rows[1]));
+  __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(rows[2]));
+  __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(rows[3]));
   _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
   _mm_storeu_ps(reinterpret_cast<float*>(to), r0);
   _mm_storeu_ps(reinterpret_cast<float*>(to + toStride), r1);
   _mm_storeu_ps(reinterpret_cast<float*>(to + 2 * toStride), r2);
   _mm_storeu_ps(reinterpret_cast<float*>(to + 3 * toStride), r3);
+}
+inline void lanesToRows(const uint32_t* from, size_t fromStride, uint8_t* const rows[4]) {
+  __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(from));
+  __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(from + fromStride));
+  __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(from + 2 * fromStride));
+  __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(from + 3 * fromStride));
+  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+  _mm_storeu_ps(reinterpret_cast<float*>(rows[0]), r0);
+  _mm_storeu_ps(reinterpret_cast<float*>(rows[1]), r1);
+  _mm_storeu_ps(reinterpret_cast<float*>(rows[2]), r2);
+  _mm_storeu_ps(reinterpret_cast<float*>(rows[3]), r3);
 }
 }  // namespace
 
@@ -88,8 +100,21 @@ template <class F> class SimdInterpreter {
   size_t run(const SimdPlan& plan, const SimdBatch& batch) {
     if (plan.id != loaded_) load(plan);
     plan_ = &plan, batch_ = &batch;
-    for (size_t first = 0; first < batch.count; first += W) {
-      const uint32_t n = batch.count - first < W ? uint32_t(batch.count - first) : W;
+    // Input registers are read-only to the code: those no stream covers
+    // stay 0, and a constant stream's stay what it says, for the whole call.
+    std::memset(reg(uint16_t(inputBase_)), 0, size_t(plan.inputRegisters) * W * 4);
+    const Invocations& calls = batch.calls;
+    for (size_t k = 0; k < calls.inputCount; ++k) {
+      const InputStream& s = calls.inputs[k];
+      if (s.stride != 0) continue;
+      for (uint32_t c = 0; c < s.components; ++c) {
+        uint32_t word;
+        std::memcpy(&word, static_cast<const uint8_t*>(s.base) + 4 * c, 4);
+        for (uint32_t l = 0; l < W; ++l) reg(uint16_t(inputBase_ + s.firstRegister + c))[l] = word;
+      }
+    }
+    for (size_t first = 0; first < calls.count; first += W) {
+      const uint32_t n = calls.count - first < W ? uint32_t(calls.count - first) : W;
       loadBatch(first, n);
       if (!execute()) return first;
       storeBatch(first, n);
@@ -170,32 +195,52 @@ template <class F> class SimdInterpreter {
     setExec(alive_);
     killedBits_ = 0;
     depth_ = 0, loop_ = -1, iterations_ = 0;
-    const uint32_t nin = plan_->inputRegisters;
-    const uint32_t* in = batch_->inputs + first * nin;
-    uint32_t r = 0;
-    if (n == W)  // a whole batch: never reads past the last invocation's words
-      for (; r + 4 <= nin; r += 4)
-        for (uint32_t l = 0; l < W; l += 4) transpose4(in + size_t(l) * nin + r, nin, reg(uint16_t(inputBase_ + r)) + l, W);
-    for (; r < nin; ++r) {
-      uint32_t* dst = reg(uint16_t(inputBase_ + r));
-      for (uint32_t l = 0; l < W; ++l) dst[l] = l < n ? in[size_t(l) * nin + r] : 0;
+    const Invocations& calls = batch_->calls;
+    for (size_t k = 0; k < calls.inputCount; ++k) {
+      const InputStream& s = calls.inputs[k];
+      if (s.stride == 0) continue;  // loaded once for the call
+      const uint8_t* rows[W];
+      for (uint32_t l = 0; l < n; ++l)
+        rows[l] = static_cast<const uint8_t*>(s.base) + (s.ids ? s.ids[first + l] : first + l) * s.stride;
+      uint32_t c = 0;
+      if (n == W)  // a whole batch: four components of four rows at a time
+        for (; c + 4 <= s.components; c += 4)
+          for (uint32_t l = 0; l < W; l += 4) {
+            const uint8_t* const four[4] = {rows[l] + 4 * c, rows[l + 1] + 4 * c, rows[l + 2] + 4 * c, rows[l + 3] + 4 * c};
+            rowsToLanes(four, reg(uint16_t(inputBase_ + s.firstRegister + c)) + l, W);
+          }
+      for (; c < s.components; ++c) {
+        uint32_t* dst = reg(uint16_t(inputBase_ + s.firstRegister + c));
+        for (uint32_t l = 0; l < W; ++l) {
+          if (l < n) std::memcpy(&dst[l], rows[l] + 4 * c, 4);
+          else dst[l] = 0;
+        }
+      }
     }
     std::memset(reg(uint16_t(outputBase_)), 0, size_t(total_ - outputBase_) * W * 4);
   }
 
   void storeBatch(size_t first, uint32_t n) {
-    const uint32_t nout = plan_->outputRegisters;
-    uint32_t* out = batch_->outputs + first * nout;
-    uint32_t r = 0;
-    if (n == W)
-      for (; r + 4 <= nout; r += 4)
-        for (uint32_t l = 0; l < W; l += 4) transpose4(reg(uint16_t(outputBase_ + r)) + l, W, out + size_t(l) * nout + r, nout);
-    for (; r < nout; ++r) {
-      const uint32_t* src = reg(uint16_t(outputBase_ + r));
-      for (uint32_t l = 0; l < n; ++l) out[size_t(l) * nout + r] = src[l];
+    const Invocations& calls = batch_->calls;
+    for (size_t k = 0; k < calls.outputCount; ++k) {
+      const OutputStream& s = calls.outputs[k];
+      uint8_t* rows[W];
+      for (uint32_t l = 0; l < n; ++l)
+        rows[l] = static_cast<uint8_t*>(s.base) + (s.ids ? s.ids[first + l] : first + l) * s.stride;
+      uint32_t c = 0;
+      if (n == W)
+        for (; c + 4 <= s.components; c += 4)
+          for (uint32_t l = 0; l < W; l += 4) {
+            uint8_t* const four[4] = {rows[l] + 4 * c, rows[l + 1] + 4 * c, rows[l + 2] + 4 * c, rows[l + 3] + 4 * c};
+            lanesToRows(reg(uint16_t(outputBase_ + s.firstRegister + c)) + l, W, four);
+          }
+      for (; c < s.components; ++c) {
+        const uint32_t* src = reg(uint16_t(outputBase_ + s.firstRegister + c));
+        for (uint32_t l = 0; l < n; ++l) std::memcpy(rows[l] + 4 * c, &src[l], 4);
+      }
     }
-    if (batch_->killed)
-      for (uint32_t l = 0; l < n; ++l) batch_->killed[first + l] = (killedBits_ >> l) & 1;
+    if (calls.killed)
+      for (uint32_t l = 0; l < n; ++l) calls.killed[first + l] = (killedBits_ >> l) & 1;
   }
 
   const Texture* texture(uint16_t slot) const {

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "vm/Streams.h"
 #include "vm/Texture.h"
 
 namespace lanevm::vm::simd {
@@ -31,10 +32,7 @@ struct SimdBatch {
   const Texture* const* textures = nullptr;
   size_t textureCount = 0;
   uint64_t maxLoopIterations = 0;
-  const uint32_t* inputs = nullptr;  // inputRegisters words per invocation
-  uint32_t* outputs = nullptr;       // outputRegisters words per invocation
-  uint8_t* killed = nullptr;         // may be null
-  size_t count = 0;
+  Invocations calls;
 };
 
 // A backend's machine: an interpreter with its register file and mask

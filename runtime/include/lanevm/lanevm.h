@@ -1,8 +1,23 @@
 /* lanevm: OpenGL ES shaders on the CPU, without a JIT.
  *
- * The embedding API, usable from C and C++. This first part compiles a GLSL
- * shader and reports its errors; programs, uniforms, vertex formats and draws
- * follow as the VM grows. Every function is safe to call with a NULL handle.
+ * The embedding API, for C and C++ (lanevm.hpp wraps it for C++). Its shape
+ * follows OpenGL ES where OpenGL ES has a word for the thing: programs
+ * linked from a vertex and a fragment shader, uniform locations and
+ * glUniform-style setters, glVertexAttribPointer-style vertex formats,
+ * texture units, glDepthRangef. docs/embedding.md is the guide.
+ *
+ *   lvm_context  the thread pool, the resource limits, the compile cache
+ *   lvm_program  a compiled and linked program: immutable, safe to share
+ *                between threads
+ *   lvm_state    one user's values for a program: uniforms, vertex inputs,
+ *                textures, where the outputs go. Not thread-safe: one per
+ *                thread that draws (a draw itself runs on the pool)
+ *   lvm_texture  a 2D or cube texture with its mipmaps
+ *
+ * Every function returns a status; LVM_OK is 0. On any other status the
+ * call changed nothing, and lvm_last_error() tells why on this thread. Every
+ * function accepts NULL handles and pointers and reports them, so that no
+ * misuse is undefined behaviour.
  */
 #ifndef LANEVM_LANEVM_H
 #define LANEVM_LANEVM_H
@@ -14,31 +29,371 @@
 extern "C" {
 #endif
 
+/* ---------------------------------------------------------------- status */
+
+typedef enum lvm_status {
+  LVM_OK = 0,
+  LVM_ERROR_INVALID_ARGUMENT = 1,  /* a NULL handle or pointer, an unknown enum or name of a limit */
+  LVM_ERROR_INVALID_OPERATION = 2, /* a setter of the wrong type, a count the uniform does not take, a stage the program lacks */
+  LVM_ERROR_NOT_FOUND = 3,         /* an input, output or block index the program does not have */
+  LVM_ERROR_OUT_OF_RANGE = 4,      /* a buffer too short for the draw, a value outside what is allowed, a count that overflows */
+  LVM_ERROR_COMPILE = 5,           /* a shader did not compile; lvm_last_error() holds the diagnostics */
+  LVM_ERROR_LINK = 6,              /* the shaders do not link; lvm_last_error() says why */
+  LVM_ERROR_INVALID_PROGRAM = 7,   /* SPIR-V or a .lvm file that is malformed or that the verifier rejects */
+  LVM_ERROR_EXECUTION = 8,         /* an invocation ran past the loop budget (maxLoopIterations) */
+  LVM_ERROR_UNSUPPORTED = 9,       /* a backend this CPU lacks */
+  LVM_ERROR_OUT_OF_MEMORY = 10
+} lvm_status;
+
+/* "LVM_OK", "LVM_ERROR_COMPILE", ... */
+const char* lvm_status_name(lvm_status status);
+
+/* Why the last call on this thread that failed, failed. Valid until the
+ * next failing call on this thread. */
+const char* lvm_last_error(void);
+
+/* --------------------------------------------------------------- context */
+
+typedef struct lvm_context lvm_context;
+
+typedef struct lvm_context_desc {
+  /* Threads a draw is split across, the calling thread included; 1 means
+   * the calling thread only; 0 means one per core. */
+  uint32_t threads;
+  /* "scalar", "sse4", "avx2", "avx512", or NULL: LANEVM_BACKEND if set,
+   * else the widest this CPU has. */
+  const char* backend;
+} lvm_context_desc;
+
+/* `desc` may be NULL for the defaults. */
+lvm_status lvm_context_create(const lvm_context_desc* desc, lvm_context** context);
+void lvm_context_destroy(lvm_context* context);
+
+/* The backend draws run on ("avx2"), and the threads they are split across. */
+const char* lvm_context_backend(const lvm_context* context);
+uint32_t lvm_context_threads(const lvm_context* context);
+
+/* Resource limits, by the names `lanevm --limit NAME=VALUE` takes:
+ * the GLSL built-in constants (gl_MaxVertexUniformVectors, ...) and lanevm's
+ * own (maxTemporaryRegisters, maxLoopIterations, ...); docs/embedding.md
+ * lists them. They apply to programs created afterwards and to draws. */
+lvm_status lvm_context_set_limit(lvm_context* context, const char* name, int64_t value);
+lvm_status lvm_context_get_limit(const lvm_context* context, const char* name, int64_t* value);
+/* Every GLSL limit at the OpenGL ES 2.0 minimum, for portability checks. */
+lvm_status lvm_context_use_es2_minimum_limits(lvm_context* context);
+
+/* --------------------------------------------------------------- program */
+
 typedef enum lvm_stage { LVM_STAGE_VERTEX = 0, LVM_STAGE_FRAGMENT = 1 } lvm_stage;
 
 /* LVM_MODE_AUTO is strict (GLSL ES 1.00 Appendix A) for #version 100 shaders
  * and relaxed for every other version. */
 typedef enum lvm_mode { LVM_MODE_AUTO = 0, LVM_MODE_STRICT = 1, LVM_MODE_RELAXED = 2 } lvm_mode;
 
-typedef struct lvm_shader lvm_shader;
+typedef enum lvm_source_kind {
+  LVM_SOURCE_NONE = 0,  /* no shader for this stage */
+  LVM_SOURCE_GLSL = 1,  /* GLSL text; size 0 means NUL-terminated */
+  LVM_SOURCE_SPIRV = 2, /* a SPIR-V binary (OpenGL dialect, as glslang emits it); size in bytes */
+  LVM_SOURCE_LVM = 3    /* a .lvm file's bytes, verified before use */
+} lvm_source_kind;
 
-/* Compiles `length` bytes of GLSL. Returns NULL only when out of memory;
- * otherwise a shader that either compiled (lvm_shader_ok) or holds the
- * errors. `file_name` (may be NULL) names the source in diagnostics. */
-lvm_shader* lvm_shader_compile(const char* source, size_t length, lvm_stage stage, lvm_mode mode,
-                               const char* file_name);
+typedef struct lvm_shader_desc {
+  lvm_source_kind kind;
+  const void* data;
+  size_t size;
+  const char* name;  /* the file name in diagnostics; may be NULL */
+} lvm_shader_desc;
 
-/* 1 when the shader compiled, 0 otherwise. */
-int lvm_shader_ok(const lvm_shader* shader);
+enum {
+  LVM_PROGRAM_NO_OPTIMIZE = 1u << 0,  /* glslang's SPIR-V with calls inlined, nothing else */
+  LVM_PROGRAM_NO_PRESHADER = 1u << 1  /* uniform expressions computed per invocation */
+};
 
-/* Diagnostics, one per line as FILE:LINE:COL: error: MESSAGE; "" when none.
- * Valid until the shader is destroyed. */
-const char* lvm_shader_log(const lvm_shader* shader);
+typedef struct lvm_program_desc {
+  lvm_shader_desc vertex;
+  lvm_shader_desc fragment;  /* kind LVM_SOURCE_NONE for a vertex-only program */
+  lvm_mode mode;
+  uint32_t flags;            /* LVM_PROGRAM_* */
+} lvm_program_desc;
 
-/* The validated SPIR-V words; NULL and 0 when the shader did not compile. */
-const uint32_t* lvm_shader_spirv(const lvm_shader* shader, size_t* word_count);
+typedef struct lvm_program lvm_program;
 
-void lvm_shader_destroy(lvm_shader* shader);
+/* Compiles and links. On LVM_ERROR_COMPILE or LVM_ERROR_LINK, *program is
+ * NULL and lvm_last_error() holds the whole log. Compiling the same source
+ * with the same options and limits again is served from the context's
+ * cache. Warnings of a successful compile are in lvm_program_log. */
+lvm_status lvm_program_create(lvm_context* context, const lvm_program_desc* desc, lvm_program** program);
+void lvm_program_destroy(lvm_program* program);
+
+int lvm_program_has_stage(const lvm_program* program, lvm_stage stage);
+/* The diagnostics of the compile (warnings), one a line; "" when none. */
+const char* lvm_program_log(const lvm_program* program);
+
+/* GL's types, with GL's numbers: LVM_FLOAT_VEC4 is GL_FLOAT_VEC4. */
+typedef enum lvm_type {
+  LVM_FLOAT = 0x1406, LVM_FLOAT_VEC2 = 0x8B50, LVM_FLOAT_VEC3 = 0x8B51, LVM_FLOAT_VEC4 = 0x8B52,
+  LVM_INT = 0x1404, LVM_INT_VEC2 = 0x8B53, LVM_INT_VEC3 = 0x8B54, LVM_INT_VEC4 = 0x8B55,
+  LVM_UNSIGNED_INT = 0x1405, LVM_UNSIGNED_INT_VEC2 = 0x8DC6, LVM_UNSIGNED_INT_VEC3 = 0x8DC7,
+  LVM_UNSIGNED_INT_VEC4 = 0x8DC8,
+  LVM_BOOL = 0x8B56, LVM_BOOL_VEC2 = 0x8B57, LVM_BOOL_VEC3 = 0x8B58, LVM_BOOL_VEC4 = 0x8B59,
+  LVM_FLOAT_MAT2 = 0x8B5A, LVM_FLOAT_MAT3 = 0x8B5B, LVM_FLOAT_MAT4 = 0x8B5C,
+  LVM_FLOAT_MAT2x3 = 0x8B65, LVM_FLOAT_MAT2x4 = 0x8B66, LVM_FLOAT_MAT3x2 = 0x8B67,
+  LVM_FLOAT_MAT3x4 = 0x8B68, LVM_FLOAT_MAT4x2 = 0x8B69, LVM_FLOAT_MAT4x3 = 0x8B6A,
+  LVM_SAMPLER_2D = 0x8B5E, LVM_SAMPLER_CUBE = 0x8B60
+} lvm_type;
+
+/* The GLSL spelling of a type: "vec4", "mat2x3", "samplerCube"; "" for a number that is no type. */
+const char* lvm_type_name(lvm_type type);
+
+typedef enum lvm_precision {
+  LVM_PRECISION_NONE = 0, LVM_PRECISION_LOW = 1, LVM_PRECISION_MEDIUM = 2, LVM_PRECISION_HIGH = 3
+} lvm_precision;
+
+/* An active variable, as glGetActiveUniform and glGetActiveAttrib tell it.
+ * The name is valid while the program lives. */
+typedef struct lvm_variable_info {
+  const char* name;       /* "light.position", "palette" (an array by its bare name), "gl_Position" */
+  lvm_type type;
+  uint32_t array_size;    /* 0 for a non-array */
+  int32_t location;       /* uniforms: the first element's; inputs and outputs: their index */
+  lvm_precision precision;
+} lvm_variable_info;
+
+/* Uniforms, as glGetUniformLocation: "light.position", "u_lights[2].color",
+ * "palette[3]" (an element: the first element's location plus 3),
+ * "palette" or "palette[0]". -1 for a name that is not an active uniform;
+ * every setter ignores location -1, as GL does. A uniform both stages
+ * declare has one location. */
+int32_t lvm_uniform_location(const lvm_program* program, const char* name);
+uint32_t lvm_active_uniform_count(const lvm_program* program);
+lvm_status lvm_active_uniform(const lvm_program* program, uint32_t index, lvm_variable_info* info);
+
+/* A stage's inputs (the vertex stage's are its attributes; the fragment
+ * stage's its varyings and gl_FragCoord, gl_FrontFacing, gl_PointCoord) and
+ * outputs (varyings, gl_Position, gl_PointSize; gl_FragColor, gl_FragData,
+ * ES 3.00 outs), each by index. A location is -1 for a name the stage does
+ * not have or does not use. */
+int32_t lvm_input_location(const lvm_program* program, lvm_stage stage, const char* name);
+uint32_t lvm_input_count(const lvm_program* program, lvm_stage stage);
+lvm_status lvm_input(const lvm_program* program, lvm_stage stage, uint32_t index, lvm_variable_info* info);
+int32_t lvm_output_location(const lvm_program* program, lvm_stage stage, const char* name);
+uint32_t lvm_output_count(const lvm_program* program, lvm_stage stage);
+lvm_status lvm_output(const lvm_program* program, lvm_stage stage, uint32_t index, lvm_variable_info* info);
+
+/* Whether the shaders declare a uniform or a stage's input of that name,
+ * used or not: a name that has no location but is declared is inactive (the
+ * optimiser removed it), which a tool may accept where it rejects a name no
+ * shader has. Struct roots and array elements count ("light", "tex[1]"). */
+int lvm_declares_uniform(const lvm_program* program, const char* name);
+int lvm_declares_input(const lvm_program* program, lvm_stage stage, const char* name);
+
+/* GLSL ES 3.00 uniform blocks, by block name ("Transform"); -1 if none.
+ * `size` is the bytes its std140 buffer must have. */
+int32_t lvm_uniform_block_index(const lvm_program* program, const char* name);
+lvm_status lvm_uniform_block_size(const lvm_program* program, uint32_t block, size_t* size);
+
+/* The tools' view: the bytecode as text with source lines, the program as
+ * a .lvm file, and the SPIR-V it was lowered from (words and assembly).
+ * Valid while the program lives; NULL (and 0) for a stage it lacks, or
+ * SPIR-V for a program made from a .lvm file. */
+const char* lvm_program_disassembly(const lvm_program* program, lvm_stage stage);
+const uint8_t* lvm_program_lvm(const lvm_program* program, lvm_stage stage, size_t* size);
+const uint32_t* lvm_program_spirv(const lvm_program* program, lvm_stage stage, size_t* word_count);
+const char* lvm_program_spirv_assembly(const lvm_program* program, lvm_stage stage);
+/* The instruction set as a Markdown table. */
+const char* lvm_opcode_table(void);
+
+/* A stage's bytecode sizes, as `lanevm compile` reports them. */
+typedef struct lvm_program_stats {
+  size_t code_bytes, preshader_bytes, constant_bytes;
+  size_t spirv_bytes;             /* 0 for a program made from a .lvm file */
+  uint32_t temporary_registers;
+} lvm_program_stats;
+lvm_status lvm_program_stats_get(const lvm_program* program, lvm_stage stage, lvm_program_stats* stats);
+
+/* The stage a .lvm file holds, from its header; LVM_ERROR_INVALID_PROGRAM
+ * for bytes that are not a .lvm file. */
+lvm_status lvm_file_stage(const void* bytes, size_t size, lvm_stage* stage);
+
+/* --------------------------------------------------------------- texture */
+
+typedef struct lvm_texture lvm_texture;
+
+typedef enum lvm_texture_target { LVM_TEXTURE_2D = 0x0DE1, LVM_TEXTURE_CUBE_MAP = 0x8513 } lvm_texture_target;
+
+/* Upload formats, GL's names (and the numbers of their internal formats).
+ * Each converts once, at upload, into what the VM samples. */
+typedef enum lvm_texture_format {
+  LVM_RGBA8 = 0x8058,       /* 4 unsigned bytes */
+  LVM_RGB8 = 0x8051,        /* 3 unsigned bytes */
+  LVM_RGB565 = 0x8D62,      /* one uint16: r 5, g 6, b 5 bits from the top */
+  LVM_RGBA4 = 0x8056,       /* one uint16: r g b a, 4 bits each from the top */
+  LVM_RGB5_A1 = 0x8057,     /* one uint16: r g b 5 bits, a 1 bit */
+  LVM_LUMINANCE = 0x1909,   /* 1 unsigned byte: (l, l, l, 1) */
+  LVM_LUMINANCE_ALPHA = 0x190A,
+  LVM_ALPHA = 0x1906,       /* 1 unsigned byte: (0, 0, 0, a) */
+  LVM_RGBA16F = 0x881A,     /* 4 half floats */
+  LVM_RGBA32F = 0x8814      /* 4 floats */
+} lvm_texture_format;
+
+/* Faces of a cube map, GL's order and numbers; 2D textures take LVM_FACE_2D. */
+typedef enum lvm_face {
+  LVM_FACE_2D = 0,
+  LVM_FACE_POSITIVE_X = 0x8515, LVM_FACE_NEGATIVE_X = 0x8516, LVM_FACE_POSITIVE_Y = 0x8517,
+  LVM_FACE_NEGATIVE_Y = 0x8518, LVM_FACE_POSITIVE_Z = 0x8519, LVM_FACE_NEGATIVE_Z = 0x851A
+} lvm_face;
+
+typedef enum lvm_texture_param {
+  LVM_TEXTURE_MIN_FILTER = 0x2801, LVM_TEXTURE_MAG_FILTER = 0x2800,
+  LVM_TEXTURE_WRAP_S = 0x2802, LVM_TEXTURE_WRAP_T = 0x2803
+} lvm_texture_param;
+
+/* Parameter values, GL's numbers. */
+enum {
+  LVM_NEAREST = 0x2600, LVM_LINEAR = 0x2601,
+  LVM_NEAREST_MIPMAP_NEAREST = 0x2700, LVM_LINEAR_MIPMAP_NEAREST = 0x2701,
+  LVM_NEAREST_MIPMAP_LINEAR = 0x2702, LVM_LINEAR_MIPMAP_LINEAR = 0x2703,
+  LVM_REPEAT = 0x2901, LVM_CLAMP_TO_EDGE = 0x812F, LVM_MIRRORED_REPEAT = 0x8370
+};
+
+/* A texture starts with no image (incomplete: it samples (0, 0, 0, 1), as
+ * GLES says), filters NEAREST_MIPMAP_LINEAR and LINEAR, wrap REPEAT. */
+lvm_status lvm_texture_create(lvm_context* context, lvm_texture_target target, lvm_texture** texture);
+void lvm_texture_destroy(lvm_texture* texture);
+
+/* glTexImage2D: `data` holds height rows of width texels, rows from t = 0,
+ * tightly packed (bytes: width * height * the format's texel size; checked
+ * against `size`). A cube map's faces must be square. */
+lvm_status lvm_texture_image(lvm_texture* texture, lvm_face face, uint32_t level, lvm_texture_format format,
+                             uint32_t width, uint32_t height, const void* data, size_t size);
+/* glGenerateMipmap: every level below the base from level 0, by 2x2 box filtering. */
+lvm_status lvm_texture_generate_mipmap(lvm_texture* texture);
+lvm_status lvm_texture_parameter(lvm_texture* texture, lvm_texture_param parameter, int32_t value);
+/* 1 when complete by GLES 3.0's rules (the mip chain the filter needs,
+ * square cube faces of one size), else 0. */
+int lvm_texture_complete(const lvm_texture* texture);
+
+/* ----------------------------------------------------------------- state */
+
+typedef struct lvm_state lvm_state;
+
+/* Uniforms start at 0 (gl_DepthRange at near 0, far 1), inputs at GL's
+ * current value (0, 0, 0, 1) and disabled, no outputs are written and no
+ * textures are bound. The state holds a reference to the program. */
+lvm_status lvm_state_create(const lvm_program* program, lvm_state** state);
+void lvm_state_destroy(lvm_state* state);
+/* The state's program: a handle that lives as long as the state. */
+const lvm_program* lvm_state_program(const lvm_state* state);
+
+/* glUniform*: the setter must match the uniform's type (the f forms set
+ * floats and bools, the i forms ints, bools and sampler units, the ui forms
+ * uints and bools), count > 1 only for arrays (elements past the end are
+ * ignored, as GL does), and a sampler unit must be below
+ * gl_MaxCombinedTextureImageUnits. */
+lvm_status lvm_uniform1f(lvm_state* state, int32_t location, float x);
+lvm_status lvm_uniform2f(lvm_state* state, int32_t location, float x, float y);
+lvm_status lvm_uniform3f(lvm_state* state, int32_t location, float x, float y, float z);
+lvm_status lvm_uniform4f(lvm_state* state, int32_t location, float x, float y, float z, float w);
+lvm_status lvm_uniform1i(lvm_state* state, int32_t location, int32_t x);
+lvm_status lvm_uniform2i(lvm_state* state, int32_t location, int32_t x, int32_t y);
+lvm_status lvm_uniform3i(lvm_state* state, int32_t location, int32_t x, int32_t y, int32_t z);
+lvm_status lvm_uniform4i(lvm_state* state, int32_t location, int32_t x, int32_t y, int32_t z, int32_t w);
+lvm_status lvm_uniform1ui(lvm_state* state, int32_t location, uint32_t x);
+lvm_status lvm_uniform2ui(lvm_state* state, int32_t location, uint32_t x, uint32_t y);
+lvm_status lvm_uniform3ui(lvm_state* state, int32_t location, uint32_t x, uint32_t y, uint32_t z);
+lvm_status lvm_uniform4ui(lvm_state* state, int32_t location, uint32_t x, uint32_t y, uint32_t z, uint32_t w);
+lvm_status lvm_uniform1fv(lvm_state* state, int32_t location, uint32_t count, const float* values);
+lvm_status lvm_uniform2fv(lvm_state* state, int32_t location, uint32_t count, const float* values);
+lvm_status lvm_uniform3fv(lvm_state* state, int32_t location, uint32_t count, const float* values);
+lvm_status lvm_uniform4fv(lvm_state* state, int32_t location, uint32_t count, const float* values);
+lvm_status lvm_uniform1iv(lvm_state* state, int32_t location, uint32_t count, const int32_t* values);
+lvm_status lvm_uniform2iv(lvm_state* state, int32_t location, uint32_t count, const int32_t* values);
+lvm_status lvm_uniform3iv(lvm_state* state, int32_t location, uint32_t count, const int32_t* values);
+lvm_status lvm_uniform4iv(lvm_state* state, int32_t location, uint32_t count, const int32_t* values);
+lvm_status lvm_uniform1uiv(lvm_state* state, int32_t location, uint32_t count, const uint32_t* values);
+lvm_status lvm_uniform2uiv(lvm_state* state, int32_t location, uint32_t count, const uint32_t* values);
+lvm_status lvm_uniform3uiv(lvm_state* state, int32_t location, uint32_t count, const uint32_t* values);
+lvm_status lvm_uniform4uiv(lvm_state* state, int32_t location, uint32_t count, const uint32_t* values);
+/* glUniformMatrix*fv: column-major unless `transpose` is non-zero. */
+lvm_status lvm_uniform_matrix2fv(lvm_state* state, int32_t location, uint32_t count, int transpose, const float* values);
+lvm_status lvm_uniform_matrix3fv(lvm_state* state, int32_t location, uint32_t count, int transpose, const float* values);
+lvm_status lvm_uniform_matrix4fv(lvm_state* state, int32_t location, uint32_t count, int transpose, const float* values);
+lvm_status lvm_uniform_matrix2x3fv(lvm_state* state, int32_t location, uint32_t count, int transpose, const float* values);
+lvm_status lvm_uniform_matrix3x2fv(lvm_state* state, int32_t location, uint32_t count, int transpose, const float* values);
+lvm_status lvm_uniform_matrix2x4fv(lvm_state* state, int32_t location, uint32_t count, int transpose, const float* values);
+lvm_status lvm_uniform_matrix4x2fv(lvm_state* state, int32_t location, uint32_t count, int transpose, const float* values);
+lvm_status lvm_uniform_matrix3x4fv(lvm_state* state, int32_t location, uint32_t count, int transpose, const float* values);
+lvm_status lvm_uniform_matrix4x3fv(lvm_state* state, int32_t location, uint32_t count, int transpose, const float* values);
+/* Any uniform from numbers, converted to its type as a JSON reader or a
+ * scripting language needs: floats rounded to float32, ints and uints
+ * whole and in range, bools true when non-zero. `count` numbers make
+ * count / components elements. */
+lvm_status lvm_uniform_numbers(lvm_state* state, int32_t location, size_t count, const double* values);
+/* A uniform block's whole buffer, read in its std140 layout; `size` at
+ * least the block's size. */
+lvm_status lvm_uniform_block(lvm_state* state, uint32_t block, const void* data, size_t size);
+/* glDepthRangef: what gl_DepthRange reads (near, far, far - near), each clamped to [0, 1]. */
+lvm_status lvm_depth_range(lvm_state* state, float near_value, float far_value);
+
+/* Texture units; sampler uniforms name units with lvm_uniform1i. NULL
+ * unbinds. A unit whose texture is incomplete or of the other target
+ * samples (0, 0, 0, 1). The state holds a reference to the texture. */
+lvm_status lvm_bind_texture(lvm_state* state, uint32_t unit, const lvm_texture* texture);
+
+/* Component types of vertex inputs, GL's numbers. */
+typedef enum lvm_component_type {
+  LVM_COMPONENT_BYTE = 0x1400, LVM_COMPONENT_UNSIGNED_BYTE = 0x1401, LVM_COMPONENT_SHORT = 0x1402,
+  LVM_COMPONENT_UNSIGNED_SHORT = 0x1403, LVM_COMPONENT_INT = 0x1404, LVM_COMPONENT_UNSIGNED_INT = 0x1405,
+  LVM_COMPONENT_FLOAT = 0x1406, LVM_COMPONENT_HALF_FLOAT = 0x140B,
+  LVM_COMPONENT_FIXED = 0x140C /* 16.16 fixed point */
+} lvm_component_type;
+
+/* glVertexAttribPointer for a stage's input `index` (lvm_input_location):
+ * `size` components (1 to 4; the rest come from (0, 0, 0, 1)) of `type`,
+ * normalised or not, `stride` bytes apart (0: tightly packed), vertex 0 at
+ * `offset` bytes into a buffer of `buffer_size` bytes. It enables the
+ * input. A float input takes any type; an int or uint input only integer
+ * types, unnormalised (glVertexAttribIPointer). A draw that would read
+ * past the buffer fails before it starts. A matrix input takes its columns
+ * one after another in each vertex. */
+lvm_status lvm_input_pointer(lvm_state* state, lvm_stage stage, uint32_t index, int32_t size,
+                             lvm_component_type type, int normalized, size_t stride, const void* buffer,
+                             size_t buffer_size, size_t offset);
+/* The input reads its constant value instead (glDisableVertexAttribArray). */
+lvm_status lvm_disable_input(lvm_state* state, lvm_stage stage, uint32_t index);
+/* A disabled input's constant value (glVertexAttrib4f, glVertexAttribI4i, glVertexAttribI4ui). */
+lvm_status lvm_input_value4f(lvm_state* state, lvm_stage stage, uint32_t index, float x, float y, float z, float w);
+lvm_status lvm_input_value4i(lvm_state* state, lvm_stage stage, uint32_t index, int32_t x, int32_t y, int32_t z,
+                             int32_t w);
+lvm_status lvm_input_value4ui(lvm_state* state, lvm_stage stage, uint32_t index, uint32_t x, uint32_t y, uint32_t z,
+                              uint32_t w);
+
+/* Where output `index` (lvm_output_location) of a stage is written: one
+ * 32-bit word per component (float, int or uint by its type), an
+ * invocation's components together, invocations `stride` bytes apart (0:
+ * tightly packed). SoA streams are one buffer per output; an interleaved
+ * vertex is one buffer, each output at its offset, with one stride. An
+ * output without a buffer is not written. */
+lvm_status lvm_output_buffer(lvm_state* state, lvm_stage stage, uint32_t index, void* buffer, size_t stride,
+                             size_t buffer_size);
+/* Fragment shaders: one byte per invocation, 1 where it was discarded. */
+lvm_status lvm_discard_buffer(lvm_state* state, uint8_t* flags, size_t size);
+
+/* --------------------------------------------------------------- drawing */
+
+/* Runs invocations first .. first + count - 1 of a stage: vertex i reads its
+ * inputs at vertex i (gl_VertexID = i) and writes its outputs at position i
+ * of each output buffer; fragment i likewise. Split across the context's
+ * threads; the results are the same bits on any number of threads. */
+lvm_status lvm_draw(lvm_state* state, lvm_stage stage, size_t first, size_t count);
+
+typedef enum lvm_index_type {
+  LVM_INDEX_UINT8 = 0x1401, LVM_INDEX_UINT16 = 0x1403, LVM_INDEX_UINT32 = 0x1405
+} lvm_index_type;
+
+/* The vertex stage for the vertices `count` indices name, each shaded once
+ * however often it is named, its outputs at its index. */
+lvm_status lvm_draw_indexed(lvm_state* state, const void* indices, lvm_index_type type, size_t count);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,62 @@
+// A context: the backend draws run on, the thread pool they are split
+// across, the resource limits, and the compile cache. Programs and states
+// hold a reference to it, so destroying the handle first is safe.
+#pragma once
+
+#include <list>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/Compiler.h"
+#include "runtime/ThreadPool.h"
+#include "vm/Backend.h"
+
+namespace lanevm::runtime {
+
+// The limits a compile is checked against and a draw runs under.
+struct RuntimeLimits {
+  compiler::Limits compile;
+  vm::ExecutionLimits execution;
+};
+
+// One stage's shader as compiled: shared by every program that uses it.
+struct CompiledStage {
+  std::optional<vm::VerifiedProgram> program;  // none when it failed
+  std::vector<uint32_t> spirv;                 // empty for a .lvm file
+  Reflection reflection;
+  std::string log;  // the diagnostics, FILE:LINE:COL: ... a line
+};
+
+class Context {
+ public:
+  Context(uint32_t threads, vm::Backend backend);
+
+  vm::Backend backend() const { return backend_; }
+  ThreadPool& pool() { return pool_; }
+
+  RuntimeLimits limits() const;
+  void setLimit(const std::string& name, int64_t value);  // throws ApiError
+  int64_t limit(const std::string& name) const;
+  void useEs2MinimumLimits();
+
+  // A GLSL or SPIR-V shader compiled with these options and the context's
+  // limits, from the cache when it has been compiled before.
+  std::shared_ptr<const CompiledStage> compile(Stage stage, bool spirv, const std::string& bytes,
+                                               const std::string& name, compiler::Mode mode, bool optimize,
+                                               bool preshader);
+
+ private:
+  vm::Backend backend_;
+  ThreadPool pool_;
+  mutable std::mutex mutex_;  // limits and cache
+  RuntimeLimits limits_;
+  // Least recently used first; the map finds an entry by its key.
+  std::list<std::pair<std::string, std::shared_ptr<const CompiledStage>>> cache_;
+  std::map<std::string, decltype(cache_)::iterator> cacheIndex_;
+};
+
+}  // namespace lanevm::runtime

@@ -1,0 +1,260 @@
+// Draws: every buffer is checked against the draw's range first, then the
+// invocations run in chunks across the context's pool, each chunk fetching
+// its inputs, running on the thread's executor and writing its outputs
+// where the caller asked. A chunk depends on nothing but its invocations, so
+// the bits are the same on any number of threads.
+#include <algorithm>
+#include <cstring>
+
+#include "runtime/ApiError.h"
+#include "runtime/State.h"
+#include "vm/CheckedMath.h"
+
+namespace lanevm::runtime {
+
+namespace {
+
+// Draws this small run on the calling thread: the pool costs more than it gives.
+constexpr size_t kInlineInvocations = 1024;
+// A chunk is a multiple of the widest batch (32), so that only a draw's last batch is partial.
+constexpr size_t kMinChunk = 256, kMaxChunk = 4096, kBatch = 32;
+
+vm::Executor& executor(vm::Backend backend) {
+  thread_local std::array<std::unique_ptr<vm::Executor>, 4> executors;
+  auto& e = executors[size_t(backend)];
+  if (!e) e = std::make_unique<vm::Executor>(backend);
+  return *e;
+}
+
+// A chunk's converted inputs and vertex ids, one set a thread, kept from draw to draw.
+struct ChunkBuffers {
+  std::vector<uint32_t> converted, vertexIds;
+  std::vector<vm::InputStream> inputs;
+  std::vector<vm::OutputStream> outputs;
+};
+ChunkBuffers& chunkBuffers() {
+  thread_local ChunkBuffers buffers;
+  return buffers;
+}
+
+// GL's current value of a generic attribute, (0, 0, 0, 1), as float and as int
+// words: what a vector input given fewer components has in the rest.
+constexpr uint32_t kFloatDefaults[4] = {0, 0, 0, 0x3f800000u};
+constexpr uint32_t kIntDefaults[4] = {0, 0, 0, 1};
+
+// A format whose components are already the input's words: read in place.
+bool readsInPlace(const vm::Binding& b, const AttributeFormat& f) {
+  if (f.normalized) return false;
+  if (b.type.kind == ScalarKind::Float) return f.type == ComponentType::Float32;
+  return (b.type.kind == ScalarKind::Int || b.type.kind == ScalarKind::UInt) &&
+         (f.type == ComponentType::Int32 || f.type == ComponentType::UInt32);
+}
+
+// Where a draw's chunk gets an input's words: the caller's buffer (moved to
+// the chunk's first vertex), a buffer converted for the chunk, or the same
+// words for every vertex.
+struct InputSource {
+  enum Kind : uint8_t { Buffer, Converted, Constant, VertexId } kind;
+  vm::InputStream stream;         // Buffer: at the draw's vertex 0
+  uint32_t convertedOffset = 0;   // Converted: words into a vertex of the chunk's buffer
+};
+
+}  // namespace
+
+std::vector<const vm::Texture*> State::textures(Stage stage) const {
+  const vm::Program& p = program_->stage(stage)->program();
+  std::vector<const vm::Texture*> slots(p.samplers.size(), nullptr);
+  for (const UniformEntry& e : program_->uniforms()) {
+    const int32_t first = e.binding[stageIndex(stage)];
+    if (!e.isSampler() || first < 0) continue;
+    for (uint32_t k = 0; k < e.elements() && size_t(first) + k < slots.size(); ++k) {
+      const uint32_t unit = samplerUnits_[e.firstUnit + k];
+      const TextureObject* t = unit < units_.size() ? units_[unit].get() : nullptr;
+      // A texture of the other target, or an incomplete one, samples as incomplete.
+      if (t && t->complete() && t->dim() == e.type.sampler) slots[size_t(first) + k] = &t->view();
+    }
+  }
+  return slots;
+}
+
+void State::draw(Stage stage, size_t first, size_t count) {
+  stageState(stage);
+  if (count == 0) return;
+  if (first > SIZE_MAX - (count - 1))
+    fail(LVM_ERROR_OUT_OF_RANGE, "first " + std::to_string(first) + " + count " + std::to_string(count) + " overflows");
+  run(stage, nullptr, first, count, first + count - 1);
+}
+
+void State::drawIndexed(const void* indices, lvm_index_type type, size_t count) {
+  stageState(Stage::Vertex);
+  if (type != LVM_INDEX_UINT8 && type != LVM_INDEX_UINT16 && type != LVM_INDEX_UINT32)
+    fail(LVM_ERROR_INVALID_ARGUMENT, "unknown index type " + std::to_string(int(type)));
+  if (count == 0) return;
+  if (indices == nullptr) fail(LVM_ERROR_INVALID_ARGUMENT, "the indices are NULL");
+  const size_t size = type == LVM_INDEX_UINT8 ? 1 : type == LVM_INDEX_UINT16 ? 2 : 4;
+  auto index = [&](size_t i) -> uint32_t {
+    const auto* p = static_cast<const uint8_t*>(indices) + i * size;
+    if (size == 1) return *p;
+    uint32_t v = 0;
+    std::memcpy(&v, p, size);  // little-endian: the low bytes
+    return v;
+  };
+  // Each vertex once, in ascending order: a bitmap when the indices are
+  // dense enough, else a sort.
+  uint32_t maxIndex = 0;
+  for (size_t i = 0; i < count; ++i) maxIndex = std::max(maxIndex, index(i));
+  std::vector<uint32_t> ids;
+  if (size_t(maxIndex) <= 4 * count + 65536) {
+    std::vector<uint8_t> seen(size_t(maxIndex) + 1, 0);
+    for (size_t i = 0; i < count; ++i) seen[index(i)] = 1;
+    for (size_t v = 0; v <= maxIndex; ++v)
+      if (seen[v]) ids.push_back(uint32_t(v));
+  } else {
+    ids.resize(count);
+    for (size_t i = 0; i < count; ++i) ids[i] = index(i);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  }
+  run(Stage::Vertex, ids.data(), 0, ids.size(), maxIndex);
+}
+
+void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, size_t last) {
+  StageState& ss = stages_[stageIndex(stage)];
+  const StageProgram& sp = *program_->stage(stage);
+  const vm::Program& p = sp.program();
+  const auto& inputEntries = program_->inputs(stage);
+  const auto& outputEntries = program_->outputs(stage);
+  const char* what = stage == Stage::Vertex ? "vertex" : "invocation";
+
+  // Every buffer, for the last invocation the draw reaches, before anything runs.
+  for (size_t i = 0; i < inputEntries.size(); ++i) {
+    const Input& in = ss.inputs[i];
+    const vm::Binding& b = p.inputs[inputEntries[i].binding];
+    if (in.enabled && !fitsBuffer(b, in.format, in.size, last))
+      fail(LVM_ERROR_OUT_OF_RANGE, "input '" + b.name + "': " + what + " " + std::to_string(last) + " of " +
+                                       formatName(in.format) + " at offset " + std::to_string(in.format.offset) +
+                                       ", stride " + std::to_string(vertexStride(b, in.format)) +
+                                       " lies past the buffer's " + std::to_string(in.size) + " bytes");
+  }
+  for (size_t o = 0; o < outputEntries.size(); ++o) {
+    const Output& out = ss.outputs[o];
+    const size_t bytes = size_t(p.outputs[outputEntries[o].binding].registers()) * 4;
+    const uint64_t end = saturatingAdd(saturatingMul(uint64_t(last), uint64_t(out.stride)), uint64_t(bytes));
+    if (out.buffer && end > out.size)
+      fail(LVM_ERROR_OUT_OF_RANGE, "output '" + outputEntries[o].name + "': " + what + " " + std::to_string(last) +
+                                       " ends at byte " + std::to_string(end) + ", past the buffer's " +
+                                       std::to_string(out.size));
+  }
+  if (stage == Stage::Fragment && discard_ && last >= discardSize_)
+    fail(LVM_ERROR_OUT_OF_RANGE, "the discard buffer has " + std::to_string(discardSize_) + " flags; invocation " +
+                                     std::to_string(last) + " needs more");
+
+  const std::shared_ptr<Context>& context = program_->context();
+  if (!ss.plan || ss.planVersion != ss.version) {
+    ss.plan = vm::makeDrawPlan(context->backend(), sp.verified(), ss.uniforms.data());
+    ss.planVersion = ss.version;
+  }
+  const vm::DrawPlan& plan = *ss.plan;
+  const std::vector<const vm::Texture*> slots = textures(stage);
+  vm::DrawResources resources;
+  resources.textures = slots.data(), resources.textureCount = slots.size();
+  resources.limits = context->limits().execution;
+
+  // How each input register reaches the machine, for the whole draw.
+  std::vector<InputSource> sources;
+  uint32_t convertedWords = 0;                              // a vertex of the chunk's converted buffer
+  std::vector<int32_t> convertedAt(inputEntries.size(), -1);  // each converted input's words in it
+  for (size_t i = 0; i < inputEntries.size(); ++i) {
+    const Input& in = ss.inputs[i];
+    const vm::Binding& b = p.inputs[inputEntries[i].binding];
+    const uint32_t columns = b.registers() / b.type.rows;
+    const uint32_t* defaults = b.type.kind == ScalarKind::Float ? kFloatDefaults : kIntDefaults;
+    if (!in.enabled) {
+      for (uint32_t c = 0; c < columns; ++c)
+        sources.push_back({InputSource::Constant, {in.value.data(), 0, nullptr, b.first + c * b.type.rows, b.type.rows}});
+    } else if (readsInPlace(b, in.format)) {
+      const size_t stride = vertexStride(b, in.format);
+      const auto* base = static_cast<const uint8_t*>(in.buffer) + in.format.offset;
+      const uint32_t given = uint32_t(in.format.components);
+      for (uint32_t c = 0; c < columns; ++c) {
+        sources.push_back({InputSource::Buffer, {base + c * given * 4, stride, nullptr, b.first + c * b.type.rows, given}});
+        if (given < b.type.rows)
+          sources.push_back({InputSource::Constant,
+                             {defaults + given, 0, nullptr, b.first + c * b.type.rows + given, b.type.rows - given}});
+      }
+    } else {
+      sources.push_back({InputSource::Converted, {nullptr, 0, nullptr, b.first, b.registers()}, convertedWords});
+      convertedAt[i] = int32_t(convertedWords);
+      convertedWords += b.registers();
+    }
+  }
+  for (const vm::Binding& b : p.inputs)
+    if (b.name == "gl_VertexID") sources.push_back({InputSource::VertexId, {nullptr, 4, nullptr, b.first, 1}});
+
+  const size_t threads = context->pool().threads();
+  const size_t chunk = count <= kInlineInvocations
+                           ? count
+                           : std::clamp((count / (threads * 4) + kBatch - 1) / kBatch * kBatch, kMinChunk, kMaxChunk);
+  const size_t chunks = (count + chunk - 1) / chunk;
+  std::vector<vm::ExecResult> results(chunks);
+  auto runChunk = [&](size_t c) {
+    const size_t start = c * chunk, n = std::min(chunk, count - start);
+    const uint32_t* chunkIds = ids ? ids + start : nullptr;
+    ChunkBuffers& buf = chunkBuffers();
+    buf.inputs.clear(), buf.outputs.clear();
+    buf.converted.resize(n * convertedWords);
+    // Converted inputs: each vertex's defaults first, then its components.
+    for (size_t i = 0; i < inputEntries.size(); ++i) {
+      if (convertedAt[i] < 0) continue;
+      const Input& in = ss.inputs[i];
+      const vm::Binding& b = p.inputs[inputEntries[i].binding];
+      const uint32_t* defaults = b.type.kind == ScalarKind::Float ? kFloatDefaults : kIntDefaults;
+      for (size_t v = 0; v < n; ++v)
+        for (uint32_t r = 0; r < b.registers(); ++r)
+          buf.converted[v * convertedWords + uint32_t(convertedAt[i]) + r] = defaults[r % b.type.rows];
+      vm::Binding place = b;
+      place.first = uint16_t(convertedAt[i]);
+      fetchVertices(place, convertedWords, in.format, in.buffer, chunkIds, first + start, n, buf.converted.data());
+    }
+    if (std::any_of(sources.begin(), sources.end(), [](const InputSource& s) { return s.kind == InputSource::VertexId; })) {
+      buf.vertexIds.resize(n);
+      for (size_t v = 0; v < n; ++v) buf.vertexIds[v] = uint32_t(chunkIds ? chunkIds[v] : first + start + v);
+    }
+    for (const InputSource& s : sources) {
+      vm::InputStream stream = s.stream;
+      switch (s.kind) {
+        case InputSource::Buffer:
+          if (chunkIds) stream.ids = chunkIds;
+          else stream.base = static_cast<const uint8_t*>(stream.base) + (first + start) * stream.stride;
+          break;
+        case InputSource::Converted:
+          stream.base = buf.converted.data() + s.convertedOffset, stream.stride = size_t(convertedWords) * 4;
+          break;
+        case InputSource::VertexId: stream.base = buf.vertexIds.data(); break;
+        case InputSource::Constant: break;
+      }
+      buf.inputs.push_back(stream);
+    }
+    for (size_t o = 0; o < outputEntries.size(); ++o) {
+      const Output& out = ss.outputs[o];
+      if (!out.buffer) continue;
+      const vm::Binding& b = p.outputs[outputEntries[o].binding];
+      vm::OutputStream stream{out.buffer, out.stride, chunkIds, b.first, b.registers()};
+      if (!chunkIds) stream.base = static_cast<uint8_t*>(out.buffer) + (first + start) * out.stride;
+      buf.outputs.push_back(stream);
+    }
+    vm::Invocations calls{n, buf.inputs.data(), buf.inputs.size(), buf.outputs.data(), buf.outputs.size(), nullptr};
+    if (stage == Stage::Fragment && discard_) calls.killed = discard_ + first + start;
+    results[c] = executor(plan.backend()).run(plan, resources, calls);
+    if (!results[c].ok) results[c].invocation = chunkIds ? chunkIds[results[c].invocation] : first + start + results[c].invocation;
+  };
+  if (chunks == 1) runChunk(0);
+  else context->pool().run(chunks, runChunk);
+  for (const vm::ExecResult& r : results)
+    if (!r.ok)
+      fail(LVM_ERROR_EXECUTION, std::string(what) + " " + std::to_string(r.invocation) + ": ran more than " +
+                                    std::to_string(resources.limits.maxLoopIterations) +
+                                    " loop iterations (the limit maxLoopIterations)");
+}
+
+}  // namespace lanevm::runtime

@@ -1,0 +1,81 @@
+// One user's values for a program: the uniform words of each stage, the
+// texture units, where each input is read from and each output written to.
+// Uniform setters follow glUniform's type rules; a draw checks every buffer
+// against the draw's range before it runs an invocation. A state is one
+// thread's; its draws run on the context's pool.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "lanevm/lanevm.h"
+#include "runtime/LinkedProgram.h"
+#include "runtime/TextureObject.h"
+#include "runtime/VertexFetch.h"
+
+namespace lanevm::runtime {
+
+class State {
+ public:
+  explicit State(std::shared_ptr<const LinkedProgram> program);
+
+  const LinkedProgram& program() const { return *program_; }
+
+  // The glUniform family: `components` values an element (a matrix: columns
+  // x rows), `count` elements, of the kind the setter's name says. Throws ApiError.
+  enum class Setter : uint8_t { Float, Int, UInt };
+  void uniform(int32_t location, Setter setter, uint32_t columns, uint32_t rows, uint32_t count, const void* values,
+               bool transpose = false);
+  void uniformNumbers(int32_t location, size_t count, const double* values);
+  void uniformBlock(uint32_t block, const void* data, size_t size);
+  void depthRange(float nearValue, float farValue);
+  void bindTexture(uint32_t unit, std::shared_ptr<const TextureObject> texture);
+
+  void inputPointer(Stage stage, uint32_t index, const AttributeFormat& format, const void* buffer, size_t size);
+  void disableInput(Stage stage, uint32_t index);
+  void inputValue(Stage stage, uint32_t index, const uint32_t value[4], ScalarKind kind);
+  void outputBuffer(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size);
+  void discardBuffer(uint8_t* flags, size_t size);
+
+  // Invocations first .. first + count - 1, or, with `ids`, those vertices.
+  void draw(Stage stage, size_t first, size_t count);
+  void drawIndexed(const void* indices, lvm_index_type type, size_t count);
+
+ private:
+  struct Input {
+    bool enabled = false;
+    AttributeFormat format;
+    const void* buffer = nullptr;
+    size_t size = 0;
+    std::array<uint32_t, 4> value{};  // when disabled, in every column
+  };
+  struct Output {
+    void* buffer = nullptr;
+    size_t stride = 0, size = 0;
+  };
+  struct StageState {
+    std::vector<uint32_t> uniforms;  // the uniform region as set
+    uint64_t version = 1;            // bumped when a uniform changes
+    std::shared_ptr<const vm::DrawPlan> plan;
+    uint64_t planVersion = 0;
+    std::vector<Input> inputs;
+    std::vector<Output> outputs;
+  };
+
+  StageState& stageState(Stage stage);  // throws for a stage the program lacks
+  const UniformEntry& located(int32_t location, uint32_t& element) const;
+  void writeUniform(const UniformEntry& e, uint32_t element, uint32_t component, uint32_t bits);
+  // Runs the invocations `ids` names (or first ..), after every check.
+  void run(Stage stage, const uint32_t* ids, size_t first, size_t count, size_t last);
+  std::vector<const vm::Texture*> textures(Stage stage) const;
+
+  std::shared_ptr<const LinkedProgram> program_;
+  std::array<StageState, kStages> stages_;
+  std::vector<uint32_t> samplerUnits_;  // one per sampler element, LinkedProgram::samplerUnits()
+  std::vector<std::shared_ptr<const TextureObject>> units_;
+  uint8_t* discard_ = nullptr;
+  size_t discardSize_ = 0;
+};
+
+}  // namespace lanevm::runtime

@@ -1,0 +1,201 @@
+#include "runtime/TextureObject.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "runtime/ApiError.h"
+#include "vm/LaneOps.h"
+#include "vm/CheckedMath.h"
+
+namespace lanevm::runtime {
+
+namespace {
+
+size_t texelBytes(lvm_texture_format f) {
+  switch (f) {
+    case LVM_RGBA8: return 4;
+    case LVM_RGB8: return 3;
+    case LVM_RGB565: case LVM_RGBA4: case LVM_RGB5_A1: case LVM_LUMINANCE_ALPHA: return 2;
+    case LVM_LUMINANCE: case LVM_ALPHA: return 1;
+    case LVM_RGBA16F: return 8;
+    case LVM_RGBA32F: return 16;
+  }
+  return 0;
+}
+
+// An unsigned normalised value: c / (2^bits - 1), correctly rounded.
+float unorm(uint32_t c, uint32_t max) { return float(c) / float(max); }
+
+void convertTexel(lvm_texture_format f, const uint8_t* p, float* rgba) {
+  uint16_t packed = 0;
+  if (texelBytes(f) == 2) std::memcpy(&packed, p, 2);
+  switch (f) {
+    case LVM_RGBA8: for (int c = 0; c < 4; ++c) rgba[c] = unorm(p[c], 255); break;
+    case LVM_RGB8: for (int c = 0; c < 3; ++c) rgba[c] = unorm(p[c], 255); rgba[3] = 1; break;
+    case LVM_RGB565:
+      rgba[0] = unorm(packed >> 11, 31), rgba[1] = unorm((packed >> 5) & 63, 63), rgba[2] = unorm(packed & 31, 31);
+      rgba[3] = 1;
+      break;
+    case LVM_RGBA4: for (int c = 0; c < 4; ++c) rgba[c] = unorm((packed >> (12 - 4 * c)) & 15, 15); break;
+    case LVM_RGB5_A1:
+      for (int c = 0; c < 3; ++c) rgba[c] = unorm((packed >> (11 - 5 * c)) & 31, 31);
+      rgba[3] = float(packed & 1);
+      break;
+    case LVM_LUMINANCE: rgba[0] = rgba[1] = rgba[2] = unorm(p[0], 255), rgba[3] = 1; break;
+    case LVM_LUMINANCE_ALPHA: rgba[0] = rgba[1] = rgba[2] = unorm(p[0], 255), rgba[3] = unorm(p[1], 255); break;
+    case LVM_ALPHA: rgba[0] = rgba[1] = rgba[2] = 0, rgba[3] = unorm(p[0], 255); break;
+    case LVM_RGBA16F:
+      for (int c = 0; c < 4; ++c) {
+        uint16_t h;
+        std::memcpy(&h, p + 2 * c, 2);
+        const uint32_t bits = vm::lanes::h2f(h);
+        std::memcpy(&rgba[c], &bits, 4);
+      }
+      break;
+    case LVM_RGBA32F: std::memcpy(rgba, p, 16); break;
+  }
+}
+
+vm::Filter filterOf(int32_t f) {
+  return f == LVM_LINEAR || f == LVM_LINEAR_MIPMAP_NEAREST || f == LVM_LINEAR_MIPMAP_LINEAR ? vm::Filter::Linear
+                                                                                            : vm::Filter::Nearest;
+}
+
+vm::Wrap wrapOf(int32_t w) {
+  return w == LVM_CLAMP_TO_EDGE ? vm::Wrap::ClampToEdge : w == LVM_MIRRORED_REPEAT ? vm::Wrap::MirroredRepeat : vm::Wrap::Repeat;
+}
+
+uint32_t levelsOf(uint32_t width, uint32_t height) {
+  uint32_t levels = 1;
+  for (uint32_t size = std::max(width, height); size > 1; size >>= 1) ++levels;
+  return levels;
+}
+
+}  // namespace
+
+TextureObject::TextureObject(lvm_texture_target target) : target_(target) {
+  faces_.resize(target == LVM_TEXTURE_CUBE_MAP ? 6 : 1);
+  view_.dim = target == LVM_TEXTURE_CUBE_MAP ? SamplerDim::Cube : SamplerDim::Tex2D;
+  rebuild();
+}
+
+size_t TextureObject::faceIndex(lvm_face face) const {
+  if (target_ == LVM_TEXTURE_2D) {
+    if (face != LVM_FACE_2D) fail(LVM_ERROR_INVALID_ARGUMENT, "a 2D texture has no cube faces: give LVM_FACE_2D");
+    return 0;
+  }
+  if (face < LVM_FACE_POSITIVE_X || face > LVM_FACE_NEGATIVE_Z)
+    fail(LVM_ERROR_INVALID_ARGUMENT, "a cube map's face is one of LVM_FACE_POSITIVE_X to LVM_FACE_NEGATIVE_Z");
+  return size_t(face - LVM_FACE_POSITIVE_X);
+}
+
+void TextureObject::image(lvm_face face, uint32_t level, lvm_texture_format format, uint32_t width, uint32_t height,
+                          const void* data, size_t size) {
+  const size_t f = faceIndex(face);
+  if (texelBytes(format) == 0) fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture format " + std::to_string(int(format)));
+  if (width == 0 || height == 0 || width > kMaxSize || height > kMaxSize)
+    fail(LVM_ERROR_OUT_OF_RANGE, "a texture level is 1 to " + std::to_string(kMaxSize) + " texels on a side, not " +
+                                     std::to_string(width) + " x " + std::to_string(height));
+  if (level >= levelsOf(kMaxSize, kMaxSize))
+    fail(LVM_ERROR_OUT_OF_RANGE, "level " + std::to_string(level) + " is past the last a texture can have");
+  if (target_ == LVM_TEXTURE_CUBE_MAP && width != height)
+    fail(LVM_ERROR_INVALID_OPERATION, "a cube map's faces are square, not " + std::to_string(width) + " x " +
+                                          std::to_string(height));
+  const size_t bytes = size_t(width) * height * texelBytes(format);
+  if (data == nullptr) fail(LVM_ERROR_INVALID_ARGUMENT, "the texels are NULL");
+  if (size < bytes)
+    fail(LVM_ERROR_OUT_OF_RANGE, std::to_string(width) + " x " + std::to_string(height) + " texels take " +
+                                     std::to_string(bytes) + " bytes; the buffer has " + std::to_string(size));
+  Level converted;
+  converted.width = width, converted.height = height;
+  converted.texels.resize(size_t(width) * height * 4);
+  const auto* p = static_cast<const uint8_t*>(data);
+  for (size_t t = 0; t < size_t(width) * height; ++t) convertTexel(format, p + t * texelBytes(format), &converted.texels[t * 4]);
+  auto& levels = faces_[f];
+  if (levels.size() <= level) levels.resize(level + 1);
+  levels[level] = std::move(converted);
+  rebuild();
+}
+
+void TextureObject::generateMipmap() {
+  for (auto& levels : faces_) {
+    if (levels.empty() || levels[0].width == 0)
+      fail(LVM_ERROR_INVALID_OPERATION, "generating mipmaps needs a level 0 on every face");
+    if (target_ == LVM_TEXTURE_CUBE_MAP && levels[0].width != faces_[0][0].width)
+      fail(LVM_ERROR_INVALID_OPERATION, "generating a cube map's mipmaps needs faces of one size");
+  }
+  for (auto& levels : faces_) {
+    const uint32_t count = levelsOf(levels[0].width, levels[0].height);
+    levels.resize(count);
+    for (uint32_t l = 1; l < count; ++l) {
+      const Level& src = levels[l - 1];
+      Level dst;
+      dst.width = std::max(1u, src.width / 2), dst.height = std::max(1u, src.height / 2);
+      dst.texels.resize(size_t(dst.width) * dst.height * 4);
+      // A 2x2 box (2x1 or 1x2 where the level above has one texel on a side).
+      for (uint32_t y = 0; y < dst.height; ++y)
+        for (uint32_t x = 0; x < dst.width; ++x)
+          for (int c = 0; c < 4; ++c) {
+            float sum = 0;
+            uint32_t n = 0;
+            for (uint32_t dy = 0; dy < 2; ++dy)
+              for (uint32_t dx = 0; dx < 2; ++dx) {
+                const uint32_t sx = 2 * x + dx, sy = 2 * y + dy;
+                if (sx < src.width && sy < src.height) sum += src.texels[(size_t(sy) * src.width + sx) * 4 + c], ++n;
+              }
+            dst.texels[(size_t(y) * dst.width + x) * 4 + c] = sum / float(n);
+          }
+      levels[l] = std::move(dst);
+    }
+  }
+  rebuild();
+}
+
+void TextureObject::parameter(lvm_texture_param parameter, int32_t value) {
+  auto oneOf = [&](std::initializer_list<int32_t> allowed) {
+    if (std::find(allowed.begin(), allowed.end(), value) == allowed.end())
+      fail(LVM_ERROR_INVALID_ARGUMENT, "value " + std::to_string(value) + " is not allowed for this parameter");
+  };
+  switch (parameter) {
+    case LVM_TEXTURE_MIN_FILTER:
+      oneOf({LVM_NEAREST, LVM_LINEAR, LVM_NEAREST_MIPMAP_NEAREST, LVM_LINEAR_MIPMAP_NEAREST, LVM_NEAREST_MIPMAP_LINEAR,
+             LVM_LINEAR_MIPMAP_LINEAR});
+      minFilter_ = value;
+      break;
+    case LVM_TEXTURE_MAG_FILTER: oneOf({LVM_NEAREST, LVM_LINEAR}), magFilter_ = value; break;
+    case LVM_TEXTURE_WRAP_S: oneOf({LVM_REPEAT, LVM_CLAMP_TO_EDGE, LVM_MIRRORED_REPEAT}), wrapS_ = value; break;
+    case LVM_TEXTURE_WRAP_T: oneOf({LVM_REPEAT, LVM_CLAMP_TO_EDGE, LVM_MIRRORED_REPEAT}), wrapT_ = value; break;
+    default: fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture parameter " + std::to_string(int(parameter)));
+  }
+  rebuild();
+}
+
+bool TextureObject::mipmapFilter() const { return minFilter_ != LVM_NEAREST && minFilter_ != LVM_LINEAR; }
+
+uint32_t TextureObject::completeLevels() const {
+  const auto& base = faces_[0];
+  if (base.empty() || base[0].width == 0) return 0;
+  const uint32_t w = base[0].width, h = base[0].height;
+  const uint32_t needed = mipmapFilter() ? levelsOf(w, h) : 1;
+  for (const auto& levels : faces_) {
+    if (levels.size() < needed) return 0;
+    for (uint32_t l = 0; l < needed; ++l)
+      if (levels[l].width != std::max(1u, w >> l) || levels[l].height != std::max(1u, h >> l)) return 0;
+  }
+  return needed;
+}
+
+void TextureObject::rebuild() {
+  const uint32_t levels = completeLevels();
+  view_.levels.clear();
+  view_.levelCount = levels;
+  for (const auto& face : faces_)
+    for (uint32_t l = 0; l < levels; ++l) view_.levels.push_back({face[l].width, face[l].height, face[l].texels.data()});
+  view_.wrapS = wrapOf(wrapS_), view_.wrapT = wrapOf(wrapT_);
+  view_.magFilter = filterOf(magFilter_), view_.minFilter = filterOf(minFilter_);
+  view_.mipmapped = mipmapFilter();
+  view_.mipFilter = minFilter_ == LVM_NEAREST_MIPMAP_LINEAR || minFilter_ == LVM_LINEAR_MIPMAP_LINEAR ? vm::Filter::Linear
+                                                                                                    : vm::Filter::Nearest;
+}
+
+}  // namespace lanevm::runtime

@@ -1,0 +1,51 @@
+// A texture as the API has it: uploaded levels in their GL formats,
+// converted once into the RGBA floats the VM samples, GL's filters and wrap
+// modes, and the view (vm::Texture) the VM reads. An incomplete texture's
+// view has no levels, so it samples (0, 0, 0, 1) as GLES says.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "lanevm/lanevm.h"
+#include "vm/Texture.h"
+
+namespace lanevm::runtime {
+
+class TextureObject {
+ public:
+  // GL_MAX_TEXTURE_SIZE and GL_MAX_CUBE_MAP_TEXTURE_SIZE.
+  static constexpr uint32_t kMaxSize = 16384;
+
+  explicit TextureObject(lvm_texture_target target);
+
+  // Each throws ApiError for arguments GL would reject.
+  void image(lvm_face face, uint32_t level, lvm_texture_format format, uint32_t width, uint32_t height,
+             const void* data, size_t size);
+  void generateMipmap();
+  void parameter(lvm_texture_param parameter, int32_t value);
+
+  bool complete() const { return view_.levelCount > 0; }
+  SamplerDim dim() const { return view_.dim; }
+  const vm::Texture& view() const { return view_; }
+
+ private:
+  struct Level {
+    uint32_t width = 0, height = 0;
+    std::vector<float> texels;  // RGBA
+  };
+  size_t faceIndex(lvm_face face) const;
+  bool mipmapFilter() const;
+  // Levels the filter needs, if all are there as GLES 3.0 §3.8.13 wants them; else 0.
+  uint32_t completeLevels() const;
+  void rebuild();
+
+  lvm_texture_target target_;
+  std::vector<std::vector<Level>> faces_;  // one for 2D, six for a cube map
+  int32_t minFilter_ = LVM_NEAREST_MIPMAP_LINEAR, magFilter_ = LVM_LINEAR;
+  int32_t wrapS_ = LVM_REPEAT, wrapT_ = LVM_REPEAT;
+  vm::Texture view_;
+};
+
+}  // namespace lanevm::runtime

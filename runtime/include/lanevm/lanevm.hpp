@@ -1,0 +1,221 @@
+// lanevm for C++: the C API (lanevm.h) with owning handles and exceptions.
+// Every call that fails throws lanevm::Error with the status and the
+// message; handles are move-only and release what they hold. Header-only:
+// it calls nothing but lanevm.h.
+//
+//   lanevm::Context context;                      // threads: one per core
+//   lanevm::Program program(context, lanevm::Shader::glsl(source));
+//   lanevm::State state(program);
+//   state.set("u_mvp_matrix", mvp, 16);
+//   state.input(LVM_STAGE_VERTEX, "a_position", 4, LVM_COMPONENT_FLOAT, false, 0, positions, bytes);
+//   state.output(LVM_STAGE_VERTEX, "gl_Position", clip, 0, clipBytes);
+//   state.draw(LVM_STAGE_VERTEX, 0, count);
+#ifndef LANEVM_LANEVM_HPP
+#define LANEVM_LANEVM_HPP
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "lanevm/lanevm.h"
+
+namespace lanevm {
+
+class Error : public std::runtime_error {
+ public:
+  Error(lvm_status status, const std::string& message) : std::runtime_error(message), status_(status) {}
+  lvm_status status() const { return status_; }
+
+ private:
+  lvm_status status_;
+};
+
+inline void check(lvm_status status) {
+  if (status != LVM_OK) throw Error(status, lvm_last_error());
+}
+
+// A move-only owner of a C handle.
+template <class T, void (*Destroy)(T*)>
+class Handle {
+ public:
+  Handle() = default;
+  explicit Handle(T* h) : h_(h) {}
+  Handle(Handle&& o) noexcept : h_(std::exchange(o.h_, nullptr)) {}
+  Handle& operator=(Handle&& o) noexcept {
+    if (this != &o) reset(std::exchange(o.h_, nullptr));
+    return *this;
+  }
+  ~Handle() { reset(nullptr); }
+  T* get() const { return h_; }
+
+ protected:
+  void reset(T* h) {
+    if (h_) Destroy(h_);
+    h_ = h;
+  }
+  T* h_ = nullptr;
+};
+
+class Context : public Handle<lvm_context, lvm_context_destroy> {
+ public:
+  // threads 0: one per core; backend nullptr: LANEVM_BACKEND or the best.
+  explicit Context(uint32_t threads = 0, const char* backend = nullptr) {
+    const lvm_context_desc desc{threads, backend};
+    check(lvm_context_create(&desc, &h_));
+  }
+  std::string backend() const { return lvm_context_backend(h_); }
+  uint32_t threads() const { return lvm_context_threads(h_); }
+  void setLimit(const char* name, int64_t value) { check(lvm_context_set_limit(h_, name, value)); }
+  int64_t limit(const char* name) const {
+    int64_t v = 0;
+    check(lvm_context_get_limit(h_, name, &v));
+    return v;
+  }
+  void useEs2MinimumLimits() { check(lvm_context_use_es2_minimum_limits(h_)); }
+};
+
+// One stage's shader: GLSL text, a SPIR-V binary or a .lvm file's bytes.
+// It keeps its own copy of the data.
+class Shader {
+ public:
+  Shader() = default;
+  static Shader glsl(std::string_view source, std::string name = {}) { return {LVM_SOURCE_GLSL, source, std::move(name)}; }
+  static Shader spirv(const std::vector<uint32_t>& words, std::string name = {}) {
+    return {LVM_SOURCE_SPIRV, std::string_view(reinterpret_cast<const char*>(words.data()), words.size() * 4), std::move(name)};
+  }
+  static Shader lvm(const void* bytes, size_t size, std::string name = {}) {
+    return {LVM_SOURCE_LVM, std::string_view(static_cast<const char*>(bytes), size), std::move(name)};
+  }
+  lvm_shader_desc desc() const {
+    if (kind_ == LVM_SOURCE_NONE) return lvm_shader_desc{LVM_SOURCE_NONE, nullptr, 0, nullptr};
+    return {kind_, data_.data(), data_.size(), name_.empty() ? nullptr : name_.c_str()};
+  }
+
+ private:
+  Shader(lvm_source_kind kind, std::string_view data, std::string name) : kind_(kind), data_(data), name_(std::move(name)) {}
+  lvm_source_kind kind_ = LVM_SOURCE_NONE;
+  std::string data_, name_;
+};
+
+class Program : public Handle<lvm_program, lvm_program_destroy> {
+ public:
+  Program(Context& context, const Shader& vertex, const Shader& fragment = {}, lvm_mode mode = LVM_MODE_AUTO,
+          uint32_t flags = 0) {
+    const lvm_program_desc desc{vertex.desc(), fragment.desc(), mode, flags};
+    check(lvm_program_create(context.get(), &desc, &h_));
+  }
+  bool hasStage(lvm_stage stage) const { return lvm_program_has_stage(h_, stage) != 0; }
+  std::string log() const { return lvm_program_log(h_); }
+  int32_t uniformLocation(const char* name) const { return lvm_uniform_location(h_, name); }
+  int32_t inputLocation(lvm_stage stage, const char* name) const { return lvm_input_location(h_, stage, name); }
+  int32_t outputLocation(lvm_stage stage, const char* name) const { return lvm_output_location(h_, stage, name); }
+  std::vector<lvm_variable_info> uniforms() const {
+    std::vector<lvm_variable_info> list(lvm_active_uniform_count(h_));
+    for (uint32_t i = 0; i < list.size(); ++i) check(lvm_active_uniform(h_, i, &list[i]));
+    return list;
+  }
+  std::vector<lvm_variable_info> inputs(lvm_stage stage) const {
+    std::vector<lvm_variable_info> list(lvm_input_count(h_, stage));
+    for (uint32_t i = 0; i < list.size(); ++i) check(lvm_input(h_, stage, i, &list[i]));
+    return list;
+  }
+  std::vector<lvm_variable_info> outputs(lvm_stage stage) const {
+    std::vector<lvm_variable_info> list(lvm_output_count(h_, stage));
+    for (uint32_t i = 0; i < list.size(); ++i) check(lvm_output(h_, stage, i, &list[i]));
+    return list;
+  }
+  int32_t blockIndex(const char* name) const { return lvm_uniform_block_index(h_, name); }
+  size_t blockSize(uint32_t block) const {
+    size_t size = 0;
+    check(lvm_uniform_block_size(h_, block, &size));
+    return size;
+  }
+  std::string disassembly(lvm_stage stage) const {
+    const char* text = lvm_program_disassembly(h_, stage);
+    return text ? text : "";
+  }
+  std::vector<uint8_t> lvmFile(lvm_stage stage) const {
+    size_t size = 0;
+    const uint8_t* bytes = lvm_program_lvm(h_, stage, &size);
+    return bytes ? std::vector<uint8_t>(bytes, bytes + size) : std::vector<uint8_t>();
+  }
+  std::vector<uint32_t> spirv(lvm_stage stage) const {
+    size_t count = 0;
+    const uint32_t* words = lvm_program_spirv(h_, stage, &count);
+    return words ? std::vector<uint32_t>(words, words + count) : std::vector<uint32_t>();
+  }
+  std::string spirvAssembly(lvm_stage stage) const {
+    const char* text = lvm_program_spirv_assembly(h_, stage);
+    return text ? text : "";
+  }
+};
+
+class Texture : public Handle<lvm_texture, lvm_texture_destroy> {
+ public:
+  Texture(Context& context, lvm_texture_target target) { check(lvm_texture_create(context.get(), target, &h_)); }
+  void image(lvm_face face, uint32_t level, lvm_texture_format format, uint32_t width, uint32_t height,
+             const void* data, size_t size) {
+    check(lvm_texture_image(h_, face, level, format, width, height, data, size));
+  }
+  void generateMipmap() { check(lvm_texture_generate_mipmap(h_)); }
+  void parameter(lvm_texture_param p, int32_t value) { check(lvm_texture_parameter(h_, p, value)); }
+  bool complete() const { return lvm_texture_complete(h_) != 0; }
+};
+
+class State : public Handle<lvm_state, lvm_state_destroy> {
+ public:
+  explicit State(const Program& program) {
+    check(lvm_state_create(program.get(), &h_));
+    program_ = lvm_state_program(h_);
+  }
+
+  // Any uniform by GL name from numbers (lvm_uniform_numbers); a name that
+  // is not an active uniform is ignored, as GL ignores location -1.
+  void set(const char* name, const double* values, size_t count) {
+    check(lvm_uniform_numbers(h_, lvm_uniform_location(program_, name), count, values));
+  }
+  void set(const char* name, const float* values, size_t count) {
+    const std::vector<double> numbers(values, values + count);
+    set(name, numbers.data(), numbers.size());
+  }
+  void set(const char* name, std::initializer_list<double> values) { set(name, values.begin(), values.size()); }
+  void uniformMatrix4(const char* name, const float* columns, uint32_t count = 1) {
+    check(lvm_uniform_matrix4fv(h_, lvm_uniform_location(program_, name), count, 0, columns));
+  }
+  void uniformBlock(const char* name, const void* data, size_t size) {
+    const int32_t block = lvm_uniform_block_index(program_, name);
+    if (block < 0) throw Error(LVM_ERROR_NOT_FOUND, std::string("no uniform block named '") + name + "'");
+    check(lvm_uniform_block(h_, uint32_t(block), data, size));
+  }
+  void depthRange(float nearValue, float farValue) { check(lvm_depth_range(h_, nearValue, farValue)); }
+  void bindTexture(uint32_t unit, const Texture* texture) { check(lvm_bind_texture(h_, unit, texture ? texture->get() : nullptr)); }
+
+  // Inputs and outputs by name; a name the stage does not use is an error.
+  void input(lvm_stage stage, const char* name, int32_t size, lvm_component_type type, bool normalized, size_t stride,
+             const void* buffer, size_t bufferSize, size_t offset = 0) {
+    check(lvm_input_pointer(h_, stage, index(lvm_input_location(program_, stage, name), "input", name), size, type,
+                            normalized, stride, buffer, bufferSize, offset));
+  }
+  void output(lvm_stage stage, const char* name, void* buffer, size_t stride, size_t bufferSize) {
+    check(lvm_output_buffer(h_, stage, index(lvm_output_location(program_, stage, name), "output", name), buffer, stride,
+                            bufferSize));
+  }
+  void discards(uint8_t* flags, size_t size) { check(lvm_discard_buffer(h_, flags, size)); }
+  void draw(lvm_stage stage, size_t first, size_t count) { check(lvm_draw(h_, stage, first, count)); }
+  void drawIndexed(const void* indices, lvm_index_type type, size_t count) {
+    check(lvm_draw_indexed(h_, indices, type, count));
+  }
+
+ private:
+  static uint32_t index(int32_t location, const char* what, const char* name) {
+    if (location < 0) throw Error(LVM_ERROR_NOT_FOUND, std::string("no ") + what + " named '" + name + "'");
+    return uint32_t(location);
+  }
+  const lvm_program* program_ = nullptr;  // the state's own reference
+};
+
+}  // namespace lanevm
+
+#endif  // LANEVM_LANEVM_HPP
