@@ -111,9 +111,8 @@ namespace {
 // Members of each struct declared in the text, nested ones counted.
 class StructCounter {
  public:
-  StructCounter(std::string_view text, uint32_t limit) : limit_(limit) {
-    pp::Lexer lexer(text, false);
-    while (lexer.peek().kind != pp::TokenKind::End) tokens_.push_back(lexer.next());
+  StructCounter(std::string_view text, uint32_t limit) : lexer_(text, false), limit_(limit) {
+    while (lexer_.peek().kind != pp::TokenKind::End) tokens_.push_back(lexer_.next());
   }
 
   // The first struct over the limit, or null.
@@ -161,6 +160,7 @@ class StructCounter {
     return it == counts_.end() ? 0 : it->second;
   }
 
+  pp::Lexer lexer_;  // holds the text the tokens point into
   uint32_t limit_;
   std::vector<pp::Token> tokens_;
   std::unordered_map<std::string, uint64_t> counts_;
