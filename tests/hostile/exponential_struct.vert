@@ -1,4 +1,4 @@
-// expect error: struct 'S17' has 131070 members, those of its nested structs counted, over the limit maxStructMembers
+// expect error: struct 'S15' has 98302 members, those of its nested structs counted, over the limit maxStructMembers
 // Two members of the struct before, forty levels deep: 2^40 members to walk.
 struct S0 { float x; };
 struct S1 { S0 a; S0 b; };
