@@ -1,0 +1,679 @@
+// The embedding API (lanevm.hpp over lanevm.h), against values worked out
+// by hand or with glm: every vertex format, strides and offsets, constant
+// inputs, indexed draws, every uniform type, structs, std140 blocks, every
+// texture format, filter and wrap mode, mipmaps and cube maps, programs from
+// SPIR-V and .lvm, threads, and every misuse the API must refuse.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numeric>
+#include <optional>
+#include <random>
+#include <sstream>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "TestUtil.h"
+#include "lanevm/lanevm.hpp"
+
+namespace lanevm::test {
+namespace {
+
+constexpr lvm_stage V = LVM_STAGE_VERTEX;
+constexpr lvm_stage F = LVM_STAGE_FRAGMENT;
+
+// A status, and the message of a failure, for EXPECT_* on API calls.
+::testing::AssertionResult fails(lvm_status got, lvm_status want, const std::string& text = "") {
+  if (got != want)
+    return ::testing::AssertionFailure() << "status " << lvm_status_name(got) << ", expected " << lvm_status_name(want)
+                                         << " (" << lvm_last_error() << ")";
+  if (std::string(lvm_last_error()).find(text) == std::string::npos)
+    return ::testing::AssertionFailure() << "message '" << lvm_last_error() << "' lacks '" << text << "'";
+  return ::testing::AssertionSuccess();
+}
+
+// A vertex-only program and a state, with every output read back tightly.
+struct Draw {
+  Context context;
+  Program program;
+  State state;
+  std::vector<std::vector<float>> outputs;
+
+  explicit Draw(const std::string& vertex, const char* backend = "scalar")
+      : context(1, backend), program(context, Shader::glsl(vertex, "api.vert")), state(program) {}
+
+  // Draws `count` vertices from `first`, every output into its own buffer of first + count.
+  void run(size_t count, size_t first = 0) {
+    const auto list = program.outputs(V);
+    outputs.assign(list.size(), std::vector<float>((first + count) * 16, -7.0f));
+    for (uint32_t o = 0; o < list.size(); ++o)
+      check(lvm_output_buffer(state.get(), V, o, outputs[o].data(), 64, outputs[o].size() * 4));
+    state.draw(V, first, count);
+  }
+  glm::vec4 out(const char* name, size_t vertex) {
+    const int32_t o = program.outputLocation(V, name);
+    EXPECT_GE(o, 0) << name;
+    const float* p = outputs[size_t(o)].data() + vertex * 16;
+    return {p[0], p[1], p[2], p[3]};
+  }
+  glm::ivec4 outI(const char* name, size_t vertex) {
+    const glm::vec4 v = out(name, vertex);
+    return {std::bit_cast<int32_t>(v.x), std::bit_cast<int32_t>(v.y), std::bit_cast<int32_t>(v.z),
+            std::bit_cast<int32_t>(v.w)};
+  }
+  uint32_t input(const char* name) {
+    const int32_t i = program.inputLocation(V, name);
+    EXPECT_GE(i, 0) << name;
+    return uint32_t(i);
+  }
+};
+
+const char* const kPassFloat = "#version 300 es\nin vec4 a;\nout vec4 v;\nvoid main() { v = a; gl_Position = vec4(0.0); }\n";
+const char* const kPassInt =
+    "#version 300 es\nin ivec4 a;\nin uvec4 b;\nflat out ivec4 v;\nflat out uvec4 w;\n"
+    "void main() { v = a; w = b; gl_Position = vec4(0.0); }\n";
+
+TEST(Api, EveryFloatFormatAndNormalisation) {
+  struct Case {
+    lvm_component_type type;
+    bool normalized;
+    std::vector<uint8_t> bytes;  // one vertex, two components
+    glm::vec2 expected;
+  };
+  auto le = [](std::initializer_list<uint32_t> words, size_t width) {
+    std::vector<uint8_t> b;
+    for (uint32_t w : words)
+      for (size_t k = 0; k < width; ++k) b.push_back(uint8_t(w >> (8 * k)));
+    return b;
+  };
+  const Case cases[] = {
+      {LVM_COMPONENT_FLOAT, false, le({std::bit_cast<uint32_t>(1.5f), std::bit_cast<uint32_t>(-2.0f)}, 4), {1.5f, -2.0f}},
+      {LVM_COMPONENT_HALF_FLOAT, false, le({0x3c00, 0xc000}, 2), {1.0f, -2.0f}},
+      {LVM_COMPONENT_UNSIGNED_BYTE, true, {255, 51}, {1.0f, 51.0f / 255.0f}},
+      {LVM_COMPONENT_UNSIGNED_BYTE, false, {255, 51}, {255.0f, 51.0f}},
+      {LVM_COMPONENT_BYTE, true, {0x80, 0x40}, {-1.0f, 64.0f / 127.0f}},
+      {LVM_COMPONENT_BYTE, false, {0x80, 0x40}, {-128.0f, 64.0f}},
+      {LVM_COMPONENT_UNSIGNED_SHORT, true, le({65535, 1000}, 2), {1.0f, 1000.0f / 65535.0f}},
+      {LVM_COMPONENT_SHORT, true, le({0x8000, 0x4000}, 2), {-1.0f, 16384.0f / 32767.0f}},
+      {LVM_COMPONENT_SHORT, false, le({0xfffb, 300}, 2), {-5.0f, 300.0f}},
+      {LVM_COMPONENT_UNSIGNED_INT, true, le({0xffffffffu, 0}, 4), {1.0f, 0.0f}},
+      {LVM_COMPONENT_INT, false, le({uint32_t(-7), 100000}, 4), {-7.0f, 100000.0f}},
+      {LVM_COMPONENT_FIXED, false, le({0x18000, uint32_t(-0x8000)}, 4), {1.5f, -0.5f}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(int(c.type) * 2 + c.normalized);
+    Draw d(kPassFloat);
+    check(lvm_input_pointer(d.state.get(), V, d.input("a"), 2, c.type, c.normalized, 0, c.bytes.data(), c.bytes.size(), 0));
+    d.run(1);
+    // z and w come from (0, 0, 0, 1), as in GL.
+    EXPECT_EQ(d.out("v", 0), glm::vec4(c.expected, 0.0f, 1.0f));
+  }
+}
+
+TEST(Api, IntegerInputsTakeIntegerFormats) {
+  Draw d(kPassInt);
+  const int8_t a[4] = {-3, 7, -128, 5};
+  const uint16_t b[4] = {65535, 1, 2, 3};
+  check(lvm_input_pointer(d.state.get(), V, d.input("a"), 4, LVM_COMPONENT_BYTE, 0, 0, a, sizeof a, 0));
+  check(lvm_input_pointer(d.state.get(), V, d.input("b"), 3, LVM_COMPONENT_UNSIGNED_SHORT, 0, 0, b, sizeof b, 0));
+  d.run(1);
+  EXPECT_EQ(d.outI("v", 0), glm::ivec4(-3, 7, -128, 5));
+  EXPECT_EQ(d.outI("w", 0), glm::ivec4(65535, 1, 2, 1));  // the fourth from (0, 0, 0, 1)
+  // Floats and normalised integers are refused for an integer input.
+  EXPECT_TRUE(fails(lvm_input_pointer(d.state.get(), V, d.input("a"), 4, LVM_COMPONENT_FLOAT, 0, 0, a, sizeof a, 0),
+                    LVM_ERROR_INVALID_OPERATION, "integer formats only"));
+  EXPECT_TRUE(fails(lvm_input_pointer(d.state.get(), V, d.input("a"), 4, LVM_COMPONENT_BYTE, 1, 0, a, sizeof a, 0),
+                    LVM_ERROR_INVALID_OPERATION, "not normalized"));
+}
+
+TEST(Api, StridesOffsetsAndConstantInputs) {
+  Draw d("#version 300 es\nin vec3 p;\nin vec2 t;\nin vec4 c;\nout vec4 v0;\nout vec4 v1;\nout vec4 v2;\n"
+         "void main() { v0 = vec4(p, 1.0); v1 = vec4(t, 0.0, 1.0); v2 = c; gl_Position = vec4(0.0); }\n");
+  // Interleaved, unaligned: 2 bytes of padding, p (3 floats) at offset 2,
+  // t (2 shorts) at offset 14, 10 bytes to the next vertex at 28.
+  constexpr size_t stride = 28, pOffset = 2, tOffset = 14;
+  std::vector<uint8_t> bytes(stride * 3, 0xee);
+  for (int v = 0; v < 3; ++v) {
+    const float p[3] = {float(v), float(v) * 2, -float(v)};
+    const int16_t t[2] = {int16_t(v * 10), int16_t(-v)};
+    std::memcpy(&bytes[size_t(v) * stride + pOffset], p, sizeof p);
+    std::memcpy(&bytes[size_t(v) * stride + tOffset], t, sizeof t);
+  }
+  check(lvm_input_pointer(d.state.get(), V, d.input("p"), 3, LVM_COMPONENT_FLOAT, 0, stride, bytes.data(),
+                          bytes.size(), pOffset));
+  check(lvm_input_pointer(d.state.get(), V, d.input("t"), 2, LVM_COMPONENT_SHORT, 0, stride, bytes.data(),
+                          bytes.size(), tOffset));
+  // c is a constant: its value until set, then what it is set to.
+  d.run(3);
+  EXPECT_EQ(d.out("v2", 1), glm::vec4(0, 0, 0, 1));
+  check(lvm_input_value4f(d.state.get(), V, d.input("c"), 0.5f, 0.25f, 2, 3));
+  d.run(2, 1);  // vertices 1 and 2, written at their own places
+  for (int v = 1; v < 3; ++v) {
+    EXPECT_EQ(d.out("v0", size_t(v)), glm::vec4(v, v * 2, -v, 1));
+    EXPECT_EQ(d.out("v1", size_t(v)), glm::vec4(v * 10, -v, 0, 1));
+    EXPECT_EQ(d.out("v2", size_t(v)), glm::vec4(0.5f, 0.25f, 2, 3));
+  }
+  EXPECT_EQ(d.out("v0", 0).x, -7.0f);  // vertex 0 not drawn, not written
+  // Disabling an input makes it read its value again.
+  check(lvm_disable_input(d.state.get(), V, d.input("p")));
+  d.run(1);
+  EXPECT_EQ(d.out("v0", 0), glm::vec4(0, 0, 0, 1));
+}
+
+TEST(Api, IndexedDrawsShadeEachVertexOnceAtItsIndex) {
+  Draw d("#version 300 es\nin vec4 a;\nflat out int id;\nout vec4 v;\n"
+         "void main() { id = gl_VertexID; v = a * 2.0; gl_Position = a; }\n");
+  std::vector<float> a(8 * 4);
+  std::iota(a.begin(), a.end(), 0.0f);
+  check(lvm_input_pointer(d.state.get(), V, d.input("a"), 4, LVM_COMPONENT_FLOAT, 0, 0, a.data(), a.size() * 4, 0));
+  const uint8_t i8[] = {5, 2, 5, 7};
+  const uint16_t i16[] = {7, 2, 5, 5};
+  const uint32_t i32[] = {2, 5, 7, 2};
+  const void* lists[] = {i8, i16, i32};
+  const lvm_index_type types[] = {LVM_INDEX_UINT8, LVM_INDEX_UINT16, LVM_INDEX_UINT32};
+  for (int k = 0; k < 3; ++k) {
+    SCOPED_TRACE(k);
+    const auto list = d.program.outputs(V);
+    d.outputs.assign(list.size(), std::vector<float>(8 * 16, -7.0f));
+    for (uint32_t o = 0; o < list.size(); ++o)
+      check(lvm_output_buffer(d.state.get(), V, o, d.outputs[o].data(), 64, d.outputs[o].size() * 4));
+    d.state.drawIndexed(lists[k], types[k], 4);
+    for (size_t v = 0; v < 8; ++v) {
+      const bool named = v == 2 || v == 5 || v == 7;
+      EXPECT_EQ(d.outI("id", v).x, named ? int32_t(v) : std::bit_cast<int32_t>(-7.0f)) << v;
+      if (named) EXPECT_EQ(d.out("v", v), glm::vec4(v * 4, v * 4 + 1, v * 4 + 2, v * 4 + 3) * 2.0f);
+    }
+  }
+  // An index past the vertex buffer fails before anything runs.
+  const uint16_t far[] = {1, 8};
+  EXPECT_TRUE(fails(lvm_draw_indexed(d.state.get(), far, LVM_INDEX_UINT16, 2), LVM_ERROR_OUT_OF_RANGE,
+                    "vertex 8"));
+}
+
+TEST(Api, EveryUniformTypeArraysAndStructs) {
+  Draw d(R"(#version 300 es
+struct Light { vec3 color; float power; };
+uniform float f; uniform vec2 f2; uniform vec3 f3; uniform vec4 f4;
+uniform int i; uniform ivec2 i2; uniform ivec3 i3; uniform ivec4 i4;
+uniform uint u; uniform uvec2 u2; uniform uvec3 u3; uniform uvec4 u4;
+uniform bool b; uniform bvec2 b2; uniform bvec3 b3; uniform bvec4 b4;
+uniform mat2 m2; uniform mat3 m3; uniform mat4 m4; uniform mat2x3 m23; uniform mat4x2 m42;
+uniform vec4 arr[4];
+uniform Light lights[2];
+out vec4 o0; out vec4 o1; out vec4 o2; out vec4 o3; out vec4 o4; out vec4 o5; out vec4 o6;
+void main() {
+  o0 = vec4(f, f2, f3.z) + f4;
+  o1 = vec4(ivec4(i, i2.y, i3.z, i4.w)) + vec4(uvec4(u, u2.y, u3.z, u4.w));
+  o2 = vec4(b, b2.y, b3.z, b4.w);
+  o3 = vec4(m2[1], m3[2].yz) + m4[3];
+  o4 = vec4(m23[1], m42[3].x);
+  o5 = arr[0] + arr[3];
+  o6 = vec4(lights[1].color * lights[1].power, lights[0].power);
+  gl_Position = vec4(0.0);
+})");
+  const lvm_state* s = d.state.get();
+  auto at = [&](const char* name) { return d.program.uniformLocation(name); };
+  lvm_state* st = d.state.get();
+  check(lvm_uniform1f(st, at("f"), 1));
+  check(lvm_uniform2f(st, at("f2"), 2, 3));
+  check(lvm_uniform3f(st, at("f3"), 0, 0, 4));
+  check(lvm_uniform4f(st, at("f4"), 10, 20, 30, 40));
+  check(lvm_uniform1i(st, at("i"), -1));
+  check(lvm_uniform2i(st, at("i2"), 0, -2));
+  const int32_t i3[] = {0, 0, -3}, i4[] = {0, 0, 0, -4};
+  check(lvm_uniform3iv(st, at("i3"), 1, i3));
+  check(lvm_uniform4iv(st, at("i4"), 1, i4));
+  check(lvm_uniform1ui(st, at("u"), 10));
+  check(lvm_uniform2ui(st, at("u2"), 0, 20));
+  check(lvm_uniform3ui(st, at("u3"), 0, 0, 30));
+  const uint32_t u4[] = {0, 0, 0, 40};
+  check(lvm_uniform4uiv(st, at("u4"), 1, u4));
+  check(lvm_uniform1i(st, at("b"), 5));     // bools from ints: non-zero is true
+  check(lvm_uniform2f(st, at("b2"), 0, 0.5f));  // and from floats
+  check(lvm_uniform3ui(st, at("b3"), 0, 0, 1));
+  check(lvm_uniform4i(st, at("b4"), 0, 0, 0, 0));
+  const glm::mat2 m2(1, 2, 3, 4);
+  const glm::mat3 m3(1, 2, 3, 4, 5, 6, 7, 8, 9);
+  const glm::mat4 m4 = glm::translate(glm::mat4(1), glm::vec3(5, 6, 7));
+  check(lvm_uniform_matrix2fv(st, at("m2"), 1, 0, glm::value_ptr(m2)));
+  // Transposed: rows given, columns stored.
+  const glm::mat3 rows = glm::transpose(m3);
+  check(lvm_uniform_matrix3fv(st, at("m3"), 1, 1, glm::value_ptr(rows)));
+  check(lvm_uniform_matrix4fv(st, at("m4"), 1, 0, glm::value_ptr(m4)));
+  const float m23[6] = {1, 2, 3, 4, 5, 6}, m42[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+  check(lvm_uniform_matrix2x3fv(st, at("m23"), 1, 0, m23));
+  check(lvm_uniform_matrix4x2fv(st, at("m42"), 1, 0, m42));
+  // An array: from element 0, and one element by its own location; past the end is ignored.
+  const float arr[] = {1, 1, 1, 1, 2, 2, 2, 2};
+  check(lvm_uniform4fv(st, at("arr"), 2, arr));
+  EXPECT_EQ(at("arr[3]"), at("arr") + 3);
+  check(lvm_uniform4fv(st, at("arr[3]"), 2, arr));
+  // A struct's members by GL name.
+  check(lvm_uniform3f(st, at("lights[1].color"), 1, 2, 3));
+  check(lvm_uniform1f(st, at("lights[1].power"), 2));
+  check(lvm_uniform1f(st, at("lights[0].power"), 9));
+  (void)s;
+  d.run(1);
+  EXPECT_EQ(d.out("o0", 0), glm::vec4(11, 22, 33, 44));
+  EXPECT_EQ(d.out("o1", 0), glm::vec4(9, 18, 27, 36));
+  EXPECT_EQ(d.out("o2", 0), glm::vec4(1, 1, 1, 0));
+  EXPECT_EQ(d.out("o3", 0), glm::vec4(3 + 5, 4 + 6, 8 + 7, 9 + 1));
+  EXPECT_EQ(d.out("o4", 0), glm::vec4(4, 5, 6, 7));
+  EXPECT_EQ(d.out("o5", 0), glm::vec4(2, 2, 2, 2));
+  EXPECT_EQ(d.out("o6", 0), glm::vec4(2, 4, 6, 9));
+  // The active uniforms, with GL's types.
+  bool sawMatrix = false;
+  for (const auto& u : d.program.uniforms())
+    if (std::string(u.name) == "m23") sawMatrix = u.type == LVM_FLOAT_MAT2x3 && u.location == at("m23");
+  EXPECT_TRUE(sawMatrix);
+}
+
+TEST(Api, UniformMisuseIsRefused) {
+  Draw d("uniform vec3 v;\nuniform vec4 a[2];\nuniform sampler2D s;\nattribute vec4 p;\n"
+         "void main() { gl_Position = texture2DLod(s, p.xy, 0.0) + vec4(v, 1.0) + a[1]; }\n");
+  lvm_state* st = d.state.get();
+  const int32_t v = d.program.uniformLocation("v"), a = d.program.uniformLocation("a"), s = d.program.uniformLocation("s");
+  EXPECT_TRUE(fails(lvm_uniform4f(st, v, 1, 2, 3, 4), LVM_ERROR_INVALID_OPERATION, "is a vec3"));
+  EXPECT_TRUE(fails(lvm_uniform3i(st, v, 1, 2, 3), LVM_ERROR_INVALID_OPERATION, "is a vec3"));
+  const float three[6] = {};
+  EXPECT_TRUE(fails(lvm_uniform3fv(st, v, 2, three), LVM_ERROR_INVALID_OPERATION, "not an array"));
+  EXPECT_TRUE(fails(lvm_uniform_matrix2fv(st, a, 1, 0, three), LVM_ERROR_INVALID_OPERATION, "vec4[2]"));
+  EXPECT_TRUE(fails(lvm_uniform1f(st, s, 1), LVM_ERROR_INVALID_OPERATION, "texture unit"));
+  EXPECT_TRUE(fails(lvm_uniform1i(st, s, 32), LVM_ERROR_OUT_OF_RANGE, "gl_MaxCombinedTextureImageUnits"));
+  EXPECT_TRUE(fails(lvm_uniform1f(st, 1000, 1), LVM_ERROR_INVALID_OPERATION, "no uniform has location 1000"));
+  EXPECT_TRUE(fails(lvm_uniform3fv(st, v, 1, nullptr), LVM_ERROR_INVALID_ARGUMENT, "NULL"));
+  const double numbers[3] = {1, 2, 3};
+  EXPECT_TRUE(fails(lvm_uniform_numbers(st, a, 3, numbers), LVM_ERROR_INVALID_OPERATION, "a multiple of 4"));
+  EXPECT_EQ(lvm_uniform1f(st, -1, 1), LVM_OK);  // -1 is ignored, as GL ignores it
+  EXPECT_EQ(d.program.uniformLocation("nothing"), -1);
+  EXPECT_EQ(d.program.uniformLocation("a[2]"), -1);
+  EXPECT_EQ(d.program.uniformLocation("v[0]"), -1);
+}
+
+TEST(Api, Std140BlocksFromACallerBuffer) {
+  Draw d(R"(#version 300 es
+struct S { float x; vec2 y; };
+layout(std140) uniform Block {
+  float a;       // offset 0
+  vec3 b;        // 16
+  vec2 c[2];     // 32, 48 (array elements take 16 each)
+  mat3 m;        // 64, 80, 96 (columns take 16 each)
+  S s;           // 112: x at 112, y at 120
+  bool flag;     // 128
+  layout(row_major) mat2x3 r;  // 144: rows of 2... three rows of 16 bytes
+};
+out vec4 o0; out vec4 o1; out vec4 o2; out vec4 o3;
+void main() {
+  o0 = vec4(a, b);
+  o1 = vec4(c[0], c[1]);
+  o2 = vec4(m[2], s.x + s.y.y);
+  o3 = vec4(r[1], float(flag));
+  gl_Position = vec4(0.0);
+})");
+  const int32_t block = d.program.blockIndex("Block");
+  ASSERT_GE(block, 0);
+  EXPECT_EQ(d.program.blockSize(uint32_t(block)), 192u);
+  std::vector<float> buffer(48, 0.0f);
+  auto at = [&](size_t offset) -> float& { return buffer[offset / 4]; };
+  at(0) = 1;
+  at(16) = 2, at(20) = 3, at(24) = 4;
+  at(32) = 5, at(36) = 6, at(48) = 7, at(52) = 8;
+  at(96) = 9, at(100) = 10, at(104) = 11;  // column 2 of m
+  at(112) = 12, at(124) = 13;              // s.x, s.y.y
+  uint32_t yes = 1;
+  std::memcpy(&at(128), &yes, 4);
+  // r = mat2x3 (2 columns of 3), row-major: row k holds r[0][k], r[1][k] at 144 + 16 k.
+  at(144 + 4) = 14, at(160 + 4) = 15, at(176 + 4) = 16;
+  d.state.uniformBlock("Block", buffer.data(), buffer.size() * 4);
+  d.run(1);
+  EXPECT_EQ(d.out("o0", 0), glm::vec4(1, 2, 3, 4));
+  EXPECT_EQ(d.out("o1", 0), glm::vec4(5, 6, 7, 8));
+  EXPECT_EQ(d.out("o2", 0), glm::vec4(9, 10, 11, 25));
+  EXPECT_EQ(d.out("o3", 0), glm::vec4(14, 15, 16, 1));
+  // A buffer shorter than the block is refused; members of a block have no location.
+  EXPECT_TRUE(fails(lvm_uniform_block(d.state.get(), uint32_t(block), buffer.data(), 100), LVM_ERROR_OUT_OF_RANGE,
+                    "takes 192 bytes"));
+  EXPECT_TRUE(fails(lvm_uniform_block(d.state.get(), 5, buffer.data(), 1000), LVM_ERROR_NOT_FOUND));
+  EXPECT_EQ(d.program.uniformLocation("Block.a"), -1);
+}
+
+TEST(Api, DepthRangeAndStatesOfOneProgram) {
+  Context context(1, "scalar");
+  const Program program(context, Shader::glsl("void main() { gl_Position = vec4(gl_DepthRange.near, gl_DepthRange.far, "
+                                              "gl_DepthRange.diff, 1.0); }\n"));
+  State a(program), b(program);
+  b.depthRange(0.25f, 2.0f);  // clamped to [0, 1]
+  float outA[4], outB[4];
+  a.output(V, "gl_Position", outA, 0, sizeof outA);
+  b.output(V, "gl_Position", outB, 0, sizeof outB);
+  a.draw(V, 0, 1), b.draw(V, 0, 1);
+  EXPECT_EQ(glm::make_vec4(outA), glm::vec4(0, 1, 1, 1));
+  EXPECT_EQ(glm::make_vec4(outB), glm::vec4(0.25f, 1, 0.75f, 1));
+}
+
+// A 2x2 texture whose texels are 1, 2, 3, 4 (red channel) in each format.
+struct FormatCase {
+  lvm_texture_format format;
+  std::vector<uint8_t> texels;
+  glm::vec4 first;  // texel (0, 0), as the VM samples it
+};
+
+TEST(Api, EveryTextureFormat) {
+  auto u16 = [](std::initializer_list<uint16_t> v) {
+    std::vector<uint8_t> b;
+    for (uint16_t x : v) b.push_back(uint8_t(x)), b.push_back(uint8_t(x >> 8));
+    return b;
+  };
+  std::vector<uint8_t> f32(64), f16 = u16({0x3c00, 0x3800, 0x3400, 0x3c00, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+  const float rgba[4] = {0.25f, 0.5f, 0.75f, 1.0f};
+  std::memcpy(f32.data(), rgba, 16);
+  const FormatCase cases[] = {
+      {LVM_RGBA8, {255, 51, 0, 102, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, {1, 0.2f, 0, 0.4f}},
+      {LVM_RGB8, {255, 51, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, {1, 0.2f, 0, 1}},
+      {LVM_RGB565, u16({0xf800 | (63 << 5), 0, 0, 0}), {1, 1, 0, 1}},
+      {LVM_RGBA4, u16({0xf0f5, 0, 0, 0}), {1, 0, 1, 5.0f / 15.0f}},
+      {LVM_RGB5_A1, u16({0x07c1, 0, 0, 0}), {0, 1, 0, 1}},
+      {LVM_LUMINANCE, {51, 0, 0, 0}, {0.2f, 0.2f, 0.2f, 1}},
+      {LVM_LUMINANCE_ALPHA, {51, 255, 0, 0, 0, 0, 0, 0}, {0.2f, 0.2f, 0.2f, 1}},
+      {LVM_ALPHA, {51, 0, 0, 0}, {0, 0, 0, 0.2f}},
+      {LVM_RGBA16F, f16, {1, 0.5f, 0.25f, 1}},
+      {LVM_RGBA32F, f32, {0.25f, 0.5f, 0.75f, 1}},
+  };
+  for (const FormatCase& c : cases) {
+    SCOPED_TRACE(int(c.format));
+    Draw d("uniform sampler2D s;\nattribute vec2 uv;\nvarying vec4 v;\n"
+           "void main() { v = texture2DLod(s, uv, 0.0); gl_Position = vec4(0.0); }\n");
+    Texture tex(d.context, LVM_TEXTURE_2D);
+    tex.image(LVM_FACE_2D, 0, c.format, 2, 2, c.texels.data(), c.texels.size());
+    tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
+    EXPECT_TRUE(tex.complete());
+    d.state.bindTexture(0, &tex);
+    const float uv[2] = {0.25f, 0.25f};
+    check(lvm_input_pointer(d.state.get(), V, d.input("uv"), 2, LVM_COMPONENT_FLOAT, 0, 0, uv, sizeof uv, 0));
+    d.run(1);
+    const glm::vec4 got = d.out("v", 0);
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(got[k], c.first[k]) << "channel " << k;
+  }
+}
+
+// Samples a 2D texture at `uv` with `lod`, through a vertex shader.
+glm::vec4 sampleAt(Draw& d, const Texture& tex, glm::vec2 uv, float lod) {
+  d.state.bindTexture(0, &tex);
+  const float data[3] = {uv.x, uv.y, lod};
+  check(lvm_input_pointer(d.state.get(), V, d.input("a"), 3, LVM_COMPONENT_FLOAT, 0, 0, data, sizeof data, 0));
+  d.run(1);
+  return d.out("v", 0);
+}
+
+const char* const kSampler2D =
+    "uniform sampler2D s;\nattribute vec3 a;\nvarying vec4 v;\n"
+    "void main() { v = texture2DLod(s, a.xy, a.z); gl_Position = vec4(0.0); }\n";
+
+TEST(Api, FiltersWrapModesAndMipmaps) {
+  Draw d(kSampler2D);
+  // A 4x1 texture of 0, 1, 2, 3 (in red).
+  const float texels[16] = {0, 0, 0, 1, 1, 0, 0, 1, 2, 0, 0, 1, 3, 0, 0, 1};
+  Texture tex(d.context, LVM_TEXTURE_2D);
+  tex.image(LVM_FACE_2D, 0, LVM_RGBA32F, 4, 1, texels, sizeof texels);
+  // The default minification filter wants mipmaps: incomplete until they are there.
+  EXPECT_FALSE(tex.complete());
+  EXPECT_EQ(sampleAt(d, tex, {0.5f, 0.5f}, 0), glm::vec4(0, 0, 0, 1));
+  tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
+  tex.parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
+  EXPECT_EQ(sampleAt(d, tex, {0.375f, 0.5f}, 0).x, 1.0f);
+  tex.parameter(LVM_TEXTURE_MAG_FILTER, LVM_LINEAR);
+  EXPECT_EQ(sampleAt(d, tex, {0.5f, 0.5f}, 0).x, 1.5f);  // between texels 1 and 2
+  // Wrap: 1.125 is texel 0 repeating, texel 3 clamped, texel 3 mirrored.
+  tex.parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
+  EXPECT_EQ(sampleAt(d, tex, {1.125f, 0.5f}, 0).x, 0.0f);
+  tex.parameter(LVM_TEXTURE_WRAP_S, LVM_CLAMP_TO_EDGE);
+  EXPECT_EQ(sampleAt(d, tex, {1.125f, 0.5f}, 0).x, 3.0f);
+  tex.parameter(LVM_TEXTURE_WRAP_S, LVM_MIRRORED_REPEAT);
+  EXPECT_EQ(sampleAt(d, tex, {1.125f, 0.5f}, 0).x, 3.0f);
+  EXPECT_EQ(sampleAt(d, tex, {-0.125f, 0.5f}, 0).x, 0.0f);
+  // Generated mipmaps: level 1 is 2x1 of 0.5 and 2.5, level 2 is 1x1 of 1.5.
+  tex.generateMipmap();
+  tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST_MIPMAP_NEAREST);
+  EXPECT_TRUE(tex.complete());
+  EXPECT_EQ(sampleAt(d, tex, {0.25f, 0.5f}, 1).x, 0.5f);
+  EXPECT_EQ(sampleAt(d, tex, {0.75f, 0.5f}, 2).x, 1.5f);
+  tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST_MIPMAP_LINEAR);
+  EXPECT_EQ(sampleAt(d, tex, {0.25f, 0.5f}, 1.5f).x, 1.0f);  // halfway from 0.5 to 1.5
+  // Uploaded levels replace generated ones; a level of the wrong size makes it incomplete.
+  const float level1[8] = {7, 0, 0, 1, 8, 0, 0, 1};
+  tex.image(LVM_FACE_2D, 1, LVM_RGBA32F, 2, 1, level1, sizeof level1);
+  tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST_MIPMAP_NEAREST);
+  EXPECT_EQ(sampleAt(d, tex, {0.75f, 0.5f}, 1).x, 8.0f);
+  tex.image(LVM_FACE_2D, 1, LVM_RGBA32F, 1, 1, level1, sizeof level1);
+  EXPECT_FALSE(tex.complete());
+  EXPECT_EQ(sampleAt(d, tex, {0.75f, 0.5f}, 1), glm::vec4(0, 0, 0, 1));
+}
+
+TEST(Api, CubeMapsAndTargets) {
+  Draw d("uniform samplerCube s;\nattribute vec3 a;\nvarying vec4 v;\n"
+         "void main() { v = textureCubeLod(s, a, 0.0); gl_Position = vec4(0.0); }\n");
+  Texture cube(d.context, LVM_TEXTURE_CUBE_MAP);
+  for (int f = 0; f < 6; ++f) {
+    const float face[4] = {float(f), 0, 0, 1};
+    cube.image(lvm_face(LVM_FACE_POSITIVE_X + f), 0, LVM_RGBA32F, 1, 1, face, sizeof face);
+  }
+  cube.parameter(LVM_TEXTURE_MIN_FILTER, LVM_LINEAR);
+  EXPECT_TRUE(cube.complete());
+  d.state.bindTexture(0, &cube);
+  const float directions[] = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
+  check(lvm_input_pointer(d.state.get(), V, d.input("a"), 3, LVM_COMPONENT_FLOAT, 0, 0, directions, sizeof directions, 0));
+  d.run(6);
+  for (size_t f = 0; f < 6; ++f) EXPECT_EQ(d.out("v", f).x, float(f)) << "face " << f;
+  // Cube faces are square; a 2D texture on a cube sampler samples as incomplete.
+  const float texels[8] = {};
+  EXPECT_TRUE(fails(lvm_texture_image(cube.get(), LVM_FACE_POSITIVE_X, 0, LVM_RGBA32F, 2, 1, texels, sizeof texels),
+                    LVM_ERROR_INVALID_OPERATION, "square"));
+  EXPECT_TRUE(fails(lvm_texture_image(cube.get(), LVM_FACE_2D, 0, LVM_RGBA32F, 1, 1, texels, sizeof texels),
+                    LVM_ERROR_INVALID_ARGUMENT));
+  Texture flat(d.context, LVM_TEXTURE_2D);
+  flat.image(LVM_FACE_2D, 0, LVM_RGBA32F, 1, 1, texels, 16);
+  flat.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
+  d.state.bindTexture(0, &flat);
+  d.run(1);
+  EXPECT_EQ(d.out("v", 0), glm::vec4(0, 0, 0, 1));
+  EXPECT_TRUE(fails(lvm_texture_image(flat.get(), LVM_FACE_2D, 0, LVM_RGBA32F, 2, 2, texels, sizeof texels),
+                    LVM_ERROR_OUT_OF_RANGE, "take 64 bytes"));
+  EXPECT_TRUE(fails(lvm_texture_parameter(flat.get(), LVM_TEXTURE_WRAP_S, LVM_LINEAR), LVM_ERROR_INVALID_ARGUMENT));
+}
+
+TEST(Api, BuffersTooShortAndCountsThatOverflowFailBeforeTheDraw) {
+  Draw d(kPassFloat);
+  std::vector<float> a(4 * 4, 1.0f);
+  check(lvm_input_pointer(d.state.get(), V, d.input("a"), 4, LVM_COMPONENT_FLOAT, 0, 20, a.data(), a.size() * 4, 0));
+  std::vector<float> out(3 * 4, -7.0f);
+  check(lvm_output_buffer(d.state.get(), V, uint32_t(d.program.outputLocation(V, "v")), out.data(), 0, out.size() * 4));
+  // With a stride of 20, vertex 3 ends at byte 76, past the 64 bytes.
+  EXPECT_TRUE(fails(lvm_draw(d.state.get(), V, 0, 4), LVM_ERROR_OUT_OF_RANGE, "vertex 3"));
+  EXPECT_EQ(out[0], -7.0f);  // nothing ran
+  // Tightly packed, the 4 vertices fit, but the output holds 3.
+  check(lvm_input_pointer(d.state.get(), V, d.input("a"), 4, LVM_COMPONENT_FLOAT, 0, 0, a.data(), a.size() * 4, 0));
+  EXPECT_TRUE(fails(lvm_draw(d.state.get(), V, 1, 3), LVM_ERROR_OUT_OF_RANGE, "output 'v'"));
+  EXPECT_EQ(out[0], -7.0f);
+  EXPECT_TRUE(fails(lvm_draw(d.state.get(), V, SIZE_MAX, 2), LVM_ERROR_OUT_OF_RANGE, "overflows"));
+  EXPECT_EQ(lvm_draw(d.state.get(), V, 0, 3), LVM_OK);
+  EXPECT_EQ(out[8], 1.0f);
+  EXPECT_TRUE(fails(lvm_output_buffer(d.state.get(), V, 0, out.data(), 8, out.size() * 4), LVM_ERROR_OUT_OF_RANGE,
+                    "would overlap"));
+}
+
+TEST(Api, HandlesNamesAndEnumsMisused) {
+  Context context(1, "scalar");
+  EXPECT_TRUE(fails(lvm_context_create(nullptr, nullptr), LVM_ERROR_INVALID_ARGUMENT));
+  lvm_context* c = nullptr;
+  const lvm_context_desc bogus{1, "mmx"};
+  EXPECT_TRUE(fails(lvm_context_create(&bogus, &c), LVM_ERROR_INVALID_ARGUMENT, "unknown backend 'mmx'"));
+  EXPECT_EQ(c, nullptr);
+  EXPECT_TRUE(fails(lvm_context_set_limit(context.get(), "gl_MaxVertexUniformVectors", 100), LVM_ERROR_OUT_OF_RANGE,
+                    "below the OpenGL ES 2.0 minimum"));
+  EXPECT_TRUE(fails(lvm_context_set_limit(context.get(), "noSuchLimit", 1), LVM_ERROR_INVALID_ARGUMENT, "no limit"));
+  EXPECT_TRUE(fails(lvm_context_set_limit(nullptr, "maxLoopIterations", 1), LVM_ERROR_INVALID_ARGUMENT));
+  lvm_program_desc desc{};
+  lvm_program* p = nullptr;
+  EXPECT_TRUE(fails(lvm_program_create(context.get(), &desc, &p), LVM_ERROR_INVALID_ARGUMENT, "a vertex or a fragment"));
+  desc.vertex = {LVM_SOURCE_GLSL, nullptr, 0, nullptr};
+  EXPECT_TRUE(fails(lvm_program_create(context.get(), &desc, &p), LVM_ERROR_INVALID_ARGUMENT, "NULL"));
+  desc.vertex = {lvm_source_kind(9), "x", 1, nullptr};
+  EXPECT_TRUE(fails(lvm_program_create(context.get(), &desc, &p), LVM_ERROR_INVALID_ARGUMENT, "unknown source kind"));
+  const Program program(context, Shader::glsl(kPassFloat));
+  State state(program);
+  EXPECT_TRUE(fails(lvm_input_pointer(state.get(), V, 5, 4, LVM_COMPONENT_FLOAT, 0, 0, "x", 1, 0), LVM_ERROR_NOT_FOUND));
+  EXPECT_TRUE(fails(lvm_input_pointer(state.get(), V, 0, 5, LVM_COMPONENT_FLOAT, 0, 0, "x", 1, 0), LVM_ERROR_OUT_OF_RANGE));
+  EXPECT_TRUE(fails(lvm_input_pointer(state.get(), V, 0, 4, lvm_component_type(1), 0, 0, "x", 1, 0),
+                    LVM_ERROR_INVALID_ARGUMENT, "unknown component type"));
+  EXPECT_TRUE(fails(lvm_input_pointer(state.get(), lvm_stage(3), 0, 4, LVM_COMPONENT_FLOAT, 0, 0, "x", 1, 0),
+                    LVM_ERROR_INVALID_ARGUMENT, "unknown stage"));
+  EXPECT_TRUE(fails(lvm_input_pointer(state.get(), F, 0, 4, LVM_COMPONENT_FLOAT, 0, 0, "x", 1, 0),
+                    LVM_ERROR_INVALID_OPERATION, "no fragment shader"));
+  EXPECT_TRUE(fails(lvm_draw_indexed(state.get(), "x", lvm_index_type(0), 1), LVM_ERROR_INVALID_ARGUMENT));
+  EXPECT_TRUE(fails(lvm_bind_texture(state.get(), 40, nullptr), LVM_ERROR_OUT_OF_RANGE));
+  EXPECT_EQ(lvm_input_location(program.get(), V, "nothing"), -1);
+  EXPECT_EQ(lvm_input_location(nullptr, V, "a"), -1);
+  EXPECT_EQ(lvm_active_uniform_count(nullptr), 0u);
+  EXPECT_EQ(lvm_program_disassembly(program.get(), F), nullptr);
+  lvm_variable_info info;
+  EXPECT_TRUE(fails(lvm_output(program.get(), V, 9, &info), LVM_ERROR_NOT_FOUND));
+}
+
+TEST(Api, LimitsAndTheirPresets) {
+  // raylib's skinning example needs 260 uniform vectors: the default takes it.
+  const std::string shader = "uniform vec4 u[260];\nattribute float i;\nvoid main() { gl_Position = u[int(i)]; }\n";
+  Context context(1, "scalar");
+  EXPECT_GE(context.limit("gl_MaxVertexUniformVectors"), 4096);
+  EXPECT_NO_THROW(Program(context, Shader::glsl(shader)));
+  context.useEs2MinimumLimits();
+  EXPECT_EQ(context.limit("gl_MaxVertexUniformVectors"), 128);
+  try {
+    Program p(context, Shader::glsl(shader, "raylib.vert"));
+    ADD_FAILURE() << "compiled over the ES 2.0 minimum";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.status(), LVM_ERROR_COMPILE);
+    EXPECT_NE(std::string(e.what()).find("gl_MaxVertexUniformVectors exceeded: the shader uses 260"), std::string::npos);
+  }
+  context.setLimit("maxLoopIterations", 7);
+  EXPECT_EQ(context.limit("maxLoopIterations"), 7);
+}
+
+TEST(Api, ProgramsFromSpirvAndLvmFilesAndLinking) {
+  Context context(1, "scalar");
+  const std::string vs = "uniform float k;\nattribute vec4 a;\nvarying vec4 v;\nvoid main() { v = a * k; gl_Position = a; }\n";
+  const Program glsl(context, Shader::glsl(vs));
+  const Program spirv(context, Shader::spirv(glsl.spirv(V)));
+  const std::vector<uint8_t> file = glsl.lvmFile(V);
+  const Program lvm(context, Shader::lvm(file.data(), file.size()));
+  for (const Program* p : {&glsl, &spirv, &lvm}) {
+    State s(*p);
+    s.set("k", {3});
+    const float a[4] = {1, 2, 3, 4};
+    float v[4] = {};
+    s.input(V, "a", 4, LVM_COMPONENT_FLOAT, false, 0, a, sizeof a);
+    s.output(V, "v", v, 0, sizeof v);
+    s.draw(V, 0, 1);
+    EXPECT_EQ(glm::make_vec4(v), glm::vec4(3, 6, 9, 12));
+  }
+  std::vector<uint8_t> corrupt = file;
+  corrupt[corrupt.size() / 2] ^= 0x40;
+  lvm_program_desc desc{};
+  desc.vertex = {LVM_SOURCE_LVM, corrupt.data(), corrupt.size(), "corrupt.lvm"};
+  lvm_program* p = nullptr;
+  EXPECT_TRUE(fails(lvm_program_create(context.get(), &desc, &p), LVM_ERROR_INVALID_PROGRAM, "checksum"));
+  desc.vertex = {LVM_SOURCE_SPIRV, file.data(), 8, "short.spv"};
+  EXPECT_TRUE(fails(lvm_program_create(context.get(), &desc, &p), LVM_ERROR_COMPILE, "not a SPIR-V module"));
+  // Linking: a varying of another type is a link error with its log.
+  desc.vertex = {LVM_SOURCE_GLSL, vs.c_str(), 0, nullptr};
+  const char* fs = "precision mediump float;\nvarying vec3 v;\nvoid main() { gl_FragColor = vec4(v, 1.0); }\n";
+  desc.fragment = {LVM_SOURCE_GLSL, fs, 0, nullptr};
+  EXPECT_TRUE(fails(lvm_program_create(context.get(), &desc, &p), LVM_ERROR_LINK, "varying 'v' has different types"));
+  EXPECT_EQ(p, nullptr);
+}
+
+TEST(Api, FragmentStageDraws) {
+  Context context(1, "scalar");
+  const Program program(
+      context, Shader::glsl("attribute vec4 a;\nvarying vec4 v;\nvoid main() { v = a; gl_Position = a; }\n"),
+      Shader::glsl("precision mediump float;\nvarying vec4 v;\nuniform float k;\n"
+                   "void main() { if (v.x < 0.0) discard; gl_FragColor = v * k + vec4(float(gl_FrontFacing)); }\n"));
+  State s(program);
+  s.set("k", {2});
+  const float v[8] = {1, 2, 3, 4, -1, 0, 0, 0};
+  s.input(F, "v", 4, LVM_COMPONENT_FLOAT, false, 0, v, sizeof v);
+  check(lvm_input_value4f(s.get(), F, uint32_t(program.inputLocation(F, "gl_FrontFacing")), 1, 0, 0, 0));
+  float color[8] = {};
+  uint8_t discarded[2] = {7, 7};
+  s.output(F, "gl_FragColor", color, 0, sizeof color);
+  s.discards(discarded, sizeof discarded);
+  s.draw(F, 0, 2);
+  EXPECT_EQ(glm::make_vec4(color), glm::vec4(3, 5, 7, 9));
+  EXPECT_EQ(discarded[0], 0);
+  EXPECT_EQ(discarded[1], 1);
+}
+
+TEST(Api, OutputsAreWhatTheShaderWrites) {
+  Context context(1, "scalar");
+  const Program program(context, Shader::glsl("#version 330\nin vec4 p;\nvoid main() { gl_Position = p; }\n"));
+  const auto outputs = program.outputs(V);
+  ASSERT_EQ(outputs.size(), 1u);  // not glslang's gl_PointSize and gl_ClipDistance
+  EXPECT_STREQ(outputs[0].name, "gl_Position");
+  const Program sized(context, Shader::glsl("#version 330\nin vec4 p;\nvoid main() { gl_Position = p; gl_PointSize = 2.0; }\n"));
+  EXPECT_EQ(sized.outputs(V).size(), 2u);
+}
+
+// A skinned draw of a million vertices is the same bits on one thread and
+// on two, on every backend this CPU has.
+TEST(Api, AThreadedDrawIsBitIdenticalToOneThread) {
+  std::ifstream in(std::string(LANEVM_SOURCE_DIR) + "/samples/shaders/skinning.vert");
+  std::stringstream source;
+  source << in.rdbuf();
+  constexpr size_t kCount = 1000000;
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<float> d(-1, 1);
+  std::vector<float> position(kCount * 4), normal(kCount * 3), indices(kCount * 4), weights(kCount * 4);
+  for (auto& x : position) x = d(gen);
+  for (auto& x : normal) x = d(gen);
+  for (auto& x : indices) x = float(gen() % 40);  // past the 32-bone palette now and then
+  for (auto& x : weights) x = d(gen);
+  std::vector<double> palette(32 * 12);
+  for (auto& x : palette) x = d(gen);
+  std::vector<float> reference;
+  for (const char* backend : {"scalar", "sse4", "avx2", "avx512"}) {
+    std::vector<float> results[2];
+    for (uint32_t threads : {1u, 2u}) {
+      std::optional<Context> context;
+      try {
+        context.emplace(threads, backend);
+      } catch (const Error&) {
+        continue;  // this CPU lacks the backend
+      }
+      const Program p(*context, Shader::glsl(source.str()));
+      State s(p);
+      s.set("matrix_palette", palette.data(), palette.size());
+      s.set("u_mvp_matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
+      s.input(V, "a_position", 4, LVM_COMPONENT_FLOAT, false, 0, position.data(), position.size() * 4);
+      s.input(V, "a_normal", 3, LVM_COMPONENT_FLOAT, false, 0, normal.data(), normal.size() * 4);
+      s.input(V, "a_matrix_indices", 4, LVM_COMPONENT_FLOAT, false, 0, indices.data(), indices.size() * 4);
+      s.input(V, "a_matrix_weights", 4, LVM_COMPONENT_FLOAT, false, 0, weights.data(), weights.size() * 4);
+      std::vector<float>& out = results[threads - 1];
+      out.assign(kCount * 8, 0.0f);
+      s.output(V, "gl_Position", out.data(), 32, out.size() * 4);
+      s.output(V, "v_normal", out.data() + 4, 32, out.size() * 4 - 16);
+      s.draw(V, 0, kCount);
+      EXPECT_EQ(context->threads(), threads);
+    }
+    if (results[0].empty()) continue;
+    EXPECT_EQ(std::memcmp(results[0].data(), results[1].data(), results[0].size() * 4), 0) << backend;
+    if (reference.empty()) reference = results[0];
+    EXPECT_EQ(std::memcmp(reference.data(), results[0].data(), reference.size() * 4), 0) << backend << " against scalar";
+  }
+}
+
+}  // namespace
+}  // namespace lanevm::test
