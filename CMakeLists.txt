@@ -44,6 +44,8 @@ find_package(SPIRV-Tools-opt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
+include(GNUInstallDirs)
+
 add_subdirectory(vm)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
@@ -51,6 +53,7 @@ add_subdirectory(conform)
 add_subdirectory(tools)
 add_subdirectory(bench)
 add_subdirectory(fuzz)
+include(cmake/Install.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

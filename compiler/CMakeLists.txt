@@ -32,7 +32,7 @@ add_library(lanevm_compiler
 )
 # It derives from a glslang class, and Debian's glslang has no RTTI.
 set_source_files_properties(PredefinedMacros.cpp PROPERTIES COMPILE_OPTIONS "-fno-rtti")
-target_include_directories(lanevm_compiler PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(lanevm_compiler PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(lanevm_compiler
   PUBLIC lanevm_vm
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits

@@ -25,6 +25,8 @@ add_executable(lanevm_tests
 )
 target_link_libraries(lanevm_tests PRIVATE lanevm_compiler lanevm_conform lanevm_fuzz_targets lanevm_runtime lanevm_vm
                       GTest::gtest_main)
+# White-box tests read the internal headers of every library.
+target_include_directories(lanevm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lanevm_tests PRIVATE
   LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
@@ -35,6 +37,16 @@ add_executable(lanevm_c_api_test test_c_api.c)
 set_target_properties(lanevm_c_api_test PROPERTIES LINKER_LANGUAGE CXX)
 target_link_libraries(lanevm_c_api_test PRIVATE lanevm_runtime)
 add_test(NAME c_api COMMAND lanevm_c_api_test)
+
+# The installed package, used from outside by a C and a C++ consumer. A
+# sanitized library needs the sanitizer's runtime in every consumer, so
+# this runs in the plain builds (make test, CI's first step).
+if(NOT LANEVM_SANITIZE)
+  add_test(NAME installed_package
+    COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -DCC=${CMAKE_C_COMPILER}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/package/PackageTest.cmake)
+endif()
 
 # The command line: exit codes and what it prints.
 set(LANEVM_CLI $<TARGET_FILE:lanevm>)

@@ -16,7 +16,8 @@ add_library(lanevm_vm
   simd/BackendAvx2.cpp
   simd/BackendAvx512.cpp
 )
-target_include_directories(lanevm_vm PUBLIC ${PROJECT_SOURCE_DIR})
+# Internal: a target that reads the VM's headers says so itself.
+target_include_directories(lanevm_vm PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Each SIMD backend is compiled for its own instruction set and nothing else
 # is, so the library runs on any x86-64 and picks a backend at run time.
