@@ -537,6 +537,11 @@ lvm_status lvm_output_buffer(lvm_state* s, lvm_stage stage, uint32_t index, void
   return guarded([&] { state(s).outputBuffer(toStage(stage), index, buffer, stride, buffer_size); });
 }
 
+lvm_status lvm_output_planes(lvm_state* s, lvm_stage stage, uint32_t index, void* buffer, size_t plane_stride,
+                             size_t buffer_size) {
+  return guarded([&] { state(s).outputPlanes(toStage(stage), index, buffer, plane_stride, buffer_size); });
+}
+
 lvm_status lvm_discard_buffer(lvm_state* s, uint8_t* flags, size_t size) {
   return guarded([&] { state(s).discardBuffer(flags, size); });
 }

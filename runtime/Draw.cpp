@@ -138,12 +138,22 @@ void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, si
   }
   for (size_t o = 0; o < outputEntries.size(); ++o) {
     const Output& out = ss.outputs[o];
-    const size_t bytes = size_t(p.outputs[outputEntries[o].binding].registers()) * 4;
-    const uint64_t end = saturatingAdd(saturatingMul(uint64_t(last), uint64_t(out.stride)), uint64_t(bytes));
-    if (out.buffer && end > out.size)
+    if (!out.buffer) continue;
+    const uint32_t components = p.outputs[outputEntries[o].binding].registers();
+    // The last component of the last invocation ends the buffer's use.
+    const uint64_t end = saturatingAdd(saturatingAdd(saturatingMul(uint64_t(last), uint64_t(out.stride)),
+                                                     saturatingMul(uint64_t(components - 1), uint64_t(out.componentStride))),
+                                       uint64_t(4));
+    if (end > out.size)
       fail(LVM_ERROR_OUT_OF_RANGE, "output '" + outputEntries[o].name + "': " + what + " " + std::to_string(last) +
                                        " ends at byte " + std::to_string(end) + ", past the buffer's " +
                                        std::to_string(out.size));
+    // Planes must not run into each other: invocation `last` of plane c stays before plane c + 1.
+    if (out.componentStride != 4 && components > 1 && (uint64_t(last) + 1) * 4 > out.componentStride)
+      fail(LVM_ERROR_OUT_OF_RANGE, "output '" + outputEntries[o].name + "': planes " +
+                                       std::to_string(out.componentStride) + " bytes apart hold " +
+                                       std::to_string(out.componentStride / 4) + " invocations; " + what + " " +
+                                       std::to_string(last) + " needs more");
   }
   if (stage == Stage::Fragment && discard_ && last >= discardSize_)
     fail(LVM_ERROR_OUT_OF_RANGE, "the discard buffer has " + std::to_string(discardSize_) + " flags; invocation " +
@@ -239,7 +249,7 @@ void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, si
       const Output& out = ss.outputs[o];
       if (!out.buffer) continue;
       const vm::Binding& b = p.outputs[outputEntries[o].binding];
-      vm::OutputStream stream{out.buffer, out.stride, chunkIds, b.first, b.registers()};
+      vm::OutputStream stream{out.buffer, out.stride, chunkIds, b.first, b.registers(), out.componentStride};
       if (!chunkIds) stream.base = static_cast<uint8_t*>(out.buffer) + (first + start) * out.stride;
       buf.outputs.push_back(stream);
     }

@@ -240,17 +240,32 @@ void State::inputValue(Stage stage, uint32_t index, const uint32_t value[4], Sca
                                     : value[k];
 }
 
-void State::outputBuffer(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size) {
-  StageState& ss = stageState(stage);
+const vm::Binding& State::outputBinding(Stage stage, uint32_t index) {
+  stageState(stage);
   const auto& entries = program_->outputs(stage);
   if (index >= entries.size())
     fail(LVM_ERROR_NOT_FOUND, std::string("the ") + stageName(stage) + " shader has " + std::to_string(entries.size()) +
                                   " outputs; " + std::to_string(index) + " is not one");
-  const size_t bytes = size_t(program_->stage(stage)->program().outputs[entries[index].binding].registers()) * 4;
+  return program_->stage(stage)->program().outputs[entries[index].binding];
+}
+
+void State::outputBuffer(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size) {
+  const vm::Binding& b = outputBinding(stage, index);
+  const size_t bytes = size_t(b.registers()) * 4;
   if (buffer != nullptr && stride != 0 && stride < bytes)
-    fail(LVM_ERROR_OUT_OF_RANGE, "output '" + entries[index].name + "' takes " + std::to_string(bytes) +
-                                     " bytes an invocation: a stride of " + std::to_string(stride) + " would overlap them");
-  ss.outputs[index] = {buffer, stride ? stride : bytes, buffer ? size : 0};
+    fail(LVM_ERROR_OUT_OF_RANGE, "output '" + program_->outputs(stage)[index].name + "' takes " +
+                                     std::to_string(bytes) + " bytes an invocation: a stride of " +
+                                     std::to_string(stride) + " would overlap them");
+  stageState(stage).outputs[index] = {buffer, stride ? stride : bytes, buffer ? size : 0, 4};
+}
+
+void State::outputPlanes(Stage stage, uint32_t index, void* buffer, size_t planeStride, size_t size) {
+  const vm::Binding& b = outputBinding(stage, index);
+  if (buffer != nullptr && b.registers() > 1 && planeStride < 4)
+    fail(LVM_ERROR_OUT_OF_RANGE, "output '" + program_->outputs(stage)[index].name +
+                                     "': planes must be at least one word (4 bytes) apart, not " +
+                                     std::to_string(planeStride));
+  stageState(stage).outputs[index] = {buffer, 4, buffer ? size : 0, planeStride};
 }
 
 void State::discardBuffer(uint8_t* flags, size_t size) {

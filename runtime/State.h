@@ -36,6 +36,7 @@ class State {
   void disableInput(Stage stage, uint32_t index);
   void inputValue(Stage stage, uint32_t index, const uint32_t value[4], ScalarKind kind);
   void outputBuffer(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size);
+  void outputPlanes(Stage stage, uint32_t index, void* buffer, size_t planeStride, size_t size);
   void discardBuffer(uint8_t* flags, size_t size);
 
   // Invocations first .. first + count - 1, or, with `ids`, those vertices.
@@ -50,9 +51,11 @@ class State {
     size_t size = 0;
     std::array<uint32_t, 4> value{};  // when disabled, in every column
   };
+  // Invocation i's component c at buffer + i * stride + c * componentStride.
   struct Output {
     void* buffer = nullptr;
     size_t stride = 0, size = 0;
+    size_t componentStride = 4;
   };
   struct StageState {
     std::vector<uint32_t> uniforms;  // the uniform region as set
@@ -64,6 +67,7 @@ class State {
   };
 
   StageState& stageState(Stage stage);  // throws for a stage the program lacks
+  const vm::Binding& outputBinding(Stage stage, uint32_t index);  // throws for an index it lacks
   const UniformEntry& located(int32_t location, uint32_t& element) const;
   void writeUniform(const UniformEntry& e, uint32_t element, uint32_t component, uint32_t bits);
   // Runs the invocations `ids` names (or first ..), after every check.

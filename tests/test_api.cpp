@@ -617,6 +617,86 @@ TEST(Api, FragmentStageDraws) {
   EXPECT_EQ(discarded[1], 1);
 }
 
+// The three output layouts (a buffer per output, one interleaved vertex,
+// planes of components) hold the same values, on every backend, for
+// direct and indexed draws; planes that would run into each other fail.
+TEST(Api, PlanarInterleavedAndSeparateOutputsAgree) {
+  const std::string source =
+      "#version 300 es\nin vec4 a;\nout vec3 n;\nout float s;\n"
+      "void main() { n = a.xyz * 2.0; s = a.w - 1.0; gl_Position = a.wzyx; }\n";
+  constexpr size_t kFirst = 3, kCount = 100, kTotal = kFirst + kCount;
+  std::vector<float> a(kTotal * 4);
+  for (size_t i = 0; i < a.size(); ++i) a[i] = float(i) * 0.25f;
+  std::vector<uint16_t> indices;
+  for (size_t i = 0; i < kCount; ++i) indices.push_back(uint16_t(kTotal - 1 - (i * 7) % kCount));
+  // Expected component c of output o for vertex v.
+  auto expected = [&](int o, int c, size_t v) {
+    const float* x = &a[v * 4];
+    return o == 0 ? x[c] * 2.0f : o == 1 ? x[3] - 1.0f : x[3 - c];
+  };
+  const int components[3] = {3, 1, 4};
+  for (const char* backend : {"scalar", "sse4", "avx2", "avx512"}) {
+    std::optional<Context> context;
+    try {
+      context.emplace(1, backend);
+    } catch (const Error&) {
+      continue;  // this CPU lacks the backend
+    }
+    const Program program(*context, Shader::glsl(source));
+    State state(program);
+    state.input(V, "a", 4, LVM_COMPONENT_FLOAT, false, 0, a.data(), a.size() * 4);
+    const char* names[3] = {"n", "s", "gl_Position"};
+    for (bool indexed : {false, true}) {
+      SCOPED_TRACE(std::string(backend) + (indexed ? " indexed" : " direct"));
+      auto draw = [&] {
+        if (indexed) state.drawIndexed(indices.data(), LVM_INDEX_UINT16, indices.size());
+        else state.draw(V, kFirst, kCount);
+      };
+      auto shaded = [&](size_t v) {
+        return indexed ? std::find(indices.begin(), indices.end(), uint16_t(v)) != indices.end() : v >= kFirst;
+      };
+      // Separate, tightly packed.
+      std::vector<float> separate[3];
+      for (int o = 0; o < 3; ++o) {
+        separate[o].assign(kTotal * size_t(components[o]), -7.0f);
+        state.output(V, names[o], separate[o].data(), 0, separate[o].size() * 4);
+      }
+      draw();
+      // Interleaved: n, s, gl_Position and a float of padding, 36 bytes a vertex.
+      std::vector<float> interleaved(kTotal * 9, -7.0f);
+      const size_t offsets[3] = {0, 3, 4};
+      for (int o = 0; o < 3; ++o)
+        state.output(V, names[o], interleaved.data() + offsets[o], 36, interleaved.size() * 4 - offsets[o] * 4);
+      draw();
+      // Planes: each output's components kTotal + 5 words apart.
+      constexpr size_t kPlane = kTotal + 5;
+      std::vector<float> planes[3];
+      for (int o = 0; o < 3; ++o) {
+        planes[o].assign(kPlane * size_t(components[o]), -7.0f);
+        state.outputPlanes(V, names[o], planes[o].data(), kPlane * 4, planes[o].size() * 4);
+      }
+      draw();
+      for (int o = 0; o < 3; ++o)
+        for (size_t v = 0; v < kTotal; ++v)
+          for (int c = 0; c < components[o]; ++c) {
+            const float want = shaded(v) ? expected(o, c, v) : -7.0f;
+            ASSERT_EQ(separate[o][v * size_t(components[o]) + size_t(c)], want) << names[o] << " vertex " << v;
+            ASSERT_EQ(interleaved[v * 9 + offsets[o] + size_t(c)], want) << names[o] << " vertex " << v;
+            ASSERT_EQ(planes[o][size_t(c) * kPlane + v], want) << names[o] << " vertex " << v;
+          }
+      for (int o = 0; o < 3; ++o) state.output(V, names[o], nullptr, 0, 0);
+    }
+    // Planes 40 bytes apart hold 10 vertices: vertex 10 would write into the next plane.
+    std::vector<float> small(40, -7.0f);
+    check(lvm_output_planes(state.get(), V, uint32_t(program.outputLocation(V, "n")), small.data(), 40, 160));
+    EXPECT_TRUE(fails(lvm_draw(state.get(), V, 0, 11), LVM_ERROR_OUT_OF_RANGE, "planes 40 bytes apart hold 10"));
+    EXPECT_EQ(lvm_draw(state.get(), V, 0, 10), LVM_OK);
+    EXPECT_EQ(small[10], a[1] * 2.0f);  // vertex 0's y, in the second plane
+    EXPECT_TRUE(fails(lvm_output_planes(state.get(), V, uint32_t(program.outputLocation(V, "n")), small.data(), 2, 160),
+                      LVM_ERROR_OUT_OF_RANGE, "at least one word"));
+  }
+}
+
 TEST(Api, OutputsAreWhatTheShaderWrites) {
   Context context(1, "scalar");
   const Program program(context, Shader::glsl("#version 330\nin vec4 p;\nvoid main() { gl_Position = p; }\n"));

@@ -170,7 +170,8 @@ ExecResult ScalarMachine::run(const DrawResources& resources, const Invocations&
     for (size_t o = 0; o < calls.outputCount; ++o) {
       const OutputStream& s = calls.outputs[o];
       auto* to = static_cast<uint8_t*>(s.base) + (s.ids ? s.ids[i] : i) * s.stride;
-      std::memcpy(to, &regs_[l.outputBase() + s.firstRegister], size_t(s.components) * 4);
+      for (uint32_t c = 0; c < s.components; ++c)
+        std::memcpy(to + c * s.componentStride, &regs_[l.outputBase() + s.firstRegister + c], 4);
     }
     if (calls.killed) calls.killed[i] = k;
     if (!finished)

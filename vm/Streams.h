@@ -13,7 +13,10 @@ namespace lanevm::vm {
 // (counted from the start of the region), invocation i's at
 // base + (ids ? ids[i] : i) * stride bytes, one 32-bit word a component. A
 // stride of 0 gives every invocation the same words (a constant input).
-// Input registers no stream covers read 0.
+// Input registers no stream covers read 0. An output's components are
+// `componentStride` bytes apart: 4 for an invocation's words together, or a
+// plane's size for planar (SoA) outputs, component c of invocation i at
+// base + c * componentStride + i * stride.
 struct InputStream {
   const void* base = nullptr;
   size_t stride = 0;
@@ -25,6 +28,7 @@ struct OutputStream {
   size_t stride = 0;
   const uint32_t* ids = nullptr;
   uint32_t firstRegister = 0, components = 0;
+  size_t componentStride = 4;
 };
 
 // One call's invocations: `count` of them, read and written through

@@ -224,11 +224,17 @@ template <class F> class SimdInterpreter {
     const Invocations& calls = batch_->calls;
     for (size_t k = 0; k < calls.outputCount; ++k) {
       const OutputStream& s = calls.outputs[k];
+      if (!s.ids && s.stride == 4) {  // planar: each component's lanes are consecutive words
+        for (uint32_t c = 0; c < s.components; ++c)
+          std::memcpy(static_cast<uint8_t*>(s.base) + c * s.componentStride + first * 4,
+                      reg(uint16_t(outputBase_ + s.firstRegister + c)), size_t(n) * 4);
+        continue;
+      }
       uint8_t* rows[W];
       for (uint32_t l = 0; l < n; ++l)
         rows[l] = static_cast<uint8_t*>(s.base) + (s.ids ? s.ids[first + l] : first + l) * s.stride;
       uint32_t c = 0;
-      if (n == W)
+      if (n == W && s.componentStride == 4)
         for (; c + 4 <= s.components; c += 4)
           for (uint32_t l = 0; l < W; l += 4) {
             uint8_t* const four[4] = {rows[l] + 4 * c, rows[l + 1] + 4 * c, rows[l + 2] + 4 * c, rows[l + 3] + 4 * c};
@@ -236,7 +242,7 @@ template <class F> class SimdInterpreter {
           }
       for (; c < s.components; ++c) {
         const uint32_t* src = reg(uint16_t(outputBase_ + s.firstRegister + c));
-        for (uint32_t l = 0; l < n; ++l) std::memcpy(rows[l] + 4 * c, &src[l], 4);
+        for (uint32_t l = 0; l < n; ++l) std::memcpy(rows[l] + c * s.componentStride, &src[l], 4);
       }
     }
     if (calls.killed)

@@ -371,10 +371,16 @@ lvm_status lvm_input_value4ui(lvm_state* state, lvm_stage stage, uint32_t index,
 /* Where output `index` (lvm_output_location) of a stage is written: one
  * 32-bit word per component (float, int or uint by its type), an
  * invocation's components together, invocations `stride` bytes apart (0:
- * tightly packed). SoA streams are one buffer per output; an interleaved
- * vertex is one buffer, each output at its offset, with one stride. An
- * output without a buffer is not written. */
+ * tightly packed). An interleaved vertex is one buffer, each output at its
+ * offset, with one stride; a buffer per output is tightly packed. NULL
+ * stops writing the output. The draw checks `buffer_size`. */
 lvm_status lvm_output_buffer(lvm_state* state, lvm_stage stage, uint32_t index, void* buffer, size_t stride,
+                             size_t buffer_size);
+/* Or planar (SoA), as SIMD code reads it: component c of invocation i at
+ * buffer + c * plane_stride + 4 * i bytes, so that each component is an
+ * array of words (x x x ..., y y y ...). A draw fails if its invocations do
+ * not fit in a plane. The fastest form to write. */
+lvm_status lvm_output_planes(lvm_state* state, lvm_stage stage, uint32_t index, void* buffer, size_t plane_stride,
                              size_t buffer_size);
 /* Fragment shaders: one byte per invocation, 1 where it was discarded. */
 lvm_status lvm_discard_buffer(lvm_state* state, uint8_t* flags, size_t size);

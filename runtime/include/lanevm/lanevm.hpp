@@ -202,6 +202,10 @@ class State : public Handle<lvm_state, lvm_state_destroy> {
     check(lvm_output_buffer(h_, stage, index(lvm_output_location(program_, stage, name), "output", name), buffer, stride,
                             bufferSize));
   }
+  void outputPlanes(lvm_stage stage, const char* name, void* buffer, size_t planeStride, size_t bufferSize) {
+    check(lvm_output_planes(h_, stage, index(lvm_output_location(program_, stage, name), "output", name), buffer,
+                            planeStride, bufferSize));
+  }
   void discards(uint8_t* flags, size_t size) { check(lvm_discard_buffer(h_, flags, size)); }
   void draw(lvm_stage stage, size_t first, size_t count) { check(lvm_draw(h_, stage, first, count)); }
   void drawIndexed(const void* indices, lvm_index_type type, size_t count) {
