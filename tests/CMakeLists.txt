@@ -44,7 +44,7 @@ add_test(NAME c_api COMMAND lanevm_c_api_test)
 if(NOT LANEVM_SANITIZE)
   add_test(NAME installed_package
     COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package
-            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -DCC=${CMAKE_C_COMPILER}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -DCC=${CMAKE_C_COMPILER} -DREADME=${PROJECT_SOURCE_DIR}/README.md
             -P ${CMAKE_CURRENT_SOURCE_DIR}/package/PackageTest.cmake)
 endif()
 

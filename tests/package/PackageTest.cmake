@@ -1,8 +1,10 @@
-# Installs the build into WORK/prefix and builds two consumers against what
-# was installed, and nothing else: consumer.c with the C compiler through
-# pkg-config, cpp/ with CMake through find_package(lanevm). Each draws
-# 1,000 vertices and checks them. Run by CTest (tests/CMakeLists.txt) with
-# -DBUILD=... -DSOURCE=... -DWORK=... -DCC=...
+# Installs the build into WORK/prefix and builds consumers against what was
+# installed, and nothing else: consumer.c with the C compiler through
+# pkg-config; cpp/ with CMake through find_package(lanevm), which builds
+# cpp/consumer.cpp and the README's API example. The consumers draw 1,000
+# vertices and check them; the example must print what its comment says.
+# Run by CTest (tests/CMakeLists.txt) with -DBUILD=... -DSOURCE=...
+# -DWORK=... -DCC=... -DREADME=...
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
   message(STATUS "${out}")
@@ -10,6 +12,7 @@ function(run)
     list(JOIN ARGN " " command)
     message(FATAL_ERROR "failed (${code}): ${command}\n${out}${err}")
   endif()
+  set(output "${out}" PARENT_SCOPE)
 endfunction()
 
 file(REMOVE_RECURSE ${WORK})
@@ -33,6 +36,35 @@ separate_arguments(flags UNIX_COMMAND "${flags}")
 run(${CC} -std=c99 -Wall -Werror ${SOURCE}/consumer.c ${flags} -Wl,-rpath,${libdir} -o ${WORK}/c_consumer)
 run(${WORK}/c_consumer)
 
-run(${CMAKE_COMMAND} -S ${SOURCE}/cpp -B ${WORK}/cpp -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_STANDARD=17)
+# The README's example: the first C++ block after "## The embedding API",
+# and what its last line's comment says it prints.
+file(READ ${README} readme)
+string(FIND "${readme}" "## The embedding API" at)
+string(SUBSTRING "${readme}" ${at} -1 readme)
+string(FIND "${readme}" "```cpp\n" begin)
+string(FIND "${readme}" "\n```\n" end)
+if(at EQUAL -1 OR begin EQUAL -1 OR end LESS begin)
+  message(FATAL_ERROR "no C++ example in the README's API section")
+endif()
+math(EXPR begin "${begin} + 7")
+math(EXPR length "${end} - ${begin} + 1")
+string(SUBSTRING "${readme}" ${begin} ${length} example)
+file(WRITE ${WORK}/readme_example.cpp "${example}")
+string(REGEX MATCH "// ([^\n]*)\n}\n$" comment "${example}")
+set(expected "${CMAKE_MATCH_1}")
+string(REGEX MATCHALL "\n" lines "${example}")
+list(LENGTH lines lines)
+if(lines GREATER 20 OR expected STREQUAL "")
+  message(FATAL_ERROR "the README's example has ${lines} lines (at most 20) and its last statement's comment "
+                      "must say what it prints:\n${example}")
+endif()
+
+run(${CMAKE_COMMAND} -S ${SOURCE}/cpp -B ${WORK}/cpp -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_STANDARD=17
+    -DREADME_EXAMPLE=${WORK}/readme_example.cpp)
 run(${CMAKE_COMMAND} --build ${WORK}/cpp)
 run(${WORK}/cpp/cpp_consumer)
+run(${WORK}/cpp/readme_example)
+string(STRIP "${output}" output)
+if(NOT output STREQUAL expected)
+  message(FATAL_ERROR "the README's example printed '${output}', its comment says '${expected}'")
+endif()
