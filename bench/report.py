@@ -59,6 +59,23 @@ def ratio(a, b):
     return a / b if a and b else None
 
 
+UNIT_SECONDS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+
+
+def seconds(b):
+    """An entry's time per iteration in seconds (real time when it was measured so)."""
+    return b["real_time"] * UNIT_SECONDS[b.get("time_unit", "ns")] if b else None
+
+
+THREADED = ["transform.vert", "directional_light.vert", "skinning.vert"]
+DRAWCALL = ["transform.vert", "fixed_function.vert"]
+DRAWCALL_SIZES = ["1", "16", "1024"]
+
+
+def thread_scaling(m, shader):
+    return ratio(rate(m, f"threads/{shader}/2/real_time"), rate(m, f"threads/{shader}/1/real_time"))
+
+
 def context_value(contexts, key):
     for c in contexts:
         if key in c:
@@ -127,13 +144,16 @@ def targets(m, backend="avx2"):
         llvm, soft = mesa_ratio(m, s, "llvmpipe", backend), mesa_ratio(m, s, "softpipe", backend)
         rows.append((f"{s}: ≥ 2× llvmpipe", llvm, llvm is not None and llvm >= 2))
         rows.append((f"{s}: ≥ 30× softpipe", soft, soft is not None and soft >= 30))
+    for s in THREADED:
+        r = thread_scaling(m, s)
+        rows.append((f"{s}: 2 threads ≥ 1.8× one thread", r, r is not None and r >= 1.8))
     d = divergence_costs(m, backend)
     for name, limit in (("mixed / (then + else)", 1.1), ("uniform / then", 1.05), ("coherent / uniform", 1.1)):
         rows.append((f"divergence, {name} ≤ {limit}", d[name], d[name] is not None and d[name] <= limit))
     for s in SHADERS:
         b = m.get(f"compile/{s}/real_time")
         limit = 50 if s == "fixed_function.vert" else 5
-        ms = b["real_time"] if b else None
+        ms = seconds(b) * 1e3 if b else None
         rows.append((f"compile {s} ≤ {limit} ms", ms, ms is not None and ms <= limit))
     return rows
 
@@ -175,6 +195,27 @@ def report(m, contexts):
         out.append(f"| {name} | {shown} | {'met' if met else ('missed' if value is not None else 'not measured')} |")
     out.append("")
     targets_end = len(out)
+    out.append("### Threads and draw calls (AVX2, through the API)")
+    out.append("")
+    out.append("A 1,000,000-vertex draw on the context's pool (wall time), and what one draw call costs for "
+               "the few vertices a rasterizer's tile asks for.")
+    out.append("")
+    out.append("| shader | 1 thread | 2 threads | scaling |")
+    out.append("| --- | --- | --- | --- |")
+    for sh in THREADED:
+        one, two = rate(m, f"threads/{sh}/1/real_time"), rate(m, f"threads/{sh}/2/real_time")
+        out.append(f"| {sh} | {mega(one)} | {mega(two)} | {times(thread_scaling(m, sh))} |")
+    out.append("")
+    out.append("| shader | " + " | ".join(f"draw of {n}" for n in DRAWCALL_SIZES) + " |")
+    out.append("|" + " --- |" * (len(DRAWCALL_SIZES) + 1))
+    for sh in DRAWCALL:
+        cells = []
+        for n in DRAWCALL_SIZES:
+            t = seconds(m.get(f"drawcall/{sh}/{n}"))
+            cells.append("–" if t is None else f"{t * 1e6:.2f} µs")
+        out.append(f"| {sh} | " + " | ".join(cells) + " |")
+    out.append("")
+    threads_end = len(out)
     out.append("### Divergence (4,096 vertices)")
     out.append("")
     header = ["backend", "then", "else", "uniform"] + [f"mixed {p}" for p in FRACTIONS] + \
@@ -215,19 +256,21 @@ def report(m, contexts):
     out.append("### Dispatch and the preshader (AVX2, 4,096 vertices)")
     out.append("")
     for s in ("transform.vert", "spot_light.vert"):
-        goto, switch = rate(m, f"{s}/avx2/4096"), rate(m, f"{s}/avx2-switch/4096")
+        goto, switch = rate(m, f"dispatch/{s}/goto"), rate(m, f"dispatch/{s}/switch")
         out.append(f"- {s}: computed goto {mega(goto)}, switch {mega(switch)}: {times(ratio(goto, switch))}")
     on, off = rate(m, "fixed_function.vert/avx2/4096"), rate(m, "fixed_function.vert/avx2-no-preshader/4096")
     out.append(f"- fixed_function.vert: preshader {mega(on)}, without {mega(off)}: {times(ratio(on, off))}")
     out.append("")
     out.append("### Compile time and size")
     out.append("")
-    out.append("| shader | GLSL to verified bytecode | bytecode | SPIR-V |")
-    out.append("| --- | --- | --- | --- |")
+    out.append("| shader | GLSL to verified bytecode | again, from the cache | bytecode | SPIR-V |")
+    out.append("| --- | --- | --- | --- | --- |")
     for s in SHADERS + ["color.frag"]:
         b = m.get(f"compile/{s}/real_time")
+        cached = seconds(m.get(f"compile-cached/{s}/real_time"))
         if b:
-            out.append(f"| {s} | {b['real_time']:.2f} ms | {int(b['bytecode_bytes']):,} B | {int(b['spirv_bytes']):,} B |")
+            out.append(f"| {s} | {seconds(b) * 1e3:.2f} ms | " + ("–" if cached is None else f"{cached * 1e6:.1f} µs") +
+                       f" | {int(b['bytecode_bytes']):,} B | {int(b['spirv_bytes']):,} B |")
     out.append("")
     out.append("### Vertex fetch, 1,000,000 vertices of one attribute")
     out.append("")
@@ -238,7 +281,7 @@ def report(m, contexts):
             _, target, fmt = name.split("/")
             out.append(f"| {target} | {fmt} | {mega(b['vertices/s'])} | {b['bytes/s'] / 1e9:.2f} GB |")
     targets_start = next(i for i, line in enumerate(out) if line.startswith("### Targets"))
-    readme = out[:readme_tables] + out[targets_start:targets_end]
+    readme = out[:readme_tables] + out[targets_start:threads_end]
     return "\n".join(out) + "\n", "\n".join(readme) + "\n"
 
 
