@@ -151,7 +151,9 @@ void LinkedProgram::addStage(Stage s, const StageProgram& stage) {
     UniformEntry& e = entry(base);
     e.name = base;
     e.type = BasicType{ScalarKind::Sampler, 1, 1, p.samplers[slot].dim};
-    if (const Variable* v = declared(r.samplers, base)) e.precision = v->precision, e.arraySize = v->arraySize;
+    // The size comes from the verified slots (one per element), never from
+    // the reflection, which a .lvm file could make claim any size.
+    if (const Variable* v = declared(r.samplers, base)) e.precision = v->precision;
     if (indexed) e.arraySize = std::max(e.arraySize, index + 1);
     if (index == 0) e.binding[si] = int32_t(slot);
   }

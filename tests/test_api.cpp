@@ -563,6 +563,22 @@ TEST(Api, LimitsAndTheirPresets) {
   EXPECT_EQ(context.limit("maxLoopIterations"), 7);
 }
 
+// A .lvm file whose reflection claims a sampler array of 5,898,240 elements
+// (found by fuzz_bytecode: building its locations took seconds and
+// gigabytes) gets the size of its verified slots, one.
+TEST(Api, ALvmFileCannotClaimMoreSamplersThanItsSlots) {
+  std::ifstream in(std::string(LANEVM_SOURCE_DIR) + "/tests/data/huge_sampler_array.lvm", std::ios::binary);
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_GT(bytes.size(), 16u);
+  Context context(1, "scalar");
+  const Program program(context, Shader(), Shader::lvm(bytes.data(), bytes.size()));
+  const int32_t location = program.uniformLocation("s_texture");
+  ASSERT_GE(location, 0);
+  for (const auto& u : program.uniforms())
+    if (std::string(u.name) == "s_texture") EXPECT_EQ(u.array_size, 0u);
+  EXPECT_EQ(program.uniformLocation("s_texture[1]"), -1);
+}
+
 TEST(Api, ProgramsFromSpirvAndLvmFilesAndLinking) {
   Context context(1, "scalar");
   const std::string vs = "uniform float k;\nattribute vec4 a;\nvarying vec4 v;\nvoid main() { v = a * k; gl_Position = a; }\n";
