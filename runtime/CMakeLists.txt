@@ -30,8 +30,10 @@ target_include_directories(lanevm_library INTERFACE
 target_compile_features(lanevm_library INTERFACE cxx_std_17)  # for lanevm.hpp
 # --no-undefined proves the library self-contained; a sanitized build leaves
 # the sanitizer's runtime to the executable.
-target_link_options(lanevm_library PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map
-                    $<$<NOT:$<BOOL:${LANEVM_SANITIZE}>>:-Wl,--no-undefined>)
+target_link_options(lanevm_library PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+if(NOT LANEVM_SANITIZE)
+  target_link_options(lanevm_library PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(lanevm_library PROPERTIES
   OUTPUT_NAME lanevm EXPORT_NAME lanevm VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
