@@ -103,6 +103,7 @@ lanevm::runtime::ComponentType componentType(lvm_component_type t) {
     case LVM_COMPONENT_FLOAT: return ComponentType::Float32;
     case LVM_COMPONENT_HALF_FLOAT: return ComponentType::Float16;
     case LVM_COMPONENT_FIXED: return ComponentType::Fixed;
+    case LVM_COMPONENT_MAX_ENUM: break;
   }
   fail(LVM_ERROR_INVALID_ARGUMENT, "unknown component type " + std::to_string(int(t)));
 }
@@ -126,6 +127,7 @@ const char* lvm_status_name(lvm_status status) {
     case LVM_ERROR_EXECUTION: return "LVM_ERROR_EXECUTION";
     case LVM_ERROR_UNSUPPORTED: return "LVM_ERROR_UNSUPPORTED";
     case LVM_ERROR_OUT_OF_MEMORY: return "LVM_ERROR_OUT_OF_MEMORY";
+    case LVM_STATUS_MAX_ENUM: break;
   }
   return "unknown status";
 }

@@ -19,6 +19,7 @@ size_t texelBytes(lvm_texture_format f) {
     case LVM_LUMINANCE: case LVM_ALPHA: return 1;
     case LVM_RGBA16F: return 8;
     case LVM_RGBA32F: return 16;
+    case LVM_TEXTURE_FORMAT_MAX_ENUM: break;
   }
   return 0;
 }
@@ -53,6 +54,7 @@ void convertTexel(lvm_texture_format f, const uint8_t* p, float* rgba) {
       }
       break;
     case LVM_RGBA32F: std::memcpy(rgba, p, 16); break;
+    case LVM_TEXTURE_FORMAT_MAX_ENUM: break;
   }
 }
 

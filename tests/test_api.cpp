@@ -186,7 +186,9 @@ TEST(Api, IndexedDrawsShadeEachVertexOnceAtItsIndex) {
     for (size_t v = 0; v < 8; ++v) {
       const bool named = v == 2 || v == 5 || v == 7;
       EXPECT_EQ(d.outI("id", v).x, named ? int32_t(v) : std::bit_cast<int32_t>(-7.0f)) << v;
-      if (named) EXPECT_EQ(d.out("v", v), glm::vec4(v * 4, v * 4 + 1, v * 4 + 2, v * 4 + 3) * 2.0f);
+      if (named) {
+        EXPECT_EQ(d.out("v", v), glm::vec4(v * 4, v * 4 + 1, v * 4 + 2, v * 4 + 3) * 2.0f);
+      }
     }
   }
   // An index past the vertex buffer fails before anything runs.
@@ -575,7 +577,9 @@ TEST(Api, ALvmFileCannotClaimMoreSamplersThanItsSlots) {
   const int32_t location = program.uniformLocation("s_texture");
   ASSERT_GE(location, 0);
   for (const auto& u : program.uniforms())
-    if (std::string(u.name) == "s_texture") EXPECT_EQ(u.array_size, 0u);
+    if (std::string(u.name) == "s_texture") {
+      EXPECT_EQ(u.array_size, 0u);
+    }
   EXPECT_EQ(program.uniformLocation("s_texture[1]"), -1);
 }
 

@@ -14,6 +14,10 @@
  *                thread that draws (a draw itself runs on the pool)
  *   lvm_texture  a 2D or cube texture with its mipmaps
  *
+ * Every enum has a *_MAX_ENUM member, so that it is 32 bits wide and any
+ * int32 a C caller passes is a value of it, which the call refuses if it
+ * names nothing.
+ *
  * Every function returns a status; LVM_OK is 0. On any other status the
  * call changed nothing, and lvm_last_error() tells why on this thread. Every
  * function accepts NULL handles and pointers and reports them, so that no
@@ -42,7 +46,8 @@ typedef enum lvm_status {
   LVM_ERROR_INVALID_PROGRAM = 7,   /* SPIR-V or a .lvm file that is malformed or that the verifier rejects */
   LVM_ERROR_EXECUTION = 8,         /* an invocation ran past the loop budget (maxLoopIterations) */
   LVM_ERROR_UNSUPPORTED = 9,       /* a backend this CPU lacks */
-  LVM_ERROR_OUT_OF_MEMORY = 10
+  LVM_ERROR_OUT_OF_MEMORY = 10,
+  LVM_STATUS_MAX_ENUM = 0x7fffffff
 } lvm_status;
 
 /* "LVM_OK", "LVM_ERROR_COMPILE", ... */
@@ -84,17 +89,20 @@ lvm_status lvm_context_use_es2_minimum_limits(lvm_context* context);
 
 /* --------------------------------------------------------------- program */
 
-typedef enum lvm_stage { LVM_STAGE_VERTEX = 0, LVM_STAGE_FRAGMENT = 1 } lvm_stage;
+typedef enum lvm_stage { LVM_STAGE_VERTEX = 0, LVM_STAGE_FRAGMENT = 1, LVM_STAGE_MAX_ENUM = 0x7fffffff } lvm_stage;
 
 /* LVM_MODE_AUTO is strict (GLSL ES 1.00 Appendix A) for #version 100 shaders
  * and relaxed for every other version. */
-typedef enum lvm_mode { LVM_MODE_AUTO = 0, LVM_MODE_STRICT = 1, LVM_MODE_RELAXED = 2 } lvm_mode;
+typedef enum lvm_mode {
+  LVM_MODE_AUTO = 0, LVM_MODE_STRICT = 1, LVM_MODE_RELAXED = 2, LVM_MODE_MAX_ENUM = 0x7fffffff
+} lvm_mode;
 
 typedef enum lvm_source_kind {
   LVM_SOURCE_NONE = 0,  /* no shader for this stage */
   LVM_SOURCE_GLSL = 1,  /* GLSL text; size 0 means NUL-terminated */
   LVM_SOURCE_SPIRV = 2, /* a SPIR-V binary (OpenGL dialect, as glslang emits it); size in bytes */
-  LVM_SOURCE_LVM = 3    /* a .lvm file's bytes, verified before use */
+  LVM_SOURCE_LVM = 3,   /* a .lvm file's bytes, verified before use */
+  LVM_SOURCE_MAX_ENUM = 0x7fffffff
 } lvm_source_kind;
 
 typedef struct lvm_shader_desc {
@@ -139,14 +147,16 @@ typedef enum lvm_type {
   LVM_FLOAT_MAT2 = 0x8B5A, LVM_FLOAT_MAT3 = 0x8B5B, LVM_FLOAT_MAT4 = 0x8B5C,
   LVM_FLOAT_MAT2x3 = 0x8B65, LVM_FLOAT_MAT2x4 = 0x8B66, LVM_FLOAT_MAT3x2 = 0x8B67,
   LVM_FLOAT_MAT3x4 = 0x8B68, LVM_FLOAT_MAT4x2 = 0x8B69, LVM_FLOAT_MAT4x3 = 0x8B6A,
-  LVM_SAMPLER_2D = 0x8B5E, LVM_SAMPLER_CUBE = 0x8B60
+  LVM_SAMPLER_2D = 0x8B5E, LVM_SAMPLER_CUBE = 0x8B60,
+  LVM_TYPE_MAX_ENUM = 0x7fffffff
 } lvm_type;
 
 /* The GLSL spelling of a type: "vec4", "mat2x3", "samplerCube"; "" for a number that is no type. */
 const char* lvm_type_name(lvm_type type);
 
 typedef enum lvm_precision {
-  LVM_PRECISION_NONE = 0, LVM_PRECISION_LOW = 1, LVM_PRECISION_MEDIUM = 2, LVM_PRECISION_HIGH = 3
+  LVM_PRECISION_NONE = 0, LVM_PRECISION_LOW = 1, LVM_PRECISION_MEDIUM = 2, LVM_PRECISION_HIGH = 3,
+  LVM_PRECISION_MAX_ENUM = 0x7fffffff
 } lvm_precision;
 
 /* An active variable, as glGetActiveUniform and glGetActiveAttrib tell it.
@@ -219,7 +229,9 @@ lvm_status lvm_file_stage(const void* bytes, size_t size, lvm_stage* stage);
 
 typedef struct lvm_texture lvm_texture;
 
-typedef enum lvm_texture_target { LVM_TEXTURE_2D = 0x0DE1, LVM_TEXTURE_CUBE_MAP = 0x8513 } lvm_texture_target;
+typedef enum lvm_texture_target {
+  LVM_TEXTURE_2D = 0x0DE1, LVM_TEXTURE_CUBE_MAP = 0x8513, LVM_TEXTURE_TARGET_MAX_ENUM = 0x7fffffff
+} lvm_texture_target;
 
 /* Upload formats, GL's names (and the numbers of their internal formats).
  * Each converts once, at upload, into what the VM samples. */
@@ -233,19 +245,22 @@ typedef enum lvm_texture_format {
   LVM_LUMINANCE_ALPHA = 0x190A,
   LVM_ALPHA = 0x1906,       /* 1 unsigned byte: (0, 0, 0, a) */
   LVM_RGBA16F = 0x881A,     /* 4 half floats */
-  LVM_RGBA32F = 0x8814      /* 4 floats */
+  LVM_RGBA32F = 0x8814,     /* 4 floats */
+  LVM_TEXTURE_FORMAT_MAX_ENUM = 0x7fffffff
 } lvm_texture_format;
 
 /* Faces of a cube map, GL's order and numbers; 2D textures take LVM_FACE_2D. */
 typedef enum lvm_face {
   LVM_FACE_2D = 0,
   LVM_FACE_POSITIVE_X = 0x8515, LVM_FACE_NEGATIVE_X = 0x8516, LVM_FACE_POSITIVE_Y = 0x8517,
-  LVM_FACE_NEGATIVE_Y = 0x8518, LVM_FACE_POSITIVE_Z = 0x8519, LVM_FACE_NEGATIVE_Z = 0x851A
+  LVM_FACE_NEGATIVE_Y = 0x8518, LVM_FACE_POSITIVE_Z = 0x8519, LVM_FACE_NEGATIVE_Z = 0x851A,
+  LVM_FACE_MAX_ENUM = 0x7fffffff
 } lvm_face;
 
 typedef enum lvm_texture_param {
   LVM_TEXTURE_MIN_FILTER = 0x2801, LVM_TEXTURE_MAG_FILTER = 0x2800,
-  LVM_TEXTURE_WRAP_S = 0x2802, LVM_TEXTURE_WRAP_T = 0x2803
+  LVM_TEXTURE_WRAP_S = 0x2802, LVM_TEXTURE_WRAP_T = 0x2803,
+  LVM_TEXTURE_PARAM_MAX_ENUM = 0x7fffffff
 } lvm_texture_param;
 
 /* Parameter values, GL's numbers. */
@@ -345,7 +360,8 @@ typedef enum lvm_component_type {
   LVM_COMPONENT_BYTE = 0x1400, LVM_COMPONENT_UNSIGNED_BYTE = 0x1401, LVM_COMPONENT_SHORT = 0x1402,
   LVM_COMPONENT_UNSIGNED_SHORT = 0x1403, LVM_COMPONENT_INT = 0x1404, LVM_COMPONENT_UNSIGNED_INT = 0x1405,
   LVM_COMPONENT_FLOAT = 0x1406, LVM_COMPONENT_HALF_FLOAT = 0x140B,
-  LVM_COMPONENT_FIXED = 0x140C /* 16.16 fixed point */
+  LVM_COMPONENT_FIXED = 0x140C, /* 16.16 fixed point */
+  LVM_COMPONENT_MAX_ENUM = 0x7fffffff
 } lvm_component_type;
 
 /* glVertexAttribPointer for a stage's input `index` (lvm_input_location):
@@ -394,7 +410,8 @@ lvm_status lvm_discard_buffer(lvm_state* state, uint8_t* flags, size_t size);
 lvm_status lvm_draw(lvm_state* state, lvm_stage stage, size_t first, size_t count);
 
 typedef enum lvm_index_type {
-  LVM_INDEX_UINT8 = 0x1401, LVM_INDEX_UINT16 = 0x1403, LVM_INDEX_UINT32 = 0x1405
+  LVM_INDEX_UINT8 = 0x1401, LVM_INDEX_UINT16 = 0x1403, LVM_INDEX_UINT32 = 0x1405,
+  LVM_INDEX_MAX_ENUM = 0x7fffffff
 } lvm_index_type;
 
 /* The vertex stage for the vertices `count` indices name, each shaded once
