@@ -24,12 +24,24 @@
 #define LANEVM_ASAN 1
 #endif
 #endif
+#if defined(LANEVM_ASAN) || defined(__SANITIZE_THREAD__) || !defined(NDEBUG)
+#define LANEVM_SLOW_BUILD 1
+#endif
 
 namespace lanevm::test {
 namespace {
 
 constexpr rlim_t kMemoryBytes = rlim_t(1) << 30;
-constexpr double kCpuSeconds = 2.0;  // what the issue asks; the compiles take 0.01 to 0.5 s here
+// What a hostile compile may take: 2 s in an optimised build (they take
+// 0.01 to 0.5 s here). Sanitized and unoptimised builds run 5 to 10 times
+// slower, so they get ten times as long; a hang still ends at the CPU rlimit.
+#ifdef LANEVM_SLOW_BUILD
+constexpr double kCpuSeconds = 20.0;
+constexpr rlim_t kCpuLimitSeconds = 120;
+#else
+constexpr double kCpuSeconds = 2.0;
+constexpr rlim_t kCpuLimitSeconds = 30;
+#endif
 
 struct ChildCompile {
   bool completed = false;  // the child exited normally
@@ -50,7 +62,7 @@ ChildCompile compileInChild(const std::string& source, Stage stage) {
     const rlimit memory{kMemoryBytes, kMemoryBytes};
     setrlimit(RLIMIT_AS, &memory);
 #endif
-    const rlimit cpu{30, 30};  // a hang ends here, as SIGXCPU
+    const rlimit cpu{kCpuLimitSeconds, kCpuLimitSeconds};  // a hang ends here, as SIGXCPU
     setrlimit(RLIMIT_CPU, &cpu);
     const compiler::CompiledShader shader = compile(source, stage);
     const std::string report = (shader.ok() ? "ok\n" : "failed\n") + compiler::format(shader.diagnostics);

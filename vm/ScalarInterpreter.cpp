@@ -152,7 +152,8 @@ Invocations rows(const Program& p, const uint32_t* inputs, uint32_t* outputs, ui
                  RowStreams& storage) {
   storage.input = {inputs, size_t(p.layout.inputs) * 4, nullptr, 0, p.layout.inputs};
   storage.output = {outputs, size_t(p.layout.outputs) * 4, nullptr, 0, p.layout.outputs};
-  return {count, &storage.input, 1, &storage.output, 1, killed};
+  // No stream for an empty region, whose rows may be null.
+  return {count, &storage.input, p.layout.inputs ? 1u : 0u, &storage.output, p.layout.outputs ? 1u : 0u, killed};
 }
 
 ExecResult ScalarMachine::run(const DrawResources& resources, const Invocations& calls) {
