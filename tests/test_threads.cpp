@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "TestUtil.h"
+#include "lanevm/lanevm.hpp"
 #include "vm/Backend.h"
 
 namespace lanevm::test {
@@ -38,6 +39,53 @@ TEST(Threads, CompileAndRunOnSeveralThreadsAtOnce) {
     ASSERT_FALSE(got[t].empty()) << samples[t % 4];
     EXPECT_EQ(got[t], expected[t % 4]) << samples[t % 4] << " on thread " << t;
   }
+}
+
+// Through the API: one context (its compile cache and its pool of two
+// threads) and one program shared by four threads, each with its own state
+// and uniforms, each draw split across the pool. Every thread's result
+// equals the same draw on a one-thread context.
+TEST(Threads, ASharedContextAndProgramDrawFromSeveralThreads) {
+  const std::string source = readSample("directional_light.vert");
+  constexpr size_t kCount = 5000;  // above the size a draw runs inline
+  std::vector<float> position(kCount * 4), normal(kCount * 3);
+  for (size_t i = 0; i < position.size(); ++i) position[i] = float(i % 97) * 0.01f - 0.4f;
+  for (size_t i = 0; i < normal.size(); ++i) normal[i] = float(i % 89) * 0.02f - 0.8f;
+  auto draw = [&](Context& context, float light, const Program* shared) {
+    std::optional<Program> own;
+    if (!shared) own.emplace(context, Shader::glsl(source));  // from the cache after the first
+    const Program& program = shared ? *shared : *own;
+    State state(program);
+    state.set("u_mvp_matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, light, 1});
+    state.set("u_normal_matrix", {1, 0, 0, 0, 1, 0, 0, 0, 1});
+    state.set("light.direction", {light, 1, 0.5});
+    state.set("light.halfplane", {0, light, 1});
+    state.set("light.diffuse_color", {1, 0.5, light, 1});
+    state.set("light.specular_color", {0.5, 1, light, 1});
+    state.set("material.specular_exponent", {light * 8});
+    state.set("material.diffuse_color", {0.5, 0.5, 1, 1});
+    state.set("material.specular_color", {1, 1, 0.5, 1});
+    state.input(LVM_STAGE_VERTEX, "a_position", 4, LVM_COMPONENT_FLOAT, false, 0, position.data(), position.size() * 4);
+    state.input(LVM_STAGE_VERTEX, "a_normal", 3, LVM_COMPONENT_FLOAT, false, 0, normal.data(), normal.size() * 4);
+    std::vector<float> color(kCount * 4), clip(kCount * 4);
+    state.output(LVM_STAGE_VERTEX, "v_color", color.data(), 0, color.size() * 4);
+    state.output(LVM_STAGE_VERTEX, "gl_Position", clip.data(), 0, clip.size() * 4);
+    state.draw(LVM_STAGE_VERTEX, 0, kCount);
+    color.insert(color.end(), clip.begin(), clip.end());
+    return color;
+  };
+  Context one(1);
+  std::vector<std::vector<float>> expected;
+  for (int t = 0; t < 4; ++t) expected.push_back(draw(one, 0.25f * float(t + 1), nullptr));
+  ASSERT_NE(expected[0], expected[1]);  // the uniforms matter
+  Context pool(2);
+  const Program shared(pool, Shader::glsl(source));
+  std::vector<std::vector<float>> got(8);
+  std::vector<std::thread> threads;
+  for (size_t t = 0; t < got.size(); ++t)
+    threads.emplace_back([&, t] { got[t] = draw(pool, 0.25f * float(t % 4 + 1), t % 2 ? &shared : nullptr); });
+  for (auto& t : threads) t.join();
+  for (size_t t = 0; t < got.size(); ++t) EXPECT_EQ(got[t], expected[t % 4]) << "thread " << t;
 }
 
 }  // namespace
