@@ -37,9 +37,11 @@ bench:
 	@$(MAKE) --no-print-directory build
 	@README=README.md bash scripts/bench.sh $(BUILD) bench/results
 
-# The whole suite under AddressSanitizer (with LeakSanitizer) and UBSan.
+# The whole suite under AddressSanitizer (with LeakSanitizer) and UBSan,
+# optimised (-O2 -g) as the code ships: the time bounds of the hostile-input
+# tests hold there too.
 sanitize: deps
-	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=Debug -DLANEVM_SANITIZE=address,undefined >/dev/null
+	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLANEVM_SANITIZE=address,undefined >/dev/null
 	@cmake --build $(BUILD)-asan -j $(JOBS) -- --no-print-directory
 	@cd $(BUILD)-asan && ctest --output-on-failure -j $(JOBS)
 

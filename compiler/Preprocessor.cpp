@@ -198,8 +198,8 @@ class Preprocessor {
   bool skipping() const { return !conditions_.empty() && !conditions_.back().active; }
 
   uint32_t symbol(std::string_view name) {
-    auto [it, added] = symbols_.try_emplace(std::string(name), uint32_t(symbols_.size() + 1));
-    return it->second;
+    if (auto it = symbols_.find(name); it != symbols_.end()) return it->second;
+    return symbols_.emplace(std::string(name), uint32_t(symbols_.size() + 1)).first->second;
   }
   const Macro* find(std::string_view name) {
     auto it = macros_.find(symbol(name));
@@ -603,7 +603,12 @@ class Preprocessor {
   Diagnostics& diagnostics_;
   GlslVersion version_;
   std::optional<Lexer> lexer_, preamble_;
-  std::unordered_map<std::string, uint32_t> symbols_;
+  // Looked up by string_view (a transparent hash), so that a lookup allocates nothing.
+  struct NameHash {
+    using is_transparent = void;
+    size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  std::unordered_map<std::string, uint32_t, NameHash, std::equal_to<>> symbols_;
   std::unordered_map<uint32_t, Macro> macros_;
   HideSets hideSets_;
   std::deque<std::string> arena_;  // text of tokens made here (numbers, pasted tokens)

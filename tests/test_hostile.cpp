@@ -24,18 +24,17 @@
 #define LANEVM_ASAN 1
 #endif
 #endif
-#if defined(LANEVM_ASAN) || defined(__SANITIZE_THREAD__) || !defined(NDEBUG)
-#define LANEVM_SLOW_BUILD 1
-#endif
+
 
 namespace lanevm::test {
 namespace {
 
 constexpr rlim_t kMemoryBytes = rlim_t(1) << 30;
-// What a hostile compile may take: 2 s in an optimised build (they take
-// 0.01 to 0.5 s here). Sanitized and unoptimised builds run 5 to 10 times
-// slower, so they get ten times as long; a hang still ends at the CPU rlimit.
-#ifdef LANEVM_SLOW_BUILD
+// What a hostile compile may take: 2 s in an optimised build, sanitized
+// (make sanitize) or not (they take 0.01 to 0.5 s in a release build). An
+// unoptimised build runs 10 to 30 times slower under a sanitizer, so it gets
+// ten times as long; a hang still ends at the CPU rlimit.
+#ifndef __OPTIMIZE__
 constexpr double kCpuSeconds = 20.0;
 constexpr rlim_t kCpuLimitSeconds = 120;
 #else
