@@ -188,11 +188,12 @@ struct Built {
 };
 
 Built build(Context& context, const std::string& vertex, const std::string* fragment, lvm_mode mode,
-            const std::string& name) {
+            const std::string& name, const ProgramObserver& observe) {
   Built b;
   try {
     b.program.emplace(context, Shader::glsl(vertex, name + (fragment ? " (vertex)" : "")),
                       fragment ? Shader::glsl(*fragment, name + " (fragment)") : Shader(), mode);
+    if (observe) observe(name, *b.program);
   } catch (const Error& e) {
     b.status = e.status();
     b.log = e.what();
@@ -281,9 +282,9 @@ std::optional<CaseResult> expectedFailure(const DeqpCase& c, const std::string& 
   return std::nullopt;
 }
 
-CaseResult runVertexVariant(const DeqpCase& c, Context& context, lvm_mode mode) {
+CaseResult runVertexVariant(const DeqpCase& c, Context& context, lvm_mode mode, const ProgramObserver& observe) {
   const std::string name = c.name + ".vertex";
-  const Built b = build(context, vertexVariant(c), nullptr, mode, name);
+  const Built b = build(context, vertexVariant(c), nullptr, mode, name, observe);
   if (auto r = expectedFailure(c, name, b)) return *r;
   const Program& p = *b.program;
   for (size_t i = 0; i < sampleCount(c); ++i) {
@@ -346,8 +347,9 @@ void feedVaryings(const Program& p, const std::vector<std::vector<uint32_t>>& vs
 // A vertex and a fragment shader run as a pipeline: the fragment shader
 // checks the outputs and writes white when all are right.
 CaseResult runPipeline(const DeqpCase& c, const std::string& name, const std::string& vsSource,
-                       const std::string& fsSource, Context& context, lvm_mode mode, bool inputsAsA) {
-  const Built b = build(context, vsSource, &fsSource, mode, name);
+                       const std::string& fsSource, Context& context, lvm_mode mode, bool inputsAsA,
+                       const ProgramObserver& observe) {
+  const Built b = build(context, vsSource, &fsSource, mode, name, observe);
   if (auto r = expectedFailure(c, name, b)) return *r;
   const Program& p = *b.program;
   for (size_t i = 0; i < sampleCount(c); ++i) {
@@ -395,7 +397,7 @@ std::optional<std::string> unmet(const std::string& requirement) {
 
 }  // namespace
 
-std::vector<CaseResult> runCase(const DeqpCase& c, Context& context) {
+std::vector<CaseResult> runCase(const DeqpCase& c, Context& context, const ProgramObserver& observe) {
   auto skip = [&](const std::string& why) -> std::vector<CaseResult> {
     if (c.both) return {{c.name + ".vertex", Outcome::Skip, why}, {c.name + ".fragment", Outcome::Skip, why}};
     return {{c.name, Outcome::Skip, why}};
@@ -408,10 +410,11 @@ std::vector<CaseResult> runCase(const DeqpCase& c, Context& context) {
   }
   if (!c.both) {
     auto [vs, fs] = programVariant(c);
-    return {runPipeline(c, c.name, vs, fs, context, mode, false)};
+    return {runPipeline(c, c.name, vs, fs, context, mode, false, observe)};
   }
   auto [vs, fs] = fragmentVariant(c);
-  return {runVertexVariant(c, context, mode), runPipeline(c, c.name + ".fragment", vs, fs, context, mode, true)};
+  return {runVertexVariant(c, context, mode, observe),
+          runPipeline(c, c.name + ".fragment", vs, fs, context, mode, true, observe)};
 }
 
 }  // namespace lanevm::conform

@@ -13,6 +13,7 @@
 // running all go through the public API (lanevm.hpp), as an embedder's would.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,8 +29,11 @@ struct CaseResult {
   std::string reason;
 };
 
+// Called with each program a case builds, by its variant's name.
+using ProgramObserver = std::function<void(const std::string& variant, const Program& program)>;
+
 // The results of one case: one per variant, run through the public API on
 // the context's backend.
-std::vector<CaseResult> runCase(const DeqpCase& c, Context& context);
+std::vector<CaseResult> runCase(const DeqpCase& c, Context& context, const ProgramObserver& observe = {});
 
 }  // namespace lanevm::conform

@@ -137,6 +137,23 @@ TEST(DeqpRunner, RightCasesPassInEveryVariant) {
   EXPECT_EQ(results[1].name, "outer.inner.sums.fragment");
 }
 
+// The observer sees every program a case builds, by variant (what
+// `lanevm conform --dump-bytecode` writes), and none for a case whose
+// shaders are expected not to compile.
+TEST(DeqpRunner, TheObserverSeesEachProgramByVariant) {
+  Context context(1, "scalar");
+  std::vector<std::string> seen;
+  for (const auto& c : parse(kLibrary))
+    conform::runCase(c, context, [&](const std::string& variant, const Program& program) {
+      seen.push_back(variant + (program.hasStage(LVM_STAGE_FRAGMENT) ? "+frag" : ""));
+      EXPECT_FALSE(program.lvmFile(LVM_STAGE_VERTEX).empty());
+    });
+  ASSERT_GE(seen.size(), 3u);
+  EXPECT_EQ(seen[0], "outer.inner.sums.vertex");
+  EXPECT_EQ(seen[1], "outer.inner.sums.fragment+frag");
+  for (const auto& v : seen) EXPECT_EQ(v.find("bad_syntax"), std::string::npos) << v;
+}
+
 TEST(DeqpRunner, WrongResultsAndWrongExpectationsFail) {
   const auto results = runAll(R"(
 case wrong_value

@@ -29,6 +29,15 @@ bool readFile(const std::string& path, std::string& text) {
   return true;
 }
 
+// Writes the file, or says why not on stderr.
+bool writeFile(const std::string& path, const void* data, size_t size) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(static_cast<const char*>(data), std::streamsize(size));
+  if (out) return true;
+  std::fprintf(stderr, "%s: error: cannot write the file\n", path.c_str());
+  return false;
+}
+
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
@@ -147,12 +156,7 @@ int runCompile(const std::string& file, const SourceOptions& o, const std::strin
   if (spirvDis) std::fputs(p.spirvAssembly(stage).c_str(), stdout);
   if (!outFile.empty()) {
     const std::vector<uint8_t> bytes = p.lvmFile(stage);
-    std::ofstream out(outFile, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-    if (!out) {
-      std::fprintf(stderr, "%s: error: cannot write the file\n", outFile.c_str());
-      return 1;
-    }
+    if (!writeFile(outFile, bytes.data(), bytes.size())) return 1;
   }
   if (!reflect && !spirvDis) {
     lvm_program_stats s{};
@@ -209,13 +213,7 @@ int runShader(const std::string& file, const SourceOptions& o, const std::string
     std::fputs(json.c_str(), stdout);
     return 0;
   }
-  std::ofstream out(outFile, std::ios::binary);
-  out << json;
-  if (!out) {
-    std::fprintf(stderr, "%s: error: cannot write the file\n", outFile.c_str());
-    return 1;
-  }
-  return 0;
+  return writeFile(outFile, json.data(), json.size()) ? 0 : 1;
 }
 
 // Every .test file under `path` (a file, or a folder searched recursively), sorted.
@@ -251,7 +249,7 @@ std::map<std::string, std::string> readExpectedFailures(const std::string& file,
 }
 
 int runConform(const std::vector<std::string>& paths, const std::string& backendName, bool allBackends,
-               const std::string& expectedFile) {
+               const std::string& expectedFile, const std::string& dumpDir) {
   std::vector<std::string> backends;
   if (allBackends) {
     for (const char* b : {"scalar", "sse4", "avx2", "avx512"}) {
@@ -291,10 +289,26 @@ int runConform(const std::vector<std::string>& paths, const std::string& backend
       }
       cases.insert(cases.end(), parsed.begin(), parsed.end());
     }
+  // Each program's stages as .lvm files, named by variant: the compiler's
+  // output for every case, to compare before and after a compiler change.
+  // Names that recur (two files may name a case alike) get -2, -3, ...
+  bool dumped = true;
+  std::map<std::string, int> seen;
+  conform::ProgramObserver dump;
+  if (!dumpDir.empty())
+    dump = [&](const std::string& variant, const Program& program) {
+      const int n = ++seen[variant];
+      const std::string base = dumpDir + "/" + variant + (n > 1 ? "-" + std::to_string(n) : "");
+      for (lvm_stage s : {LVM_STAGE_VERTEX, LVM_STAGE_FRAGMENT}) {
+        if (!program.hasStage(s)) continue;
+        const std::vector<uint8_t> bytes = program.lvmFile(s);
+        dumped &= writeFile(base + (s == LVM_STAGE_VERTEX ? ".vert.lvm" : ".frag.lvm"), bytes.data(), bytes.size());
+      }
+    };
   size_t passed = 0, failed = 0, skipped = 0, expectedFailures = 0;
   for (Context& context : contexts)
     for (const auto& c : cases)
-      for (const auto& r : conform::runCase(c, context)) {
+      for (const auto& r : conform::runCase(c, context, dump)) {
         const std::string tag = contexts.size() > 1 ? "[" + context.backend() + "] " : "";
         using O = conform::CaseResult::Outcome;
         if (r.outcome == O::Pass) {
@@ -313,7 +327,7 @@ int runConform(const std::vector<std::string>& paths, const std::string& backend
       }
   if (expectedFailures) std::printf("%zu expected failures (listed in %s)\n", expectedFailures, expectedFile.c_str());
   std::printf("%zu passed, %zu failed, %zu skipped\n", passed, failed, skipped);
-  return failed ? 1 : 0;
+  return failed || !dumped ? 1 : 0;
 }
 
 void addSourceOptions(CLI::App* command, SourceOptions& o) {
@@ -372,6 +386,7 @@ int main(int argc, char** argv) {
   CLI::App* opcodes = app.add_subcommand("opcodes", "Print the instruction set as a Markdown table");
 
   std::vector<std::string> conformPaths;
+  std::string dumpDir;
   std::string expectedFailures;
   bool allBackends = false;
   CLI::App* conform = app.add_subcommand("conform", "Run dEQP shader-library .test files on the VM");
@@ -380,6 +395,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"scalar", "sse4", "avx2", "avx512"}));
   conform->add_flag("--all-backends", allBackends, "Run every case on every backend this CPU has")->excludes(backendOption);
   conform->add_option("--expected-failures", expectedFailures, "Cases allowed to fail, one a line: NAME # WHY");
+  conform->add_option("--dump-bytecode", dumpDir, "Write each case's programs to DIR as VARIANT.vert.lvm and .frag.lvm")
+      ->check(CLI::ExistingDirectory);
 
   try {
     app.parse(argc, argv);
@@ -391,6 +408,6 @@ int main(int argc, char** argv) {
   if (*disasm) return runDisasm(file, source);
   if (*run) return runShader(file, source, dataFile, backend, outFile, maxIterations, threads);
   if (*opcodes) return std::fputs(lvm_opcode_table(), stdout) < 0;
-  if (*conform) return runConform(conformPaths, backend, allBackends, expectedFailures);
+  if (*conform) return runConform(conformPaths, backend, allBackends, expectedFailures, dumpDir);
   return 2;
 }
