@@ -8,12 +8,6 @@ namespace lanevm::compiler {
 
 namespace {
 
-bool isLoopMarker(vm::Op op) {
-  using vm::Op;
-  return op == Op::LOOP || op == Op::LOOPCONT || op == Op::ENDLOOP || op == Op::BREAK || op == Op::BRKIF ||
-         op == Op::BRKIFNOT || op == Op::CONTINUE;
-}
-
 // A value merged from the sides of an if (a phi, one definition per side)
 // whose one use is a copy into an output: the sides write the output
 // themselves. Sound when the copy is the first instruction to touch the
@@ -27,8 +21,8 @@ void mergeIntoOutputs(IrProgram& p) {
   std::vector<size_t> firstMention(p.outputRegisters, p.code.size());
   for (size_t i = 0; i < p.code.size(); ++i) {
     const IrInst& inst = p.code[i];
-    if (inst.op == vm::Op::RET || inst.op == vm::Op::KILL) firstExit = std::min(firstExit, i);
-    const bool indexed = inst.op == vm::Op::LDX || inst.op == vm::Op::LDX4 || inst.op == vm::Op::STX;
+    if (vm::has(inst.op, vm::kExit)) firstExit = std::min(firstExit, i);
+    const bool indexed = vm::isIndexed(inst.op);
     for (const IrReg& r : inst.regs) {
       if (r.space != Space::Output) continue;
       if (indexed) firstOutputArray = std::min(firstOutputArray, i);
@@ -45,7 +39,7 @@ void mergeIntoOutputs(IrProgram& p) {
     if (firstMention[dst.index] != m || firstExit < m || firstOutputArray < m) continue;
     const size_t from = du.firstDef[src.index];
     bool clear = true;
-    for (size_t i = from; clear && i < m; ++i) clear = !isLoopMarker(p.code[i].op);
+    for (size_t i = from; clear && i < m; ++i) clear = !vm::has(p.code[i].op, vm::kLoop);
     if (!clear) continue;
     for (size_t i = from; i < m; ++i)
       for (IrReg& r : p.code[i].regs)
@@ -70,7 +64,7 @@ void coalesceCopies(IrProgram& p) {
     const size_t d = du.lastDef[src.index];
     bool clear = !dropped[d];
     for (size_t i = d + 1; clear && i < m; ++i)
-      clear = dropped[i] || (!isMarker(p.code[i].op) && !mentions(p.code[i], dst));
+      clear = dropped[i] || (!vm::isControl(p.code[i].op) && !mentions(p.code[i], dst));
     // The definition must not already read dst after another write of it.
     if (!clear || writes(p.code[d], dst)) continue;
     for (IrReg& r : p.code[d].regs)

@@ -17,8 +17,6 @@ template <class F> void forEachRegister(const IrInst& inst, F f) {
 
 }  // namespace
 
-bool isMarker(vm::Op op) { return vm::info(op).signature[0] != 'd' && op != vm::Op::STX; }
-
 bool writes(const IrInst& inst, const IrReg& r) {
   bool found = false;
   forEachRegister(inst, [&](const IrReg& x, bool written) { found = found || (written && x == r); });

@@ -11,8 +11,6 @@
 
 namespace lanevm::compiler {
 
-// An instruction without a destination: if/else/endif, loop markers, jumps, ret, kill.
-bool isMarker(vm::Op op);
 bool writes(const IrInst& inst, const IrReg& r);
 bool mentions(const IrInst& inst, const IrReg& r);
 

@@ -13,7 +13,7 @@ bool unchangedBetween(const IrProgram& p, const std::vector<bool>& dropped, size
   for (size_t i = from + 1; i < to; ++i) {
     if (dropped[i]) continue;
     const IrInst& inst = p.code[i];
-    if (isMarker(inst.op) || writes(inst, a) || writes(inst, b)) return false;
+    if (vm::isControl(inst.op) || writes(inst, a) || writes(inst, b)) return false;
     if (inst.op == vm::Op::STX && (inArray(a) || inArray(b))) return false;  // may write either
   }
   return true;

@@ -22,8 +22,8 @@ std::vector<std::pair<uint32_t, uint32_t>> loopSpans(const std::vector<IrInst>& 
   std::vector<std::pair<uint32_t, uint32_t>> spans;
   std::vector<uint32_t> open;
   for (uint32_t i = 0; i < code.size(); ++i) {
-    if (code[i].op == vm::Op::LOOP) open.push_back(i);
-    if (code[i].op == vm::Op::ENDLOOP && !open.empty()) {
+    if (vm::opensLoop(code[i].op)) open.push_back(i);
+    if (vm::closesLoop(code[i].op) && !open.empty()) {
       spans.push_back({2 * open.back(), 2 * i + 1});
       open.pop_back();
     }

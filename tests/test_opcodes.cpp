@@ -7,10 +7,12 @@
 #include <algorithm>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "ProgramBuilder.h"
 #include "vm/Backend.h"
@@ -96,6 +98,27 @@ void expectApprox(Op op, float lo, float hi, const std::function<double(double, 
     ASSERT_LE(excess, 0.0) << vm::info(op).mnemonic << "(" << a << ", " << b << ") = " << got << ", libm " << want;
     worst = std::max(worst, excess);
   }
+}
+
+// .lvm files hold opcode numbers, so a row of the table keeps its number:
+// tests/data/opcode_numbers.txt lists every number with its mnemonic, and
+// the table must agree with it line for line (a new row is appended there).
+TEST(Opcodes, NumbersArePinned) {
+  std::ifstream in(std::string(LANEVM_SOURCE_DIR) + "/tests/data/opcode_numbers.txt");
+  ASSERT_TRUE(in) << "tests/data/opcode_numbers.txt is missing";
+  uint32_t listed = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    uint32_t number = 0;
+    std::string mnemonic;
+    fields >> number >> mnemonic;
+    ASSERT_LT(number, vm::kOpCount) << "opcode " << mnemonic << " (" << number << ") was removed";
+    EXPECT_EQ(vm::kOpInfo[number].mnemonic, mnemonic) << "opcode " << number << " moved";
+    EXPECT_EQ(number, listed) << "the list must run 0, 1, 2, ...";
+    ++listed;
+  }
+  EXPECT_EQ(listed, vm::kOpCount) << "a new opcode must be appended to tests/data/opcode_numbers.txt";
 }
 
 TEST(Opcodes, ExactFloatArithmetic) {
@@ -580,7 +603,7 @@ namespace {
 // allowance, documented in vm/README.md: a float result that is NaN on one
 // backend is NaN on all, but its sign and payload are not specified.
 bool floatResult(vm::Op op) {
-#define LANEVM_IS_F(name, mn, R, ...) #R[0] == 'F',
+#define LANEVM_IS_F(name, n, mn, R, ...) #R[0] == 'F',
   static const bool kFloat[] = {LANEVM_UNARY_OPS(LANEVM_IS_F) LANEVM_BINARY_OPS(LANEVM_IS_F)
                                     LANEVM_TERNARY_OPS(LANEVM_IS_F)};
 #undef LANEVM_IS_F

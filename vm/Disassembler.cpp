@@ -79,12 +79,11 @@ void listCode(std::ostringstream& out, const Program& p, const std::vector<uint1
       out << "\n";
       lastLine = line;
     }
-    if (op == Op::ELSE || op == Op::ENDIF || op == Op::ENDLOOP || op == Op::LOOPCONT) --depth;
+    if (has(op, kCloses)) --depth;
     char offset[16];
     std::snprintf(offset, sizeof offset, "%5u  ", pc);
     out << offset << std::string(size_t(std::max(depth, 0)) * 2, ' ') << info(op).mnemonic;
-    const bool conditional = op == Op::IF || op == Op::BRKIF || op == Op::BRKIFNOT;
-    if (conditional && code[pc + 1] < l.inputBase()) out << " (uniform)";
+    if (has(op, kConditional) && code[pc + 1] < l.inputBase()) out << " (uniform)";
     const uint16_t* o = &code[pc + 1];
     bool first = true;
     for (const char* s = info(op).signature; *s; ++s) {
@@ -100,7 +99,7 @@ void listCode(std::ostringstream& out, const Program& p, const std::vector<uint1
       o += operandUnits(*s);
     }
     out << "\n";
-    if (op == Op::IF || op == Op::ELSE || op == Op::LOOP || op == Op::LOOPCONT) ++depth;
+    if (has(op, kOpens)) ++depth;
     pc += units;
   }
 }
@@ -109,12 +108,19 @@ void listCode(std::ostringstream& out, const Program& p, const std::vector<uint1
 
 std::string opcodeTableMarkdown() {
   static const char* const kClass[] = {"unary", "binary", "ternary", "special"};
+  static const std::pair<OpFlag, const char*> kFlagNames[] = {
+      {kPure, "pure"},       {kConditional, "conditional"}, {kOpens, "opens"},     {kCloses, "closes"},
+      {kLoop, "loop"},       {kExit, "exit"},               {kTexture, "texture"}, {kCube, "cube"},
+      {kAnySampler, "any sampler"}, {kFragmentOnly, "fragment only"}};
   std::ostringstream out;
-  out << "| # | mnemonic | operands | kind | meaning |\n|---|---|---|---|---|\n";
+  out << "| # | mnemonic | operands | kind | properties | meaning |\n|---|---|---|---|---|---|\n";
   for (uint32_t op = 0; op < kOpCount; ++op) {
     const OpInfo& i = kOpInfo[op];
+    std::string flags;
+    for (const auto& [flag, name] : kFlagNames)
+      if (i.flags & flag) flags += (flags.empty() ? "" : ", ") + std::string(name);
     out << "| " << op << " | `" << i.mnemonic << "` | `" << (*i.signature ? i.signature : "-") << "` | "
-        << kClass[uint8_t(i.opClass)] << " | ";
+        << kClass[uint8_t(i.opClass)] << " | " << (flags.empty() ? "-" : flags) << " | ";
     for (const char* c = i.description; *c; ++c) out << (*c == '|' ? "\\|" : std::string(1, *c));
     out << " |\n";
   }

@@ -13,96 +13,96 @@
 
 #include <cstdint>
 
-// X(NAME, mnemonic, result, operand, description)
-#define LANEVM_UNARY_OPS(X)                                                   \
-  X(MOV, "mov", W, W, "copy")                                               \
-  X(FNEG, "fneg", F, F, "-a")                                               \
-  X(FABS, "fabs", F, F, "abs(a)")                                           \
-  X(FSIGN, "fsign", F, F, "sign(a): -1, 0 or 1")                            \
-  X(FLOOR, "floor", F, F, "floor(a)")                                       \
-  X(CEIL, "ceil", F, F, "ceil(a)")                                          \
-  X(FRACT, "fract", F, F, "a - floor(a)")                                   \
-  X(TRUNC, "trunc", F, F, "round towards zero")                             \
-  X(ROUNDEVEN, "roundeven", F, F, "round half to even (also round())")      \
-  X(SQRT, "sqrt", F, F, "square root, correctly rounded")                   \
-  X(RSQ, "rsq", F, F, "1 / sqrt(a), both correctly rounded")                \
-  X(EXP, "exp", F, F, "e^a")                                                \
-  X(EXP2, "exp2", F, F, "2^a")                                              \
-  X(LOG, "log", F, F, "natural logarithm")                                  \
-  X(LOG2, "log2", F, F, "base-2 logarithm")                                 \
-  X(SIN, "sin", F, F, "sine")                                               \
-  X(COS, "cos", F, F, "cosine")                                             \
-  X(TAN, "tan", F, F, "tangent")                                            \
-  X(ASIN, "asin", F, F, "arc sine")                                         \
-  X(ACOS, "acos", F, F, "arc cosine")                                       \
-  X(ATAN, "atan", F, F, "arc tangent of a")                                 \
-  X(SINH, "sinh", F, F, "hyperbolic sine")                                  \
-  X(COSH, "cosh", F, F, "hyperbolic cosine")                                \
-  X(TANH, "tanh", F, F, "hyperbolic tangent")                               \
-  X(ASINH, "asinh", F, F, "inverse hyperbolic sine")                        \
-  X(ACOSH, "acosh", F, F, "inverse hyperbolic cosine")                      \
-  X(ATANH, "atanh", F, F, "inverse hyperbolic tangent")                     \
-  X(ISNAN, "isnan", B, F, "a is NaN")                                       \
-  X(ISINF, "isinf", B, F, "a is +-infinity")                                \
-  X(F2I, "f2i", I, F, "float to int, towards zero; saturating, NaN -> 0")   \
-  X(F2U, "f2u", U, F, "float to uint, towards zero; saturating, NaN -> 0")  \
-  X(I2F, "i2f", F, I, "int to float")                                       \
-  X(U2F, "u2f", F, U, "uint to float")                                      \
-  X(F2H, "f2h", U, F, "float to half bits (low 16), round to nearest even") \
-  X(H2F, "h2f", F, U, "half bits (low 16) to float")                        \
-  X(INEG, "ineg", I, I, "-a, wrapping")                                     \
-  X(IABS, "iabs", I, I, "abs(a), wrapping")                                 \
-  X(ISIGN, "isign", I, I, "sign(a)")                                        \
-  X(NOT, "not", U, U, "~a (also logical not of a bool)")
+// X(NAME, number, mnemonic, result, operand, description)
+#define LANEVM_UNARY_OPS(X)                                                     \
+  X(MOV, 0, "mov", W, W, "copy")                                                \
+  X(FNEG, 1, "fneg", F, F, "-a")                                                \
+  X(FABS, 2, "fabs", F, F, "abs(a)")                                            \
+  X(FSIGN, 3, "fsign", F, F, "sign(a): -1, 0 or 1")                             \
+  X(FLOOR, 4, "floor", F, F, "floor(a)")                                        \
+  X(CEIL, 5, "ceil", F, F, "ceil(a)")                                           \
+  X(FRACT, 6, "fract", F, F, "a - floor(a)")                                    \
+  X(TRUNC, 7, "trunc", F, F, "round towards zero")                              \
+  X(ROUNDEVEN, 8, "roundeven", F, F, "round half to even (also round())")       \
+  X(SQRT, 9, "sqrt", F, F, "square root, correctly rounded")                    \
+  X(RSQ, 10, "rsq", F, F, "1 / sqrt(a), both correctly rounded")                \
+  X(EXP, 11, "exp", F, F, "e^a")                                                \
+  X(EXP2, 12, "exp2", F, F, "2^a")                                              \
+  X(LOG, 13, "log", F, F, "natural logarithm")                                  \
+  X(LOG2, 14, "log2", F, F, "base-2 logarithm")                                 \
+  X(SIN, 15, "sin", F, F, "sine")                                               \
+  X(COS, 16, "cos", F, F, "cosine")                                             \
+  X(TAN, 17, "tan", F, F, "tangent")                                            \
+  X(ASIN, 18, "asin", F, F, "arc sine")                                         \
+  X(ACOS, 19, "acos", F, F, "arc cosine")                                       \
+  X(ATAN, 20, "atan", F, F, "arc tangent of a")                                 \
+  X(SINH, 21, "sinh", F, F, "hyperbolic sine")                                  \
+  X(COSH, 22, "cosh", F, F, "hyperbolic cosine")                                \
+  X(TANH, 23, "tanh", F, F, "hyperbolic tangent")                               \
+  X(ASINH, 24, "asinh", F, F, "inverse hyperbolic sine")                        \
+  X(ACOSH, 25, "acosh", F, F, "inverse hyperbolic cosine")                      \
+  X(ATANH, 26, "atanh", F, F, "inverse hyperbolic tangent")                     \
+  X(ISNAN, 27, "isnan", B, F, "a is NaN")                                       \
+  X(ISINF, 28, "isinf", B, F, "a is +-infinity")                                \
+  X(F2I, 29, "f2i", I, F, "float to int, towards zero; saturating, NaN -> 0")   \
+  X(F2U, 30, "f2u", U, F, "float to uint, towards zero; saturating, NaN -> 0")  \
+  X(I2F, 31, "i2f", F, I, "int to float")                                       \
+  X(U2F, 32, "u2f", F, U, "uint to float")                                      \
+  X(F2H, 33, "f2h", U, F, "float to half bits (low 16), round to nearest even") \
+  X(H2F, 34, "h2f", F, U, "half bits (low 16) to float")                        \
+  X(INEG, 35, "ineg", I, I, "-a, wrapping")                                     \
+  X(IABS, 36, "iabs", I, I, "abs(a), wrapping")                                 \
+  X(ISIGN, 37, "isign", I, I, "sign(a)")                                        \
+  X(NOT, 38, "not", U, U, "~a (also logical not of a bool)")
 
-// X(NAME, mnemonic, result, operand a, operand b, description)
-#define LANEVM_BINARY_OPS(X)                                                       \
-  X(FADD, "fadd", F, F, F, "a + b")                                              \
-  X(FSUB, "fsub", F, F, F, "a - b")                                              \
-  X(FMUL, "fmul", F, F, F, "a * b")                                              \
-  X(FDIV, "fdiv", F, F, F, "a / b, IEEE")                                        \
-  X(FMOD, "fmod", F, F, F, "a - b * floor(a / b)")                               \
-  X(FMIN, "fmin", F, F, F, "a < b ? a : b")                                      \
-  X(FMAX, "fmax", F, F, F, "a > b ? a : b")                                      \
-  X(POW, "pow", F, F, F, "exp2(b * log2(a))")                                    \
-  X(ATAN2, "atan2", F, F, F, "atan(a, b): angle of (b, a)")                      \
-  X(STEP, "step", F, F, F, "b < a ? 0 : 1")                                      \
-  X(FEQ, "feq", B, F, F, "a == b, ordered")                                      \
-  X(FNE, "fne", B, F, F, "a != b, unordered (true if either is NaN)")            \
-  X(FLT, "flt", B, F, F, "a < b, ordered")                                       \
-  X(FLE, "fle", B, F, F, "a <= b, ordered")                                      \
-  X(IADD, "iadd", I, I, I, "a + b, wrapping")                                    \
-  X(ISUB, "isub", I, I, I, "a - b, wrapping")                                    \
-  X(IMUL, "imul", I, I, I, "a * b, wrapping")                                    \
-  X(IDIV, "idiv", I, I, I, "a / b towards zero; a / 0 = 0, INT_MIN / -1 = INT_MIN") \
-  X(IREM, "irem", I, I, I, "a - b * idiv(a, b): sign of a; a % 0 = a")           \
-  X(IMOD, "imod", I, I, I, "floored modulo: sign of b; a mod 0 = a")             \
-  X(UDIV, "udiv", U, U, U, "a / b; a / 0 = 0")                                   \
-  X(UMOD, "umod", U, U, U, "a % b; a % 0 = a")                                   \
-  X(IMIN, "imin", I, I, I, "min(a, b)")                                          \
-  X(IMAX, "imax", I, I, I, "max(a, b)")                                          \
-  X(UMIN, "umin", U, U, U, "min(a, b)")                                          \
-  X(UMAX, "umax", U, U, U, "max(a, b)")                                          \
-  X(IEQ, "ieq", B, U, U, "a == b (ints, uints and bools)")                       \
-  X(INE, "ine", B, U, U, "a != b (ints, uints and bools)")                       \
-  X(ILT, "ilt", B, I, I, "a < b, signed")                                        \
-  X(ILE, "ile", B, I, I, "a <= b, signed")                                       \
-  X(ULT, "ult", B, U, U, "a < b, unsigned")                                      \
-  X(ULE, "ule", B, U, U, "a <= b, unsigned")                                     \
-  X(AND, "and", U, U, U, "a & b (also logical and)")                             \
-  X(OR, "or", U, U, U, "a | b (also logical or)")                                \
-  X(XOR, "xor", U, U, U, "a ^ b")                                                \
-  X(SHL, "shl", U, U, U, "a << (b & 31)")                                        \
-  X(SHR, "shr", I, I, U, "a >> (b & 31), arithmetic")                            \
-  X(USHR, "ushr", U, U, U, "a >> (b & 31), logical")
+// X(NAME, number, mnemonic, result, operand a, operand b, description)
+#define LANEVM_BINARY_OPS(X)                                                            \
+  X(FADD, 39, "fadd", F, F, F, "a + b")                                                 \
+  X(FSUB, 40, "fsub", F, F, F, "a - b")                                                 \
+  X(FMUL, 41, "fmul", F, F, F, "a * b")                                                 \
+  X(FDIV, 42, "fdiv", F, F, F, "a / b, IEEE")                                           \
+  X(FMOD, 43, "fmod", F, F, F, "a - b * floor(a / b)")                                  \
+  X(FMIN, 44, "fmin", F, F, F, "a < b ? a : b")                                         \
+  X(FMAX, 45, "fmax", F, F, F, "a > b ? a : b")                                         \
+  X(POW, 46, "pow", F, F, F, "exp2(b * log2(a))")                                       \
+  X(ATAN2, 47, "atan2", F, F, F, "atan(a, b): angle of (b, a)")                         \
+  X(STEP, 48, "step", F, F, F, "b < a ? 0 : 1")                                         \
+  X(FEQ, 49, "feq", B, F, F, "a == b, ordered")                                         \
+  X(FNE, 50, "fne", B, F, F, "a != b, unordered (true if either is NaN)")               \
+  X(FLT, 51, "flt", B, F, F, "a < b, ordered")                                          \
+  X(FLE, 52, "fle", B, F, F, "a <= b, ordered")                                         \
+  X(IADD, 53, "iadd", I, I, I, "a + b, wrapping")                                       \
+  X(ISUB, 54, "isub", I, I, I, "a - b, wrapping")                                       \
+  X(IMUL, 55, "imul", I, I, I, "a * b, wrapping")                                       \
+  X(IDIV, 56, "idiv", I, I, I, "a / b towards zero; a / 0 = 0, INT_MIN / -1 = INT_MIN") \
+  X(IREM, 57, "irem", I, I, I, "a - b * idiv(a, b): sign of a; a % 0 = a")              \
+  X(IMOD, 58, "imod", I, I, I, "floored modulo: sign of b; a mod 0 = a")                \
+  X(UDIV, 59, "udiv", U, U, U, "a / b; a / 0 = 0")                                      \
+  X(UMOD, 60, "umod", U, U, U, "a % b; a % 0 = a")                                      \
+  X(IMIN, 61, "imin", I, I, I, "min(a, b)")                                             \
+  X(IMAX, 62, "imax", I, I, I, "max(a, b)")                                             \
+  X(UMIN, 63, "umin", U, U, U, "min(a, b)")                                             \
+  X(UMAX, 64, "umax", U, U, U, "max(a, b)")                                             \
+  X(IEQ, 65, "ieq", B, U, U, "a == b (ints, uints and bools)")                          \
+  X(INE, 66, "ine", B, U, U, "a != b (ints, uints and bools)")                          \
+  X(ILT, 67, "ilt", B, I, I, "a < b, signed")                                           \
+  X(ILE, 68, "ile", B, I, I, "a <= b, signed")                                          \
+  X(ULT, 69, "ult", B, U, U, "a < b, unsigned")                                         \
+  X(ULE, 70, "ule", B, U, U, "a <= b, unsigned")                                        \
+  X(AND, 71, "and", U, U, U, "a & b (also logical and)")                                \
+  X(OR, 72, "or", U, U, U, "a | b (also logical or)")                                   \
+  X(XOR, 73, "xor", U, U, U, "a ^ b")                                                   \
+  X(SHL, 74, "shl", U, U, U, "a << (b & 31)")                                           \
+  X(SHR, 75, "shr", I, I, U, "a >> (b & 31), arithmetic")                               \
+  X(USHR, 76, "ushr", U, U, U, "a >> (b & 31), logical")
 
-// X(NAME, mnemonic, result, operand a, operand b, operand c, description)
-#define LANEVM_TERNARY_OPS(X)                                                    \
-  X(MAD, "mad", F, F, F, F, "a * b + c, two roundings (superinstruction)")     \
-  X(MIX, "mix", F, F, F, F, "a * (1 - c) + b * c")                             \
-  X(CLAMP, "clamp", F, F, F, F, "fmin(fmax(a, b), c)")                         \
-  X(SMOOTHSTEP, "smoothstep", F, F, F, F, "t * t * (3 - 2 t), t = clamp((c - a) / (b - a), 0, 1)") \
-  X(SELECT, "select", W, B, W, W, "a ? b : c")
+// X(NAME, number, mnemonic, result, operand a, operand b, operand c, description)
+#define LANEVM_TERNARY_OPS(X)                                                                          \
+  X(MAD, 77, "mad", F, F, F, F, "a * b + c, two roundings (superinstruction)")                         \
+  X(MIX, 78, "mix", F, F, F, F, "a * (1 - c) + b * c")                                                 \
+  X(CLAMP, 79, "clamp", F, F, F, F, "fmin(fmax(a, b), c)")                                             \
+  X(SMOOTHSTEP, 80, "smoothstep", F, F, F, F, "t * t * (3 - 2 t), t = clamp((c - a) / (b - a), 0, 1)") \
+  X(SELECT, 81, "select", W, B, W, W, "a ? b : c")
 
 // Rows whose operands are not one component in and one out. The signature
 // spells the operands in order:
@@ -111,39 +111,56 @@
 //   w  first register of an array an STX writes (a writable region)
 //   n  element count (16 bits)     k  element stride in registers (16 bits)
 //   p  sampler slot (16 bits)      t  jump target: code offset (32 bits)
-// X(NAME, mnemonic, signature, description)
-#define LANEVM_SPECIAL_OPS(X)                                                                   \
-  X(DP3, "dp3", "dssssss", "d = a0*b0 + a1*b1 + a2*b2 (superinstruction: dot, matrix rows)")   \
-  X(DP4, "dp4", "dssssssss", "d = a0*b0 + ... + a3*b3 (superinstruction: mat4 * vec4)")        \
-  X(LDX, "ldx", "drsnk", "d = array[clamp(index, 0, n - 1)]: register r + index * k")          \
-  X(STX, "stx", "wssnk", "array[clamp(index, 0, n - 1)] = value: register w + index * k")      \
-  X(TEX2D, "tex2d", "ddddpss", "rgba = texture2D(slot, s, t), level 0 (plus bias in a fragment shader)") \
-  X(TEX2DBIAS, "tex2d.bias", "ddddpsss", "rgba = texture2D(slot, s, t, bias)")                 \
-  X(TEX2DLOD, "tex2d.lod", "ddddpsss", "rgba = texture2DLod(slot, s, t, lod)")                 \
-  X(TEXCUBE, "texcube", "ddddpsss", "rgba = textureCube(slot, s, t, r)")                       \
-  X(TEXCUBEBIAS, "texcube.bias", "ddddpssss", "rgba = textureCube(slot, s, t, r, bias)")       \
-  X(TEXCUBELOD, "texcube.lod", "ddddpssss", "rgba = textureCubeLod(slot, s, t, r, lod)")       \
-  X(TEXSIZE, "texsize", "ddps", "width, height = textureSize(slot, lod) (ints)")                 \
-  X(TEXFETCH, "texfetch", "ddddpsss", "rgba = texelFetch(slot, x, y, lod) (ints); 0 outside the level") \
-  X(IF, "if", "st", "if (a): else jump to the target (after the matching else, or the endif)") \
-  X(ELSE, "else", "t", "end of the then side: jump to the target (after the endif)")           \
-  X(ENDIF, "endif", "", "end of an if")                                                        \
-  X(LOOP, "loop", "", "start of a loop")                                                       \
-  X(BREAK, "break", "t", "leave the innermost loop: jump to the target (after its endloop)")   \
-  X(BRKIF, "break.if", "st", "break if a")                                                     \
-  X(BRKIFNOT, "break.ifnot", "st", "break unless a")                                           \
-  X(CONTINUE, "continue", "t", "jump to the target: the innermost loop's loopcont")            \
-  X(LOOPCONT, "loopcont", "", "start of the loop's continue part; continued lanes resume here") \
-  X(ENDLOOP, "endloop", "t", "jump back to the target (after the matching loop)")             \
-  X(RET, "ret", "", "return from main")                                                        \
-  X(KILL, "kill", "", "discard the fragment (fragment shaders only)")                          \
-  X(LDX4, "ldx4", "ddddrsnk", "d0..d3 = the four registers from r + index * k, index clamped to 0..n-1 (superinstruction: a vec4 of a uniform array)") \
-  X(NRM3, "nrm3", "dddsss", "d0..d2 = normalize(a0, a1, a2): exactly dp3, rsq and three fmul (superinstruction)")
+// The properties are OpFlags (below); every ALU row is kPure.
+// X(NAME, number, mnemonic, signature, properties, description)
+#define LANEVM_SPECIAL_OPS(X)                                                                                                                                      \
+  X(DP3, 82, "dp3", "dssssss", kPure, "d = a0*b0 + a1*b1 + a2*b2 (superinstruction: dot, matrix rows)")                                                            \
+  X(DP4, 83, "dp4", "dssssssss", kPure, "d = a0*b0 + ... + a3*b3 (superinstruction: mat4 * vec4)")                                                                 \
+  X(LDX, 84, "ldx", "drsnk", kPure, "d = array[clamp(index, 0, n - 1)]: register r + index * k")                                                                   \
+  X(STX, 85, "stx", "wssnk", 0, "array[clamp(index, 0, n - 1)] = value: register w + index * k")                                                                   \
+  X(TEX2D, 86, "tex2d", "ddddpss", kTexture, "rgba = texture2D(slot, s, t), level 0")                                             \
+  X(TEX2DBIAS, 87, "tex2d.bias", "ddddpsss", kTexture, "rgba = texture2D(slot, s, t, bias)")                                                                       \
+  X(TEX2DLOD, 88, "tex2d.lod", "ddddpsss", kTexture, "rgba = texture2DLod(slot, s, t, lod)")                                                                       \
+  X(TEXCUBE, 89, "texcube", "ddddpsss", kTexture | kCube, "rgba = textureCube(slot, s, t, r)")                                                                     \
+  X(TEXCUBEBIAS, 90, "texcube.bias", "ddddpssss", kTexture | kCube, "rgba = textureCube(slot, s, t, r, bias)")                                                     \
+  X(TEXCUBELOD, 91, "texcube.lod", "ddddpssss", kTexture | kCube, "rgba = textureCubeLod(slot, s, t, r, lod)")                                                     \
+  X(TEXSIZE, 92, "texsize", "ddps", kTexture | kAnySampler, "width, height = textureSize(slot, lod) (ints)")                                                       \
+  X(TEXFETCH, 93, "texfetch", "ddddpsss", kTexture, "rgba = texelFetch(slot, x, y, lod) (ints); 0 outside the level")                                              \
+  X(IF, 94, "if", "st", kConditional | kOpens, "if (a): else jump to the target (after the matching else, or the endif)")                                          \
+  X(ELSE, 95, "else", "t", kCloses | kOpens, "end of the then side: jump to the target (after the endif)")                                                         \
+  X(ENDIF, 96, "endif", "", kCloses, "end of an if")                                                                                                               \
+  X(LOOP, 97, "loop", "", kLoop | kOpens, "start of a loop")                                                                                                       \
+  X(BREAK, 98, "break", "t", kLoop, "leave the innermost loop: jump to the target (after its endloop)")                                                            \
+  X(BRKIF, 99, "break.if", "st", kLoop | kConditional, "break if a")                                                                                               \
+  X(BRKIFNOT, 100, "break.ifnot", "st", kLoop | kConditional, "break unless a")                                                                                    \
+  X(CONTINUE, 101, "continue", "t", kLoop, "jump to the target: the innermost loop's loopcont")                                                                    \
+  X(LOOPCONT, 102, "loopcont", "", kLoop | kCloses | kOpens, "start of the loop's continue part; continued lanes resume here")                                     \
+  X(ENDLOOP, 103, "endloop", "t", kLoop | kCloses, "jump back to the target (after the matching loop)")                                                            \
+  X(RET, 104, "ret", "", kExit, "return from main")                                                                                                                \
+  X(KILL, 105, "kill", "", kExit | kFragmentOnly, "discard the fragment (fragment shaders only)")                                                                  \
+  X(LDX4, 106, "ldx4", "ddddrsnk", kPure, "d0..d3 = the four registers from r + index * k, index clamped to 0..n-1 (superinstruction: a vec4 of a uniform array)") \
+  X(NRM3, 107, "nrm3", "dddsss", kPure, "d0..d2 = normalize(a0, a1, a2): exactly dp3, rsq and three fmul (superinstruction)")
 
 namespace lanevm::vm {
 
+// What code asks about an opcode, as columns of the table.
+enum OpFlag : uint16_t {
+  kPure = 1u << 0,         // destinations from sources alone: hoistable, and allowed in the preshader
+  kConditional = 1u << 1,  // a branch its first operand decides (if, break.if, break.ifnot)
+  kOpens = 1u << 2,        // opens a nesting level (if, loop; else and loopcont open the next part)
+  kCloses = 1u << 3,       // closes one (endif, endloop; else and loopcont close the part before)
+  kLoop = 1u << 4,         // a loop's structure or a jump within it: the loop's extent matters
+  kExit = 1u << 5,         // ends the invocation (ret, kill)
+  kTexture = 1u << 6,      // reads the texture of its sampler slot
+  kCube = 1u << 7,         // its slot must be a cube map; other texture rows take a 2D sampler...
+  kAnySampler = 1u << 8,   // ...except these, which take either
+  kFragmentOnly = 1u << 9, // not allowed in a vertex shader
+};
+
+// Opcode numbers are pinned by their rows: .lvm files store them, so a row
+// keeps its number forever and a new row takes the next one.
 enum class Op : uint8_t {
-#define LANEVM_ENUM1(name, ...) name,
+#define LANEVM_ENUM1(name, number, ...) name = number,
   LANEVM_UNARY_OPS(LANEVM_ENUM1) LANEVM_BINARY_OPS(LANEVM_ENUM1) LANEVM_TERNARY_OPS(LANEVM_ENUM1)
       LANEVM_SPECIAL_OPS(LANEVM_ENUM1)
 #undef LANEVM_ENUM1
@@ -156,17 +173,19 @@ constexpr uint32_t kMaxNesting = 64;
 enum class OpClass : uint8_t { Unary, Binary, Ternary, Special };
 
 struct OpInfo {
+  uint8_t number;
   const char* mnemonic;
   const char* signature;  // one letter per operand, as above
   OpClass opClass;
+  uint16_t flags;         // OpFlag
   const char* description;
 };
 
 constexpr OpInfo kOpInfo[] = {
-#define LANEVM_INFO1(name, mn, r, a, doc) {mn, "ds", OpClass::Unary, doc},
-#define LANEVM_INFO2(name, mn, r, a, b, doc) {mn, "dss", OpClass::Binary, doc},
-#define LANEVM_INFO3(name, mn, r, a, b, c, doc) {mn, "dsss", OpClass::Ternary, doc},
-#define LANEVM_INFOS(name, mn, sig, doc) {mn, sig, OpClass::Special, doc},
+#define LANEVM_INFO1(name, n, mn, r, a, doc) {n, mn, "ds", OpClass::Unary, kPure, doc},
+#define LANEVM_INFO2(name, n, mn, r, a, b, doc) {n, mn, "dss", OpClass::Binary, kPure, doc},
+#define LANEVM_INFO3(name, n, mn, r, a, b, c, doc) {n, mn, "dsss", OpClass::Ternary, kPure, doc},
+#define LANEVM_INFOS(name, n, mn, sig, flags, doc) {n, mn, sig, OpClass::Special, flags, doc},
     LANEVM_UNARY_OPS(LANEVM_INFO1) LANEVM_BINARY_OPS(LANEVM_INFO2) LANEVM_TERNARY_OPS(LANEVM_INFO3)
         LANEVM_SPECIAL_OPS(LANEVM_INFOS)
 #undef LANEVM_INFO1
@@ -177,21 +196,46 @@ constexpr OpInfo kOpInfo[] = {
 
 constexpr uint32_t kOpCount = sizeof(kOpInfo) / sizeof(kOpInfo[0]);
 
-inline const OpInfo& info(Op op) { return kOpInfo[static_cast<uint8_t>(op)]; }
-
-// Computes its destinations from its sources and nothing else (no texture,
-// no control flow, no store): what uniformity analysis may hoist and the
-// preshader may run.
-constexpr bool isPure(Op op) {
-  return kOpInfo[static_cast<uint8_t>(op)].opClass != OpClass::Special || op == Op::DP3 || op == Op::DP4 ||
-         op == Op::LDX || op == Op::LDX4 || op == Op::NRM3;
+// The rows are in number order with no gaps, so kOpInfo is indexed by number.
+constexpr bool numbersAreIndices() {
+  for (uint32_t i = 0; i < kOpCount; ++i)
+    if (kOpInfo[i].number != i) return false;
+  return true;
 }
+static_assert(numbersAreIndices(), "an opcode row's number must be its place in the table");
+
+constexpr const OpInfo& info(Op op) { return kOpInfo[static_cast<uint8_t>(op)]; }
+constexpr bool has(Op op, uint16_t flag) { return (info(op).flags & flag) != 0; }
+
+constexpr bool isPure(Op op) { return has(op, kPure); }
+// Opens a level without closing one, or closes one without opening: what
+// changes the depth of the nesting (if/endif, loop/endloop).
+constexpr bool opensLevel(Op op) { return has(op, kOpens) && !has(op, kCloses); }
+constexpr bool closesLevel(Op op) { return has(op, kCloses) && !has(op, kOpens); }
+
+// Loops open and close with these (loop, endloop).
+constexpr bool opensLoop(Op op) { return has(op, kLoop) && opensLevel(op); }
+constexpr bool closesLoop(Op op) { return has(op, kLoop) && closesLevel(op); }
+// Steers which lanes run what comes next, and computes nothing: the
+// nesting, loops and their jumps, exits.
+constexpr bool isControl(Op op) { return has(op, kOpens | kCloses | kLoop | kExit | kConditional); }
+
+// An operand letter of a signature, and whether the row has one.
+constexpr bool hasOperand(Op op, char letter) {
+  for (const char* s = info(op).signature; *s; ++s)
+    if (*s == letter) return true;
+  return false;
+}
+// Jumps: the row's last operand is its target.
+constexpr bool isJump(Op op) { return hasOperand(op, 't'); }
+// Reads or writes an array at a register index (ldx, ldx4, stx).
+constexpr bool isIndexed(Op op) { return hasOperand(op, 'r') || hasOperand(op, 'w'); }
 
 // How many consecutive registers of each element an indexed load reads:
 // one per destination of its signature.
 constexpr uint32_t indexedWidth(Op op) {
   uint32_t width = 0;
-  for (const char* s = kOpInfo[static_cast<uint8_t>(op)].signature; *s == 'd'; ++s) ++width;
+  for (const char* s = info(op).signature; *s == 'd'; ++s) ++width;
   return width ? width : 1;
 }
 
@@ -201,7 +245,7 @@ constexpr uint32_t operandUnits(char letter) { return letter == 't' ? 2 : 1; }
 // Code units of a whole instruction: the opcode word and its operands.
 constexpr uint32_t instructionUnits(Op op) {
   uint32_t units = 1;
-  for (const char* s = kOpInfo[static_cast<uint8_t>(op)].signature; *s; ++s) units += operandUnits(*s);
+  for (const char* s = info(op).signature; *s; ++s) units += operandUnits(*s);
   return units;
 }
 

@@ -97,7 +97,7 @@ struct Program {
   std::vector<uint16_t> code;       // instructions, see Opcodes.h
   // Run once per draw before the code: computes the values that depend only
   // on uniforms and constants into the last `derivedUniforms` registers of
-  // the uniform region. Straight-line ALU, dp3, dp4 and ldx only.
+  // the uniform region. Straight-line code of pure rows only (kPure in Opcodes.h).
   std::vector<uint16_t> preshader;
   uint16_t derivedUniforms = 0;
   std::vector<Binding> uniforms;    // into the uniform region

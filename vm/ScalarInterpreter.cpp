@@ -46,11 +46,11 @@ bool ScalarMachine::execute(const std::vector<uint16_t>& program, const DrawReso
     const uint16_t* o = code + pc + 1;
     uint32_t next = pc + instructionUnits(op);
     switch (op) {
-#define LANEVM_RUN1(name, mn, R, A, doc) \
+#define LANEVM_RUN1(name, n, mn, R, A, doc) \
 case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]))); break;
-#define LANEVM_RUN2(name, mn, R, A, B, doc) \
+#define LANEVM_RUN2(name, n, mn, R, A, B, doc) \
 case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]))); break;
-#define LANEVM_RUN3(name, mn, R, A, B, C, doc) \
+#define LANEVM_RUN3(name, n, mn, R, A, B, C, doc) \
 case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), get<T_##C>(o[3]))); break;
       LANEVM_UNARY_OPS(LANEVM_RUN1)
       LANEVM_BINARY_OPS(LANEVM_RUN2)

@@ -31,7 +31,7 @@ class Resolver {
   bool anyUniformBranch() const {
     for (uint32_t pc = 0; pc < code_.size(); pc += instructionUnits(opAt(pc))) {
       const Op op = opAt(pc);
-      if ((op == Op::IF || op == Op::BRKIF || op == Op::BRKIFNOT) && isUniform(code_[pc + 1])) return true;
+      if (has(op, kConditional) && isUniform(code_[pc + 1])) return true;
     }
     return false;
   }
@@ -47,8 +47,8 @@ class Resolver {
   void visit(uint32_t pc) {
     const Op op = opAt(pc);
     if (skipNesting_ >= 0) {  // inside the side not taken
-      if (op == Op::IF || op == Op::LOOP) ++skipNesting_;
-      else if ((op == Op::ENDIF || op == Op::ENDLOOP) && skipNesting_ > 0) --skipNesting_;
+      if (opensLevel(op)) ++skipNesting_;
+      else if (closesLevel(op) && skipNesting_ > 0) --skipNesting_;
       else if (skipNesting_ == 0 && op == Op::ELSE) skipNesting_ = -1;  // the else side was the one taken
       else if (skipNesting_ == 0 && op == Op::ENDIF) skipNesting_ = -1, open_.pop_back();
       return;

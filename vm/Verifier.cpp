@@ -122,7 +122,7 @@ class Checker {
           return failTable("preshader offset " + std::to_string(pc) + ": reads register " + std::to_string(*o) +
                            ", which is not a constant or a uniform");
       }
-      if (op == Op::LDX || op == Op::LDX4) {
+      if (isIndexed(op)) {  // pure, so a load: ldx or ldx4
         const uint16_t* x = &code[pc + indexedWidth(op) + 1];  // r, s, n, k
         const uint64_t last = uint64_t(x[0]) + indexedWidth(op) - 1 + uint64_t(std::max<uint16_t>(x[2], 1) - 1) * x[3];
         if (x[2] == 0 || x[3] == 0 || last >= end)
@@ -170,8 +170,7 @@ class Checker {
         case 'n': case 'k': small.push_back(v); break;
         case 'p': {
           if (v >= p_.samplers.size()) return fail(pc, "sampler slot " + std::to_string(v) + " does not exist");
-          const bool cube = op == Op::TEXCUBE || op == Op::TEXCUBEBIAS || op == Op::TEXCUBELOD;
-          if (op != Op::TEXSIZE && (p_.samplers[v].dim == SamplerDim::Cube) != cube)
+          if (!has(op, kAnySampler) && (p_.samplers[v].dim == SamplerDim::Cube) != has(op, kCube))
             return fail(pc, std::string(info(op).mnemonic) + " on sampler '" + p_.samplers[v].name + "' of the other kind");
           break;
         }
@@ -180,7 +179,8 @@ class Checker {
       o += operandUnits(*s);
     }
     if (small.size() == 2 && !checkArray(pc, arrayBase, small[0], small[1], indexedWidth(op), arrayWrite)) return false;
-    if (op == Op::KILL && p_.stage != Stage::Fragment) return fail(pc, "kill outside a fragment shader");
+    if (has(op, kFragmentOnly) && p_.stage != Stage::Fragment)
+      return fail(pc, std::string(info(op).mnemonic) + " outside a fragment shader");
     return true;
   }
 

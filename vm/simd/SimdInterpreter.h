@@ -278,11 +278,11 @@ template <class F> class SimdInterpreter {
   // One instruction; returns the offset of the next, or end_ to stop.
   [[gnu::always_inline]] inline uint32_t step(Op op, uint32_t pc, const uint16_t* o) {
     switch (op) {
-#define LANEVM_SIMD1(name, mn, R, A, doc) \
+#define LANEVM_SIMD1(name, n, mn, R, A, doc) \
   case Op::name: put(o[0], Lane::name(get<T_##A>(o[1]))); break;
-#define LANEVM_SIMD2(name, mn, R, A, B, doc) \
+#define LANEVM_SIMD2(name, n, mn, R, A, B, doc) \
   case Op::name: put(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]))); break;
-#define LANEVM_SIMD3(name, mn, R, A, B, C, doc) \
+#define LANEVM_SIMD3(name, n, mn, R, A, B, C, doc) \
   case Op::name: put(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), get<T_##C>(o[3]))); break;
       LANEVM_UNARY_OPS(LANEVM_SIMD1)
       LANEVM_BINARY_OPS(LANEVM_SIMD2)
