@@ -1,8 +1,8 @@
 #include "compiler/BytecodeEmitter.h"
 
-namespace lanevm::compiler {
+#include "vm/CodeStructure.h"
 
-using vm::Op;
+namespace lanevm::compiler {
 
 namespace {
 
@@ -11,57 +11,16 @@ std::string over(const char* what, uint32_t needed, uint32_t limit) {
          std::to_string(limit) + " by " + std::to_string(needed - limit);
 }
 
+// The instructions with their operands; jump targets are left 0, for
+// vm::linkJumps to write from the nesting.
 template <class Physical>
 void encode(const std::vector<IrInst>& ir, const Physical& physical, std::vector<uint16_t>& code,
             std::vector<vm::LineEntry>& lines) {
-  // Offsets first, then targets from the nesting: an if jumps past its else
-  // (or to its endif), an else to its endif, a break past its endloop, a
-  // continue to its loopcont, an endloop back to just after its loop.
-  std::vector<uint32_t> offset(ir.size() + 1, 0);
-  for (size_t i = 0; i < ir.size(); ++i) offset[i + 1] = offset[i] + vm::instructionUnits(ir[i].op);
-  std::vector<uint32_t> target(ir.size(), 0);
-  struct Open {
-    size_t at;
-    std::vector<size_t> breaks, continues;
-    size_t pendingIf = SIZE_MAX;  // the if or else waiting for its target
-  };
-  std::vector<Open> stack;
-  auto innermostLoop = [&]() -> Open* {
-    for (auto it = stack.rbegin(); it != stack.rend(); ++it)
-      if (ir[it->at].op == Op::LOOP) return &*it;
-    return nullptr;
-  };
-  for (size_t i = 0; i < ir.size(); ++i) {
-    switch (ir[i].op) {
-      case Op::IF: stack.push_back({i, {}, {}, i}); break;
-      case Op::ELSE:
-        target[stack.back().pendingIf] = offset[i + 1];
-        stack.back().pendingIf = i;
-        break;
-      case Op::ENDIF:
-        target[stack.back().pendingIf] = offset[i];
-        stack.pop_back();
-        break;
-      case Op::LOOP: stack.push_back({i, {}, {}, SIZE_MAX}); break;
-      case Op::BREAK: case Op::BRKIF: case Op::BRKIFNOT: innermostLoop()->breaks.push_back(i); break;
-      case Op::CONTINUE: innermostLoop()->continues.push_back(i); break;
-      case Op::LOOPCONT:
-        for (size_t c : stack.back().continues) target[c] = offset[i];
-        break;
-      case Op::ENDLOOP:
-        for (size_t b : stack.back().breaks) target[b] = offset[i + 1];
-        target[i] = offset[stack.back().at + 1];
-        stack.pop_back();
-        break;
-      default: break;
-    }
-  }
-
   uint32_t lastLine = 0;
   for (size_t i = 0; i < ir.size(); ++i) {
     const IrInst& inst = ir[i];
     if (inst.line && inst.line != lastLine) {
-      lines.push_back({offset[i], inst.line});
+      lines.push_back({uint32_t(code.size()), inst.line});
       lastLine = inst.line;
     }
     code.push_back(uint16_t(inst.op));
@@ -70,10 +29,7 @@ void encode(const std::vector<IrInst>& ir, const Physical& physical, std::vector
       switch (*s) {
         case 'd': case 's': case 'r': case 'w': code.push_back(physical(inst.regs[r++])); break;
         case 'n': case 'k': case 'p': code.push_back(inst.imms[k++]); break;
-        case 't':
-          code.push_back(uint16_t(target[i]));
-          code.push_back(uint16_t(target[i] >> 16));
-          break;
+        case 't': code.insert(code.end(), {0, 0}); break;
       }
     }
   }
@@ -122,11 +78,15 @@ std::optional<vm::VerifiedProgram> emitBytecode(const IrProgram& ir, const Alloc
   encode(ir.code, physical, p.code, p.lines);
   encode(ir.preshader, physical, p.preshader, p.preshaderLines);
   p.derivedUniforms = uint16_t(ir.derivedUniforms);
+  std::string why;
+  if (!vm::linkJumps(p.code, why)) {
+    error = "internal compiler error: the code's nesting is broken: " + why;
+    return std::nullopt;
+  }
 
   p.reflection = info.reflection;
   p.sourceName = info.sourceName;
   p.source = info.source;
-  std::string why;
   auto verified = vm::verify(std::move(p), why);
   if (!verified) error = "internal compiler error: the verifier rejects the bytecode: " + why;
   return verified;

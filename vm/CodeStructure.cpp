@@ -76,6 +76,20 @@ bool CodeStructure::step(uint32_t pc, Op op, uint32_t units, std::string& why) {
   return true;
 }
 
+bool linkJumps(std::vector<uint16_t>& code, std::string& why) {
+  CodeStructure structure([&code](uint32_t pc, uint32_t target, std::string&) {
+    const uint32_t end = pc + instructionUnits(static_cast<Op>(code[pc]));
+    code[end - 2] = uint16_t(target), code[end - 1] = uint16_t(target >> 16);
+    return true;
+  });
+  for (uint32_t pc = 0; pc < code.size();) {
+    const Op op = static_cast<Op>(code[pc]);
+    if (!structure.step(pc, op, instructionUnits(op), why)) return false;
+    pc += instructionUnits(op);
+  }
+  return structure.finish(why);
+}
+
 bool CodeStructure::finish(std::string& why) const {
   if (frames_.empty()) return true;
   why = std::string(info(frames_.back().kind).mnemonic) + " at offset " + std::to_string(frames_.back().start) +

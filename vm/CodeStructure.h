@@ -1,7 +1,8 @@
 // The nesting rules of the bytecode's structured control flow, and the jump
 // targets they imply. The verifier walks a program with them to check every
-// stored target; the draw-time branch resolver (vm/UniformBranches.h) walks
-// the code it has cut to write the targets anew. One set of rules for both.
+// stored target; the bytecode emitter and the draw-time branch resolver
+// (vm/UniformBranches.h) write the targets with linkJumps. One set of rules
+// for all three.
 #pragma once
 
 #include <cstdint>
@@ -45,5 +46,10 @@ class CodeStructure {
   TargetFn onTarget_;
   std::vector<Frame> frames_;
 };
+
+// Writes every jump's target into `code` (instructions in order, ending
+// where the vector ends) as the nesting gives it; the targets it held are
+// ignored. False, with the reason, when the nesting is broken.
+bool linkJumps(std::vector<uint16_t>& code, std::string& why);
 
 }  // namespace lanevm::vm

@@ -84,15 +84,8 @@ class Resolver {
 
   // Every jump of the cut code points where the nesting says.
   bool relink() {
-    CodeStructure structure([this](uint32_t pc, uint32_t target, std::string&) {
-      const uint32_t end = pc + instructionUnits(static_cast<Op>(out_[pc]));
-      out_[end - 2] = uint16_t(target), out_[end - 1] = uint16_t(target >> 16);
-      return true;
-    });
     std::string why;
-    for (uint32_t pc = 0; pc < out_.size(); pc += instructionUnits(static_cast<Op>(out_[pc])))
-      if (!structure.step(pc, static_cast<Op>(out_[pc]), instructionUnits(static_cast<Op>(out_[pc])), why)) return false;
-    return structure.finish(why);
+    return linkJumps(out_, why);
   }
 
   const std::vector<uint16_t>& code_;
