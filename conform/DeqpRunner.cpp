@@ -282,6 +282,19 @@ std::optional<CaseResult> expectedFailure(const DeqpCase& c, const std::string& 
   return std::nullopt;
 }
 
+// Sample i's inputs and dEQP's position. An input is the attribute of its
+// own name, or a_NAME when `allPrefixed` or when its type is not float-based
+// (the generated shader converts those); `data` keeps the values until the draw.
+void setInputs(const DeqpCase& c, size_t i, const Program& p, State& state, bool allPrefixed,
+               std::vector<std::vector<float>>& data) {
+  data.reserve(c.values.size() + 1);
+  setInput(p, state, "dEQP_Position", data.emplace_back(std::vector<float>{0, 0, 0, 1}));
+  for (const auto& v : c.values)
+    if (v.storage == Storage::Input)
+      setInput(p, state, allPrefixed || !isFloatBased(v.type) ? "a_" + v.name : v.name,
+               data.emplace_back(sample(v, i).begin(), sample(v, i).end()));
+}
+
 CaseResult runVertexVariant(const DeqpCase& c, Context& context, lvm_mode mode, const ProgramObserver& observe) {
   const std::string name = c.name + ".vertex";
   const Built b = build(context, vertexVariant(c), nullptr, mode, name, observe);
@@ -291,12 +304,7 @@ CaseResult runVertexVariant(const DeqpCase& c, Context& context, lvm_mode mode, 
     try {
       State state(p);
       std::vector<std::vector<float>> data;
-      data.reserve(c.values.size() + 1);
-      setInput(p, state, "dEQP_Position", data.emplace_back(std::vector<float>{0, 0, 0, 1}));
-      for (const auto& v : c.values)
-        if (v.storage == Storage::Input)
-          setInput(p, state, isFloatBased(v.type) ? v.name : "a_" + v.name,
-                   data.emplace_back(sample(v, i).begin(), sample(v, i).end()));
+      setInputs(c, i, p, state, false, data);
       setUniforms(c, i, state, false);
       bool discarded = false;
       const auto out = runOnce(p, state, LVM_STAGE_VERTEX, discarded);
@@ -356,12 +364,7 @@ CaseResult runPipeline(const DeqpCase& c, const std::string& name, const std::st
     try {
       State state(p);
       std::vector<std::vector<float>> data;
-      data.reserve(c.values.size() + 1);
-      setInput(p, state, "dEQP_Position", data.emplace_back(std::vector<float>{0, 0, 0, 1}));
-      for (const auto& v : c.values)
-        if (v.storage == Storage::Input)
-          setInput(p, state, inputsAsA || !isFloatBased(v.type) ? "a_" + v.name : v.name,
-                   data.emplace_back(sample(v, i).begin(), sample(v, i).end()));
+      setInputs(c, i, p, state, inputsAsA, data);
       setUniforms(c, i, state, true);
       bool discarded = false;
       const auto vsOut = runOnce(p, state, LVM_STAGE_VERTEX, discarded);

@@ -109,6 +109,19 @@ lanevm::runtime::ComponentType componentType(lvm_component_type t) {
 }
 
 using Setter = lanevm::runtime::State::Setter;
+using lanevm::runtime::LinkedProgram;
+
+// lvm_input and lvm_output: entry `index` of one of a stage's lists.
+lvm_status describeEntry(const lvm_program* program, lvm_stage stage, uint32_t index, lvm_variable_info* info,
+                         const std::vector<lanevm::runtime::InterfaceEntry>& (LinkedProgram::*list)(lanevm::Stage) const,
+                         const char* what) {
+  return guarded([&] {
+    needPointer(info, "the info");
+    const auto& entries = (need(program, "the program").impl.get()->*list)(toStage(stage));
+    if (index >= entries.size()) fail(LVM_ERROR_NOT_FOUND, std::string("no ") + what + " " + std::to_string(index));
+    describe(entries[index], int32_t(index), *info);
+  });
+}
 
 }  // namespace
 
@@ -257,12 +270,7 @@ uint32_t lvm_input_count(const lvm_program* program, lvm_stage stage) {
 }
 
 lvm_status lvm_input(const lvm_program* program, lvm_stage stage, uint32_t index, lvm_variable_info* info) {
-  return guarded([&] {
-    needPointer(info, "the info");
-    const auto& list = need(program, "the program").impl->inputs(toStage(stage));
-    if (index >= list.size()) fail(LVM_ERROR_NOT_FOUND, "no input " + std::to_string(index));
-    describe(list[index], int32_t(index), *info);
-  });
+  return describeEntry(program, stage, index, info, &LinkedProgram::inputs, "input");
 }
 
 int32_t lvm_output_location(const lvm_program* program, lvm_stage stage, const char* name) {
@@ -277,12 +285,7 @@ uint32_t lvm_output_count(const lvm_program* program, lvm_stage stage) {
 }
 
 lvm_status lvm_output(const lvm_program* program, lvm_stage stage, uint32_t index, lvm_variable_info* info) {
-  return guarded([&] {
-    needPointer(info, "the info");
-    const auto& list = need(program, "the program").impl->outputs(toStage(stage));
-    if (index >= list.size()) fail(LVM_ERROR_NOT_FOUND, "no output " + std::to_string(index));
-    describe(list[index], int32_t(index), *info);
-  });
+  return describeEntry(program, stage, index, info, &LinkedProgram::outputs, "output");
 }
 
 int lvm_declares_uniform(const lvm_program* program, const char* name) {
