@@ -13,7 +13,11 @@ add_library(lanevm_compiler
   InterfaceLayout.cpp
   Limits.cpp
   LimitCheck.cpp
+  LowerControlFlow.cpp
   LowerGlslStd450.cpp
+  LowerImages.cpp
+  LowerInstructions.cpp
+  LowerMemory.cpp
   Lowering.cpp
   Packing.cpp
   PredefinedMacros.cpp

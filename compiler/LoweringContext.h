@@ -1,6 +1,9 @@
 // What the lowering's files share: the values lowered so far and the helpers
-// that emit IR. Lowering.cpp lowers control flow, memory and the core
-// instructions; LowerGlslStd450.cpp the extended instruction set.
+// that emit IR. Each concern has its file: Lowering.cpp the helpers and the
+// walk, LowerControlFlow.cpp the structured control flow, LowerMemory.cpp
+// access chains, loads and stores, LowerInstructions.cpp instruction
+// selection, LowerImages.cpp textures, LowerGlslStd450.cpp the extended
+// instruction set.
 #pragma once
 
 #include <optional>
