@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 
 add_executable(lanevm_tests
   test_api.cpp
+  test_assembler.cpp
   test_appendix_a.cpp
   test_backends.cpp
   test_bad_input.cpp

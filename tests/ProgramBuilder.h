@@ -11,11 +11,20 @@
 #include <string>
 #include <vector>
 
+#include "vm/Assembler.h"
 #include "vm/Interpreter.h"
 #include "vm/Program.h"
 #include "vm/Verifier.h"
 
 namespace lanevm::test {
+
+// A program from readable bytecode (vm/Assembler.h), unverified.
+inline vm::Program assembled(std::string_view text) {
+  vm::Program p;
+  std::string error;
+  EXPECT_TRUE(vm::assemble(text, p, error)) << error;
+  return p;
+}
 
 class ProgramBuilder {
  public:
@@ -25,6 +34,9 @@ class ProgramBuilder {
     p_.constants = std::move(constants);
     p_.layout = {uint16_t(p_.constants.size()), uniforms, inputs, outputs, temporaries};
   }
+
+  // A program made elsewhere (by the assembler, say), to verify and run.
+  explicit ProgramBuilder(vm::Program program) : p_(std::move(program)) {}
 
   uint16_t c(uint32_t i) const { return uint16_t(i); }
   uint16_t u(uint32_t i) const { return uint16_t(p_.layout.uniformBase() + i); }

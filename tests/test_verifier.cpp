@@ -86,62 +86,66 @@ TEST(Verifier, RejectsBrokenNesting) {
   vm::Program p = compiled("spot_light.vert");
   p.code[find(p, Op::ENDIF)] = uint16_t(Op::LOOPCONT);
   EXPECT_TRUE(rejected(p, "loopcont outside its loop"));
-  ProgramBuilder b(0, 1, 0, {1});
-  b.op(Op::ENDIF, {});
-  EXPECT_TRUE(rejected(b.program(), "endif without a matching if"));
-  ProgramBuilder open(0, 1, 0, {1});
-  open.op(Op::LOOP, {});
-  EXPECT_TRUE(rejected(open.program(), "is never closed"));
-  ProgramBuilder stray(0, 1, 0);
-  stray.op(Op::BREAK, {0});
-  EXPECT_TRUE(rejected(stray.program(), "break outside a loop"));
-  ProgramBuilder noCont(0, 1, 0);
-  noCont.op(Op::LOOP, {}).op(Op::ENDLOOP, {1});
-  EXPECT_TRUE(rejected(noCont.program(), "loop without a loopcont"));
+  const char* kLayout = "; registers: 1 constant, 0 uniform, 0 input, 1 output, 0 temporary\n; c0 = 1\n";
+  EXPECT_TRUE(rejected(assembled(std::string(kLayout) + "endif"), "endif without a matching if"));
+  EXPECT_TRUE(rejected(assembled(std::string(kLayout) + "loop"), "is never closed"));
+  EXPECT_TRUE(rejected(assembled(std::string(kLayout) + "break @0"), "break outside a loop"));
+  EXPECT_TRUE(rejected(assembled(std::string(kLayout) + "loop\nendloop @1"), "loop without a loopcont"));
+  // The if's target is right (past the first else, at 7); the second else has no if.
+  EXPECT_TRUE(rejected(assembled(std::string(kLayout) + "if c0, @7\nelse @0\nelse @0\nendif"), "else without a matching if"));
 }
 
 TEST(Verifier, RejectsNestingDeeperThanTheMaskStacks) {
-  ProgramBuilder b(0, 1, 0, {0});
-  for (uint32_t i = 0; i <= vm::kMaxNesting; ++i) b.op(Op::IF, {b.c(0), 0});
-  EXPECT_TRUE(rejected(b.program(), "nesting deeper than"));
+  std::string text = "; registers: 1 constant, 0 uniform, 0 input, 1 output, 0 temporary\n; c0 = 0\n";
+  for (uint32_t i = 0; i <= vm::kMaxNesting; ++i) text += "if c0, @0\n";
+  EXPECT_TRUE(rejected(assembled(text), "nesting deeper than"));
 }
 
 TEST(Verifier, RejectsIndexedAccessesOutsideTheirRegion) {
-  ProgramBuilder b(1, 1, 4, {});
-  b.op(Op::LDX, {b.out(0), b.r(1), b.in(0), 4, 1});  // r1..r4: one past the end
-  EXPECT_TRUE(rejected(b.program(), "outside the register file"));
-  ProgramBuilder spans(1, 4, 4, {});
-  spans.op(Op::LDX, {spans.out(0), spans.out(2), spans.in(0), 4, 1});  // out2..r1
-  EXPECT_TRUE(rejected(spans.program(), "spans two register regions"));
-  ProgramBuilder readOnly(4, 1, 0, {});
-  readOnly.op(Op::STX, {readOnly.in(0), readOnly.in(1), readOnly.in(2), 2, 1});
-  EXPECT_TRUE(rejected(readOnly.program(), "read-only region"));
-  ProgramBuilder zero(1, 1, 1, {});
-  zero.op(Op::LDX, {zero.out(0), zero.r(0), zero.in(0), 0, 1});
-  EXPECT_TRUE(rejected(zero.program(), "at least 1"));
+  EXPECT_TRUE(rejected(assembled(R"(
+      ; registers: 0 constant, 0 uniform, 1 input, 1 output, 4 temporary
+      ldx out0, r1, in0, n=4, stride=1   ; r1..r4: one past the end
+    )"), "outside the register file"));
+  EXPECT_TRUE(rejected(assembled(R"(
+      ; registers: 0 constant, 0 uniform, 1 input, 4 output, 4 temporary
+      ldx out0, out2, in0, n=4, stride=1   ; out2..r1
+    )"), "spans two register regions"));
+  EXPECT_TRUE(rejected(assembled(R"(
+      ; registers: 0 constant, 0 uniform, 4 input, 1 output, 0 temporary
+      stx in0, in1, in2, n=2, stride=1
+    )"), "read-only region"));
+  EXPECT_TRUE(rejected(assembled(R"(
+      ; registers: 0 constant, 0 uniform, 1 input, 1 output, 1 temporary
+      ldx out0, r0, in0, n=0, stride=1
+    )"), "at least 1"));
   // ldx4 reads four registers of the last element too: u0 + 4 + 3 = u7 is
   // the last uniform; with a stride of 5 the last element ends in the inputs.
-  ProgramBuilder fits(1, 4, 0, {}, 8);
-  fits.op(Op::LDX4, {fits.out(0), fits.out(1), fits.out(2), fits.out(3), fits.u(0), fits.in(0), 2, 4});
   std::string error;
-  EXPECT_TRUE(fits.verify(error)) << error;
-  ProgramBuilder past(1, 4, 0, {}, 8);
-  past.op(Op::LDX4, {past.out(0), past.out(1), past.out(2), past.out(3), past.u(0), past.in(0), 2, 5});
-  EXPECT_TRUE(rejected(past.program(), "spans two register regions"));
+  EXPECT_TRUE(vm::verify(assembled(R"(
+      ; registers: 0 constant, 8 uniform, 1 input, 4 output, 0 temporary
+      ldx4 out0, out1, out2, out3, u0, in0, n=2, stride=4
+    )"), error)) << error;
+  EXPECT_TRUE(rejected(assembled(R"(
+      ; registers: 0 constant, 8 uniform, 1 input, 4 output, 0 temporary
+      ldx4 out0, out1, out2, out3, u0, in0, n=2, stride=5
+    )"), "spans two register regions"));
 }
 
 TEST(Verifier, RejectsBadSamplerSlots) {
-  ProgramBuilder b(2, 4, 0, {});
-  b.op(Op::TEX2D, {b.out(0), b.out(1), b.out(2), b.out(3), 0, b.in(0), b.in(1)});
-  EXPECT_TRUE(rejected(b.program(), "sampler slot 0 does not exist"));
-  b.program().samplers = {{"s_cube", SamplerDim::Cube}};
-  EXPECT_TRUE(rejected(b.program(), "of the other kind"));
+  const std::string lookup = R"(
+      ; registers: 0 constant, 0 uniform, 2 input, 4 output, 0 temporary
+      tex2d out0, out1, out2, out3, slot 0, in0, in1
+    )";
+  EXPECT_TRUE(rejected(assembled(lookup), "sampler slot 0 does not exist"));
+  EXPECT_TRUE(rejected(assembled("; sampler slot 0: samplerCube s_cube" + lookup), "of the other kind"));
 }
 
 TEST(Verifier, RejectsKillInAVertexShader) {
-  ProgramBuilder b(0, 1, 0);
-  b.op(Op::KILL, {});
-  EXPECT_TRUE(rejected(b.program(), "kill outside a fragment shader"));
+  const char* kill = "; registers: 0 constant, 0 uniform, 0 input, 1 output, 0 temporary\nkill\n";
+  EXPECT_TRUE(rejected(assembled(std::string("; lanevm bytecode: vertex shader\n") + kill),
+                       "kill outside a fragment shader"));
+  std::string error;
+  EXPECT_TRUE(vm::verify(assembled(std::string("; lanevm bytecode: fragment shader\n") + kill), error)) << error;
 }
 
 TEST(Verifier, RejectsInconsistentTables) {

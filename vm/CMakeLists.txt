@@ -1,6 +1,8 @@
 # The VM depends on nothing but the C++ standard library: it is what an
 # embedder links when programs are compiled ahead of time.
 add_library(lanevm_vm
+  AsmSyntax.cpp
+  Assembler.cpp
   Backend.cpp
   Disassembler.cpp
   LaneOps.cpp

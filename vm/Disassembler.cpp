@@ -5,6 +5,8 @@
 #include <sstream>
 #include <vector>
 
+#include "vm/AsmSyntax.h"
+
 namespace lanevm::vm {
 
 std::string registerName(const RegisterLayout& l, uint32_t reg) {
@@ -19,15 +21,6 @@ std::string registerName(const RegisterLayout& l, uint32_t reg) {
 }
 
 namespace {
-
-std::string constantText(uint32_t bits) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.9g", std::bit_cast<float>(bits));
-  std::string text = buf;
-  if (bits == kTrue) return text + " | true";
-  if (bits < 0x10000) text += " | " + std::to_string(bits);
-  return text;
-}
 
 std::vector<std::string> sourceLines(const std::string& source) {
   std::vector<std::string> lines;
@@ -91,10 +84,8 @@ void listCode(std::ostringstream& out, const Program& p, const std::vector<uint1
       first = false;
       switch (*s) {
         case 'd': case 's': case 'r': case 'w': out << registerName(l, *o); break;
-        case 'n': out << "n=" << *o; break;
-        case 'k': out << "stride=" << *o; break;
-        case 'p': out << "slot " << *o; break;
-        case 't': out << "@" << (uint32_t(o[0]) | uint32_t(o[1]) << 16); break;
+        case 't': out << asmtext::immediate('t', uint32_t(o[0]) | uint32_t(o[1]) << 16); break;
+        default: out << asmtext::immediate(*s, *o); break;
       }
       o += operandUnits(*s);
     }
@@ -141,7 +132,7 @@ std::string disassemble(const Program& p) {
   for (size_t i = 0; i < p.samplers.size(); ++i)
     out << "; sampler slot " << i << ": " << glslName({ScalarKind::Sampler, 1, 1, p.samplers[i].dim}) << " "
         << p.samplers[i].name << "\n";
-  for (size_t i = 0; i < p.constants.size(); ++i) out << "; c" << i << " = " << constantText(p.constants[i]) << "\n";
+  for (size_t i = 0; i < p.constants.size(); ++i) out << "; c" << i << " = " << asmtext::constantText(p.constants[i]) << "\n";
 
   const std::vector<std::string> src = sourceLines(p.source);
   if (!p.preshader.empty()) {
