@@ -3,7 +3,9 @@ add_library(lanevm_compiler
   BytecodeEmitter.cpp
   Compiler.cpp
   CopyCoalescing.cpp
+  IrText.cpp
   IrUses.cpp
+  IrValidator.cpp
   MadFusion.cpp
   SizeCheck.cpp
   SourceGuard.cpp

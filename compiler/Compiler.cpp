@@ -2,6 +2,7 @@
 
 #include <pthread.h>
 
+#include <cstdlib>
 #include <functional>
 
 #include <glslang/MachineIndependent/localintermediate.h>
@@ -11,6 +12,8 @@
 #include "compiler/BytecodeEmitter.h"
 #include "compiler/CopyCoalescing.h"
 #include "compiler/GlslFrontEnd.h"
+#include "compiler/IrText.h"
+#include "compiler/IrValidator.h"
 #include "compiler/LimitCheck.h"
 #include "compiler/MadFusion.h"
 #include "compiler/Preprocessor.h"
@@ -63,9 +66,21 @@ Reflection reflectionOfBindings(const IrProgram& ir, const SpvModule& module) {
   return r;
 }
 
+void trace(CompiledShader& result, const CompileOptions& options, const char* pass, const std::string& text) {
+  if (options.trace) result.trace.push_back({pass, text});
+}
+
 void lowerSpirv(CompiledShader& result, std::string_view source, const CompileOptions& options, bool fromSpirv) {
   const std::string& file = options.fileName;
   std::string error;
+  // After each IR pass: its output kept if asked, and the IR's invariants checked.
+  auto after = [&](const char* pass, const IrProgram& ir, const Allocation* allocation = nullptr) {
+    if (options.trace) trace(result, options, pass, allocation ? printIr(ir, *allocation) : printIr(ir));
+    if (!options.validateIr) return true;
+    const std::string broken = validateIr(ir);
+    if (!broken.empty()) fail(result, file, std::string("internal compiler error: the IR after ") + pass + " is invalid: " + broken);
+    return broken.empty();
+  };
   if (int line = 0; !checkInlinedSize(result.spirv, options.limits, error, line)) {
     result.diagnostics.push_back({Diagnostic::Severity::Error, file, line, 0, error});
     return;
@@ -74,18 +89,26 @@ void lowerSpirv(CompiledShader& result, std::string_view source, const CompileOp
     if (!optimizeSpirv(result.spirv, options.limits, error)) return fail(result, file, error);
     if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
       return fail(result, file, "optimised SPIR-V is invalid: " + invalid);
+    if (options.trace) trace(result, options, "spirv-opt", disassembleSpirv(result.spirv));
   }
   std::vector<uint32_t> lowerable = result.spirv;
   if (!options.optimize && !inlineCalls(lowerable, error)) return fail(result, file, error);
   SpvModule module;
   if (!readSpirv(lowerable, module, error)) return fail(result, file, "internal: " + error);
   IrProgram ir;
-  if (!lowerToIr(module, options.stage, options.limits, file, ir, result.diagnostics)) return;
-  if (options.preshader) splitPreshader(ir);
-  fuseMultiplyAdds(ir);
-  coalesceCopies(ir);
+  if (!lowerToIr(module, options.stage, options.limits, file, ir, result.diagnostics) || !after("lower", ir)) return;
+  // The IR passes, in order, by the names kTracedPasses gives them.
+  const std::pair<const char*, void (*)(IrProgram&)> passes[] = {
+      {"preshader", options.preshader ? splitPreshader : nullptr},
+      {"mad-fusion", fuseMultiplyAdds},
+      {"copy-coalescing", coalesceCopies}};
+  for (const auto& [name, run] : passes) {
+    if (run) run(ir);
+    if (!after(name, ir)) return;
+  }
   const Allocation allocation = allocateRegisters(ir);
   dropSelfCopies(ir, allocation);
+  if (!after("register-allocation", ir, &allocation)) return;
   if (fromSpirv) result.reflection = reflectionOfBindings(ir, module);
   result.program = emitBytecode(ir, allocation, options.limits, {result.reflection, file, std::string(source)}, error);
   if (!result.program) fail(result, file, error);
@@ -106,6 +129,7 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
   preprocessing.predefinedMacros = [&](const GlslVersion& v) { return predefinedMacros(v, options.stage); };
   PreprocessedSource preprocessed;
   if (!preprocess(source, preprocessing, preprocessed, result.diagnostics)) return result;
+  trace(result, options, "preprocess", preprocessed.text);
   if (!checkText(preprocessed.text, options.limits, file, result.diagnostics) ||
       !checkStructs(preprocessed.text, options.limits, file, result.diagnostics))
     return result;
@@ -124,6 +148,7 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
   if (result.spirv.empty()) return fail(result, file, error), result;
   if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
     return fail(result, file, "glslang produced invalid SPIR-V: " + invalid), result;
+  if (options.trace) trace(result, options, "spirv", disassembleSpirv(result.spirv));
   lowerSpirv(result, source, options, false);
   return result;
 }
@@ -158,6 +183,7 @@ CompiledShader compileSpirvOnThisThread(const std::vector<uint32_t>& words, cons
   if (std::string invalid = validateSpirv(words); !invalid.empty())
     return fail(result, file, "invalid SPIR-V: " + invalid), result;
   result.spirv = words;
+  if (options.trace) trace(result, options, "spirv", disassembleSpirv(result.spirv));
   lowerSpirv(result, "", options, true);
   return result;
 }
@@ -202,6 +228,15 @@ CompiledShader compileSpirv(const std::vector<uint32_t>& spirv, const CompileOpt
   CompiledShader result;
   onCompilerStack([&] { result = compileSpirvOnThisThread(spirv, options); });
   return result;
+}
+
+bool validateIrByDefault() {
+#ifndef NDEBUG
+  return true;
+#else
+  const char* flag = std::getenv("LANEVM_VALIDATE_IR");
+  return flag != nullptr && *flag != '\0' && *flag != '0';
+#endif
 }
 
 std::string disassembleSpirv(const std::vector<uint32_t>& spirv) {

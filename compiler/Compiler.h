@@ -1,21 +1,7 @@
 // The compiler's entry point: GLSL source in, validated SPIR-V and the
 // shader's reflection out, or diagnostics that say what is wrong and where.
-//
-// The pipeline, one pass per file:
-//   SourceGuard       -> rejects input that is too big, binary or too deep
-//   GlslFrontEnd      -> glslang parse and link, Appendix A rules (strict mode)
-//   ReflectionBuilder -> attributes, uniforms, samplers, varyings, built-ins
-//   LimitCheck        -> attribute slots, packed uniform and varying vectors
-//   SpirvEmitter      -> SPIR-V from the linked AST, validated
-//   SpirvOptimizer    -> SPIRV-Tools passes (inline, SSA, fold, unroll, DCE)
-//   SpirvModule       -> the SPIR-V read into tables
-//   Lowering          -> IR: one virtual register per component, structured
-//                        control flow, phi copies (InterfaceLayout places
-//                        the variables, LowerGlslStd450 the built-ins)
-//   Preshader         -> uniform values (UniformityAnalysis) computed once per draw
-//   CopyCoalescing    -> results written where they are copied to
-//   RegisterAllocator -> virtual registers onto the temporary region
-//   BytecodeEmitter   -> vm::Program, limits checked, verified
+// compiler/README.md describes the pipeline, one pass per file, with the
+// data each hands to the next; Compiler.cpp runs it.
 #pragma once
 
 #include <cstdint>
@@ -36,13 +22,31 @@ namespace lanevm::compiler {
 // 1.00 shaders and relaxed for every other version.
 enum class Mode { Auto, Strict, Relaxed };
 
+// The passes whose output can be kept (CompileOptions::trace, `lanevm
+// compile --print-after`), in the order they run: the preprocessed text,
+// glslang's SPIR-V and the optimiser's, then the IR after the lowering and
+// after each IR pass.
+inline constexpr const char* kTracedPasses[] = {"preprocess", "spirv",      "spirv-opt",       "lower",
+                                                "preshader",  "mad-fusion", "copy-coalescing", "register-allocation"};
+
+// Whether CompileOptions::validateIr starts on: in Debug builds, and where
+// LANEVM_VALIDATE_IR=1 (the tests set it).
+bool validateIrByDefault();
+
 struct CompileOptions {
   Stage stage = Stage::Vertex;
   std::string fileName = "<source>";  // used in diagnostics
   Mode mode = Mode::Auto;
   bool optimize = true;  // false: glslang's SPIR-V, calls inlined, nothing else
   bool preshader = true; // false: uniform values are computed per invocation (for comparison)
+  bool trace = false;    // keep each traced pass's output in CompiledShader::trace
+  bool validateIr = validateIrByDefault();  // check the IR's invariants after every IR pass
   Limits limits;
+};
+
+struct PassOutput {
+  std::string pass;  // one of kTracedPasses
+  std::string text;
 };
 
 struct CompiledShader {
@@ -50,6 +54,7 @@ struct CompiledShader {
   Reflection reflection;
   std::vector<uint32_t> spirv;  // validated; optimised unless asked not to
   std::optional<vm::VerifiedProgram> program;  // the bytecode, verified once, by the emitter
+  std::vector<PassOutput> trace;  // with CompileOptions::trace: the passes that ran, in order
 
   bool ok() const { return !hasErrors(diagnostics) && program.has_value(); }
 };

@@ -31,7 +31,8 @@ target_include_directories(lanevm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lanevm_tests PRIVATE
   LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
-gtest_discover_tests(lanevm_tests)
+# Every compile in the tests checks the IR's invariants after each pass.
+gtest_discover_tests(lanevm_tests PROPERTIES ENVIRONMENT LANEVM_VALIDATE_IR=1)
 
 # The public C header, used from C.
 add_executable(lanevm_c_api_test test_c_api.c)
@@ -112,4 +113,5 @@ add_test(NAME docs_opcode_table
 # The dEQP shader-library cases on every backend (skipped when absent).
 add_test(NAME deqp_conformance
   COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.cmake)
-set_tests_properties(deqp_conformance PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: no dEQP cases")
+set_tests_properties(deqp_conformance PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: no dEQP cases"
+                     ENVIRONMENT LANEVM_VALIDATE_IR=1)

@@ -68,8 +68,9 @@ TEST(Assembler, LinksJumpsWrittenAsAt) {
     )");
   for (uint32_t units = 0, pc = 0; pc < p.code.size(); pc += units) {
     units = vm::instructionUnits(vm::Op(p.code[pc]));
-    if (vm::isJump(vm::Op(p.code[pc])))
+    if (vm::isJump(vm::Op(p.code[pc]))) {
       EXPECT_NE(p.code[pc + units - 2], 0) << vm::info(vm::Op(p.code[pc])).mnemonic << " at " << pc << " was not linked";
+    }
   }
   const std::vector<uint32_t> in = {bits(1), bits(30), bits(200)};
   const std::vector<uint32_t> out = ProgramBuilder(p).run(in, 3);

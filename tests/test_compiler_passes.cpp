@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <sstream>
 
 #include "TestUtil.h"
 #include "compiler/CopyCoalescing.h"
+#include "compiler/IrText.h"
+#include "compiler/IrValidator.h"
 #include "compiler/MadFusion.h"
 #include "compiler/ParallelCopy.h"
 #include "compiler/RegisterAllocator.h"
@@ -22,8 +25,6 @@ using compiler::Space;
 using vm::Op;
 
 IrReg v(uint32_t i) { return {Space::Virtual, i}; }
-IrReg out(uint32_t i) { return {Space::Output, i}; }
-IrReg k(uint32_t i) { return {Space::Constant, i}; }
 
 // Runs moves on a map of register values, as the VM would.
 std::map<uint32_t, int> simulate(std::map<uint32_t, int> regs, const std::vector<Copy>& moves) {
@@ -56,126 +57,247 @@ TEST(ParallelCopy, ChainsAndCyclesTogether) {
   for (const Copy& m : moves) EXPECT_FALSE(m.dst == m.src);
 }
 
-IrInst inst(Op op, std::vector<IrReg> regs) { return {op, std::move(regs), {}, 0}; }
+// The IR of `text` (compiler/IrText.h), which must be valid.
+IrProgram ir(std::string_view text) {
+  IrProgram p;
+  std::string error;
+  EXPECT_TRUE(compiler::parseIr(text, p, error)) << error;
+  EXPECT_EQ(compiler::validateIr(p), "") << text;
+  return p;
+}
+
+// The instruction lines of IR text, trimmed: comments, blank lines and
+// indentation do not count.
+std::string instructions(std::string_view text) {
+  std::string out;
+  std::istringstream in{std::string(text)};
+  for (std::string line; std::getline(in, line);) {
+    line = line.substr(0, line.find(';', 1));
+    const size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line[start] == ';') continue;
+    out += line.substr(start, line.find_last_not_of(" \t") - start + 1) + "\n";
+  }
+  return out;
+}
+
+// A pass turns `before` into `after`, as SPIRV-Tools' pass fixtures check:
+// the printed IR after the pass, instruction for instruction, and still valid.
+::testing::AssertionResult transforms(void (*pass)(IrProgram&), std::string_view before, std::string_view after) {
+  IrProgram p = ir(before);
+  pass(p);
+  const std::string got = compiler::printIr(p);
+  if (const std::string broken = compiler::validateIr(p); !broken.empty())
+    return ::testing::AssertionFailure() << "the pass left invalid IR: " << broken << "\n" << got;
+  if (instructions(got) != instructions(after))
+    return ::testing::AssertionFailure() << "expected:\n" << instructions(after) << "got:\n" << instructions(got);
+  return ::testing::AssertionSuccess();
+}
 
 TEST(CopyCoalescing, WritesAResultStraightIntoItsDestination) {
-  IrProgram p;
-  p.virtualRegisters = 2;
-  p.code = {inst(Op::FADD, {v(0), k(0), k(1)}), inst(Op::MOV, {out(0), v(0)}),
-            inst(Op::FMUL, {v(1), k(0), k(1)}), inst(Op::MOV, {out(1), v(1)}), inst(Op::MOV, {out(2), v(1)})};
-  compiler::coalesceCopies(p);
-  ASSERT_EQ(p.code.size(), 4u);
-  EXPECT_EQ(p.code[0].regs[0], out(0));  // fadd out0
-  EXPECT_EQ(p.code[1].regs[0], v(1));    // v1 has two uses: kept
+  EXPECT_TRUE(transforms(compiler::coalesceCopies, R"(
+      fadd %0, c0, c1
+      mov out0, %0
+      fmul %1, c0, c1
+      mov out1, %1
+      mov out2, %1      ; %1 has two uses: kept
+    )", R"(
+      fadd out0, c0, c1
+      fmul %1, c0, c1
+      mov out1, %1
+      mov out2, %1
+    )"));
 }
 
 TEST(CopyCoalescing, KeepsTheCopyAcrossControlFlowOrAnInterveningUse) {
-  IrProgram p;
-  p.virtualRegisters = 2;
-  p.code = {inst(Op::FADD, {v(0), k(0), k(1)}), inst(Op::IF, {k(0)}), inst(Op::MOV, {out(0), v(0)}),
-            inst(Op::ENDIF, {}), inst(Op::FADD, {v(1), k(0), k(1)}), inst(Op::FMUL, {out(1), out(1), k(0)}),
-            inst(Op::MOV, {out(1), v(1)})};
-  const size_t before = p.code.size();
-  compiler::coalesceCopies(p);
-  EXPECT_EQ(p.code.size(), before);
+  const char* kept = R"(
+      fadd %0, c0, c1
+      if c0
+        mov out0, %0
+      endif
+      fadd %1, c0, c1
+      fmul out1, out1, c0
+      mov out1, %1
+    )";
+  EXPECT_TRUE(transforms(compiler::coalesceCopies, kept, kept));
 }
 
 TEST(MadFusion, AProductUsedOnlyByASumBecomesOneMad) {
-  IrProgram p;
-  p.virtualRegisters = 4;
-  p.code = {inst(Op::FMUL, {v(0), k(0), k(1)}), inst(Op::FADD, {v(1), v(0), k(2)}),   // t + c
-            inst(Op::FMUL, {v(2), k(1), k(2)}), inst(Op::FADD, {v(3), k(0), v(2)}),   // c + t
-            inst(Op::MOV, {out(0), v(1)}), inst(Op::MOV, {out(1), v(3)})};
-  compiler::fuseMultiplyAdds(p);
-  ASSERT_EQ(p.code.size(), 4u);
-  EXPECT_EQ(p.code[0].op, Op::MAD);
-  EXPECT_EQ(p.code[0].regs, (std::vector<IrReg>{v(1), k(0), k(1), k(2)}));
-  EXPECT_EQ(p.code[1].op, Op::MAD);
-  EXPECT_EQ(p.code[1].regs, (std::vector<IrReg>{v(3), k(1), k(2), k(0)}));
+  EXPECT_TRUE(transforms(compiler::fuseMultiplyAdds, R"(
+      fmul %0, c0, c1
+      fadd %1, %0, c2     ; t + c
+      fmul %2, c1, c2
+      fadd %3, c0, %2     ; c + t
+      mov out0, %1
+      mov out1, %3
+    )", R"(
+      mad %1, c0, c1, c2
+      mad %3, c1, c2, c0
+      mov out0, %1
+      mov out1, %3
+    )"));
 }
 
 TEST(MadFusion, KeepsAProductWithOtherUsesOrAcrossControlFlowOrAChangedOperand) {
-  IrProgram p;
-  p.virtualRegisters = 7;
-  p.code = {inst(Op::FMUL, {v(0), k(0), k(1)}), inst(Op::FADD, {v(1), v(0), k(2)}),   // v0 used twice
-            inst(Op::MOV, {out(0), v(0)}),
-            inst(Op::FMUL, {v(2), k(0), k(1)}), inst(Op::IF, {k(0)}),                 // across an if
-            inst(Op::FADD, {v(3), v(2), k(2)}), inst(Op::ENDIF, {}),
-            inst(Op::FMUL, {v(4), out(1), k(1)}), inst(Op::FMUL, {out(1), k(0), k(0)}),  // out1 rewritten
-            inst(Op::FADD, {v(5), v(4), k(2)}),
-            inst(Op::MOV, {out(2), v(1)}), inst(Op::MOV, {out(3), v(3)}), inst(Op::MOV, {out(4), v(5)})};
-  const auto before = p.code;
-  compiler::fuseMultiplyAdds(p);
-  ASSERT_EQ(p.code.size(), before.size());
-  for (size_t i = 0; i < before.size(); ++i) EXPECT_EQ(p.code[i].op, before[i].op) << i;
+  const char* kept = R"(
+      fmul %0, c0, c1
+      fadd %1, %0, c2     ; %0 is used twice
+      mov out0, %0
+      fmul %2, c0, c1
+      if c0               ; across an if
+        fadd %3, %2, c2
+      endif
+      fmul %4, out1, c1
+      fmul out1, c0, c0   ; out1 rewritten between the product and the sum
+      fadd %5, %4, c2
+      mov out2, %1
+      mov out3, %3
+      mov out4, %5
+    )";
+  EXPECT_TRUE(transforms(compiler::fuseMultiplyAdds, kept, kept));
 }
 
 // A phi (a value defined on both sides of an if) copied into an output:
 // both sides write the output instead, unless something could see the
 // difference.
 TEST(CopyCoalescing, APhiCopiedIntoAnOutputIsWrittenThereOnBothSides) {
-  auto phiProgram = [](std::vector<IrInst> before) {
-    IrProgram p;
-    p.virtualRegisters = 1;
-    p.outputRegisters = 2;
-    p.code = std::move(before);
-    for (IrInst i : {inst(Op::IF, {k(0)}), inst(Op::FADD, {v(0), k(0), k(1)}), inst(Op::ELSE, {}),
-                     inst(Op::FMUL, {v(0), k(0), k(1)}), inst(Op::ENDIF, {}), inst(Op::MOV, {out(0), v(0)})})
-      p.code.push_back(i);
-    return p;
-  };
-  IrProgram merged = phiProgram({});
-  compiler::coalesceCopies(merged);
-  ASSERT_EQ(merged.code.size(), 5u);
-  EXPECT_EQ(merged.code[1].regs[0], out(0));
-  EXPECT_EQ(merged.code[3].regs[0], out(0));
+  const std::string phi = R"(
+      if c0
+        fadd %0, c0, c1
+      else
+        fmul %0, c0, c1
+      endif
+    )";
+  EXPECT_TRUE(transforms(compiler::coalesceCopies, phi + "mov out0, %0", R"(
+      if c0
+        fadd out0, c0, c1
+      else
+        fmul out0, c0, c1
+      endif
+    )"));
   // The output read first (its old value matters), or a ret first (it would
   // see the output early): the copy stays.
-  for (auto before : {std::vector<IrInst>{inst(Op::FADD, {out(1), out(0), k(0)})},
-                      std::vector<IrInst>{inst(Op::IF, {k(1)}), inst(Op::RET, {}), inst(Op::ENDIF, {})}}) {
-    IrProgram kept = phiProgram(before);
-    const size_t size = kept.code.size();
-    compiler::coalesceCopies(kept);
-    EXPECT_EQ(kept.code.size(), size) << vm::info(before.front().op).mnemonic;
+  for (const std::string before : {"fadd out1, out0, c0\n", "if c1\nret\nendif\n"}) {
+    const std::string kept = before + phi + "mov out0, %0";
+    EXPECT_TRUE(transforms(compiler::coalesceCopies, kept, kept)) << before;
   }
   // Nor with a loop between the sides and the copy: the copy resets the
   // output on every trip, and the loop goes on to change it.
-  IrProgram looped = phiProgram({});
-  const IrInst copy = looped.code.back();
-  looped.code.pop_back();
-  for (IrInst i : {inst(Op::LOOP, {}), copy, inst(Op::FADD, {out(0), out(0), k(0)}), inst(Op::LOOPCONT, {}),
-                   inst(Op::ENDLOOP, {})})
-    looped.code.push_back(i);
-  const size_t size = looped.code.size();
-  compiler::coalesceCopies(looped);
-  EXPECT_EQ(looped.code.size(), size);
+  const std::string looped = phi + "loop\nmov out0, %0\nfadd out0, out0, c0\nloopcont\nendloop\n";
+  EXPECT_TRUE(transforms(compiler::coalesceCopies, looped, looped));
 }
 
 TEST(RegisterAllocator, ReusesRegistersOfDeadValues) {
-  IrProgram p;
-  p.virtualRegisters = 4;
-  p.code = {inst(Op::FADD, {v(0), k(0), k(1)}), inst(Op::FMUL, {v(1), v(0), v(0)}),   // v0 dies here
-            inst(Op::FADD, {v(2), v(1), k(0)}), inst(Op::FADD, {v(3), v(2), v(1)}),     // v1, v2 die here
-            inst(Op::MOV, {out(0), v(3)})};
+  const IrProgram p = ir(R"(
+      fadd %0, c0, c1
+      fmul %1, %0, %0    ; %0 dies here
+      fadd %2, %1, c0
+      fadd %3, %2, %1    ; %1 and %2 die here
+      mov out0, %3
+    )");
   const compiler::Allocation a = compiler::allocateRegisters(p);
   EXPECT_EQ(a.temporaries, 2u);
-  EXPECT_EQ(a.physical[1], a.physical[0]);  // written by the instruction that reads v0 last
-  EXPECT_NE(a.physical[2], a.physical[1]);
+  // %1 takes the register of %0, whose last read is the instruction writing it.
+  EXPECT_EQ(instructions(compiler::printIr(p, a)), instructions(R"(
+      fadd r0, c0, c1
+      fmul r0, r0, r0
+      fadd r1, r0, c0
+      fadd r0, r1, r0
+      mov out0, r0
+    )"));
 }
 
 TEST(RegisterAllocator, KeepsValuesAliveAcrossTheLoopsTheyCross) {
-  IrProgram p;
-  p.virtualRegisters = 3;
-  // v0 is defined before the loop and read inside it: it must survive every
-  // iteration, so v1 (defined and dead inside the loop, after v0's last read)
-  // cannot take its register. v2 is loop-carried: read at the top, written at the end.
-  p.code = {inst(Op::FADD, {v(0), k(0), k(1)}), inst(Op::MOV, {v(2), k(0)}), inst(Op::LOOP, {}),
-            inst(Op::FADD, {v(2), v(2), v(0)}), inst(Op::FMUL, {v(1), v(2), k(0)}), inst(Op::MOV, {out(0), v(1)}),
-            inst(Op::LOOPCONT, {}), inst(Op::ENDLOOP, {}), inst(Op::MOV, {out(1), v(2)})};
+  // %0 is defined before the loop and read inside it: it must survive every
+  // iteration, so %1 (defined and dead inside the loop, after %0's last read)
+  // cannot take its register. %2 is loop-carried: read at the top, written at the end.
+  const IrProgram p = ir(R"(
+      fadd %0, c0, c1
+      mov %2, c0
+      loop
+        fadd %2, %2, %0
+        fmul %1, %2, c0
+        mov out0, %1
+      loopcont
+      endloop
+      mov out1, %2
+    )");
   const compiler::Allocation a = compiler::allocateRegisters(p);
   EXPECT_NE(a.physical[1], a.physical[0]);
   EXPECT_NE(a.physical[1], a.physical[2]);
   EXPECT_EQ(a.temporaries, 3u);
+}
+
+// The IR's text reads back to the same IR, and the validator names what is
+// broken in IR that a pass must never leave.
+TEST(IrText, PrintsAndReadsBackTheSameProgram) {
+  const IrProgram p = ir(R"(
+      ; registers: 2 constant, 8 uniform, 2 input, 4 output, 4 local, 3 virtual; 1 derived
+      ; c0 = 1.5
+      ; c1 = nan | 0x7fc00001
+      ; sampler slot 0: samplerCube s
+      ; preshader
+      fmul u7, u0, c0
+      ; code
+      ; line 4
+      ldx %0, u0, in0, n=4, stride=1
+      stx l0, %0, in1, n=4, stride=1
+      texcube out0, out1, out2, out3, slot 0, %0, c0, c1
+      ; line 5
+      loop
+        break.if %0
+        fadd %1, %0, u7
+      loopcont
+      endloop
+      mov %2, %1
+    )");
+  const std::string text = compiler::printIr(p);
+  IrProgram q;
+  std::string error;
+  ASSERT_TRUE(compiler::parseIr(text, q, error)) << error;
+  EXPECT_EQ(compiler::printIr(q), text);
+  EXPECT_EQ(q.constants, (std::vector<uint32_t>{0x3fc00000u, 0x7fc00001u}));
+  EXPECT_EQ(q.code[0].line, 4u);
+  EXPECT_EQ(q.code[3].line, 5u);
+  EXPECT_EQ(q.preshader.size(), 1u);
+}
+
+TEST(IrValidator, NamesWhatIsBroken) {
+  auto broken = [](std::string_view text) {
+    IrProgram p;
+    std::string error;
+    EXPECT_TRUE(compiler::parseIr(text, p, error)) << error;
+    return compiler::validateIr(p);
+  };
+  const std::string layout = "; registers: 1 constant, 2 uniform, 1 input, 1 output, 2 local, 2 virtual; 1 derived\n";
+  EXPECT_EQ(broken(layout + "mov out0, %1"), "%1 is read but never written");
+  EXPECT_EQ(broken(layout + "mov in0, c0"), "instruction 0 (mov): writes in0, which is read-only");
+  EXPECT_EQ(broken(layout + "mov out0, in3"), "instruction 0 (mov): register in3 is outside its space of 1");
+  EXPECT_EQ(broken(layout + "ldx %0, l1, in0, n=2, stride=1\nmov out0, %0"),
+            "instruction 0 (ldx): register l1 (to index 2) is outside its space of 2");
+  EXPECT_EQ(broken(layout + "; preshader\nmov u0, c0"), "preshader: instruction 0 (mov): writes u0, not a derived uniform");
+  EXPECT_EQ(broken(layout + "; preshader\nfadd u1, in0, c0"), "preshader: instruction 0 (fadd): reads in0, not a constant or a uniform");
+  EXPECT_EQ(broken(layout + "loop\nendloop"), "instruction 1 (endloop): loop without a loopcont");
+  EXPECT_EQ(broken(layout + "break"), "instruction 0 (break): break outside a loop");
+  EXPECT_EQ(broken(layout + "if c0"), "if at offset 0 is never closed");
+  EXPECT_EQ(broken(layout + "kill"), "instruction 0 (kill): only in a fragment shader");
+  EXPECT_EQ(broken(layout + "tex2d out0, %0, %1, %1, slot 0, c0, c0"), "instruction 0 (tex2d): sampler slot 0 does not exist");
+  IrProgram wrongArity = ir(layout + "mov out0, c0");
+  wrongArity.code[0].regs.pop_back();
+  EXPECT_EQ(compiler::validateIr(wrongArity), "instruction 0 (mov): takes 2 registers and 0 immediates, has 1 and 0");
+}
+
+// With CompileOptions::trace, every pass that ran is kept by name, in order.
+TEST(Pipeline, TraceKeepsEachPassInOrder) {
+  compiler::CompileOptions options;
+  options.trace = true;
+  const auto shader = compiler::compileGlsl(readSample("spot_light.vert"), options);
+  ASSERT_TRUE(shader.ok());
+  std::vector<std::string> passes;
+  for (const auto& t : shader.trace) passes.push_back(t.pass);
+  EXPECT_EQ(passes, std::vector<std::string>(std::begin(compiler::kTracedPasses), std::end(compiler::kTracedPasses)));
+  EXPECT_NE(shader.trace[1].text.find("OpFunctionCall"), std::string::npos);  // glslang's SPIR-V, before inlining
+  EXPECT_NE(shader.trace[4].text.find("; preshader"), std::string::npos);     // spot_light has a preshader
+  EXPECT_NE(shader.trace.back().text.find(" r0"), std::string::npos);         // allocated registers
 }
 
 ::testing::AssertionResult failsWith(const char* sample, const compiler::Limits& limits, const std::string& text) {

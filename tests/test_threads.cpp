@@ -15,14 +15,13 @@ namespace {
 std::vector<uint32_t> compileAndRun(const std::string& sample, vm::Backend backend) {
   auto shader = compile(readSample(sample));
   if (!shader.ok()) return {};
-  std::string error;
-  std::optional<vm::VerifiedProgram> program = shader.program;
-  const vm::Program& p = program->program();
+  const vm::VerifiedProgram& program = *shader.program;
+  const vm::Program& p = program.program();
   std::vector<uint32_t> uniforms(p.layout.uniforms, 0x3f000000u), inputs(64 * p.layout.inputs, 0x3e800000u);
   std::vector<uint32_t> outputs(64 * p.layout.outputs);
   vm::DrawState draw;
   draw.uniforms = uniforms.data();
-  if (!vm::run(backend, *program, draw, inputs.data(), outputs.data(), nullptr, 64).ok) return {};
+  if (!vm::run(backend, program, draw, inputs.data(), outputs.data(), nullptr, 64).ok) return {};
   return outputs;
 }
 

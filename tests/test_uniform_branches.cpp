@@ -46,10 +46,7 @@ const vm::VerifiedProgram& program() {
   static const vm::VerifiedProgram p = [] {
     const compiler::CompiledShader s = test::compile(kShader);
     EXPECT_TRUE(test::compiles(s));
-    std::string error;
-    std::optional<vm::VerifiedProgram> v = s.program;
-    EXPECT_TRUE(v) << error;
-    return *v;
+    return *s.program;
   }();
   return p;
 }
