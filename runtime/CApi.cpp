@@ -384,6 +384,21 @@ const char* lvm_opcode_table(void) {
   return table.c_str();
 }
 
+const char* lvm_compiler_pass(uint32_t index) {
+  return index < std::size(lanevm::compiler::kTracedPasses) ? lanevm::compiler::kTracedPasses[index] : nullptr;
+}
+
+const char* lvm_program_trace(const lvm_program* program, lvm_stage stage, const char* pass) {
+  return answered<const char*>(nullptr, [&]() -> const char* {
+    needPointer(pass, "the pass");
+    const auto* s = need(program, "the program").impl->stage(toStage(stage));
+    if (!s) return nullptr;
+    for (const auto& t : s->trace())
+      if (t.pass == pass) return t.text.c_str();
+    return nullptr;
+  });
+}
+
 lvm_status lvm_texture_create(lvm_context* context, lvm_texture_target target, lvm_texture** texture) {
   return guarded([&] {
     needPointer(texture, "the texture pointer");

@@ -52,19 +52,19 @@ void Context::useEs2MinimumLimits() {
 }
 
 std::shared_ptr<const CompiledStage> Context::compile(Stage stage, bool spirv, const std::string& bytes,
-                                                      const std::string& name, compiler::Mode mode, bool optimize,
-                                                      bool preshader) {
+                                                      const std::string& name, compiler::Mode mode, uint32_t flags) {
   compiler::CompileOptions options;
   options.stage = stage;
   options.fileName = name;
   options.mode = mode;
-  options.optimize = optimize;
-  options.preshader = preshader;
+  options.optimize = !(flags & LVM_PROGRAM_NO_OPTIMIZE);
+  options.preshader = !(flags & LVM_PROGRAM_NO_PRESHADER);
+  options.trace = flags & LVM_PROGRAM_TRACE;
   options.limits = limits().compile;
   // The key: everything the result depends on.
   std::string key;
   key += char('0' + int(stage)), key += spirv ? 'S' : 'G', key += char('0' + int(mode));
-  key += optimize ? 'o' : '-', key += preshader ? 'p' : '-';
+  key += std::to_string(flags) + ",";
   for (const compiler::LimitField& f : compiler::limitFields()) {
     int64_t value = 0;
     compiler::getLimit(options.limits, f.name, value);
@@ -96,6 +96,7 @@ std::shared_ptr<const CompiledStage> Context::compile(Stage stage, bool spirv, c
   compiled->log = compiler::format(shader.diagnostics);
   compiled->reflection = shader.reflection;
   compiled->spirv = std::move(shader.spirv);
+  compiled->trace = std::move(shader.trace);
   if (shader.ok()) compiled->program = std::move(shader.program);
   std::lock_guard<std::mutex> lock(mutex_);
   if (auto it = cacheIndex_.find(key); it != cacheIndex_.end()) return it->second->second;  // another thread's

@@ -29,6 +29,7 @@ struct CompiledStage {
   std::vector<uint32_t> spirv;                 // empty for a .lvm file
   Reflection reflection;
   std::string log;  // the diagnostics, FILE:LINE:COL: ... a line
+  std::vector<compiler::PassOutput> trace;  // with LVM_PROGRAM_TRACE: each pass's output
 };
 
 class Context {
@@ -43,11 +44,11 @@ class Context {
   int64_t limit(const std::string& name) const;
   void useEs2MinimumLimits();
 
-  // A GLSL or SPIR-V shader compiled with these options and the context's
-  // limits, from the cache when it has been compiled before.
+  // A GLSL or SPIR-V shader compiled with this mode, these LVM_PROGRAM_*
+  // flags and the context's limits, from the cache when it has been
+  // compiled before.
   std::shared_ptr<const CompiledStage> compile(Stage stage, bool spirv, const std::string& bytes,
-                                               const std::string& name, compiler::Mode mode, bool optimize,
-                                               bool preshader);
+                                               const std::string& name, compiler::Mode mode, uint32_t flags);
 
  private:
   vm::Backend backend_;

@@ -78,7 +78,7 @@ LinkedProgram::LinkedProgram(std::shared_ptr<Context> context, const lvm_program
     : context_(std::move(context)) {
   if (desc.mode != LVM_MODE_AUTO && desc.mode != LVM_MODE_STRICT && desc.mode != LVM_MODE_RELAXED)
     fail(LVM_ERROR_INVALID_ARGUMENT, "unknown mode " + std::to_string(int(desc.mode)));
-  if (desc.flags & ~uint32_t(LVM_PROGRAM_NO_OPTIMIZE | LVM_PROGRAM_NO_PRESHADER))
+  if (desc.flags & ~uint32_t(LVM_PROGRAM_NO_OPTIMIZE | LVM_PROGRAM_NO_PRESHADER | LVM_PROGRAM_TRACE))
     fail(LVM_ERROR_INVALID_ARGUMENT, "unknown program flags " + std::to_string(desc.flags));
   const lvm_shader_desc* descs[kStages] = {&desc.vertex, &desc.fragment};
   std::string failures;
@@ -96,8 +96,7 @@ LinkedProgram::LinkedProgram(std::shared_ptr<Context> context, const lvm_program
       const char* text = static_cast<const char*>(d.data);
       const std::string bytes = d.kind == LVM_SOURCE_GLSL && d.size == 0 ? std::string(text) : std::string(text, d.size);
       const std::string name = d.name ? d.name : std::string("<") + stageName(stage) + " shader>";
-      compiled = context_->compile(stage, d.kind == LVM_SOURCE_SPIRV, bytes, name, toMode(desc.mode),
-                                   !(desc.flags & LVM_PROGRAM_NO_OPTIMIZE), !(desc.flags & LVM_PROGRAM_NO_PRESHADER));
+      compiled = context_->compile(stage, d.kind == LVM_SOURCE_SPIRV, bytes, name, toMode(desc.mode), desc.flags);
     }
     log_ += compiled->log;
     if (!compiled->program) failures += compiled->log;

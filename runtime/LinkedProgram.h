@@ -57,6 +57,7 @@ class StageProgram {
   const vm::Program& program() const { return verified().program(); }
   const Reflection& reflection() const { return compiled_->reflection; }
   const std::vector<uint32_t>& spirv() const { return compiled_->spirv; }
+  const std::vector<compiler::PassOutput>& trace() const { return compiled_->trace; }
   const std::string& disassembly() const;
   const std::string& spirvAssembly() const;
   const std::vector<uint8_t>& lvm() const;

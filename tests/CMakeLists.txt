@@ -60,6 +60,14 @@ set_tests_properties(cli_reflect PROPERTIES PASS_REGULAR_EXPRESSION "light\\.spo
 add_test(NAME cli_spirv_dis COMMAND ${LANEVM_CLI} compile ${SHADERS}/transform.vert --spirv-dis)
 set_tests_properties(cli_spirv_dis PROPERTIES PASS_REGULAR_EXPRESSION "OpMatrixTimesVector")
 add_test(NAME cli_stage_option COMMAND ${LANEVM_CLI} compile ${BAD}/no_extension.glsl --stage frag)
+# The IR after a pass, and the preshader's part in it.
+add_test(NAME cli_print_after COMMAND ${LANEVM_CLI} compile ${SHADERS}/spot_light.vert --print-after=preshader)
+set_tests_properties(cli_print_after PROPERTIES PASS_REGULAR_EXPRESSION
+                     "; ---- after preshader\n; registers: [0-9]+ constant, [0-9]+ uniform.*; preshader\n")
+add_test(NAME cli_print_after_no_preshader
+         COMMAND ${LANEVM_CLI} compile ${SHADERS}/spot_light.vert --print-after=register-allocation --no-preshader)
+set_tests_properties(cli_print_after_no_preshader PROPERTIES PASS_REGULAR_EXPRESSION "; 0 derived\n"
+                     FAIL_REGULAR_EXPRESSION "; preshader")
 
 # A command line that must exit with CODE and, if given, print STDERR on
 # standard error (checked by a wrapper, since CTest sees only pass or fail).

@@ -717,6 +717,29 @@ TEST(Api, PlanarInterleavedAndSeparateOutputsAgree) {
   }
 }
 
+// LVM_PROGRAM_TRACE keeps each pass's output: the passes that ran, by
+// name, and none without the flag or for a pass that did not run.
+TEST(Api, TracedProgramsKeepEachPassOutput) {
+  Context context(1, "scalar");
+  const Shader vs = Shader::glsl("#define SCALE 2.0\nattribute vec4 p;\nvoid main() { gl_Position = p * SCALE; }\n");
+  const Program traced(context, vs, {}, LVM_MODE_AUTO, LVM_PROGRAM_TRACE);
+  std::vector<std::string> passes;
+  for (uint32_t i = 0; const char* pass = lvm_compiler_pass(i); ++i) passes.push_back(pass);
+  ASSERT_EQ(passes.front(), "preprocess");
+  for (const auto& pass : passes) EXPECT_FALSE(traced.trace(V, pass.c_str()).empty()) << pass;
+  EXPECT_NE(traced.trace(V, "preprocess").find("p * 2.0"), std::string::npos);
+  EXPECT_NE(traced.trace(V, "lower").find("fmul %"), std::string::npos);
+  EXPECT_EQ(traced.trace(V, "no-such-pass"), "");
+  EXPECT_EQ(traced.trace(F, "lower"), "");
+  const Program plain(context, vs);  // the cache keeps the two apart
+  EXPECT_EQ(plain.trace(V, "lower"), "");
+  const Program unoptimised(context, vs, {}, LVM_MODE_AUTO, LVM_PROGRAM_TRACE | LVM_PROGRAM_NO_OPTIMIZE);
+  EXPECT_EQ(unoptimised.trace(V, "spirv-opt"), "");
+  EXPECT_FALSE(unoptimised.trace(V, "spirv").empty());
+  EXPECT_EQ(lvm_program_trace(traced.get(), V, nullptr), nullptr);
+  EXPECT_TRUE(fails(LVM_ERROR_INVALID_ARGUMENT, LVM_ERROR_INVALID_ARGUMENT, "the pass"));
+}
+
 TEST(Api, OutputsAreWhatTheShaderWrites) {
   Context context(1, "scalar");
   const Program program(context, Shader::glsl("#version 330\nin vec4 p;\nvoid main() { gl_Position = p; }\n"));

@@ -45,8 +45,9 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 // What every command that reads a shader takes.
 struct SourceOptions {
   std::string stage;
-  bool strict = false, relaxed = false, noOptimize = false;
+  bool strict = false, relaxed = false, noOptimize = false, noPreshader = false;
   std::vector<std::string> limits;  // NAME=VALUE
+  std::string printAfter;           // a compiler pass, or "all" (compile only)
 };
 
 // The stage a file's extension names: .vert, .vs, .frag, .fs.
@@ -109,7 +110,8 @@ std::optional<Loaded> load(Context& context, const std::string& file, const Sour
   }
   const Shader shader = lvm ? Shader::lvm(bytes.data(), bytes.size(), file) : Shader::glsl(bytes, file);
   const lvm_mode mode = o.strict ? LVM_MODE_STRICT : o.relaxed ? LVM_MODE_RELAXED : LVM_MODE_AUTO;
-  const uint32_t flags = o.noOptimize ? LVM_PROGRAM_NO_OPTIMIZE : 0;
+  const uint32_t flags = (o.noOptimize ? LVM_PROGRAM_NO_OPTIMIZE : 0) | (o.noPreshader ? LVM_PROGRAM_NO_PRESHADER : 0) |
+                         (o.printAfter.empty() ? 0 : LVM_PROGRAM_TRACE);
   try {
     Program program = stage == LVM_STAGE_VERTEX ? Program(context, shader, {}, mode, flags)
                                                 : Program(context, {}, shader, mode, flags);
@@ -154,11 +156,16 @@ int runCompile(const std::string& file, const SourceOptions& o, const std::strin
     printVariables(stage == LVM_STAGE_VERTEX ? "varyings out" : "outputs", p.outputs(stage));
   }
   if (spirvDis) std::fputs(p.spirvAssembly(stage).c_str(), stdout);
+  for (uint32_t i = 0; const char* pass = lvm_compiler_pass(i); ++i) {
+    if (o.printAfter != "all" && o.printAfter != pass) continue;
+    const char* text = lvm_program_trace(p.get(), stage, pass);
+    std::printf("; ---- after %s%s\n%s", pass, text ? "" : ": did not run (--no-optimize?)", text ? text : "");
+  }
   if (!outFile.empty()) {
     const std::vector<uint8_t> bytes = p.lvmFile(stage);
     if (!writeFile(outFile, bytes.data(), bytes.size())) return 1;
   }
-  if (!reflect && !spirvDis) {
+  if (!reflect && !spirvDis && o.printAfter.empty()) {
     lvm_program_stats s{};
     check(lvm_program_stats_get(p.get(), stage, &s));
     std::printf("%s: ok, bytecode %zu bytes (%zu code + %zu preshader + %zu constants), SPIR-V %zu bytes, "
@@ -338,6 +345,7 @@ void addSourceOptions(CLI::App* command, SourceOptions& o) {
   command->add_flag("--relaxed", o.relaxed, "Accept while/do-while and general loops and indexing")
       ->excludes(strictFlag);
   command->add_flag("--no-optimize", o.noOptimize, "Only inline calls; keep glslang's SPIR-V otherwise");
+  command->add_flag("--no-preshader", o.noPreshader, "Compute uniform expressions per invocation, not once per draw");
   command->add_option("--limit", o.limits,
                       "A resource limit, NAME=VALUE (gl_MaxVertexUniformVectors=4096, maxTemporaryRegisters=8192)");
 }
@@ -365,6 +373,10 @@ int main(int argc, char** argv) {
   compile->add_option("-o,--output", outFile, "Write the program as a .lvm file");
   compile->add_flag("--spirv-dis", spirvDis, "Print the SPIR-V assembly");
   compile->add_flag("--reflect", reflect, "Print the inputs, uniforms and outputs");
+  std::vector<std::string> passes{"all"};
+  for (uint32_t i = 0; const char* pass = lvm_compiler_pass(i); ++i) passes.push_back(pass);
+  compile->add_option("--print-after", source.printAfter, "Print what a compiler pass made, or every pass's (all)")
+      ->check(CLI::IsMember(passes));
 
   CLI::App* disasm = app.add_subcommand("disasm", "Print the bytecode of a shader or a .lvm file, with source lines");
   disasm->add_option("file", file, "GLSL source (.vert, .frag) or a .lvm program")->required();

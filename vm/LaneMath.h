@@ -24,7 +24,6 @@ namespace lanevm::vm::math {
 template <class F> struct LaneTraits;
 template <> struct LaneTraits<float> {
   using I = int32_t;
-  using M = bool;
 };
 
 // Primitives, scalar case.

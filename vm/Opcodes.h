@@ -119,11 +119,11 @@
   X(LDX, 84, "ldx", "drsnk", kPure, "d = array[clamp(index, 0, n - 1)]: register r + index * k")                                                                   \
   X(STX, 85, "stx", "wssnk", 0, "array[clamp(index, 0, n - 1)] = value: register w + index * k")                                                                   \
   X(TEX2D, 86, "tex2d", "ddddpss", kTexture, "rgba = texture2D(slot, s, t), level 0")                                             \
-  X(TEX2DBIAS, 87, "tex2d.bias", "ddddpsss", kTexture, "rgba = texture2D(slot, s, t, bias)")                                                                       \
-  X(TEX2DLOD, 88, "tex2d.lod", "ddddpsss", kTexture, "rgba = texture2DLod(slot, s, t, lod)")                                                                       \
+  X(TEX2DBIAS, 87, "tex2d.bias", "ddddpsss", kTexture | kBias, "rgba = texture2D(slot, s, t, bias)")                                                                       \
+  X(TEX2DLOD, 88, "tex2d.lod", "ddddpsss", kTexture | kLod, "rgba = texture2DLod(slot, s, t, lod)")                                                                       \
   X(TEXCUBE, 89, "texcube", "ddddpsss", kTexture | kCube, "rgba = textureCube(slot, s, t, r)")                                                                     \
-  X(TEXCUBEBIAS, 90, "texcube.bias", "ddddpssss", kTexture | kCube, "rgba = textureCube(slot, s, t, r, bias)")                                                     \
-  X(TEXCUBELOD, 91, "texcube.lod", "ddddpssss", kTexture | kCube, "rgba = textureCubeLod(slot, s, t, r, lod)")                                                     \
+  X(TEXCUBEBIAS, 90, "texcube.bias", "ddddpssss", kTexture | kCube | kBias, "rgba = textureCube(slot, s, t, r, bias)")                                                     \
+  X(TEXCUBELOD, 91, "texcube.lod", "ddddpssss", kTexture | kCube | kLod, "rgba = textureCubeLod(slot, s, t, r, lod)")                                                     \
   X(TEXSIZE, 92, "texsize", "ddps", kTexture | kAnySampler, "width, height = textureSize(slot, lod) (ints)")                                                       \
   X(TEXFETCH, 93, "texfetch", "ddddpsss", kTexture, "rgba = texelFetch(slot, x, y, lod) (ints); 0 outside the level")                                              \
   X(IF, 94, "if", "st", kConditional | kOpens, "if (a): else jump to the target (after the matching else, or the endif)")                                          \
@@ -155,6 +155,8 @@ enum OpFlag : uint16_t {
   kCube = 1u << 7,         // its slot must be a cube map; other texture rows take a 2D sampler...
   kAnySampler = 1u << 8,   // ...except these, which take either
   kFragmentOnly = 1u << 9, // not allowed in a vertex shader
+  kLod = 1u << 10,         // its last operand is the level of detail (texture2DLod)...
+  kBias = 1u << 11,        // ...or a bias to it, which counts in fragment shaders only
 };
 
 // Opcode numbers are pinned by their rows: .lvm files store them, so a row
@@ -219,6 +221,12 @@ constexpr bool closesLoop(Op op) { return has(op, kLoop) && closesLevel(op); }
 // Steers which lanes run what comes next, and computes nothing: the
 // nesting, loops and their jumps, exits.
 constexpr bool isControl(Op op) { return has(op, kOpens | kCloses | kLoop | kExit | kConditional); }
+
+// Whether a texture row samples at the level of detail its last operand
+// gives: a kLod row always; a kBias row in a fragment shader only (GLSL ES
+// has no bias in vertex shaders), as a bias to level 0, there being no
+// derivatives yet. The other rows sample level 0.
+constexpr bool samplesAtOperand(Op op, bool fragment) { return has(op, kLod) || (has(op, kBias) && fragment); }
 
 // An operand letter of a signature, and whether the row has one.
 constexpr bool hasOperand(Op op, char letter) {

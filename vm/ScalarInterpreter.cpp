@@ -85,21 +85,13 @@ case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), g
         break;
       }
       case Op::STX: regs_[o[0] + arrayIndex(o[1], o[3]) * o[4]] = regs_[o[2]]; break;
-      case Op::TEX2D:
-        putTexel(o, sample2D(texture(resources, o[4]), get<float>(o[5]), get<float>(o[6]), 0.0f));
-        break;
-      case Op::TEX2DBIAS:
-      case Op::TEX2DLOD:
+      case Op::TEX2D: case Op::TEX2DBIAS: case Op::TEX2DLOD:
         putTexel(o, sample2D(texture(resources, o[4]), get<float>(o[5]), get<float>(o[6]),
-                             op == Op::TEX2DBIAS && !fragment ? 0.0f : get<float>(o[7])));
+                             samplesAtOperand(op, fragment) ? get<float>(o[7]) : 0.0f));
         break;
-      case Op::TEXCUBE:
-        putTexel(o, sampleCube(texture(resources, o[4]), get<float>(o[5]), get<float>(o[6]), get<float>(o[7]), 0.0f));
-        break;
-      case Op::TEXCUBEBIAS:
-      case Op::TEXCUBELOD:
+      case Op::TEXCUBE: case Op::TEXCUBEBIAS: case Op::TEXCUBELOD:
         putTexel(o, sampleCube(texture(resources, o[4]), get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
-                               op == Op::TEXCUBEBIAS && !fragment ? 0.0f : get<float>(o[8])));
+                               samplesAtOperand(op, fragment) ? get<float>(o[8]) : 0.0f));
         break;
       case Op::TEXSIZE: {
         const auto size = levelSize(texture(resources, o[2]), get<int32_t>(o[3]));

@@ -91,6 +91,5 @@ inline uint32_t laneBits(I8 m) { return uint32_t(_mm256_movemask_ps(_mm256_casts
 
 template <> struct lanevm::vm::math::LaneTraits<lanevm::vm::avx2::F8> {
   using I = lanevm::vm::avx2::I8;
-  using M = lanevm::vm::avx2::I8;
   static constexpr int kLanes = 8;
 };

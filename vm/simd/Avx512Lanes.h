@@ -90,6 +90,5 @@ inline uint32_t laneBits(I16 m) { return uint32_t(toMask(m)); }
 
 template <> struct lanevm::vm::math::LaneTraits<lanevm::vm::avx512::F16> {
   using I = lanevm::vm::avx512::I16;
-  using M = lanevm::vm::avx512::I16;
   static constexpr int kLanes = 16;
 };

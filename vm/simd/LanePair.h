@@ -59,6 +59,5 @@ template <class V> uint32_t laneBits(const Pair<V>& m) { return laneBits(m.lo) |
 
 template <class V> struct lanevm::vm::math::LaneTraits<lanevm::vm::simd::Pair<V>> {
   using I = lanevm::vm::simd::Pair<typename LaneTraits<V>::I>;
-  using M = I;
   static constexpr int kLanes = 2 * LaneTraits<V>::kLanes;
 };

@@ -1,4 +1,4 @@
-// The SIMD interpreter, written once over a lane type F (8 or 16 lanes) and
+// The SIMD interpreter, written once over a lane type F (8, 16 or 32 lanes) and
 // instantiated by each backend's file. A register is one SoA column of W
 // lanes; a batch is W invocations run together.
 //
@@ -43,6 +43,13 @@ constexpr auto kUnits = [] {
   std::array<uint8_t, kOpCount> units{};
   for (uint16_t op = 0; op < kOpCount; ++op) units[op] = uint8_t(instructionUnits(static_cast<Op>(op)));
   return units;
+}();
+// samplesAtOperand as data too, by stage (fragment or not) and opcode.
+constexpr auto kSamplesAtOperand = [] {
+  std::array<std::array<bool, kOpCount>, 2> at{};
+  for (uint16_t op = 0; op < kOpCount; ++op)
+    for (bool fragment : {false, true}) at[fragment][op] = samplesAtOperand(static_cast<Op>(op), fragment);
+  return at;
 }();
 inline float asFloat(uint32_t bits) {
   float f;
@@ -320,17 +327,11 @@ template <class F> class SimdInterpreter {
           // consecutive words of the uniform table, so one 128-bit load per
           // lane and a 4x4 transpose instead of four gathers.
           alignas(64) int32_t at[W];
+          auto row = [&](int32_t word) { return reinterpret_cast<const uint8_t*>(plan_->uniforms + word); };
           Lane::IADD(Lane::IMUL(index, I(int32_t(o[7]))), I(int32_t(o[4] - plan_->constantRegisters))).store(at);
           for (uint32_t l = 0; l < W; l += 4) {
-            __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(plan_->uniforms + at[l]));
-            __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(plan_->uniforms + at[l + 1]));
-            __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(plan_->uniforms + at[l + 2]));
-            __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(plan_->uniforms + at[l + 3]));
-            _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-            _mm_store_ps(reinterpret_cast<float*>(&columns[0][l]), r0);
-            _mm_store_ps(reinterpret_cast<float*>(&columns[1][l]), r1);
-            _mm_store_ps(reinterpret_cast<float*>(&columns[2][l]), r2);
-            _mm_store_ps(reinterpret_cast<float*>(&columns[3][l]), r3);
+            const uint8_t* const four[4] = {row(at[l]), row(at[l + 1]), row(at[l + 2]), row(at[l + 3])};
+            rowsToLanes(four, &columns[0][l], W);
           }
         } else {
           const I words = laneWords(index, o[4], o[7]);
@@ -345,26 +346,18 @@ template <class F> class SimdInterpreter {
           if ((active >> l) & 1) reg(uint16_t(o[0] + clampIndex(o[1], l, o[3]) * o[4]))[l] = reg(o[2])[l];
         break;
       }
-      case Op::TEX2D:
-        lookup(o, [&](uint32_t l) { return sample2D(texture(o[4]), laneF(o[5], l), laneF(o[6], l), 0.0f); });
-        break;
-      case Op::TEX2DBIAS: case Op::TEX2DLOD: {
-        const bool lod = op == Op::TEX2DLOD || plan_->fragment;
+      case Op::TEX2D: case Op::TEX2DBIAS: case Op::TEX2DLOD: {
+        const bool atOperand = kSamplesAtOperand[plan_->fragment][uint8_t(op)];
         lookup(o, [&](uint32_t l) {
-          return sample2D(texture(o[4]), laneF(o[5], l), laneF(o[6], l), lod ? laneF(o[7], l) : 0.0f);
+          return sample2D(texture(o[4]), laneF(o[5], l), laneF(o[6], l), atOperand ? laneF(o[7], l) : 0.0f);
         });
         break;
       }
-      case Op::TEXCUBE:
-        lookup(o, [&](uint32_t l) {
-          return sampleCube(texture(o[4]), laneF(o[5], l), laneF(o[6], l), laneF(o[7], l), 0.0f);
-        });
-        break;
-      case Op::TEXCUBEBIAS: case Op::TEXCUBELOD: {
-        const bool lod = op == Op::TEXCUBELOD || plan_->fragment;
+      case Op::TEXCUBE: case Op::TEXCUBEBIAS: case Op::TEXCUBELOD: {
+        const bool atOperand = kSamplesAtOperand[plan_->fragment][uint8_t(op)];
         lookup(o, [&](uint32_t l) {
           return sampleCube(texture(o[4]), laneF(o[5], l), laneF(o[6], l), laneF(o[7], l),
-                            lod ? laneF(o[8], l) : 0.0f);
+                            atOperand ? laneF(o[8], l) : 0.0f);
         });
         break;
       }

@@ -97,6 +97,5 @@ using I8 = simd::Pair<I4>;
 
 template <> struct lanevm::vm::math::LaneTraits<lanevm::vm::sse4::F4> {
   using I = lanevm::vm::sse4::I4;
-  using M = lanevm::vm::sse4::I4;
   static constexpr int kLanes = 4;
 };

@@ -114,7 +114,8 @@ typedef struct lvm_shader_desc {
 
 enum {
   LVM_PROGRAM_NO_OPTIMIZE = 1u << 0,  /* glslang's SPIR-V with calls inlined, nothing else */
-  LVM_PROGRAM_NO_PRESHADER = 1u << 1  /* uniform expressions computed per invocation */
+  LVM_PROGRAM_NO_PRESHADER = 1u << 1, /* uniform expressions computed per invocation */
+  LVM_PROGRAM_TRACE = 1u << 2         /* keep each compiler pass's output, for lvm_program_trace */
 };
 
 typedef struct lvm_program_desc {
@@ -212,6 +213,16 @@ const uint32_t* lvm_program_spirv(const lvm_program* program, lvm_stage stage, s
 const char* lvm_program_spirv_assembly(const lvm_program* program, lvm_stage stage);
 /* The instruction set as a Markdown table. */
 const char* lvm_opcode_table(void);
+
+/* The compiler's passes whose output a program made with LVM_PROGRAM_TRACE
+ * keeps, in the order they run: "preprocess", "spirv", "spirv-opt",
+ * "lower", then the IR passes; NULL past the last. */
+const char* lvm_compiler_pass(uint32_t index);
+/* A stage's output of that pass, as text (the preprocessed source, SPIR-V
+ * assembly, or the IR: compiler/IrText.h); valid while the program lives.
+ * NULL for a pass that did not run (spirv-opt with LVM_PROGRAM_NO_OPTIMIZE,
+ * anything for a .lvm file) or a program made without LVM_PROGRAM_TRACE. */
+const char* lvm_program_trace(const lvm_program* program, lvm_stage stage, const char* pass);
 
 /* A stage's bytecode sizes, as `lanevm compile` reports them. */
 typedef struct lvm_program_stats {

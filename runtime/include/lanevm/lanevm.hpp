@@ -146,6 +146,11 @@ class Program : public Handle<lvm_program, lvm_program_destroy> {
     const uint32_t* words = lvm_program_spirv(h_, stage, &count);
     return words ? std::vector<uint32_t>(words, words + count) : std::vector<uint32_t>();
   }
+  // A pass's output, for a program made with LVM_PROGRAM_TRACE; "" if none.
+  std::string trace(lvm_stage stage, const char* pass) const {
+    const char* text = lvm_program_trace(h_, stage, pass);
+    return text ? text : "";
+  }
   std::string spirvAssembly(lvm_stage stage) const {
     const char* text = lvm_program_spirv_assembly(h_, stage);
     return text ? text : "";
