@@ -1,4 +1,4 @@
-// The AVX-512 backend, 16 lanes: this file alone is compiled with -mavx512f
+// The AVX-512 backend, 32 lanes a batch: this file alone is compiled with -mavx512f
 // -mavx512dq (vm/CMakeLists.txt).
 #include "vm/simd/Avx512Lanes.h"
 #include "vm/simd/LanePair.h"
