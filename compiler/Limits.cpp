@@ -4,6 +4,8 @@
 
 #include <glslang/Public/ResourceLimits.h>
 
+#include "vm/Program.h"
+
 namespace lanevm::compiler {
 
 const std::vector<LimitField>& limitFields() {
@@ -35,7 +37,9 @@ const std::vector<LimitField>& limitFields() {
 bool setLimit(Limits& limits, std::string_view name, int64_t value, std::string& error) {
   for (const LimitField& f : limitFields()) {
     if (name != f.name) continue;
-    const int64_t max = f.glsl ? INT32_MAX : UINT32_MAX;
+    // A GLSL limit past the register file could never be used, and its
+    // component counts (x 4) must still fit glslang's ints.
+    const int64_t max = f.glsl ? int64_t(vm::kRegisterFileSize) : int64_t(UINT32_MAX);
     if (value < 0 || value > max) {
       error = "limit " + std::string(name) + " takes 0 to " + std::to_string(max) + ", not " + std::to_string(value);
       return false;

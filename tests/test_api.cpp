@@ -563,6 +563,12 @@ TEST(Api, LimitsAndTheirPresets) {
   }
   context.setLimit("maxLoopIterations", 7);
   EXPECT_EQ(context.limit("maxLoopIterations"), 7);
+  // A GLSL limit goes up to the register file and no further (fuzz_api: its
+  // component count, four times it, overflowed an int).
+  context.setLimit("gl_MaxVertexUniformVectors", 65536);
+  EXPECT_NO_THROW(Program(context, Shader::glsl(shader)));
+  EXPECT_TRUE(fails(lvm_context_set_limit(context.get(), "gl_MaxVertexUniformVectors", int64_t(INT32_MAX) - 9),
+                    LVM_ERROR_OUT_OF_RANGE, "takes 0 to 65536"));
 }
 
 // A .lvm file whose reflection claims a sampler array of 5,898,240 elements
