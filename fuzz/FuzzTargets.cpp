@@ -280,7 +280,13 @@ void callApi(const uint8_t* data, size_t size) {
         lvm_output_buffer(state(), stage(), in.u8() % 6, in.u8() & 7 ? outputs + offset : nullptr, in.size(128), limit);
         break;
       }
-      case 5: lvm_draw(state(), stage(), in.size(300), in.size(300)); break;
+      case 5: {
+        // A draw whose range overflows is refused at once; any other really
+        // runs (without buffers, nothing bounds it), so those stay small.
+        const size_t first = in.size(300), count = in.size(300);
+        if (count <= 4096 || first > SIZE_MAX - count) lvm_draw(state(), stage(), first, count);
+        break;
+      }
       case 6: {
         const uint8_t* p = bytes(n);
         const lvm_index_type type = in.pick({LVM_INDEX_UINT8, LVM_INDEX_UINT16, LVM_INDEX_UINT32, lvm_index_type(5)});
