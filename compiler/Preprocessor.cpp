@@ -31,7 +31,11 @@ class HideSets {
   bool contains(uint32_t set, uint32_t symbol) const {
     return std::binary_search(sets_[set].begin(), sets_[set].end(), symbol);
   }
-  uint32_t add(uint32_t set, uint32_t symbol) { return unite(set, intern({symbol})); }
+  uint32_t add(uint32_t set, uint32_t symbol) {
+    auto [it, added] = singletons_.try_emplace(symbol, 0);
+    if (added) it->second = intern({symbol});
+    return unite(set, it->second);
+  }
   uint32_t unite(uint32_t a, uint32_t b) { return combine(a, b, unions_, true); }
   uint32_t intersect(uint32_t a, uint32_t b) { return combine(a, b, intersections_, false); }
 
@@ -57,6 +61,7 @@ class HideSets {
   std::vector<std::vector<uint32_t>> sets_{{}};
   std::map<std::vector<uint32_t>, uint32_t> ids_{{{}, 0}};
   std::unordered_map<uint64_t, uint32_t> unions_, intersections_;
+  std::unordered_map<uint32_t, uint32_t> singletons_;  // symbol -> the set of it alone
 };
 
 enum class Builtin : uint8_t { None, Line, File, Version };
@@ -345,10 +350,16 @@ class Preprocessor {
       if (b.is("##")) continue;
       const bool pastePrevious = j > 0 && m.body[j - 1].is("##");
       const bool pasteNext = j + 1 < m.body.size() && m.body[j + 1].is("##");
-      std::vector<Token> piece;
-      const auto param = b.kind == TokenKind::Identifier
+      const auto param = b.kind == TokenKind::Identifier && !m.params.empty()
                              ? std::find(m.params.begin(), m.params.end(), symbol(b.text))
                              : m.params.end();
+      if (param == m.params.end() && !pastePrevious) {  // most tokens: the body's own, as they are
+        Token& copy = result.emplace_back(b);
+        copy.fromSource = false;
+        copy.line = call.line, copy.column = call.column;
+        continue;
+      }
+      std::vector<Token> piece;
       if (param == m.params.end()) {
         Token copy = b;
         copy.fromSource = false;
@@ -373,7 +384,12 @@ class Preprocessor {
       }
       result.insert(result.end(), piece.begin(), piece.end());
     }
-    for (Token& t : result) t.hideSet = hideSets_.unite(t.hideSet, hideSet);
+    // Runs of tokens share a hide set: unite once a run.
+    uint32_t runSet = UINT32_MAX, united = 0;
+    for (Token& t : result) {
+      if (t.hideSet != runSet) runSet = t.hideSet, united = hideSets_.unite(runSet, hideSet);
+      t.hideSet = united;
+    }
     if (!result.empty()) result[0].spaceBefore = call.spaceBefore;
     produced_ += result.size();
     if (produced_ > options_.limits.maxPreprocessorTokens)
