@@ -39,7 +39,9 @@ struct Limits {
   // compiler, each counted before (or while) the work is done, so that no
   // source makes a compile hang or exhaust memory. Exceeding one is a compile
   // error that names it, with the shader's line and the figure.
-  uint32_t maxPreprocessorTokens = 1u << 20;  // tokens produced by macro substitution, all expansions together
+  // Tokens produced by macro substitution, all expansions together: 2^19, a
+  // megabyte of expanded text at two bytes a token, as large as maxSourceBytes.
+  uint32_t maxPreprocessorTokens = 1u << 19;
   uint32_t maxReflectionEntries = 65536;      // interface entries once structs and arrays of structs are flattened
   uint32_t maxStructMembers = 65536;          // members of a struct, every nested struct's members counted
   uint32_t maxInlinedWords = 1u << 18;        // SPIR-V words of the shader once every call is inlined
