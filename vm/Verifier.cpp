@@ -68,8 +68,9 @@ class Checker {
   bool checkList(const std::vector<Binding>& list, uint32_t regionSize, const char* what) {
     for (const auto& b : list) {
       const uint32_t comps = b.type.components();
+      // A GLSL type: a scalar or vector of any kind, or a float matrix of 2 to 4 rows.
       if (b.type.rows < 1 || b.type.rows > 4 || b.type.columns < 1 || b.type.columns > 4 ||
-          b.type.kind > ScalarKind::Bool)
+          b.type.kind > ScalarKind::Bool || (b.type.columns > 1 && (b.type.kind != ScalarKind::Float || b.type.rows < 2)))
         return failTable(std::string(what) + " '" + b.name + "' has an invalid type");
       if (b.stride != comps) return failTable(std::string(what) + " '" + b.name + "' has a stride that is not its size");
       if (uint64_t(b.first) + uint64_t(b.arraySize ? b.arraySize : 1) * b.stride > regionSize)
