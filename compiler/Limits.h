@@ -33,18 +33,22 @@ struct Limits {
   // Operators in one statement. It bounds the depth of the expression tree
   // that glslang walks recursively; the compiler runs on a thread with a
   // stack sized for this bound (kCompilerStackBytes).
-  uint32_t maxStatementOperators = 16384;
+  uint32_t maxStatementOperators = 8192;
 
   // The compile budget: bounds on the work a hostile source can ask of the
   // compiler, each counted before (or while) the work is done, so that no
   // source makes a compile hang or exhaust memory. Exceeding one is a compile
   // error that names it, with the shader's line and the figure.
-  // Tokens produced by macro substitution, all expansions together: 2^19, a
-  // megabyte of expanded text at two bytes a token, as large as maxSourceBytes.
-  uint32_t maxPreprocessorTokens = 1u << 19;
+  // Tokens the preprocessor writes for glslang, and tokens macro substitution
+  // makes along the way (all expansions together): 2^17. glslang's parse and
+  // SPIR-V generation take about 7 us a token, so no source, however its
+  // megabyte is spent, keeps glslang busy for more than a second.
+  uint32_t maxPreprocessorTokens = 1u << 17;
   uint32_t maxReflectionEntries = 65536;      // interface entries once structs and arrays of structs are flattened
   uint32_t maxStructMembers = 65536;          // members of a struct, every nested struct's members counted
-  uint32_t maxInlinedWords = 1u << 18;        // SPIR-V words of the shader once every call is inlined
+  // SPIR-V words of the shader once every call is inlined (and the module
+  // after unrolling): 2^17. SPIRV-Tools' passes take about 6 us a word.
+  uint32_t maxInlinedWords = 1u << 17;
   // Function calls once every call is inlined: SPIRV-Tools' inliner takes
   // time quadratic in them (2,000 calls take 2.6 s, 4,000 take 8 s).
   uint32_t maxInlinedCalls = 1024;

@@ -258,6 +258,11 @@ class Preprocessor {
     Stream in(&*lexer_);
     std::vector<Token> tokens;
     expand(in, tokens, 0);
+    if (tokens.size() > options_.limits.maxPreprocessorTokens - written_)
+      fail(tokens[options_.limits.maxPreprocessorTokens - written_],
+           "the shader has more than maxPreprocessorTokens = " +
+               std::to_string(options_.limits.maxPreprocessorTokens) + " tokens after preprocessing");
+    written_ += tokens.size();
     for (const Token& t : tokens) {
       if (t.kind == TokenKind::Invalid)
         fail(t, describe(t) + " is not in GLSL's character set (GLSL ES §3.1)");
@@ -630,7 +635,8 @@ class Preprocessor {
   std::deque<std::string> arena_;  // text of tokens made here (numbers, pasted tokens)
   std::vector<Condition> conditions_;
   Output output_;
-  size_t produced_ = 0;
+  size_t produced_ = 0;  // tokens macro substitution made, all expansions together
+  size_t written_ = 0;   // tokens written out for the parser
   int64_t lineDelta_ = 0;  // logical line minus physical line, set by #line
   uint32_t fileNumber_ = 0;
   bool seenContent_ = false;  // anything but comments and white space so far

@@ -72,13 +72,13 @@ std::string operatorChain(int n) {
 TEST(BadInput, LongOperatorChainIsOverTheStatementLimit) {
   const auto shader = compile(operatorChain(100000));
   EXPECT_FALSE(shader.ok());
-  EXPECT_NE(errors(shader).find("maxStatementOperators = 16384"), std::string::npos) << errors(shader);
+  EXPECT_NE(errors(shader).find("maxStatementOperators = 8192"), std::string::npos) << errors(shader);
 }
 
 TEST(BadInput, ChainJustUnderTheLimitCompiles) {
   // The deepest tree the source guard lets through: glslang recurses over it
   // on the compiler's own stack.
-  EXPECT_TRUE(compiles(compile(operatorChain(16000))));
+  EXPECT_TRUE(compiles(compile(operatorChain(8000))));
 }
 
 TEST(BadInput, UnterminatedComment) {

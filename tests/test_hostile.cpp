@@ -30,13 +30,17 @@ namespace lanevm::test {
 namespace {
 
 constexpr rlim_t kMemoryBytes = rlim_t(1) << 30;
-// What a hostile compile may take: 2 s in an optimised build, sanitized
-// (make sanitize) or not (they take 0.01 to 0.5 s in a release build). An
-// unoptimised build runs 10 to 30 times slower under a sanitizer, so it gets
-// ten times as long; a hang still ends at the CPU rlimit.
+// What a hostile compile may take: 2 s in an optimised build (they take 0.01
+// to 1 s in a release build, the largest sources the budget lets through
+// taking the longest). AddressSanitizer makes glslang and SPIRV-Tools three
+// times slower, and an unoptimised build under a sanitizer 10 to 30 times, so
+// they get three and ten times as long; a hang still ends at the CPU rlimit.
 #ifndef __OPTIMIZE__
 constexpr double kCpuSeconds = 20.0;
 constexpr rlim_t kCpuLimitSeconds = 120;
+#elif defined(LANEVM_ASAN)
+constexpr double kCpuSeconds = 6.0;
+constexpr rlim_t kCpuLimitSeconds = 60;
 #else
 constexpr double kCpuSeconds = 2.0;
 constexpr rlim_t kCpuLimitSeconds = 30;
@@ -164,12 +168,28 @@ TEST(Hostile, DeepNestingAndLongStatements) {
   const std::string head = "attribute float a;\nvoid main() { gl_Position = vec4(";
   expectBounded(head + repeat("(", 250) + "a" + repeat(")", 250) + "); }\n", "");
   expectBounded(head + repeat("(", 300) + "a" + repeat(")", 300) + "); }\n", "over the limit maxNestingDepth = 256");
-  expectBounded(head + "a" + repeat(" + a", 16000) + "); }\n", "");
-  expectBounded(head + "a" + repeat(" + a", 20000) + "); }\n", "more operators than the limit maxStatementOperators");
+  expectBounded(head + "a" + repeat(" + a", 8000) + "); }\n", "");
+  expectBounded(head + "a" + repeat(" + a", 10000) + "); }\n", "more operators than the limit maxStatementOperators");
   // Nesting a macro builds: the guard runs again on the expanded text.
   expectBounded("#define P(x) ((((((((x))))))))\n#define Q(x) P(P(P(P(x))))\n#define R(x) Q(Q(Q(Q(x))))\n" + head +
                     "R(R(R(a)))); }\n",
                 "over the limit maxNestingDepth = 256");
+}
+
+// The largest sources the budget lets through, spent on operators: the
+// compile is bounded by maxPreprocessorTokens before glslang and by
+// maxInlinedWords before SPIRV-Tools.
+TEST(Hostile, SourcesAtTheBudget) {
+  const std::string head = "attribute float a;\nvoid main() {\n  float x = a;\n";
+  const std::string tail = "  gl_Position = vec4(x);\n}\n";
+  const std::string statement = "  x = x" + repeat(" + a", 1000) + ";\n";
+  // 14,000 additions: 126,000 SPIR-V words, just under maxInlinedWords.
+  expectBounded(head + repeat(statement, 14) + tail, "");
+  // 16,000: over it.
+  expectBounded(head + repeat(statement, 16) + tail, "over the limit maxInlinedWords = 131072");
+  // A megabyte of additions: 510,000 tokens, over maxPreprocessorTokens.
+  expectBounded(head + repeat(statement, 255) + tail,
+                "the shader has more than maxPreprocessorTokens = 131072 tokens after preprocessing");
 }
 
 TEST(Hostile, LongIdentifiersAndLargeSources) {
