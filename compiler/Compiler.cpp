@@ -87,8 +87,10 @@ void lowerSpirv(CompiledShader& result, std::string_view source, const CompileOp
   }
   if (options.optimize) {
     if (!optimizeSpirv(result.spirv, options.limits, error)) return fail(result, file, error);
-    if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
-      return fail(result, file, "optimised SPIR-V is invalid: " + invalid);
+    // SPIRV-Tools keeps valid SPIR-V valid; checking that costs a fifth of a
+    // compile, so only builds that check the compiler's own work do.
+    if (std::string invalid = options.validateIr ? validateSpirv(result.spirv) : std::string(); !invalid.empty())
+      return fail(result, file, "internal compiler error: optimised SPIR-V is invalid: " + invalid);
     if (options.trace) trace(result, options, "spirv-opt", disassembleSpirv(result.spirv));
   }
   std::vector<uint32_t> lowerable = result.spirv;

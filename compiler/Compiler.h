@@ -40,7 +40,10 @@ struct CompileOptions {
   bool optimize = true;  // false: glslang's SPIR-V, calls inlined, nothing else
   bool preshader = true; // false: uniform values are computed per invocation (for comparison)
   bool trace = false;    // keep each traced pass's output in CompiledShader::trace
-  bool validateIr = validateIrByDefault();  // check the IR's invariants after every IR pass
+  // Check the compiler's own work: SPIRV-Tools' output against the SPIR-V
+  // rules, and the IR's invariants after every IR pass. glslang's SPIR-V is
+  // validated always, since the lowering trusts what validation passed.
+  bool validateIr = validateIrByDefault();
   Limits limits;
 };
 

@@ -1,7 +1,10 @@
 #include "compiler/GlslFrontEnd.h"
 
+#include <algorithm>
+#include <cctype>
+#include <climits>
+#include <cstdint>
 #include <mutex>
-#include <regex>
 #include <string>
 
 #include <glslang/MachineIndependent/localintermediate.h>
@@ -29,32 +32,66 @@ std::string describeLimitation(const std::string& message) {
   return out;
 }
 
+// One line of glslang's info log, "ERROR: <string>:<line>: '<token>' :
+// <message>" or "ERROR: <message>" (WARNING alike), taken apart by hand: a
+// std::regex took 3 ms to build on a process's first compile, more than the
+// rest of a small shader's compile.
+struct LogLine {
+  Diagnostic::Severity severity = Diagnostic::Severity::Error;
+  bool located = false;
+  int line = 0;
+  std::string_view token, message;
+};
+
+bool parseLogLine(std::string_view text, LogLine& out) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
+  if (text.substr(0, 7) == "ERROR: ") out.severity = Diagnostic::Severity::Error, text.remove_prefix(7);
+  else if (text.substr(0, 9) == "WARNING: ") out.severity = Diagnostic::Severity::Warning, text.remove_prefix(9);
+  else return false;
+  out.message = text;
+  const size_t colon = text.find(':');
+  if (colon == std::string_view::npos) return true;
+  size_t at = colon + 1;
+  int64_t line = 0;
+  for (; at < text.size() && std::isdigit(static_cast<unsigned char>(text[at])); ++at)
+    line = std::min<int64_t>(line * 10 + (text[at] - '0'), INT32_MAX);
+  if (at == colon + 1 || text.substr(at, 3) != ": '") return true;
+  const size_t tokenEnd = text.find('\'', at + 3);
+  if (tokenEnd == std::string_view::npos || text.substr(tokenEnd, 4) != "' : ") return true;
+  out.located = true;
+  out.line = int(line);
+  out.token = text.substr(at + 3, tokenEnd - at - 3);
+  out.message = text.substr(tokenEnd + 4);
+  while (!out.message.empty() && out.message.front() == ' ') out.message.remove_prefix(1);
+  return true;
+}
+
+// glslang's summary lines say nothing the errors before them do not.
+bool isSummary(std::string_view line) {
+  if (line.find("compilation terminated") != std::string_view::npos) return true;
+  if (line.substr(0, 7) != "ERROR: ") return false;
+  size_t at = 7;
+  while (at < line.size() && std::isdigit(static_cast<unsigned char>(line[at]))) ++at;
+  return at > 7 && line.substr(at, 19) == " compilation errors";
+}
+
 // glslang's info log as diagnostics with FILE:LINE:COL places.
 Diagnostics translateInfoLog(std::string_view infoLog, std::string_view source,
                              const std::string& fileName) {
-  // ERROR: <string>:<line>: '<token>' : <message>
-  static const std::regex located(R"(^(ERROR|WARNING): [^:]*:(\d+): '([^']*)' : (.*?)\s*$)");
-  static const std::regex unlocated(R"(^(ERROR|WARNING): (.*?)\s*$)");
-  static const std::regex summary(R"(^ERROR: \d+ compilation errors)");
   Diagnostics out;
-  std::string log(infoLog);
-  size_t start = 0;
-  while (start < log.size()) {
-    size_t end = log.find('\n', start);
-    if (end == std::string::npos) end = log.size();
-    std::string line = log.substr(start, end - start);
-    start = end + 1;
-    std::smatch m;
-    // glslang's summary lines say nothing the errors before them do not.
-    if (std::regex_search(line, summary) || line.find("compilation terminated") != std::string::npos)
-      continue;
+  while (!infoLog.empty()) {
+    const size_t end = std::min(infoLog.find('\n'), infoLog.size());
+    const std::string_view text = infoLog.substr(0, end);
+    infoLog.remove_prefix(std::min(end + 1, infoLog.size()));
+    LogLine parsed;
+    if (isSummary(text) || !parseLogLine(text, parsed)) continue;
     Diagnostic d;
     d.file = fileName;
-    if (std::regex_match(line, m, located)) {
-      d.line = std::stoi(m[2]);
-      const std::string token = m[3];
-      std::string message = m[4];
-      message.erase(0, message.find_first_not_of(' '));
+    d.severity = parsed.severity;
+    const std::string message(parsed.message);
+    if (parsed.located) {
+      const std::string token(parsed.token);
+      d.line = parsed.line;
       d.column = locateColumn(source, d.line, token, message);
       if (token == "limitation" || token == "limitations")
         d.message = describeLimitation(message);
@@ -62,12 +99,9 @@ Diagnostics translateInfoLog(std::string_view infoLog, std::string_view source,
         d.message = message;
       else
         d.message = "'" + token + "' : " + message;
-    } else if (std::regex_match(line, m, unlocated)) {
-      d.message = m[2];
     } else {
-      continue;
+      d.message = message;
     }
-    d.severity = m[1] == "ERROR" ? Diagnostic::Severity::Error : Diagnostic::Severity::Warning;
     out.push_back(std::move(d));
   }
   return out;

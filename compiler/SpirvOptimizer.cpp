@@ -275,14 +275,18 @@ bool inlineCalls(std::vector<uint32_t>& spirv, std::string& error) {
 // into selects. SPIRV-Tools' own performance recipe does the same with
 // twice the passes (eight rounds of dead-code elimination): the seed
 // shaders compiled 1.2 to 1.7 times slower with it, to the same bytecode.
-void registerRecipe(spvtools::Optimizer& o) {
+void registerFunctionPasses(spvtools::Optimizer& o) {
   o.RegisterPass(spvtools::CreateWrapOpKillPass())
       .RegisterPass(spvtools::CreateDeadBranchElimPass())
       .RegisterPass(spvtools::CreateMergeReturnPass())
       .RegisterPass(spvtools::CreateInlineExhaustivePass())
       .RegisterPass(spvtools::CreateEliminateDeadFunctionsPass())
-      .RegisterPass(spvtools::CreatePrivateToLocalPass())
-      .RegisterPass(spvtools::CreateScalarReplacementPass())
+      .RegisterPass(spvtools::CreatePrivateToLocalPass());
+}
+// The part of the recipe that works within main once calls are gone: it
+// runs again after unrolling, which leaves no call or private to undo.
+void registerSimplification(spvtools::Optimizer& o) {
+  o.RegisterPass(spvtools::CreateScalarReplacementPass())
       .RegisterPass(spvtools::CreateLocalAccessChainConvertPass())
       .RegisterPass(spvtools::CreateLocalSingleBlockLoadStoreElimPass())
       .RegisterPass(spvtools::CreateLocalSingleStoreElimPass())
@@ -306,21 +310,22 @@ bool optimizeSpirv(std::vector<uint32_t>& spirv, const Limits& limits, std::stri
   const auto report = reportTo(error);
   spvtools::Optimizer simplify(SPV_ENV_UNIVERSAL_1_0);
   simplify.SetMessageConsumer(report);
-  registerRecipe(simplify);
+  registerFunctionPasses(simplify);
+  registerSimplification(simplify);
   if (!run(simplify, spirv)) {
     if (error.empty()) error = "SPIR-V optimisation failed";
     return false;
   }
 
-  // Then full unrolling of constant-trip loops, and the recipe again to fold
-  // what unrolling exposed (loop indices become constants); a shader with
-  // no such loop skips the second round.
+  // Then full unrolling of constant-trip loops, and the simplification again
+  // to fold what unrolling exposed (loop indices become constants); a
+  // shader with no such loop skips the second round.
   std::vector<uint32_t> unrolled = spirv;
   if (!requestUnrolling(unrolled, limits)) return true;
   spvtools::Optimizer unroll(SPV_ENV_UNIVERSAL_1_0);
   unroll.SetMessageConsumer(report);
   unroll.RegisterPass(spvtools::CreateLoopUnrollPass(true));
-  registerRecipe(unroll);
+  registerSimplification(unroll);
   if (!run(unroll, unrolled)) {
     if (error.empty()) error = "SPIR-V loop unrolling failed";
     return false;
