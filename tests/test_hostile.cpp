@@ -30,20 +30,25 @@ namespace lanevm::test {
 namespace {
 
 constexpr rlim_t kMemoryBytes = rlim_t(1) << 30;
-// What a hostile compile may take: 2 s in an optimised build (they take 0.01
-// to 1 s in a release build, the largest sources the budget lets through
-// taking the longest). AddressSanitizer makes glslang and SPIRV-Tools three
-// times slower, and an unoptimised build under a sanitizer 10 to 30 times, so
-// they get three and ten times as long; a hang still ends at the CPU rlimit.
+// What a hostile compile may take: 2 s in an optimised build, sanitized
+// (make sanitize) or not; they take 0.01 to 0.5 s in a release build. An
+// unoptimised build runs 10 to 30 times slower under a sanitizer, so it gets
+// ten times as long; a hang still ends at the CPU rlimit.
 #ifndef __OPTIMIZE__
 constexpr double kCpuSeconds = 20.0;
 constexpr rlim_t kCpuLimitSeconds = 120;
-#elif defined(LANEVM_ASAN)
-constexpr double kCpuSeconds = 6.0;
-constexpr rlim_t kCpuLimitSeconds = 60;
 #else
 constexpr double kCpuSeconds = 2.0;
 constexpr rlim_t kCpuLimitSeconds = 30;
+#endif
+// The largest sources the compile budget lets through (just under
+// maxInlinedWords, maxInlinedCalls or maxStatementOperators) take up to 1 s
+// in a release build, and AddressSanitizer makes glslang and SPIRV-Tools
+// three times slower: they get three times as long under it.
+#ifdef LANEVM_ASAN
+constexpr double kAtTheBudgetCpuSeconds = 3 * kCpuSeconds;
+#else
+constexpr double kAtTheBudgetCpuSeconds = kCpuSeconds;
 #endif
 
 struct ChildCompile {
@@ -96,13 +101,14 @@ ChildCompile compileInChild(const std::string& source, Stage stage) {
 }
 
 // Compiles in a child and checks the outcome: `expectedError` empty means it must compile.
-void expectBounded(const std::string& source, const std::string& expectedError, Stage stage = Stage::Vertex) {
+void expectBounded(const std::string& source, const std::string& expectedError, Stage stage = Stage::Vertex,
+                   double cpuSeconds = kCpuSeconds) {
   const ChildCompile r = compileInChild(source, stage);
   ASSERT_TRUE(r.completed) << "the compile did not finish: " << (r.signal.empty() ? "no report" : r.signal);
   if (expectedError.empty()) EXPECT_TRUE(r.ok) << r.diagnostics;
   else EXPECT_NE(r.diagnostics.find(expectedError), std::string::npos) << "expected '" << expectedError << "', got:\n"
                                                                           << r.diagnostics;
-  EXPECT_LT(r.cpuSeconds, kCpuSeconds);
+  EXPECT_LT(r.cpuSeconds, cpuSeconds);
   EXPECT_LT(r.maxRssKiB, long(kMemoryBytes / 1024));
 }
 
@@ -159,7 +165,8 @@ TEST(Hostile, ThousandsOfUniformsAndVaryings) {
 
 TEST(Hostile, ThousandsOfCalls) {
   const std::string g = "float g(float x) { return x * 1.5 + 1.0; }\nattribute float a;\nvoid main() {\n  float t = a;\n";
-  expectBounded(g + repeat("  t = g(t);\n", 1000) + "  gl_Position = vec4(t);\n}\n", "");
+  expectBounded(g + repeat("  t = g(t);\n", 1000) + "  gl_Position = vec4(t);\n}\n", "", Stage::Vertex,
+                kAtTheBudgetCpuSeconds);
   expectBounded(g + repeat("  t = g(t);\n", 1500) + "  gl_Position = vec4(t);\n}\n",
                 "inlining every function call gives 1500 calls, over the limit maxInlinedCalls = 1024");
 }
@@ -168,7 +175,7 @@ TEST(Hostile, DeepNestingAndLongStatements) {
   const std::string head = "attribute float a;\nvoid main() { gl_Position = vec4(";
   expectBounded(head + repeat("(", 250) + "a" + repeat(")", 250) + "); }\n", "");
   expectBounded(head + repeat("(", 300) + "a" + repeat(")", 300) + "); }\n", "over the limit maxNestingDepth = 256");
-  expectBounded(head + "a" + repeat(" + a", 8000) + "); }\n", "");
+  expectBounded(head + "a" + repeat(" + a", 8000) + "); }\n", "", Stage::Vertex, kAtTheBudgetCpuSeconds);
   expectBounded(head + "a" + repeat(" + a", 10000) + "); }\n", "more operators than the limit maxStatementOperators");
   // Nesting a macro builds: the guard runs again on the expanded text.
   expectBounded("#define P(x) ((((((((x))))))))\n#define Q(x) P(P(P(P(x))))\n#define R(x) Q(Q(Q(Q(x))))\n" + head +
@@ -184,12 +191,14 @@ TEST(Hostile, SourcesAtTheBudget) {
   const std::string tail = "  gl_Position = vec4(x);\n}\n";
   const std::string statement = "  x = x" + repeat(" + a", 1000) + ";\n";
   // 14,000 additions: 126,000 SPIR-V words, just under maxInlinedWords.
-  expectBounded(head + repeat(statement, 14) + tail, "");
+  expectBounded(head + repeat(statement, 14) + tail, "", Stage::Vertex, kAtTheBudgetCpuSeconds);
   // 16,000: over it.
-  expectBounded(head + repeat(statement, 16) + tail, "over the limit maxInlinedWords = 131072");
+  expectBounded(head + repeat(statement, 16) + tail, "over the limit maxInlinedWords = 131072", Stage::Vertex,
+                kAtTheBudgetCpuSeconds);
   // A megabyte of additions: 510,000 tokens, over maxPreprocessorTokens.
   expectBounded(head + repeat(statement, 255) + tail,
-                "the shader has more than maxPreprocessorTokens = 131072 tokens after preprocessing");
+                "the shader has more than maxPreprocessorTokens = 131072 tokens after preprocessing", Stage::Vertex,
+                kAtTheBudgetCpuSeconds);
 }
 
 TEST(Hostile, LongIdentifiersAndLargeSources) {
