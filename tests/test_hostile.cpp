@@ -42,7 +42,7 @@ constexpr double kCpuSeconds = 2.0;
 constexpr rlim_t kCpuLimitSeconds = 30;
 #endif
 // The largest sources the compile budget lets through (just under
-// maxInlinedWords, maxInlinedCalls or maxStatementOperators) take up to 1 s
+// maxInlinedWords or maxInlinedCalls) take up to 1 s
 // in a release build, and AddressSanitizer makes glslang and SPIRV-Tools
 // three times slower: they get three times as long under it.
 #ifdef LANEVM_ASAN
@@ -175,7 +175,7 @@ TEST(Hostile, DeepNestingAndLongStatements) {
   const std::string head = "attribute float a;\nvoid main() { gl_Position = vec4(";
   expectBounded(head + repeat("(", 250) + "a" + repeat(")", 250) + "); }\n", "");
   expectBounded(head + repeat("(", 300) + "a" + repeat(")", 300) + "); }\n", "over the limit maxNestingDepth = 256");
-  expectBounded(head + "a" + repeat(" + a", 8000) + "); }\n", "", Stage::Vertex, kAtTheBudgetCpuSeconds);
+  expectBounded(head + "a" + repeat(" + a", 8000) + "); }\n", "");
   expectBounded(head + "a" + repeat(" + a", 10000) + "); }\n", "more operators than the limit maxStatementOperators");
   // Nesting a macro builds: the guard runs again on the expanded text.
   expectBounded("#define P(x) ((((((((x))))))))\n#define Q(x) P(P(P(P(x))))\n#define R(x) Q(Q(Q(Q(x))))\n" + head +
