@@ -4,6 +4,7 @@ add_library(lanevm_compiler
   Compiler.cpp
   CopyCoalescing.cpp
   IrText.cpp
+  IrLiveness.cpp
   IrUses.cpp
   IrValidator.cpp
   MadFusion.cpp

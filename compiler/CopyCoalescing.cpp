@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "compiler/IrLiveness.h"
 #include "compiler/IrUses.h"
 
 namespace lanevm::compiler {
@@ -50,6 +51,83 @@ void mergeIntoOutputs(IrProgram& p) {
   std::erase_if(p.code, [&](const IrInst&) { return dropped[i++]; });
 }
 
+// The analysis below costs instructions times tracked registers, in
+// 64-bit words: past this (16 MiB), a program keeps its copies.
+constexpr size_t kMaxLivenessWords = size_t(1) << 21;
+
+// A copy between virtual registers whose values never need to be apart:
+// the two become one register and the copy goes. These are mostly the
+// copies the lowering puts on the sides of an if for a phi (`else mov %5,
+// %2`), which the register allocator's linear intervals see as overlapping.
+// Liveness over the structured code decides, as Chaitin's coalescing does:
+// the two interfere where one is written while the other is live. A
+// register read before any write (relying on the 0 it starts with) is left
+// alone: the allocator keeps such a register across loops by its first
+// read, which merging could hide.
+void mergeNonInterfering(IrProgram& p) {
+  std::vector<size_t> copies;
+  std::vector<uint32_t> tracked;
+  std::vector<int32_t> slot(p.virtualRegisters, -1);
+  auto track = [&](const IrReg& r) {
+    if (slot[r.index] < 0) slot[r.index] = int32_t(tracked.size()), tracked.push_back(r.index);
+  };
+  for (size_t i = 0; i < p.code.size(); ++i) {
+    const IrInst& inst = p.code[i];
+    if (inst.op != vm::Op::MOV || inst.regs[0].space != Space::Virtual || inst.regs[1].space != Space::Virtual ||
+        inst.regs[0] == inst.regs[1])
+      continue;
+    copies.push_back(i);
+    track(inst.regs[0]), track(inst.regs[1]);
+  }
+  if (copies.empty() || p.code.size() * ((tracked.size() + 63) / 64) > kMaxLivenessWords) return;
+  Liveness live(p, tracked);
+  std::vector<std::vector<size_t>> writers(tracked.size());
+  for (size_t i = 0; i < p.code.size(); ++i)
+    forEachRegister(p.code[i], [&](const IrReg& r, char letter) {
+      if (r.space == Space::Virtual && slot[r.index] >= 0 && letter == 'd') writers[slot[r.index]].push_back(i);
+    });
+  std::vector<uint32_t> merged(tracked.size());  // each register's representative
+  for (uint32_t k = 0; k < merged.size(); ++k) merged[k] = k;
+  auto find = [&](uint32_t k) {
+    while (merged[k] != k) k = merged[k] = merged[merged[k]];
+    return k;
+  };
+  // `k` is written somewhere (but at `except`) where `other` is live after,
+  // or is written there too (one instruction's destinations must differ).
+  auto writtenWhileLive = [&](uint32_t k, uint32_t other, size_t except) {
+    for (size_t i : writers[k]) {
+      if (i == except) continue;
+      if (live.liveAfter(i, other)) return true;
+      bool both = false;
+      forEachRegister(p.code[i], [&](const IrReg& r, char letter) {
+        both = both || (letter == 'd' && r.space == Space::Virtual && slot[r.index] >= 0 &&
+                        find(uint32_t(slot[r.index])) == other);
+      });
+      if (both) return true;
+    }
+    return false;
+  };
+  std::vector<bool> dropped(p.code.size(), false);
+  for (size_t m : copies) {
+    const uint32_t dst = find(uint32_t(slot[p.code[m].regs[0].index]));
+    const uint32_t src = find(uint32_t(slot[p.code[m].regs[1].index]));
+    if (dst != src) {
+      if (live.liveAtEntry(dst) || live.liveAtEntry(src) || writtenWhileLive(dst, src, m) ||
+          writtenWhileLive(src, dst, SIZE_MAX))
+        continue;
+      merged[dst] = src;
+      live.merge(dst, src);
+      writers[src].insert(writers[src].end(), writers[dst].begin(), writers[dst].end());
+    }
+    dropped[m] = true;
+  }
+  for (IrInst& inst : p.code)
+    for (IrReg& r : inst.regs)
+      if (r.space == Space::Virtual && slot[r.index] >= 0) r.index = tracked[find(uint32_t(slot[r.index]))];
+  size_t i = 0;
+  std::erase_if(p.code, [&](const IrInst&) { return dropped[i++]; });
+}
+
 }  // namespace
 
 void coalesceCopies(IrProgram& p) {
@@ -73,6 +151,7 @@ void coalesceCopies(IrProgram& p) {
   }
   size_t i = 0;
   std::erase_if(p.code, [&](const IrInst&) { return dropped[i++]; });
+  mergeNonInterfering(p);
 }
 
 void dropSelfCopies(IrProgram& p, const Allocation& a) {

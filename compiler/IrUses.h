@@ -11,6 +11,18 @@
 
 namespace lanevm::compiler {
 
+// Calls f(register, letter) for each register operand, in signature order,
+// with its signature letter: d written whole, w an array written in part,
+// s and r read.
+template <class F> void forEachRegister(const IrInst& inst, F f) {
+  size_t k = 0;
+  for (const char* s = vm::info(inst.op).signature; *s; ++s) {
+    if (*s == 'n' || *s == 'k' || *s == 'p' || *s == 't') continue;
+    f(inst.regs[k++], *s);
+  }
+}
+inline bool isWrite(char letter) { return letter == 'd' || letter == 'w'; }
+
 bool writes(const IrInst& inst, const IrReg& r);
 bool mentions(const IrInst& inst, const IrReg& r);
 

@@ -8,6 +8,7 @@
 
 #include "TestUtil.h"
 #include "compiler/CopyCoalescing.h"
+#include "compiler/IrLiveness.h"
 #include "compiler/IrText.h"
 #include "compiler/IrValidator.h"
 #include "compiler/MadFusion.h"
@@ -184,6 +185,143 @@ TEST(CopyCoalescing, APhiCopiedIntoAnOutputIsWrittenThereOnBothSides) {
   // output on every trip, and the loop goes on to change it.
   const std::string looped = phi + "loop\nmov out0, %0\nfadd out0, out0, c0\nloopcont\nendloop\n";
   EXPECT_TRUE(transforms(compiler::coalesceCopies, looped, looped));
+}
+
+// Where an invocation can go: an if's sides exclude each other, else jumps
+// to the endif, endloop back to the loop's first instruction, break past
+// the endloop, ret nowhere.
+TEST(IrLiveness, SuccessorsFollowTheNesting) {
+  const IrProgram p = ir(R"(
+      if c0          ; 0
+        fadd %0, c0, c1
+      else           ; 2
+        fmul %0, c0, c1
+      endif          ; 4
+      loop           ; 5
+        break.if %0  ; 6
+        loopcont     ; 7
+      endloop        ; 8
+      ret            ; 9
+      mov out0, %0   ; 10
+    )");
+  const std::vector<std::vector<uint32_t>> expected = {{1, 3}, {2}, {4}, {4}, {5}, {6}, {7, 9}, {8}, {6}, {}, {11}};
+  EXPECT_EQ(compiler::successorsOf(p.code), expected);
+}
+
+TEST(IrLiveness, SidesOfAnIfAndTheBackEdgeOfALoop) {
+  const IrProgram p = ir(R"(
+      fadd %0, c0, c1  ; 0
+      if c0            ; 1
+        fmul %1, %0, c1
+      else             ; 3
+        mov %1, c0     ; 4: %0 is not needed on this side
+      endif            ; 5
+      loop             ; 6
+        fadd %2, %1, c0
+        break.if c0    ; 8
+        mov %1, %2     ; 9: carried around the back edge
+        loopcont       ; 10
+      endloop          ; 11
+      mov out0, %2     ; 12
+    )");
+  const compiler::Liveness live(p, {0, 1, 2});
+  EXPECT_TRUE(live.liveAfter(0, 0));
+  EXPECT_TRUE(live.liveAfter(1, 0));   // the then side reads it
+  EXPECT_FALSE(live.liveAfter(4, 0));  // not after the else side's copy
+  EXPECT_FALSE(live.liveAfter(2, 0));
+  EXPECT_TRUE(live.liveAfter(9, 1));   // read again after endloop goes back
+  EXPECT_TRUE(live.liveAfter(8, 2));   // the break leads to its use
+  EXPECT_FALSE(live.liveAfter(9, 2));  // rewritten before anything reads it
+  EXPECT_FALSE(live.liveAtEntry(0));
+  EXPECT_FALSE(live.liveAtEntry(1));
+}
+
+// A phi's copy on one side of an if: the value and the phi never need to
+// be apart, so they become one register and the copy goes; and likewise a
+// value carried around a loop.
+TEST(CopyCoalescing, NonInterferingCopiesBecomeOneRegister) {
+  EXPECT_TRUE(transforms(compiler::coalesceCopies, R"(
+      fadd %0, c0, c1
+      if c0
+        fmul %1, %0, c1
+      else
+        mov %1, %0
+      endif
+      fadd out0, %1, c0
+      fadd out1, %1, c1
+    )", R"(
+      fadd %0, c0, c1
+      if c0
+        fmul %0, %0, c1
+      else
+      endif
+      fadd out0, %0, c0
+      fadd out1, %0, c1
+    )"));
+  EXPECT_TRUE(transforms(compiler::coalesceCopies, R"(
+      fadd %0, c0, c1
+      loop
+        fadd %1, %0, c1
+        break.if c0
+        mov %0, %1
+        loopcont
+      endloop
+      fadd out0, %1, c0
+    )", R"(
+      fadd %1, c0, c1
+      loop
+        fadd %1, %1, c1
+        break.if c0
+        loopcont
+      endloop
+      fadd out0, %1, c0
+    )"));
+}
+
+TEST(CopyCoalescing, KeepsCopiesBetweenValuesThatMustStayApart) {
+  // The source is read after the phi is written.
+  const char* usedAfter = R"(
+      fadd %0, c0, c1
+      if c0
+        fmul %1, %0, c1
+      else
+        mov %1, %0
+      endif
+      fadd out0, %1, %0
+      fadd out1, %1, c1
+    )";
+  EXPECT_TRUE(transforms(compiler::coalesceCopies, usedAfter, usedAfter));
+  // Both values are needed when the loop ends.
+  const char* bothLive = R"(
+      fadd %0, c0, c1
+      loop
+        fadd %1, %0, c1
+        break.if c0
+        mov %0, %1
+        loopcont
+      endloop
+      fadd out0, %0, %1
+    )";
+  EXPECT_TRUE(transforms(compiler::coalesceCopies, bothLive, bothLive));
+  // The source is read before any write when c0 is false (it reads 0).
+  const char* readFirst = R"(
+      if c0
+        fadd %0, c0, c1
+      endif
+      mov %1, %0
+      fadd out0, %1, c0
+      fadd out1, %1, c1
+    )";
+  EXPECT_TRUE(transforms(compiler::coalesceCopies, readFirst, readFirst));
+  // One instruction writes both.
+  const char* oneWriter = R"(
+      nrm3 %0, %1, %2, c0, c1, c2
+      mov %3, %0
+      fadd %0, %1, c0
+      fadd out0, %3, %0
+      fadd out1, %2, c1
+    )";
+  EXPECT_TRUE(transforms(compiler::coalesceCopies, oneWriter, oneWriter));
 }
 
 TEST(RegisterAllocator, ReusesRegistersOfDeadValues) {

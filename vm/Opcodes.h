@@ -236,6 +236,9 @@ constexpr bool hasOperand(Op op, char letter) {
 }
 // Jumps: the row's last operand is its target.
 constexpr bool isJump(Op op) { return hasOperand(op, 't'); }
+// Whether an invocation can go on to the next instruction: not after an
+// exit or an unconditional jump (else, break, continue, endloop).
+constexpr bool fallsThrough(Op op) { return !has(op, kExit) && (!isJump(op) || has(op, kConditional)); }
 // Reads or writes an array at a register index (ldx, ldx4, stx).
 constexpr bool isIndexed(Op op) { return hasOperand(op, 'r') || hasOperand(op, 'w'); }
 
