@@ -239,17 +239,30 @@ TEST(IrLiveness, SidesOfAnIfAndTheBackEdgeOfALoop) {
 // A phi's copy on one side of an if: the value and the phi never need to
 // be apart, so they become one register and the copy goes; and likewise a
 // value carried around a loop.
-TEST(CopyCoalescing, NonInterferingCopiesBecomeOneRegister) {
-  EXPECT_TRUE(transforms(compiler::coalesceCopies, R"(
+//
+// A phi of an if: %1 is %0 times c1, or %0 itself.
+const std::string kPhiOfAnIf = R"(
       fadd %0, c0, c1
       if c0
         fmul %1, %0, c1
       else
         mov %1, %0
       endif
-      fadd out0, %1, c0
-      fadd out1, %1, c1
-    )", R"(
+    )";
+// A value carried around a loop: %0 is the value entering each trip, %1 the
+// one leaving it.
+const std::string kCarriedAroundALoop = R"(
+      fadd %0, c0, c1
+      loop
+        fadd %1, %0, c1
+        break.if c0
+        mov %0, %1
+        loopcont
+      endloop
+    )";
+
+TEST(CopyCoalescing, NonInterferingCopiesBecomeOneRegister) {
+  EXPECT_TRUE(transforms(compiler::coalesceCopies, kPhiOfAnIf + "fadd out0, %1, c0\nfadd out1, %1, c1", R"(
       fadd %0, c0, c1
       if c0
         fmul %0, %0, c1
@@ -258,16 +271,7 @@ TEST(CopyCoalescing, NonInterferingCopiesBecomeOneRegister) {
       fadd out0, %0, c0
       fadd out1, %0, c1
     )"));
-  EXPECT_TRUE(transforms(compiler::coalesceCopies, R"(
-      fadd %0, c0, c1
-      loop
-        fadd %1, %0, c1
-        break.if c0
-        mov %0, %1
-        loopcont
-      endloop
-      fadd out0, %1, c0
-    )", R"(
+  EXPECT_TRUE(transforms(compiler::coalesceCopies, kCarriedAroundALoop + "fadd out0, %1, c0", R"(
       fadd %1, c0, c1
       loop
         fadd %1, %1, c1
@@ -280,28 +284,10 @@ TEST(CopyCoalescing, NonInterferingCopiesBecomeOneRegister) {
 
 TEST(CopyCoalescing, KeepsCopiesBetweenValuesThatMustStayApart) {
   // The source is read after the phi is written.
-  const char* usedAfter = R"(
-      fadd %0, c0, c1
-      if c0
-        fmul %1, %0, c1
-      else
-        mov %1, %0
-      endif
-      fadd out0, %1, %0
-      fadd out1, %1, c1
-    )";
+  const std::string usedAfter = kPhiOfAnIf + "fadd out0, %1, %0\nfadd out1, %1, c1";
   EXPECT_TRUE(transforms(compiler::coalesceCopies, usedAfter, usedAfter));
   // Both values are needed when the loop ends.
-  const char* bothLive = R"(
-      fadd %0, c0, c1
-      loop
-        fadd %1, %0, c1
-        break.if c0
-        mov %0, %1
-        loopcont
-      endloop
-      fadd out0, %0, %1
-    )";
+  const std::string bothLive = kCarriedAroundALoop + "fadd out0, %0, %1";
   EXPECT_TRUE(transforms(compiler::coalesceCopies, bothLive, bothLive));
   // The source is read before any write when c0 is false (it reads 0).
   const char* readFirst = R"(
