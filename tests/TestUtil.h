@@ -23,6 +23,12 @@ inline compiler::CompiledShader compile(const std::string& source, Stage stage =
   return compiler::compileGlsl(source, options);
 }
 
+// The seed's shaders, samples/shaders/ (the vertex shaders of its chapter
+// and a fragment shader to pair them with).
+inline constexpr const char* kSeedShaders[] = {
+    "transform.vert", "directional_light.vert",    "spot_light.vert",     "cube_map_texgen.vert", "skinning.vert",
+    "texture_enable.vert", "texture_enable_const.vert", "fixed_function.vert", "color.frag"};
+
 inline std::string readSample(const std::string& name) {
   std::ifstream in(std::string(LANEVM_SOURCE_DIR) + "/samples/shaders/" + name);
   std::ostringstream s;

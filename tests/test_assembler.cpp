@@ -14,9 +14,7 @@ namespace {
 // the code to the bit, the layout, the constants, the tables, the line marks
 // and the preshader.
 TEST(Assembler, ReadsBackTheDisassemblyOfEverySeedShader) {
-  for (const char* s : {"transform.vert", "directional_light.vert", "spot_light.vert", "cube_map_texgen.vert",
-                        "skinning.vert", "texture_enable.vert", "texture_enable_const.vert", "fixed_function.vert",
-                        "color.frag"}) {
+  for (const char* s : kSeedShaders) {
     SCOPED_TRACE(s);
     Stage stage = Stage::Vertex;
     compiler::stageFromFileName(s, stage);

@@ -116,9 +116,7 @@ INSTANTIATE_TEST_SUITE_P(Forced, Backends, ::testing::ValuesIn(vm::kAllBackends)
                          [](const auto& info) { return std::string(vm::backendName(info.param)); });
 
 TEST_P(Backends, EverySeedShader) {
-  for (const char* s : {"transform.vert", "directional_light.vert", "spot_light.vert", "cube_map_texgen.vert",
-                        "skinning.vert", "texture_enable.vert", "texture_enable_const.vert", "fixed_function.vert",
-                        "color.frag"}) {
+  for (const char* s : kSeedShaders) {
     SCOPED_TRACE(s);
     Stage stage = Stage::Vertex;
     compiler::stageFromFileName(s, stage);

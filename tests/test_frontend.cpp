@@ -9,10 +9,6 @@ namespace {
 
 using compiler::Mode;
 
-const char* kSeedShaders[] = {"transform.vert",       "directional_light.vert",  "spot_light.vert",
-                              "cube_map_texgen.vert", "skinning.vert",           "texture_enable.vert",
-                              "texture_enable_const.vert", "fixed_function.vert", "color.frag"};
-
 TEST(FrontEnd, EverySeedShaderCompilesToValidSpirv) {
   for (const char* name : kSeedShaders) {
     SCOPED_TRACE(name);

@@ -38,9 +38,7 @@ uint32_t find(const vm::Program& p, Op op) {
 }
 
 TEST(Verifier, AcceptsEverySeedShader) {
-  for (const char* s : {"transform.vert", "directional_light.vert", "spot_light.vert", "cube_map_texgen.vert",
-                        "skinning.vert", "texture_enable.vert", "texture_enable_const.vert", "fixed_function.vert",
-                        "color.frag"}) {
+  for (const char* s : kSeedShaders) {
     std::string error;
     EXPECT_TRUE(vm::verify(compiled(s), error)) << s << ": " << error;
   }
