@@ -275,6 +275,9 @@ bool inlineCalls(std::vector<uint32_t>& spirv, std::string& error) {
 // into selects. SPIRV-Tools' own performance recipe does the same with
 // twice the passes (eight rounds of dead-code elimination): the seed
 // shaders compiled 1.2 to 1.7 times slower with it, to the same bytecode.
+// Vector DCE, and a second simplification and redundancy elimination after
+// block merging, left every one of the 1,251 seed and dEQP programs as it
+// was and cost 5% of a compile (callgrind): they went too.
 void registerFunctionPasses(spvtools::Optimizer& o) {
   o.RegisterPass(spvtools::CreateWrapOpKillPass())
       .RegisterPass(spvtools::CreateDeadBranchElimPass())
@@ -295,14 +298,11 @@ void registerSimplification(spvtools::Optimizer& o) {
       .RegisterPass(spvtools::CreateSimplificationPass())
       .RegisterPass(spvtools::CreateDeadBranchElimPass())
       .RegisterPass(spvtools::CreateRedundancyEliminationPass())
-      .RegisterPass(spvtools::CreateVectorDCEPass())
       .RegisterPass(spvtools::CreateDeadInsertElimPass())
       .RegisterPass(spvtools::CreateIfConversionPass())
       .RegisterPass(spvtools::CreateCopyPropagateArraysPass())
       .RegisterPass(spvtools::CreateAggressiveDCEPass())
       .RegisterPass(spvtools::CreateBlockMergePass())
-      .RegisterPass(spvtools::CreateSimplificationPass())
-      .RegisterPass(spvtools::CreateRedundancyEliminationPass())
       .RegisterPass(spvtools::CreateAggressiveDCEPass());
 }
 
