@@ -32,7 +32,7 @@ void printCode(std::ostringstream& out, const std::vector<IrInst>& code, const A
       if (*s == 't') continue;  // the IR has no jump targets
       out << (first ? " " : ", ");
       first = false;
-      if (*s == 'd' || *s == 's' || *s == 'r' || *s == 'w') {
+      if (vm::isRegisterOperand(*s)) {
         out << (r < inst.regs.size() ? regName(inst.regs[r], allocation) : "?");
         ++r;
       } else {
@@ -167,7 +167,7 @@ class Parser {
       if (*s == 't') continue;
       if (k >= operands.size())
         return why = std::string(mnemonic) + " needs more operands than " + std::to_string(operands.size()), false;
-      if (*s == 'd' || *s == 's' || *s == 'r' || *s == 'w') {
+      if (vm::isRegisterOperand(*s)) {
         if (!reg(operands[k++], inst.regs.emplace_back(), why)) return false;
         continue;
       }
@@ -198,17 +198,9 @@ std::string printIr(const IrProgram& program, const Allocation& allocation) { re
 bool parseIr(std::string_view text, IrProgram& program, std::string& error) {
   program = IrProgram{};
   Parser parser(program);
-  uint32_t number = 0;
-  std::string why;
-  while (!text.empty()) {
-    const size_t end = text.find('\n');
-    ++number;
-    if (!parser.line(text.substr(0, end), why)) {
-      error = "line " + std::to_string(number) + ": " + why;
-      return false;
-    }
-    text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
-  }
+  if (!vm::asmtext::readLines(text, [&](std::string_view line, std::string& why) { return parser.line(line, why); },
+                              error))
+    return false;
   parser.finish();
   return true;
 }

@@ -25,6 +25,20 @@ std::string_view trim(std::string_view s) {
   return s.substr(start, s.find_last_not_of(" \t\r") - start + 1);
 }
 
+bool readLines(std::string_view text, const std::function<bool(std::string_view, std::string&)>& readLine,
+               std::string& error) {
+  std::string why;
+  for (uint32_t number = 1; !text.empty(); ++number) {
+    const size_t end = text.find('\n');
+    if (!readLine(text.substr(0, end), why)) {
+      error = "line " + std::to_string(number) + ": " + why;
+      return false;
+    }
+    text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
+  }
+  return true;
+}
+
 std::string immediate(char letter, uint32_t value) {
   switch (letter) {
     case 'n': return "n=" + std::to_string(value);

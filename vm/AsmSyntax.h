@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -39,5 +40,10 @@ bool readConstant(std::string_view text, uint32_t& bits);
 bool readBasicType(std::string_view name, BasicType& type);
 
 std::string_view trim(std::string_view s);
+
+// Calls readLine(line, why) for each line of `text` in turn; at the first
+// that returns false, sets `error` to "line N: " and its reason.
+bool readLines(std::string_view text, const std::function<bool(std::string_view, std::string&)>& readLine,
+               std::string& error);
 
 }  // namespace lanevm::vm::asmtext

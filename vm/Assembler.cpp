@@ -163,7 +163,7 @@ class Reader {
     code.push_back(uint16_t(*op));
     for (size_t k = 0; sig[k]; ++k) {
       const char letter = sig[k];
-      if (letter == 'd' || letter == 's' || letter == 'r' || letter == 'w') {
+      if (isRegisterOperand(letter)) {
         why.clear();
         code.push_back(reg(operands[k], why));
         if (!why.empty()) return false;
@@ -199,18 +199,9 @@ class Reader {
 bool assemble(std::string_view text, Program& program, std::string& error) {
   program = Program{};
   Reader reader(program);
-  uint32_t number = 0;
-  std::string why;
-  while (!text.empty()) {
-    const size_t end = text.find('\n');
-    ++number;
-    if (!reader.line(text.substr(0, end), why)) {
-      error = "line " + std::to_string(number) + ": " + why;
-      return false;
-    }
-    text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
-  }
-  if (!reader.finish(why)) return error = why, false;
+  if (!asmtext::readLines(text, [&](std::string_view line, std::string& why) { return reader.line(line, why); }, error))
+    return false;
+  if (std::string why; !reader.finish(why)) return error = why, false;
   return true;
 }
 
