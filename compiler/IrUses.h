@@ -17,7 +17,7 @@ namespace lanevm::compiler {
 template <class F> void forEachRegister(const IrInst& inst, F f) {
   size_t k = 0;
   for (const char* s = vm::info(inst.op).signature; *s; ++s) {
-    if (*s == 'n' || *s == 'k' || *s == 'p' || *s == 't') continue;
+    if (!vm::isRegisterOperand(*s)) continue;
     f(inst.regs[k++], *s);
   }
 }

@@ -50,7 +50,7 @@ class Validator {
     const char* sig = vm::info(inst.op).signature;
     size_t regs = 0, imms = 0;
     for (const char* s = sig; *s; ++s) {
-      if (*s == 'd' || *s == 's' || *s == 'r' || *s == 'w') ++regs;
+      if (vm::isRegisterOperand(*s)) ++regs;
       else if (*s != 't') ++imms;
     }
     if (inst.regs.size() != regs || inst.imms.size() != imms)

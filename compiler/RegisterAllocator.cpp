@@ -4,6 +4,8 @@
 #include <functional>
 #include <queue>
 
+#include "compiler/IrUses.h"
+
 namespace lanevm::compiler {
 
 namespace {
@@ -36,19 +38,14 @@ std::vector<std::pair<uint32_t, uint32_t>> loopSpans(const std::vector<IrInst>& 
 Allocation allocateRegisters(const IrProgram& p) {
   std::vector<Interval> live(p.virtualRegisters);
   for (uint32_t i = 0; i < p.code.size(); ++i) {
-    const IrInst& inst = p.code[i];
-    const char* sig = vm::info(inst.op).signature;
-    size_t r = 0;
-    for (const char* s = sig; *s; ++s) {
-      if (*s != 'd' && *s != 's' && *s != 'r' && *s != 'w') continue;
-      const IrReg& reg = inst.regs[r++];
-      if (reg.space != Space::Virtual) continue;
+    forEachRegister(p.code[i], [&](const IrReg& reg, char letter) {
+      if (reg.space != Space::Virtual) return;
       Interval& v = live[reg.index];
-      const uint32_t at = *s == 'd' ? 2 * i + 1 : 2 * i;
-      if (v.start == kNone) v.readFirst = *s != 'd';
+      const uint32_t at = letter == 'd' ? 2 * i + 1 : 2 * i;
+      if (v.start == kNone) v.readFirst = letter != 'd';
       v.start = std::min(v.start, at);
       v.end = std::max(v.end, at);
-    }
+    });
   }
   // Stretch intervals over the loops they cross, until nothing changes
   // (stretching over an inner loop can make one cross an outer loop).

@@ -252,6 +252,9 @@ constexpr uint32_t indexedWidth(Op op) {
 
 // Code units (16-bit words) an operand letter takes.
 constexpr uint32_t operandUnits(char letter) { return letter == 't' ? 2 : 1; }
+// Whether an operand letter names a register (d, s, r, w), not an
+// immediate (n, k, p) or a jump target (t).
+constexpr bool isRegisterOperand(char letter) { return letter == 'd' || letter == 's' || letter == 'r' || letter == 'w'; }
 
 // Code units of a whole instruction: the opcode word and its operands.
 constexpr uint32_t instructionUnits(Op op) {
