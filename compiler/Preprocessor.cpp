@@ -358,29 +358,24 @@ class Preprocessor {
       const auto param = b.kind == TokenKind::Identifier && !m.params.empty()
                              ? std::find(m.params.begin(), m.params.end(), symbol(b.text))
                              : m.params.end();
-      if (param == m.params.end() && !pastePrevious) {  // most tokens: the body's own, as they are
-        Token& copy = result.emplace_back(b);
-        copy.fromSource = false;
-        copy.line = call.line, copy.column = call.column;
-        continue;
-      }
-      std::vector<Token> piece;
-      if (param == m.params.end()) {
+      if (param == m.params.end()) {  // the body's own token, straight into the result
         Token copy = b;
         copy.fromSource = false;
         copy.line = call.line, copy.column = call.column;
-        piece.push_back(copy);
+        if (pastePrevious && !result.empty()) result.back() = paste(result.back(), copy);
+        else result.push_back(copy);
+        continue;
+      }
+      const size_t k = size_t(param - m.params.begin());
+      std::vector<Token> piece;
+      if (pastePrevious || pasteNext) {
+        piece = args[k];
       } else {
-        const size_t k = size_t(param - m.params.begin());
-        if (pastePrevious || pasteNext) {
-          piece = args[k];
-        } else {
-          if (!expanded[k]) {
-            Stream s(args[k]);
-            expand(s, expanded[k].emplace(), depth + 1);
-          }
-          piece = *expanded[k];
+        if (!expanded[k]) {
+          Stream s(args[k]);
+          expand(s, expanded[k].emplace(), depth + 1);
         }
+        piece = *expanded[k];
       }
       if (!piece.empty()) piece[0].spaceBefore = b.spaceBefore;
       if (pastePrevious && !result.empty() && !piece.empty()) {
