@@ -33,9 +33,9 @@ std::string describeLimitation(const std::string& message) {
 }
 
 // One line of glslang's info log, "ERROR: <string>:<line>: '<token>' :
-// <message>" or "ERROR: <message>" (WARNING alike), taken apart by hand: a
-// std::regex took 3 ms to build on a process's first compile, more than the
-// rest of a small shader's compile.
+// <message>" or "ERROR: <message>" (WARNING alike), taken apart by hand:
+// building the std::regexes that did this cost a process's first compile
+// 1.8 M instructions (callgrind).
 struct LogLine {
   Diagnostic::Severity severity = Diagnostic::Severity::Error;
   bool located = false;
