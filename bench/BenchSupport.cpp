@@ -45,7 +45,8 @@ std::unique_ptr<ApiDraw> prepareDraw(const Scene& scene, const char* backend, ui
   try {
     const bool fragment = scene.shader.size() > 5 && scene.shader.substr(scene.shader.size() - 5) == ".frag";
     if (fragment) fail(scene.shader + ": the scenes are vertex shaders");
-    d->program.emplace(*d->context, Shader::glsl(readSample(scene.shader), scene.shader), Shader(), LVM_MODE_AUTO, flags);
+    const std::string source = scene.source.empty() ? readSample(scene.shader) : scene.source;
+    d->program.emplace(*d->context, Shader::glsl(source, scene.shader), Shader(), LVM_MODE_AUTO, flags);
     d->state.emplace(*d->program);
     for (const auto& u : scene.uniforms) {
       if (d->program->uniformLocation(u.name.c_str()) < 0) fail(scene.shader + " has no active uniform " + u.name);

@@ -1,5 +1,6 @@
 #include "bench/Scenes.h"
 
+#include <map>
 #include <random>
 #include <stdexcept>
 
@@ -99,7 +100,7 @@ Scene makeScene(const std::string& shader, size_t count) {
   std::mt19937 gen(2026);
   const Camera cam = camera();
   Vertices v = sphere(count, gen);
-  Scene s{shader, {}, {}, count};
+  Scene s{shader, {}, {}, {}, count};
   auto attribute = [&](const char* name, int components, std::vector<float>& data) {
     s.attributes.push_back({name, components, std::move(data)});
   };
@@ -207,6 +208,64 @@ Scene makeScene(const std::string& shader, size_t count) {
   } else {
     throw std::invalid_argument("no benchmark scene for " + shader);
   }
+  return s;
+}
+
+namespace {
+
+// Both sides of the branch do comparable work: transcendentals and arithmetic.
+const char* const kThen = "v_color = vec4(sin(p.x) * cos(p.y), exp2(p.z * 0.5), sqrt(abs(p.w)) + p.x, 1.0);";
+const char* const kElse = "v_color = vec4(cos(p.x) * sin(p.z), exp2(p.y * 0.5), sqrt(abs(p.x)) + p.w, 0.5);";
+
+const std::map<std::string, std::string>& divergenceBodies() {
+  static const std::map<std::string, std::string> bodies = {
+      {"uniform", std::string("if (u_take) { ") + kThen + " } else { " + kElse + " }"},
+      {"branch", std::string("if (a_select > 0.5) { ") + kThen + " } else { " + kElse + " }"},
+      {"then", kThen},
+      {"else", kElse},
+      {"loop_constant", "v_color = vec4(0.0); for (int i = 0; i < 100; i++) { v_color += p * 0.01; }"},
+      {"loop_uniform", "v_color = vec4(0.0); for (int i = 0; i < u_n; i++) { v_color += p * 0.01; }"},
+      {"loop_vertex", "v_color = vec4(0.0); for (int i = 0; i < 200; i++) { if (float(i) >= a_n) break; "
+                      "v_color += p * 0.01; }"},
+  };
+  return bodies;
+}
+
+}  // namespace
+
+const std::vector<std::string>& divergenceVariants() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [name, body] : divergenceBodies()) n.push_back(name);
+    return n;
+  }();
+  return names;
+}
+
+Scene makeDivergenceScene(const std::string& variant, double mixedFraction, size_t count) {
+  const auto body = divergenceBodies().find(variant);
+  if (body == divergenceBodies().end()) throw std::invalid_argument("no divergence variant " + variant);
+  const auto uses = [&](const char* name) { return body->second.find(name) != std::string::npos; };
+  Scene s{"divergence:" + variant,
+          "#version 300 es\nuniform bool u_take;\nuniform int u_n;\nin vec4 a_position;\nin float a_select;\n"
+          "in float a_n;\nout vec4 v_color;\nvoid main() {\n  vec4 p = a_position;\n  " +
+              body->second + "\n  gl_Position = p;\n}\n",
+          {}, {}, count};
+  if (uses("u_take")) s.uniforms.push_back({"u_take", {1}});
+  if (uses("u_n")) s.uniforms.push_back({"u_n", {100}});
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<float> d(-1, 1);
+  AttributeStream position{"a_position", 4, {}}, select{"a_select", 1, {}}, trips{"a_n", 1, {}};
+  for (size_t v = 0; v < count; ++v) {
+    for (int c = 0; c < 4; ++c) position.data.push_back(d(gen));
+    const size_t block = v / 32;
+    const bool mixed = double(block % 64) < mixedFraction * 64.0;
+    select.data.push_back(mixed ? float(gen() & 1) : float(block & 1));
+    trips.data.push_back(float(gen() % 200));  // 100 on average
+  }
+  s.attributes.push_back(std::move(position));
+  if (uses("a_select")) s.attributes.push_back(std::move(select));
+  if (uses("a_n")) s.attributes.push_back(std::move(trips));
   return s;
 }
 

@@ -227,6 +227,12 @@ def report(m, contexts):
         cells += [mega(rate(m, f"divergence/{b}/mixed:{p}")) for p in FRACTIONS]
         cells += [times(v) for v in divergence_costs(m, b).values()]
         out.append("| " + " | ".join(cells) + " |")
+    for d in ["llvmpipe", "softpipe"]:
+        name = lambda v: f"divergence/mesa-{d}/{v}/real_time"
+        if rate(m, name("mixed:0.000")):
+            cells = [f"Mesa {d} ({MESA_DIVERGENCE_VERTICES} vertices)"] + [mega(rate(m, name(v))) for v in ["then", "else"]]
+            cells += ["–"] + [mega(rate(m, name(f"mixed:{p}"))) for p in FRACTIONS] + ["–"] * 3
+            out.append("| " + " | ".join(cells) + " |")
     out.append("")
     out.append("Loops (vertices per second): " + "; ".join(
         f"{b}: constant {mega(rate(m, f'divergence/{b}/loop_constant'))}, "
@@ -285,29 +291,36 @@ def report(m, contexts):
     return "\n".join(out) + "\n", "\n".join(readme) + "\n"
 
 
+MESA_DIVERGENCE_VERTICES = "98,304"
+
+
 def plot(m, contexts, path):
-    """Throughput against the fraction of mixed batches, one line per backend."""
+    """Throughput against the fraction of mixed batches: one line per backend,
+    and Mesa's llvmpipe and softpipe on the same shader at the same fractions.
+    Dashed: what running both sides one after the other costs, the bound a
+    batch whose lanes all disagree should stay near. The y axis is
+    logarithmic, so that softpipe, two orders of magnitude below, shows."""
     if not shutil.which("gnuplot"):
         print("report: gnuplot is not installed; no plot", file=sys.stderr)
         return False
+    engines = [(b, f"divergence/{b}/{{}}", b) for b in BACKENDS[1:]]
+    engines += [(f"Mesa {d}", f"divergence/mesa-{d}/{{}}/real_time", f"Mesa {d} ({MESA_DIVERGENCE_VERTICES} vertices)")
+                for d in ["llvmpipe", "softpipe"] if rate(m, f"divergence/mesa-{d}/mixed:0.000/real_time")]
     data = path + ".dat"
-    simd = BACKENDS[1:]
     with open(data, "w") as f:
         for p in FRACTIONS:
-            f.write(p + " " + " ".join(str((rate(m, f"divergence/{b}/mixed:{p}") or 0) / 1e6) for b in simd) + "\n")
+            f.write(p + " " + " ".join(str((rate(m, name.format(f"mixed:{p}")) or 0) / 1e6) for _, name, _ in engines) + "\n")
     title = machine(contexts).replace('"', "'")
-    lines = [f"'{data}' using 1:{i + 2} with linespoints lc {i + 1} title '{b}'" for i, b in enumerate(simd)]
-    # Dashed: what running both sides one after the other costs, the bound a
-    # batch whose lanes all disagree should stay near.
-    for i, b in enumerate(simd):
-        then, other = seconds_per_vertex(m, f"divergence/{b}/then"), seconds_per_vertex(m, f"divergence/{b}/else")
+    lines = [f"'{data}' using 1:{i + 2} with linespoints lc {i + 1} title '{label}'" for i, (_, _, label) in enumerate(engines)]
+    for i, (engine, name, _) in enumerate(engines):
+        then, other = seconds_per_vertex(m, name.format("then")), seconds_per_vertex(m, name.format("else"))
         if then and other:
-            lines.append(f"{1e-6 / (then + other)} with lines dt 2 lc {i + 1} title '{b}: then + else'")
+            lines.append(f"{1e-6 / (then + other)} with lines dt 2 lc {i + 1} title '{engine}: then + else'")
     lines = ", ".join(lines)
-    script = (f"set terminal svg size 900,540 dynamic font 'sans,12'\nset output '{path}'\n"
-              f"set title \"Divergent if/else, 4,096 vertices\\n{title}\" noenhanced\n"
+    script = (f"set terminal svg size 900,600 dynamic font 'sans,12'\nset output '{path}'\n"
+              f"set title \"Divergent if/else, 4,096 vertices per draw on lanevm\\n{title}\" noenhanced\n"
               "set xlabel 'fraction of 32-vertex blocks whose vertices disagree'\n"
-              "set ylabel 'M vertices/s'\nset yrange [0:*]\nset grid\nset key top right\n"
+              "set ylabel 'M vertices/s (log scale)'\nset logscale y\nset grid\nset key outside right\n"
               f"plot {lines}\n")
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
     os.remove(data)

@@ -27,9 +27,15 @@ namespace {
 using namespace lanevm;
 
 constexpr size_t kVertices = 1000000 / 3 * 3;  // whole triangles
+// Whole triangles and whole periods of the divergence scenes' pattern (64
+// blocks of 32 vertices), and long enough that Mesa's cost per draw fades.
+constexpr size_t kDivergenceVertices = 3 * 32 * 64 * 16;
 
 const char* const kPassThrough = "attribute vec4 a_position;\nvoid main() { gl_Position = a_position; }\n";
+// A program's two shaders must share a language version.
 const char* const kFragment = "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n";
+const char* const kFragment300 =
+    "#version 300 es\nprecision mediump float;\nout vec4 colour;\nvoid main() { colour = vec4(1.0); }\n";
 
 std::string driverName;  // from GL_RENDERER: "llvmpipe", "softpipe"
 
@@ -128,7 +134,8 @@ bool setUniforms(GLuint program, const bench::Scene& scene, std::string& error) 
 
 bool prepare(const bench::Scene& scene, const std::string& source, const std::vector<std::string>& varyings,
              MesaDraw& d, std::string& error) {
-  const GLuint vs = compileShader(GL_VERTEX_SHADER, source, error), fs = compileShader(GL_FRAGMENT_SHADER, kFragment, error);
+  const char* fragment = source.rfind("#version 300 es", 0) == 0 ? kFragment300 : kFragment;
+  const GLuint vs = compileShader(GL_VERTEX_SHADER, source, error), fs = compileShader(GL_FRAGMENT_SHADER, fragment, error);
   if (!error.empty()) return false;
   d.program = glCreateProgram();
   glAttachShader(d.program, vs);
@@ -203,30 +210,33 @@ bool sameAsLanevm(const bench::Scene& scene, const MesaDraw& d, std::string& err
   return same;
 }
 
-void runMesa(benchmark::State& state, std::string shader) {
-  const bool passThrough = shader == "passthrough.vert";
-  bench::Scene scene = bench::makeScene(passThrough ? "transform.vert" : shader, kVertices);
-  if (passThrough) scene = bench::Scene{shader, {}, {scene.attributes.front()}, kVertices};
-  const std::string source = passThrough ? kPassThrough : bench::readSample(shader);
-  std::vector<std::string> varyings = {"gl_Position"};
-  if (!passThrough) {
+// One scene on Mesa, its outputs first checked against lanevm's.
+void runMesa(benchmark::State& state, const bench::Scene& scene) {
+  const std::string source = scene.source.empty() ? bench::readSample(scene.shader) : scene.source;
+  std::vector<std::string> varyings;
+  {
     Context context(1);
-    const Program program(context, Shader::glsl(source, shader));
-    varyings.clear();
+    const Program program(context, Shader::glsl(source, scene.shader));
     for (const auto& o : program.outputs(LVM_STAGE_VERTEX))
       for (uint32_t e = 0; e < std::max(1u, o.array_size); ++e)
         varyings.push_back(o.array_size ? std::string(o.name) + "[" + std::to_string(e) + "]" : std::string(o.name));
   }
   MesaDraw d;
   std::string error;
-  if (!prepare(scene, source, varyings, d, error) || (!passThrough && !sameAsLanevm(scene, d, error))) {
+  if (!prepare(scene, source, varyings, d, error) || !sameAsLanevm(scene, d, error)) {
     state.SkipWithError(error.c_str());
     return;
   }
-  for (auto _ : state) draw(kVertices);
+  for (auto _ : state) draw(scene.count);
   state.counters["vertices/s"] =
-      benchmark::Counter(double(kVertices) * double(state.iterations()), benchmark::Counter::kIsRate);
+      benchmark::Counter(double(scene.count) * double(state.iterations()), benchmark::Counter::kIsRate);
   glDeleteProgram(d.program);
+}
+
+bench::Scene seedScene(const std::string& shader) {
+  if (shader != "passthrough.vert") return bench::makeScene(shader, kVertices);
+  bench::Scene transform = bench::makeScene("transform.vert", kVertices);
+  return bench::Scene{shader, kPassThrough, {}, {transform.attributes.front()}, kVertices};
 }
 
 // lanevm's AVX2 backend on the same scene in this same process, its
@@ -250,7 +260,8 @@ int main(int argc, char** argv) {
   shaders.insert(shaders.begin(), "passthrough.vert");
   const std::string count = "/" + std::to_string(kVertices);
   for (const std::string& s : shaders) {
-    benchmark::RegisterBenchmark((s + "/mesa-" + driverName + count).c_str(), runMesa, s)
+    benchmark::RegisterBenchmark((s + "/mesa-" + driverName + count).c_str(),
+                                 [s](benchmark::State& state) { runMesa(state, seedScene(s)); })
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
     if (s != "passthrough.vert")
@@ -258,6 +269,15 @@ int main(int argc, char** argv) {
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
   }
+  // The divergence plot's curves: Mesa runs both sides of every branch.
+  for (const std::string v : {"branch", "then", "else"})
+    for (double p : v == "branch" ? std::vector<double>{0.0, 0.125, 0.5, 1.0} : std::vector<double>{0.0}) {
+      const std::string name = "divergence/mesa-" + driverName + "/" +
+                               (v == "branch" ? "mixed:" + std::to_string(p).substr(0, 5) : v);
+      benchmark::RegisterBenchmark(name.c_str(), [v, p](benchmark::State& state) {
+        runMesa(state, bench::makeDivergenceScene(v, p, kDivergenceVertices));
+      })->Unit(benchmark::kMicrosecond)->UseRealTime();
+    }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
