@@ -206,20 +206,22 @@ template <class F> class SimdInterpreter {
     for (size_t k = 0; k < calls.inputCount; ++k) {
       const InputStream& s = calls.inputs[k];
       if (s.stride == 0) continue;  // loaded once for the call
-      const uint8_t* rows[W];
-      for (uint32_t l = 0; l < n; ++l)
-        rows[l] = static_cast<const uint8_t*>(s.base) + (s.ids ? s.ids[first + l] : first + l) * s.stride;
+      const auto row = [&](uint32_t l) {
+        return static_cast<const uint8_t*>(s.base) + (s.ids ? s.ids[first + l] : first + l) * s.stride;
+      };
       uint32_t c = 0;
       if (n == W)  // a whole batch: four components of four rows at a time
-        for (; c + 4 <= s.components; c += 4)
-          for (uint32_t l = 0; l < W; l += 4) {
-            const uint8_t* const four[4] = {rows[l] + 4 * c, rows[l + 1] + 4 * c, rows[l + 2] + 4 * c, rows[l + 3] + 4 * c};
-            rowsToLanes(four, reg(uint16_t(inputBase_ + s.firstRegister + c)) + l, W);
+        for (uint32_t l = 0; l < W; l += 4) {
+          const uint8_t* const four[4] = {row(l), row(l + 1), row(l + 2), row(l + 3)};
+          for (c = 0; c + 4 <= s.components; c += 4) {
+            const uint8_t* const at[4] = {four[0] + 4 * c, four[1] + 4 * c, four[2] + 4 * c, four[3] + 4 * c};
+            rowsToLanes(at, reg(uint16_t(inputBase_ + s.firstRegister + c)) + l, W);
           }
+        }
       for (; c < s.components; ++c) {
         uint32_t* dst = reg(uint16_t(inputBase_ + s.firstRegister + c));
         for (uint32_t l = 0; l < W; ++l) {
-          if (l < n) std::memcpy(&dst[l], rows[l] + 4 * c, 4);
+          if (l < n) std::memcpy(&dst[l], row(l) + 4 * c, 4);
           else dst[l] = 0;
         }
       }
@@ -237,19 +239,21 @@ template <class F> class SimdInterpreter {
                       reg(uint16_t(outputBase_ + s.firstRegister + c)), size_t(n) * 4);
         continue;
       }
-      uint8_t* rows[W];
-      for (uint32_t l = 0; l < n; ++l)
-        rows[l] = static_cast<uint8_t*>(s.base) + (s.ids ? s.ids[first + l] : first + l) * s.stride;
+      const auto row = [&](uint32_t l) {
+        return static_cast<uint8_t*>(s.base) + (s.ids ? s.ids[first + l] : first + l) * s.stride;
+      };
       uint32_t c = 0;
       if (n == W && s.componentStride == 4)
-        for (; c + 4 <= s.components; c += 4)
-          for (uint32_t l = 0; l < W; l += 4) {
-            uint8_t* const four[4] = {rows[l] + 4 * c, rows[l + 1] + 4 * c, rows[l + 2] + 4 * c, rows[l + 3] + 4 * c};
-            lanesToRows(reg(uint16_t(outputBase_ + s.firstRegister + c)) + l, W, four);
+        for (uint32_t l = 0; l < W; l += 4) {
+          uint8_t* const four[4] = {row(l), row(l + 1), row(l + 2), row(l + 3)};
+          for (c = 0; c + 4 <= s.components; c += 4) {
+            uint8_t* const at[4] = {four[0] + 4 * c, four[1] + 4 * c, four[2] + 4 * c, four[3] + 4 * c};
+            lanesToRows(reg(uint16_t(outputBase_ + s.firstRegister + c)) + l, W, at);
           }
+        }
       for (; c < s.components; ++c) {
         const uint32_t* src = reg(uint16_t(outputBase_ + s.firstRegister + c));
-        for (uint32_t l = 0; l < n; ++l) std::memcpy(rows[l] + c * s.componentStride, &src[l], 4);
+        for (uint32_t l = 0; l < n; ++l) std::memcpy(row(l) + c * s.componentStride, &src[l], 4);
       }
     }
     if (calls.killed)
