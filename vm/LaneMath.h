@@ -8,6 +8,12 @@
 // (Moshier's Cephes library): about 1 ulp for exp/log/exp2/log2 and sin/cos
 // with |x| < 8192; accuracy falls off beyond that, as on GPUs.
 //
+// Inlined parts: exp2, log2, the sine's reduction and their parts are
+// always_inline, because GCC otherwise calls them out of line, and a call
+// passes a register pair of 64 or 128 bytes through the stack both ways:
+// pow-heavy shaders ran 1.10 to 1.14 times faster inlined (AVX2 and AVX-512,
+// best of 5 side by side). Each opcode's handler still makes one call.
+//
 // A lane type F provides: arithmetic operators; its integer type via
 // LaneTraits<F>::I; and the free functions listed under "primitives" below,
 // which the scalar case defines here and each SIMD backend defines for its
@@ -63,13 +69,13 @@ template <class F, class I = typename LaneTraits<F>::I> F pow2i(I n) {
 }
 
 // y * 2^n for n in [-252, 254], in two steps so each factor is a normal float.
-template <class F, class I = typename LaneTraits<F>::I> F scaleBy2(F y, I n) {
+template <class F, class I = typename LaneTraits<F>::I> [[gnu::always_inline]] inline F scaleBy2(F y, I n) {
   I half = shiftRight(n, 1);
   return y * pow2i<F>(half) * pow2i<F>(n - half);
 }
 
 // e^r for |r| <= ln(2)/2.
-template <class F> F expReduced(F r) {
+template <class F> [[gnu::always_inline]] inline F expReduced(F r) {
   F p = F(1.9875691500E-4f);
   p = p * r + F(1.3981999507E-3f);
   p = p * r + F(8.3334519073E-3f);
@@ -87,7 +93,7 @@ template <class F> F exp(F x) {
   return select(isNaN(x), x, y);
 }
 
-template <class F> F exp2(F x) {
+template <class F> [[gnu::always_inline]] inline F exp2(F x) {
   F c = fmin(fmax(x, F(-151.0f)), F(129.0f));
   F n = roundEvenF(c);
   F y = scaleBy2(expReduced((c - n) * F(0.693147180559945309f)), toInt(n));
@@ -103,7 +109,7 @@ template <class F> struct LogParts {
   F z;  // x^2
 };
 
-template <class F, class I = typename LaneTraits<F>::I> LogParts<F> logReduce(F v) {
+template <class F, class I = typename LaneTraits<F>::I> [[gnu::always_inline]] inline LogParts<F> logReduce(F v) {
   // Subnormals: scale into the normal range first.
   auto tiny = lt(v, F(1.17549435e-38f));
   F scaled = select(tiny, v * F(8388608.0f), v);
@@ -127,7 +133,7 @@ template <class F, class I = typename LaneTraits<F>::I> LogParts<F> logReduce(F 
 }
 
 // The answers for inputs outside (0, inf): NaN below 0, -inf at 0, inf at inf.
-template <class F> F logSpecial(F v, F finite) {
+template <class F> [[gnu::always_inline]] inline F logSpecial(F v, F finite) {
   F r = select(eq(v, F(0.0f)), F(-std::numeric_limits<float>::infinity()), finite);
   r = select(lt(v, F(0.0f)), F(std::numeric_limits<float>::quiet_NaN()), r);
   r = select(eq(v, F(std::numeric_limits<float>::infinity())), v, r);
@@ -140,7 +146,7 @@ template <class F> F log(F v) {
   return logSpecial(v, (l.x + y) + l.e * F(0.693359375f));
 }
 
-template <class F> F log2(F v) {
+template <class F> [[gnu::always_inline]] inline F log2(F v) {
   LogParts<F> l = logReduce(v);
   F y = l.y - F(0.5f) * l.z;
   constexpr float kLog2eMinus1 = 0.44269504088896340736f;
@@ -148,7 +154,7 @@ template <class F> F log2(F v) {
   return logSpecial(v, r);
 }
 
-template <class F> F pow(F x, F y) { return exp2(y * log2(x)); }
+template <class F> [[gnu::always_inline]] inline F pow(F x, F y) { return exp2(y * log2(x)); }
 
 // log(1 + u), accurate for small u.
 template <class F> F log1p(F u) {
@@ -159,7 +165,7 @@ template <class F> F log1p(F u) {
 
 // sin of x reduced to [-pi/4, pi/4] and the octant it came from: q counts
 // quarter turns (mod 4) so that the answer is sin or cos of the remainder.
-template <class F, class I = typename LaneTraits<F>::I> F sinQuadrant(F r, I q) {
+template <class F, class I = typename LaneTraits<F>::I> [[gnu::always_inline]] inline F sinQuadrant(F r, I q) {
   F z = r * r;
   F s = ((F(-1.9515295891E-4f) * z + F(8.3321608736E-3f)) * z + F(-1.6666654611E-1f)) * z * r + r;
   F c = ((F(2.443315711809948E-5f) * z + F(-1.388731625493765E-3f)) * z + F(4.166664568298827E-2f)) * z * z -
@@ -173,7 +179,7 @@ template <class F> struct Reduced {
   typename LaneTraits<F>::I q;  // quarter turns of |x|
 };
 
-template <class F, class I = typename LaneTraits<F>::I> Reduced<F> reduceQuarterTurns(F ax) {
+template <class F, class I = typename LaneTraits<F>::I> [[gnu::always_inline]] inline Reduced<F> reduceQuarterTurns(F ax) {
   F c = fmin(ax, F(16777216.0f));
   I j = toInt(truncF(c * F(1.27323954473516f)));  // 4 / pi
   j = (j + I(1)) & I(~1);
