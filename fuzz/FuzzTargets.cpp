@@ -22,8 +22,8 @@ namespace {
 std::vector<Context>& everyBackend() {
   static std::vector<Context> contexts = [] {
     std::vector<Context> list;
-    for (const char* b : {"scalar", "sse4", "avx2", "avx512"}) try {
-        list.emplace_back(1, b);
+    for (const std::string& b : backendNames()) try {
+        list.emplace_back(1, b.c_str());
         list.back().setLimit("maxLoopIterations", 256);
       } catch (const Error&) {
       }

@@ -189,6 +189,10 @@ lvm_status lvm_context_create(const lvm_context_desc* desc, lvm_context** contex
 
 void lvm_context_destroy(lvm_context* context) { delete context; }
 
+const char* lvm_backend_name(uint32_t index) {
+  return index < std::size(lanevm::vm::kAllBackends) ? lanevm::vm::backendName(lanevm::vm::kAllBackends[index]) : nullptr;
+}
+
 const char* lvm_context_backend(const lvm_context* context) {
   return answered<const char*>("", [&] { return lanevm::vm::backendName(need(context, "the context").impl->backend()); });
 }

@@ -20,7 +20,7 @@ constexpr size_t kInlineInvocations = 1024;
 constexpr size_t kMinChunk = 256, kMaxChunk = 4096, kBatch = 32;
 
 vm::Executor& executor(vm::Backend backend) {
-  thread_local std::array<std::unique_ptr<vm::Executor>, 4> executors;
+  thread_local std::array<std::unique_ptr<vm::Executor>, std::size(vm::kAllBackends)> executors;
   auto& e = executors[size_t(backend)];
   if (!e) e = std::make_unique<vm::Executor>(backend);
   return *e;

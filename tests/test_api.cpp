@@ -661,10 +661,10 @@ TEST(Api, PlanarInterleavedAndSeparateOutputsAgree) {
     return o == 0 ? x[c] * 2.0f : o == 1 ? x[3] - 1.0f : x[3 - c];
   };
   const int components[3] = {3, 1, 4};
-  for (const char* backend : {"scalar", "sse4", "avx2", "avx512"}) {
+  for (const std::string& backend : backendNames()) {
     std::optional<Context> context;
     try {
-      context.emplace(1, backend);
+      context.emplace(1, backend.c_str());
     } catch (const Error&) {
       continue;  // this CPU lacks the backend
     }
@@ -773,12 +773,12 @@ TEST(Api, AThreadedDrawIsBitIdenticalToOneThread) {
   std::vector<double> palette(32 * 12);
   for (auto& x : palette) x = d(gen);
   std::vector<float> reference;
-  for (const char* backend : {"scalar", "sse4", "avx2", "avx512"}) {
+  for (const std::string& backend : backendNames()) {
     std::vector<float> results[2];
     for (uint32_t threads : {1u, 2u}) {
       std::optional<Context> context;
       try {
-        context.emplace(threads, backend);
+        context.emplace(threads, backend.c_str());
       } catch (const Error&) {
         continue;  // this CPU lacks the backend
       }

@@ -259,7 +259,7 @@ int runConform(const std::vector<std::string>& paths, const std::string& backend
                const std::string& expectedFile, const std::string& dumpDir) {
   std::vector<std::string> backends;
   if (allBackends) {
-    for (const char* b : {"scalar", "sse4", "avx2", "avx512"}) {
+    for (uint32_t i = 0; const char* b = lvm_backend_name(i); ++i) {
       lvm_context* probe = nullptr;
       const lvm_context_desc desc{1, b};
       if (lvm_context_create(&desc, &probe) == LVM_OK) backends.push_back(b);
@@ -388,8 +388,11 @@ int main(int argc, char** argv) {
   run->add_option("--input", dataFile, "DATA.json: {\"count\": N, \"attributes\": {...}, \"uniforms\": {...}}")
       ->required();
   run->add_option("--output", outFile, "Write the outputs here instead of to stdout");
-  run->add_option("--backend", backend, "scalar, sse4, avx2 or avx512 (default: LANEVM_BACKEND, else the best this CPU has)")
-      ->check(CLI::IsMember({"scalar", "sse4", "avx2", "avx512"}));
+  const std::vector<std::string> backends = backendNames();
+  std::string backendList;
+  for (const std::string& b : backends) backendList += (backendList.empty() ? "" : ", ") + b;
+  run->add_option("--backend", backend, backendList + " (default: LANEVM_BACKEND, else the best this CPU has)")
+      ->check(CLI::IsMember(backends));
   run->add_option("--max-loop-iterations", maxIterations, "Loop iterations one invocation may run")
       ->check(CLI::Range(uint64_t(1), uint64_t(INT64_MAX)));
   run->add_option("--threads", threads, "Threads the draw is split across; 0 is one per core")
@@ -403,8 +406,8 @@ int main(int argc, char** argv) {
   bool allBackends = false;
   CLI::App* conform = app.add_subcommand("conform", "Run dEQP shader-library .test files on the VM");
   conform->add_option("paths", conformPaths, ".test files, or folders of them")->required();
-  auto* backendOption = conform->add_option("--backend", backend, "scalar, sse4, avx2 or avx512 (default: the best)")
-      ->check(CLI::IsMember({"scalar", "sse4", "avx2", "avx512"}));
+  auto* backendOption = conform->add_option("--backend", backend, backendList + " (default: the best)")
+      ->check(CLI::IsMember(backends));
   conform->add_flag("--all-backends", allBackends, "Run every case on every backend this CPU has")->excludes(backendOption);
   conform->add_option("--expected-failures", expectedFailures, "Cases allowed to fail, one a line: NAME # WHY");
   conform->add_option("--dump-bytecode", dumpDir, "Write each case's programs to DIR as VARIANT.vert.lvm and .frag.lvm")

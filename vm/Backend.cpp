@@ -14,6 +14,8 @@ const char* backendName(Backend b) {
     case Backend::Sse4: return "sse4";
     case Backend::Avx2: return "avx2";
     case Backend::Avx512: return "avx512";
+    case Backend::Neon: return "neon";
+    case Backend::Generic: return "generic";
   }
   return "?";
 }
@@ -25,18 +27,23 @@ bool parseBackend(std::string_view name, Backend& backend) {
 }
 
 bool cpuSupports(Backend b) {
-  __builtin_cpu_init();
   switch (b) {
-    case Backend::Scalar: return true;
-    case Backend::Sse4: return __builtin_cpu_supports("sse4.1");
-    case Backend::Avx2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    case Backend::Avx512: return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+    case Backend::Scalar: case Backend::Generic: return true;
+#if LANEVM_X86_BACKENDS
+    case Backend::Sse4: return __builtin_cpu_init(), __builtin_cpu_supports("sse4.1");
+    case Backend::Avx2: return __builtin_cpu_init(), __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case Backend::Avx512:
+      return __builtin_cpu_init(), __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+#endif
+#if LANEVM_NEON_BACKEND
+    case Backend::Neon: return true;  // Advanced SIMD is part of AArch64
+#endif
+    default: return false;
   }
-  return false;
 }
 
 Backend bestBackend() {
-  for (Backend b : {Backend::Avx512, Backend::Avx2, Backend::Sse4})
+  for (Backend b : {Backend::Avx512, Backend::Avx2, Backend::Sse4, Backend::Neon, Backend::Generic})
     if (cpuSupports(b)) return b;
   return Backend::Scalar;
 }
@@ -47,7 +54,8 @@ bool chooseBackend(std::string_view requested, Backend& chosen, std::string& err
   if (name.empty()) return chosen = bestBackend(), true;
   const std::string from = requested.empty() ? " (from LANEVM_BACKEND)" : "";
   if (!parseBackend(name, chosen)) {
-    error = "unknown backend '" + std::string(name) + "'" + from + ": use scalar, sse4, avx2 or avx512";
+    error = "unknown backend '" + std::string(name) + "'" + from + ": use one of";
+    for (Backend b : kAllBackends) error += std::string(" ") + backendName(b);
     return false;
   }
   if (!cpuSupports(chosen)) {
@@ -62,12 +70,17 @@ namespace {
 
 const simd::SimdBackend* simdBackend(Backend b) {
   switch (b) {
+#if LANEVM_X86_BACKENDS
     case Backend::Sse4: return &simd::kSse4;
     case Backend::Avx2: return &simd::kAvx2;
     case Backend::Avx512: return &simd::kAvx512;
-    case Backend::Scalar: break;
+#endif
+#if LANEVM_NEON_BACKEND
+    case Backend::Neon: return &simd::kNeon;
+#endif
+    case Backend::Generic: return &simd::kGeneric;
+    default: return nullptr;
   }
-  return nullptr;
 }
 
 std::atomic<uint64_t> nextPlanId{1};
@@ -110,6 +123,7 @@ ExecResult Executor::run(const DrawPlan& plan, const DrawResources& resources, c
     if (loaded_ != plan.id_) scalar_.load(p, plan.uniforms_.data()), loaded_ = plan.id_;
     return scalar_.run(resources, calls);
   }
+  if (simd_ == nullptr) return {false, 0, std::string("this build has no ") + backendName(backend_) + " backend"};
   simd::SimdPlan sp;
   sp.id = plan.id_;
   sp.code = plan.decidedCode_.empty() ? plan.program_.terminatedCode() : plan.decidedCode_.data();

@@ -1,7 +1,8 @@
 // Choosing and running a backend. The best one the CPU has is chosen at run
-// time (CPUID); LANEVM_BACKEND=scalar|sse4|avx2|avx512 or an explicit
-// request forces one, and a CPU without it is a clear error, never an
-// illegal instruction.
+// time (CPUID on x86-64); LANEVM_BACKEND=scalar|sse4|avx2|avx512|neon|generic
+// or an explicit request forces one, and a CPU or build without it is a
+// clear error, never an illegal instruction. The x86 backends are built on
+// x86-64 only, NEON on AArch64 only; scalar and generic everywhere.
 //
 // A draw is split in two. A DrawPlan holds what is the same for every
 // invocation of one program with one set of uniform values: the uniform
@@ -24,13 +25,14 @@
 
 namespace lanevm::vm {
 
-enum class Backend : uint8_t { Scalar, Sse4, Avx2, Avx512 };
+enum class Backend : uint8_t { Scalar, Sse4, Avx2, Avx512, Neon, Generic };
 
-constexpr Backend kAllBackends[] = {Backend::Scalar, Backend::Sse4, Backend::Avx2, Backend::Avx512};
+constexpr Backend kAllBackends[] = {Backend::Scalar, Backend::Sse4, Backend::Avx2,
+                                    Backend::Avx512, Backend::Neon,  Backend::Generic};
 
 const char* backendName(Backend backend);
 bool parseBackend(std::string_view name, Backend& backend);
-bool cpuSupports(Backend backend);
+bool cpuSupports(Backend backend);  // built for this architecture, and the CPU has it
 Backend bestBackend();  // the widest this CPU supports
 
 // `requested` ("" for none) overrides LANEVM_BACKEND, which overrides the

@@ -9,6 +9,7 @@
 
 #include "vm/LaneOps.h"
 #include "vm/simd/LaneCommon.h"
+#include "vm/simd/X86Transposes.h"
 
 namespace lanevm::vm::avx2 {
 
@@ -77,12 +78,7 @@ inline I8 gatherWords(const uint32_t* base, I8 offsets) {
   return I8(_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), offsets.v, 4));
 }
 
-using simd::andMask;
-using simd::iadd;
-using simd::isub;
-using simd::mapLanes;
-using simd::maskBits;
-using simd::notBits;
+LANEVM_COMMON_LANE_HELPERS
 
 // For the interpreter: which lanes of a mask are set, one bit each.
 inline uint32_t laneBits(I8 m) { return uint32_t(_mm256_movemask_ps(_mm256_castsi256_ps(m.v))); }

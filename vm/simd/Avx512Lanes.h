@@ -10,6 +10,7 @@
 
 #include "vm/LaneOps.h"
 #include "vm/simd/LaneCommon.h"
+#include "vm/simd/X86Transposes.h"
 
 namespace lanevm::vm::avx512 {
 
@@ -77,12 +78,7 @@ inline I16 gatherWords(const uint32_t* base, I16 offsets) {
   return I16(_mm512_i32gather_epi32(offsets.v, base, 4));
 }
 
-using simd::andMask;
-using simd::iadd;
-using simd::isub;
-using simd::mapLanes;
-using simd::maskBits;
-using simd::notBits;
+LANEVM_COMMON_LANE_HELPERS
 
 inline uint32_t laneBits(I16 m) { return uint32_t(toMask(m)); }
 

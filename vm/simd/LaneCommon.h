@@ -42,3 +42,13 @@ template <class I> I gatherWords(const uint32_t* base, I offsets) {
 }
 
 }  // namespace lanevm::vm::simd
+
+// The using-declarations a lane header makes for the helpers above (but
+// gatherWords, which a backend with a gather instruction overloads).
+#define LANEVM_COMMON_LANE_HELPERS \
+  using simd::andMask;             \
+  using simd::iadd;                \
+  using simd::isub;                \
+  using simd::mapLanes;            \
+  using simd::maskBits;            \
+  using simd::notBits;

@@ -14,15 +14,26 @@
 //     side without masking (all on) or skips the other (all off); a break
 //     or continue that leaves no lane active jumps out at once.
 //
-// Dispatch: direct threading with computed goto (GCC's labels as values).
-// Every handler ends in its own indirect jump, which the branch predictor
-// learns per opcode pair, instead of one shared switch jump; the handlers
-// are written once, in step(), and each label calls it with a constant
-// opcode so that the compiler folds the switch away. `plan.threaded = false`
-// runs the same step() from a plain switch loop, for the benchmark.
+// Dispatch: direct threading with computed goto (GCC's and Clang's labels
+// as values). Every handler ends in its own indirect jump, which the branch
+// predictor learns per opcode pair, instead of one shared switch jump; the
+// handlers are written once, in step(), and each label calls it with a
+// constant opcode so that the compiler folds the switch away. The same
+// step() also runs from a plain switch loop: where `plan.threaded` is false
+// (for the benchmark), and on a compiler without labels as values.
+//
+// Nothing here is specific to an instruction set. The lane header included
+// before this file gives the lane types and, with internal linkage, the
+// vertex I/O primitives: rowsToLanes(rows[4], to, toStride) reads four
+// words at each of four rows into four registers' four lanes, and
+// lanesToRows(from, fromStride, rows[4]) writes them back.
 #pragma once
 
-#include <xmmintrin.h>
+#if defined(__GNUC__)
+#define LANEVM_LABELS_AS_VALUES 1
+#else
+#define LANEVM_LABELS_AS_VALUES 0
+#endif
 
 #include <array>
 #include <cstring>
@@ -58,33 +69,6 @@ inline float asFloat(uint32_t bits) {
 }
 inline int32_t clampTo(int32_t v, int32_t lo, int32_t hi) { return v < lo ? lo : v > hi ? hi : v; }
 
-// Rows to registers and back, four lanes by four registers at a time: four
-// unaligned 16-byte loads from four rows, a 4x4 transpose, four stores of
-// four lanes `toStride` words apart; storing is the same with the roles
-// swapped. Vertex input reads four consecutive components of four
-// invocations' rows at a time.
-inline void rowsToLanes(const uint8_t* const rows[4], uint32_t* to, size_t toStride) {
-  __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(rows[0]));
-  __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(rows[1]));
-  __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(rows[2]));
-  __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(rows[3]));
-  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-  _mm_storeu_ps(reinterpret_cast<float*>(to), r0);
-  _mm_storeu_ps(reinterpret_cast<float*>(to + toStride), r1);
-  _mm_storeu_ps(reinterpret_cast<float*>(to + 2 * toStride), r2);
-  _mm_storeu_ps(reinterpret_cast<float*>(to + 3 * toStride), r3);
-}
-inline void lanesToRows(const uint32_t* from, size_t fromStride, uint8_t* const rows[4]) {
-  __m128 r0 = _mm_loadu_ps(reinterpret_cast<const float*>(from));
-  __m128 r1 = _mm_loadu_ps(reinterpret_cast<const float*>(from + fromStride));
-  __m128 r2 = _mm_loadu_ps(reinterpret_cast<const float*>(from + 2 * fromStride));
-  __m128 r3 = _mm_loadu_ps(reinterpret_cast<const float*>(from + 3 * fromStride));
-  _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-  _mm_storeu_ps(reinterpret_cast<float*>(rows[0]), r0);
-  _mm_storeu_ps(reinterpret_cast<float*>(rows[1]), r1);
-  _mm_storeu_ps(reinterpret_cast<float*>(rows[2]), r2);
-  _mm_storeu_ps(reinterpret_cast<float*>(rows[3]), r3);
-}
 }  // namespace
 
 template <class F> class SimdInterpreter {
@@ -471,10 +455,11 @@ template <class F> class SimdInterpreter {
     const uint16_t* code = plan_->code;
     budgetExceeded_ = false;
     uint32_t pc = 0;
-    if (!plan_->threaded) {
+    if (!LANEVM_LABELS_AS_VALUES || !plan_->threaded) {
       while (code[pc] != kOpCount) pc = step(static_cast<Op>(code[pc]), pc, code + pc + 1);
       return !budgetExceeded_;
     }
+#if LANEVM_LABELS_AS_VALUES
 #define LANEVM_LABEL(name, ...) &&op_##name,
     static const void* const kLabels[] = {LANEVM_UNARY_OPS(LANEVM_LABEL) LANEVM_BINARY_OPS(LANEVM_LABEL)
                                               LANEVM_TERNARY_OPS(LANEVM_LABEL) LANEVM_SPECIAL_OPS(LANEVM_LABEL) &&done};
@@ -490,6 +475,7 @@ template <class F> class SimdInterpreter {
 #undef LANEVM_HANDLER
   done:
     return !budgetExceeded_;
+#endif
   }
 
   // The table's value types: floats, and 32-bit words for the rest.

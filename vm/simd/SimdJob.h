@@ -44,6 +44,8 @@ struct SimdBackend {
   size_t (*run)(void* machine, const SimdPlan& plan, const SimdBatch& batch);
 };
 
-extern const SimdBackend kSse4, kAvx2, kAvx512;
+// Each defined only where vm/CMakeLists.txt builds it: the x86 three on
+// x86-64, NEON on AArch64, generic everywhere.
+extern const SimdBackend kSse4, kAvx2, kAvx512, kNeon, kGeneric;
 
 }  // namespace lanevm::vm::simd

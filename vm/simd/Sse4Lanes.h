@@ -9,6 +9,7 @@
 
 #include "vm/LaneOps.h"
 #include "vm/simd/LaneCommon.h"
+#include "vm/simd/X86Transposes.h"
 #include "vm/simd/LanePair.h"
 
 namespace lanevm::vm::sse4 {
@@ -69,13 +70,8 @@ inline I4 umax(I4 a, I4 b) { return I4(_mm_max_epu32(a.v, b.v)); }
 
 inline I4 ult(I4 a, I4 b) { return ilt(a ^ I4(INT32_MIN), b ^ I4(INT32_MIN)); }
 
-using simd::andMask;
+LANEVM_COMMON_LANE_HELPERS
 using simd::gatherWords;
-using simd::iadd;
-using simd::isub;
-using simd::mapLanes;
-using simd::maskBits;
-using simd::notBits;
 // SSE4.1 has no per-lane shift counts; the scalar definition, lane by lane.
 inline I4 shlv(I4 a, I4 s) {
   return mapLanes(a, s, [](uint32_t x, uint32_t n) { return uint32_t(math::shlv(int32_t(x), int32_t(n))); });

@@ -65,10 +65,16 @@ typedef struct lvm_context_desc {
   /* Threads a draw is split across, the calling thread included; 1 means
    * the calling thread only; 0 means one per core. */
   uint32_t threads;
-  /* "scalar", "sse4", "avx2", "avx512", or NULL: LANEVM_BACKEND if set,
+  /* A backend's name (lvm_backend_name), or NULL: LANEVM_BACKEND if set,
    * else the widest this CPU has. */
   const char* backend;
 } lvm_context_desc;
+
+/* The backends lanevm knows, by index from 0, NULL past the last: "scalar"
+ * (the reference), "sse4", "avx2", "avx512" (x86-64), "neon" (AArch64) and
+ * "generic" (compiler vector extensions, on every CPU). A context asked for
+ * one this CPU or build cannot run fails with LVM_ERROR_UNSUPPORTED. */
+const char* lvm_backend_name(uint32_t index);
 
 /* `desc` may be NULL for the defaults. */
 lvm_status lvm_context_create(const lvm_context_desc* desc, lvm_context** context);

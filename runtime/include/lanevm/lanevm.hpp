@@ -58,6 +58,13 @@ class Handle {
   T* h_ = nullptr;
 };
 
+// Every backend lanevm knows (lvm_backend_name), whether or not this CPU runs it.
+inline std::vector<std::string> backendNames() {
+  std::vector<std::string> names;
+  for (uint32_t i = 0; const char* name = lvm_backend_name(i); ++i) names.push_back(name);
+  return names;
+}
+
 class Context : public Handle<lvm_context, lvm_context_destroy> {
  public:
   // threads 0: one per core; backend nullptr: LANEVM_BACKEND or the best.
