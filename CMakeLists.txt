@@ -10,6 +10,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(LANEVM_WERROR "Treat warnings as errors" OFF)
+option(LANEVM_VM_ONLY "Build the VM library alone, with lanevm-run-lvm and the VM's own tests: no compiler, glslang or \
+runtime, as a device that runs .lvm files compiled ahead of time links (make test-arm64)" OFF)
 option(LANEVM_FUZZ "Build the libFuzzer targets (needs clang; make fuzz)" OFF)
 set(LANEVM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
@@ -35,6 +37,17 @@ endif()
 if(LANEVM_FUZZ)
   # Coverage for libFuzzer in every library; the drivers add the fuzzer main.
   add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
+if(LANEVM_VM_ONLY)
+  include(cmake/VmOnly.cmake)
+  add_subdirectory(vm)
+  add_subdirectory(tools)
+  include(CTest)
+  if(BUILD_TESTING)
+    add_subdirectory(tests)
+  endif()
+  return()
 endif()
 
 # Debian's glslang 12 package needs Threads found before it configures.

@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test bench sanitize sanitize-thread fuzz docs clean
+.PHONY: all deps configure build demo test test-arm64 bench sanitize sanitize-thread fuzz docs clean
 
 all: build
 
@@ -28,6 +28,13 @@ demo: build
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The VM cross-built for AArch64 and run under qemu-user, bit for bit
+# against this machine's scalar reference (scripts/test-arm64.sh). Installs
+# the cross compiler and qemu too.
+test-arm64: build
+	@bash scripts/install-deps.sh --arm64
+	@bash scripts/test-arm64.sh $(BUILD) $(BUILD)-arm64
 
 # Every benchmark in one run (lanevm on every backend, native code, Mesa's
 # llvmpipe and softpipe), then the report: JSON, Markdown table and plot in
@@ -67,4 +74,4 @@ docs: build
 	   sed -n '/<!-- opcodes end -->/,$$p' vm/README.md; } > vm/README.md.new && mv vm/README.md.new vm/README.md
 
 clean:
-	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-tsan $(BUILD)-fuzz
+	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-tsan $(BUILD)-fuzz $(BUILD)-arm64

@@ -1,8 +1,15 @@
 find_package(benchmark REQUIRED)
 
+# The scenes, by GL name, and a tool that writes one as `lanevm run`'s
+# DATA.json, for runs outside the benchmarks (make test-arm64).
+add_library(lanevm_scenes STATIC Scenes.cpp)
+target_include_directories(lanevm_scenes PUBLIC ${PROJECT_SOURCE_DIR})
+add_executable(lanevm_scene_data SceneData.cpp)
+target_link_libraries(lanevm_scene_data PRIVATE lanevm_scenes nlohmann_json::nlohmann_json)
+
 # What both benchmark binaries share: the scenes, drawn through the public API.
-add_library(lanevm_bench_support STATIC BenchSupport.cpp Scenes.cpp)
-target_link_libraries(lanevm_bench_support PUBLIC lanevm_runtime benchmark::benchmark)
+add_library(lanevm_bench_support STATIC BenchSupport.cpp)
+target_link_libraries(lanevm_bench_support PUBLIC lanevm_scenes lanevm_runtime benchmark::benchmark)
 target_include_directories(lanevm_bench_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lanevm_bench_support PUBLIC LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -3,6 +3,8 @@
 # A fresh machine has empty package lists, so `apt-get update` runs before any install.
 # `--bench` adds what make bench uses: Mesa (llvmpipe, softpipe) with EGL and
 # GLES headers for the peer benchmark, python3 and gnuplot for the report.
+# `--arm64` adds what make test-arm64 uses: the AArch64 cross compiler and
+# qemu-user.
 set -euo pipefail
 
 packages=(
@@ -14,6 +16,9 @@ packages=(
 )
 if [ "${1:-}" = "--bench" ]; then
   packages+=(libegl-dev libgles-dev libgl1-mesa-dri python3 gnuplot-nox)
+fi
+if [ "${1:-}" = "--arm64" ]; then
+  packages+=(g++-aarch64-linux-gnu qemu-user)
 fi
 
 missing=()

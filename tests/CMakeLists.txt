@@ -1,6 +1,19 @@
+# The tests that need nothing but the VM: in a VM-only build (make
+# test-arm64) they are all there is, run on every backend the target has.
+set(VM_TESTS test_opcodes.cpp)
+if(LANEVM_VM_ONLY)
+  add_executable(lanevm_vm_tests ${VM_TESTS})
+  target_link_libraries(lanevm_vm_tests PRIVATE lanevm_vm GTest::gtest_main)
+  target_include_directories(lanevm_vm_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(lanevm_vm_tests PRIVATE LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME vm_tests COMMAND lanevm_vm_tests)
+  return()
+endif()
+
 find_package(GTest REQUIRED)
 
 add_executable(lanevm_tests
+  ${VM_TESTS}
   test_api.cpp
   test_assembler.cpp
   test_appendix_a.cpp
@@ -14,7 +27,6 @@ add_executable(lanevm_tests
   test_hostile.cpp
   test_fuzz_regressions.cpp
   test_limits.cpp
-  test_opcodes.cpp
   test_packing.cpp
   test_preprocessor.cpp
   test_reflection.cpp

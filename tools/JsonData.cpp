@@ -1,9 +1,8 @@
 #include "tools/JsonData.h"
 
+#include "tools/JsonValues.h"
+
 #include <algorithm>
-#include <bit>
-#include <charconv>
-#include <cmath>
 #include <cstring>
 
 #include <nlohmann/json.hpp>
@@ -13,34 +12,6 @@ namespace lanevm::tools {
 using nlohmann::json;
 
 namespace {
-
-bool numbers(const json& j, std::vector<double>& out, const std::string& where, std::string& error) {
-  if (j.is_number() || j.is_boolean()) {
-    out = {j.is_boolean() ? double(j.get<bool>()) : j.get<double>()};
-    return true;
-  }
-  if (!j.is_array()) {
-    error = where + ": expected a number or a list of numbers";
-    return false;
-  }
-  out.clear();
-  for (const auto& e : j) {
-    if (!e.is_number() && !e.is_boolean()) {
-      error = where + ": expected numbers, found " + std::string(e.type_name());
-      return false;
-    }
-    out.push_back(e.is_boolean() ? double(e.get<bool>()) : e.get<double>());
-  }
-  return true;
-}
-
-std::string floatText(float f) {
-  if (std::isnan(f)) return "\"nan\"";
-  if (std::isinf(f)) return f > 0 ? "\"inf\"" : "\"-inf\"";
-  char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, f);
-  return std::string(buf, end);
-}
 
 // The scalar kind and the shape of a GL type number.
 struct Shape {
@@ -76,15 +47,6 @@ Shape shapeOf(lvm_type t) {
     case LVM_FLOAT_MAT3x4: return {'f', 3, 4};
     case LVM_FLOAT_MAT4x3: return {'f', 4, 3};
     default: return {'i', 1, 1};
-  }
-}
-
-std::string componentText(uint32_t bits, char kind) {
-  switch (kind) {
-    case 'f': return floatText(std::bit_cast<float>(bits));
-    case 'i': return std::to_string(int32_t(bits));
-    case 'b': return bits ? "true" : "false";
-    default: return std::to_string(bits);
   }
 }
 
@@ -148,23 +110,16 @@ bool RunData::read(const std::string& text, const Program& program, State& state
         std::vector<uint32_t>& buffer = buffers_.emplace_back(count_ * size);
         for (size_t v = 0; v < count_; ++v) {
           std::vector<double> n;
-          if (!numbers((*it)[v], n, where + "[" + std::to_string(v) + "]", error)) return false;
+          if (!readNumbers((*it)[v], n, where + "[" + std::to_string(v) + "]", error)) return false;
           if (n.size() > size || n.empty() || (!partial && n.size() != size))
             return error = "input '" + it.key() + "': vertex " + std::to_string(v) + " has " + std::to_string(n.size()) +
                            " numbers, expected " + (partial ? "1 to " : "") + std::to_string(size),
                    false;
           for (uint32_t c = 0; c < size; ++c) {
             const double value = c < n.size() ? n[c] : c == 3 ? 1.0 : 0.0;
-            if (shape.kind == 'f' || shape.kind == 'b') {
-              buffer[v * size + c] = std::bit_cast<uint32_t>(float(value));
-            } else if (value != std::floor(value) || (shape.kind == 'u' ? value < 0 || value > 4294967295.0
-                                                                          : value < -2147483648.0 || value > 2147483647.0)) {
-              return error = "input '" + it.key() + "' vertex " + std::to_string(v) + ": " + std::to_string(value) +
-                             " is not " + (shape.kind == 'u' ? "a uint" : "an int"),
-                     false;
-            } else {
-              buffer[v * size + c] = shape.kind == 'u' ? uint32_t(value) : uint32_t(int32_t(value));
-            }
+            std::string why;
+            if (!componentWord(value, shape.kind == 'b' ? 'f' : shape.kind, buffer[v * size + c], why))
+              return error = "input '" + it.key() + "' vertex " + std::to_string(v) + ": " + why, false;
           }
         }
         const lvm_component_type type = shape.kind == 'f' || shape.kind == 'b' ? LVM_COMPONENT_FLOAT
@@ -180,7 +135,7 @@ bool RunData::read(const std::string& text, const Program& program, State& state
       const auto uniforms = program.uniforms();
       for (auto it = list.begin(); it != list.end(); ++it) {
         std::vector<double> values;
-        if (!numbers(*it, values, "uniforms." + it.key(), error)) return false;
+        if (!readNumbers(*it, values, "uniforms." + it.key(), error)) return false;
         const int32_t location = program.uniformLocation(it.key().c_str());
         if (location < 0) {
           const std::string why = unknownName("uniform", it.key(), uniforms);

@@ -1,0 +1,66 @@
+#include "tools/JsonValues.h"
+
+#include <bit>
+#include <charconv>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+namespace lanevm::tools {
+
+using nlohmann::json;
+
+bool readNumbers(const json& j, std::vector<double>& out, const std::string& where, std::string& error) {
+  if (j.is_number() || j.is_boolean()) {
+    out = {j.is_boolean() ? double(j.get<bool>()) : j.get<double>()};
+    return true;
+  }
+  if (!j.is_array()) {
+    error = where + ": expected a number or a list of numbers";
+    return false;
+  }
+  out.clear();
+  for (const auto& e : j) {
+    if (!e.is_number() && !e.is_boolean()) {
+      error = where + ": expected numbers, found " + std::string(e.type_name());
+      return false;
+    }
+    out.push_back(e.is_boolean() ? double(e.get<bool>()) : e.get<double>());
+  }
+  return true;
+}
+
+namespace {
+
+std::string floatText(float f) {
+  if (std::isnan(f)) return "\"nan\"";
+  if (std::isinf(f)) return f > 0 ? "\"inf\"" : "\"-inf\"";
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, f);
+  return std::string(buf, end);
+}
+
+}  // namespace
+
+std::string componentText(uint32_t bits, char kind) {
+  switch (kind) {
+    case 'f': return floatText(std::bit_cast<float>(bits));
+    case 'i': return std::to_string(int32_t(bits));
+    case 'b': return bits ? "true" : "false";
+    default: return std::to_string(bits);
+  }
+}
+
+bool componentWord(double value, char kind, uint32_t& word, std::string& why) {
+  if (kind == 'f') return word = std::bit_cast<uint32_t>(float(value)), true;
+  if (kind == 'b') return word = value != 0 ? ~0u : 0u, true;
+  const bool whole = value == std::floor(value);
+  if (!whole || (kind == 'u' ? value < 0 || value > 4294967295.0 : value < -2147483648.0 || value > 2147483647.0)) {
+    why = std::to_string(value) + " is not " + (kind == 'u' ? "a uint" : "an int");
+    return false;
+  }
+  word = kind == 'u' ? uint32_t(value) : uint32_t(int32_t(value));
+  return true;
+}
+
+}  // namespace lanevm::tools
