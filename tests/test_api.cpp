@@ -12,6 +12,7 @@
 #include <numeric>
 #include <optional>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include <glm/glm.hpp>
@@ -506,6 +507,32 @@ TEST(Api, BuffersTooShortAndCountsThatOverflowFailBeforeTheDraw) {
   EXPECT_EQ(out[8], 1.0f);
   EXPECT_TRUE(fails(lvm_output_buffer(d.state.get(), V, 0, out.data(), 8, out.size() * 4), LVM_ERROR_OUT_OF_RANGE,
                     "would overlap"));
+}
+
+// Every backend name either makes a context that runs it or fails as a
+// missing backend, never as an unknown name or a crash; scalar and generic
+// are built everywhere, and no CPU has both x86's and ARM's backends.
+TEST(Api, EveryBackendRunsOrIsAClearError) {
+  const std::vector<std::string> names = backendNames();
+  ASSERT_EQ(names.front(), "scalar");
+  std::set<std::string> supported;
+  for (const std::string& name : names) {
+    lvm_context* c = nullptr;
+    const lvm_context_desc desc{1, name.c_str()};
+    if (lvm_context_create(&desc, &c) == LVM_OK) {
+      EXPECT_EQ(lvm_context_backend(c), name);
+      supported.insert(name);
+      lvm_context_destroy(c);
+    } else {
+      EXPECT_TRUE(fails(lvm_context_create(&desc, &c), LVM_ERROR_UNSUPPORTED, "cannot run the " + name + " backend"));
+    }
+  }
+  EXPECT_TRUE(supported.count("scalar") && supported.count("generic"));
+  EXPECT_FALSE(supported.count("neon") && supported.count("sse4"));
+#if defined(__x86_64__)
+  EXPECT_FALSE(supported.count("neon"));
+#endif
+  EXPECT_EQ(lvm_backend_name(uint32_t(names.size())), nullptr);
 }
 
 TEST(Api, HandlesNamesAndEnumsMisused) {
