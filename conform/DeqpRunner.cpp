@@ -6,6 +6,8 @@
 #include <functional>
 #include <optional>
 
+#include <nlohmann/json.hpp>
+
 
 namespace lanevm::conform {
 
@@ -203,12 +205,20 @@ Built build(Context& context, const std::string& vertex, const std::string* frag
 
 std::string firstLine(const std::string& log) { return log.substr(0, log.find('\n')); }
 
+// What one draw was given, as `lanevm run`'s DATA.json, for a DrawObserver;
+// null when nobody observes.
+using Record = nlohmann::json*;
+
 // Sets the case's uniforms the program has (GL sets them per program; an
 // inactive or undeclared one takes no value), and the ref_ values.
-void setUniforms(const DeqpCase& c, size_t i, State& state, bool refs) {
+void setUniforms(const DeqpCase& c, size_t i, const Program& p, State& state, bool refs, Record record) {
+  auto set = [&](const std::string& name, const std::vector<double>& values) {
+    state.set(name.c_str(), values.data(), values.size());
+    if (record && p.uniformLocation(name.c_str()) >= 0) (*record)["uniforms"][name] = values;
+  };
   for (const auto& v : c.values) {
-    if (v.storage == Storage::Uniform) state.set(v.name.c_str(), sample(v, i).data(), sample(v, i).size());
-    if (refs && v.storage == Storage::Output) state.set(("ref_" + v.name).c_str(), sample(v, i).data(), sample(v, i).size());
+    if (v.storage == Storage::Uniform) set(v.name, sample(v, i));
+    if (refs && v.storage == Storage::Output) set("ref_" + v.name, sample(v, i));
   }
 }
 
@@ -219,9 +229,10 @@ int32_t columnSize(const std::string& type) {
   return isMatrix(type) ? type.back() - '0' : componentCount(type);
 }
 
-void setInput(const Program& program, State& state, const std::string& name, std::vector<float>& data) {
+void setInput(const Program& program, State& state, const std::string& name, std::vector<float>& data, Record record) {
   const int32_t index = program.inputLocation(LVM_STAGE_VERTEX, name.c_str());
   if (index < 0) return;  // declared but unused
+  if (record) (*record)["attributes"][name] = nlohmann::json::array({data});
   const std::string type = lvm_type_name(program.inputs(LVM_STAGE_VERTEX)[size_t(index)].type);
   check(lvm_input_pointer(state.get(), LVM_STAGE_VERTEX, uint32_t(index), columnSize(type), LVM_COMPONENT_FLOAT, 0, 0,
                           data.data(), data.size() * 4, 0));
@@ -286,26 +297,36 @@ std::optional<CaseResult> expectedFailure(const DeqpCase& c, const std::string& 
 // own name, or a_NAME when `allPrefixed` or when its type is not float-based
 // (the generated shader converts those); `data` keeps the values until the draw.
 void setInputs(const DeqpCase& c, size_t i, const Program& p, State& state, bool allPrefixed,
-               std::vector<std::vector<float>>& data) {
+               std::vector<std::vector<float>>& data, Record record) {
   data.reserve(c.values.size() + 1);
-  setInput(p, state, "dEQP_Position", data.emplace_back(std::vector<float>{0, 0, 0, 1}));
+  setInput(p, state, "dEQP_Position", data.emplace_back(std::vector<float>{0, 0, 0, 1}), record);
   for (const auto& v : c.values)
     if (v.storage == Storage::Input)
       setInput(p, state, allPrefixed || !isFloatBased(v.type) ? "a_" + v.name : v.name,
-               data.emplace_back(sample(v, i).begin(), sample(v, i).end()));
+               data.emplace_back(sample(v, i).begin(), sample(v, i).end()), record);
 }
 
-CaseResult runVertexVariant(const DeqpCase& c, Context& context, lvm_mode mode, const ProgramObserver& observe) {
+// A draw's record begun (count 1), or null when nobody observes; and handed over.
+nlohmann::json beginRecord() { return {{"count", 1}}; }
+void endRecord(const CaseObservers& observe, const std::string& variant, lvm_stage stage, size_t sample,
+               const nlohmann::json& record) {
+  if (observe.draw) observe.draw(variant, stage, sample, record.dump());
+}
+
+CaseResult runVertexVariant(const DeqpCase& c, Context& context, lvm_mode mode, const CaseObservers& observe) {
   const std::string name = c.name + ".vertex";
-  const Built b = build(context, vertexVariant(c), nullptr, mode, name, observe);
+  const Built b = build(context, vertexVariant(c), nullptr, mode, name, observe.program);
   if (auto r = expectedFailure(c, name, b)) return *r;
   const Program& p = *b.program;
   for (size_t i = 0; i < sampleCount(c); ++i) {
     try {
       State state(p);
       std::vector<std::vector<float>> data;
-      setInputs(c, i, p, state, false, data);
-      setUniforms(c, i, state, false);
+      nlohmann::json record = beginRecord();
+      const Record recording = observe.draw ? &record : nullptr;
+      setInputs(c, i, p, state, false, data, recording);
+      setUniforms(c, i, p, state, false, recording);
+      endRecord(observe, name, LVM_STAGE_VERTEX, i, record);
       bool discarded = false;
       const auto out = runOnce(p, state, LVM_STAGE_VERTEX, discarded);
       for (const auto& v : c.values) {
@@ -329,12 +350,13 @@ CaseResult runVertexVariant(const DeqpCase& c, Context& context, lvm_mode mode, 
 // Feeds the vertex shader's outputs to the fragment shader's inputs of the
 // same name, as a rasterizer would at a vertex; the data must live until the draw.
 void feedVaryings(const Program& p, const std::vector<std::vector<uint32_t>>& vsOut, State& state,
-                  std::vector<std::vector<uint32_t>>& data) {
+                  std::vector<std::vector<uint32_t>>& data, Record record) {
   const auto inputs = p.inputs(LVM_STAGE_FRAGMENT);
   for (uint32_t k = 0; k < inputs.size(); ++k) {
     const std::string in = inputs[k].name;
     if (in == "gl_FrontFacing") {
       check(lvm_input_value4f(state.get(), LVM_STAGE_FRAGMENT, k, 1, 1, 1, 1));
+      if (record) (*record)["inputs"][in] = nlohmann::json::array({true});
       continue;
     }
     const int32_t o = p.outputLocation(LVM_STAGE_VERTEX, in.c_str());
@@ -346,6 +368,11 @@ void feedVaryings(const Program& p, const std::vector<std::vector<uint32_t>>& vs
     const uint32_t elements = inputs[k].array_size ? inputs[k].array_size : 1;
     std::vector<uint32_t>& words =
         data.emplace_back(vsOut[size_t(o)].begin(), vsOut[size_t(o)].begin() + componentCount(type) * elements);
+    if (record) {
+      nlohmann::json& numbers = (*record)["inputs"][in] = nlohmann::json::array({nlohmann::json::array()});
+      for (uint32_t w : words)
+        numbers[0].push_back(isInt ? nlohmann::json(int32_t(w)) : isUInt ? nlohmann::json(w) : nlohmann::json(std::bit_cast<float>(w)));
+    }
     check(lvm_input_pointer(state.get(), LVM_STAGE_FRAGMENT, k, columnSize(type),
                             isInt ? LVM_COMPONENT_INT : isUInt ? LVM_COMPONENT_UNSIGNED_INT : LVM_COMPONENT_FLOAT, 0, 0,
                             words.data(), words.size() * 4, 0));
@@ -356,21 +383,26 @@ void feedVaryings(const Program& p, const std::vector<std::vector<uint32_t>>& vs
 // checks the outputs and writes white when all are right.
 CaseResult runPipeline(const DeqpCase& c, const std::string& name, const std::string& vsSource,
                        const std::string& fsSource, Context& context, lvm_mode mode, bool inputsAsA,
-                       const ProgramObserver& observe) {
-  const Built b = build(context, vsSource, &fsSource, mode, name, observe);
+                       const CaseObservers& observe) {
+  const Built b = build(context, vsSource, &fsSource, mode, name, observe.program);
   if (auto r = expectedFailure(c, name, b)) return *r;
   const Program& p = *b.program;
   for (size_t i = 0; i < sampleCount(c); ++i) {
     try {
       State state(p);
       std::vector<std::vector<float>> data;
-      setInputs(c, i, p, state, inputsAsA, data);
-      setUniforms(c, i, state, true);
+      nlohmann::json vertexRecord = beginRecord(), fragmentRecord = beginRecord();
+      const bool recording = bool(observe.draw);
+      setInputs(c, i, p, state, inputsAsA, data, recording ? &vertexRecord : nullptr);
+      setUniforms(c, i, p, state, true, recording ? &vertexRecord : nullptr);
+      endRecord(observe, name, LVM_STAGE_VERTEX, i, vertexRecord);
       bool discarded = false;
       const auto vsOut = runOnce(p, state, LVM_STAGE_VERTEX, discarded);
       std::vector<std::vector<uint32_t>> varyings;
       varyings.reserve(p.inputs(LVM_STAGE_FRAGMENT).size());
-      feedVaryings(p, vsOut, state, varyings);
+      feedVaryings(p, vsOut, state, varyings, recording ? &fragmentRecord : nullptr);
+      if (recording) fragmentRecord["uniforms"] = vertexRecord.value("uniforms", nlohmann::json::object());
+      endRecord(observe, name, LVM_STAGE_FRAGMENT, i, fragmentRecord);
       const auto fsOut = runOnce(p, state, LVM_STAGE_FRAGMENT, discarded);
       if (discarded) return fail(name, "sample " + std::to_string(i) + ": the fragment was discarded");
       const int32_t color = p.outputLocation(LVM_STAGE_FRAGMENT, fragColor(c).c_str());
@@ -400,7 +432,7 @@ std::optional<std::string> unmet(const std::string& requirement) {
 
 }  // namespace
 
-std::vector<CaseResult> runCase(const DeqpCase& c, Context& context, const ProgramObserver& observe) {
+std::vector<CaseResult> runCase(const DeqpCase& c, Context& context, const CaseObservers& observe) {
   auto skip = [&](const std::string& why) -> std::vector<CaseResult> {
     if (c.both) return {{c.name + ".vertex", Outcome::Skip, why}, {c.name + ".fragment", Outcome::Skip, why}};
     return {{c.name, Outcome::Skip, why}};

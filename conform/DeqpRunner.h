@@ -31,9 +31,21 @@ struct CaseResult {
 
 // Called with each program a case builds, by its variant's name.
 using ProgramObserver = std::function<void(const std::string& variant, const Program& program)>;
+// Called with what each draw of a variant's program was given, sample by
+// sample and stage by stage, as `lanevm run`'s DATA.json: a count of 1, the
+// attributes (vertex) or inputs (fragment: the vertex stage's outputs), and
+// the uniforms that stage's program has. The same draw can then run
+// elsewhere: on the VM alone, on another CPU (make test-arm64).
+using DrawObserver =
+    std::function<void(const std::string& variant, lvm_stage stage, size_t sample, const std::string& data)>;
+
+struct CaseObservers {
+  ProgramObserver program;
+  DrawObserver draw;
+};
 
 // The results of one case: one per variant, run through the public API on
 // the context's backend.
-std::vector<CaseResult> runCase(const DeqpCase& c, Context& context, const ProgramObserver& observe = {});
+std::vector<CaseResult> runCase(const DeqpCase& c, Context& context, const CaseObservers& observe = {});
 
 }  // namespace lanevm::conform

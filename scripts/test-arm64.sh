@@ -10,6 +10,11 @@
 #      benchmark scene's data: the emulated NEON, generic and scalar outputs
 #      must be the host scalar reference's, byte for byte; and the host
 #      runner's must be `lanevm run`'s, the public API's path.
+#   4. Every draw of the dEQP cases (LANEVM_DEQP_DIR, else
+#      ../shared/deqp-gles2, skipped when absent), vertex and fragment
+#      stages: `lanevm conform --dump-bytecode` writes each program and each
+#      draw's data on the host, and the emulated backends must give the host
+#      scalar reference's outputs for every one.
 # Speed under emulation means nothing; nothing here is timed.
 set -euo pipefail
 HOST=${1:-build}
@@ -45,5 +50,34 @@ for source in samples/shaders/*.vert; do
       failed=1
     fi
   done
+done
+
+deqp=${LANEVM_DEQP_DIR:-../shared/deqp-gles2}
+if [ ! -d "$deqp" ]; then
+  echo "test-arm64: SKIP the dEQP draws: no cases at $deqp (set LANEVM_DEQP_DIR)"
+  exit $failed
+fi
+dump="$ARM/deqp"
+rm -rf "$dump" && mkdir -p "$dump"
+"$HOST/tools/lanevm" conform "$deqp" --backend scalar --dump-bytecode "$dump" \
+  --expected-failures conform/expected-failures.txt >"$ARM/deqp.log" ||
+  { echo "test-arm64: lanevm conform failed on the host (see $ARM/deqp.log)"; exit 1; }
+list="$ARM/deqp-draws.txt"
+: >"$list"
+for data in "$dump"/*.json; do
+  stage=${data%.json}
+  echo "${data%.sample*}.${stage##*.}.lvm $data" >>"$list"
+done
+"$HOST/tools/lanevm-run-lvm" --list "$list" scalar >"$ARM/deqp.host.txt"
+draws=$(grep -c '^# ' "$ARM/deqp.host.txt")
+for backend in neon generic; do
+  "${qemu[@]}" "$ARM/tools/lanevm-run-lvm" --list "$list" "$backend" >"$ARM/deqp.$backend.txt"
+  if cmp -s "$ARM/deqp.host.txt" "$ARM/deqp.$backend.txt"; then
+    echo "test-arm64: $draws dEQP draws on $backend: the same bits as the host's scalar reference"
+  else
+    echo "test-arm64: dEQP draws on $backend differ from the host's scalar reference:"
+    diff "$ARM/deqp.host.txt" "$ARM/deqp.$backend.txt" | head -10
+    failed=1
+  fi
 done
 exit $failed

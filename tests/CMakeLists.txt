@@ -37,7 +37,7 @@ add_executable(lanevm_tests
   test_vertex_fetch.cpp
 )
 target_link_libraries(lanevm_tests PRIVATE lanevm_compiler lanevm_conform lanevm_fuzz_targets lanevm_runtime lanevm_vm
-                      GTest::gtest_main)
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
 # White-box tests read the internal headers of every library.
 target_include_directories(lanevm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lanevm_tests PRIVATE

@@ -3,6 +3,9 @@
 // case passes, and a wrong expectation or a wrong result fails.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <nlohmann/json.hpp>
+
 #include "conform/DeqpRunner.h"
 
 namespace lanevm::test {
@@ -144,14 +147,38 @@ TEST(DeqpRunner, TheObserverSeesEachProgramByVariant) {
   Context context(1, "scalar");
   std::vector<std::string> seen;
   for (const auto& c : parse(kLibrary))
-    conform::runCase(c, context, [&](const std::string& variant, const Program& program) {
-      seen.push_back(variant + (program.hasStage(LVM_STAGE_FRAGMENT) ? "+frag" : ""));
-      EXPECT_FALSE(program.lvmFile(LVM_STAGE_VERTEX).empty());
-    });
+    conform::runCase(c, context,
+                     {[&](const std::string& variant, const Program& program) {
+                        seen.push_back(variant + (program.hasStage(LVM_STAGE_FRAGMENT) ? "+frag" : ""));
+                        EXPECT_FALSE(program.lvmFile(LVM_STAGE_VERTEX).empty());
+                      },
+                      {}});
   ASSERT_GE(seen.size(), 3u);
   EXPECT_EQ(seen[0], "outer.inner.sums.vertex");
   EXPECT_EQ(seen[1], "outer.inner.sums.fragment+frag");
   for (const auto& v : seen) EXPECT_EQ(v.find("bad_syntax"), std::string::npos) << v;
+}
+
+// The draw observer sees what each draw was given, as `lanevm run`'s data:
+// the vertex stage's attributes and uniforms, and the fragment stage's
+// inputs, which are the vertex stage's outputs.
+TEST(DeqpRunner, TheDrawObserverSeesEachDrawsData) {
+  Context context(1, "scalar");
+  std::map<std::string, nlohmann::json> seen;
+  conform::CaseObservers observe;
+  observe.draw = [&](const std::string& variant, lvm_stage stage, size_t sample, const std::string& data) {
+    seen[variant + (stage == LVM_STAGE_VERTEX ? ".vert" : ".frag") + std::to_string(sample)] = nlohmann::json::parse(data);
+  };
+  conform::runCase(parse(kLibrary).front(), context, observe);
+  const nlohmann::json& vertex = seen["outer.inner.sums.vertex.vert1"];
+  EXPECT_EQ(vertex["count"], 1);
+  EXPECT_EQ(vertex["attributes"]["in0"], nlohmann::json::parse("[[-0.5, -0.5]]"));
+  EXPECT_EQ(vertex["attributes"]["a_in1"], nlohmann::json::parse("[[-4.0]]"));
+  EXPECT_EQ(vertex["uniforms"]["u_m"], nlohmann::json::parse("[2.0, 0.0, 0.0, 2.0]"));
+  ASSERT_TRUE(seen.count("outer.inner.sums.fragment.frag0"));
+  const nlohmann::json& fragment = seen["outer.inner.sums.fragment.frag0"];
+  EXPECT_EQ(fragment["inputs"]["in0"], nlohmann::json::parse("[[1.0, 2.0]]"));
+  EXPECT_EQ(fragment["uniforms"]["ref_out0"], nlohmann::json::parse("[9.0]"));
 }
 
 TEST(DeqpRunner, WrongResultsAndWrongExpectationsFail) {

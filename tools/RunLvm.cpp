@@ -5,6 +5,12 @@
 // outputs print as `lanevm run` prints them. BACKEND (default:
 // LANEVM_BACKEND, else the best this CPU has) is any of vm/Backend.h's.
 //
+// lanevm-run-lvm --list LIST [BACKEND] runs every "PROGRAM DATA" line of
+// LIST in one process (under emulation, a process is what costs), each
+// result after a "# PROGRAM DATA" line, a failure as "error: WHY"; data
+// for variables the program does not have is ignored without a word, as
+// `lanevm conform --dump-bytecode` writes every uniform for both stages.
+//
 // What it leaves out, as a runner for tests and devices: samplers stay
 // unbound (they sample as (0, 0, 0, 1)), and programs with uniform blocks
 // are refused.
@@ -67,7 +73,7 @@ bool words(const json& j, const vm::Binding& binding, bool completeVector, uint3
   return true;
 }
 
-bool run(const std::string& programPath, const std::string& dataPath, const std::string& backendName,
+bool run(const std::string& programPath, const std::string& dataPath, const std::string& backendName, bool quiet,
          std::string& out, std::string& error) {
   std::ifstream programFile(programPath, std::ios::binary), dataFile(dataPath);
   if (!programFile) return error = "cannot read " + programPath, false;
@@ -102,8 +108,9 @@ bool run(const std::string& programPath, const std::string& dataPath, const std:
       const vm::Binding* binding = find(list, v.key());
       const std::string where = key + "." + v.key();
       if (!binding) {
-        std::fprintf(stderr, "lanevm-run-lvm: %s: not active in the program (%s: %s); ignored\n", where.c_str(),
-                     key.c_str(), namesOf(list).c_str());
+        if (!quiet)
+          std::fprintf(stderr, "lanevm-run-lvm: %s: not active in the program (%s: %s); ignored\n", where.c_str(),
+                       key.c_str(), namesOf(list).c_str());
         continue;
       }
       if (!perInvocation) {
@@ -154,15 +161,35 @@ bool run(const std::string& programPath, const std::string& dataPath, const std:
   return true;
 }
 
+int runList(const std::string& listPath, const std::string& backend) {
+  std::ifstream list(listPath);
+  if (!list) {
+    std::fprintf(stderr, "lanevm-run-lvm: cannot read %s\n", listPath.c_str());
+    return 1;
+  }
+  std::string programPath, dataPath;
+  while (list >> programPath >> dataPath) {
+    std::string out, error;
+    std::printf("# %s %s\n", programPath.c_str(), dataPath.c_str());
+    if (run(programPath, dataPath, backend, true, out, error)) std::fputs(out.c_str(), stdout);
+    else std::printf("error: %s\n", error.c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const bool listed = argc >= 2 && std::string(argv[1]) == "--list";
   if (argc < 3 || argc > 4) {
-    std::fprintf(stderr, "usage: lanevm-run-lvm PROGRAM.lvm DATA.json [BACKEND]\n");
+    std::fprintf(stderr, "usage: lanevm-run-lvm PROGRAM.lvm DATA.json [BACKEND]\n"
+                         "       lanevm-run-lvm --list LIST [BACKEND]\n");
     return 2;
   }
+  const std::string backend = argc == 4 ? argv[3] : "";
+  if (listed) return runList(argv[2], backend);
   std::string out, error;
-  if (!run(argv[1], argv[2], argc == 4 ? argv[3] : "", out, error)) {
+  if (!run(argv[1], argv[2], backend, false, out, error)) {
     std::fprintf(stderr, "lanevm-run-lvm: %s\n", error.c_str());
     return 1;
   }

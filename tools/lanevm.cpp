@@ -299,19 +299,28 @@ int runConform(const std::vector<std::string>& paths, const std::string& backend
   // Each program's stages as .lvm files, named by variant: the compiler's
   // output for every case, to compare before and after a compiler change.
   // Names that recur (two files may name a case alike) get -2, -3, ...
+  // With the programs, each draw's data as VARIANT.sampleK.vert.json and
+  // .frag.json, for lanevm-run-lvm to run the same draws on the VM alone.
   bool dumped = true;
   std::map<std::string, int> seen;
-  conform::ProgramObserver dump;
-  if (!dumpDir.empty())
-    dump = [&](const std::string& variant, const Program& program) {
+  std::map<std::string, std::string> baseOf;  // a variant's file names, for its draws
+  conform::CaseObservers dump;
+  if (!dumpDir.empty()) {
+    dump.program = [&](const std::string& variant, const Program& program) {
       const int n = ++seen[variant];
-      const std::string base = dumpDir + "/" + variant + (n > 1 ? "-" + std::to_string(n) : "");
+      const std::string base = baseOf[variant] = dumpDir + "/" + variant + (n > 1 ? "-" + std::to_string(n) : "");
       for (lvm_stage s : {LVM_STAGE_VERTEX, LVM_STAGE_FRAGMENT}) {
         if (!program.hasStage(s)) continue;
         const std::vector<uint8_t> bytes = program.lvmFile(s);
         dumped &= writeFile(base + (s == LVM_STAGE_VERTEX ? ".vert.lvm" : ".frag.lvm"), bytes.data(), bytes.size());
       }
     };
+    dump.draw = [&](const std::string& variant, lvm_stage stage, size_t sample, const std::string& data) {
+      const std::string path =
+          baseOf[variant] + ".sample" + std::to_string(sample) + (stage == LVM_STAGE_VERTEX ? ".vert.json" : ".frag.json");
+      dumped &= writeFile(path, data.data(), data.size());
+    };
+  }
   size_t passed = 0, failed = 0, skipped = 0, expectedFailures = 0;
   for (Context& context : contexts)
     for (const auto& c : cases)
@@ -410,7 +419,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(backends));
   conform->add_flag("--all-backends", allBackends, "Run every case on every backend this CPU has")->excludes(backendOption);
   conform->add_option("--expected-failures", expectedFailures, "Cases allowed to fail, one a line: NAME # WHY");
-  conform->add_option("--dump-bytecode", dumpDir, "Write each case's programs to DIR as VARIANT.vert.lvm and .frag.lvm")
+  conform->add_option("--dump-bytecode", dumpDir,
+                      "Write each case's programs to DIR as VARIANT.vert.lvm and .frag.lvm, and each draw's data as "
+                      "VARIANT.sampleK.vert.json and .frag.json (lanevm run's format)")
       ->check(CLI::ExistingDirectory);
 
   try {
