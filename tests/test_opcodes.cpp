@@ -642,11 +642,14 @@ TEST_P(OpcodesOnBackends, EveryAluOpcodeMatchesTheScalarReference) {
     std::vector<uint32_t> want(count), got(count);
     vm::DrawState draw;
     ASSERT_TRUE(vm::run(vm::Backend::Scalar, *verified, draw, inputs.data(), want.data(), nullptr, count).ok);
-    ASSERT_TRUE(vm::run(GetParam(), *verified, draw, inputs.data(), got.data(), nullptr, count).ok);
-    for (size_t i = 0; i < count; ++i) {
-      if (floatResult(o) && std::isnan(floatOf(got[i])) && std::isnan(floatOf(want[i]))) continue;
-      ASSERT_EQ(got[i], want[i]) << vm::kOpInfo[op].mnemonic << "(" << inputs[3 * i] << ", " << inputs[3 * i + 1]
-                                 << ", " << inputs[3 * i + 2] << ")";
+    // Both dispatches: computed goto, and the switch a compiler without labels as values gets.
+    for (bool threaded : {true, false}) {
+      ASSERT_TRUE(vm::run(GetParam(), *verified, draw, inputs.data(), got.data(), nullptr, count, threaded).ok);
+      for (size_t i = 0; i < count; ++i) {
+        if (floatResult(o) && std::isnan(floatOf(got[i])) && std::isnan(floatOf(want[i]))) continue;
+        ASSERT_EQ(got[i], want[i]) << vm::kOpInfo[op].mnemonic << "(" << inputs[3 * i] << ", " << inputs[3 * i + 1]
+                                   << ", " << inputs[3 * i + 2] << ")" << (threaded ? "" : ", switch dispatch");
+      }
     }
   }
 }
