@@ -18,27 +18,36 @@ int componentCount(const std::string& t) {
 
 namespace {
 
+// Imports nest no deeper than this (a file that imports itself stops here).
+constexpr int kMaxImportDepth = 16;
+
 class Parser {
  public:
-  Parser(const std::string& text, const std::string& file) : s_(text), file_(file) {}
+
+  Parser(const std::string& text, const std::string& file, FileReader readFile, std::vector<std::string> groups,
+         int depth)
+      : s_(text), file_(file), readFile_(readFile), groups_(std::move(groups)), depth_(depth) {}
 
   bool parse(std::vector<DeqpCase>& cases, std::string& error) {
+    const size_t outerGroups = groups_.size();
     try {
       while (skipSpace(), !atEnd()) {
         const std::string word = identifier();
         if (word == "group") {
           groups_.push_back(identifier());
-          quoted();  // the group's description
+          stringLiteral();  // the group's description
         } else if (word == "case") {
           cases.push_back(parseCase());
+        } else if (word == "import") {
+          importFile(stringLiteral(), cases);
         } else if (word == "end") {
-          if (groups_.empty()) fail("'end' without a group");
+          if (groups_.size() == outerGroups) fail("'end' without a group");
           groups_.pop_back();
         } else {
-          fail("expected group, case or end, found '" + word + "'");
+          fail("expected group, case, import or end, found '" + word + "'");
         }
       }
-      if (!groups_.empty()) fail("group '" + groups_.back() + "' has no end");
+      if (groups_.size() != outerGroups) fail("group '" + groups_.back() + "' has no end");
     } catch (const std::string& why) {
       error = why;
       return false;
@@ -75,23 +84,94 @@ class Parser {
     if (id.empty()) fail(std::string("expected a name, found '") + peek() + "'");
     return id;
   }
-  // "text" on one line, or ""text"" over many.
-  std::string quoted() {
+  // An escape in a string or a source: \n, \t, or the character itself.
+  char escaped() {
+    advance();  // the backslash
+    if (atEnd()) fail("a string ends in a backslash");
+    const char c = peek();
+    advance();
+    return c == 'n' ? '\n' : c == 't' ? '\t' : c;
+  }
+  // "text" or 'text' on one line, with escapes.
+  std::string stringLiteral() {
     skipSpace();
-    if (lookingAt("\"\"")) {
-      expect("\"\"");
-      const size_t close = s_.find("\"\"", at_);
-      if (close == std::string::npos) fail("a \"\" string is never closed");
-      std::string text = s_.substr(at_, close - at_);
-      while (at_ < close) advance();
-      expect("\"\"");
-      return text;
-    }
-    expect("\"");
+    const char close = peek();
+    if (close != '"' && close != '\'') fail("expected a string");
+    advance();
     std::string text;
-    while (!atEnd() && peek() != '"' && peek() != '\n') text += s_[at_], advance();
-    expect("\"");
+    while (!atEnd() && peek() != close && peek() != '\n') text += peek() == '\\' ? escaped() : (advance(), s_[at_ - 1]);
+    if (peek() != close) fail("a string is never closed");
+    advance();
     return text;
+  }
+  // ""source"", normalised as dEQP does: spaces and one newline after the
+  // opening quotes go, escapes are decoded, and the first line's
+  // indentation (a tab counting 4) comes off every line.
+  std::string sourceBlock() {
+    if (!lookingAt("\"\"")) fail("expected a \"\" source");
+    expect("\"\"");
+    while (peek() == ' ') advance();
+    if (peek() == '\r') advance();
+    if (peek() == '\n') advance();
+    std::string raw;
+    while (!(peek() == '"' && at_ + 1 < s_.size() && s_[at_ + 1] == '"')) {
+      if (atEnd()) fail("a \"\" source is never closed");
+      raw += peek() == '\\' ? escaped() : (advance(), s_[at_ - 1]);
+    }
+    expect("\"\"");
+    int indent = 0;
+    for (size_t i = 0; i < raw.size() && std::isspace(static_cast<unsigned char>(raw[i])); ++i) indent += raw[i] == '\t' ? 4 : 1;
+    std::string out;
+    bool lineStart = true;
+    int omitted = 0;
+    for (size_t i = 0; i < raw.size(); ++i) {
+      const char c = raw[i];
+      if (lineStart && omitted < indent && (c == ' ' || c == '\t')) {
+        omitted += c == '\t' ? 4 : 1;
+      } else if (c == '\r' || c == '\n') {
+        if (c == '\r' && i + 1 < raw.size() && raw[i + 1] == '\n') ++i;
+        out += '\n';
+        lineStart = true, omitted = 0;
+      } else {
+        out += c;
+        lineStart = false;
+      }
+    }
+    return out;
+  }
+  // Past the `end` of the case being read, after an item that did not parse:
+  // strings, sources and braces skipped whole, nested pipeline_program blocks counted.
+  void skipToCaseEnd() {
+    int open = 1;
+    while (skipSpace(), !atEnd()) {
+      if (lookingAt("\"\"")) {
+        try {
+          sourceBlock();
+        } catch (const std::string&) {
+          return;  // an unclosed source runs to the end of the file
+        }
+      } else if (peek() == '"' || peek() == '\'') {
+        const char close = peek();
+        advance();
+        while (!atEnd() && peek() != close && peek() != '\n') advance();
+        if (!atEnd()) advance();
+      } else if (std::isalpha(static_cast<unsigned char>(peek()))) {
+        const std::string word = identifier();
+        if (word == "pipeline_program") ++open;
+        if (word == "end" && --open == 0) return;
+      } else {
+        advance();
+      }
+    }
+  }
+  void importFile(const std::string& name, std::vector<DeqpCase>& cases) {
+    const size_t slash = file_.find_last_of('/');
+    const std::string path = (slash == std::string::npos ? "" : file_.substr(0, slash + 1)) + name;
+    std::string text;
+    if (!readFile_ || !readFile_(path, text)) fail("cannot import '" + path + "'");
+    if (depth_ >= kMaxImportDepth) fail("imports nest deeper than " + std::to_string(kMaxImportDepth));
+    std::string error;
+    if (!Parser(text, path, readFile_, groups_, depth_ + 1).parse(cases, error)) throw error;
   }
   std::string restOfLine() {
     while (!atEnd() && (peek() == ' ' || peek() == '\t')) advance();
@@ -161,7 +241,7 @@ class Parser {
       skipValue();
       return std::nullopt;
     }
-    v.name = identifier();
+    v.name = valueName();
     if (lookingAt("[")) {
       unsupported = "array values ('" + v.name + "[...]') are not supported by this runner";
       skipValue();
@@ -183,6 +263,65 @@ class Parser {
     return v;
   }
 
+  // A value's name: an identifier, or a string ("s.member", "a[1]").
+  std::string valueName() {
+    skipSpace();
+    return peek() == '"' || peek() == '\'' ? stringLiteral() : identifier();
+  }
+
+  void parseItem(DeqpCase& c, const std::string& word, bool& valuesSeen) {
+    using E = DeqpCase::Expect;
+    if (word == "desc") {
+      c.description = stringLiteral();
+    } else if (word == "expect") {
+      static const std::map<std::string, E> kExpectations = {
+          {"pass", E::Pass}, {"compile_fail", E::CompileFail}, {"link_fail", E::LinkFail},
+          {"compile_or_link_fail", E::CompileOrLinkFail}, {"build_successful", E::BuildSuccessful},
+          {"validation_fail", E::ValidationFail}};
+      const std::string e = identifier();
+      const auto it = kExpectations.find(e);
+      if (it == kExpectations.end()) fail("unknown expectation '" + e + "'");
+      c.expect = it->second;
+    } else if (word == "output_color") {
+      c.outputColor = identifier();
+      if (!componentCount(c.outputColor)) fail("output_color of type '" + c.outputColor + "'");
+    } else if (word == "version") {
+      c.version = restOfLine();
+      if (c.version.empty()) fail("version without a number");
+    } else if (word == "require") {
+      c.requirements.push_back(restOfLine());
+    } else if (word == "values") {
+      if (valuesSeen) fail("a second values block");
+      valuesSeen = true;
+      expect("{");
+      while (!lookingAt("}")) {
+        const std::string storage = identifier();
+        std::optional<DeqpValue> v;
+        if (storage == "input") v = parseValue(DeqpValue::Storage::Input, c.unsupported);
+        else if (storage == "output") v = parseValue(DeqpValue::Storage::Output, c.unsupported);
+        else if (storage == "uniform") v = parseValue(DeqpValue::Storage::Uniform, c.unsupported);
+        else fail("expected input, output or uniform, found '" + storage + "'");
+        if (v) c.values.push_back(std::move(*v));
+      }
+      expect("}");
+    } else if (word == "both") {
+      if (c.both) fail("a second both source");
+      c.both = sourceBlock();
+    } else if (word == "vertex") {
+      c.vertex.push_back(sourceBlock());
+    } else if (word == "fragment") {
+      c.fragment.push_back(sourceBlock());
+    } else if (word == "tessellation_control" || word == "tessellation_evaluation" || word == "geometry") {
+      sourceBlock();
+      c.unsupported = word + " shaders are not supported (lanevm runs vertex and fragment shaders)";
+    } else if (word == "pipeline_program") {
+      skipToCaseEnd();  // to the pipeline's own end
+      c.unsupported = "separable program pipelines (pipeline_program) are not supported";
+    } else {
+      fail("unknown case item '" + word + "'");
+    }
+  }
+
   DeqpCase parseCase() {
     DeqpCase c;
     c.line = line_;
@@ -190,66 +329,45 @@ class Parser {
     std::string name;
     for (const auto& g : groups_) name += g + ".";
     c.name = name + identifier();
-    for (;;) {
-      const std::string word = identifier();
-      if (word == "end") break;
-      if (word == "desc") {
-        c.description = quoted();
-      } else if (word == "expect") {
-        const std::string e = identifier();
-        if (e == "compile_fail") c.expect = DeqpCase::Expect::CompileFail;
-        else if (e == "link_fail") c.expect = DeqpCase::Expect::LinkFail;
-        else if (e == "pass") c.expect = DeqpCase::Expect::Pass;
-        else fail("unknown expectation '" + e + "'");
-      } else if (word == "version") {
-        c.version = restOfLine();
-        if (c.version.empty()) fail("version without a number");
-      } else if (word == "require") {
-        c.requirements.push_back(restOfLine());
-      } else if (word == "values") {
-        expect("{");
-        while (!lookingAt("}")) {
-          const std::string storage = identifier();
-          std::optional<DeqpValue> v;
-          if (storage == "input") v = parseValue(DeqpValue::Storage::Input, c.unsupported);
-          else if (storage == "output") v = parseValue(DeqpValue::Storage::Output, c.unsupported);
-          else if (storage == "uniform") v = parseValue(DeqpValue::Storage::Uniform, c.unsupported);
-          else fail("expected input, output or uniform, found '" + storage + "'");
-          if (v) c.values.push_back(std::move(*v));
-        }
-        expect("}");
-      } else if (word == "both") {
-        c.both = quoted();
-      } else if (word == "vertex") {
-        c.vertex = quoted();
-      } else if (word == "fragment") {
-        c.fragment = quoted();
-      } else {
-        fail("unknown case item '" + word + "'");
+    bool valuesSeen = false;
+    try {
+      for (;;) {
+        const std::string word = identifier();
+        if (word == "end") break;
+        parseItem(c, word, valuesSeen);
       }
+    } catch (const std::string& why) {
+      c.malformed = why;
+      skipToCaseEnd();
+      return c;
     }
-    if (!c.both && !(c.vertex && c.fragment)) fail("case " + c.name + " has no both source, nor vertex and fragment");
+    const std::string at = file_ + ":" + std::to_string(c.line) + ": case " + c.name;
     size_t samples = 0;
     for (const auto& v : c.values) {
       if (v.samples.size() > 1 && samples > 1 && v.samples.size() != samples)
-        fail("case " + c.name + ": values have different sample counts");
+        c.malformed = at + ": values have different sample counts";
       samples = std::max(samples, v.samples.size());
     }
+    if (c.both && (!c.vertex.empty() || !c.fragment.empty())) c.malformed = at + ": 'both' cannot be mixed with other stages";
+    if (!c.both && (c.vertex.empty() || c.fragment.empty()) && c.unsupported.empty())
+      c.malformed = at + " has no both source, nor vertex and fragment";
     return c;
   }
 
   const std::string& s_;
   const std::string& file_;
+  const FileReader readFile_;
+  std::vector<std::string> groups_;
+  const int depth_;
   size_t at_ = 0;
   int line_ = 1;
-  std::vector<std::string> groups_;
 };
 
 }  // namespace
 
 bool parseDeqp(const std::string& text, const std::string& fileName, std::vector<DeqpCase>& cases,
-               std::string& error) {
-  return Parser(text, fileName).parse(cases, error);
+               std::string& error, FileReader readFile) {
+  return Parser(text, fileName, readFile, {}, 0).parse(cases, error);
 }
 
 }  // namespace lanevm::conform

@@ -26,18 +26,32 @@ struct DeqpCase {
   std::string file;
   int line = 0;
   std::string description;
-  enum class Expect { Pass, CompileFail, LinkFail };
+  // pass; compile_fail; link_fail; compile_or_link_fail; build_successful
+  // (compiles and links, nothing runs); validation_fail (glValidateProgram).
+  enum class Expect { Pass, CompileFail, LinkFail, CompileOrLinkFail, BuildSuccessful, ValidationFail };
   Expect expect = Expect::Pass;
   std::string version = "100";  // from `version`: "100", "300 es"
+  // Each `require`, as written: "full_glsl_es_100_support",
+  // "extension { "GL_A" | "GL_B" } in { vertex }", "limit "GL_X" > 0".
   std::vector<std::string> requirements;
+  std::string outputColor;  // `output_color vec4`: the fragment colour's format; empty: the default
   std::vector<DeqpValue> values;
-  std::optional<std::string> both, vertex, fragment;
+  // Sources as dEQP normalises them: the first line if empty and the first
+  // line's indentation removed from every line, escapes decoded. A stage
+  // may have several (they link as one).
+  std::optional<std::string> both;
+  std::vector<std::string> vertex, fragment;
   std::string unsupported;  // set when the case uses what the runner cannot run: it is skipped
+  std::string malformed;    // "FILE:LINE: why" when an item of the case does not parse: the case fails
 };
 
-// Parses a whole file; on a syntax error returns false with "FILE:LINE: why".
+// Parses a whole file; on a syntax error outside a case returns false with
+// "FILE:LINE: why". A case whose items do not parse is kept, `malformed`
+// set, and parsing goes on after its `end`. `import "FILE"` reads FILE
+// relative to `fileName`'s folder through `readFile` (false: not there).
+using FileReader = bool (*)(const std::string& path, std::string& text);
 bool parseDeqp(const std::string& text, const std::string& fileName, std::vector<DeqpCase>& cases,
-               std::string& error);
+               std::string& error, FileReader readFile = nullptr);
 
 // Components of a GLSL ES type (float 1, vec3 3, mat2 4), 0 if not a basic type.
 int componentCount(const std::string& type);

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -25,11 +26,6 @@ std::string floatTypeOf(const std::string& t) {
   if (isFloatBased(t)) return t;
   const int n = componentCount(t);
   return n == 1 ? "float" : "vec" + std::to_string(n);
-}
-
-std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
-  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
-  return s;
 }
 
 const std::vector<double>& sample(const DeqpValue& v, size_t i) { return v.samples[v.samples.size() == 1 ? 0 : i]; }
@@ -130,12 +126,38 @@ Specialized fragmentChecks(const DeqpCase& c) {
   return s;
 }
 
+// The source with its ${NAME} templates filled in, as dEQP's string
+// templates are: ${NAME:single-line} gets the text with its newlines as
+// spaces. A name the case has no text for stays as written.
 std::string apply(const std::string& source, const Specialized& s, const std::string& prefix, const std::string& position) {
-  std::string out = replaceAll(source, "${" + prefix + "DECLARATIONS}", s.declarations);
-  out = replaceAll(out, "${" + prefix + "SETUP}", s.setup);
-  out = replaceAll(out, "${" + prefix + "OUTPUT}", s.output);
-  out = replaceAll(out, "${FRAG_COLOR}", position);
-  return replaceAll(out, "${POSITION_FRAG_COLOR}", position);
+  const std::map<std::string, std::string> texts = {{prefix + "DECLARATIONS", s.declarations},
+                                                    {prefix + "SETUP", s.setup},
+                                                    {prefix + "OUTPUT", s.output},
+                                                    {"FRAG_COLOR", position},
+                                                    {"POSITION_FRAG_COLOR", position}};
+  std::string out;
+  size_t at = 0;
+  for (size_t open; (open = source.find("${", at)) != std::string::npos;) {
+    const size_t close = source.find('}', open);
+    if (close == std::string::npos) break;
+    std::string name = source.substr(open + 2, close - open - 2);
+    const size_t colon = name.find(':');
+    const std::string modifier = colon == std::string::npos ? "" : name.substr(colon + 1);
+    name = name.substr(0, colon);
+    const auto text = texts.find(name);
+    out += source.substr(at, open - at);
+    if (text == texts.end()) {
+      out += source.substr(open, close + 1 - open);
+    } else if (modifier == "single-line") {
+      std::string line = text->second;
+      std::replace(line.begin(), line.end(), '\n', ' ');
+      out += line;
+    } else {
+      out += text->second;
+    }
+    at = close + 1;
+  }
+  return out + source.substr(at);
 }
 
 // The vertex variant of a `both` case: outputs leave through varyings (float
@@ -179,7 +201,7 @@ std::pair<std::string, std::string> programVariant(const DeqpCase& c) {
   Specialized vs = vertexInputs(c), fs = fragmentChecks(c);
   vs.declarations += uniformDeclarations(c);
   fs.declarations += uniformDeclarations(c);
-  return {apply(*c.vertex, vs, "VERTEX_", fragColor(c)), apply(*c.fragment, fs, "FRAGMENT_", fragColor(c))};
+  return {apply(c.vertex.front(), vs, "VERTEX_", fragColor(c)), apply(c.fragment.front(), fs, "FRAGMENT_", fragColor(c))};
 }
 
 // A program, or why it could not be made: which stage failed to compile, or the link.
@@ -286,10 +308,17 @@ std::optional<CaseResult> expectedFailure(const DeqpCase& c, const std::string& 
     return b.status == LVM_ERROR_LINK ? CaseResult{name, Outcome::Pass, ""}
                                       : fail(name, b.program ? "expected linking to fail, but it passed"
                                                              : "expected linking to fail: " + firstLine(b.log));
+  if (c.expect == E::CompileOrLinkFail)
+    return b.status == LVM_ERROR_COMPILE || b.status == LVM_ERROR_LINK
+               ? CaseResult{name, Outcome::Pass, ""}
+               : fail(name, b.program ? "expected compiling or linking to fail, but both passed"
+                                      : "expected compiling or linking to fail: " + firstLine(b.log));
   if (!b.program)
     return fail(name, std::string(b.status == LVM_ERROR_LINK ? "expected the program to link: "
                                                              : "expected the shaders to compile: ") +
                           firstLine(b.log));
+  // Built, and nothing to run.
+  if (c.expect == E::BuildSuccessful) return CaseResult{name, Outcome::Pass, ""};
   return std::nullopt;
 }
 
@@ -437,7 +466,14 @@ std::vector<CaseResult> runCase(const DeqpCase& c, Context& context, const CaseO
     if (c.both) return {{c.name + ".vertex", Outcome::Skip, why}, {c.name + ".fragment", Outcome::Skip, why}};
     return {{c.name, Outcome::Skip, why}};
   };
+  if (!c.malformed.empty()) return {{c.name, Outcome::Fail, c.malformed}};
   if (!c.unsupported.empty()) return skip(c.unsupported);
+  if (c.expect == DeqpCase::Expect::ValidationFail)
+    return skip("validation_fail: glValidateProgram's checks of program pipelines and texture units are not modelled");
+  if (!c.outputColor.empty())
+    return skip("output_color cases read the colour back in a framebuffer format; not supported");
+  if (c.vertex.size() > 1 || c.fragment.size() > 1)
+    return skip("several shader objects for one stage are not supported (each stage is one source)");
   lvm_mode mode = LVM_MODE_AUTO;
   for (const auto& r : c.requirements) {
     if (auto why = unmet(r)) return skip(*why);

@@ -107,21 +107,109 @@ TEST(DeqpFormat, ParsesGroupsValuesSourcesAndExpectations) {
   EXPECT_EQ(cases[1].expect, DeqpCase::Expect::CompileFail);
   EXPECT_EQ(cases[2].version, "100 es");
   EXPECT_EQ(cases[2].requirements, std::vector<std::string>{"full_glsl_es_100_support"});
-  EXPECT_TRUE(cases[2].vertex && cases[2].fragment);
+  EXPECT_TRUE(cases[2].vertex.size() == 1 && cases[2].fragment.size() == 1);
   EXPECT_EQ(cases[3].expect, DeqpCase::Expect::LinkFail);
 }
 
-TEST(DeqpFormat, SyntaxErrorsNameTheirLine) {
+// A mistake inside a case fails that case with its line, and the cases
+// after it still parse; one outside any case stops the file.
+TEST(DeqpFormat, SyntaxErrorsFailTheirCaseWithTheLine) {
   std::vector<DeqpCase> cases;
   std::string error;
-  EXPECT_FALSE(conform::parseDeqp("case a\n  values { input float x = [ 1.0 | ]; }\n  both \"\"x\"\"\nend\n", "f.test",
-                                  cases, error));
-  EXPECT_NE(error.find("f.test:2: expected a number"), std::string::npos) << error;
+  ASSERT_TRUE(conform::parseDeqp("case a\n  values { input float x = [ 1.0 | ]; }\n  both \"\"x\"\"\nend\n"
+                                 "case b\nvalues { input vec3 x = vec2(1.0, 2.0); }\nboth \"\"x\"\"\nend\n"
+                                 "case c\n  frobnicate { \"end\" }\n  both \"\"\n  end\n  \"\"\nend\n"
+                                 "case d\nboth \"\"x\"\"\nend\n",
+                                 "f.test", cases, error))
+      << error;
+  ASSERT_EQ(cases.size(), 4u);
+  EXPECT_NE(cases[0].malformed.find("f.test:2: expected a number"), std::string::npos) << cases[0].malformed;
+  EXPECT_NE(cases[1].malformed.find("f.test:6: a vec2 value for a vec3"), std::string::npos) << cases[1].malformed;
+  EXPECT_NE(cases[2].malformed.find("f.test:10: unknown case item 'frobnicate'"), std::string::npos) << cases[2].malformed;
+  EXPECT_EQ(cases[3].name, "d");  // parsing went on past c's end, not the "end" in its strings
+  EXPECT_TRUE(cases[3].malformed.empty()) << cases[3].malformed;
+  const auto results = conform::runCase(cases[2], *std::make_unique<Context>(1, "scalar"));
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_EQ(results[0].outcome, CaseResult::Outcome::Fail);
+  EXPECT_NE(results[0].reason.find("unknown case item"), std::string::npos) << results[0].reason;
   EXPECT_FALSE(conform::parseDeqp("group g \"G\"\ncase a\nboth \"\"x\"\"\nend\n", "f.test", cases, error));
   EXPECT_NE(error.find("group 'g' has no end"), std::string::npos) << error;
-  EXPECT_FALSE(conform::parseDeqp("case a\nvalues { input vec3 x = vec2(1.0, 2.0); }\nboth \"\"x\"\"\nend", "f.test", cases,
-                                  error));
-  EXPECT_NE(error.find("f.test:2: a vec2 value for a vec3"), std::string::npos) << error;
+}
+
+// Sources as dEQP normalises them: the first line if empty goes, and the
+// first line's indentation (a tab as 4) comes off every line; escapes in
+// sources and strings are decoded.
+TEST(DeqpFormat, SourcesLoseTheirFirstNewlineAndCommonIndentation) {
+  const auto cases = parse("case a\n    desc \"tab\\there\"\n    both \"\"\n        #version 300 es\n"
+                           "        void main()\n\t\t{ x\\ny; }\n    \"\"\nend\n");
+  ASSERT_EQ(cases.size(), 1u);
+  EXPECT_EQ(cases[0].description, "tab\there");
+  EXPECT_EQ(*cases[0].both, "#version 300 es\nvoid main()\n{ x\ny; }\n");
+}
+
+// Every expectation, output_color, requirements as written, string-named
+// values, and the stages lanevm does not run (skipped with the reason).
+TEST(DeqpFormat, ReadsEveryExpectationAndItem) {
+  const auto cases = parse(R"(
+case a
+    expect compile_or_link_fail
+    output_color vec4
+    require extension { "GL_OES_standard_derivatives" | "GL_EXT_x" } in { fragment }
+    require limit "GL_MAX_VERTEX_IMAGE_UNIFORMS" > 0
+    values { uniform float "s.member" = 1.0; }
+    vertex ""x""
+    fragment ""y""
+end
+case b
+    expect build_successful
+    both ""x""
+end
+case c
+    expect validation_fail
+    pipeline_program
+        active_stages { vertex, fragment }
+        vertex ""x""
+        fragment ""y""
+    end
+end
+case d
+    vertex ""x""
+    geometry ""g""
+    fragment ""y""
+end
+)");
+  ASSERT_EQ(cases.size(), 4u);
+  using E = DeqpCase::Expect;
+  EXPECT_EQ(cases[0].expect, E::CompileOrLinkFail);
+  EXPECT_EQ(cases[0].outputColor, "vec4");
+  EXPECT_EQ(cases[0].requirements[0], R"(extension { "GL_OES_standard_derivatives" | "GL_EXT_x" } in { fragment })");
+  EXPECT_EQ(cases[0].requirements[1], R"(limit "GL_MAX_VERTEX_IMAGE_UNIFORMS" > 0)");
+  EXPECT_EQ(cases[0].values[0].name, "s.member");
+  EXPECT_EQ(cases[1].expect, E::BuildSuccessful);
+  EXPECT_EQ(cases[2].expect, E::ValidationFail);
+  EXPECT_NE(cases[2].unsupported.find("pipeline_program"), std::string::npos);
+  EXPECT_NE(cases[3].unsupported.find("geometry shaders"), std::string::npos);
+  for (const auto& c : cases) EXPECT_TRUE(c.malformed.empty()) << c.name << ": " << c.malformed;
+}
+
+// import reads a file beside the importing one, its cases in the importing group.
+TEST(DeqpFormat, ImportReadsAFileBesideTheImportingOne) {
+  static std::map<std::string, std::string> files;
+  files = {{"dir/other.test", "case imported\nboth \"\"x\"\"\nend\n"}, {"dir/self.test", "import \"self.test\"\n"}};
+  const conform::FileReader read = [](const std::string& path, std::string& text) {
+    const auto it = files.find(path);
+    return it != files.end() && (text = it->second, true);
+  };
+  std::vector<DeqpCase> cases;
+  std::string error;
+  ASSERT_TRUE(conform::parseDeqp("group g \"G\"\n  import \"other.test\"\nend\n", "dir/main.test", cases, error, read))
+      << error;
+  ASSERT_EQ(cases.size(), 1u);
+  EXPECT_EQ(cases[0].name, "g.imported");
+  EXPECT_FALSE(conform::parseDeqp("import \"missing.test\"\n", "dir/main.test", cases, error, read));
+  EXPECT_NE(error.find("cannot import 'dir/missing.test'"), std::string::npos) << error;
+  EXPECT_FALSE(conform::parseDeqp(files["dir/self.test"], "dir/self.test", cases, error, read));
+  EXPECT_NE(error.find("imports nest deeper"), std::string::npos) << error;
 }
 
 std::vector<CaseResult> runAll(const std::string& text, const char* backend = "scalar") {

@@ -290,7 +290,7 @@ int runConform(const std::vector<std::string>& paths, const std::string& backend
         return 1;
       }
       std::vector<conform::DeqpCase> parsed;
-      if (!conform::parseDeqp(text, file, parsed, error)) {
+      if (!conform::parseDeqp(text, file, parsed, error, readFile)) {
         std::fprintf(stderr, "%s\n", error.c_str());
         return 1;
       }
