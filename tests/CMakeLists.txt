@@ -131,7 +131,15 @@ add_test(NAME docs_opcode_table
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_opcode_docs.cmake)
 
 # The dEQP shader-library cases on every backend (skipped when absent).
+# dEQP's GLES2 library on every backend, and its GLES3 library on the best
+# (it is 2.5 times larger; the backends' agreement is the GLES2 run's and
+# make test-arm64's to show).
 add_test(NAME deqp_conformance
-  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.cmake)
-set_tests_properties(deqp_conformance PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: no dEQP cases"
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DENV_VAR=LANEVM_DEQP_DIR
+          -DDEFAULT_DIR=${PROJECT_SOURCE_DIR}/../shared/deqp-gles2 -DARGS=--all-backends
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.cmake)
+add_test(NAME deqp_conformance_gles3
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DENV_VAR=LANEVM_DEQP_GLES3_DIR
+          -DDEFAULT_DIR=${PROJECT_SOURCE_DIR}/../shared/deqp-gles3 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.cmake)
+set_tests_properties(deqp_conformance deqp_conformance_gles3 PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: no dEQP cases"
                      ENVIRONMENT LANEVM_VALIDATE_IR=1)

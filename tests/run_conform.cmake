@@ -1,16 +1,19 @@
-# Runs `lanevm conform` on the dEQP cases: LANEVM_DEQP_DIR if set, else
-# ../shared/deqp-gles2 beside the project. When neither exists, as on a
-# fresh clone, it prints a SKIP line, which CTest reports as a skipped test.
-if(DEFINED ENV{LANEVM_DEQP_DIR})
-  set(dir "$ENV{LANEVM_DEQP_DIR}")
+# Runs `lanevm conform` on one dEQP library: the folder in the environment
+# variable ENV_VAR if set, else DEFAULT_DIR (../shared/deqp-gles2 or -gles3
+# beside the project). When it does not exist, as on a fresh clone, it
+# prints a SKIP line, which CTest reports as a skipped test. ARGS are the
+# backend options (--all-backends, or nothing for the best).
+if(DEFINED ENV{${ENV_VAR}})
+  set(dir "$ENV{${ENV_VAR}}")
 else()
-  set(dir "${SOURCE_DIR}/../shared/deqp-gles2")
+  set(dir "${DEFAULT_DIR}")
 endif()
 if(NOT IS_DIRECTORY "${dir}")
-  message("SKIP: no dEQP cases at ${dir} (set LANEVM_DEQP_DIR to run them)")
+  message("SKIP: no dEQP cases at ${dir} (set ${ENV_VAR} to run them)")
   return()
 endif()
-execute_process(COMMAND ${CMD} conform "${dir}" --all-backends
+separate_arguments(args UNIX_COMMAND "${ARGS}")
+execute_process(COMMAND ${CMD} conform "${dir}" ${args}
                         --expected-failures ${SOURCE_DIR}/conform/expected-failures.txt
                 RESULT_VARIABLE code OUTPUT_VARIABLE out)
 string(REGEX MATCHALL "FAIL [^\n]*" failures "${out}")
