@@ -49,7 +49,7 @@ bench:
 # tests hold there too. Only what the tests run is built (not the benchmarks).
 sanitize: deps
 	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLANEVM_SANITIZE=address,undefined >/dev/null
-	@cmake --build $(BUILD)-asan -j $(JOBS) --target lanevm lanevm_tests lanevm_c_api_test -- --no-print-directory
+	@cmake --build $(BUILD)-asan -j $(JOBS) --target lanevm lanevm-run-lvm lanevm_tests lanevm_c_api_test -- --no-print-directory
 	@cd $(BUILD)-asan && ctest --output-on-failure -j $(JOBS)
 
 # ThreadSanitizer over the tests that run threads (compiles and draws from

@@ -83,11 +83,14 @@ set_tests_properties(cli_print_after_no_preshader PROPERTIES PASS_REGULAR_EXPRES
 
 # A command line that must exit with CODE and, if given, print STDERR on
 # standard error (checked by a wrapper, since CTest sees only pass or fail).
-function(add_exit_test name code stderr)
+function(add_tool_exit_test tool name code stderr)
   list(JOIN ARGN ";" args)
   add_test(NAME ${name}
-    COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} "-DARGS=${args}" -DEXPECT_CODE=${code} "-DEXPECT_STDERR=${stderr}"
+    COMMAND ${CMAKE_COMMAND} -DCMD=${tool} "-DARGS=${args}" -DEXPECT_CODE=${code} "-DEXPECT_STDERR=${stderr}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endfunction()
+function(add_exit_test name code stderr)
+  add_tool_exit_test(${LANEVM_CLI} ${name} ${code} "${stderr}" ${ARGN})
 endfunction()
 
 # Exit code 1 with FILE:LINE:COL on a compile error.
@@ -124,6 +127,26 @@ add_exit_test(cli_run_loop_budget 1 "ran more than 100 loop iterations"
 add_exit_test(cli_run_draw_too_large 1 "'count' is 1000000000000, more than the 16777216 this command runs"
               run ${SHADERS}/transform.vert --input ${BAD}/huge_count.json)
 add_exit_test(cli_corrupt_lvm 1 "corrupt.lvm: error: unsupported .lvm format version" disasm ${BAD}/corrupt.lvm)
+
+# lanevm-run-lvm, the VM alone: the same outputs as `lanevm run`, byte for
+# byte, and a clear error for each kind of bad input.
+set(RUN_LVM $<TARGET_FILE:lanevm-run-lvm>)
+add_test(NAME run_lvm_matches_lanevm_run
+  COMMAND ${CMAKE_COMMAND} -DRUN_LVM=${RUN_LVM} -DCLI=${LANEVM_CLI} -DLVM=${LVM} -DSOURCE=${SHADERS}/transform.vert
+          -DDATA=${BAD}/transform.json -P ${CMAKE_CURRENT_SOURCE_DIR}/run_lvm_matches.cmake)
+set_tests_properties(run_lvm_matches_lanevm_run PROPERTIES FIXTURES_REQUIRED transform_lvm)
+add_tool_exit_test(${RUN_LVM} run_lvm_usage 2 "usage: lanevm-run-lvm PROGRAM.lvm DATA.json")
+add_tool_exit_test(${RUN_LVM} run_lvm_corrupt 1 "corrupt.lvm: unsupported .lvm format version"
+                   ${BAD}/corrupt.lvm ${BAD}/transform.json)
+add_tool_exit_test(${RUN_LVM} run_lvm_missing_data 1 "cannot read ${BAD}/absent.json" ${LVM} ${BAD}/absent.json)
+add_tool_exit_test(${RUN_LVM} run_lvm_bad_uniform 1 "uniforms.u_mvp_matrix: 2 numbers, expected 16"
+                   ${LVM} ${BAD}/bad_uniform.json)
+add_tool_exit_test(${RUN_LVM} run_lvm_huge_count 1 "'count' must be a whole number of invocations, 0 to 1048576"
+                   ${LVM} ${BAD}/huge_count.json)
+add_tool_exit_test(${RUN_LVM} run_lvm_unknown_backend 1 "unknown backend 'mmx'" ${LVM} ${BAD}/transform.json mmx)
+add_tool_exit_test(${RUN_LVM} run_lvm_not_json 1 "is not a JSON object" ${LVM} ${BAD}/while_loop.vert)
+set_tests_properties(run_lvm_missing_data run_lvm_bad_uniform run_lvm_huge_count run_lvm_unknown_backend
+                     run_lvm_not_json PROPERTIES FIXTURES_REQUIRED transform_lvm)
 
 # The docs' opcode list comes from the opcode table.
 add_test(NAME docs_opcode_table
