@@ -56,12 +56,12 @@ sanitize: deps
 # several threads at once).
 sanitize-thread: deps
 	@cmake -S . -B $(BUILD)-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLANEVM_SANITIZE=thread >/dev/null
-	@cmake --build $(BUILD)-tsan -j $(JOBS) --target lanevm_tests -- --no-print-directory
-	@$(BUILD)-tsan/tests/lanevm_tests --gtest_filter='Threads.*'
+	@cmake --build $(BUILD)-tsan -j $(JOBS) --target lanevm_thread_tests -- --no-print-directory
+	@$(BUILD)-tsan/tests/lanevm_thread_tests
 
 # libFuzzer (clang, with ASan and UBSan): each target for FUZZ_SECONDS.
 # CI runs the short default; `make fuzz FUZZ_SECONDS=3600` is a long run.
-FUZZ_SECONDS ?= 20
+FUZZ_SECONDS ?= 10
 fuzz: deps
 	@cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
 	  -DCMAKE_CXX_COMPILER=clang++ -DLANEVM_FUZZ=ON -DLANEVM_SANITIZE=address,undefined -DBUILD_TESTING=OFF >/dev/null

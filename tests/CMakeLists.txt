@@ -12,6 +12,15 @@ endif()
 
 find_package(GTest REQUIRED)
 
+# ThreadSanitizer runs only the threaded tests (make sanitize-thread): a
+# binary of their own, so that the TSan build compiles no other test file.
+if(LANEVM_SANITIZE STREQUAL "thread")
+  add_executable(lanevm_thread_tests test_threads.cpp)
+  target_link_libraries(lanevm_thread_tests PRIVATE lanevm_runtime lanevm_vm GTest::gtest_main)
+  target_include_directories(lanevm_thread_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(lanevm_thread_tests PRIVATE LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
 add_executable(lanevm_tests
   ${VM_TESTS}
   test_api.cpp
