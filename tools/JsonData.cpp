@@ -173,33 +173,17 @@ bool runAndWrite(const Program& program, State& state, lvm_stage stage, size_t c
     error = "out of memory for a draw of " + std::to_string(count) + " invocations";
     return false;
   }
-  out = "{\"count\": " + std::to_string(count) + ", \"outputs\": {";
-  bool firstColumn = true;
+  std::vector<OutputColumn> columns;
   for (size_t o = 0; o < outputs.size(); ++o) {
     const Shape shape = shapeOf(outputs[o].type);
     const uint32_t elements = outputs[o].array_size ? outputs[o].array_size : 1;
-    for (uint32_t e = 0; e < elements; ++e) {
-      const std::string name = outputs[o].array_size ? std::string(outputs[o].name) + "[" + std::to_string(e) + "]"
-                                                     : std::string(outputs[o].name);
-      out += std::string(firstColumn ? "\n" : ",\n") + "  \"" + name + "\": [";
-      firstColumn = false;
-      for (size_t v = 0; v < count; ++v) {
-        const uint32_t* comps = buffers[o].data() + (v * elements + e) * shape.components();
-        out += v ? ", " : "";
-        if (shape.components() > 1) out += "[";
-        for (uint32_t c = 0; c < shape.components(); ++c) out += (c ? ", " : "") + componentText(comps[c], shape.kind);
-        if (shape.components() > 1) out += "]";
-      }
-      out += "]";
-    }
+    for (uint32_t e = 0; e < elements; ++e)
+      columns.push_back({outputs[o].array_size ? std::string(outputs[o].name) + "[" + std::to_string(e) + "]"
+                                               : std::string(outputs[o].name),
+                         shape.kind, shape.components(), buffers[o].data() + e * shape.components(),
+                         size_t(elements) * shape.components()});
   }
-  out += "\n}";
-  if (stage == LVM_STAGE_FRAGMENT) {
-    out += ", \"discarded\": [";
-    for (size_t v = 0; v < count; ++v) out += std::string(v ? ", " : "") + (discarded[v] ? "true" : "false");
-    out += "]";
-  }
-  out += "}\n";
+  out = outputsText(count, columns, stage == LVM_STAGE_FRAGMENT ? discarded.data() : nullptr);
   return true;
 }
 

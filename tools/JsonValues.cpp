@@ -63,4 +63,27 @@ bool componentWord(double value, char kind, uint32_t& word, std::string& why) {
   return true;
 }
 
+std::string outputsText(size_t count, const std::vector<OutputColumn>& columns, const uint8_t* discarded) {
+  std::string out = "{\"count\": " + std::to_string(count) + ", \"outputs\": {";
+  for (size_t k = 0; k < columns.size(); ++k) {
+    const OutputColumn& column = columns[k];
+    out += std::string(k ? ",\n" : "\n") + "  \"" + column.name + "\": [";
+    for (size_t i = 0; i < count; ++i) {
+      const uint32_t* words = column.first + i * column.stride;
+      out += i ? ", " : "";
+      if (column.components > 1) out += "[";
+      for (uint32_t c = 0; c < column.components; ++c) out += (c ? ", " : "") + componentText(words[c], column.kind);
+      if (column.components > 1) out += "]";
+    }
+    out += "]";
+  }
+  out += "\n}";
+  if (discarded) {
+    out += ", \"discarded\": [";
+    for (size_t i = 0; i < count; ++i) out += std::string(i ? ", " : "") + (discarded[i] ? "true" : "false");
+    out += "]";
+  }
+  return out + "}\n";
+}
+
 }  // namespace lanevm::tools

@@ -24,4 +24,19 @@ std::string componentText(uint32_t bits, char kind);
 // bool: 0 or all ones.
 bool componentWord(double value, char kind, uint32_t& word, std::string& why);
 
+// One output variable's column (one element of an array): invocation i's
+// `components` words start at first + i * stride.
+struct OutputColumn {
+  std::string name;  // "v_color", "gl_FragData[1]"
+  char kind;         // as componentText's
+  uint32_t components;
+  const uint32_t* first;
+  size_t stride;
+};
+
+// {"count": N, "outputs": {NAME: [...], ...}}, a component list per
+// invocation (a bare number for a scalar), and for a fragment stage
+// ("discarded" not null) "discarded": [true, false, ...].
+std::string outputsText(size_t count, const std::vector<OutputColumn>& columns, const uint8_t* discarded);
+
 }  // namespace lanevm::tools

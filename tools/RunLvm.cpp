@@ -133,31 +133,12 @@ bool run(const std::string& programPath, const std::string& dataPath, const std:
       vm::run(backend, *verified, draw, inputs.data(), outputs.data(), killed.data(), count);
   if (!result.ok) return error = result.error, false;
 
-  out = "{\"count\": " + std::to_string(count) + ", \"outputs\": {";
-  bool firstColumn = true;
-  for (const vm::Binding& o : program.outputs) {
-    const uint32_t elements = o.arraySize ? o.arraySize : 1, components = o.type.components();
-    for (uint32_t e = 0; e < elements; ++e) {
-      const std::string name = o.arraySize ? o.name + "[" + std::to_string(e) + "]" : o.name;
-      out += std::string(firstColumn ? "\n" : ",\n") + "  \"" + name + "\": [";
-      firstColumn = false;
-      for (size_t i = 0; i < count; ++i) {
-        const uint32_t* comps = outputs.data() + i * layout.outputs + o.first + e * o.stride;
-        out += i ? ", " : "";
-        if (components > 1) out += "[";
-        for (uint32_t c = 0; c < components; ++c) out += (c ? ", " : "") + tools::componentText(comps[c], kindOf(o.type.kind));
-        if (components > 1) out += "]";
-      }
-      out += "]";
-    }
-  }
-  out += "\n}";
-  if (program.stage == Stage::Fragment) {
-    out += ", \"discarded\": [";
-    for (size_t i = 0; i < count; ++i) out += std::string(i ? ", " : "") + (killed[i] ? "true" : "false");
-    out += "]";
-  }
-  out += "}\n";
+  std::vector<tools::OutputColumn> columns;
+  for (const vm::Binding& o : program.outputs)
+    for (uint32_t e = 0; e < (o.arraySize ? o.arraySize : 1); ++e)
+      columns.push_back({o.arraySize ? o.name + "[" + std::to_string(e) + "]" : o.name, kindOf(o.type.kind),
+                         o.type.components(), outputs.data() + o.first + e * o.stride, layout.outputs});
+  out = tools::outputsText(count, columns, program.stage == Stage::Fragment ? killed.data() : nullptr);
   return true;
 }
 
