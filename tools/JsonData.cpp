@@ -180,7 +180,7 @@ bool runAndWrite(const Program& program, State& state, lvm_stage stage, size_t c
     for (uint32_t e = 0; e < elements; ++e)
       columns.push_back({outputs[o].array_size ? std::string(outputs[o].name) + "[" + std::to_string(e) + "]"
                                                : std::string(outputs[o].name),
-                         shape.kind, shape.components(), buffers[o].data() + e * shape.components(),
+                         shape.kind, shape.components(), buffers[o].data(), size_t(e) * shape.components(),
                          size_t(elements) * shape.components()});
   }
   out = outputsText(count, columns, stage == LVM_STAGE_FRAGMENT ? discarded.data() : nullptr);

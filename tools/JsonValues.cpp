@@ -69,7 +69,7 @@ std::string outputsText(size_t count, const std::vector<OutputColumn>& columns, 
     const OutputColumn& column = columns[k];
     out += std::string(k ? ",\n" : "\n") + "  \"" + column.name + "\": [";
     for (size_t i = 0; i < count; ++i) {
-      const uint32_t* words = column.first + i * column.stride;
+      const uint32_t* words = column.words + column.first + i * column.stride;
       out += i ? ", " : "";
       if (column.components > 1) out += "[";
       for (uint32_t c = 0; c < column.components; ++c) out += (c ? ", " : "") + componentText(words[c], column.kind);

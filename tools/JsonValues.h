@@ -25,13 +25,14 @@ std::string componentText(uint32_t bits, char kind);
 bool componentWord(double value, char kind, uint32_t& word, std::string& why);
 
 // One output variable's column (one element of an array): invocation i's
-// `components` words start at first + i * stride.
+// `components` words start at words[first + i * stride]. (An index, not a
+// pointer: a draw of 0 invocations has no buffer to point into.)
 struct OutputColumn {
   std::string name;  // "v_color", "gl_FragData[1]"
   char kind;         // as componentText's
   uint32_t components;
-  const uint32_t* first;
-  size_t stride;
+  const uint32_t* words;
+  size_t first, stride;
 };
 
 // {"count": N, "outputs": {NAME: [...], ...}}, a component list per

@@ -137,7 +137,7 @@ bool run(const std::string& programPath, const std::string& dataPath, const std:
   for (const vm::Binding& o : program.outputs)
     for (uint32_t e = 0; e < (o.arraySize ? o.arraySize : 1); ++e)
       columns.push_back({o.arraySize ? o.name + "[" + std::to_string(e) + "]" : o.name, kindOf(o.type.kind),
-                         o.type.components(), outputs.data() + o.first + e * o.stride, layout.outputs});
+                         o.type.components(), outputs.data(), size_t(o.first) + e * o.stride, layout.outputs});
   out = tools::outputsText(count, columns, program.stage == Stage::Fragment ? killed.data() : nullptr);
   return true;
 }
