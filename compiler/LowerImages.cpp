@@ -1,5 +1,5 @@
 // Lowering, images: texture lookups (implicit, biased, explicit LOD,
-// projective), texelFetch and textureSize to the VM's texture opcodes.
+// gradients, projective), texelFetch and textureSize to the VM's texture opcodes.
 #include "compiler/LoweringContext.h"
 
 #include <spirv/unified1/spirv.hpp>
@@ -21,22 +21,38 @@ bool LoweringContext::lowerImage(const SpvInstruction& inst) {
     for (uint32_t c = 0; c < n; ++c) coord[c] = op2(Op::FDIV, coord[c], q);
   }
   if (coord.size() < n) return fail("texture coordinate has too few components");
+  coord.resize(n);
   const uint32_t mask = o.size() > 2 ? o[2] : 0;
-  if (mask & ~uint32_t(spv::ImageOperandsBiasMask | spv::ImageOperandsLodMask))
-    return fail("texture lookups with offsets or gradients are not supported yet");
-  std::optional<IrReg> extra;
+  if (mask & ~uint32_t(spv::ImageOperandsBiasMask | spv::ImageOperandsLodMask | spv::ImageOperandsGradMask))
+    return fail("texture lookups with offsets are not supported yet");
+  const bool implicit = inst.opcode == spv::OpImageSampleImplicitLod || inst.opcode == spv::OpImageSampleProjImplicitLod;
+  std::vector<IrReg> regs = {fresh(), fresh(), fresh(), fresh()};
+  const std::vector<IrReg> dst = regs;
+  regs.insert(regs.end(), coord.begin(), coord.end());
   Op opcode = cube ? Op::TEXCUBE : Op::TEX2D;
-  if (mask & spv::ImageOperandsBiasMask) {
-    extra = reg(o[3]);
+  if (mask & spv::ImageOperandsGradMask) {
+    // textureGrad: the gradients given (they follow any Bias or Lod operand,
+    // which GLSL never combines with them).
+    const size_t at = 3 + ((mask & spv::ImageOperandsBiasMask) ? 1 : 0) + ((mask & spv::ImageOperandsLodMask) ? 1 : 0);
+    if (o.size() < at + 2) return fail("textureGrad without its gradients");
+    for (uint32_t axis = 0; axis < 2; ++axis)
+      for (uint32_t c = 0; c < n; ++c) regs.push_back(reg(o[at + axis], c));
+    regs.push_back(constant(0));
+    opcode = cube ? Op::TEXCUBEGRAD : Op::TEX2DGRAD;
+  } else if (implicit && stage_ == Stage::Fragment) {
+    // The level of detail from the quad's derivatives of the coordinate
+    // (after the projective divide), plus the bias.
+    for (Op d : {Op::DFDX, Op::DFDY})
+      for (uint32_t c = 0; c < n; ++c) regs.push_back(op1(d, coord[c]));
+    regs.push_back((mask & spv::ImageOperandsBiasMask) ? reg(o[3]) : constant(0));
+    opcode = cube ? Op::TEXCUBEGRAD : Op::TEX2DGRAD;
+  } else if (mask & spv::ImageOperandsBiasMask) {
+    regs.push_back(reg(o[3]));
     opcode = cube ? Op::TEXCUBEBIAS : Op::TEX2DBIAS;
   } else if (mask & spv::ImageOperandsLodMask) {
-    extra = reg(o[3]);
+    regs.push_back(reg(o[3]));
     opcode = cube ? Op::TEXCUBELOD : Op::TEX2DLOD;
   }
-  std::vector<IrReg> dst = {fresh(), fresh(), fresh(), fresh()};
-  std::vector<IrReg> regs = dst;
-  regs.insert(regs.end(), coord.begin(), coord.begin() + n);
-  if (extra) regs.push_back(*extra);
   emit(opcode, regs, {uint16_t(slot)});
   values_[inst.result].comps = dst;
   return true;

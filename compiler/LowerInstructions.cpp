@@ -80,6 +80,12 @@ std::optional<Derived> derivedComparison(uint32_t opcode) {
 
 }  // namespace
 
+std::vector<IrReg> LoweringContext::derivatives(Op op, uint32_t id) {
+  std::vector<IrReg> r;
+  for (const IrReg& c : comps(id)) r.push_back(op1(op, c));
+  return r;
+}
+
 bool LoweringContext::lowerInstruction(const SpvInstruction& inst) {
   if (inst.line) line_ = inst.line;
   if (inst.type) valueTypes_[inst.result] = inst.type;
@@ -287,9 +293,17 @@ bool LoweringContext::lowerInstruction(const SpvInstruction& inst) {
     case spv::OpImageSampleProjExplicitLod:
       return lowerImage(inst);
     case spv::OpFunctionCall: return fail("internal: a function call survived inlining");
-    case spv::OpDPdx: case spv::OpDPdy: case spv::OpFwidth: case spv::OpDPdxFine: case spv::OpDPdyFine:
-    case spv::OpDPdxCoarse: case spv::OpDPdyCoarse: case spv::OpFwidthFine: case spv::OpFwidthCoarse:
-      return fail("derivatives (dFdx, dFdy, fwidth) are not supported yet");
+    // Derivatives are differences within the 2x2 quad; coarse and fine are
+    // the same here (each lane takes its own row and column).
+    case spv::OpDPdx: case spv::OpDPdxFine: case spv::OpDPdxCoarse: set(derivatives(Op::DFDX, o[0])); return true;
+    case spv::OpDPdy: case spv::OpDPdyFine: case spv::OpDPdyCoarse: set(derivatives(Op::DFDY, o[0])); return true;
+    case spv::OpFwidth: case spv::OpFwidthFine: case spv::OpFwidthCoarse: {
+      const std::vector<IrReg> dx = derivatives(Op::DFDX, o[0]), dy = derivatives(Op::DFDY, o[0]);
+      std::vector<IrReg> r;
+      for (size_t c = 0; c < dx.size(); ++c) r.push_back(op2(Op::FADD, op1(Op::FABS, dx[c]), op1(Op::FABS, dy[c])));
+      set(r);
+      return true;
+    }
     default: return fail("SPIR-V instruction " + std::to_string(op) + " is not supported");
   }
 }

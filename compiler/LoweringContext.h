@@ -87,6 +87,8 @@ class LoweringContext {
   bool lowerInstruction(const SpvInstruction& inst);
   bool lowerExtInst(const SpvInstruction& inst);
   bool lowerImage(const SpvInstruction& inst);
+  // dFdx or dFdy (the opcode) of every component of a value.
+  std::vector<IrReg> derivatives(vm::Op op, uint32_t id);
   bool lowerImageQuery(const SpvInstruction& inst);
   bool lowerAccessChain(const SpvInstruction& inst);
   void load(const SpvInstruction& inst);

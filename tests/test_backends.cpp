@@ -217,6 +217,31 @@ void main() {
                   Stage::Fragment);
 }
 
+// Derivatives read the quad's other lanes: in uniform control flow, after a
+// discard, and inside divergent if/else sides, where a lane the branch left
+// out is replaced by the lane asking (vm/Opcodes.h), the same on every
+// backend.
+TEST_P(Backends, DerivativesInUniformAndDivergentFlow) {
+  everyDivergence(R"(#version 300 es
+precision highp float;
+in float v_x;
+in vec4 v_c;
+out vec4 o_color;
+void main() {
+  vec4 d = vec4(dFdx(v_c.x * v_c.y), dFdy(v_c.z), fwidth(v_c.xy));
+  if (v_c.w > 2.0) discard;
+  float later = dFdx(v_c.w) + dFdy(v_c.x);
+  if (v_x > 0.0) {
+    d.x += dFdy(v_c.y * v_x);
+  } else {
+    d.y -= dFdx(v_c.x);
+    if (v_c.y < 0.0) d.z += fwidth(v_x);
+  }
+  o_color = d + vec4(later);
+})",
+                  Stage::Fragment);
+}
+
 TEST_P(Backends, ARunawayLoopStopsAtTheBudget) {
   auto shader = compile(std::string(kHeader) + "void main() { float x = a_x; while (x > -10.0) { x += 1.0; } v_r = vec4(x); }",
                         Stage::Vertex, compiler::Mode::Relaxed);

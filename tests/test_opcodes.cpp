@@ -584,7 +584,8 @@ TEST(Opcodes, EveryOpcodeIsTested) {
       "imul", "idiv", "irem", "imod", "udiv", "umod", "imin", "imax", "umin", "umax", "ieq", "ine", "ilt", "ile",
       "ult", "ule", "and", "or", "xor", "shl", "shr", "ushr", "mad", "mix", "clamp", "smoothstep", "select", "dp3",
       "dp4", "nrm3", "ldx", "ldx4", "stx", "tex2d", "tex2d.bias", "tex2d.lod", "texcube", "texcube.bias", "texcube.lod", "texsize", "texfetch", "if",
-      "else", "endif", "loop", "break", "break.if", "break.ifnot", "continue", "loopcont", "endloop", "ret", "kill"};
+      "else", "endif", "loop", "break", "break.if", "break.ifnot", "continue", "loopcont", "endloop", "ret", "kill",
+      "dfdx", "dfdy", "tex2d.grad", "texcube.grad"};
   for (uint32_t op = 0; op < vm::kOpCount; ++op)
     EXPECT_TRUE(tested.count(vm::kOpInfo[op].mnemonic)) << vm::kOpInfo[op].mnemonic << " has no test";
 }
@@ -678,6 +679,103 @@ TEST_P(OpcodesOnBackends, DenormalsAreKept) {
     EXPECT_EQ(floatOf(out[2 * i]), 1e-20f * 1e-20f) << "lane " << i;
     EXPECT_GT(floatOf(out[2 * i]), 0.0f);
     EXPECT_EQ(out[2 * i + 1], 2u) << "lane " << i;  // two times the smallest subnormal
+  }
+}
+
+}  // namespace
+}  // namespace lanevm::test
+
+namespace lanevm::test {
+namespace {
+
+// dfdx and dfdy within 2x2 quads (lanes 4k .. 4k + 3: (x, y), (x + 1, y),
+// (x, y + 1), (x + 1, y + 1)), on every backend and both dispatches. The
+// last quad has three lanes: the missing one is replaced by the lane asking.
+TEST_P(OpcodesOnBackends, DerivativesAreDifferencesWithinAQuad) {
+  if (!vm::cpuSupports(GetParam())) GTEST_SKIP();
+  ProgramBuilder b(1, 2, 0, {}, 0, Stage::Fragment);
+  b.op(vm::Op::DFDX, {b.out(0), b.in(0)});
+  b.op(vm::Op::DFDY, {b.out(1), b.in(0)});
+  std::string error;
+  auto verified = b.verify(error);
+  ASSERT_TRUE(verified) << error;
+  // 9 quads of the pattern a, a + dx, a + dy, a + dx + dy (dx = q + 1, dy =
+  // 10 (q + 1)), then 3 lanes.
+  const size_t count = 39;
+  std::vector<uint32_t> in(count), out(2 * count);
+  for (size_t i = 0; i < count; ++i) {
+    const float q = float(i / 4 + 1);
+    in[i] = bits(100.0f * q + ((i & 1) ? q : 0.0f) + ((i & 2) ? 10.0f * q : 0.0f));
+  }
+  vm::DrawState draw;
+  for (bool threaded : {true, false}) {
+    ASSERT_TRUE(vm::run(GetParam(), *verified, draw, in.data(), out.data(), nullptr, count, threaded).ok);
+    for (size_t i = 0; i < 36; ++i) {
+      const float q = float(i / 4 + 1);
+      EXPECT_EQ(floatOf(out[2 * i]), q) << "dFdx, lane " << i;
+      EXPECT_EQ(floatOf(out[2 * i + 1]), 10.0f * q) << "dFdy, lane " << i;
+    }
+    EXPECT_EQ(floatOf(out[2 * 36]), 10.0f);
+    EXPECT_EQ(floatOf(out[2 * 37]), 10.0f);
+    EXPECT_EQ(floatOf(out[2 * 38]), 0.0f) << "dFdx of a lane whose row partner is missing";
+    EXPECT_EQ(floatOf(out[2 * 36 + 1]), 100.0f);
+    EXPECT_EQ(floatOf(out[2 * 37 + 1]), 0.0f) << "dFdy of a lane whose column partner is missing";
+    EXPECT_EQ(floatOf(out[2 * 38 + 1]), 100.0f);
+  }
+}
+
+// tex2d.grad and texcube.grad choose the level log2 of the larger gradient
+// (in level 0's texels) plus the bias gives: an 8x8 texture whose level l
+// is l everywhere, NEAREST_MIPMAP_NEAREST, on every backend.
+TEST_P(OpcodesOnBackends, GradientsChooseTheMipLevel) {
+  if (!vm::cpuSupports(GetParam())) GTEST_SKIP();
+  std::vector<std::vector<float>> levels;
+  vm::Texture tex2d, cube;
+  cube.dim = SamplerDim::Cube;
+  for (uint32_t l = 0, size = 8; l < 4; ++l, size /= 2) levels.emplace_back(size * size * 4, float(l));
+  for (uint32_t l = 0, size = 8; l < 4; ++l, size /= 2) tex2d.levels.push_back({size, size, levels[l].data()});
+  for (int face = 0; face < 6; ++face) cube.levels.insert(cube.levels.end(), tex2d.levels.begin(), tex2d.levels.end());
+  for (vm::Texture* t : {&tex2d, &cube}) {
+    t->levelCount = 4, t->mipmapped = true;
+    t->minFilter = t->magFilter = vm::Filter::Nearest, t->mipFilter = vm::Filter::Nearest;
+  }
+  // Inputs: s, t, ds/dx, dt/dx, ds/dy, dt/dy, bias. The cube map looks down
+  // +Z, where the face's s is (x + 1) / 2, so its x gradient is twice the
+  // 2D one.
+  ProgramBuilder b(7, 8, 2, {bits(1.0f), bits(0.0f)}, 0, Stage::Fragment);
+  b.program().samplers = {{"s_2d", SamplerDim::Tex2D}, {"s_cube", SamplerDim::Cube}};
+  b.op(vm::Op::TEX2DGRAD, {b.out(0), b.out(1), b.out(2), b.out(3), 0, b.in(0), b.in(1), b.in(2), b.in(3), b.in(4),
+                           b.in(5), b.in(6)});
+  b.op(vm::Op::FADD, {b.r(0), b.in(2), b.in(2)});
+  b.op(vm::Op::FADD, {b.r(1), b.in(5), b.in(5)});
+  b.op(vm::Op::TEXCUBEGRAD, {b.out(4), b.out(5), b.out(6), b.out(7), 1, b.c(1), b.c(1), b.c(0), b.r(0), b.c(1),
+                             b.c(1), b.c(1), b.r(1), b.c(1), b.in(6)});
+  std::string error;
+  auto verified = b.verify(error);
+  ASSERT_TRUE(verified) << error;
+  struct Case {
+    float dsdx, dtdy, bias;
+    float level;
+  };
+  const Case cases[] = {
+      {1 / 8.0f, 1 / 8.0f, 0, 0},   // one texel a pixel: level 0
+      {4 / 8.0f, 1 / 8.0f, 0, 2},   // four texels across: level 2 (the larger gradient)
+      {1 / 8.0f, 2 / 8.0f, 0, 1},   // two texels down: level 1
+      {2 / 8.0f, 2 / 8.0f, 1, 2},   // level 1, biased by 1
+      {64 / 8.0f, 0, 0, 3},         // beyond the last level: the last
+      {0, 0, 0, 0},                 // no gradient: magnified, level 0
+  };
+  std::vector<uint32_t> in, out(8 * std::size(cases));
+  for (const Case& c : cases)
+    in.insert(in.end(), {bits(0.5f), bits(0.5f), bits(c.dsdx), 0, 0, bits(c.dtdy), bits(c.bias)});
+  const std::vector<const vm::Texture*> textures = {&tex2d, &cube};
+  vm::DrawState draw;
+  draw.textures = textures.data();
+  draw.textureCount = textures.size();
+  ASSERT_TRUE(vm::run(GetParam(), *verified, draw, in.data(), out.data(), nullptr, std::size(cases)).ok);
+  for (size_t i = 0; i < std::size(cases); ++i) {
+    EXPECT_EQ(floatOf(out[8 * i]), cases[i].level) << "2D, case " << i;
+    EXPECT_EQ(floatOf(out[8 * i + 4]), cases[i].level) << "cube, case " << i;
   }
 }
 

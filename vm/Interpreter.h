@@ -58,6 +58,12 @@ std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram& program, con
 // The scalar reference: one invocation at a time, the golden model for the
 // SIMD backends. A machine is one thread's: its registers are reused from
 // call to call, loaded once per program and uniform values.
+//
+// Fragment shaders with derivatives (kQuad rows) run a quad at a time:
+// invocations 4k .. 4k + 3 of the call, each with its own register file.
+// Each lane runs alone until it reaches a kQuad row; the lanes waiting at
+// the lowest code offset then run that row together (the order in which a
+// SIMD backend's masks reach them, for structured code), and go on.
 class ScalarMachine {
  public:
   // The program's constants and its uniform region, after the preshader.
@@ -69,16 +75,27 @@ class ScalarMachine {
 
  private:
   friend std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram&, const uint32_t*);
-  // False when the loop budget ran out.
-  bool execute(const std::vector<uint16_t>& code, const DrawResources& resources, bool& killed);
+  enum class Stop : uint8_t { Done, Killed, OverBudget, AtQuadRow };
+  // One lane of a quad (or the one invocation): its registers and where it stopped.
+  struct LaneRun {
+    uint32_t pc = 0;
+    Stop stop = Stop::Done;
+    uint64_t iterations = 0;
+  };
+  // Runs the current register file from `lane.pc` to the end, an exit, the
+  // loop budget or a kQuad row (which it leaves for runQuadRow).
+  void execute(const std::vector<uint16_t>& code, const DrawResources& resources, LaneRun& lane);
+  // The kQuad row at `pc` for the lanes in `active` (bit l: lane l).
+  void runQuadRow(uint32_t pc, uint32_t active);
   template <class T> T get(uint16_t r) const { return std::bit_cast<T>(regs_[r]); }
   template <class T> void put(uint16_t r, T v) { regs_[r] = std::bit_cast<uint32_t>(v); }
   void putTexel(const uint16_t* d, const Texel& t);
   uint32_t arrayIndex(uint16_t indexReg, uint16_t count) const;
 
   const Program* program_ = nullptr;
-  std::vector<uint32_t> regs_;
-  uint64_t iterations_ = 0;
+  bool quads_ = false;                 // the code has kQuad rows
+  std::vector<uint32_t> files_[4];     // a register file per lane of a quad (one when !quads_)
+  uint32_t* regs_ = nullptr;           // the file of the lane running
 };
 
 // A whole draw on a fresh machine: the preshader, then every invocation.

@@ -139,7 +139,11 @@
   X(RET, 104, "ret", "", kExit, "return from main")                                                                                                                \
   X(KILL, 105, "kill", "", kExit | kFragmentOnly, "discard the fragment (fragment shaders only)")                                                                  \
   X(LDX4, 106, "ldx4", "ddddrsnk", kPure, "d0..d3 = the four registers from r + index * k, index clamped to 0..n-1 (superinstruction: a vec4 of a uniform array)") \
-  X(NRM3, 107, "nrm3", "dddsss", kPure, "d0..d2 = normalize(a0, a1, a2): exactly dp3, rsq and three fmul (superinstruction)")
+  X(NRM3, 107, "nrm3", "dddsss", kPure, "d0..d2 = normalize(a0, a1, a2): exactly dp3, rsq and three fmul (superinstruction)")                                      \
+  X(DFDX, 108, "dfdx", "ds", kQuad | kFragmentOnly, "dFdx(a): a at the right pixel of this lane's quad row minus a at the left (a lane's own a stands in for an inactive one)") \
+  X(DFDY, 109, "dfdy", "ds", kQuad | kFragmentOnly, "dFdy(a): a at the quad's upper pixel of this lane's column minus a at the lower (likewise)")                          \
+  X(TEX2DGRAD, 110, "tex2d.grad", "ddddpsssssss", kTexture, "rgba = textureGrad(slot, (s, t), (ds/dx, dt/dx), (ds/dy, dt/dy)), level of detail from the gradients plus the last operand, a bias") \
+  X(TEXCUBEGRAD, 111, "texcube.grad", "ddddpssssssssss", kTexture | kCube, "rgba = textureGrad(slot, (s, t, r), d/dx of the three, d/dy of the three), plus a bias")
 
 namespace lanevm::vm {
 
@@ -157,6 +161,7 @@ enum OpFlag : uint16_t {
   kFragmentOnly = 1u << 9, // not allowed in a vertex shader
   kLod = 1u << 10,         // its last operand is the level of detail (texture2DLod)...
   kBias = 1u << 11,        // ...or a bias to it, which counts in fragment shaders only
+  kQuad = 1u << 12,        // reads the other lanes of its 2x2 quad (derivatives): an interpreter runs a quad's lanes to it together
 };
 
 // Opcode numbers are pinned by their rows: .lvm files store them, so a row
@@ -224,8 +229,10 @@ constexpr bool isControl(Op op) { return has(op, kOpens | kCloses | kLoop | kExi
 
 // Whether a texture row samples at the level of detail its last operand
 // gives: a kLod row always; a kBias row in a fragment shader only (GLSL ES
-// has no bias in vertex shaders), as a bias to level 0, there being no
-// derivatives yet. The other rows sample level 0.
+// has no bias in vertex shaders), as a bias to level 0. The compiler gives
+// a fragment shader's implicit lookups the .grad rows, whose level comes
+// from the quad's derivatives; tex2d and tex2d.bias there are what older
+// .lvm files hold. The other rows sample level 0.
 constexpr bool samplesAtOperand(Op op, bool fragment) { return has(op, kLod) || (has(op, kBias) && fragment); }
 
 // An operand letter of a signature, and whether the row has one.

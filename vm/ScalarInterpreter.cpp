@@ -36,11 +36,12 @@ uint32_t ScalarMachine::arrayIndex(uint16_t indexReg, uint16_t count) const {
   return uint32_t(std::clamp<int32_t>(get<int32_t>(indexReg), 0, int32_t(count) - 1));
 }
 
-bool ScalarMachine::execute(const std::vector<uint16_t>& program, const DrawResources& resources, bool& killed) {
+void ScalarMachine::execute(const std::vector<uint16_t>& program, const DrawResources& resources, LaneRun& lane) {
   const uint16_t* code = program.data();
   const uint32_t size = uint32_t(program.size());
   const bool fragment = program_->stage == Stage::Fragment;
-  uint32_t pc = 0;
+  uint32_t& pc = lane.pc;
+  lane.stop = Stop::Done;
   while (pc < size) {
     const Op op = static_cast<Op>(code[pc]);
     const uint16_t* o = code + pc + 1;
@@ -93,6 +94,18 @@ case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), g
         putTexel(o, sampleCube(texture(resources, o[4]), get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
                                samplesAtOperand(op, fragment) ? get<float>(o[8]) : 0.0f));
         break;
+      case Op::TEX2DGRAD:
+        putTexel(o, sample2DGrad(texture(resources, o[4]), get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
+                                 get<float>(o[8]), get<float>(o[9]), get<float>(o[10]), get<float>(o[11])));
+        break;
+      case Op::TEXCUBEGRAD: {
+        const float r[3] = {get<float>(o[5]), get<float>(o[6]), get<float>(o[7])};
+        const float dx[3] = {get<float>(o[8]), get<float>(o[9]), get<float>(o[10])};
+        const float dy[3] = {get<float>(o[11]), get<float>(o[12]), get<float>(o[13])};
+        putTexel(o, sampleCubeGrad(texture(resources, o[4]), r, dx, dy, get<float>(o[14])));
+        break;
+      }
+      case Op::DFDX: case Op::DFDY: lane.stop = Stop::AtQuadRow; return;
       case Op::TEXSIZE: {
         const auto size = levelSize(texture(resources, o[2]), get<int32_t>(o[3]));
         put<int32_t>(o[0], size[0]), put<int32_t>(o[1], size[1]);
@@ -108,16 +121,36 @@ case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), g
       case Op::BRKIFNOT: if (!regs_[o[0]]) next = target(o + 1); break;
       case Op::CONTINUE: next = target(o); break;
       case Op::ENDLOOP:
-        if (++iterations_ > resources.limits.maxLoopIterations) return false;
+        if (++lane.iterations > resources.limits.maxLoopIterations) {
+          lane.stop = Stop::OverBudget;
+          return;
+        }
         next = target(o);
         break;
       case Op::ENDIF: case Op::LOOP: case Op::LOOPCONT: break;
-      case Op::RET: return true;
-      case Op::KILL: killed = true; return true;
+      case Op::RET: return;
+      case Op::KILL: lane.stop = Stop::Killed; return;
     }
     pc = next;
   }
-  return true;
+}
+
+// dFdx: the right pixel of the lane's row (lane | 1) minus the left (lane &
+// ~1); dFdy: the upper of its column (lane | 2) minus the lower. A lane not
+// in `active` is replaced by the lane asking, as the SIMD backends do.
+void ScalarMachine::runQuadRow(uint32_t pc, uint32_t active) {
+  const uint16_t* o = program_->code.data() + pc + 1;
+  const uint32_t partner = static_cast<Op>(program_->code[pc]) == Op::DFDX ? 1 : 2;
+  float result[4] = {};
+  for (uint32_t l = 0; l < 4; ++l) {
+    if (!((active >> l) & 1)) continue;
+    auto at = [&](uint32_t lane) {
+      return std::bit_cast<float>(files_[(active >> lane) & 1 ? lane : l][o[1]]);
+    };
+    result[l] = at(l | partner) - at(l & ~partner);
+  }
+  for (uint32_t l = 0; l < 4; ++l)
+    if ((active >> l) & 1) files_[l][o[0]] = std::bit_cast<uint32_t>(result[l]);
 }
 
 std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram& verified, const uint32_t* uniforms) {
@@ -126,18 +159,22 @@ std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram& verified, co
   std::copy_n(uniforms, p.layout.uniforms - p.derivedUniforms, region.begin());
   ScalarMachine machine;
   machine.load(p, region.data());
-  bool killed = false;
-  machine.execute(p.preshader, DrawResources{}, killed);
-  return std::vector<uint32_t>(machine.regs_.begin() + p.layout.uniformBase(),
-                               machine.regs_.begin() + p.layout.inputBase());
+  ScalarMachine::LaneRun lane;
+  machine.execute(p.preshader, DrawResources{}, lane);
+  return std::vector<uint32_t>(machine.regs_ + p.layout.uniformBase(), machine.regs_ + p.layout.inputBase());
 }
 
 void ScalarMachine::load(const Program& program, const uint32_t* uniforms) {
   program_ = &program;
+  quads_ = false;
+  for (uint32_t pc = 0; pc < program.code.size(); pc += instructionUnits(static_cast<Op>(program.code[pc])))
+    quads_ = quads_ || has(static_cast<Op>(program.code[pc]), kQuad);
   const RegisterLayout& l = program.layout;
-  regs_.assign(l.total(), 0u);
-  std::copy(program.constants.begin(), program.constants.end(), regs_.begin());
-  std::copy_n(uniforms, l.uniforms, regs_.begin() + l.uniformBase());
+  files_[0].assign(l.total(), 0u);
+  std::copy(program.constants.begin(), program.constants.end(), files_[0].begin());
+  std::copy_n(uniforms, l.uniforms, files_[0].begin() + l.uniformBase());
+  for (uint32_t lane = 1; lane < 4; ++lane) files_[lane] = quads_ ? files_[0] : std::vector<uint32_t>{};
+  regs_ = files_[0].data();
 }
 
 Invocations rows(const Program& p, const uint32_t* inputs, uint32_t* outputs, uint8_t* killed, size_t count,
@@ -150,27 +187,53 @@ Invocations rows(const Program& p, const uint32_t* inputs, uint32_t* outputs, ui
 
 ExecResult ScalarMachine::run(const DrawResources& resources, const Invocations& calls) {
   const RegisterLayout& l = program_->layout;
-  for (size_t i = 0; i < calls.count; ++i) {
-    std::fill(regs_.begin() + l.inputBase(), regs_.end(), 0u);
-    for (size_t k = 0; k < calls.inputCount; ++k) {
-      const InputStream& s = calls.inputs[k];
-      const auto* from = static_cast<const uint8_t*>(s.base) + (s.ids ? s.ids[i] : i) * s.stride;
-      std::memcpy(&regs_[l.inputBase() + s.firstRegister], from, size_t(s.components) * 4);
+  const size_t group = quads_ ? 4 : 1;
+  for (size_t first = 0; first < calls.count; first += group) {
+    const uint32_t n = uint32_t(std::min(group, calls.count - first));
+    LaneRun lanes[4];
+    for (uint32_t lane = 0; lane < n; ++lane) {
+      const size_t i = first + lane;
+      regs_ = files_[lane].data();
+      std::fill(regs_ + l.inputBase(), regs_ + l.total(), 0u);
+      for (size_t k = 0; k < calls.inputCount; ++k) {
+        const InputStream& s = calls.inputs[k];
+        const auto* from = static_cast<const uint8_t*>(s.base) + (s.ids ? s.ids[i] : i) * s.stride;
+        std::memcpy(&regs_[l.inputBase() + s.firstRegister], from, size_t(s.components) * 4);
+      }
+      execute(program_->code, resources, lanes[lane]);
     }
-    iterations_ = 0;
-    bool k = false;
-    const bool finished = execute(program_->code, resources, k);
-    for (size_t o = 0; o < calls.outputCount; ++o) {
-      const OutputStream& s = calls.outputs[o];
-      auto* to = static_cast<uint8_t*>(s.base) + (s.ids ? s.ids[i] : i) * s.stride;
-      for (uint32_t c = 0; c < s.components; ++c)
-        std::memcpy(to + c * s.componentStride, &regs_[l.outputBase() + s.firstRegister + c], 4);
+    // The lanes waiting at the lowest offset run its kQuad row, then go on.
+    for (;;) {
+      uint32_t pc = UINT32_MAX, active = 0;
+      for (uint32_t lane = 0; lane < n; ++lane)
+        if (lanes[lane].stop == Stop::AtQuadRow) pc = std::min(pc, lanes[lane].pc);
+      if (pc == UINT32_MAX) break;
+      for (uint32_t lane = 0; lane < n; ++lane)
+        if (lanes[lane].stop == Stop::AtQuadRow && lanes[lane].pc == pc) active |= 1u << lane;
+      runQuadRow(pc, active);
+      for (uint32_t lane = 0; lane < n; ++lane)
+        if ((active >> lane) & 1) {
+          regs_ = files_[lane].data();
+          lanes[lane].pc += instructionUnits(static_cast<Op>(program_->code[pc]));
+          execute(program_->code, resources, lanes[lane]);
+        }
     }
-    if (calls.killed) calls.killed[i] = k;
-    if (!finished)
-      return {false, i,
-              "invocation " + std::to_string(i) + " ran more than " + std::to_string(resources.limits.maxLoopIterations) +
-                  " loop iterations (the execution budget)"};
+    for (uint32_t lane = 0; lane < n; ++lane) {
+      const size_t i = first + lane;
+      regs_ = files_[lane].data();
+      for (size_t o = 0; o < calls.outputCount; ++o) {
+        const OutputStream& s = calls.outputs[o];
+        auto* to = static_cast<uint8_t*>(s.base) + (s.ids ? s.ids[i] : i) * s.stride;
+        for (uint32_t c = 0; c < s.components; ++c)
+          std::memcpy(to + c * s.componentStride, &regs_[l.outputBase() + s.firstRegister + c], 4);
+      }
+      if (calls.killed) calls.killed[i] = lanes[lane].stop == Stop::Killed;
+    }
+    for (uint32_t lane = 0; lane < n; ++lane)
+      if (lanes[lane].stop == Stop::OverBudget)
+        return {false, first + lane,
+                "invocation " + std::to_string(first + lane) + " ran more than " +
+                    std::to_string(resources.limits.maxLoopIterations) + " loop iterations (the execution budget)"};
   }
   return {};
 }

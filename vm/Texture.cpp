@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vm/LaneOps.h"
+
 namespace lanevm::vm {
 
 namespace {
@@ -81,6 +83,43 @@ Texel sampleLevels(const Texture& tex, const TextureLevel* levels, float s, floa
   return a;
 }
 
+// log2 of the larger scale factor. The VM's own log2, not the C library's,
+// so that the level is the same bits on every CPU; a zero gradient gives
+// -infinity, which magnifies.
+float gradientLod(float width, float height, float dsdx, float dtdx, float dsdy, float dtdy) {
+  const float ux = dsdx * width, vx = dtdx * height, uy = dsdy * width, vy = dtdy * height;
+  const float rho = std::max(std::sqrt(ux * ux + vx * vx), std::sqrt(uy * uy + vy * vy));
+  return Ops<float>::LOG2(rho);
+}
+
+// The major axis at r: the face, and which components give its sc, tc, ma
+// (each with its sign), GL ES 2.0 table 3.21.
+struct CubeFace {
+  int face;
+  int sAxis, tAxis, mAxis;
+  float sSign, tSign;
+};
+CubeFace majorAxis(const float r[3]) {
+  const float ax = std::fabs(r[0]), ay = std::fabs(r[1]), az = std::fabs(r[2]);
+  if (ax >= ay && ax >= az) return r[0] >= 0 ? CubeFace{0, 2, 1, 0, -1, -1} : CubeFace{1, 2, 1, 0, 1, -1};
+  if (ay >= az) return r[1] >= 0 ? CubeFace{2, 0, 2, 1, 1, 1} : CubeFace{3, 0, 2, 1, 1, -1};
+  return r[2] >= 0 ? CubeFace{4, 0, 1, 2, 1, -1} : CubeFace{5, 0, 1, 2, -1, -1};
+}
+
+// GL ES 2.0 table 3.21: the major axis picks the face, the other two give s,
+// t. False for r = 0, which samples as incomplete.
+bool faceAt(const float r[3], CubeFace& f, float& sc, float& tc, float& ma) {
+  f = majorAxis(r);
+  sc = f.sSign * r[f.sAxis], tc = f.tSign * r[f.tAxis], ma = std::fabs(r[f.mAxis]);
+  return ma > 0.0f;
+}
+
+Texel sampleFace(const Texture& tex, const CubeFace& f, float sc, float tc, float ma, float lod) {
+  const float s = 0.5f * (sc / ma + 1.0f), t = 0.5f * (tc / ma + 1.0f);
+  return sampleLevels(tex, tex.levels.data() + size_t(f.face) * tex.levelCount, s, t, lod, Wrap::ClampToEdge,
+                      Wrap::ClampToEdge);
+}
+
 bool wellFormed(const Texture* tex, SamplerDim dim) {
   if (!tex || tex->dim != dim || tex->levelCount == 0) return false;
   const size_t faces = dim == SamplerDim::Cube ? 6 : 1;
@@ -108,23 +147,37 @@ Texel fetchTexel(const Texture* tex, int32_t x, int32_t y, int32_t lod) {
   return fetch(tex->levels[size_t(lod)], x, y);
 }
 
-// GL ES 2.0 table 3.21: the major axis picks the face, the other two give s, t.
+Texel sample2DGrad(const Texture* tex, float s, float t, float dsdx, float dtdx, float dsdy, float dtdy, float bias) {
+  if (!wellFormed(tex, SamplerDim::Tex2D)) return kIncomplete;
+  const TextureLevel& base = tex->levels[0];
+  const float lod = gradientLod(float(base.width), float(base.height), dsdx, dtdx, dsdy, dtdy) + bias;
+  return sampleLevels(*tex, tex->levels.data(), s, t, lod, tex->wrapS, tex->wrapT);
+}
+
 Texel sampleCube(const Texture* tex, float rx, float ry, float rz, float lod) {
-  if (!wellFormed(tex, SamplerDim::Cube)) return kIncomplete;
-  const float ax = std::fabs(rx), ay = std::fabs(ry), az = std::fabs(rz);
-  int face;
+  const float r[3] = {rx, ry, rz};
+  CubeFace f;
   float sc, tc, ma;
-  if (ax >= ay && ax >= az) {
-    face = rx >= 0 ? 0 : 1, sc = rx >= 0 ? -rz : rz, tc = -ry, ma = ax;
-  } else if (ay >= az) {
-    face = ry >= 0 ? 2 : 3, sc = rx, tc = ry >= 0 ? rz : -rz, ma = ay;
-  } else {
-    face = rz >= 0 ? 4 : 5, sc = rz >= 0 ? rx : -rx, tc = -ry, ma = az;
-  }
-  if (!(ma > 0.0f)) return kIncomplete;
-  const float s = 0.5f * (sc / ma + 1.0f), t = 0.5f * (tc / ma + 1.0f);
-  return sampleLevels(*tex, tex->levels.data() + size_t(face) * tex->levelCount, s, t, lod, Wrap::ClampToEdge,
-                      Wrap::ClampToEdge);
+  if (!wellFormed(tex, SamplerDim::Cube) || !faceAt(r, f, sc, tc, ma)) return kIncomplete;
+  return sampleFace(*tex, f, sc, tc, ma, lod);
+}
+
+Texel sampleCubeGrad(const Texture* tex, const float r[3], const float drdx[3], const float drdy[3], float bias) {
+  CubeFace f;
+  float sc, tc, ma;
+  if (!wellFormed(tex, SamplerDim::Cube) || !faceAt(r, f, sc, tc, ma)) return kIncomplete;
+  // d(sc / ma) = (dsc * ma - sc * dma) / ma^2, halved for the [0, 1] face coordinate.
+  const float maSign = r[f.mAxis] >= 0 ? 1.0f : -1.0f;
+  auto faceGradient = [&](const float* d, float& ds, float& dt) {
+    const float dma = maSign * d[f.mAxis];
+    ds = 0.5f * (f.sSign * d[f.sAxis] * ma - sc * dma) / (ma * ma);
+    dt = 0.5f * (f.tSign * d[f.tAxis] * ma - tc * dma) / (ma * ma);
+  };
+  float dsdx, dtdx, dsdy, dtdy;
+  faceGradient(drdx, dsdx, dtdx), faceGradient(drdy, dsdy, dtdy);
+  const TextureLevel& base = tex->levels[size_t(f.face) * tex->levelCount];
+  return sampleFace(*tex, f, sc, tc, ma,
+                    gradientLod(float(base.width), float(base.height), dsdx, dtdx, dsdy, dtdy) + bias);
 }
 
 }  // namespace lanevm::vm

@@ -35,11 +35,21 @@ struct Texture {
 
 using Texel = std::array<float, 4>;
 
-// lod is the level of detail: the explicit one (texture2DLod), or the bias in
-// a fragment shader (there are no derivatives yet), or 0. A null or
-// incomplete texture samples as (0, 0, 0, 1), as GL says.
+// lod is the level of detail: the explicit one (texture2DLod), or a bias to
+// level 0, or 0. A null or incomplete texture samples as (0, 0, 0, 1), as GL
+// says.
 Texel sample2D(const Texture* texture, float s, float t, float lod);
 Texel sampleCube(const Texture* texture, float s, float t, float r, float lod);
+
+// With the level of detail from the coordinates' screen-space gradients, as
+// GLES 3.0 3.8.10 gives it: log2 of the larger of the two scale factors
+// (the gradients' lengths in level 0's texels), plus the bias. A cube map
+// takes the gradients of the face's (s, t), from the major axis at the
+// coordinate. The fragment stage's implicit lookups come here with the
+// quad's derivatives.
+Texel sample2DGrad(const Texture* texture, float s, float t, float dsdx, float dtdx, float dsdy, float dtdy,
+                   float bias);
+Texel sampleCubeGrad(const Texture* texture, const float r[3], const float drdx[3], const float drdy[3], float bias);
 
 // textureSize: a level's width and height, (0, 0) for a level or texture that is not there.
 std::array<int32_t, 2> levelSize(const Texture* texture, int32_t lod);

@@ -349,6 +349,34 @@ template <class F> class SimdInterpreter {
         });
         break;
       }
+      case Op::TEX2DGRAD:
+        lookup(o, [&](uint32_t l) {
+          return sample2DGrad(texture(o[4]), laneF(o[5], l), laneF(o[6], l), laneF(o[7], l), laneF(o[8], l),
+                              laneF(o[9], l), laneF(o[10], l), laneF(o[11], l));
+        });
+        break;
+      case Op::TEXCUBEGRAD:
+        lookup(o, [&](uint32_t l) {
+          const float r[3] = {laneF(o[5], l), laneF(o[6], l), laneF(o[7], l)};
+          const float dx[3] = {laneF(o[8], l), laneF(o[9], l), laneF(o[10], l)};
+          const float dy[3] = {laneF(o[11], l), laneF(o[12], l), laneF(o[13], l)};
+          return sampleCubeGrad(texture(o[4]), r, dx, dy, laneF(o[14], l));
+        });
+        break;
+      case Op::DFDX: case Op::DFDY: {
+        // A batch is whole quads (lanes 4k .. 4k + 3), the partner lane is
+        // the quad's other pixel of the row (dFdx) or column (dFdy), and an
+        // inactive lane is replaced by the lane asking, as in the scalar
+        // reference. Lane by lane: derivatives are rare enough.
+        const uint32_t partner = op == Op::DFDX ? 1 : 2, active = laneBits(exec_);
+        alignas(64) float d[W];
+        for (uint32_t l = 0; l < W; ++l) {
+          auto at = [&](uint32_t lane) { return laneF(o[1], (active >> lane) & 1 ? lane : l); };
+          d[l] = at(l | partner) - at(l & ~partner);
+        }
+        put(o[0], F::load(d));
+        break;
+      }
       case Op::TEXSIZE: {
         alignas(64) int32_t w[W], h[W];
         for (uint32_t l = 0; l < W; ++l) {

@@ -423,7 +423,18 @@ lvm_status lvm_discard_buffer(lvm_state* state, uint8_t* flags, size_t size);
 /* Runs invocations first .. first + count - 1 of a stage: vertex i reads its
  * inputs at vertex i (gl_VertexID = i) and writes its outputs at position i
  * of each output buffer; fragment i likewise. Split across the context's
- * threads; the results are the same bits on any number of threads. */
+ * threads; the results are the same bits on any number of threads.
+ *
+ * Fragments run in 2x2 quads: fragments first + 4k .. first + 4k + 3 are
+ * the pixels (x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1) of one quad,
+ * and dFdx, dFdy, fwidth and the level of detail of texture lookups are
+ * differences within it (dFdx: the right pixel's value minus the left's in
+ * each row; dFdy: the upper row's minus the lower's, y growing upwards as
+ * gl_FragCoord's does). A quad pixel outside the primitive (a helper) is
+ * run like the others, with its inputs extrapolated; the caller ignores its
+ * outputs. A fragment that has discarded or returned no longer counts: its
+ * neighbours take their own value in its place, so that their derivative
+ * across it is 0. */
 lvm_status lvm_draw(lvm_state* state, lvm_stage stage, size_t first, size_t count);
 
 typedef enum lvm_index_type {
