@@ -72,3 +72,5 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+# The first user of the API, built as any other embedder would build it.
+add_subdirectory(samples/rasterizer)

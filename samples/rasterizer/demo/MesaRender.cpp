@@ -1,0 +1,197 @@
+#include "MesaRender.h"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GLES3/gl3.h>
+
+#include <cstdlib>
+#include <map>
+
+namespace demo {
+
+namespace {
+
+bool makeContext(std::string& error) {
+  setenv("GALLIUM_DRIVER", "llvmpipe", 0);
+  auto getPlatformDisplay =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  if (!getPlatformDisplay) return error = "no eglGetPlatformDisplayEXT", false;
+  EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  EGLint major = 0, minor = 0;
+  if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) return error = "no surfaceless EGL display", false;
+  const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_NONE};
+  EGLConfig config;
+  EGLint configs = 0;
+  if (!eglChooseConfig(display, configAttributes, &config, 1, &configs) || configs == 0)
+    return error = "no OpenGL ES 3 config", false;
+  eglBindAPI(EGL_OPENGL_ES_API);
+  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_NONE};
+  EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
+  if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
+    return error = "no surfaceless OpenGL ES 3 context", false;
+  return true;
+}
+
+GLuint compile(GLenum stage, const std::string& source, const std::string& name, std::string& error) {
+  const GLuint s = glCreateShader(stage);
+  const char* text = source.c_str();
+  glShaderSource(s, 1, &text, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096] = {};
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    error = name + ": " + log;
+  }
+  return s;
+}
+
+struct GlProgram {
+  GLuint id = 0;
+  std::map<std::string, GLenum> types;  // active uniforms, arrays by their bare name
+};
+
+GLenum glEnum(raster::CompareFunc f) { return GL_NEVER + GLenum(f); }
+
+GLenum glEnum(raster::BlendFactor f) {
+  static const GLenum kFactors[] = {GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR,
+                                    GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA,
+                                    GL_ONE_MINUS_DST_ALPHA, GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_COLOR,
+                                    GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA, GL_SRC_ALPHA_SATURATE};
+  return kFactors[int(f)];
+}
+
+GLenum glEnum(raster::BlendEquation e) {
+  return e == raster::BlendEquation::Add ? GL_FUNC_ADD : e == raster::BlendEquation::Subtract ? GL_FUNC_SUBTRACT : GL_FUNC_REVERSE_SUBTRACT;
+}
+
+GLenum glEnum(raster::Primitive p) {
+  static const GLenum kModes[] = {GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP, GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN};
+  return kModes[int(p)];
+}
+
+void setUniform(const GlProgram& p, const Uniform& u) {
+  const GLint location = glGetUniformLocation(p.id, u.name.c_str());
+  std::string bare = u.name;
+  if (bare.size() > 3 && bare.compare(bare.size() - 3, 3, "[0]") == 0) bare.resize(bare.size() - 3);
+  const auto type = p.types.find(bare);
+  if (location < 0 || type == p.types.end()) return;
+  std::vector<float> f(u.values.begin(), u.values.end());
+  std::vector<GLint> i(u.values.begin(), u.values.end());
+  const GLsizei n = GLsizei(u.values.size());
+  switch (type->second) {
+    case GL_FLOAT: glUniform1fv(location, n, f.data()); break;
+    case GL_FLOAT_VEC2: glUniform2fv(location, n / 2, f.data()); break;
+    case GL_FLOAT_VEC3: glUniform3fv(location, n / 3, f.data()); break;
+    case GL_FLOAT_VEC4: glUniform4fv(location, n / 4, f.data()); break;
+    case GL_FLOAT_MAT3: glUniformMatrix3fv(location, n / 9, GL_FALSE, f.data()); break;
+    case GL_FLOAT_MAT4: glUniformMatrix4fv(location, n / 16, GL_FALSE, f.data()); break;
+    case GL_INT: case GL_BOOL: case GL_SAMPLER_2D: case GL_SAMPLER_CUBE: glUniform1iv(location, n, i.data()); break;
+    default: break;
+  }
+}
+
+}  // namespace
+
+bool renderWithMesa(const Scene& scene, std::vector<uint8_t>& rgba, std::string& renderer, std::string& error) {
+  if (!makeContext(error)) return false;
+  renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  GLuint framebuffer, color, depth;
+  glGenFramebuffers(1, &framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glGenRenderbuffers(1, &color);
+  glBindRenderbuffer(GL_RENDERBUFFER, color);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, scene.width, scene.height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+  glGenRenderbuffers(1, &depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, scene.width, scene.height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return error = "incomplete framebuffer", false;
+
+  std::vector<GlProgram> programs;
+  for (const Program& p : scene.programs) {
+    GlProgram& gp = programs.emplace_back();
+    gp.id = glCreateProgram();
+    glAttachShader(gp.id, compile(GL_VERTEX_SHADER, p.vertex, p.vertexFile, error));
+    glAttachShader(gp.id, compile(GL_FRAGMENT_SHADER, p.fragment, p.fragmentFile, error));
+    if (!error.empty()) return false;
+    glLinkProgram(gp.id);
+    GLint ok = 0, count = 0;
+    glGetProgramiv(gp.id, GL_LINK_STATUS, &ok);
+    if (!ok) return error = p.vertexFile + " with " + p.fragmentFile + " does not link", false;
+    glGetProgramiv(gp.id, GL_ACTIVE_UNIFORMS, &count);
+    for (GLint u = 0; u < count; ++u) {
+      char name[256];
+      GLint size;
+      GLenum type;
+      glGetActiveUniform(gp.id, GLuint(u), sizeof name, nullptr, &size, &type, name);
+      std::string bare = name;
+      if (bare.size() > 3 && bare.compare(bare.size() - 3, 3, "[0]") == 0) bare.resize(bare.size() - 3);
+      gp.types[bare] = type;
+    }
+  }
+  std::vector<GLuint> textures;
+  for (const Texture& t : scene.textures) {
+    GLuint id;
+    glGenTextures(1, &id);
+    const GLenum target = t.cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
+    glBindTexture(target, id);
+    for (size_t f = 0; f < t.faces.size(); ++f)
+      glTexImage2D(t.cube ? GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f) : GL_TEXTURE_2D, 0, GL_RGBA, t.size, t.size, 0,
+                   GL_RGBA, GL_UNSIGNED_BYTE, t.faces[f].data());
+    if (t.mipmap) glGenerateMipmap(target);
+    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, t.minFilter);
+    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, t.magFilter);
+    glTexParameteri(target, GL_TEXTURE_WRAP_S, t.wrap);
+    glTexParameteri(target, GL_TEXTURE_WRAP_T, t.wrap);
+    textures.push_back(id);
+  }
+
+  glViewport(0, 0, scene.width, scene.height);
+  glClearColor(scene.clear[0], scene.clear[1], scene.clear[2], scene.clear[3]);
+  glClearDepthf(1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  for (const Draw& d : scene.draws) {
+    const GlProgram& p = programs[d.program];
+    glUseProgram(p.id);
+    for (const Uniform& u : d.uniforms) setUniform(p, u);
+    for (GLuint unit = 0; unit < d.samplers.size(); ++unit) {
+      const Texture& t = scene.textures[d.samplers[unit].second];
+      glActiveTexture(GL_TEXTURE0 + unit);
+      glBindTexture(t.cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D, textures[d.samplers[unit].second]);
+      glUniform1i(glGetUniformLocation(p.id, d.samplers[unit].first.c_str()), GLint(unit));
+    }
+    std::vector<GLint> enabled;
+    for (const Attribute& a : d.attributes) {
+      const GLint location = glGetAttribLocation(p.id, a.name.c_str());
+      if (location < 0) continue;
+      glVertexAttribPointer(GLuint(location), a.size, GL_FLOAT, GL_FALSE, 0, a.data.data());
+      glEnableVertexAttribArray(GLuint(location));
+      enabled.push_back(location);
+    }
+    const raster::RenderState& s = d.state;
+    s.depthTest ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
+    glDepthFunc(glEnum(s.depthFunc));
+    glDepthMask(s.depthWrite ? GL_TRUE : GL_FALSE);
+    glDepthRangef(s.depthNear, s.depthFar);
+    s.cull ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
+    glCullFace(s.cullFace == raster::CullFace::Front ? GL_FRONT : s.cullFace == raster::CullFace::Back ? GL_BACK : GL_FRONT_AND_BACK);
+    glFrontFace(s.frontFaceCounterClockwise ? GL_CCW : GL_CW);
+    s.blend ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
+    glBlendEquationSeparate(glEnum(s.blendRgb), glEnum(s.blendAlpha));
+    glBlendFuncSeparate(glEnum(s.srcRgb), glEnum(s.dstRgb), glEnum(s.srcAlpha), glEnum(s.dstAlpha));
+    glBlendColor(s.blendColor[0], s.blendColor[1], s.blendColor[2], s.blendColor[3]);
+    glColorMask(s.colorMask[0], s.colorMask[1], s.colorMask[2], s.colorMask[3]);
+    if (d.indices.empty()) glDrawArrays(glEnum(d.mode), 0, GLsizei(d.count));
+    else glDrawElements(glEnum(d.mode), GLsizei(d.count), GL_UNSIGNED_SHORT, d.indices.data());
+    for (GLint location : enabled) glDisableVertexAttribArray(GLuint(location));
+  }
+  rgba.assign(size_t(scene.width) * size_t(scene.height) * 4, 0);
+  glReadPixels(0, 0, scene.width, scene.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR) return error = "GL error " + std::to_string(e), false;
+  return true;
+}
+
+}  // namespace demo

@@ -1,0 +1,138 @@
+// lanevm-demo: the demo scene on the rasterizer, to a PNG, with its frame
+// time on one thread and on all of them; and the checks against Mesa's
+// picture of the same scene and against the reviewed reference image.
+//
+//   lanevm-demo --out demo.png --bench
+//   lanevm-demo --width 320 --height 180 --compare-mesa diff.png
+//   lanevm-demo --width 320 --height 180 --compare reference/demo-320x180.png
+//
+// The checks exit 0 when the pictures agree within the tolerance (PSNR at
+// least 35 dB and at most 0.5% of pixels off by more than 8/255), 1 when
+// they do not, and 77 (CTest's skip) when there is no Mesa to draw with.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "Compare.h"
+#include "LanevmRender.h"
+#include "Scene.h"
+#if LANEVM_DEMO_MESA
+#include "MesaRender.h"
+#endif
+
+namespace {
+
+constexpr double kMinPsnr = 35.0, kMaxFractionOff = 0.005;
+constexpr int kThreshold = 8;
+
+struct Timing {
+  double milliseconds;
+  raster::Stats stats;  // of one frame
+};
+
+Timing timeFrames(const demo::Scene& scene, uint32_t threads, const char* backend, int frames, raster::Framebuffer& fb) {
+  lanevm::Context context(threads, backend);
+  demo::LanevmScene lanevmScene(context, scene);
+  raster::Renderer renderer(context);
+  lanevmScene.render(renderer, fb);  // warm: caches, first-touch pages
+  renderer.resetStats();
+  double best = 1e30;
+  for (int f = 0; f < frames; ++f) {
+    renderer.resetStats();
+    const auto start = std::chrono::steady_clock::now();
+    lanevmScene.render(renderer, fb);
+    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  return {best, renderer.stats()};
+}
+
+int check(const char* against, const std::vector<uint8_t>& ours, const std::vector<uint8_t>& theirs, int width,
+          int height, const std::string& diffPath) {
+  const demo::Difference d = demo::compare(ours, theirs, kThreshold);
+  std::string error;
+  if (!diffPath.empty() && !raster::writePng(diffPath, width, height, d.image, error)) std::fprintf(stderr, "%s\n", error.c_str());
+  const bool ok = d.psnr >= kMinPsnr && d.fractionOff <= kMaxFractionOff;
+  std::printf("against %s: PSNR %.2f dB (need >= %.0f), %.3f%% of pixels off by more than %d/255 (need <= %.1f%%): %s\n",
+              against, d.psnr, kMinPsnr, 100.0 * d.fractionOff, kThreshold, 100.0 * kMaxFractionOff, ok ? "agree" : "DIFFER");
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("The demo scene on lanevm's software rasterizer");
+  int width = 960, height = 540, frames = 5;
+  uint32_t threads = 0;
+  std::string out, backend, mesaOut, compareMesa, reference, samples = LANEVM_SAMPLES_DIR;
+  bool bench = false;
+  app.add_option("--width", width, "picture width")->check(CLI::Range(8, 8192));
+  app.add_option("--height", height, "picture height")->check(CLI::Range(8, 8192));
+  app.add_option("--out", out, "write the picture to this PNG");
+  app.add_option("--threads", threads, "threads (0: one a core)");
+  app.add_option("--backend", backend, "lanevm backend (default: the best)");
+  app.add_flag("--bench", bench, "time the frame on one thread and on all");
+  app.add_option("--frames", frames, "frames timed, the best kept")->check(CLI::Range(1, 1000));
+  app.add_option("--mesa", mesaOut, "also draw the scene with Mesa's llvmpipe to this PNG");
+  app.add_option("--compare-mesa", compareMesa, "compare with Mesa's picture; write the difference image here");
+  app.add_option("--compare", reference, "compare with this reference PNG");
+  app.add_option("--samples", samples, "the samples/ directory");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const demo::Scene scene = demo::makeDemoScene(width, height, samples);
+    const char* backendName = backend.empty() ? nullptr : backend.c_str();
+    lanevm::Context context(threads, backendName);
+    demo::LanevmScene lanevmScene(context, scene);
+    raster::Renderer renderer(context);
+    raster::Framebuffer fb(width, height);
+    lanevmScene.render(renderer, fb);
+    std::string error;
+    if (!out.empty()) {
+      if (!fb.writePng(out, error)) return std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str()), 1;
+      const raster::Stats& s = renderer.stats();
+      std::printf("%s: %dx%d, %zu draws, %zu vertices, %zu primitives, %zu fragments, on %s\n", out.c_str(), width,
+                  height, scene.draws.size(), s.vertices, s.primitives, s.fragments, context.backend().c_str());
+    }
+    if (bench) {
+      const unsigned all = std::max(1u, std::thread::hardware_concurrency());
+      const Timing one = timeFrames(scene, 1, backendName, frames, fb);
+      const Timing many = timeFrames(scene, all, backendName, frames, fb);
+      for (const auto& [t, n] : {std::pair{one, 1u}, std::pair{many, all}})
+        std::printf("%u thread%s: %.2f ms a frame, %.1f M vertices/s, %.1f M fragments/s\n", n, n == 1 ? " " : "s",
+                    t.milliseconds, double(t.stats.vertices) / t.milliseconds / 1e3,
+                    double(t.stats.fragments) / t.milliseconds / 1e3);
+      std::printf("%u threads against 1: %.2fx (best of %d frames, %s backend)\n", all, one.milliseconds / many.milliseconds,
+                  frames, context.backend().c_str());
+    }
+    int status = 0;
+    if (!reference.empty()) {
+      int w = 0, h = 0;
+      std::vector<uint8_t> rgba;
+      if (!raster::readPng(reference, w, h, rgba, error)) return std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str()), 1;
+      if (w != width || h != height)
+        return std::fprintf(stderr, "lanevm-demo: %s is %dx%d, not %dx%d\n", reference.c_str(), w, h, width, height), 1;
+      status |= check(reference.c_str(), fb.colors(), rgba, width, height, "");
+    }
+    if (!mesaOut.empty() || !compareMesa.empty()) {
+#if LANEVM_DEMO_MESA
+      std::vector<uint8_t> rgba;
+      std::string renderer;
+      if (!demo::renderWithMesa(scene, rgba, renderer, error)) {
+        std::printf("skipped: Mesa cannot draw here (%s)\n", error.c_str());
+        return status ? status : 77;
+      }
+      if (!mesaOut.empty() && !raster::writePng(mesaOut, width, height, rgba, error))
+        return std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str()), 1;
+      if (!compareMesa.empty()) status |= check(renderer.c_str(), fb.colors(), rgba, width, height, compareMesa);
+#else
+      std::printf("skipped: built without EGL and GLES (Debian: libegl-dev libgles-dev libgl1-mesa-dri)\n");
+      return status ? status : 77;
+#endif
+    }
+    return status;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lanevm-demo: %s\n", e.what());
+    return 1;
+  }
+}
