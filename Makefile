@@ -18,13 +18,11 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS) -- --no-print-directory
 
-# Until the rasterizer lands: compile every seed shader to bytecode, show the
-# transform shader's bytecode, run it on two vertices, and time it briefly.
+# The demo scene (samples/rasterizer): the seed's shaders on lanevm's
+# software rasterizer, to build/demo.png, then its frame time on one thread
+# and on all of them.
 demo: build
-	@for f in samples/shaders/*.vert samples/shaders/*.frag; do $(BUILD)/tools/lanevm compile $$f; done
-	@$(BUILD)/tools/lanevm disasm samples/shaders/transform.vert
-	@$(BUILD)/tools/lanevm run samples/shaders/transform.vert --input samples/data/transform.json
-	@$(BUILD)/bench/lanevm_bench --benchmark_filter='^transform.vert/(scalar|avx2|native-avx2)/4096' --benchmark_min_time=0.1
+	@$(BUILD)/samples/rasterizer/lanevm-demo --out $(BUILD)/demo.png --bench
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
@@ -49,15 +47,16 @@ bench:
 # tests hold there too. Only what the tests run is built (not the benchmarks).
 sanitize: deps
 	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLANEVM_SANITIZE=address,undefined >/dev/null
-	@cmake --build $(BUILD)-asan -j $(JOBS) --target lanevm lanevm-run-lvm lanevm_tests lanevm_c_api_test -- --no-print-directory
+	@cmake --build $(BUILD)-asan -j $(JOBS) --target lanevm lanevm-run-lvm lanevm_tests lanevm_c_api_test lanevm-demo lanevm_raster_tests -- --no-print-directory
 	@cd $(BUILD)-asan && ctest --output-on-failure -j $(JOBS)
 
 # ThreadSanitizer over the tests that run threads (compiles and draws from
-# several threads at once).
+# several threads at once; the rasterizer's tiles on its workers).
 sanitize-thread: deps
 	@cmake -S . -B $(BUILD)-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLANEVM_SANITIZE=thread >/dev/null
-	@cmake --build $(BUILD)-tsan -j $(JOBS) --target lanevm_thread_tests -- --no-print-directory
+	@cmake --build $(BUILD)-tsan -j $(JOBS) --target lanevm_thread_tests lanevm_raster_tests -- --no-print-directory
 	@$(BUILD)-tsan/tests/lanevm_thread_tests
+	@$(BUILD)-tsan/samples/rasterizer/lanevm_raster_tests
 
 # libFuzzer (clang, with ASan and UBSan): each target for FUZZ_SECONDS.
 # CI runs the short default; `make fuzz FUZZ_SECONDS=3600` is a long run.

@@ -14,18 +14,6 @@ namespace {
   std::exit(1);
 }
 
-uint32_t componentsOf(lvm_type t) {
-  switch (t) {
-    case LVM_FLOAT: case LVM_INT: case LVM_UNSIGNED_INT: case LVM_BOOL: return 1;
-    case LVM_FLOAT_VEC2: case LVM_INT_VEC2: case LVM_UNSIGNED_INT_VEC2: case LVM_BOOL_VEC2: return 2;
-    case LVM_FLOAT_VEC3: case LVM_INT_VEC3: case LVM_UNSIGNED_INT_VEC3: case LVM_BOOL_VEC3: return 3;
-    case LVM_FLOAT_MAT2: return 4;
-    case LVM_FLOAT_MAT3: return 9;
-    case LVM_FLOAT_MAT4: return 16;
-    default: return 4;
-  }
-}
-
 }  // namespace
 
 std::string readSample(const std::string& name) {
@@ -63,7 +51,7 @@ std::unique_ptr<ApiDraw> prepareDraw(const Scene& scene, const char* backend, ui
       d->state->input(LVM_STAGE_VERTEX, a.name.c_str(), a.components, LVM_COMPONENT_FLOAT, false, d->vertexFloats * 4,
                       d->vertices.data(), d->vertices.size() * 4, d->inputOffset[a.name] * 4);
     for (const auto& o : d->program->outputs(LVM_STAGE_VERTEX))
-      d->outputOffset[o.name] = d->outputFloats, d->outputFloats += componentsOf(o.type) * (o.array_size ? o.array_size : 1);
+      d->outputOffset[o.name] = d->outputFloats, d->outputFloats += lvm_type_components(o.type) * (o.array_size ? o.array_size : 1);
     d->outputs.resize(d->count * d->outputFloats);
     for (const auto& o : d->program->outputs(LVM_STAGE_VERTEX))
       d->state->output(LVM_STAGE_VERTEX, o.name, d->outputs.data() + d->outputOffset[o.name], d->outputFloats * 4,

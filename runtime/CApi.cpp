@@ -147,26 +147,45 @@ const char* lvm_status_name(lvm_status status) {
 
 const char* lvm_last_error(void) { return lastError.c_str(); }
 
-const char* lvm_type_name(lvm_type type) {
-  // Every basic type GL names, spelled once each.
-  static const std::vector<std::pair<lvm_type, std::string>> names = [] {
-    std::vector<std::pair<lvm_type, std::string>> list;
+namespace {
+
+// Every basic type GL names, once each, with its GLSL spelling.
+struct NamedType {
+  lvm_type gl;
+  lanevm::BasicType type;
+  std::string name;
+};
+const NamedType* namedType(lvm_type type) {
+  static const std::vector<NamedType> types = [] {
+    std::vector<NamedType> list;
+    auto add = [&](const lanevm::BasicType& t) { list.push_back({lanevm::runtime::glType(t), t, lanevm::glslName(t)}); };
     for (auto kind : {lanevm::ScalarKind::Float, lanevm::ScalarKind::Int, lanevm::ScalarKind::UInt, lanevm::ScalarKind::Bool})
       for (uint8_t columns = 1; columns <= 4; ++columns)
-        for (uint8_t rows = 1; rows <= 4; ++rows) {
-          if (columns > 1 && (kind != lanevm::ScalarKind::Float || rows == 1)) continue;
-          const lanevm::BasicType t{kind, rows, columns, lanevm::SamplerDim::None};
-          list.emplace_back(lanevm::runtime::glType(t), lanevm::glslName(t));
-        }
-    for (auto dim : {lanevm::SamplerDim::Tex2D, lanevm::SamplerDim::Cube}) {
-      const lanevm::BasicType t{lanevm::ScalarKind::Sampler, 1, 1, dim};
-      list.emplace_back(lanevm::runtime::glType(t), lanevm::glslName(t));
-    }
+        for (uint8_t rows = 1; rows <= 4; ++rows)
+          if (columns == 1 || (kind == lanevm::ScalarKind::Float && rows > 1)) add({kind, rows, columns, lanevm::SamplerDim::None});
+    for (auto dim : {lanevm::SamplerDim::Tex2D, lanevm::SamplerDim::Cube}) add({lanevm::ScalarKind::Sampler, 1, 1, dim});
     return list;
   }();
-  for (const auto& [t, name] : names)
-    if (t == type) return name.c_str();
-  return "";
+  for (const NamedType& t : types)
+    if (t.gl == type) return &t;
+  return nullptr;
+}
+
+}  // namespace
+
+const char* lvm_type_name(lvm_type type) {
+  const NamedType* t = namedType(type);
+  return t ? t->name.c_str() : "";
+}
+
+uint32_t lvm_type_components(lvm_type type) {
+  const NamedType* t = namedType(type);
+  return t ? uint32_t(t->type.rows) * t->type.columns : 0;
+}
+
+uint32_t lvm_type_column_size(lvm_type type) {
+  const NamedType* t = namedType(type);
+  return t ? t->type.rows : 0;
 }
 
 lvm_status lvm_context_create(const lvm_context_desc* desc, lvm_context** context) {

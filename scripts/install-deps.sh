@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages lanevm builds with, skipping those already present.
 # A fresh machine has empty package lists, so `apt-get update` runs before any install.
-# `--bench` adds what make bench uses: Mesa (llvmpipe, softpipe) with EGL and
-# GLES headers for the peer benchmark, python3 and gnuplot for the report.
+# Mesa (llvmpipe) with EGL and GLES headers is in the base set: the
+# rasterizer's test draws the demo scene on it too and compares.
+# `--bench` adds what make bench uses besides: python3 and gnuplot for the report.
 # `--arm64` adds what make test-arm64 uses: the AArch64 cross compiler and
 # qemu-user.
 set -euo pipefail
@@ -11,11 +12,12 @@ packages=(
   build-essential cmake pkg-config
   glslang-dev glslang-tools spirv-tools spirv-headers
   libglm-dev libbenchmark-dev libgtest-dev libgmock-dev
-  nlohmann-json3-dev libcli11-dev
+  nlohmann-json3-dev libcli11-dev libpng-dev
+  libegl-dev libgles-dev libgl1-mesa-dri
   clang libclang-rt-14-dev   # libFuzzer, for make fuzz
 )
 if [ "${1:-}" = "--bench" ]; then
-  packages+=(libegl-dev libgles-dev libgl1-mesa-dri python3 gnuplot-nox)
+  packages+=(python3 gnuplot-nox)
 fi
 if [ "${1:-}" = "--arm64" ]; then
   packages+=(g++-aarch64-linux-gnu qemu-user)

@@ -68,6 +68,7 @@ if(NOT LANEVM_SANITIZE)
   add_test(NAME installed_package
     COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -DCC=${CMAKE_C_COMPILER} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+            -DSAMPLES=${PROJECT_SOURCE_DIR}/samples
             -P ${CMAKE_CURRENT_SOURCE_DIR}/package/PackageTest.cmake)
 endif()
 

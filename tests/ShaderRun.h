@@ -135,10 +135,7 @@ class ShaderRun {
     const int32_t o = program_->outputLocation(stage_, name.c_str());
     EXPECT_GE(o, 0) << "no output " << name;
     if (o < 0) return 0;
-    const std::string type = lvm_type_name(program_->outputs(stage_)[size_t(o)].type);
-    const uint32_t components = type.rfind("mat", 0) == 0 ? uint32_t(type[3] - '0') * uint32_t(type.back() - '0')
-                                : std::isdigit(static_cast<unsigned char>(type.back())) ? uint32_t(type.back() - '0')
-                                                                                       : 1u;
+    const uint32_t components = lvm_type_components(program_->outputs(stage_)[size_t(o)].type);
     return outputs_[size_t(o)][invocation * 64 + element * components + component];
   }
   float f(const std::string& name, size_t invocation, uint32_t component = 0, uint32_t element = 0) const {

@@ -79,6 +79,21 @@ const char* const kPassInt =
     "#version 300 es\nin ivec4 a;\nin uvec4 b;\nflat out ivec4 v;\nflat out uvec4 w;\n"
     "void main() { v = a; w = b; gl_Position = vec4(0.0); }\n";
 
+TEST(Api, TypeNamesAndSizes) {
+  EXPECT_STREQ(lvm_type_name(LVM_FLOAT_MAT2x3), "mat2x3");
+  EXPECT_EQ(lvm_type_components(LVM_FLOAT_MAT2x3), 6u);
+  EXPECT_EQ(lvm_type_column_size(LVM_FLOAT_MAT2x3), 3u);
+  EXPECT_EQ(lvm_type_components(LVM_FLOAT_MAT4), 16u);
+  EXPECT_EQ(lvm_type_column_size(LVM_FLOAT_MAT4), 4u);
+  EXPECT_EQ(lvm_type_components(LVM_BOOL_VEC3), 3u);
+  EXPECT_EQ(lvm_type_column_size(LVM_INT_VEC2), 2u);
+  EXPECT_EQ(lvm_type_components(LVM_UNSIGNED_INT), 1u);
+  EXPECT_EQ(lvm_type_components(LVM_SAMPLER_CUBE), 1u);
+  EXPECT_STREQ(lvm_type_name(lvm_type(12345)), "");
+  EXPECT_EQ(lvm_type_components(lvm_type(12345)), 0u);
+  EXPECT_EQ(lvm_type_column_size(lvm_type(12345)), 0u);
+}
+
 TEST(Api, EveryFloatFormatAndNormalisation) {
   struct Case {
     lvm_component_type type;

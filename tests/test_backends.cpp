@@ -203,12 +203,16 @@ void main() {
 })");
 }
 
-TEST_P(Backends, DiscardInAFragmentShader) {
-  everyDivergence(R"(#version 300 es
+// The interface of the fragment shaders below.
+const char* const kFragmentHeader = R"(#version 300 es
 precision highp float;
 in float v_x;
 in vec4 v_c;
 out vec4 o_color;
+)";
+
+TEST_P(Backends, DiscardInAFragmentShader) {
+  everyDivergence(std::string(kFragmentHeader) + R"(
 void main() {
   if (v_x > 1.0) discard;
   o_color = v_c * v_x;
@@ -222,11 +226,7 @@ void main() {
 // out is replaced by the lane asking (vm/Opcodes.h), the same on every
 // backend.
 TEST_P(Backends, DerivativesInUniformAndDivergentFlow) {
-  everyDivergence(R"(#version 300 es
-precision highp float;
-in float v_x;
-in vec4 v_c;
-out vec4 o_color;
+  everyDivergence(std::string(kFragmentHeader) + R"(
 void main() {
   vec4 d = vec4(dFdx(v_c.x * v_c.y), dFdy(v_c.z), fwidth(v_c.xy));
   if (v_c.w > 2.0) discard;

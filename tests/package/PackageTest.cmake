@@ -3,8 +3,9 @@
 # pkg-config; cpp/ with CMake through find_package(lanevm), which builds
 # cpp/consumer.cpp and the README's API example. The consumers draw 1,000
 # vertices and check them; the example must print what its comment says.
+# Then samples/rasterizer, built alone against the install.
 # Run by CTest (tests/CMakeLists.txt) with -DBUILD=... -DSOURCE=...
-# -DWORK=... -DCC=... -DREADME=...
+# -DWORK=... -DCC=... -DREADME=... -DSAMPLES=...
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
   message(STATUS "${out}")
@@ -68,3 +69,12 @@ string(STRIP "${output}" output)
 if(NOT output STREQUAL expected)
   message(FATAL_ERROR "the README's example printed '${output}', its comment says '${expected}'")
 endif()
+
+# The rasterizer sample, on its own against the installed package: it
+# builds from what is installed and draws the demo scene as the in-tree
+# build draws it.
+run(${CMAKE_COMMAND} -S ${SAMPLES}/rasterizer -B ${WORK}/rasterizer -DCMAKE_PREFIX_PATH=${prefix}
+    -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${WORK}/rasterizer --target lanevm-demo -j 2)
+run(${WORK}/rasterizer/lanevm-demo --width 320 --height 180 --samples ${SAMPLES}
+    --compare ${SAMPLES}/rasterizer/reference/demo-320x180.png)

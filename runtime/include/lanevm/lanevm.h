@@ -160,6 +160,11 @@ typedef enum lvm_type {
 
 /* The GLSL spelling of a type: "vec4", "mat2x3", "samplerCube"; "" for a number that is no type. */
 const char* lvm_type_name(lvm_type type);
+/* The 32-bit words one value of a type takes (a mat3: 9; a sampler: 1), and
+ * those of one column (a mat2x3: 3; a vector or scalar: all of it), which
+ * is lvm_input_pointer's `size` for a matrix input; 0 for no type. */
+uint32_t lvm_type_components(lvm_type type);
+uint32_t lvm_type_column_size(lvm_type type);
 
 typedef enum lvm_precision {
   LVM_PRECISION_NONE = 0, LVM_PRECISION_LOW = 1, LVM_PRECISION_MEDIUM = 2, LVM_PRECISION_HIGH = 3,

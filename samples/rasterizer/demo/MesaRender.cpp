@@ -1,36 +1,15 @@
 #include "MesaRender.h"
 
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
 #include <GLES3/gl3.h>
 
 #include <cstdlib>
 #include <map>
 
+#include "EglContext.h"
+
 namespace demo {
 
 namespace {
-
-bool makeContext(std::string& error) {
-  setenv("GALLIUM_DRIVER", "llvmpipe", 0);
-  auto getPlatformDisplay =
-      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  if (!getPlatformDisplay) return error = "no eglGetPlatformDisplayEXT", false;
-  EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  EGLint major = 0, minor = 0;
-  if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) return error = "no surfaceless EGL display", false;
-  const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_NONE};
-  EGLConfig config;
-  EGLint configs = 0;
-  if (!eglChooseConfig(display, configAttributes, &config, 1, &configs) || configs == 0)
-    return error = "no OpenGL ES 3 config", false;
-  eglBindAPI(EGL_OPENGL_ES_API);
-  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_NONE};
-  EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
-  if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
-    return error = "no surfaceless OpenGL ES 3 context", false;
-  return true;
-}
 
 GLuint compile(GLenum stage, const std::string& source, const std::string& name, std::string& error) {
   const GLuint s = glCreateShader(stage);
@@ -95,7 +74,8 @@ void setUniform(const GlProgram& p, const Uniform& u) {
 }  // namespace
 
 bool renderWithMesa(const Scene& scene, std::vector<uint8_t>& rgba, std::string& renderer, std::string& error) {
-  if (!makeContext(error)) return false;
+  setenv("GALLIUM_DRIVER", "llvmpipe", 0);
+  if (!makeSurfacelessGlesContext(error)) return false;
   renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   GLuint framebuffer, color, depth;
   glGenFramebuffers(1, &framebuffer);

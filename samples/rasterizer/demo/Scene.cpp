@@ -378,7 +378,7 @@ Scene makeDemoScene(int width, int height, const std::string& samples) {
     d.state = opaque(false);
     scene.draws.push_back(d);
   }
-  {  // A ring of lines around the figure (a line loop) and spokes (a line list).
+  {  // A ring of lines around the figure: a line loop.
     Draw d;
     d.name = "lines (transform.vert)";
     d.program = lines;

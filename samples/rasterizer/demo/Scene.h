@@ -61,7 +61,7 @@ struct Scene {
 // The seed's shaders together: a skinned figure, a spot-lit floor, textured
 // and fogged objects lit by the GLES 1.1 fixed-function shader, an
 // environment-mapped sphere, a sphere in directional light, a mipmapped
-// receding billboard, points and lines. `shaders` is samples/ (seed vertex
+// receding billboard, points and lines. `samplesDir` is samples/ (seed vertex
 // shaders in shaders/, the demo's fragment shaders in
 // rasterizer/shaders/). Throws std::runtime_error if a file is missing.
 Scene makeDemoScene(int width, int height, const std::string& samplesDir);

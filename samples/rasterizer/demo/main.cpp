@@ -6,9 +6,10 @@
 //   lanevm-demo --width 320 --height 180 --compare-mesa diff.png
 //   lanevm-demo --width 320 --height 180 --compare reference/demo-320x180.png
 //
-// The checks exit 0 when the pictures agree within the tolerance (PSNR at
-// least 35 dB and at most 0.5% of pixels off by more than 8/255), 1 when
-// they do not, and 77 (CTest's skip) when there is no Mesa to draw with.
+// The checks exit 0 when the pictures agree within the tolerance (against
+// Mesa: PSNR at least 35 dB and at most 0.5% of pixels off by more than
+// 8/255; against the reference: 45 dB and 0.1%), 1 when they do not, and
+// 77 (CTest's skip) when there is no Mesa to draw with.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -24,7 +25,13 @@
 
 namespace {
 
-constexpr double kMinPsnr = 35.0, kMaxFractionOff = 0.005;
+// Against Mesa: another rasterizer, another texture filter, another
+// compiler. Against the reference: our own picture from a reviewed commit,
+// so a change shows sooner.
+struct Tolerance {
+  double minPsnr, maxFractionOff;
+};
+constexpr Tolerance kAgainstMesa{35.0, 0.005}, kAgainstReference{45.0, 0.001};
 constexpr int kThreshold = 8;
 
 struct Timing {
@@ -48,14 +55,15 @@ Timing timeFrames(const demo::Scene& scene, uint32_t threads, const char* backen
   return {best, renderer.stats()};
 }
 
-int check(const char* against, const std::vector<uint8_t>& ours, const std::vector<uint8_t>& theirs, int width,
-          int height, const std::string& diffPath) {
+int check(const char* against, const Tolerance& tolerance, const std::vector<uint8_t>& ours,
+          const std::vector<uint8_t>& theirs, int width, int height, const std::string& diffPath) {
   const demo::Difference d = demo::compare(ours, theirs, kThreshold);
   std::string error;
   if (!diffPath.empty() && !raster::writePng(diffPath, width, height, d.image, error)) std::fprintf(stderr, "%s\n", error.c_str());
-  const bool ok = d.psnr >= kMinPsnr && d.fractionOff <= kMaxFractionOff;
+  const bool ok = d.psnr >= tolerance.minPsnr && d.fractionOff <= tolerance.maxFractionOff;
   std::printf("against %s: PSNR %.2f dB (need >= %.0f), %.3f%% of pixels off by more than %d/255 (need <= %.1f%%): %s\n",
-              against, d.psnr, kMinPsnr, 100.0 * d.fractionOff, kThreshold, 100.0 * kMaxFractionOff, ok ? "agree" : "DIFFER");
+              against, d.psnr, tolerance.minPsnr, 100.0 * d.fractionOff, kThreshold, 100.0 * tolerance.maxFractionOff,
+              ok ? "agree" : "DIFFER");
   return ok ? 0 : 1;
 }
 
@@ -112,7 +120,7 @@ int main(int argc, char** argv) {
       if (!raster::readPng(reference, w, h, rgba, error)) return std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str()), 1;
       if (w != width || h != height)
         return std::fprintf(stderr, "lanevm-demo: %s is %dx%d, not %dx%d\n", reference.c_str(), w, h, width, height), 1;
-      status |= check(reference.c_str(), fb.colors(), rgba, width, height, "");
+      status |= check(reference.c_str(), kAgainstReference, fb.colors(), rgba, width, height, "");
     }
     if (!mesaOut.empty() || !compareMesa.empty()) {
 #if LANEVM_DEMO_MESA
@@ -124,7 +132,7 @@ int main(int argc, char** argv) {
       }
       if (!mesaOut.empty() && !raster::writePng(mesaOut, width, height, rgba, error))
         return std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str()), 1;
-      if (!compareMesa.empty()) status |= check(renderer.c_str(), fb.colors(), rgba, width, height, compareMesa);
+      if (!compareMesa.empty()) status |= check(renderer.c_str(), kAgainstMesa, fb.colors(), rgba, width, height, compareMesa);
 #else
       std::printf("skipped: built without EGL and GLES (Debian: libegl-dev libgles-dev libgl1-mesa-dri)\n");
       return status ? status : 77;

@@ -16,7 +16,7 @@ uint32_t colorOutput(const lanevm::Program& program, uint32_t& components) {
     if (std::string(outputs[i].name) == "gl_FragColor" || std::string(outputs[i].name) == "gl_FragData" ||
         outputs[i].location == 0)
       chosen = i;
-  components = typeComponents(outputs[chosen].type) * std::max<uint32_t>(outputs[chosen].array_size, 1);
+  components = lvm_type_components(outputs[chosen].type) * std::max<uint32_t>(outputs[chosen].array_size, 1);
   return chosen;
 }
 

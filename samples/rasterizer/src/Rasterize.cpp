@@ -23,7 +23,7 @@ FragmentInputs fragmentInputs(const lanevm::Program& program, const VertexRows& 
     else if (name == "gl_PointCoord") in.source = FragmentInputs::Source::PointCoord, in.components = 2;
     else if (const VertexRows::Slot* slot = rows.find(name)) in.components = slot->components, in.vertexOffset = slot->offset;
     else continue;  // not written by the vertex shader: the input keeps its constant value
-    in.columnSize = in.source == FragmentInputs::Source::Varying ? columnSize(inputs[i].type) : int32_t(in.components);
+    in.columnSize = in.source == FragmentInputs::Source::Varying ? int32_t(lvm_type_column_size(inputs[i].type)) : int32_t(in.components);
     layout.stride += in.components;
     layout.inputs.push_back(in);
   }

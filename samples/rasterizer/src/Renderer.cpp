@@ -35,6 +35,7 @@ void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const 
   RenderState render = given;
   if (render.viewport.width <= 0 || render.viewport.height <= 0) render.viewport = {0, 0, target.width(), target.height()};
 
+  state.depthRange(render.depthNear, render.depthFar);  // what gl_DepthRange reads
   VertexRows rows = shadeVertices(state, program, call);
   stats_.vertices += call.count;
   const PrimitiveList primitives = clip(assemble(call), rows);

@@ -15,10 +15,6 @@
 
 namespace raster {
 
-// Components of a GLSL type (a matrix: all its columns), and of one column.
-uint32_t typeComponents(lvm_type type);
-int32_t columnSize(lvm_type type);
-
 // ------------------------------------------------------------ VertexStage
 
 // Every shaded vertex as one row of floats: the vertex shader's outputs

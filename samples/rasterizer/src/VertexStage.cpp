@@ -6,30 +6,6 @@
 
 namespace raster {
 
-uint32_t typeComponents(lvm_type type) {
-  switch (type) {
-    case LVM_FLOAT: case LVM_INT: case LVM_UNSIGNED_INT: case LVM_BOOL: return 1;
-    case LVM_FLOAT_VEC2: case LVM_INT_VEC2: case LVM_UNSIGNED_INT_VEC2: case LVM_BOOL_VEC2: return 2;
-    case LVM_FLOAT_VEC3: case LVM_INT_VEC3: case LVM_UNSIGNED_INT_VEC3: case LVM_BOOL_VEC3: return 3;
-    case LVM_FLOAT_MAT2: return 4;
-    case LVM_FLOAT_MAT3: return 9;
-    case LVM_FLOAT_MAT4: return 16;
-    case LVM_FLOAT_MAT2x3: case LVM_FLOAT_MAT3x2: return 6;
-    case LVM_FLOAT_MAT2x4: case LVM_FLOAT_MAT4x2: return 8;
-    case LVM_FLOAT_MAT3x4: case LVM_FLOAT_MAT4x3: return 12;
-    default: return 4;
-  }
-}
-
-int32_t columnSize(lvm_type type) {
-  switch (type) {
-    case LVM_FLOAT_MAT2: case LVM_FLOAT_MAT3x2: case LVM_FLOAT_MAT4x2: return 2;
-    case LVM_FLOAT_MAT3: case LVM_FLOAT_MAT2x3: case LVM_FLOAT_MAT4x3: return 3;
-    case LVM_FLOAT_MAT4: case LVM_FLOAT_MAT2x4: case LVM_FLOAT_MAT3x4: return 4;
-    default: return int32_t(typeComponents(type));
-  }
-}
-
 const VertexRows::Slot* VertexRows::find(const std::string& name) const {
   for (const Slot& s : slots)
     if (s.name == name) return &s;
@@ -40,7 +16,7 @@ VertexRows shadeVertices(lanevm::State& state, const lanevm::Program& program, c
   VertexRows rows;
   const auto outputs = program.outputs(LVM_STAGE_VERTEX);
   for (const lvm_variable_info& o : outputs) {
-    const uint32_t n = typeComponents(o.type) * std::max<uint32_t>(o.array_size, 1);
+    const uint32_t n = lvm_type_components(o.type) * std::max<uint32_t>(o.array_size, 1);
     rows.slots.push_back({o.name, rows.stride, n});
     rows.stride += n;
   }

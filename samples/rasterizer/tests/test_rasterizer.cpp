@@ -1,10 +1,421 @@
-// The rasterizer's rules, each against a value computed here by hand.
+// The rasterizer's rules, each against a value computed here by hand:
+// coverage (the top-left rule, areas), depth functions, clipping,
+// perspective-correct interpolation, derivatives and the mip level they
+// choose on every backend, points and lines, and the other fragment
+// operations. Coverage is counted with additive blending: each fragment
+// adds 1/255, so a pixel's red byte is how often it was drawn.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
 
 #include "Raster.h"
 
 namespace {
 
-TEST(Rasterizer, Builds) { SUCCEED(); }
+using raster::Framebuffer;
+using raster::Primitive;
+using raster::RenderState;
+
+// Positions in window coordinates (pixels, y up) to clip space, w = 1.
+struct Window {
+  int width, height;
+  std::vector<float> clip(const std::vector<float>& xy) const {
+    std::vector<float> out;
+    for (size_t i = 0; i + 1 < xy.size(); i += 2)
+      out.insert(out.end(), {xy[i] / float(width) * 2 - 1, xy[i + 1] / float(height) * 2 - 1, 0, 1});
+    return out;
+  }
+};
+
+const char* const kPositionVs = "attribute vec4 a_position;\nattribute vec4 a_value;\nvarying vec4 v_value;\n"
+                                "void main() { gl_Position = a_position; v_value = a_value; gl_PointSize = a_value.w; }\n";
+const char* const kValueFs = "precision highp float;\nvarying vec4 v_value;\nvoid main() { gl_FragColor = v_value; }\n";
+const char* const kCountFs = "precision highp float;\nvoid main() { gl_FragColor = vec4(1.0 / 255.0, 0.0, 0.0, 1.0); }\n";
+
+class Scene {
+ public:
+  Scene(int width, int height, const char* fs = kCountFs, const char* vs = kPositionVs, uint32_t threads = 1,
+        const char* backend = nullptr)
+      : context_(threads, backend), program_(context_, lanevm::Shader::glsl(vs), lanevm::Shader::glsl(fs)),
+        state_(program_), renderer_(context_), fb_(width, height) {
+    const float black[4] = {0, 0, 0, 0};
+    fb_.clear(black);
+  }
+  // Draws `positions` (clip space, 4 a vertex) with per-vertex `values` (4
+  // a vertex; default 0).
+  void draw(Primitive mode, const std::vector<float>& positions, const RenderState& state,
+            std::vector<float> values = {}, const std::vector<uint16_t>& indices = {}) {
+    const size_t count = positions.size() / 4;
+    if (values.empty()) values.assign(positions.size(), 0.0f);
+    positions_ = positions, values_ = values;
+    state_.input(LVM_STAGE_VERTEX, "a_position", 4, LVM_COMPONENT_FLOAT, false, 0, positions_.data(), positions_.size() * 4);
+    if (program_.inputLocation(LVM_STAGE_VERTEX, "a_value") >= 0)
+      state_.input(LVM_STAGE_VERTEX, "a_value", 4, LVM_COMPONENT_FLOAT, false, 0, values_.data(), values_.size() * 4);
+    raster::DrawCall call{mode, 0, indices.empty() ? count : indices.size(), indices.empty() ? nullptr : indices.data()};
+    renderer_.draw(state_, program_, state, call, fb_);
+  }
+  Framebuffer& fb() { return fb_; }
+  lanevm::Context& context() { return context_; }
+  lanevm::State& state() { return state_; }
+  // Pixels whose red byte is `times`.
+  size_t count(int times) const {
+    size_t n = 0;
+    for (int y = 0; y < fb_.height(); ++y)
+      for (int x = 0; x < fb_.width(); ++x) n += fb_.pixel(x, y)[0] == times;
+    return n;
+  }
+
+ private:
+  lanevm::Context context_;
+  lanevm::Program program_;
+  lanevm::State state_;
+  raster::Renderer renderer_;
+  Framebuffer fb_;
+  std::vector<float> positions_, values_;
+};
+
+RenderState counting() {
+  RenderState s;
+  s.blend = true;
+  s.srcRgb = s.dstRgb = s.srcAlpha = s.dstAlpha = raster::BlendFactor::One;
+  return s;
+}
+
+// Whether the pixel centre (x + 0.5, y + 0.5) is strictly inside the convex
+// polygon `xy` (counter-clockwise), at least `margin` pixels from each edge.
+bool insideBy(const std::vector<double>& xy, int x, int y, double margin) {
+  const double px = x + 0.5, py = y + 0.5;
+  const size_t n = xy.size() / 2;
+  for (size_t i = 0; i < n; ++i) {
+    const double ax = xy[2 * i], ay = xy[2 * i + 1], bx = xy[2 * ((i + 1) % n)], by = xy[2 * ((i + 1) % n) + 1];
+    const double cross = (bx - ax) * (py - ay) - (by - ay) * (px - ax);
+    if (cross / std::hypot(bx - ax, by - ay) < margin) return false;
+  }
+  return true;
+}
+
+TEST(Rasterizer, TwoTrianglesSharingAnEdgeCoverEachPixelOnce) {
+  const Window w{64, 64};
+  // A quad split along a diagonal at subpixel positions, and again along
+  // the other; each pixel of the union exactly once, none twice.
+  const std::vector<float> a = {3.3f, 2.7f, 60.1f, 5.25f, 50.5f, 61.5f};
+  const std::vector<float> b = {3.3f, 2.7f, 50.5f, 61.5f, 7.0f, 55.0f};
+  Scene both(w.width, w.height), first(w.width, w.height), second(w.width, w.height);
+  std::vector<float> ab = a;
+  ab.insert(ab.end(), b.begin(), b.end());
+  both.draw(Primitive::Triangles, w.clip(ab), counting());
+  first.draw(Primitive::Triangles, w.clip(a), counting());
+  second.draw(Primitive::Triangles, w.clip(b), counting());
+  EXPECT_EQ(both.count(2), 0u) << "a pixel of the shared edge drawn twice";
+  EXPECT_EQ(both.count(1), first.count(1) + second.count(1)) << "a pixel of the shared edge dropped";
+  const std::vector<double> quad = {3.3, 2.7, 60.1, 5.25, 50.5, 61.5, 7.0, 55.0};
+  for (int y = 0; y < w.height; ++y)
+    for (int x = 0; x < w.width; ++x)
+      if (insideBy(quad, x, y, 1e-3)) {
+        EXPECT_EQ(both.fb().pixel(x, y)[0], 1) << x << ", " << y;
+      }
+}
+
+TEST(Rasterizer, AFanAroundAVertexCoversEachPixelOnce) {
+  const Window w{64, 64};
+  // Eight triangles around (31.5, 32): the centre on pixel boundaries, spokes at all angles.
+  std::vector<float> fan = {31.5f, 32.0f};
+  std::vector<double> octagon;
+  for (int i = 0; i <= 8; ++i) {
+    const double angle = 2 * M_PI * i / 8 + 0.3;
+    fan.insert(fan.end(), {float(31.5 + 25 * std::cos(angle)), float(32.0 + 25 * std::sin(angle))});
+    if (i < 8) octagon.insert(octagon.end(), {31.5 + 25 * std::cos(angle), 32.0 + 25 * std::sin(angle)});
+  }
+  Scene s(w.width, w.height);
+  s.draw(Primitive::TriangleFan, w.clip(fan), counting());
+  EXPECT_EQ(s.count(2) + s.count(3) + s.count(4), 0u);
+  for (int y = 0; y < w.height; ++y)
+    for (int x = 0; x < w.width; ++x)
+      if (insideBy(octagon, x, y, 1e-3)) {
+        EXPECT_EQ(s.fb().pixel(x, y)[0], 1) << x << ", " << y;
+      }
+}
+
+TEST(Rasterizer, CoverageEqualsAreaWithinOnePixelRow) {
+  const Window w{128, 128};
+  const std::vector<std::vector<float>> triangles = {
+      {10, 10, 110, 10, 10, 110}, {5.5f, 7.25f, 120.75f, 30.5f, 40.125f, 122.0f}, {64, 2, 126, 126, 2, 90}};
+  for (const auto& t : triangles) {
+    Scene s(w.width, w.height);
+    s.draw(Primitive::Triangles, w.clip(t), counting());
+    const double area = std::fabs((t[2] - t[0]) * (t[5] - t[1]) - (t[4] - t[0]) * (t[3] - t[1])) / 2;
+    const double row = std::max({t[0], t[2], t[4]}) - std::min({t[0], t[2], t[4]});
+    EXPECT_NEAR(double(s.count(1)), area, row) << "triangle " << t[0] << ", " << t[1];
+  }
+}
+
+TEST(Rasterizer, EveryDepthFunctionOrdersAsGlSays) {
+  using raster::CompareFunc;
+  const Window w{16, 16};
+  const CompareFunc funcs[] = {CompareFunc::Never, CompareFunc::Less, CompareFunc::Equal, CompareFunc::LessEqual,
+                               CompareFunc::Greater, CompareFunc::NotEqual, CompareFunc::GreaterEqual, CompareFunc::Always};
+  auto square = [&](float z) {
+    std::vector<float> p = w.clip({0, 0, 16, 0, 16, 16, 0, 0, 16, 16, 0, 16});
+    for (size_t i = 2; i < p.size(); i += 4) p[i] = z;
+    return p;
+  };
+  for (int f = 0; f < 8; ++f)
+    for (float z : {-0.5f, 0.0f, 0.5f}) {  // window depths 0.25, 0.5, 0.75 against 0.5
+      Scene s(w.width, w.height, kValueFs);
+      RenderState first;
+      first.depthTest = true;
+      first.depthFunc = CompareFunc::Always;
+      s.draw(Primitive::Triangles, square(0.0f), first, std::vector<float>(24, 0.2f));
+      RenderState second = first;
+      second.depthFunc = funcs[f];
+      s.draw(Primitive::Triangles, square(z), second, std::vector<float>(24, 0.8f));
+      const float window = 0.5f * z + 0.5f;
+      const bool passes = f == 0 ? false : f == 1 ? window < 0.5f : f == 2 ? window == 0.5f : f == 3 ? window <= 0.5f
+                          : f == 4 ? window > 0.5f : f == 5 ? window != 0.5f : f == 6 ? window >= 0.5f : true;
+      EXPECT_EQ(s.fb().pixel(8, 8)[0], passes ? 204 : 51) << "depth function " << f << ", z " << z;
+      EXPECT_FLOAT_EQ(s.fb().depth(8, 8), passes ? window : 0.5f) << "depth function " << f << ", z " << z;
+    }
+}
+
+TEST(Rasterizer, ATriangleCrossingTheNearPlaneIsClippedThere) {
+  // Two corners in front of the eye (w = 1, z = 0) and one behind it (w =
+  // -1): only the part with z >= -w is drawn. Without clipping, the corner
+  // behind would project to (-0.5, 1) / -1 = (0.5, -1): wrapped onto the
+  // wrong side.
+  const Window w{64, 64};
+  const std::vector<float> clip = {-0.5f, -0.5f, 0, 1, 0.5f, -0.5f, 0, 1, -0.5f, 1, -3, -1};
+  Scene s(w.width, w.height);
+  s.draw(Primitive::Triangles, clip, counting());
+  // By hand: the edges to the corner behind meet z = -w at t = (z0 + w0) / ((z0 + w0) - (z2 + w2)) = 1 / 5.
+  auto window = [&](double x, double y, double cw) { return std::pair{(x / cw + 1) * 32, (y / cw + 1) * 32}; };
+  const double t = 1.0 / 5.0;
+  const auto a = window(-0.5, -0.5, 1), b = window(0.5, -0.5, 1);
+  const auto c = window(0.5 + t * (-0.5 - 0.5), -0.5 + t * 1.5, 1 - 2 * t);
+  const auto d = window(-0.5, -0.5 + t * 1.5, 1 - 2 * t);
+  const std::vector<double> polygon = {a.first, a.second, b.first, b.second, c.first, c.second, d.first, d.second};
+  size_t drawn = 0;
+  for (int y = 0; y < w.height; ++y)
+    for (int x = 0; x < w.width; ++x) {
+      if (insideBy(polygon, x, y, 0.01)) {
+        EXPECT_EQ(s.fb().pixel(x, y)[0], 1) << x << ", " << y;
+      }
+      if (!insideBy(polygon, x, y, -0.75)) {
+        EXPECT_EQ(s.fb().pixel(x, y)[0], 0) << "outside the clipped part: " << x << ", " << y;
+      }
+      drawn += s.fb().pixel(x, y)[0];
+    }
+  EXPECT_GT(drawn, 100u);
+}
+
+TEST(Rasterizer, ATriangleOutsideTheViewVolumeDrawsNothing) {
+  Scene s(32, 32);
+  s.draw(Primitive::Triangles, {1.5f, 0, 0, 1, 3, 0, 0, 1, 2, 1, 0, 1}, counting());          // right of x = w
+  s.draw(Primitive::Triangles, {-0.5f, 0, -2, 1, 0.5f, 0, -2, 1, 0, 0.5f, -3, 1}, counting()); // in front of near
+  s.draw(Primitive::Triangles, {-0.5f, 0, 0, -1, 0.5f, 0, 0, -1, 0, 0.5f, 0, -1}, counting()); // behind the eye
+  EXPECT_EQ(s.count(0), 32u * 32u);
+}
+
+TEST(Rasterizer, VaryingsArePerspectiveCorrect) {
+  // A triangle whose corners have w = 1, 4 and 2 and values 0, 1 and 0:
+  // at a pixel with screen barycentrics b, the value is
+  // (b1 / 4) / (b0 / 1 + b1 / 4 + b2 / 2), not the affine b1.
+  const Window w{64, 64};
+  const float ws[3] = {1, 4, 2};
+  const float xy[3][2] = {{4, 4}, {60, 8}, {10, 60}};
+  std::vector<float> clip;
+  for (int i = 0; i < 3; ++i)
+    clip.insert(clip.end(), {(xy[i][0] / 32 - 1) * ws[i], (xy[i][1] / 32 - 1) * ws[i], 0, ws[i]});
+  Scene s(w.width, w.height, kValueFs);
+  s.draw(Primitive::Triangles, clip, RenderState{}, {0, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1});
+  const int px = 30, py = 20;
+  const double cx = px + 0.5, cy = py + 0.5;
+  auto edge = [&](int i, int j) {
+    return (xy[j][0] - xy[i][0]) * (cy - xy[i][1]) - (xy[j][1] - xy[i][1]) * (cx - xy[i][0]);
+  };
+  const double area = (xy[1][0] - xy[0][0]) * (xy[2][1] - xy[0][1]) - (xy[2][0] - xy[0][0]) * (xy[1][1] - xy[0][1]);
+  const double b[3] = {edge(1, 2) / area, edge(2, 0) / area, edge(0, 1) / area};
+  const double correct = (b[1] / ws[1]) / (b[0] / ws[0] + b[1] / ws[1] + b[2] / ws[2]);
+  ASSERT_GT(std::fabs(correct - b[1]) * 255, 20) << "the test point must tell the two apart";
+  EXPECT_NEAR(s.fb().pixel(px, py)[0], correct * 255, 1.0);
+}
+
+// A texture whose level l is all (l / 8) and a quad drawn with texture
+// coordinates changing `texelsPerPixel` texels a pixel: dFdx and the level
+// of detail they give pick level log2(texelsPerPixel), on every backend.
+TEST(Rasterizer, DerivativesChooseTheMipLevelOnEveryBackend) {
+  const char* vs = "attribute vec4 a_position;\nattribute vec4 a_value;\nvarying vec2 v_uv;\n"
+                   "void main() { gl_Position = a_position; v_uv = a_value.xy; }\n";
+  const char* fs = "#extension GL_OES_standard_derivatives : enable\nprecision highp float;\nuniform sampler2D s;\n"
+                   "varying vec2 v_uv;\nvoid main() {\n  gl_FragColor = vec4(texture2D(s, v_uv).r, dFdx(v_uv.x) * 64.0,"
+                   " fwidth(v_uv.y) * 64.0, 1.0);\n}\n";
+  const Window w{32, 32};
+  size_t ran = 0;
+  for (const std::string& backend : lanevm::backendNames()) {
+    const lvm_context_desc desc{1, backend.c_str()};
+    lvm_context* probe = nullptr;
+    if (lvm_context_create(&desc, &probe) == LVM_ERROR_UNSUPPORTED) continue;  // this CPU lacks it
+    lvm_context_destroy(probe);
+    ++ran;
+    for (float texelsPerPixel : {1.0f, 2.0f, 4.0f, 8.0f}) {
+      Scene s(w.width, w.height, fs, vs, 1, backend.c_str());
+      lanevm::Texture tex(s.context(), LVM_TEXTURE_2D);
+      for (uint32_t level = 0, size = 64; size >= 1; ++level, size /= 2) {
+        const std::vector<uint8_t> texels(size * size * 4, uint8_t(level * 32));
+        tex.image(LVM_FACE_2D, level, LVM_RGBA8, size, size, texels.data(), texels.size());
+      }
+      tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST_MIPMAP_NEAREST);
+      tex.parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
+      s.state().bindTexture(0, &tex);
+      // 32 pixels across; coordinates 0 .. 32 * texelsPerPixel / 64.
+      const float top = 32 * texelsPerPixel / 64;
+      s.draw(Primitive::TriangleStrip, w.clip({0, 0, 32, 0, 0, 32, 32, 32}), RenderState{},
+             {0, 0, 0, 0, top, 0, 0, 0, 0, top, 0, 0, top, top, 0, 0});
+      const int level = int(std::log2(texelsPerPixel));
+      EXPECT_EQ(s.fb().pixel(16, 16)[0], level * 32) << backend << ", " << texelsPerPixel << " texels a pixel";
+      EXPECT_NEAR(s.fb().pixel(16, 16)[1], std::min(255.0, double(texelsPerPixel) * 255), 1) << backend << ": dFdx";
+      EXPECT_NEAR(s.fb().pixel(16, 16)[2], std::min(255.0, double(texelsPerPixel) * 255), 1) << backend << ": fwidth";
+    }
+  }
+  EXPECT_GE(ran, 2u) << "the scalar reference and at least one SIMD backend";
+}
+
+TEST(Rasterizer, PointsCoverTheirSquareAndGiveThePointCoordinate) {
+  const Window w{32, 32};
+  const char* fs = "precision highp float;\nvoid main() { gl_FragColor = vec4(1.0 / 255.0, gl_PointCoord, 1.0); }\n";
+  Scene s(w.width, w.height, fs);
+  // A 1-pixel point at the centre of pixel (10, 7), a 4-pixel point centred on the corner (20, 20).
+  s.draw(Primitive::Points, w.clip({10.5f, 7.5f, 20, 20}), counting(), {0, 0, 0, 1, 0, 0, 0, 4});
+  EXPECT_EQ(s.count(1), 1u + 16u);
+  EXPECT_EQ(s.fb().pixel(10, 7)[0], 1);
+  for (int y = 18; y < 22; ++y)
+    for (int x = 18; x < 22; ++x) EXPECT_EQ(s.fb().pixel(x, y)[0], 1) << x << ", " << y;
+  // gl_PointCoord: s grows to the right, t downwards; pixel (18, 21) is the top left: (0.125, 0.125).
+  EXPECT_NEAR(s.fb().pixel(18, 21)[1], 0.125 * 255, 1);
+  EXPECT_NEAR(s.fb().pixel(18, 21)[2], 0.125 * 255, 1);
+  EXPECT_NEAR(s.fb().pixel(21, 18)[1], 0.875 * 255, 1);
+  EXPECT_NEAR(s.fb().pixel(21, 18)[2], 0.875 * 255, 1);
+}
+
+TEST(Rasterizer, LinesCoverOnePixelAColumnOrRow) {
+  const Window w{32, 32};
+  Scene s(w.width, w.height);
+  // A horizontal line through row 5 from x = 2 to 12, a vertical one
+  // through column 20 from y = 10 to 25, a diagonal.
+  s.draw(Primitive::Lines, w.clip({2, 5.5f, 12, 5.5f, 20.5f, 10, 20.5f, 25, 3, 14, 13, 24}), counting());
+  for (int x = 0; x < 32; ++x) EXPECT_EQ(s.fb().pixel(x, 5)[0], x >= 2 && x < 12 ? 1 : 0) << x;
+  for (int y = 0; y < 32; ++y) EXPECT_EQ(s.fb().pixel(20, y)[0], y >= 10 && y < 25 ? 1 : 0) << y;
+  for (int x = 3; x < 13; ++x) {
+    int inColumn = 0;
+    for (int y = 12; y < 26; ++y) inColumn += s.fb().pixel(x, y)[0];
+    EXPECT_EQ(inColumn, 1) << "the x-major diagonal, column " << x;
+  }
+  EXPECT_EQ(s.count(1), 10u + 15u + 10u);
+}
+
+TEST(Rasterizer, ScissorStencilColorMaskAndBackFaceCulling) {
+  const Window w{16, 16};
+  const std::vector<float> square = w.clip({0, 0, 16, 0, 16, 16, 0, 0, 16, 16, 0, 16});
+  Scene s(w.width, w.height, kValueFs);
+  RenderState r;
+  r.scissorTest = true;
+  r.scissor = {4, 4, 8, 8};
+  r.stencilTest = true;
+  r.stencilFunc = raster::CompareFunc::Always;
+  r.stencilRef = 7;
+  r.depthPass = raster::StencilOp::Replace;
+  r.colorMask[1] = false;
+  s.draw(Primitive::Triangles, square, r, std::vector<float>(24, 0.6f));
+  EXPECT_EQ(s.fb().pixel(3, 3)[0], 0);
+  EXPECT_EQ(s.fb().pixel(4, 4)[0], 153);
+  EXPECT_EQ(s.fb().pixel(4, 4)[1], 0) << "green is masked";
+  EXPECT_EQ(s.fb().stencil(11, 11), 7);
+  EXPECT_EQ(s.fb().stencil(12, 12), 0);
+  // Only where the stencil is 7, and clockwise (back) faces culled.
+  RenderState second;
+  second.stencilTest = true;
+  second.stencilFunc = raster::CompareFunc::Equal;
+  second.stencilRef = 7;
+  second.cull = true;
+  s.draw(Primitive::Triangles, square, second, std::vector<float>(24, 1.0f));
+  EXPECT_EQ(s.fb().pixel(8, 8)[0], 255);
+  EXPECT_EQ(s.fb().pixel(2, 2)[0], 0);
+  const std::vector<float> clockwise = w.clip({0, 0, 16, 16, 16, 0});
+  s.draw(Primitive::Triangles, clockwise, second, std::vector<float>(12, 0.2f));
+  EXPECT_EQ(s.fb().pixel(10, 8)[0], 255) << "a back face was drawn";
+}
+
+TEST(Rasterizer, TheSameBitsOnOneThreadAndOnTwo) {
+  const Window w{256, 256};
+  std::vector<float> xy, values;
+  for (int i = 0; i < 60; ++i) {
+    const float a = float(i) * 0.37f;
+    xy.insert(xy.end(), {128 + 120 * std::cos(a), 128 + 120 * std::sin(a), 128 + 60 * std::cos(a * 3), 128 + 60 * std::sin(a * 2),
+                         128 + 90 * std::sin(a), 128 + 90 * std::cos(a * 5)});
+    for (int v = 0; v < 3; ++v) values.insert(values.end(), {float(i % 7) / 7, float(v) / 3, 0.5f, 1});
+  }
+  RenderState r;
+  r.blend = true;
+  r.srcRgb = raster::BlendFactor::SrcAlpha, r.dstRgb = raster::BlendFactor::OneMinusSrcAlpha;
+  Scene one(w.width, w.height, kValueFs, kPositionVs, 1), two(w.width, w.height, kValueFs, kPositionVs, 2);
+  one.draw(Primitive::Triangles, w.clip(xy), r, values);
+  two.draw(Primitive::Triangles, w.clip(xy), r, values);
+  EXPECT_EQ(one.fb().colors(), two.fb().colors());
+  EXPECT_GT(one.count(0), 0u);
+}
+
+TEST(Rasterizer, FragmentBuiltInsAndOutputs) {
+  const char* vs = "#version 300 es\nin vec4 a_position;\nin vec4 a_value;\nout vec4 v_value;\n"
+                   "void main() { gl_Position = a_position; v_value = a_value; }\n";
+  const char* fs = "#version 300 es\nprecision highp float;\nin vec4 v_value;\nout vec4 o_color;\nvoid main() {\n"
+                   "  if (gl_FragCoord.x < 4.0) discard;\n"
+                   "  o_color = vec4(gl_FrontFacing ? 1.0 : 0.5, gl_FragCoord.x / 255.0, gl_FragCoord.y / 255.0, 1.0);\n}\n";
+  const Window w{16, 16};
+  Scene s(w.width, w.height, fs, vs);
+  s.draw(Primitive::Triangles, w.clip({0, 0, 8, 0, 8, 16, 16, 0, 8.5f, 0, 16, 16}), RenderState{});  // front, then back
+  EXPECT_EQ(s.fb().pixel(2, 2)[3], 0) << "discarded";
+  EXPECT_EQ(s.fb().pixel(6, 3)[0], 255) << "front-facing";
+  EXPECT_EQ(s.fb().pixel(6, 3)[1], 7) << "gl_FragCoord.x is 6.5";
+  EXPECT_EQ(s.fb().pixel(6, 3)[2], 4) << "gl_FragCoord.y is 3.5";
+  EXPECT_EQ(s.fb().pixel(15, 8)[0], 128) << "back-facing";
+
+  Scene data(w.width, w.height, "precision mediump float;\nvoid main() { gl_FragData[0] = vec4(0.0, 1.0, 0.0, 1.0); }\n");
+  data.draw(Primitive::Triangles, w.clip({0, 0, 16, 0, 0, 16}), RenderState{});
+  EXPECT_EQ(data.fb().pixel(2, 2)[1], 255) << "gl_FragData[0]";
+}
+
+// Strips, fans, loops and indexed draws cover what the same primitives
+// listed one by one cover.
+TEST(Rasterizer, EveryModeIsItsPrimitivesInOrder) {
+  const Window w{48, 48};
+  const std::vector<float> v = {4, 4, 40, 6, 8, 30, 44, 36, 20, 44};
+  auto at = [&](std::initializer_list<int> order) {
+    std::vector<float> xy;
+    for (int i : order) xy.insert(xy.end(), {v[2 * i], v[2 * i + 1]});
+    return w.clip(xy);
+  };
+  auto same = [&](Primitive mode, std::initializer_list<int> listed, Primitive as, const std::vector<uint16_t>& indices = {}) {
+    Scene a(w.width, w.height), b(w.width, w.height);
+    a.draw(mode, indices.empty() ? at({0, 1, 2, 3, 4}) : at({0, 1, 2, 3, 4}), counting(), {}, indices);
+    b.draw(as, at(listed), counting());
+    EXPECT_EQ(a.fb().colors(), b.fb().colors()) << "mode " << int(mode);
+    EXPECT_GT(a.count(1), 0u);
+  };
+  same(Primitive::TriangleStrip, {0, 1, 2, 2, 1, 3, 2, 3, 4}, Primitive::Triangles);
+  same(Primitive::TriangleFan, {0, 1, 2, 0, 2, 3, 0, 3, 4}, Primitive::Triangles);
+  same(Primitive::LineStrip, {0, 1, 1, 2, 2, 3, 3, 4}, Primitive::Lines);
+  same(Primitive::LineLoop, {0, 1, 1, 2, 2, 3, 3, 4, 4, 0}, Primitive::Lines);
+  same(Primitive::Triangles, {4, 3, 1, 0, 2, 1}, Primitive::Triangles, {4, 3, 1, 0, 2, 1});
+  same(Primitive::Points, {3, 3, 0}, Primitive::Points, {3, 3, 0});
+}
+
+TEST(Rasterizer, AProgramWithoutAFragmentShaderIsRefused) {
+  lanevm::Context context(1);
+  lanevm::Program program(context, lanevm::Shader::glsl(kPositionVs));
+  lanevm::State state(program);
+  raster::Renderer renderer(context);
+  Framebuffer fb(8, 8);
+  EXPECT_THROW(renderer.draw(state, program, RenderState{}, {Primitive::Triangles, 0, 3, nullptr}, fb), lanevm::Error);
+}
 
 }  // namespace
