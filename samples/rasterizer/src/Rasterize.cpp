@@ -100,13 +100,12 @@ void rasterizeTile(const std::vector<SetupTriangle>& triangles, const std::vecto
         }
         if (!coverage) continue;
         Quad quad{qx, qy, index, coverage, {}};
-        const size_t at = out.inputs.size();
-        out.inputs.resize(at + 4 * size_t(layout.stride));
+        float* quadRows = out.inputs.append(4 * size_t(layout.stride));
         for (int l = 0; l < 4; ++l) {
           const double b[3] = {double(e[l][0]) * invArea, double(e[l][1]) * invArea, double(e[l][2]) * invArea};
           quad.depth[l] = float(b[0] * t.z[0] + b[1] * t.z[1] + b[2] * t.z[2]);
           writeInputs(t, rows, layout, qx + (l & 1), qy + (l >> 1), b, quad.depth[l],
-                      out.inputs.data() + at + size_t(l) * layout.stride);
+                      quadRows + size_t(l) * layout.stride);
         }
         out.quads.push_back(quad);
       }

@@ -19,7 +19,7 @@ struct Renderer::Scratch {
   explicit Scratch(unsigned threads) : workers(threads) {}
   Workers workers;
   std::vector<TileFragments> tiles;
-  std::vector<float> inputs;
+  FloatRows inputs;
   ShadedFragments shaded;
 };
 
@@ -63,7 +63,7 @@ void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const 
 
   const FragmentInputs layout = fragmentInputs(program, rows);
   std::vector<TileFragments>& tiles = scratch_->tiles;
-  std::vector<float>& inputs = scratch_->inputs;
+  FloatRows& inputs = scratch_->inputs;
   ShadedFragments& shaded = scratch_->shaded;
   if (tiles.size() < std::min(kTilesPerPass, busy.size())) tiles.resize(std::min(kTilesPerPass, busy.size()));
   for (size_t pass = 0; pass < busy.size(); pass += kTilesPerPass) {
@@ -77,9 +77,12 @@ void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const 
     std::vector<size_t> firsts(n + 1, 0);
     for (size_t i = 0; i < n; ++i) firsts[i + 1] = firsts[i] + 4 * tiles[i].quads.size();
     if (firsts[n] == 0) continue;
-    inputs.resize(firsts[n] * layout.stride);
-    for (size_t i = 0; i < n; ++i) std::copy(tiles[i].inputs.begin(), tiles[i].inputs.end(), inputs.begin() + ptrdiff_t(firsts[i] * layout.stride));
-    shadeFragments(state, program, layout, inputs.data(), firsts[n], shaded);
+    inputs.clear();
+    float* all = inputs.append(firsts[n] * layout.stride);
+    scratch_->workers.run(n, [&](size_t i) {
+      std::copy(tiles[i].inputs.data(), tiles[i].inputs.data() + tiles[i].inputs.size(), all + firsts[i] * layout.stride);
+    });
+    shadeFragments(state, program, layout, all, firsts[n], shaded);
     scratch_->workers.run(n, [&](size_t i) { fragmentOps(tiles[i].quads, shaded, firsts[i], render, target); });
     for (size_t i = 0; i < n; ++i) {
       stats_.quads += tiles[i].quads.size();

@@ -2,10 +2,12 @@
 // stage is one .cpp file of the same name; Renderer.cpp runs them in order.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <string>
@@ -115,11 +117,35 @@ struct Quad {
   float depth[4];
 };
 
+// Floats that grow without being zeroed first, for buffers whose every
+// float is written next: zeroing them would double the stores of a
+// memory-bound loop.
+class FloatRows {
+ public:
+  float* append(size_t n) {
+    if (size_ + n > capacity_) {
+      capacity_ = std::max(2 * capacity_, size_ + n);
+      std::unique_ptr<float[]> grown(new float[capacity_]);
+      std::copy(data_.get(), data_.get() + size_, grown.get());
+      data_ = std::move(grown);
+    }
+    size_ += n;
+    return data_.get() + size_ - n;
+  }
+  void clear() { size_ = 0; }
+  size_t size() const { return size_; }
+  const float* data() const { return data_.get(); }
+
+ private:
+  std::unique_ptr<float[]> data_;
+  size_t size_ = 0, capacity_ = 0;
+};
+
 // One tile's quads in draw order, and their fragments' inputs (four rows a
 // quad). A cache line each: threads fill neighbouring tiles at once.
 struct alignas(64) TileFragments {
   std::vector<Quad> quads;
-  std::vector<float> inputs;
+  FloatRows inputs;
 };
 
 // Rasterises the triangles binned to the tile at (tileX, tileY), clipped to `bounds`.
