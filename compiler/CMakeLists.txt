@@ -12,6 +12,7 @@ add_library(lanevm_compiler
   SourceGuard.cpp
   Diagnostics.cpp
   DiagnosticLocator.cpp
+  Es100Rules.cpp
   GlslFrontEnd.cpp
   InterfaceLayout.cpp
   Limits.cpp

@@ -1,4 +1,5 @@
 #include "compiler/Compiler.h"
+#include "compiler/Es100Rules.h"
 
 #include <pthread.h>
 
@@ -136,9 +137,14 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
       !checkStructs(preprocessed.text, options.limits, file, result.diagnostics))
     return result;
 
+  if (!applyEs100TextRules(preprocessed, options.stage, isStrict(options, preprocessed.version), file,
+                           result.diagnostics))
+    return result;
+
   ParsedShader parsed;
   if (!parseGlsl(preprocessed, source, options, parsed, result.diagnostics)) return result;
   glslang::TIntermediate& ast = *parsed.intermediate();
+  if (!checkEs100Ast(ast, file, result.diagnostics)) return result;
   if (!checkVariableSizes(ast, options.limits, source, file, result.diagnostics)) return result;
 
   result.reflection = buildReflection(ast, options.stage);

@@ -113,12 +113,15 @@ glslang::TIntermediate* ParsedShader::intermediate() const {
   return program->getIntermediate(shader->getStage());
 }
 
+bool isStrict(const CompileOptions& options, const GlslVersion& version) {
+  return options.mode == Mode::Strict || (options.mode == Mode::Auto && version.number == 100);
+}
+
 bool parseGlsl(const PreprocessedSource& preprocessed, std::string_view source, const CompileOptions& options,
                ParsedShader& parsed, Diagnostics& diagnostics) {
   initializeGlslangOnce();
   parsed.version = preprocessed.version;
-  parsed.strict = options.mode == Mode::Strict ||
-                  (options.mode == Mode::Auto && parsed.version.number == 100);
+  parsed.strict = isStrict(options, parsed.version);
   const TBuiltInResource resources = toGlslangResources(options.limits, parsed.strict);
 
   parsed.shader = std::make_unique<glslang::TShader>(toGlslang(options.stage));

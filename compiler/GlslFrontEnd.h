@@ -27,6 +27,9 @@ struct ParsedShader {
   glslang::TIntermediate* intermediate() const;
 };
 
+// Whether Appendix A applies: Strict, or Auto on a #version 100 shader.
+bool isStrict(const CompileOptions& options, const GlslVersion& version);
+
 // `text` is the preprocessor's output; `source` the original, where
 // diagnostics find their columns.
 bool parseGlsl(const PreprocessedSource& text, std::string_view source, const CompileOptions& options,

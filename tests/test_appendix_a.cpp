@@ -1,6 +1,7 @@
 // GLSL ES 1.00 Appendix A, enforced in strict mode (the default for ES 1.00):
 // each rule accepts its legal form and rejects the illegal one at its line
 // and column.
+#include "ShaderRun.h"
 #include "TestUtil.h"
 
 namespace lanevm::test {
@@ -40,9 +41,42 @@ TEST(AppendixA, UpdateMustStepByAConstant) {
                       "inductive-loop termination"));
   EXPECT_TRUE(failsAt(compile(vertexMain("uniform int s;\n", "  for (int i = 0; i < 64; i += s) {}\n")), 3, 3,
                       "inductive-loop termination"));
-  // Appendix A lists the postfix forms only.
-  EXPECT_TRUE(failsAt(compile(vertexMain("", "  for (int i = 8; i >= 0; --i) {}\n")), 2, 3,
-                      "inductive-loop termination"));
+}
+
+// Appendix A lists the postfix forms only; ANGLE, and so every WebGL
+// browser, accepts the prefix ones too, and so does lanevm. The loop runs
+// as its postfix form would.
+TEST(AppendixA, PrefixUpdatesAreAcceptedAsAngleDoes) {
+  EXPECT_TRUE(compiles(compile(vertexMain("", "  for (int i = 8; i >= 0; --i) {}\n"))));
+  EXPECT_TRUE(compiles(compile(vertexMain("uniform vec4 u[4];\n",
+                                          "  vec4 s = vec4(0.0);\n  for (int i = 0; i < 4; ++ i) { s += u[i]; }\n"))));
+  ShaderRun run(vertexMain("attribute float a;\nvarying float v;\n",
+                           "  float s = 0.0;\n  for (int i = 0; i < 5; ++i) { s += a * float(i); }\n  v = s;\n"), 2);
+  run.input("a", {{1.0}, {2.0}});
+  ASSERT_TRUE(run.run()) << run.error();
+  EXPECT_EQ(run.f("v", 0), 10.0f);
+  EXPECT_EQ(run.f("v", 1), 20.0f);
+  // The index written in the body is still refused, and in a prefix form's place too.
+  EXPECT_TRUE(failsAt(compile(vertexMain("", "  for (int i = 0; i < 4; ++i) {\n      ++i;\n  }\n")), 3, 7,
+                      "inductive loop index modified"));
+}
+
+TEST(AppendixA, Es100RulesGlslangMisses) {
+  const auto invariant = compile("precision mediump float;\ninvariant gl_FrontFacing;\nvoid main() { gl_FragColor = vec4(1.0); }\n",
+                                 Stage::Fragment);
+  EXPECT_TRUE(failsAt(invariant, 2, 1, "cannot be declared invariant"));
+  EXPECT_TRUE(compiles(compile("invariant gl_Position;\nvoid main() { gl_Position = vec4(0.0); }\n")));
+  const auto selection = compile(vertexMain("uniform bool b;\n",
+                                            "  float x[2];\n  float y[2];\n  float z = (b ? x : y)[0];\n"));
+  EXPECT_TRUE(failsAt(selection, 5, 16, "cannot select arrays"));  // at the ?
+  const auto escaping = compile("float f(struct S { float x; } s) { return s.x; }\nS g;\n"
+                                "void main() { gl_Position = vec4(g.x); }\n");
+  EXPECT_TRUE(failsAt(escaping, 2, 1, "parameter list belongs to that function's scope"));
+  EXPECT_TRUE(compiles(compile("float f(struct S { float x; } s) { S t = s; return t.x; }\n"
+                               "void main() { gl_Position = vec4(0.0); }\n")));
+  // Both are legal in ES 3.00.
+  EXPECT_TRUE(compiles(compile("#version 300 es\nuniform bool b;\nvoid main() {\n  float x[2] = float[2](1.0, 2.0);\n"
+                               "  float y[2] = float[2](3.0, 4.0);\n  gl_Position = vec4((b ? x : y)[0]);\n}\n")));
 }
 
 TEST(AppendixA, IndexMustNotBeWrittenInTheBody) {
