@@ -50,19 +50,23 @@ BasicType toBasicType(const TType& t) {
   return b;
 }
 
-// Expands one declared variable into GL's flattened entries.
-void flatten(const TType& type, const std::string& name, bool used,
+// Expands one declared variable into GL's flattened entries. A block's
+// members are row-major where they say so, or where the block does and
+// they say nothing (`rowMajor`).
+void flatten(const TType& type, const std::string& name, bool used, Interpolation interpolation, bool rowMajor,
              std::vector<Variable>& values, std::vector<Variable>& samplers) {
+  const glslang::TLayoutMatrix matrix = type.getQualifier().layoutMatrix;
+  if (matrix != glslang::ElmNone) rowMajor = matrix == glslang::ElmRowMajor;
   if (type.isStruct()) {
     if (type.isArray()) {
       for (int i = 0; i < type.getOuterArraySize(); ++i)
-        flatten(TType(type, i), name + "[" + std::to_string(i) + "]", used, values, samplers);
+        flatten(TType(type, i), name + "[" + std::to_string(i) + "]", used, interpolation, rowMajor, values, samplers);
       return;
     }
     for (const auto& member : *type.getStruct()) {
       std::string memberName = name.empty() ? member.type->getFieldName().c_str()
                                             : name + "." + member.type->getFieldName().c_str();
-      flatten(*member.type, memberName, used, values, samplers);
+      flatten(*member.type, memberName, used, interpolation, rowMajor, values, samplers);
     }
     return;
   }
@@ -72,6 +76,8 @@ void flatten(const TType& type, const std::string& name, bool used,
   v.precision = toPrecision(type.getQualifier().precision);
   v.arraySize = type.isArray() ? uint32_t(std::min<uint64_t>(arrayElements(type), UINT32_MAX)) : 0;
   v.staticallyUsed = used;
+  v.interpolation = interpolation;
+  v.rowMajor = rowMajor && v.type.isMatrix();
   (v.type.kind == ScalarKind::Sampler ? samplers : values).push_back(std::move(v));
 }
 
@@ -175,16 +181,24 @@ Reflection buildReflection(const glslang::TIntermediate& ast, Stage stage) {
     const std::string glName = type.getBasicType() == glslang::EbtBlock
                                    ? std::string(type.getTypeName().c_str())
                                    : name;
-    switch (type.getQualifier().storage) {
+    const glslang::TQualifier& q = type.getQualifier();
+    const Interpolation interpolation = q.flat ? Interpolation::Flat : Interpolation::Smooth;
+    if (type.getBasicType() == glslang::EbtBlock && q.storage == glslang::EvqUniform)
+      r.blocks.push_back({glName,
+                          q.layoutPacking == glslang::ElpStd140   ? BlockPacking::Std140
+                          : q.layoutPacking == glslang::ElpPacked ? BlockPacking::Packed
+                                                                  : BlockPacking::Shared,  // GLSL's default
+                          q.layoutMatrix == glslang::ElmRowMajor});
+    switch (q.storage) {
       case glslang::EvqUniform:
-        flatten(type, glName, used, r.uniforms, r.samplers);
+        flatten(type, glName, used, interpolation, false, r.uniforms, r.samplers);
         break;
       case glslang::EvqVaryingIn:
-        flatten(type, glName, used, stage == Stage::Vertex ? r.attributes : r.varyingsIn,
+        flatten(type, glName, used, interpolation, false, stage == Stage::Vertex ? r.attributes : r.varyingsIn,
                 noSamplers);
         break;
       case glslang::EvqVaryingOut:
-        flatten(type, glName, used, r.varyingsOut, noSamplers);
+        flatten(type, glName, used, interpolation, false, r.varyingsOut, noSamplers);
         break;
       default:
         break;

@@ -664,6 +664,44 @@ TEST(Api, ProgramsFromSpirvAndLvmFilesAndLinking) {
   EXPECT_EQ(p, nullptr);
 }
 
+// GLSL ES 3.00's linking rules for what the reflection keeps of qualifiers:
+// a varying's interpolation, a block's members and layout qualifiers.
+TEST(Api, LinkingComparesInterpolationAndBlockDeclarations) {
+  Context context(1, "scalar");
+  // `use` is an expression of a float both shaders compute, so that what
+  // it reads is active in both.
+  auto link = [&](const std::string& vsDecl, const std::string& fsDecl, const std::string& use = "0.0") -> std::string {
+    const std::string vs = "#version 300 es\n" + vsDecl + "\nin vec4 a;\nvoid main() { gl_Position = a * (" + use + "); }\n";
+    const std::string fs = "#version 300 es\nprecision mediump float;\n" + fsDecl +
+                           "\nout vec4 o;\nvoid main() { o = vec4(" + use + "); }\n";
+    try {
+      Program program(context, Shader::glsl(vs), Shader::glsl(fs));
+      return "";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.status(), LVM_ERROR_LINK) << e.what();
+      return e.what();
+    }
+  };
+  EXPECT_NE(link("flat out float v;", "in float v;").find("flat in one shader"), std::string::npos);
+  EXPECT_EQ(link("smooth out float v;", "centroid in float v;"), "") << "centroid is no interpolation qualifier";
+  EXPECT_EQ(link("flat out int v;", "flat in int v;"), "");
+  const std::string block = "uniform Block { highp vec4 x; };";
+  EXPECT_NE(link(block, "uniform Block { highp vec4 x; highp uint y; };", "x.x").find("uniform 'Block' differs"),
+            std::string::npos);
+  EXPECT_NE(link("layout(std140) " + block, block, "x.x").find("layout qualifiers"), std::string::npos);
+  EXPECT_NE(link("layout(row_major) " + block, "layout(column_major) " + block, "x.x").find("layout qualifiers"),
+            std::string::npos);
+  EXPECT_NE(link("uniform Block { layout(row_major) highp mat2 m; };", "uniform Block { highp mat2 m; };", "m[0].x")
+                .find("differs"),
+            std::string::npos);
+  EXPECT_EQ(link("layout(std140) " + block, "layout(std140, column_major) " + block, "x.x"), "");
+  // A struct uniform with a member only one shader has.
+  EXPECT_NE(link("struct S { highp float a; }; uniform S s;", "struct S { highp float a; highp float b; }; uniform S s;",
+                 "s.a")
+                .find("differs"),
+            std::string::npos);
+}
+
 TEST(Api, FragmentStageDraws) {
   Context context(1, "scalar");
   const Program program(

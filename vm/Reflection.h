@@ -17,6 +17,14 @@ enum class SamplerDim : uint8_t { None, Tex2D, Tex3D, Cube, Tex2DShadow, Tex2DAr
 
 enum class Precision : uint8_t { None, Low, Medium, High };
 
+// A varying's interpolation qualifier (ES 3.00 §4.3.9); centroid is a storage
+// qualifier beside it and does not change it.
+enum class Interpolation : uint8_t { Smooth, Flat };
+
+// A uniform block's layout qualifier (ES 3.00 §4.3.8.3); lanevm reads every
+// block's buffer as std140, but linking compares what the shaders declare.
+enum class BlockPacking : uint8_t { Shared, Packed, Std140 };
+
 // The type of one basic (non-struct) GLSL value: a scalar, vector or matrix,
 // or a sampler. Matrices are `columns` column vectors of `rows` components.
 struct BasicType {
@@ -45,6 +53,8 @@ struct Variable {
   Precision precision = Precision::None;
   uint32_t arraySize = 0;      // 0: not an array
   bool staticallyUsed = false; // referenced by code reachable from main
+  Interpolation interpolation = Interpolation::Smooth;  // varyings
+  bool rowMajor = false;       // a uniform block's matrix declared row_major
 
   uint32_t elements() const { return arraySize == 0 ? 1 : arraySize; }
   bool operator==(const Variable&) const = default;
@@ -63,6 +73,14 @@ enum BuiltinBits : uint32_t {
   kReadsPointCoord = 1u << 9,
 };
 
+// A uniform block as declared: its GL name and layout qualifiers.
+struct BlockLayout {
+  std::string name;
+  BlockPacking packing = BlockPacking::Shared;
+  bool rowMajor = false;
+  bool operator==(const BlockLayout&) const = default;
+};
+
 struct Reflection {
   Stage stage = Stage::Vertex;
   int glslVersion = 100;
@@ -72,6 +90,7 @@ struct Reflection {
   std::vector<Variable> samplers;    // opaque uniforms; each element takes a unit
   std::vector<Variable> varyingsIn;  // fragment inputs
   std::vector<Variable> varyingsOut; // vertex outputs
+  std::vector<BlockLayout> blocks;   // uniform blocks (their members are in uniforms)
   uint32_t builtins = 0;             // BuiltinBits
 
   bool operator==(const Reflection&) const = default;

@@ -32,6 +32,7 @@ class Writer {
   void type(const BasicType& t) { u8(uint8_t(t.kind)), u8(t.rows), u8(t.columns), u8(uint8_t(t.sampler)); }
   void variable(const Variable& v) {
     str(v.name), type(v.type), u8(uint8_t(v.precision)), u32(v.arraySize), u8(v.staticallyUsed);
+    u8(uint8_t(v.interpolation)), u8(v.rowMajor);
   }
   void binding(const Binding& b) { str(b.name), type(b.type), u32(b.arraySize), u16(b.first), u16(b.stride); }
 };
@@ -74,6 +75,7 @@ class Reader {
   void variable(Variable& v) {
     v.name = str(), v.type = type(), v.precision = enumOf<Precision>(uint8_t(Precision::High), "precision");
     v.arraySize = u32(), v.staticallyUsed = u8() != 0;
+    v.interpolation = enumOf<Interpolation>(uint8_t(Interpolation::Flat), "interpolation"), v.rowMajor = u8() != 0;
   }
   void binding(Binding& b) { b.name = str(), b.type = type(), b.arraySize = u32(), b.first = u16(), b.stride = u16(); }
   bool atEnd() const { return at_ == n_; }
@@ -102,6 +104,7 @@ void writeReflection(Writer& w, const Reflection& r) {
   w.u8(uint8_t(r.stage)), w.u32(uint32_t(r.glslVersion)), w.u8(r.es);
   for (const auto* list : {&r.attributes, &r.uniforms, &r.samplers, &r.varyingsIn, &r.varyingsOut})
     w.list(*list, [&](const Variable& v) { w.variable(v); });
+  w.list(r.blocks, [&](const BlockLayout& b) { w.str(b.name), w.u8(uint8_t(b.packing)), w.u8(b.rowMajor); });
   w.u32(r.builtins);
 }
 
@@ -109,7 +112,11 @@ void readReflection(Reader& in, Reflection& r) {
   r.stage = in.enumOf<Stage>(uint8_t(Stage::Fragment), "stage");
   r.glslVersion = int(in.u32()), r.es = in.u8() != 0;
   for (auto* list : {&r.attributes, &r.uniforms, &r.samplers, &r.varyingsIn, &r.varyingsOut})
-    in.list(*list, 13, [&](Variable& v) { in.variable(v); });
+    in.list(*list, 15, [&](Variable& v) { in.variable(v); });
+  in.list(r.blocks, 6, [&](BlockLayout& b) {
+    b.name = in.str(), b.packing = in.enumOf<BlockPacking>(uint8_t(BlockPacking::Std140), "block layout");
+    b.rowMajor = in.u8() != 0;
+  });
   r.builtins = in.u32();
 }
 

@@ -21,7 +21,7 @@
 
 namespace lanevm::vm {
 
-constexpr uint16_t kLvmVersion = 3;  // 2: the preshader; 3: uniform blocks
+constexpr uint16_t kLvmVersion = 4;  // 2: the preshader; 3: uniform blocks; 4: interpolation and block layouts
 
 std::vector<uint8_t> writeProgram(const Program& program);
 bool readProgram(const std::vector<uint8_t>& bytes, Program& program, std::string& error);
