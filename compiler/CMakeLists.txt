@@ -13,6 +13,7 @@ add_library(lanevm_compiler
   Diagnostics.cpp
   DiagnosticLocator.cpp
   Es100Rules.cpp
+  WebGl1Profile.cpp
   GlslFrontEnd.cpp
   InterfaceLayout.cpp
   Limits.cpp

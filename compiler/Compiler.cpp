@@ -1,5 +1,6 @@
 #include "compiler/Compiler.h"
 #include "compiler/Es100Rules.h"
+#include "compiler/WebGl1Profile.h"
 
 #include <pthread.h>
 
@@ -125,11 +126,14 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
     return result;
   }
   if (!checkSource(source, options.limits, file, result.diagnostics)) return result;
+  const bool webgl = options.profile == Profile::WebGl1;
+  if (webgl && !checkWebGl1Source(source, file, result.diagnostics)) return result;
 
   PreprocessOptions preprocessing;
   preprocessing.fileName = file;
   preprocessing.limits = options.limits;
   preprocessing.predefinedMacros = [&](const GlslVersion& v) { return predefinedMacros(v, options.stage); };
+  preprocessing.lineContinuationAlways = webgl;
   PreprocessedSource preprocessed;
   if (!preprocess(source, preprocessing, preprocessed, result.diagnostics)) return result;
   trace(result, options, "preprocess", preprocessed.text);
@@ -144,7 +148,8 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
   ParsedShader parsed;
   if (!parseGlsl(preprocessed, source, options, parsed, result.diagnostics)) return result;
   glslang::TIntermediate& ast = *parsed.intermediate();
-  if (!checkEs100Ast(ast, file, result.diagnostics)) return result;
+  if (!checkEs100Ast(ast, file, result.diagnostics) || (webgl && !checkWebGl1Ast(ast, file, result.diagnostics)))
+    return result;
   if (!checkVariableSizes(ast, options.limits, source, file, result.diagnostics)) return result;
 
   result.reflection = buildReflection(ast, options.stage);

@@ -22,6 +22,11 @@ namespace lanevm::compiler {
 // 1.00 shaders and relaxed for every other version.
 enum class Mode { Auto, Strict, Relaxed };
 
+// The dialect: OpenGL ES's GLSL (ES 1.00, ES 3.00; desktop GLSL too), or
+// GLSL ES 1.00 as WebGL 1.0 restricts it (compiler/WebGl1Profile.h), which
+// is strict whatever the mode.
+enum class Profile { Gles, WebGl1 };
+
 // The passes whose output can be kept (CompileOptions::trace, `lanevm
 // compile --print-after`), in the order they run: the preprocessed text,
 // glslang's SPIR-V and the optimiser's, then the IR after the lowering and
@@ -37,6 +42,7 @@ struct CompileOptions {
   Stage stage = Stage::Vertex;
   std::string fileName = "<source>";  // used in diagnostics
   Mode mode = Mode::Auto;
+  Profile profile = Profile::Gles;
   bool optimize = true;  // false: glslang's SPIR-V, calls inlined, nothing else
   bool preshader = true; // false: uniform values are computed per invocation (for comparison)
   bool trace = false;    // keep each traced pass's output in CompiledShader::trace

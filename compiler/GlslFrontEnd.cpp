@@ -114,7 +114,8 @@ glslang::TIntermediate* ParsedShader::intermediate() const {
 }
 
 bool isStrict(const CompileOptions& options, const GlslVersion& version) {
-  return options.mode == Mode::Strict || (options.mode == Mode::Auto && version.number == 100);
+  return options.profile == Profile::WebGl1 || options.mode == Mode::Strict ||
+         (options.mode == Mode::Auto && version.number == 100);
 }
 
 bool parseGlsl(const PreprocessedSource& preprocessed, std::string_view source, const CompileOptions& options,

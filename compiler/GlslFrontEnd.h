@@ -27,7 +27,7 @@ struct ParsedShader {
   glslang::TIntermediate* intermediate() const;
 };
 
-// Whether Appendix A applies: Strict, or Auto on a #version 100 shader.
+// Whether Appendix A applies: Strict, or Auto on a #version 100 shader, or the WebGL 1.0 profile.
 bool isStrict(const CompileOptions& options, const GlslVersion& version);
 
 // `text` is the preprocessor's output; `source` the original, where

@@ -171,7 +171,7 @@ class Preprocessor {
   bool run(PreprocessedSource& out) {
     try {
       readVersion();
-      lexer_.emplace(source_, !version_.es || version_.number >= 300);
+      lexer_.emplace(source_, options_.lineContinuationAlways || !version_.es || version_.number >= 300);
       installPredefined();
       while (lexer_->peek().kind != TokenKind::End) {
         if (Stream::atDirective(lexer_->peek())) directive();

@@ -40,6 +40,9 @@ struct PreprocessOptions {
   // version (GL_ES, GL_FRAGMENT_PRECISION_HIGH, one per extension), asked
   // for once the #version is known. May be empty.
   std::function<std::string(const GlslVersion&)> predefinedMacros;
+  // `\` joins lines in GLSL ES 3.00 and desktop GLSL; this takes it in ES
+  // 1.00 too (the WebGL 1.0 profile).
+  bool lineContinuationAlways = false;
 };
 
 struct PreprocessedSource {

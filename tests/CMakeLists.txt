@@ -44,6 +44,7 @@ add_executable(lanevm_tests
   test_uniform_branches.cpp
   test_verifier.cpp
   test_vertex_fetch.cpp
+  test_webgl1.cpp
 )
 target_link_libraries(lanevm_tests PRIVATE lanevm_compiler lanevm_conform lanevm_fuzz_targets lanevm_runtime lanevm_vm
                       nlohmann_json::nlohmann_json GTest::gtest_main)

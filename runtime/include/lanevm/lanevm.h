@@ -121,7 +121,11 @@ typedef struct lvm_shader_desc {
 enum {
   LVM_PROGRAM_NO_OPTIMIZE = 1u << 0,  /* glslang's SPIR-V with calls inlined, nothing else */
   LVM_PROGRAM_NO_PRESHADER = 1u << 1, /* uniform expressions computed per invocation */
-  LVM_PROGRAM_TRACE = 1u << 2         /* keep each compiler pass's output, for lvm_program_trace */
+  LVM_PROGRAM_TRACE = 1u << 2,        /* keep each compiler pass's output, for lvm_program_trace */
+  /* GLSL ES 1.00 as WebGL 1.0 restricts it: ES 1.00 only, strict, webgl_
+   * names reserved, 256-character identifiers, structs 4 deep, WebGL's
+   * extensions, line continuation (docs/embedding.md lists the rules) */
+  LVM_PROGRAM_WEBGL1 = 1u << 3
 };
 
 typedef struct lvm_program_desc {

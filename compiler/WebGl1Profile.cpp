@@ -1,0 +1,88 @@
+#include "compiler/WebGl1Profile.h"
+
+#include <glslang/MachineIndependent/localintermediate.h>
+
+#include <algorithm>
+#include <array>
+
+#include "compiler/PpLexer.h"
+
+namespace lanevm::compiler {
+
+namespace {
+
+constexpr size_t kMaxIdentifier = 256;
+constexpr int kMaxStructNesting = 4;
+constexpr std::array<std::string_view, 4> kExtensions = {"GL_OES_standard_derivatives", "GL_EXT_frag_depth",
+                                                         "GL_EXT_shader_texture_lod", "GL_EXT_draw_buffers"};
+
+// 1 for a struct of basic members, one more for each level of struct inside.
+int structDepth(const glslang::TType& type) {
+  if (!type.isStruct()) return 0;
+  int deepest = 0;
+  for (const glslang::TTypeLoc& member : *type.getStruct()) deepest = std::max(deepest, structDepth(*member.type));
+  return deepest + 1;
+}
+
+class DeepStructs : public glslang::TIntermTraverser {
+ public:
+  // The first use in the source (the linker objects, which have no line,
+  // are passed over).
+  void visitSymbol(glslang::TIntermSymbol* symbol) override {
+    if (structDepth(symbol->getType()) <= kMaxStructNesting || symbol->getLoc().line <= 0) return;
+    if (!found || symbol->getLoc().line < found->getLoc().line) found = symbol;
+  }
+  glslang::TIntermSymbol* found = nullptr;
+};
+
+}  // namespace
+
+bool checkWebGl1Source(std::string_view source, const std::string& file, Diagnostics& diagnostics) {
+  pp::Lexer lexer(source, true);
+  bool ok = true;
+  auto report = [&](const pp::Token& at, std::string message, bool isError = true) {
+    ok = ok && !isError;
+    diagnostics.push_back({isError ? Diagnostic::Severity::Error : Diagnostic::Severity::Warning, file, int(at.line),
+                           int(at.column), "WebGL 1.0: " + std::move(message)});
+  };
+  for (pp::Token t = lexer.next(); t.kind != pp::TokenKind::End; t = lexer.next()) {
+    if (t.startsLine && t.is("#")) {
+      const pp::Token directive = lexer.next();
+      if (directive.is("version")) {
+        const pp::Token number = lexer.next();
+        if (!number.is("100")) report(number, "only GLSL ES 1.00 is accepted (\"Supported GLSL Constructs\")");
+      } else if (directive.is("extension")) {
+        const pp::Token name = lexer.next();
+        lexer.next();  // ':'
+        const pp::Token behaviour = lexer.next();
+        const bool known = name.is("all") || std::find(kExtensions.begin(), kExtensions.end(), name.text) != kExtensions.end();
+        if (!known && name.kind == pp::TokenKind::Identifier)
+          report(name, "'" + std::string(name.text) + "' is not a WebGL extension", behaviour.is("require"));
+      }
+      continue;  // the rest of the directive's line is read as tokens below: a #define's name is checked too
+    }
+    if (t.kind != pp::TokenKind::Identifier) continue;
+    if (t.text.size() > kMaxIdentifier)
+      report(t, "an identifier of " + std::to_string(t.text.size()) + " characters; at most " +
+                    std::to_string(kMaxIdentifier) + " (\"Maximum GLSL Token Size\")");
+    else if (t.text.rfind("webgl_", 0) == 0 || t.text.rfind("_webgl_", 0) == 0)
+      report(t, "'" + std::string(t.text) + "': identifiers starting with webgl_ or _webgl_ are reserved (\"Reserved Identifiers\")");
+  }
+  return ok;
+}
+
+bool checkWebGl1Ast(glslang::TIntermediate& ast, const std::string& file, Diagnostics& diagnostics) {
+  if (!ast.getTreeRoot()) return true;
+  DeepStructs deep;
+  ast.getTreeRoot()->traverse(&deep);
+  if (!deep.found) return true;
+  const glslang::TSourceLoc& at = deep.found->getLoc();
+  // glslang's column of a symbol in an access chain is not the name's, so the line alone.
+  diagnostics.push_back({Diagnostic::Severity::Error, file, at.line, 0,
+                         "WebGL 1.0: '" + std::string(deep.found->getName().c_str()) + "' has structs nested " +
+                             std::to_string(structDepth(deep.found->getType())) + " deep; at most " +
+                             std::to_string(kMaxStructNesting) + " (\"Maximum Nesting of Structures\")"});
+  return false;
+}
+
+}  // namespace lanevm::compiler
