@@ -8,6 +8,25 @@ namespace lanevm::compiler {
 
 using vm::Op;
 
+std::vector<IrReg> LoweringContext::emitOnSampler(const Value& sampler, Op op, const std::vector<IrReg>& sources,
+                                                  uint32_t results) {
+  std::vector<IrReg> chosen;
+  for (uint32_t k = 0; k < (sampler.samplerIndex ? sampler.samplerCount : 1); ++k) {
+    std::vector<IrReg> regs;
+    for (uint32_t r = 0; r < results; ++r) regs.push_back(fresh());
+    const std::vector<IrReg> got = regs;
+    regs.insert(regs.end(), sources.begin(), sources.end());
+    emit(op, regs, {uint16_t(sampler.samplerSlot + int32_t(k))});
+    if (k == 0) {
+      chosen = got;
+      continue;
+    }
+    const IrReg isK = op2(Op::IEQ, *sampler.samplerIndex, constantI(int32_t(k)));
+    for (uint32_t r = 0; r < results; ++r) chosen[r] = op3(Op::SELECT, isK, got[r], chosen[r]);
+  }
+  return chosen;
+}
+
 bool LoweringContext::lowerImage(const SpvInstruction& inst) {
   const auto& o = inst.operands;
   const int32_t slot = value(o[0]).samplerSlot;
@@ -26,9 +45,7 @@ bool LoweringContext::lowerImage(const SpvInstruction& inst) {
   if (mask & ~uint32_t(spv::ImageOperandsBiasMask | spv::ImageOperandsLodMask | spv::ImageOperandsGradMask))
     return fail("texture lookups with offsets are not supported yet");
   const bool implicit = inst.opcode == spv::OpImageSampleImplicitLod || inst.opcode == spv::OpImageSampleProjImplicitLod;
-  std::vector<IrReg> regs = {fresh(), fresh(), fresh(), fresh()};
-  const std::vector<IrReg> dst = regs;
-  regs.insert(regs.end(), coord.begin(), coord.end());
+  std::vector<IrReg> regs = coord;  // the sources
   Op opcode = cube ? Op::TEXCUBE : Op::TEX2D;
   if (mask & spv::ImageOperandsGradMask) {
     // textureGrad: the gradients given (they follow any Bias or Lod operand,
@@ -53,8 +70,7 @@ bool LoweringContext::lowerImage(const SpvInstruction& inst) {
     regs.push_back(reg(o[3]));
     opcode = cube ? Op::TEXCUBELOD : Op::TEX2DLOD;
   }
-  emit(opcode, regs, {uint16_t(slot)});
-  values_[inst.result].comps = dst;
+  values_[inst.result].comps = emitOnSampler(value(o[0]), opcode, regs, 4);
   return true;
 }
 
@@ -64,18 +80,14 @@ bool LoweringContext::lowerImageQuery(const SpvInstruction& inst) {
   const int32_t slot = value(o[0]).samplerSlot;
   if (slot < 0 || size_t(slot) >= out_.samplers.size()) return fail("texture query without a known sampler");
   if (inst.opcode == spv::OpImageQuerySizeLod) {
-    const std::vector<IrReg> size = {fresh(), fresh()};
-    emit(Op::TEXSIZE, {size[0], size[1], reg(o[1])}, {uint16_t(slot)});
-    values_[inst.result].comps = size;
+    values_[inst.result].comps = emitOnSampler(value(o[0]), Op::TEXSIZE, {reg(o[1])}, 2);
     return true;
   }
   if (out_.samplers[size_t(slot)].dim != SamplerDim::Tex2D) return fail("texelFetch needs a 2D sampler");
   const uint32_t mask = o.size() > 2 ? o[2] : 0;
   if (mask & ~uint32_t(spv::ImageOperandsLodMask)) return fail("texelFetch with an offset is not supported yet");
   const IrReg lod = mask ? reg(o[3]) : constantI(0);
-  const std::vector<IrReg> dst = {fresh(), fresh(), fresh(), fresh()};
-  emit(Op::TEXFETCH, {dst[0], dst[1], dst[2], dst[3], reg(o[1], 0), reg(o[1], 1), lod}, {uint16_t(slot)});
-  values_[inst.result].comps = dst;
+  values_[inst.result].comps = emitOnSampler(value(o[0]), Op::TEXFETCH, {reg(o[1], 0), reg(o[1], 1), lod}, 4);
   return true;
 }
 

@@ -287,6 +287,8 @@ bool LoweringContext::lowerInstruction(const SpvInstruction& inst) {
       return lowerExtInst(inst);
     case spv::OpSampledImage: case spv::OpImage:
       values_[inst.result].samplerSlot = value(o[0]).samplerSlot;
+      values_[inst.result].samplerIndex = value(o[0]).samplerIndex;
+      values_[inst.result].samplerCount = value(o[0]).samplerCount;
       return true;
     case spv::OpImageQuerySizeLod: case spv::OpImageFetch: return lowerImageQuery(inst);
     case spv::OpImageSampleImplicitLod: case spv::OpImageSampleExplicitLod: case spv::OpImageSampleProjImplicitLod:

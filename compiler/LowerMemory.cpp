@@ -29,10 +29,16 @@ bool LoweringContext::lowerAccessChain(const SpvInstruction& inst) {
     const uint32_t element = types_.element(p.type), n = std::max(types_.arrayLength(p.type), 1u);
     const uint32_t stride = std::max(types_.components(element), 1u);
     if (p.samplerSlot >= 0) {
-      if (!constIndex)
-        return fail("GLSL ES 1.00 Appendix A: sampler array '" + m_.name(inst.operands[0]) +
-                    "' must be indexed by a constant expression (after optimisation the index is still not constant)");
-      p.samplerSlot += int32_t(std::clamp<int64_t>(*constIndex, 0, n - 1));
+      if (constIndex) {
+        p.samplerSlot += int32_t(std::clamp<int64_t>(*constIndex, 0, n - 1));
+      } else {
+        // A loop index that did not unroll (Appendix A allows it; the front
+        // end has checked that it is a constant-index expression in strict
+        // mode): every slot is sampled and the index selects.
+        if (p.samplerIndex) return fail("an array of sampler arrays indexed at run time");
+        p.samplerIndex = op2(Op::IMIN, op2(Op::IMAX, reg(indexId), constantI(0)), constantI(int32_t(n) - 1));
+        p.samplerCount = n;
+      }
       p.type = element;
       continue;
     }
@@ -98,7 +104,9 @@ void LoweringContext::load(const SpvInstruction& inst) {
     return;
   }
   Value v;
-  if (src.pointer->samplerSlot >= 0) v.samplerSlot = src.pointer->samplerSlot;
+  if (src.pointer->samplerSlot >= 0)
+    v.samplerSlot = src.pointer->samplerSlot, v.samplerIndex = src.pointer->samplerIndex,
+    v.samplerCount = src.pointer->samplerCount;
   else v.comps = loadFrom(*src.pointer);
   values_[inst.result] = v;
 }

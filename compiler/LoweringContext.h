@@ -30,12 +30,18 @@ struct Pointer {
   uint32_t stride = 0, count = 0;
   uint32_t extent = 0;       // registers from base to the variable's end, for a combined index
   int32_t samplerSlot = -1;  // pointers to samplers
+  // A sampler array's element chosen at run time: slot samplerSlot +
+  // samplerIndex (clamped), of samplerCount.
+  std::optional<IrReg> samplerIndex;
+  uint32_t samplerCount = 1;
 };
 
 struct Value {
   std::vector<IrReg> comps;        // one register per component
   std::optional<Pointer> pointer;  // OpVariable and access chains
-  int32_t samplerSlot = -1;        // a loaded sampler
+  int32_t samplerSlot = -1;        // a loaded sampler, as Pointer's
+  std::optional<IrReg> samplerIndex;
+  uint32_t samplerCount = 1;
 };
 
 class LoweringContext {
@@ -87,6 +93,10 @@ class LoweringContext {
   bool lowerInstruction(const SpvInstruction& inst);
   bool lowerExtInst(const SpvInstruction& inst);
   bool lowerImage(const SpvInstruction& inst);
+  // A texture row of `results` destinations and these sources on the
+  // sampler `sampler` names: one row, or, for an element of a sampler array
+  // chosen at run time, one row a slot and a select of the right results.
+  std::vector<IrReg> emitOnSampler(const Value& sampler, vm::Op op, const std::vector<IrReg>& sources, uint32_t results);
   // dFdx or dFdy (the opcode) of every component of a value.
   std::vector<IrReg> derivatives(vm::Op op, uint32_t id);
   bool lowerImageQuery(const SpvInstruction& inst);

@@ -1,6 +1,8 @@
 // GLSL ES 1.00 Appendix A, enforced in strict mode (the default for ES 1.00):
 // each rule accepts its legal form and rejects the illegal one at its line
 // and column.
+#include <lanevm/lanevm.hpp>
+
 #include "ShaderRun.h"
 #include "TestUtil.h"
 
@@ -129,6 +131,35 @@ TEST(AppendixA, SamplersOnlyByConstantIndexExpressions) {
       samplers, "  vec4 c = vec4(0.0);\n  for (int i = 0; i < 2; i++) c += texture2DLod(s[i], vec2(0.0), 0.0);\n"))));
   EXPECT_TRUE(failsAt(compile(vertexMain(samplers, "  vec4 c = texture2DLod(s[k], vec2(0.0), 0.0);\n")), 4, 27,
                       "Non-constant-index-expression"));
+}
+
+// A loop index is a constant-index expression even where the loop does not
+// unroll (a data-dependent break): lanevm samples each slot of the array
+// and the index selects, instead of refusing an implementation limit.
+TEST(AppendixA, SamplerArraysByTheIndexOfALoopThatDoesNotUnroll) {
+  Context context(1, "scalar");
+  const char* vs = "attribute vec4 a;\nvarying float v_limit;\nvoid main() { v_limit = a.x; gl_Position = a; }\n";
+  const char* fs = "precision mediump float;\nuniform sampler2D uni[3];\nvarying float v_limit;\nvoid main() {\n"
+                   "  vec4 c = vec4(0.0);\n  for (int i = 1; i < 4; i++) {\n    if (float(i) > v_limit) break;\n"
+                   "    c += texture2D(uni[i - 1], vec2(0.5));\n  }\n  gl_FragColor = c;\n}\n";
+  const Program program(context, Shader::glsl(vs), Shader::glsl(fs));
+  State state(program);
+  std::vector<Texture> textures;
+  for (int t = 0; t < 3; ++t) {
+    const uint8_t texel[4] = {uint8_t(10 << t), 0, 0, 255};  // 10, 20, 40
+    Texture& tex = textures.emplace_back(context, LVM_TEXTURE_2D);
+    tex.image(LVM_FACE_2D, 0, LVM_RGBA8, 1, 1, texel, 4);
+    tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
+    state.set(("uni[" + std::to_string(t) + "]").c_str(), {double(t)});
+    state.bindTexture(uint32_t(t), &tex);
+  }
+  const float limits[4] = {0, 1, 2, 3};
+  float color[4][4] = {};
+  state.input(LVM_STAGE_FRAGMENT, "v_limit", 1, LVM_COMPONENT_FLOAT, false, 0, limits, sizeof limits);
+  state.output(LVM_STAGE_FRAGMENT, "gl_FragColor", color, 0, sizeof color);
+  state.draw(LVM_STAGE_FRAGMENT, 0, 4);
+  const float sums[4] = {0, 10, 30, 70};
+  for (int f = 0; f < 4; ++f) EXPECT_NEAR(color[f][0] * 255, sums[f], 0.01) << "the loop ran " << f << " times";
 }
 
 TEST(AppendixA, AttributesOnlyByConstantIndexExpressions) {

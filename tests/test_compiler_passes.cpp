@@ -445,18 +445,28 @@ TEST(BytecodeLimits, TemporaryRegistersOverTheLimitIsACompileError) {
   EXPECT_TRUE(compiles(compile(readSample("fixed_function.vert"), Stage::Vertex, compiler::Mode::Auto, limits)));
 }
 
-// Appendix A in the bytecode: after optimisation a sampler array or an
-// attribute must still be indexed by a constant (relaxed mode lets the
-// source through; the lowering does not).
-TEST(AppendixAInTheBytecode, ASamplerArrayIndexedByAUniformFails) {
+// Appendix A in the bytecode: after optimisation an attribute must still be
+// indexed by a constant (relaxed mode lets the source through; the lowering
+// does not). A sampler array indexed at run time (GLSL 4.00's dynamically
+// uniform index, or an ES 1.00 loop index that did not unroll) samples every
+// slot and selects: one texture row a slot.
+TEST(AppendixAInTheBytecode, ASamplerArrayIndexedAtRunTimeSamplesEverySlot) {
   auto shader = compile(R"(#version 400
-uniform sampler2D u_tex[2];
+uniform sampler2D u_tex[3];
 uniform int u_which;
 out vec4 o_color;
 void main() {
   o_color = texture(u_tex[u_which], vec2(0.5));
 })", Stage::Fragment);
-  EXPECT_TRUE(failsAt(shader, 6, 0, "sampler array 'u_tex' must be indexed by a constant expression"));
+  ASSERT_TRUE(compiles(shader));
+  size_t rows = 0, selects = 0;
+  const std::vector<uint16_t>& code = shader.program->program().code;
+  for (size_t pc = 0; pc < code.size(); pc += vm::instructionUnits(vm::Op(code[pc]))) {
+    rows += vm::Op(code[pc]) == vm::Op::TEX2DGRAD;
+    selects += vm::Op(code[pc]) == vm::Op::SELECT;
+  }
+  EXPECT_EQ(rows, 3u);
+  EXPECT_EQ(selects, 2u * 4u);
 }
 
 TEST(AppendixAInTheBytecode, AnAttributeMatrixIndexedByAVaryingFails) {
