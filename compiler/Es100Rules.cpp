@@ -2,6 +2,7 @@
 
 #include <glslang/MachineIndependent/localintermediate.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "compiler/PpLexer.h"
@@ -70,6 +71,72 @@ void rewritePrefixUpdates(const std::vector<Located>& t, std::string& text) {
   }
 }
 
+bool isTypeKeyword(const std::string& t) {
+  static const char* const kTypes[] = {"float", "int", "bool", "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4",
+                                       "bvec2", "bvec3", "bvec4", "mat2", "mat3", "mat4"};
+  for (const char* k : kTypes)
+    if (t == k) return true;
+  return false;
+}
+
+// ES 1.00 §4.3.3: an operator on constant expressions is one, the sequence
+// operator included (ES 3.00 took it out, and glslang applies that rule to
+// ES 1.00 too). In a const initializer, `(a, b)` whose left operands are
+// built of literals, constructors and const names is rewritten `b`, the
+// left blanked to spaces: they have no effect, and columns stay.
+void rewriteConstantSequences(const std::vector<Located>& t, std::string& text) {
+  std::vector<std::string> constNames;
+  // What a constant operand may be built of: anything but assignments and
+  // names other than constructors and consts.
+  static const char* const kWrites[] = {"=", "+=", "-=", "*=", "/=", "%=", "<<=", ">>=", "&=", "|=", "^=", "++", "--"};
+  auto known = [&](const Located::Text& tok) {
+    if (tok.kind != TokenKind::Identifier)
+      return std::none_of(std::begin(kWrites), std::end(kWrites), [&](const char* w) { return tok.is(w); });
+    return isTypeKeyword(tok.text) || tok.is("true") || tok.is("false") || tok.text.rfind("gl_Max", 0) == 0 ||
+           std::find(constNames.begin(), constNames.end(), tok.text) != constNames.end();
+  };
+  size_t blankedTo = 0;
+  for (size_t i = 0; i + 2 < t.size(); ++i) {
+    if (!t[i].token.is("const") || !isTypeKeyword(t[i + 1].token.text)) continue;
+    // The declarators up to the ';': each NAME [= initializer].
+    int depth = 0;
+    size_t k = i + 2;
+    bool inInitializer = false;
+    for (; k < t.size() && !(depth == 0 && t[k].token.is(";")); ++k) {
+      const Located::Text& tok = t[k].token;
+      if (depth == 0 && tok.kind == TokenKind::Identifier && !inInitializer) constNames.push_back(tok.text);
+      if (depth == 0 && tok.is("=")) inInitializer = true;
+      if (depth == 0 && tok.is(",")) inInitializer = false;
+      if (tok.is("(")) {
+        if (inInitializer && t[k - 1].token.kind != TokenKind::Identifier && t[k].offset >= blankedTo) {
+          // A parenthesised expression, not a call: its top-level commas.
+          int inner = 0;
+          size_t lastComma = 0, close = k;
+          for (size_t j = k; j < t.size(); ++j) {
+            if (t[j].token.is("(")) ++inner;
+            else if (t[j].token.is(")") && --inner == 0) {
+              close = j;
+              break;
+            } else if (inner == 1 && t[j].token.is(",")) lastComma = j;
+          }
+          bool constant = lastComma != 0;
+          for (size_t j = k + 1; constant && j < lastComma; ++j) constant = known(t[j].token);
+          if (constant && close > lastComma) {
+            const size_t from = t[k + 1].offset, to = t[lastComma].offset + 1;
+            for (size_t c = from; c < to; ++c)
+              if (text[c] != '\n') text[c] = ' ';
+            blankedTo = to;
+          }
+        }
+        ++depth;
+      } else if (tok.is(")")) {
+        --depth;
+      }
+    }
+    i = k;
+  }
+}
+
 // A struct declared in a function's parameter list has that function's
 // scope (ES 1.00 §4.2.2: parameters and body are one scope); glslang puts
 // it in the global one. Its first use after the function, or nothing.
@@ -133,6 +200,7 @@ bool applyEs100TextRules(PreprocessedSource& source, Stage stage, bool strict, c
     return false;
   }
   if (strict) rewritePrefixUpdates(t, source.text);
+  rewriteConstantSequences(t, source.text);
   return true;
 }
 

@@ -76,6 +76,18 @@ TEST(AppendixA, Es100RulesGlslangMisses) {
   EXPECT_TRUE(failsAt(escaping, 2, 1, "parameter list belongs to that function's scope"));
   EXPECT_TRUE(compiles(compile("float f(struct S { float x; } s) { S t = s; return t.x; }\n"
                                "void main() { gl_Position = vec4(0.0); }\n")));
+  // The sequence operator on constant expressions is one in ES 1.00 (§4.3.3).
+  ShaderRun sequence("const float a = 2.0;\nconst vec2 c = (vec2(0.0), a * vec2(1.0, 3.0));\n"
+                     "const float d = ((1.0, 2.0), (a, 4.0));\nvarying vec3 v;\n"
+                     "void main() { v = vec3(c, d); gl_Position = vec4(0.0); }\n",
+                     1);
+  ASSERT_TRUE(sequence.run()) << sequence.error();
+  EXPECT_EQ(sequence.f("v", 0, 0), 2.0f);
+  EXPECT_EQ(sequence.f("v", 0, 1), 6.0f);
+  EXPECT_EQ(sequence.f("v", 0, 2), 4.0f);
+  // Not when an operand is not constant.
+  EXPECT_TRUE(failsAt(compile("uniform float u;\nconst float c = (u, 1.0);\nvoid main() { gl_Position = vec4(c); }\n"), 2,
+                      15, "must be constant"));
   // Both are legal in ES 3.00.
   EXPECT_TRUE(compiles(compile("#version 300 es\nuniform bool b;\nvoid main() {\n  float x[2] = float[2](1.0, 2.0);\n"
                                "  float y[2] = float[2](3.0, 4.0);\n  gl_Position = vec4((b ? x : y)[0]);\n}\n")));
