@@ -31,7 +31,7 @@ if(PkgConfig_FOUND)
 endif()
 if(MESA_PEERS_FOUND)
   # The EGL set-up is the rasterizer demo's, which draws on Mesa too.
-  add_executable(lanevm_mesa_bench mesa/MesaBench.cpp ${PROJECT_SOURCE_DIR}/samples/rasterizer/demo/EglContext.cpp)
+  add_executable(lanevm_mesa_bench mesa/MesaBench.cpp ${PROJECT_SOURCE_DIR}/samples/rasterizer/demo/MesaGles.cpp)
   target_include_directories(lanevm_mesa_bench PRIVATE ${PROJECT_SOURCE_DIR}/samples/rasterizer/demo)
   target_link_libraries(lanevm_mesa_bench PRIVATE lanevm_bench_support PkgConfig::MESA_PEERS)
 else()

@@ -20,7 +20,7 @@
 #include <cstdio>
 #include <map>
 
-#include "EglContext.h"
+#include "MesaGles.h"
 #include "bench/BenchSupport.h"
 
 namespace {
@@ -83,35 +83,12 @@ struct MesaDraw {
 };
 
 bool setUniforms(GLuint program, const bench::Scene& scene, std::string& error) {
-  std::map<std::string, GLenum> types;
-  GLint count = 0;
-  glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
-  for (GLint i = 0; i < count; ++i) {
-    char name[256];
-    GLint size;
-    GLenum type;
-    glGetActiveUniform(program, GLuint(i), sizeof name, nullptr, &size, &type, name);
-    std::string n = name;
-    if (n.size() > 3 && n.compare(n.size() - 3, 3, "[0]") == 0) n.resize(n.size() - 3);
-    types[n] = type;
-  }
+  const std::map<std::string, GLenum> types = demo::activeUniformTypes(program);
   for (const auto& u : scene.uniforms) {
     const auto t = types.find(u.name);
     if (t == types.end()) continue;  // inactive in Mesa's compile
-    const GLint location = glGetUniformLocation(program, u.name.c_str());
-    std::vector<float> f(u.values.begin(), u.values.end());
-    std::vector<GLint> i(u.values.begin(), u.values.end());
-    const GLsizei n = GLsizei(u.values.size());
-    switch (t->second) {
-      case GL_FLOAT: glUniform1fv(location, n, f.data()); break;
-      case GL_FLOAT_VEC2: glUniform2fv(location, n / 2, f.data()); break;
-      case GL_FLOAT_VEC3: glUniform3fv(location, n / 3, f.data()); break;
-      case GL_FLOAT_VEC4: glUniform4fv(location, n / 4, f.data()); break;
-      case GL_FLOAT_MAT3: glUniformMatrix3fv(location, n / 9, GL_FALSE, f.data()); break;
-      case GL_FLOAT_MAT4: glUniformMatrix4fv(location, n / 16, GL_FALSE, f.data()); break;
-      case GL_INT: case GL_BOOL: glUniform1iv(location, n, i.data()); break;
-      default: error = "uniform " + u.name + " has a type this harness does not set"; return false;
-    }
+    if (!demo::setUniformNumbers(glGetUniformLocation(program, u.name.c_str()), t->second, u.values))
+      return error = "uniform " + u.name + " has a type this harness does not set", false;
   }
   return glGetError() == GL_NO_ERROR || (error = "setting the uniforms failed", false);
 }

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <map>
 
-#include "EglContext.h"
+#include "MesaGles.h"
 
 namespace demo {
 
@@ -51,24 +51,10 @@ GLenum glEnum(raster::Primitive p) {
 }
 
 void setUniform(const GlProgram& p, const Uniform& u) {
-  const GLint location = glGetUniformLocation(p.id, u.name.c_str());
   std::string bare = u.name;
   if (bare.size() > 3 && bare.compare(bare.size() - 3, 3, "[0]") == 0) bare.resize(bare.size() - 3);
   const auto type = p.types.find(bare);
-  if (location < 0 || type == p.types.end()) return;
-  std::vector<float> f(u.values.begin(), u.values.end());
-  std::vector<GLint> i(u.values.begin(), u.values.end());
-  const GLsizei n = GLsizei(u.values.size());
-  switch (type->second) {
-    case GL_FLOAT: glUniform1fv(location, n, f.data()); break;
-    case GL_FLOAT_VEC2: glUniform2fv(location, n / 2, f.data()); break;
-    case GL_FLOAT_VEC3: glUniform3fv(location, n / 3, f.data()); break;
-    case GL_FLOAT_VEC4: glUniform4fv(location, n / 4, f.data()); break;
-    case GL_FLOAT_MAT3: glUniformMatrix3fv(location, n / 9, GL_FALSE, f.data()); break;
-    case GL_FLOAT_MAT4: glUniformMatrix4fv(location, n / 16, GL_FALSE, f.data()); break;
-    case GL_INT: case GL_BOOL: case GL_SAMPLER_2D: case GL_SAMPLER_CUBE: glUniform1iv(location, n, i.data()); break;
-    default: break;
-  }
+  if (type != p.types.end()) setUniformNumbers(glGetUniformLocation(p.id, u.name.c_str()), type->second, u.values);
 }
 
 }  // namespace
@@ -98,19 +84,10 @@ bool renderWithMesa(const Scene& scene, std::vector<uint8_t>& rgba, std::string&
     glAttachShader(gp.id, compile(GL_FRAGMENT_SHADER, p.fragment, p.fragmentFile, error));
     if (!error.empty()) return false;
     glLinkProgram(gp.id);
-    GLint ok = 0, count = 0;
+    GLint ok = 0;
     glGetProgramiv(gp.id, GL_LINK_STATUS, &ok);
     if (!ok) return error = p.vertexFile + " with " + p.fragmentFile + " does not link", false;
-    glGetProgramiv(gp.id, GL_ACTIVE_UNIFORMS, &count);
-    for (GLint u = 0; u < count; ++u) {
-      char name[256];
-      GLint size;
-      GLenum type;
-      glGetActiveUniform(gp.id, GLuint(u), sizeof name, nullptr, &size, &type, name);
-      std::string bare = name;
-      if (bare.size() > 3 && bare.compare(bare.size() - 3, 3, "[0]") == 0) bare.resize(bare.size() - 3);
-      gp.types[bare] = type;
-    }
+    gp.types = activeUniformTypes(gp.id);
   }
   std::vector<GLuint> textures;
   for (const Texture& t : scene.textures) {
