@@ -13,6 +13,7 @@ namespace raster {
 
 namespace {
 constexpr size_t kTilesPerPass = 64;
+constexpr int kMaxViewport = 16384;  // GL_MAX_VIEWPORT_DIMS of a large GPU
 }
 
 struct Renderer::Scratch {
@@ -34,6 +35,11 @@ void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const 
     throw lanevm::Error(LVM_ERROR_INVALID_OPERATION, "a draw needs a program with a fragment shader");
   RenderState render = given;
   if (render.viewport.width <= 0 || render.viewport.height <= 0) render.viewport = {0, 0, target.width(), target.height()};
+  // GL clamps the viewport to its maximum; this one keeps window
+  // coordinates small enough that fixed-point edge functions cannot overflow.
+  Rect& vp = render.viewport;
+  vp.width = std::min(vp.width, kMaxViewport), vp.height = std::min(vp.height, kMaxViewport);
+  vp.x = std::clamp(vp.x, -kMaxViewport, kMaxViewport), vp.y = std::clamp(vp.y, -kMaxViewport, kMaxViewport);
 
   state.depthRange(render.depthNear, render.depthFar);  // what gl_DepthRange reads
   VertexRows rows = shadeVertices(state, program, call);

@@ -38,6 +38,10 @@ int64_t fixedPoint(float window) { return std::llround(double(window) * double(k
 // A triangle from three window-space corners; `facing` decides culling
 // (triangles) or is given (lines and points, always front-facing).
 void addTriangle(SetupContext& c, const WindowVertex (&v)[3], bool isTriangle, SetupTriangle base) {
+  // Clipping leaves only finite positions within the viewport, but a NaN
+  // compares false everywhere and slips through: such a triangle is dropped.
+  for (const WindowVertex& w : v)
+    if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z) || !std::isfinite(w.invW)) return;
   SetupTriangle t = base;
   for (int i = 0; i < 3; ++i) {
     t.x[i] = fixedPoint(v[i].x), t.y[i] = fixedPoint(v[i].y);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <functional>
 
 #include "Raster.h"
@@ -407,6 +408,28 @@ TEST(Rasterizer, EveryModeIsItsPrimitivesInOrder) {
   same(Primitive::LineLoop, {0, 1, 1, 2, 2, 3, 3, 4, 4, 0}, Primitive::Lines);
   same(Primitive::Triangles, {4, 3, 1, 0, 2, 1}, Primitive::Triangles, {4, 3, 1, 0, 2, 1});
   same(Primitive::Points, {3, 3, 0}, Primitive::Points, {3, 3, 0});
+}
+
+// Positions no clipping can make sense of, and a viewport far larger than
+// GL allows: nothing crashes, nothing outside the view is drawn, and the
+// finite triangle beside them still is.
+TEST(Rasterizer, HostilePositionsAndViewports) {
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  Scene s(16, 16);
+  const std::vector<float> hostile = {nan, 0, 0, 1, 0.5f, 0, 0, 1, 0, 0.5f, 0, 1,          // a NaN corner
+                                      -inf, -1, 0, 1, inf, -1, 0, 1, 0, inf, 0, 1,        // infinities
+                                      0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0,                 // w = 0
+                                      -1e30f, -1e30f, 0, 1, 1e30f, -1e30f, 0, 1, 0, 1e30f, 0, 1,
+                                      -1, -1, 0, 1, 1, -1, 0, 1, -1, 1, 0, 1};            // fine: the lower left half
+  s.draw(Primitive::Triangles, hostile, counting());
+  for (int y = 0; y < 7; ++y)  // the fine triangle's inside, whatever the 1e30 one's cut corners give
+    for (int x = 0; x + y < 14; ++x) EXPECT_GE(s.fb().pixel(x, y)[0], 1) << x << ", " << y;
+  s.draw(Primitive::Points, {nan, nan, 0, 1, 0, 0, nan, 1}, counting(), {0, 0, 0, 1e30f, 0, 0, 0, nan});
+  s.draw(Primitive::Lines, {nan, 0, 0, 1, 1, 1, 0, 1}, counting());
+  RenderState huge = counting();
+  huge.viewport = {-2000000000, -2000000000, 2000000000, 2000000000};
+  s.draw(Primitive::Triangles, {-1, -1, 0, 1, 1, -1, 0, 1, 0, 1, 0, 1}, huge);
+  SUCCEED();
 }
 
 TEST(Rasterizer, AProgramWithoutAFragmentShaderIsRefused) {
