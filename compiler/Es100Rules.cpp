@@ -3,6 +3,7 @@
 #include <glslang/MachineIndependent/localintermediate.h>
 
 #include <algorithm>
+#include <charconv>
 #include <vector>
 
 #include "compiler/PpLexer.h"
@@ -40,7 +41,10 @@ std::vector<Located> tokens(const std::string& text) {
       Token name = lexer.next();
       if (name.is("line")) {
         const Token number = lexer.next();
-        if (number.kind == TokenKind::Number) shift = std::stoi(std::string(number.text)) - int(t.line) - 1;
+        int value = 0;
+        if (number.kind == TokenKind::Number &&
+            std::from_chars(number.text.data(), number.text.data() + number.text.size(), value).ec == std::errc())
+          shift = value - int(t.line) - 1;
       }
       while (lexer.peek().kind != TokenKind::End && !lexer.peek().startsLine) lexer.next();
       continue;

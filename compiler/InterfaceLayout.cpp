@@ -156,8 +156,14 @@ bool layoutInterface(const SpvModule& m, const SpirvTypes& t, IrProgram& p, Vari
         if (t.isSampler(type)) {
           place.samplerSlot = int32_t(p.samplers.size());
           const SamplerDim dim = t.samplerDim(type);
-          if (dim != SamplerDim::Tex2D && dim != SamplerDim::Cube) {
-            error = "sampler '" + name + "': only 2D and cube samplers are supported";
+          if ((dim != SamplerDim::Tex2D && dim != SamplerDim::Cube) || t.samplerOfIntegers(type)) {
+            const char* kind = t.samplerOfIntegers(type)         ? "integer (isampler, usampler)"
+                               : dim == SamplerDim::Tex3D        ? "3D"
+                               : dim == SamplerDim::Tex2DArray   ? "array"
+                               : dim == SamplerDim::Tex2DShadow  ? "shadow"
+                                                                 : "this kind of";
+            error = "sampler '" + name + "': " + kind + " samplers are not supported; lanevm samples 2D and cube "
+                    "textures of floats";
             return false;
           }
           if (t.opcode(type) == spv::OpTypeArray) {

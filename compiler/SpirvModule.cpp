@@ -108,16 +108,19 @@ bool readSpirv(const std::vector<uint32_t>& words, SpvModule& m, std::string& er
         if (need(2)) m.types[inst.result] = {opcode, 0, o[1], 0, {}};
         return;
       case spv::OpTypeVector: case spv::OpTypeMatrix:
-        if (need(2)) m.types[inst.result] = {opcode, o[0], o[1], 0, {}};
+        // members: Depth, Arrayed, MS, Sampled (and Format), as OpTypeImage lists them.
+        if (need(2)) m.types[inst.result] = {opcode, o[0], o[1], 0, std::vector<uint32_t>(o.begin() + 2, o.end())};
         return;
       case spv::OpTypeArray:
-        if (need(2)) m.types[inst.result] = {opcode, o[0], o[1], 0, {}};  // count: a constant id, resolved later
+        // members: Depth, Arrayed, MS, Sampled (and Format), as OpTypeImage lists them.
+        if (need(2)) m.types[inst.result] = {opcode, o[0], o[1], 0, std::vector<uint32_t>(o.begin() + 2, o.end())};  // count: a constant id, resolved later
         return;
       case spv::OpTypeRuntimeArray: case spv::OpTypeSampledImage:
         if (need(1)) m.types[inst.result] = {opcode, o[0], 0, 0, {}};
         return;
       case spv::OpTypeImage:
-        if (need(2)) m.types[inst.result] = {opcode, o[0], o[1], 0, {}};
+        // members: Depth, Arrayed, MS, Sampled (and Format), as OpTypeImage lists them.
+        if (need(2)) m.types[inst.result] = {opcode, o[0], o[1], 0, std::vector<uint32_t>(o.begin() + 2, o.end())};
         return;
       case spv::OpTypeStruct: m.types[inst.result] = {opcode, 0, 0, 0, o}; return;
       case spv::OpTypePointer:

@@ -25,7 +25,7 @@ struct SpvType {
   uint32_t element = 0;  // vector/matrix/array element, pointer pointee, image of a sampled image
   uint32_t count = 0;    // vector size, matrix columns, array length; int: signedness; image: dim
   uint32_t storage = 0;  // pointer storage class
-  std::vector<uint32_t> members;  // struct member types
+  std::vector<uint32_t> members;  // struct member types; image: Depth, Arrayed, MS, Sampled, Format
 };
 
 struct SpvBlock {

@@ -89,12 +89,21 @@ SamplerDim SpirvTypes::samplerDim(uint32_t type) const {
   if (opcode(type) == spv::OpTypeArray) return samplerDim(element(type));
   const SpvType* image = m_.type(element(type));
   if (!image) return SamplerDim::None;
+  if (image->members.size() > 1 && image->members[1]) return SamplerDim::Tex2DArray;
+  if (!image->members.empty() && image->members[0] == 1) return SamplerDim::Tex2DShadow;
   switch (image->count) {
     case spv::Dim2D: return SamplerDim::Tex2D;
     case spv::DimCube: return SamplerDim::Cube;
     case spv::Dim3D: return SamplerDim::Tex3D;
     default: return SamplerDim::None;
   }
+}
+
+bool SpirvTypes::samplerOfIntegers(uint32_t type) const {
+  if (opcode(type) == spv::OpTypeArray) return samplerOfIntegers(element(type));
+  const SpvType* image = m_.type(element(type));
+  const SpvType* sampled = image ? m_.type(image->element) : nullptr;
+  return sampled && sampled->opcode == spv::OpTypeInt;
 }
 
 ScalarKind SpirvTypes::scalarKind(uint32_t type) const {

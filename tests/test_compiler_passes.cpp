@@ -469,6 +469,27 @@ void main() {
   EXPECT_EQ(selects, 2u * 4u);
 }
 
+// What lanevm cannot sample fails to compile and says what it is, never
+// samples as something else.
+TEST(FeaturesOutOfReach, SamplersOtherThanFloat2DAndCubeAreRefusedByKind) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"sampler3D s; out vec4 o; void main() { o = texture(s, vec3(0.5)); }", "3D samplers"},
+      {"sampler2DArray s; out vec4 o; void main() { o = texture(s, vec3(0.5)); }", "array samplers"},
+      {"sampler2DShadow s; out vec4 o; void main() { o = vec4(texture(s, vec3(0.5))); }", "shadow samplers"},
+      {"isampler2D s; out vec4 o; void main() { o = vec4(texture(s, vec2(0.5))); }", "integer (isampler, usampler)"},
+      {"usamplerCube s; out vec4 o; void main() { o = vec4(texture(s, vec3(0.5))); }", "integer (isampler, usampler)"},
+  };
+  for (const auto& [body, kind] : cases) {
+    const auto shader = compile(std::string("#version 300 es\nprecision highp float;\nuniform highp ") + body + "\n",
+                                Stage::Fragment);
+    EXPECT_TRUE(failsAt(shader, 0, 0, kind)) << body;
+  }
+  EXPECT_TRUE(failsAt(compile("#version 300 es\nprecision highp float;\nuniform sampler2D s;\nout vec4 o;\n"
+                              "void main() { o = textureOffset(s, vec2(0.5), ivec2(1)); }\n",
+                              Stage::Fragment),
+                      5, 0, "offsets are not supported"));
+}
+
 TEST(AppendixAInTheBytecode, AnAttributeMatrixIndexedByAVaryingFails) {
   auto shader = compile(R"(#version 300 es
 in mat4 a_m;
