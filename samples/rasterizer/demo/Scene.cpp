@@ -121,6 +121,7 @@ std::vector<std::vector<uint8_t>> environment(int size) {
 
 struct Camera {
   glm::mat4 projection, view;
+  int width, height;
 };
 
 void addMatrices(Draw& d, const Camera& cam, const glm::mat4& model) {
@@ -202,14 +203,14 @@ raster::RenderState opaque(bool cull) {
   return s;
 }
 
-// The figure: a tube of 4 bones standing on the floor, each bending about z
+// The figure: spot-lit, textured and fogged per fragment (skinned.frag), a tube of 4 bones standing on the floor, each bending about z
 // at its base a little more than the one below it. Each vertex follows the
 // two bones nearest to it, blended by height.
 Draw skinnedFigure(const Camera& cam, glm::vec3 at) {
   constexpr int kBones = 4, kRings = 24, kSides = 20;
   constexpr float kHeight = 2.0f, kRadius = 0.28f, kBone = kHeight / kBones;
   Draw d;
-  d.name = "skinned figure (skinning.vert)";
+  d.name = "skinned, spot-lit, textured, fogged figure (skinning.vert)";
   std::vector<float> positions, normals, indices4, weights4;
   std::vector<uint16_t> triangles;
   for (int r = 0; r <= kRings; ++r) {
@@ -252,11 +253,24 @@ Draw skinnedFigure(const Camera& cam, glm::vec3 at) {
   const glm::mat4 model = glm::translate(glm::mat4(1), at);
   d.uniforms.push_back({"u_mvp_matrix", values(cam.projection * cam.view * model)});
   d.uniforms.push_back({"matrix_palette", palette});
-  // The skinned normal is in model space; the figure is only translated.
-  d.uniforms.push_back({"u_light_direction", values(glm::normalize(glm::vec3(0.5f, 0.8f, 0.6f)))});
-  d.uniforms.push_back({"u_color", {0.85, 0.35, 0.25, 1}});
+  // For skinned.frag: the eye-space position from gl_FragCoord, and a spot
+  // light above the figure. The skinned normal is in model space; the
+  // figure is only translated, so the view's rotation takes it to eye space.
+  d.uniforms.push_back({"u_inverse_projection", values(glm::inverse(cam.projection))});
+  d.uniforms.push_back({"u_viewport", {0, 0, double(cam.width), double(cam.height)}});
+  d.uniforms.push_back({"u_depth_range", {0, 1}});
+  d.uniforms.push_back({"u_normal_matrix", values(glm::mat3(cam.view))});
+  const glm::vec4 light = cam.view * glm::vec4(at + glm::vec3(1.2f, 3.2f, 1.6f), 1.0f);
+  d.uniforms.push_back({"u_light_position", values(glm::value_ptr(light), 4)});
+  d.uniforms.push_back({"u_spot_direction", values(glm::normalize(glm::mat3(cam.view) * -glm::vec3(1.2f, 2.6f, 1.6f)))});
+  d.uniforms.push_back({"u_spot_cutoff", {35}});
+  d.uniforms.push_back({"u_spot_exponent", {4}});
+  d.uniforms.push_back({"u_attenuation", {0.5, 0.05, 0.02}});
+  d.uniforms.push_back({"u_ambient", {0.25, 0.22, 0.2, 1}});
+  d.uniforms.push_back({"u_diffuse", {1.0, 0.95, 0.85, 1}});
   d.uniforms.push_back({"u_fog_color", values(kFogColor, 4)});
   d.uniforms.push_back({"u_fog_range", {0.96, 1.0}});
+  d.samplers = {{"s_texture", 3}};
   d.state = opaque(false);
   return d;
 }
@@ -290,9 +304,12 @@ Scene makeDemoScene(int width, int height, const std::string& samples) {
   crate.faces = {checker(64, 4, {0.9f, 0.75f, 0.45f}, {0.6f, 0.4f, 0.2f})};
   Texture sky;
   sky.cube = true, sky.size = 32, sky.faces = environment(32);
-  scene.textures = {checkerTexture, crate, sky};
+  Texture stripes = checkerTexture;  // the figure's: bands around it
+  stripes.faces = {checker(64, 2, {0.95f, 0.55f, 0.4f}, {0.75f, 0.3f, 0.25f})};
+  scene.textures = {checkerTexture, crate, sky, stripes};
 
   Camera cam;
+  cam.width = width, cam.height = height;
   cam.projection = glm::perspective(glm::radians(45.0f), float(width) / float(height), 0.5f, 40.0f);
   cam.view = glm::lookAt(glm::vec3(0, 2.6f, 7.5f), glm::vec3(0, 0.9f, 0), glm::vec3(0, 1, 0));
 

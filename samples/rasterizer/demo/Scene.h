@@ -58,7 +58,8 @@ struct Scene {
   std::vector<Draw> draws;
 };
 
-// The seed's shaders together: a skinned figure, a spot-lit floor, textured
+// The seed's shaders together: a skinned, spot-lit, textured, fogged figure,
+// a spot-lit floor, textured
 // and fogged objects lit by the GLES 1.1 fixed-function shader, an
 // environment-mapped sphere, a sphere in directional light, a mipmapped
 // receding billboard, points and lines. `samplesDir` is samples/ (seed vertex
