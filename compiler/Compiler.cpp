@@ -87,7 +87,10 @@ void lowerSpirv(CompiledShader& result, std::string_view source, const CompileOp
     result.diagnostics.push_back({Diagnostic::Severity::Error, file, line, 0, error});
     return;
   }
-  if (options.optimize) {
+  // Emulating precision keeps glslang's SPIR-V: the optimiser turns the
+  // variables that carry mediump and lowp into SSA values that do not.
+  const bool optimize = options.optimize && !options.emulatePrecision;
+  if (optimize) {
     if (!optimizeSpirv(result.spirv, options.limits, error)) return fail(result, file, error);
     // SPIRV-Tools keeps valid SPIR-V valid; checking that costs a fifth of a
     // compile, so only builds that check the compiler's own work do.
@@ -96,11 +99,13 @@ void lowerSpirv(CompiledShader& result, std::string_view source, const CompileOp
     if (options.trace) trace(result, options, "spirv-opt", disassembleSpirv(result.spirv));
   }
   std::vector<uint32_t> lowerable = result.spirv;
-  if (!options.optimize && !inlineCalls(lowerable, error)) return fail(result, file, error);
+  if (!optimize && !inlineCalls(lowerable, error)) return fail(result, file, error);
   SpvModule module;
   if (!readSpirv(lowerable, module, error)) return fail(result, file, "internal: " + error);
   IrProgram ir;
-  if (!lowerToIr(module, options.stage, options.limits, file, ir, result.diagnostics) || !after("lower", ir)) return;
+  if (!lowerToIr(module, options.stage, options.limits, file, ir, result.diagnostics, options.emulatePrecision) ||
+      !after("lower", ir))
+    return;
   // The IR passes, in order, by the names kTracedPasses gives them.
   const std::pair<const char*, void (*)(IrProgram&)> passes[] = {
       {"preshader", options.preshader ? splitPreshader : nullptr},

@@ -46,6 +46,10 @@ struct CompileOptions {
   bool optimize = true;  // false: glslang's SPIR-V, calls inlined, nothing else
   bool preshader = true; // false: uniform values are computed per invocation (for comparison)
   bool trace = false;    // keep each traced pass's output in CompiledShader::trace
+  // Round mediump and lowp float values to IEEE half precision where they
+  // are made (compiler/Lowering.h), to show on a desktop what a mobile GPU
+  // computes; false is all-highp, as GLSL lets an implementation do.
+  bool emulatePrecision = false;
   // Check the compiler's own work: SPIRV-Tools' output against the SPIR-V
   // rules, and the IR's invariants after every IR pass. glslang's SPIR-V is
   // validated always, since the lowering trusts what validation passed.

@@ -215,7 +215,7 @@ bool LoweringContext::emitRegion(uint32_t label, uint32_t stop) {
       emit(Op::LOOP, {});
       constructs_.push_back({true, cur, merge, cont, std::nullopt});
       for (const SpvInstruction& inst : b->body)
-        if (!lowerInstruction(inst)) return false;
+        if (!lower(inst)) return false;
       const uint32_t bodyStop = cont == cur ? cur : cont;
       if (uint32_t next = emitTerminator(*b, bodyStop)) emitRegion(next, bodyStop);
       emit(Op::LOOPCONT, {});
@@ -226,7 +226,7 @@ bool LoweringContext::emitRegion(uint32_t label, uint32_t stop) {
       continue;
     }
     for (const SpvInstruction& inst : b->body)
-      if (!lowerInstruction(inst)) return false;
+      if (!lower(inst)) return false;
     cur = emitTerminator(*b, stop);
   }
   return !failed_;

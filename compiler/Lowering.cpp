@@ -18,10 +18,12 @@ namespace lanevm::compiler {
 using vm::Op;
 
 bool lowerToIr(const SpvModule& module, Stage stage, const Limits& limits, const std::string& fileName,
-               IrProgram& program, Diagnostics& diagnostics) {
+               IrProgram& program, Diagnostics& diagnostics, bool emulatePrecision) {
   program = IrProgram{};
   program.stage = stage;
-  return LoweringContext(module, stage, limits, fileName, program, diagnostics).run();
+  LoweringContext context(module, stage, limits, fileName, program, diagnostics);
+  context.emulatePrecision(emulatePrecision);
+  return context.run();
 }
 
 // Values, registers, emission.
@@ -169,6 +171,7 @@ bool LoweringContext::run() {
     const uint32_t type = types_.pointee(v.type);
     values_[v.result].pointer = Pointer{place.space, place.base, type, std::nullopt, 0, 0,
                                         types_.components(type), place.samplerSlot};
+    values_[v.result].pointer->variable = v.result;
   }
   // Private variables start at their initialiser or zero (GLSL leaves them
   // undefined; zero makes every run reproducible). Locals of main too.
@@ -188,6 +191,7 @@ bool LoweringContext::run() {
                   std::to_string(limits_.maxTemporaryRegisters));
     values_[v.result].pointer = Pointer{Space::Local, out_.localRegisters, type, std::nullopt, 0, 0,
                                         types_.components(type), -1};
+    values_[v.result].pointer->variable = v.result;
     out_.localRegisters += types_.components(type);
     initialise(v);
   }

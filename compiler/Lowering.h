@@ -18,8 +18,12 @@
 namespace lanevm::compiler {
 
 // Stops with an error past limits.maxIrInstructions, and for a local
-// variable larger than limits.maxTemporaryRegisters.
+// variable larger than limits.maxTemporaryRegisters. With
+// `emulatePrecision`, every float value SPIR-V marks RelaxedPrecision
+// (mediump and lowp alike: SPIR-V does not tell them apart) is rounded to
+// IEEE half precision where it is made, range, precision and subnormals as
+// binary16.
 bool lowerToIr(const SpvModule& module, Stage stage, const Limits& limits, const std::string& fileName,
-               IrProgram& program, Diagnostics& diagnostics);
+               IrProgram& program, Diagnostics& diagnostics, bool emulatePrecision = false);
 
 }  // namespace lanevm::compiler

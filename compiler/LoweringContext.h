@@ -34,6 +34,7 @@ struct Pointer {
   // samplerIndex (clamped), of samplerCount.
   std::optional<IrReg> samplerIndex;
   uint32_t samplerCount = 1;
+  uint32_t variable = 0;  // the OpVariable it points into
 };
 
 struct Value {
@@ -51,6 +52,7 @@ class LoweringContext {
       : m_(m), types_(m), stage_(stage), limits_(limits), file_(file), out_(out), diagnostics_(d) {}
 
   bool run();
+  void emulatePrecision(bool on) { emulatePrecision_ = on; }
 
  private:
   // Values and registers.
@@ -90,6 +92,11 @@ class LoweringContext {
   void emitSwitch(const SpvBlock& b);
 
   // Instructions.
+  // lowerInstruction, then a RelaxedPrecision float result rounded to half
+  // precision when emulating.
+  bool lower(const SpvInstruction& inst);
+  // Each component through half precision.
+  std::vector<IrReg> toHalf(std::vector<IrReg> comps);
   bool lowerInstruction(const SpvInstruction& inst);
   bool lowerExtInst(const SpvInstruction& inst);
   bool lowerImage(const SpvInstruction& inst);
@@ -110,6 +117,7 @@ class LoweringContext {
   const SpvModule& m_;
   SpirvTypes types_;
   Stage stage_;
+  bool emulatePrecision_ = false;
   const Limits& limits_;
   const std::string& file_;
   IrProgram& out_;

@@ -93,6 +93,7 @@ bool readSpirv(const std::vector<uint32_t>& words, SpvModule& m, std::string& er
       case spv::OpDecorate:
         if (n >= 3 && w[1] == spv::DecorationBuiltIn) m.builtins[w[0]] = w[2];
         if (n >= 3 && w[1] == spv::DecorationArrayStride) m.arrayStrides[w[0]] = w[2];
+        if (n >= 2 && w[1] == spv::DecorationRelaxedPrecision) m.relaxedPrecision.insert(w[0]);
         return;
       case spv::OpMemberDecorate:
         if (n < 3) return;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace lanevm::compiler {
@@ -58,6 +59,7 @@ struct SpvModule {
   std::map<std::pair<uint32_t, uint32_t>, uint32_t> memberOffsets, memberMatrixStrides;
   std::map<std::pair<uint32_t, uint32_t>, bool> memberRowMajor;
   std::unordered_map<uint32_t, uint32_t> arrayStrides;
+  std::unordered_set<uint32_t> relaxedPrecision;  // ids decorated RelaxedPrecision: mediump and lowp values
   std::unordered_map<uint32_t, SpvFunction> functions;
 
   const SpvType* type(uint32_t id) const;

@@ -61,6 +61,7 @@ std::shared_ptr<const CompiledStage> Context::compile(Stage stage, bool spirv, c
   options.preshader = !(flags & LVM_PROGRAM_NO_PRESHADER);
   options.trace = flags & LVM_PROGRAM_TRACE;
   options.profile = flags & LVM_PROGRAM_WEBGL1 ? compiler::Profile::WebGl1 : compiler::Profile::Gles;
+  options.emulatePrecision = flags & LVM_PROGRAM_EMULATE_PRECISION;
   options.limits = limits().compile;
   // The key: everything the result depends on.
   std::string key;

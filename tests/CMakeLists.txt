@@ -37,6 +37,7 @@ add_executable(lanevm_tests
   test_fuzz_regressions.cpp
   test_limits.cpp
   test_packing.cpp
+  test_precision.cpp
   test_preprocessor.cpp
   test_reflection.cpp
   test_seed_shaders.cpp

@@ -46,7 +46,7 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 struct SourceOptions {
   std::string stage;
   bool strict = false, relaxed = false, noOptimize = false, noPreshader = false;
-  std::string profile = "gles";
+  std::string profile = "gles", precision = "default";
   std::vector<std::string> limits;  // NAME=VALUE
   std::string printAfter;           // a compiler pass, or "all" (compile only)
 };
@@ -112,7 +112,8 @@ std::optional<Loaded> load(Context& context, const std::string& file, const Sour
   const Shader shader = lvm ? Shader::lvm(bytes.data(), bytes.size(), file) : Shader::glsl(bytes, file);
   const lvm_mode mode = o.strict ? LVM_MODE_STRICT : o.relaxed ? LVM_MODE_RELAXED : LVM_MODE_AUTO;
   const uint32_t flags = (o.noOptimize ? LVM_PROGRAM_NO_OPTIMIZE : 0) | (o.noPreshader ? LVM_PROGRAM_NO_PRESHADER : 0) |
-                         (o.printAfter.empty() ? 0 : LVM_PROGRAM_TRACE) | (o.profile == "webgl1" ? LVM_PROGRAM_WEBGL1 : 0);
+                         (o.printAfter.empty() ? 0 : LVM_PROGRAM_TRACE) | (o.profile == "webgl1" ? LVM_PROGRAM_WEBGL1 : 0) |
+                         (o.precision == "emulate" ? LVM_PROGRAM_EMULATE_PRECISION : 0);
   try {
     Program program = stage == LVM_STAGE_VERTEX ? Program(context, shader, {}, mode, flags)
                                                 : Program(context, {}, shader, mode, flags);
@@ -356,6 +357,9 @@ void addSourceOptions(CLI::App* command, SourceOptions& o) {
       ->excludes(strictFlag);
   command->add_option("--profile", o.profile, "gles (OpenGL ES's GLSL, the default) or webgl1 (GLSL ES 1.00 as WebGL 1.0 restricts it)")
       ->check(CLI::IsMember({"gles", "webgl1"}));
+  command->add_option("--precision", o.precision,
+                      "default (every value highp) or emulate (mediump and lowp rounded to half precision)")
+      ->check(CLI::IsMember({"default", "emulate"}));
   command->add_flag("--no-optimize", o.noOptimize, "Only inline calls; keep glslang's SPIR-V otherwise");
   command->add_flag("--no-preshader", o.noPreshader, "Compute uniform expressions per invocation, not once per draw");
   command->add_option("--limit", o.limits,

@@ -125,7 +125,11 @@ enum {
   /* GLSL ES 1.00 as WebGL 1.0 restricts it: ES 1.00 only, strict, webgl_
    * names reserved, 256-character identifiers, structs 4 deep, WebGL's
    * extensions, line continuation (docs/embedding.md lists the rules) */
-  LVM_PROGRAM_WEBGL1 = 1u << 3
+  LVM_PROGRAM_WEBGL1 = 1u << 3,
+  /* mediump and lowp float values rounded to IEEE half precision where they
+   * are made (range, precision, subnormals), as a mobile GPU computes them;
+   * without it every value is highp */
+  LVM_PROGRAM_EMULATE_PRECISION = 1u << 4
 };
 
 typedef struct lvm_program_desc {
