@@ -13,6 +13,10 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <cstdio>
 #include <thread>
 
@@ -67,6 +71,43 @@ int check(const char* against, const Tolerance& tolerance, const std::vector<uin
   return ok ? 0 : 1;
 }
 
+// shaders/precision_bug.frag twice, side by side: as a desktop computes it
+// (every value highp) and with lanevm's precision emulation (mediump at half
+// precision, LVM_PROGRAM_EMULATE_PRECISION). Returns the mean difference of
+// the two halves, in 8-bit steps.
+double precisionDemo(const std::string& samples, int width, int height, const std::string& out) {
+  lanevm::Context context(0);
+  raster::Renderer renderer(context);
+  raster::Framebuffer fb(2 * width, height);
+  const float black[4] = {0, 0, 0, 1};
+  fb.clear(black);
+  auto read = [&](const char* name) {
+    std::ifstream in(samples + "/rasterizer/shaders/" + name);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  const std::string vs = read("precision_bug.vert"), fs = read("precision_bug.frag");
+  const float quad[16] = {-1, -1, 0, 1, 1, -1, 0, 1, -1, 1, 0, 1, 1, 1, 0, 1};
+  for (int half = 0; half < 2; ++half) {
+    lanevm::Program program(context, lanevm::Shader::glsl(vs, "precision_bug.vert"),
+                            lanevm::Shader::glsl(fs, "precision_bug.frag"), LVM_MODE_AUTO,
+                            half ? LVM_PROGRAM_EMULATE_PRECISION : 0);
+    lanevm::State state(program);
+    state.input(LVM_STAGE_VERTEX, "a_position", 4, LVM_COMPONENT_FLOAT, false, 0, quad, sizeof quad);
+    raster::RenderState render;
+    render.viewport = {half * width, 0, width, height};
+    renderer.draw(state, program, render, {raster::Primitive::TriangleStrip, 0, 4, nullptr}, fb);
+  }
+  std::string error;
+  if (!out.empty() && !fb.writePng(out, error)) throw std::runtime_error(error);
+  double sum = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < 3; ++c) sum += std::abs(int(fb.pixel(x, y)[c]) - int(fb.pixel(x + width, y)[c]));
+  return sum / (3.0 * width * height);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -86,8 +127,18 @@ int main(int argc, char** argv) {
   app.add_option("--compare-mesa", compareMesa, "compare with Mesa's picture; write the difference image here");
   app.add_option("--compare", reference, "compare with this reference PNG");
   app.add_option("--samples", samples, "the samples/ directory");
+  std::string precisionOut;
+  app.add_option("--precision-demo", precisionOut,
+                 "draw a shader with a precision bug as a desktop and as a mobile GPU computes it, side by side, "
+                 "to this PNG; exit 1 if the two halves do not differ");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (!precisionOut.empty()) {
+      const double difference = precisionDemo(samples, width / 2, height, precisionOut);
+      std::printf("%s: highp on the left, mediump emulated on the right; they differ by %.1f/255 on average\n",
+                  precisionOut.c_str(), difference);
+      return difference > 2.0 ? 0 : 1;
+    }
     const demo::Scene scene = demo::makeDemoScene(width, height, samples);
     const char* backendName = backend.empty() ? nullptr : backend.c_str();
     lanevm::Context context(threads, backendName);
