@@ -60,21 +60,6 @@ bool initialise(std::string& error) {
   return true;
 }
 
-GLuint compileShader(GLenum stage, const std::string& source, std::string& error) {
-  const GLuint s = glCreateShader(stage);
-  const char* text = source.c_str();
-  glShaderSource(s, 1, &text, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    error = std::string("Mesa does not compile it: ") + log;
-  }
-  return s;
-}
-
 // One scene on Mesa: its program with transform feedback of `varyings`,
 // uniforms set by name, one buffer per attribute.
 struct MesaDraw {
@@ -96,7 +81,8 @@ bool setUniforms(GLuint program, const bench::Scene& scene, std::string& error) 
 bool prepare(const bench::Scene& scene, const std::string& source, const std::vector<std::string>& varyings,
              MesaDraw& d, std::string& error) {
   const char* fragment = source.rfind("#version 300 es", 0) == 0 ? kFragment300 : kFragment;
-  const GLuint vs = compileShader(GL_VERTEX_SHADER, source, error), fs = compileShader(GL_FRAGMENT_SHADER, fragment, error);
+  const GLuint vs = demo::compileShader(GL_VERTEX_SHADER, source, "Mesa does not compile it", error);
+  const GLuint fs = demo::compileShader(GL_FRAGMENT_SHADER, fragment, "Mesa does not compile it", error);
   if (!error.empty()) return false;
   d.program = glCreateProgram();
   glAttachShader(d.program, vs);

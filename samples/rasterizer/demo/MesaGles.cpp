@@ -26,6 +26,21 @@ bool makeSurfacelessGlesContext(std::string& error) {
   return true;
 }
 
+GLuint compileShader(GLenum stage, const std::string& source, const std::string& what, std::string& error) {
+  const GLuint s = glCreateShader(stage);
+  const char* text = source.c_str();
+  glShaderSource(s, 1, &text, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096] = {};
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    error = what + ": " + log;
+  }
+  return s;
+}
+
 std::map<std::string, GLenum> activeUniformTypes(GLuint program) {
   std::map<std::string, GLenum> types;
   GLint count = 0;

@@ -16,6 +16,11 @@ namespace demo {
 // context.
 bool makeSurfacelessGlesContext(std::string& error);
 
+// A shader of `stage` from GLSL; on a compile error, `error` gets `what`,
+// ": " and the log. The shader is returned either way, for the caller to
+// attach or drop.
+GLuint compileShader(GLenum stage, const std::string& source, const std::string& what, std::string& error);
+
 // A linked program's active uniforms by GL name, an array by its bare name
 // ("palette", not "palette[0]"), with their GL types.
 std::map<std::string, GLenum> activeUniformTypes(GLuint program);

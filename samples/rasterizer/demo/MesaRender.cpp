@@ -11,21 +11,6 @@ namespace demo {
 
 namespace {
 
-GLuint compile(GLenum stage, const std::string& source, const std::string& name, std::string& error) {
-  const GLuint s = glCreateShader(stage);
-  const char* text = source.c_str();
-  glShaderSource(s, 1, &text, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {};
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    error = name + ": " + log;
-  }
-  return s;
-}
-
 struct GlProgram {
   GLuint id = 0;
   std::map<std::string, GLenum> types;  // active uniforms, arrays by their bare name
@@ -80,8 +65,8 @@ bool renderWithMesa(const Scene& scene, std::vector<uint8_t>& rgba, std::string&
   for (const Program& p : scene.programs) {
     GlProgram& gp = programs.emplace_back();
     gp.id = glCreateProgram();
-    glAttachShader(gp.id, compile(GL_VERTEX_SHADER, p.vertex, p.vertexFile, error));
-    glAttachShader(gp.id, compile(GL_FRAGMENT_SHADER, p.fragment, p.fragmentFile, error));
+    glAttachShader(gp.id, compileShader(GL_VERTEX_SHADER, p.vertex, p.vertexFile, error));
+    glAttachShader(gp.id, compileShader(GL_FRAGMENT_SHADER, p.fragment, p.fragmentFile, error));
     if (!error.empty()) return false;
     glLinkProgram(gp.id);
     GLint ok = 0;

@@ -16,14 +16,6 @@ namespace demo {
 
 namespace {
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::vector<double> values(const float* p, size_t n) { return std::vector<double>(p, p + n); }
 std::vector<double> values(const glm::mat4& m) { return values(glm::value_ptr(m), 16); }
 std::vector<double> values(const glm::mat3& m) { return values(glm::value_ptr(m), 9); }
@@ -276,6 +268,14 @@ Draw skinnedFigure(const Camera& cam, glm::vec3 at) {
 }
 
 }  // namespace
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 Scene makeDemoScene(int width, int height, const std::string& samples) {
   Scene scene;

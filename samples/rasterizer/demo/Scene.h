@@ -67,4 +67,7 @@ struct Scene {
 // rasterizer/shaders/). Throws std::runtime_error if a file is missing.
 Scene makeDemoScene(int width, int height, const std::string& samplesDir);
 
+// A file's whole text; throws std::runtime_error naming it if it cannot be read.
+std::string readFile(const std::string& path);
+
 }  // namespace demo

@@ -14,8 +14,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <cstdio>
 #include <thread>
@@ -81,13 +79,8 @@ double precisionDemo(const std::string& samples, int width, int height, const st
   raster::Framebuffer fb(2 * width, height);
   const float black[4] = {0, 0, 0, 1};
   fb.clear(black);
-  auto read = [&](const char* name) {
-    std::ifstream in(samples + "/rasterizer/shaders/" + name);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-  };
-  const std::string vs = read("precision_bug.vert"), fs = read("precision_bug.frag");
+  const std::string shaders = samples + "/rasterizer/shaders/";
+  const std::string vs = demo::readFile(shaders + "precision_bug.vert"), fs = demo::readFile(shaders + "precision_bug.frag");
   const float quad[16] = {-1, -1, 0, 1, 1, -1, 0, 1, -1, 1, 0, 1, 1, 1, 0, 1};
   for (int half = 0; half < 2; ++half) {
     lanevm::Program program(context, lanevm::Shader::glsl(vs, "precision_bug.vert"),

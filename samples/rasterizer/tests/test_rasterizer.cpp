@@ -96,6 +96,15 @@ bool insideBy(const std::vector<double>& xy, int x, int y, double margin) {
   return true;
 }
 
+// Every pixel whose centre is inside the polygon (not on its edges) was drawn exactly once.
+void expectDrawnOnceInside(Scene& s, const std::vector<double>& polygon) {
+  for (int y = 0; y < s.fb().height(); ++y)
+    for (int x = 0; x < s.fb().width(); ++x)
+      if (insideBy(polygon, x, y, 1e-3)) {
+        EXPECT_EQ(s.fb().pixel(x, y)[0], 1) << x << ", " << y;
+      }
+}
+
 TEST(Rasterizer, TwoTrianglesSharingAnEdgeCoverEachPixelOnce) {
   const Window w{64, 64};
   // A quad split along a diagonal at subpixel positions, and again along
@@ -111,11 +120,7 @@ TEST(Rasterizer, TwoTrianglesSharingAnEdgeCoverEachPixelOnce) {
   EXPECT_EQ(both.count(2), 0u) << "a pixel of the shared edge drawn twice";
   EXPECT_EQ(both.count(1), first.count(1) + second.count(1)) << "a pixel of the shared edge dropped";
   const std::vector<double> quad = {3.3, 2.7, 60.1, 5.25, 50.5, 61.5, 7.0, 55.0};
-  for (int y = 0; y < w.height; ++y)
-    for (int x = 0; x < w.width; ++x)
-      if (insideBy(quad, x, y, 1e-3)) {
-        EXPECT_EQ(both.fb().pixel(x, y)[0], 1) << x << ", " << y;
-      }
+  expectDrawnOnceInside(both, quad);
 }
 
 TEST(Rasterizer, AFanAroundAVertexCoversEachPixelOnce) {
@@ -131,11 +136,7 @@ TEST(Rasterizer, AFanAroundAVertexCoversEachPixelOnce) {
   Scene s(w.width, w.height);
   s.draw(Primitive::TriangleFan, w.clip(fan), counting());
   EXPECT_EQ(s.count(2) + s.count(3) + s.count(4), 0u);
-  for (int y = 0; y < w.height; ++y)
-    for (int x = 0; x < w.width; ++x)
-      if (insideBy(octagon, x, y, 1e-3)) {
-        EXPECT_EQ(s.fb().pixel(x, y)[0], 1) << x << ", " << y;
-      }
+  expectDrawnOnceInside(s, octagon);
 }
 
 TEST(Rasterizer, CoverageEqualsAreaWithinOnePixelRow) {
