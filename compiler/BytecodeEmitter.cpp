@@ -61,6 +61,7 @@ std::optional<vm::VerifiedProgram> emitBytecode(const IrProgram& ir, const Alloc
   l.temporaries = uint16_t(allocation.temporaries);
   p.constants = ir.constants;
   p.uniforms = ir.uniforms, p.inputs = ir.inputs, p.outputs = ir.outputs, p.samplers = ir.samplers;
+  p.locals = ir.locals;
   p.uniformBlocks = ir.uniformBlocks, p.blockMembers = ir.blockMembers;
 
   auto physical = [&](const IrReg& r) -> uint16_t {

@@ -87,9 +87,10 @@ void lowerSpirv(CompiledShader& result, std::string_view source, const CompileOp
     result.diagnostics.push_back({Diagnostic::Severity::Error, file, line, 0, error});
     return;
   }
-  // Emulating precision keeps glslang's SPIR-V: the optimiser turns the
-  // variables that carry mediump and lowp into SSA values that do not.
-  const bool optimize = options.optimize && !options.emulatePrecision;
+  // Emulating precision and naming locals keep glslang's SPIR-V: the
+  // optimiser turns the variables that carry mediump and lowp, and names,
+  // into SSA values that carry neither.
+  const bool optimize = options.optimize && !options.emulatePrecision && !options.nameLocals;
   if (optimize) {
     if (!optimizeSpirv(result.spirv, options.limits, error)) return fail(result, file, error);
     // SPIRV-Tools keeps valid SPIR-V valid; checking that costs a fifth of a
@@ -103,7 +104,8 @@ void lowerSpirv(CompiledShader& result, std::string_view source, const CompileOp
   SpvModule module;
   if (!readSpirv(lowerable, module, error)) return fail(result, file, "internal: " + error);
   IrProgram ir;
-  if (!lowerToIr(module, options.stage, options.limits, file, ir, result.diagnostics, options.emulatePrecision) ||
+  if (!lowerToIr(module, options.stage, options.limits, file, ir, result.diagnostics,
+                 {options.emulatePrecision, options.nameLocals}) ||
       !after("lower", ir))
     return;
   // The IR passes, in order, by the names kTracedPasses gives them.

@@ -50,6 +50,9 @@ struct CompileOptions {
   // are made (compiler/Lowering.h), to show on a desktop what a mobile GPU
   // computes; false is all-highp, as GLSL lets an implementation do.
   bool emulatePrecision = false;
+  // Name the local variables in the program (vm::Program::locals), on
+  // glslang's SPIR-V, where they are still variables: for traces.
+  bool nameLocals = false;
   // Check the compiler's own work: SPIRV-Tools' output against the SPIR-V
   // rules, and the IR's invariants after every IR pass. glslang's SPIR-V is
   // validated always, since the lowering trusts what validation passed.

@@ -133,6 +133,13 @@ std::set<std::pair<uint32_t, uint32_t>> unwrittenBuiltins(const SpvModule& m, co
 
 }  // namespace
 
+void nameLocal(const SpvModule& m, const SpirvTypes& t, IrProgram& p, const std::string& name, uint32_t type,
+               uint32_t base) {
+  const std::set<std::pair<uint32_t, uint32_t>> none;
+  const size_t before = p.locals.size();
+  if (!Layout(m, t, none).add(p, p.locals, name, type, base)) p.locals.resize(before);
+}
+
 bool layoutInterface(const SpvModule& m, const SpirvTypes& t, IrProgram& p, VariablePlaces& places,
                      std::string& error) {
   const auto unwritten = unwrittenBuiltins(m, t);

@@ -39,6 +39,7 @@ struct IrProgram {
   uint32_t uniformRegisters = 0, inputRegisters = 0, outputRegisters = 0, localRegisters = 0;
   uint32_t virtualRegisters = 0;
   std::vector<vm::Binding> uniforms, inputs, outputs;
+  std::vector<vm::Binding> locals;  // named local variables (LoweringOptions::nameLocals), within the locals
   std::vector<vm::SamplerBinding> samplers;
   std::vector<vm::UniformBlock> uniformBlocks;
   std::vector<vm::BlockMember> blockMembers;

@@ -212,6 +212,8 @@ bool LoweringContext::emitRegion(uint32_t label, uint32_t stop) {
     const bool loop = b->merge && b->merge->opcode == spv::OpLoopMerge;
     if (loop) {
       const uint32_t merge = b->merge->operands[0], cont = b->merge->operands[1];
+      // The loop row takes its header's line (the loop merge's), not the line before the loop.
+      if (b->merge->line) line_ = b->merge->line;
       emit(Op::LOOP, {});
       constructs_.push_back({true, cur, merge, cont, std::nullopt});
       for (const SpvInstruction& inst : b->body)

@@ -88,7 +88,7 @@ std::vector<IrReg> LoweringContext::derivatives(Op op, uint32_t id) {
 
 bool LoweringContext::lower(const SpvInstruction& inst) {
   if (!lowerInstruction(inst)) return false;
-  if (!emulatePrecision_ || !inst.result || !m_.relaxedPrecision.count(inst.result)) return true;
+  if (!options_.emulatePrecision || !inst.result || !m_.relaxedPrecision.count(inst.result)) return true;
   auto it = values_.find(inst.result);
   if (it == values_.end() || it->second.comps.empty() || types_.scalarKind(typeOf(inst.result)) != ScalarKind::Float)
     return true;
@@ -133,7 +133,7 @@ bool LoweringContext::lowerInstruction(const SpvInstruction& inst) {
       const Value& dst = value(o[0]);
       if (!dst.pointer) return fail("store through something that is not a variable");
       // A mediump or lowp variable holds what is stored at its precision.
-      const bool relaxed = emulatePrecision_ && m_.relaxedPrecision.count(dst.pointer->variable) &&
+      const bool relaxed = options_.emulatePrecision && m_.relaxedPrecision.count(dst.pointer->variable) &&
                            types_.scalarKind(dst.pointer->type) == ScalarKind::Float;
       store(*dst.pointer, relaxed ? toHalf(comps(o[1])) : comps(o[1]));
       return !failed_;

@@ -18,11 +18,10 @@ namespace lanevm::compiler {
 using vm::Op;
 
 bool lowerToIr(const SpvModule& module, Stage stage, const Limits& limits, const std::string& fileName,
-               IrProgram& program, Diagnostics& diagnostics, bool emulatePrecision) {
+               IrProgram& program, Diagnostics& diagnostics, const LoweringOptions& options) {
   program = IrProgram{};
   program.stage = stage;
-  LoweringContext context(module, stage, limits, fileName, program, diagnostics);
-  context.emulatePrecision(emulatePrecision);
+  LoweringContext context(module, stage, limits, fileName, program, diagnostics, options);
   return context.run();
 }
 
@@ -180,8 +179,14 @@ bool LoweringContext::run() {
     if (p.samplerSlot >= 0) return;
     if (v.operands.size() > 1) store(p, comps(v.operands[1]));
   };
+  // glslang copies each call's arguments into variables it names "param":
+  // not the source's names, so a trace leaves them out.
+  auto name = [&](const SpvInstruction& v, uint32_t base) {
+    const std::string& n = m_.name(v.result);
+    if (options_.nameLocals && !n.empty() && n != "param") nameLocal(m_, types_, out_, n, types_.pointee(v.type), base);
+  };
   for (const SpvInstruction& v : m_.globals)
-    if (types_.storage(v.type) == spv::StorageClassPrivate) initialise(v);
+    if (types_.storage(v.type) == spv::StorageClassPrivate) initialise(v), name(v, places_.at(v.result).base);
   for (const SpvInstruction& v : function_->variables) {
     const uint32_t type = types_.pointee(v.type);
     line_ = v.line;
@@ -192,6 +197,7 @@ bool LoweringContext::run() {
     values_[v.result].pointer = Pointer{Space::Local, out_.localRegisters, type, std::nullopt, 0, 0,
                                         types_.components(type), -1};
     values_[v.result].pointer->variable = v.result;
+    name(v, out_.localRegisters);
     out_.localRegisters += types_.components(type);
     initialise(v);
   }

@@ -17,13 +17,19 @@
 
 namespace lanevm::compiler {
 
+struct LoweringOptions {
+  // Every float value SPIR-V marks RelaxedPrecision (mediump and lowp
+  // alike: SPIR-V does not tell them apart) is rounded to IEEE half
+  // precision where it is made, range, precision and subnormals as binary16.
+  bool emulatePrecision = false;
+  // The function's variables are listed by name in IrProgram::locals, for
+  // traces (useful on unoptimised SPIR-V, where variables are still there).
+  bool nameLocals = false;
+};
+
 // Stops with an error past limits.maxIrInstructions, and for a local
-// variable larger than limits.maxTemporaryRegisters. With
-// `emulatePrecision`, every float value SPIR-V marks RelaxedPrecision
-// (mediump and lowp alike: SPIR-V does not tell them apart) is rounded to
-// IEEE half precision where it is made, range, precision and subnormals as
-// binary16.
+// variable larger than limits.maxTemporaryRegisters.
 bool lowerToIr(const SpvModule& module, Stage stage, const Limits& limits, const std::string& fileName,
-               IrProgram& program, Diagnostics& diagnostics, bool emulatePrecision = false);
+               IrProgram& program, Diagnostics& diagnostics, const LoweringOptions& options = {});
 
 }  // namespace lanevm::compiler

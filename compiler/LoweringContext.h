@@ -15,6 +15,7 @@
 #include "compiler/InterfaceLayout.h"
 #include "compiler/Ir.h"
 #include "compiler/Limits.h"
+#include "compiler/Lowering.h"
 #include "compiler/SpirvModule.h"
 #include "compiler/SpirvTypes.h"
 
@@ -48,11 +49,10 @@ struct Value {
 class LoweringContext {
  public:
   LoweringContext(const SpvModule& m, Stage stage, const Limits& limits, const std::string& file, IrProgram& out,
-                  Diagnostics& d)
-      : m_(m), types_(m), stage_(stage), limits_(limits), file_(file), out_(out), diagnostics_(d) {}
+                  Diagnostics& d, const LoweringOptions& options)
+      : m_(m), types_(m), stage_(stage), options_(options), limits_(limits), file_(file), out_(out), diagnostics_(d) {}
 
   bool run();
-  void emulatePrecision(bool on) { emulatePrecision_ = on; }
 
  private:
   // Values and registers.
@@ -117,7 +117,7 @@ class LoweringContext {
   const SpvModule& m_;
   SpirvTypes types_;
   Stage stage_;
-  bool emulatePrecision_ = false;
+  const LoweringOptions options_;
   const Limits& limits_;
   const std::string& file_;
   IrProgram& out_;

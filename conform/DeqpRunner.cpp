@@ -204,6 +204,12 @@ std::pair<std::string, std::string> programVariant(const DeqpCase& c) {
   return {apply(c.vertex.front(), vs, "VERTEX_", fragColor(c)), apply(c.fragment.front(), fs, "FRAGMENT_", fragColor(c))};
 }
 
+// How a case's programs are made: the mode its requirements ask for, and the caller's flags.
+struct Compile {
+  lvm_mode mode = LVM_MODE_AUTO;
+  uint32_t flags = 0;
+};
+
 // A program, or why it could not be made: which stage failed to compile, or the link.
 struct Built {
   std::optional<Program> program;
@@ -211,12 +217,12 @@ struct Built {
   std::string log;
 };
 
-Built build(Context& context, const std::string& vertex, const std::string* fragment, lvm_mode mode,
+Built build(Context& context, const std::string& vertex, const std::string* fragment, const Compile& how,
             const std::string& name, const ProgramObserver& observe) {
   Built b;
   try {
     b.program.emplace(context, Shader::glsl(vertex, name + (fragment ? " (vertex)" : "")),
-                      fragment ? Shader::glsl(*fragment, name + " (fragment)") : Shader(), mode);
+                      fragment ? Shader::glsl(*fragment, name + " (fragment)") : Shader(), how.mode, how.flags);
     if (observe) observe(name, *b.program);
   } catch (const Error& e) {
     b.status = e.status();
@@ -342,9 +348,9 @@ void endRecord(const CaseObservers& observe, const std::string& variant, lvm_sta
   if (observe.draw) observe.draw(variant, stage, sample, record.dump());
 }
 
-CaseResult runVertexVariant(const DeqpCase& c, Context& context, lvm_mode mode, const CaseObservers& observe) {
+CaseResult runVertexVariant(const DeqpCase& c, Context& context, const Compile& how, const CaseObservers& observe) {
   const std::string name = c.name + ".vertex";
-  const Built b = build(context, vertexVariant(c), nullptr, mode, name, observe.program);
+  const Built b = build(context, vertexVariant(c), nullptr, how, name, observe.program);
   if (auto r = expectedFailure(c, name, b)) return *r;
   const Program& p = *b.program;
   for (size_t i = 0; i < sampleCount(c); ++i) {
@@ -411,9 +417,9 @@ void feedVaryings(const Program& p, const std::vector<std::vector<uint32_t>>& vs
 // A vertex and a fragment shader run as a pipeline: the fragment shader
 // checks the outputs and writes white when all are right.
 CaseResult runPipeline(const DeqpCase& c, const std::string& name, const std::string& vsSource,
-                       const std::string& fsSource, Context& context, lvm_mode mode, bool inputsAsA,
+                       const std::string& fsSource, Context& context, const Compile& how, bool inputsAsA,
                        const CaseObservers& observe) {
-  const Built b = build(context, vsSource, &fsSource, mode, name, observe.program);
+  const Built b = build(context, vsSource, &fsSource, how, name, observe.program);
   if (auto r = expectedFailure(c, name, b)) return *r;
   const Program& p = *b.program;
   for (size_t i = 0; i < sampleCount(c); ++i) {
@@ -461,7 +467,8 @@ std::optional<std::string> unmet(const std::string& requirement) {
 
 }  // namespace
 
-std::vector<CaseResult> runCase(const DeqpCase& c, Context& context, const CaseObservers& observe) {
+std::vector<CaseResult> runCase(const DeqpCase& c, Context& context, const CaseObservers& observe,
+                                uint32_t programFlags) {
   auto skip = [&](const std::string& why) -> std::vector<CaseResult> {
     if (c.both) return {{c.name + ".vertex", Outcome::Skip, why}, {c.name + ".fragment", Outcome::Skip, why}};
     return {{c.name, Outcome::Skip, why}};
@@ -474,18 +481,18 @@ std::vector<CaseResult> runCase(const DeqpCase& c, Context& context, const CaseO
     return skip("output_color cases read the colour back in a framebuffer format; not supported");
   if (c.vertex.size() > 1 || c.fragment.size() > 1)
     return skip("several shader objects for one stage are not supported (each stage is one source)");
-  lvm_mode mode = LVM_MODE_AUTO;
+  Compile how{LVM_MODE_AUTO, programFlags};
   for (const auto& r : c.requirements) {
     if (auto why = unmet(r)) return skip(*why);
-    mode = LVM_MODE_RELAXED;
+    how.mode = LVM_MODE_RELAXED;
   }
   if (!c.both) {
     auto [vs, fs] = programVariant(c);
-    return {runPipeline(c, c.name, vs, fs, context, mode, false, observe)};
+    return {runPipeline(c, c.name, vs, fs, context, how, false, observe)};
   }
   auto [vs, fs] = fragmentVariant(c);
-  return {runVertexVariant(c, context, mode, observe),
-          runPipeline(c, c.name + ".fragment", vs, fs, context, mode, true, observe)};
+  return {runVertexVariant(c, context, how, observe),
+          runPipeline(c, c.name + ".fragment", vs, fs, context, how, true, observe)};
 }
 
 }  // namespace lanevm::conform

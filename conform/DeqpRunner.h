@@ -45,7 +45,9 @@ struct CaseObservers {
 };
 
 // The results of one case: one per variant, run through the public API on
-// the context's backend.
-std::vector<CaseResult> runCase(const DeqpCase& c, Context& context, const CaseObservers& observe = {});
+// the context's backend, its programs made with `programFlags`
+// (LVM_PROGRAM_EMULATE_PRECISION for `lanevm conform --precision emulate`).
+std::vector<CaseResult> runCase(const DeqpCase& c, Context& context, const CaseObservers& observe = {},
+                                uint32_t programFlags = 0);
 
 }  // namespace lanevm::conform

@@ -34,6 +34,9 @@ struct lvm_state {
 struct lvm_texture {
   std::shared_ptr<lanevm::runtime::TextureObject> impl;
 };
+struct lvm_profile {
+  std::shared_ptr<lanevm::runtime::ProfileObject> impl;
+};
 
 namespace {
 
@@ -595,6 +598,38 @@ lvm_status lvm_draw(lvm_state* s, lvm_stage stage, size_t first, size_t count) {
 
 lvm_status lvm_draw_indexed(lvm_state* s, const void* indices, lvm_index_type type, size_t count) {
   return guarded([&] { state(s).drawIndexed(indices, type, count); });
+}
+
+lvm_status lvm_profile_create(const lvm_program* program, lvm_stage stage, lvm_profile** out) {
+  return guarded([&] {
+    needPointer(out, "the profile pointer");
+    *out = nullptr;
+    auto made = std::make_unique<lvm_profile>();
+    made->impl = std::make_shared<lanevm::runtime::ProfileObject>(need(program, "the program").impl, toStage(stage));
+    *out = made.release();
+  });
+}
+
+void lvm_profile_destroy(lvm_profile* profile) { delete profile; }
+
+lvm_status lvm_state_set_profile(lvm_state* s, lvm_stage stage, lvm_profile* profile) {
+  return guarded([&] { state(s).setProfile(toStage(stage), profile ? profile->impl : nullptr); });
+}
+
+lvm_status lvm_profile_reset(lvm_profile* profile) {
+  return guarded([&] { need(profile, "the profile").impl->reset(); });
+}
+
+const char* lvm_profile_json(lvm_profile* profile) {
+  return answered<const char*>(nullptr, [&] { return need(profile, "the profile").impl->json().c_str(); });
+}
+
+lvm_status lvm_state_set_trace(lvm_state* s, lvm_stage stage, size_t invocation, lvm_trace_fn fn, void* user) {
+  return guarded([&] {
+    std::optional<lanevm::runtime::TraceRequest> request;
+    if (fn) request = lanevm::runtime::TraceRequest{invocation, fn, user};
+    state(s).setTrace(toStage(stage), request);
+  });
 }
 
 }  // extern "C"

@@ -4,6 +4,7 @@ add_library(lanevm_runtime
   CApi.cpp
   Context.cpp
   Draw.cpp
+  Inspection.cpp
   LinkedProgram.cpp
   Linker.cpp
   State.cpp
@@ -16,7 +17,7 @@ add_library(lanevm_runtime
 target_include_directories(lanevm_runtime
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(lanevm_runtime PRIVATE lanevm_compiler lanevm_vm Threads::Threads)
+target_link_libraries(lanevm_runtime PRIVATE lanevm_compiler lanevm_vm Threads::Threads nlohmann_json::nlohmann_json)
 
 # The installed library, liblanevm.so: the runtime with the compiler, the VM,
 # glslang and SPIRV-Tools inside it, so a consumer links it and nothing

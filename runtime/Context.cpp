@@ -62,6 +62,7 @@ std::shared_ptr<const CompiledStage> Context::compile(Stage stage, bool spirv, c
   options.trace = flags & LVM_PROGRAM_TRACE;
   options.profile = flags & LVM_PROGRAM_WEBGL1 ? compiler::Profile::WebGl1 : compiler::Profile::Gles;
   options.emulatePrecision = flags & LVM_PROGRAM_EMULATE_PRECISION;
+  options.nameLocals = flags & LVM_PROGRAM_NAME_LOCALS;
   options.limits = limits().compile;
   // The key: everything the result depends on.
   std::string key;

@@ -201,8 +201,33 @@ void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, si
   for (const vm::Binding& b : p.inputs)
     if (b.name == "gl_VertexID") sources.push_back({InputSource::VertexId, {nullptr, 4, nullptr, b.first, 1}});
 
+  // A profiled or traced draw: one executor call on this thread, observed.
+  std::optional<vm::Profiler> profiler;
+  std::optional<vm::Tracer> tracer;
+  std::unique_lock<std::mutex> profileLock;
+  vm::simd::SimdObserver observer;
+  const vm::simd::SimdObserver* observing = nullptr;
+  if ((ss.profile || ss.trace) && plan.backend() == vm::Backend::Scalar)
+    fail(LVM_ERROR_UNSUPPORTED, "the scalar backend runs no batches to profile or trace; choose a SIMD backend");
+  if (ss.profile) {
+    profileLock = ss.profile->lock();
+    profiler.emplace(p, ss.profile->counts());
+    profiler->draw(plan);
+    observer = profiler->observer(), observing = &observer;
+  } else if (ss.trace) {
+    // The traced invocation's place among the draw's, if it is one of them.
+    const size_t k = ss.trace->invocation;
+    const size_t at = ids ? size_t(std::lower_bound(ids, ids + count, k) - ids) : k - first;
+    if (ids ? at < count && ids[at] == k : k >= first && at < count) {
+      const TraceRequest request = *ss.trace;
+      tracer.emplace(p, at, [request](const vm::TraceLine& line) { deliverTraceLine(line, request); });
+      tracer->draw(plan);
+      observer = tracer->observer(), observing = &observer;
+    }
+  }
+
   const size_t threads = context->pool().threads();
-  const size_t chunk = count <= kInlineInvocations
+  const size_t chunk = observing || count <= kInlineInvocations
                            ? count
                            : std::clamp((count / (threads * 4) + kBatch - 1) / kBatch * kBatch, kMinChunk, kMaxChunk);
   const size_t chunks = (count + chunk - 1) / chunk;
@@ -255,7 +280,7 @@ void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, si
     }
     vm::Invocations calls{n, buf.inputs.data(), buf.inputs.size(), buf.outputs.data(), buf.outputs.size(), nullptr};
     if (stage == Stage::Fragment && discard_) calls.killed = discard_ + first + start;
-    results[c] = executor(plan.backend()).run(plan, resources, calls);
+    results[c] = executor(plan.backend()).run(plan, resources, calls, observing);
     if (!results[c].ok) results[c].invocation = chunkIds ? chunkIds[results[c].invocation] : first + start + results[c].invocation;
   };
   if (chunks == 1) runChunk(0);

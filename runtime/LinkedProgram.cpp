@@ -79,7 +79,7 @@ LinkedProgram::LinkedProgram(std::shared_ptr<Context> context, const lvm_program
   if (desc.mode != LVM_MODE_AUTO && desc.mode != LVM_MODE_STRICT && desc.mode != LVM_MODE_RELAXED)
     fail(LVM_ERROR_INVALID_ARGUMENT, "unknown mode " + std::to_string(int(desc.mode)));
   if (desc.flags & ~uint32_t(LVM_PROGRAM_NO_OPTIMIZE | LVM_PROGRAM_NO_PRESHADER | LVM_PROGRAM_TRACE | LVM_PROGRAM_WEBGL1 |
-                             LVM_PROGRAM_EMULATE_PRECISION))
+                             LVM_PROGRAM_EMULATE_PRECISION | LVM_PROGRAM_NAME_LOCALS))
     fail(LVM_ERROR_INVALID_ARGUMENT, "unknown program flags " + std::to_string(desc.flags));
   const lvm_shader_desc* descs[kStages] = {&desc.vertex, &desc.fragment};
   std::string failures;

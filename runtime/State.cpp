@@ -273,4 +273,18 @@ void State::discardBuffer(uint8_t* flags, size_t size) {
   discardSize_ = flags ? size : 0;
 }
 
+void State::setProfile(Stage stage, std::shared_ptr<ProfileObject> profile) {
+  StageState& ss = stageState(stage);
+  if (profile && (&profile->program() != program_.get() || profile->stage() != stage))
+    fail(LVM_ERROR_INVALID_ARGUMENT, "the profile is of another program or stage than the state's");
+  if (profile && ss.trace) fail(LVM_ERROR_INVALID_OPERATION, "the stage is being traced: stop the trace first");
+  ss.profile = std::move(profile);
+}
+
+void State::setTrace(Stage stage, std::optional<TraceRequest> trace) {
+  StageState& ss = stageState(stage);
+  if (trace && ss.profile) fail(LVM_ERROR_INVALID_OPERATION, "the stage is being profiled: stop the profile first");
+  ss.trace = trace;
+}
+
 }  // namespace lanevm::runtime

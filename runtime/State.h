@@ -7,9 +7,11 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "lanevm/lanevm.h"
+#include "runtime/Inspection.h"
 #include "runtime/LinkedProgram.h"
 #include "runtime/TextureObject.h"
 #include "runtime/VertexFetch.h"
@@ -39,6 +41,11 @@ class State {
   void outputPlanes(Stage stage, uint32_t index, void* buffer, size_t planeStride, size_t size);
   void discardBuffer(uint8_t* flags, size_t size);
 
+  // lanevm's tools: a profile of the stage's draws (of this program and
+  // stage), or a trace of one invocation; null and nullopt stop them.
+  void setProfile(Stage stage, std::shared_ptr<ProfileObject> profile);
+  void setTrace(Stage stage, std::optional<TraceRequest> trace);
+
   // Invocations first .. first + count - 1, or, with `ids`, those vertices.
   void draw(Stage stage, size_t first, size_t count);
   void drawIndexed(const void* indices, lvm_index_type type, size_t count);
@@ -64,6 +71,8 @@ class State {
     uint64_t planVersion = 0;
     std::vector<Input> inputs;
     std::vector<Output> outputs;
+    std::shared_ptr<ProfileObject> profile;
+    std::optional<TraceRequest> trace;
   };
 
   StageState& stageState(Stage stage);  // throws for a stage the program lacks

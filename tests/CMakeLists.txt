@@ -33,6 +33,7 @@ add_executable(lanevm_tests
   test_control_flow.cpp
   test_deqp.cpp
   test_frontend.cpp
+  test_inspect.cpp
   test_hostile.cpp
   test_fuzz_regressions.cpp
   test_limits.cpp

@@ -19,5 +19,6 @@ target_include_directories(lanevm_run_data PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lanevm_run_data PUBLIC lanevm_runtime PRIVATE lanevm_json_values)
 
 # The command line, on the public API alone.
-add_executable(lanevm lanevm.cpp)
-target_link_libraries(lanevm PRIVATE lanevm_conform lanevm_run_data lanevm_runtime CLI11::CLI11)
+add_executable(lanevm lanevm.cpp CommandSupport.cpp Inspect.cpp)
+target_link_libraries(lanevm PRIVATE lanevm_conform lanevm_run_data lanevm_runtime CLI11::CLI11
+                      nlohmann_json::nlohmann_json)

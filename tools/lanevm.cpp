@@ -14,118 +14,13 @@
 
 #include "conform/DeqpRunner.h"
 #include "lanevm/lanevm.hpp"
-#include "tools/JsonData.h"
+#include "tools/CommandSupport.h"
+#include "tools/Inspect.h"
 
 namespace {
 
 using namespace lanevm;
-
-bool readFile(const std::string& path, std::string& text) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream s;
-  s << in.rdbuf();
-  text = s.str();
-  return true;
-}
-
-// Writes the file, or says why not on stderr.
-bool writeFile(const std::string& path, const void* data, size_t size) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(static_cast<const char*>(data), std::streamsize(size));
-  if (out) return true;
-  std::fprintf(stderr, "%s: error: cannot write the file\n", path.c_str());
-  return false;
-}
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// What every command that reads a shader takes.
-struct SourceOptions {
-  std::string stage;
-  bool strict = false, relaxed = false, noOptimize = false, noPreshader = false;
-  std::string profile = "gles", precision = "default";
-  std::vector<std::string> limits;  // NAME=VALUE
-  std::string printAfter;           // a compiler pass, or "all" (compile only)
-};
-
-// The stage a file's extension names: .vert, .vs, .frag, .fs.
-std::optional<lvm_stage> stageOfName(const std::string& file) {
-  if (endsWith(file, ".vert") || endsWith(file, ".vs")) return LVM_STAGE_VERTEX;
-  if (endsWith(file, ".frag") || endsWith(file, ".fs")) return LVM_STAGE_FRAGMENT;
-  return std::nullopt;
-}
-
-// Applies --limit NAME=VALUE; false (usage) with a message for a bad one.
-bool applyLimits(Context& context, const std::vector<std::string>& limits) {
-  for (const auto& l : limits) {
-    const size_t eq = l.find('=');
-    int64_t value = 0;
-    try {
-      if (eq == std::string::npos) throw std::invalid_argument(l);
-      size_t used = 0;
-      value = std::stoll(l.substr(eq + 1), &used);
-      if (used != l.size() - eq - 1) throw std::invalid_argument(l);
-    } catch (const std::exception&) {
-      std::fprintf(stderr, "lanevm: --limit takes NAME=VALUE, not '%s'\n", l.c_str());
-      return false;
-    }
-    try {
-      context.setLimit(l.substr(0, eq).c_str(), value);
-    } catch (const Error& e) {
-      std::fprintf(stderr, "lanevm: --limit %s: %s\n", l.c_str(), e.what());
-      return false;
-    }
-  }
-  return true;
-}
-
-// A program of one stage from a GLSL or .lvm file, its diagnostics on
-// stderr. The exit code through `code` on failure.
-struct Loaded {
-  Program program;
-  lvm_stage stage;
-};
-std::optional<Loaded> load(Context& context, const std::string& file, const SourceOptions& o, int& code) {
-  std::string bytes;
-  if (!readFile(file, bytes)) {
-    std::fprintf(stderr, "%s: error: cannot read the file\n", file.c_str());
-    return code = 1, std::nullopt;
-  }
-  const bool lvm = endsWith(file, ".lvm");
-  lvm_stage stage = LVM_STAGE_VERTEX;
-  if (lvm) {
-    if (lvm_file_stage(bytes.data(), bytes.size(), &stage) != LVM_OK) {
-      std::fprintf(stderr, "%s: error: %s\n", file.c_str(), lvm_last_error());
-      return code = 1, std::nullopt;
-    }
-  } else if (o.stage == "vert" || o.stage == "frag") {
-    stage = o.stage == "vert" ? LVM_STAGE_VERTEX : LVM_STAGE_FRAGMENT;
-  } else if (auto s = stageOfName(file)) {
-    stage = *s;
-  } else {
-    std::fprintf(stderr, "lanevm: cannot tell the stage of %s: name it .vert or .frag, or give --stage\n", file.c_str());
-    return code = 2, std::nullopt;
-  }
-  const Shader shader = lvm ? Shader::lvm(bytes.data(), bytes.size(), file) : Shader::glsl(bytes, file);
-  const lvm_mode mode = o.strict ? LVM_MODE_STRICT : o.relaxed ? LVM_MODE_RELAXED : LVM_MODE_AUTO;
-  const uint32_t flags = (o.noOptimize ? LVM_PROGRAM_NO_OPTIMIZE : 0) | (o.noPreshader ? LVM_PROGRAM_NO_PRESHADER : 0) |
-                         (o.printAfter.empty() ? 0 : LVM_PROGRAM_TRACE) | (o.profile == "webgl1" ? LVM_PROGRAM_WEBGL1 : 0) |
-                         (o.precision == "emulate" ? LVM_PROGRAM_EMULATE_PRECISION : 0);
-  try {
-    Program program = stage == LVM_STAGE_VERTEX ? Program(context, shader, {}, mode, flags)
-                                                : Program(context, {}, shader, mode, flags);
-    std::fputs(program.log().c_str(), stderr);  // warnings
-    return Loaded{std::move(program), stage};
-  } catch (const Error& e) {
-    std::string message = e.what();
-    if (e.status() == LVM_ERROR_INVALID_PROGRAM) message = file + ": error: " + message + "\n";
-    std::fputs(message.c_str(), stderr);
-    return code = 1, std::nullopt;
-  }
-}
+using namespace lanevm::tools;
 
 void printVariables(const char* title, const std::vector<lvm_variable_info>& vars) {
   if (vars.empty()) return;
@@ -188,34 +83,13 @@ int runDisasm(const std::string& file, const SourceOptions& o) {
   return 0;
 }
 
-int runShader(const std::string& file, const SourceOptions& o, const std::string& dataFile,
-              const std::string& backend, const std::string& outFile, uint64_t maxIterations, uint32_t threads) {
-  std::optional<Context> context;
-  try {
-    context.emplace(threads, backend.empty() ? nullptr : backend.c_str());
-    context->setLimit("maxLoopIterations", int64_t(maxIterations));
-  } catch (const Error& e) {
-    std::fprintf(stderr, "lanevm: %s\n", e.what());
-    return 2;
-  }
-  if (!applyLimits(*context, o.limits)) return 2;
+int runShader(const DrawOptions& o, const std::string& outFile) {
+  PreparedDraw draw;
   int code = 0;
-  auto loaded = load(*context, file, o, code);
-  if (!loaded) return code;
-  std::string text, error, json;
-  if (!readFile(dataFile, text)) {
-    std::fprintf(stderr, "%s: error: cannot read the file\n", dataFile.c_str());
-    return 1;
-  }
-  constexpr size_t kMaxCount = size_t(1) << 24;
-  State state(loaded->program);
-  tools::RunData data;
-  if (!data.read(text, loaded->program, state, loaded->stage, kMaxCount, error)) {
-    std::fprintf(stderr, "%s: error: %s\n", dataFile.c_str(), error.c_str());
-    return 1;
-  }
-  if (!tools::runAndWrite(loaded->program, state, loaded->stage, data.count(), json, error)) {
-    std::fprintf(stderr, "%s: error: %s\n", file.c_str(), error.c_str());
+  if (!prepareDraw(o, draw, code)) return code;
+  std::string json, error;
+  if (!tools::runAndWrite(draw.loaded->program, *draw.state, draw.loaded->stage, draw.data.count(), json, error)) {
+    std::fprintf(stderr, "%s: error: %s\n", o.file.c_str(), error.c_str());
     return 1;
   }
   if (outFile.empty()) {
@@ -258,7 +132,7 @@ std::map<std::string, std::string> readExpectedFailures(const std::string& file,
 }
 
 int runConform(const std::vector<std::string>& paths, const std::string& backendName, bool allBackends,
-               const std::string& expectedFile, const std::string& dumpDir) {
+               const std::string& expectedFile, const std::string& dumpDir, const std::string& precision) {
   std::vector<std::string> backends;
   if (allBackends) {
     for (uint32_t i = 0; const char* b = lvm_backend_name(i); ++i) {
@@ -326,7 +200,7 @@ int runConform(const std::vector<std::string>& paths, const std::string& backend
   size_t passed = 0, failed = 0, skipped = 0, expectedFailures = 0;
   for (Context& context : contexts)
     for (const auto& c : cases)
-      for (const auto& r : conform::runCase(c, context, dump)) {
+      for (const auto& r : conform::runCase(c, context, dump, precision == "emulate" ? LVM_PROGRAM_EMULATE_PRECISION : 0)) {
         const std::string tag = contexts.size() > 1 ? "[" + context.backend() + "] " : "";
         using O = conform::CaseResult::Outcome;
         if (r.outcome == O::Pass) {
@@ -348,40 +222,22 @@ int runConform(const std::vector<std::string>& paths, const std::string& backend
   return failed || !dumped ? 1 : 0;
 }
 
-void addSourceOptions(CLI::App* command, SourceOptions& o) {
-  command->add_option("--stage", o.stage, "Shader stage, when the extension does not say")
-      ->check(CLI::IsMember({"vert", "frag"}));
-  auto* strictFlag =
-      command->add_flag("--strict", o.strict, "Enforce GLSL ES 1.00 Appendix A (default for #version 100)");
-  command->add_flag("--relaxed", o.relaxed, "Accept while/do-while and general loops and indexing")
-      ->excludes(strictFlag);
-  command->add_option("--profile", o.profile, "gles (OpenGL ES's GLSL, the default) or webgl1 (GLSL ES 1.00 as WebGL 1.0 restricts it)")
-      ->check(CLI::IsMember({"gles", "webgl1"}));
-  command->add_option("--precision", o.precision,
-                      "default (every value highp) or emulate (mediump and lowp rounded to half precision)")
-      ->check(CLI::IsMember({"default", "emulate"}));
-  command->add_flag("--no-optimize", o.noOptimize, "Only inline calls; keep glslang's SPIR-V otherwise");
-  command->add_flag("--no-preshader", o.noPreshader, "Compute uniform expressions per invocation, not once per draw");
-  command->add_option("--limit", o.limits,
-                      "A resource limit, NAME=VALUE (gl_MaxVertexUniformVectors=4096, maxTemporaryRegisters=8192)");
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"lanevm: OpenGL ES shaders on the CPU, without a JIT"};
   app.require_subcommand(1);
 
-  std::string file, outFile, dataFile, backend;
-  SourceOptions source;
+  std::string file, outFile, backend;
+  DrawOptions drawing;
+  SourceOptions& source = drawing.source;
   bool spirvDis = false, reflect = false;
   int64_t defaultIterations = 0;
   {
     Context probe(1);
     defaultIterations = probe.limit("maxLoopIterations");
   }
-  uint64_t maxIterations = uint64_t(defaultIterations);
-  uint32_t threads = 1;
+  drawing.maxIterations = uint64_t(defaultIterations);
 
   CLI::App* compile = app.add_subcommand("compile", "Compile a GLSL shader to bytecode and report errors");
   compile->add_option("file", file, "GLSL source (.vert or .frag)")->required();
@@ -398,21 +254,39 @@ int main(int argc, char** argv) {
   disasm->add_option("file", file, "GLSL source (.vert, .frag) or a .lvm program")->required();
   addSourceOptions(disasm, source);
 
-  CLI::App* run = app.add_subcommand("run", "Run a shader on vertices from a JSON file; print the outputs as JSON");
-  run->add_option("file", file, "GLSL source (.vert, .frag) or a .lvm program")->required();
-  addSourceOptions(run, source);
-  run->add_option("--input", dataFile, "DATA.json: {\"count\": N, \"attributes\": {...}, \"uniforms\": {...}}")
-      ->required();
-  run->add_option("--output", outFile, "Write the outputs here instead of to stdout");
   const std::vector<std::string> backends = backendNames();
   std::string backendList;
   for (const std::string& b : backends) backendList += (backendList.empty() ? "" : ", ") + b;
-  run->add_option("--backend", backend, backendList + " (default: LANEVM_BACKEND, else the best this CPU has)")
-      ->check(CLI::IsMember(backends));
-  run->add_option("--max-loop-iterations", maxIterations, "Loop iterations one invocation may run")
-      ->check(CLI::Range(uint64_t(1), uint64_t(INT64_MAX)));
-  run->add_option("--threads", threads, "Threads the draw is split across; 0 is one per core")
+  // run, profile and trace: a shader on DATA.json's draw.
+  auto addDrawOptions = [&](CLI::App* command) {
+    command->add_option("file", drawing.file, "GLSL source (.vert, .frag) or a .lvm program")->required();
+    addSourceOptions(command, source);
+    command->add_option("--input", drawing.dataFile, "DATA.json: {\"count\": N, \"attributes\": {...}, \"uniforms\": {...}}")
+        ->required();
+    command->add_option("--backend", drawing.backend, backendList + " (default: LANEVM_BACKEND, else the best this CPU has)")
+        ->check(CLI::IsMember(backends));
+    command->add_option("--max-loop-iterations", drawing.maxIterations, "Loop iterations one invocation may run")
+        ->check(CLI::Range(uint64_t(1), uint64_t(INT64_MAX)));
+  };
+  CLI::App* run = app.add_subcommand("run", "Run a shader on vertices from a JSON file; print the outputs as JSON");
+  addDrawOptions(run);
+  run->add_option("--output", outFile, "Write the outputs here instead of to stdout");
+  run->add_option("--threads", drawing.threads, "Threads the draw is split across; 0 is one per core")
       ->check(CLI::Range(0, 256));
+
+  bool profileJson = false;
+  CLI::App* profile = app.add_subcommand(
+      "profile", "Run a shader's draw and print, beside its source lines, what the backend's batches ran: instruction "
+                 "counts, lane utilisation, uniform, coherent and divergent branches, loop trip counts");
+  addDrawOptions(profile);
+  profile->add_flag("--json", profileJson, "Print the profile as JSON (lvm_profile_json's)");
+
+  size_t traced = 0;
+  CLI::App* trace = app.add_subcommand(
+      "trace", "Run a shader's draw and follow one invocation line by line: the values each line produced, by "
+               "name, and the stretches its lane was masked off");
+  addDrawOptions(trace);
+  trace->add_option("--vertex,--invocation", traced, "The invocation to follow (a vertex, or a fragment)")->required();
 
   CLI::App* opcodes = app.add_subcommand("opcodes", "Print the instruction set as a Markdown table");
 
@@ -424,6 +298,9 @@ int main(int argc, char** argv) {
   conform->add_option("paths", conformPaths, ".test files, or folders of them")->required();
   auto* backendOption = conform->add_option("--backend", backend, backendList + " (default: the best)")
       ->check(CLI::IsMember(backends));
+  conform->add_option("--precision", source.precision,
+                      "default (every value highp) or emulate (mediump and lowp rounded to half precision)")
+      ->check(CLI::IsMember({"default", "emulate"}));
   conform->add_flag("--all-backends", allBackends, "Run every case on every backend this CPU has")->excludes(backendOption);
   conform->add_option("--expected-failures", expectedFailures, "Cases allowed to fail, one a line: NAME # WHY");
   conform->add_option("--dump-bytecode", dumpDir,
@@ -439,8 +316,13 @@ int main(int argc, char** argv) {
   }
   if (*compile) return runCompile(file, source, outFile, spirvDis, reflect);
   if (*disasm) return runDisasm(file, source);
-  if (*run) return runShader(file, source, dataFile, backend, outFile, maxIterations, threads);
+  if (*run) return runShader(drawing, outFile);
+  if (*profile) return runProfile(drawing, profileJson);
+  if (*trace) {
+    source.extraFlags |= LVM_PROGRAM_NAME_LOCALS;
+    return runTrace(drawing, traced);
+  }
   if (*opcodes) return std::fputs(lvm_opcode_table(), stdout) < 0;
-  if (*conform) return runConform(conformPaths, backend, allBackends, expectedFailures, dumpDir);
+  if (*conform) return runConform(conformPaths, backend, allBackends, expectedFailures, dumpDir, source.precision);
   return 2;
 }

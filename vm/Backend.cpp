@@ -102,7 +102,7 @@ std::shared_ptr<const DrawPlan> makeDrawPlan(Backend backend, const VerifiedProg
   // its uniform branches decided.
   if (backend != Backend::Scalar)
     plan->decidedCode_ = resolveUniformBranches(
-        p.code, {p.constants.data(), p.layout.constants, plan->uniforms_.data(), p.layout.uniforms});
+        p.code, {p.constants.data(), p.layout.constants, plan->uniforms_.data(), p.layout.uniforms}, &plan->origins_);
   return plan;
 }
 
@@ -114,19 +114,21 @@ Executor::~Executor() {
   if (simd_ != nullptr) simdBackend(backend_)->destroy(simd_);
 }
 
-ExecResult Executor::run(const DrawPlan& plan, const DrawResources& resources, const Invocations& calls) {
+ExecResult Executor::run(const DrawPlan& plan, const DrawResources& resources, const Invocations& calls,
+                         const simd::SimdObserver* observer) {
   if (plan.backend_ != backend_)
     return {false, 0, std::string("a plan for the ") + backendName(plan.backend_) + " backend given to the " +
                           backendName(backend_) + " executor"};
   const Program& p = plan.program_.program();
   if (backend_ == Backend::Scalar) {
+    if (observer) return {false, 0, "the scalar backend runs no batches to observe: profile and trace on a SIMD backend"};
     if (loaded_ != plan.id_) scalar_.load(p, plan.uniforms_.data()), loaded_ = plan.id_;
     return scalar_.run(resources, calls);
   }
   if (simd_ == nullptr) return {false, 0, std::string("this build has no ") + backendName(backend_) + " backend"};
   simd::SimdPlan sp;
   sp.id = plan.id_;
-  sp.code = plan.decidedCode_.empty() ? plan.program_.terminatedCode() : plan.decidedCode_.data();
+  sp.code = plan.simdCode();
   sp.constants = p.constants.data();
   sp.uniforms = plan.uniforms_.data();
   sp.constantRegisters = p.layout.constants, sp.uniformRegisters = p.layout.uniforms;
@@ -138,7 +140,8 @@ ExecResult Executor::run(const DrawPlan& plan, const DrawResources& resources, c
   batch.textures = resources.textures, batch.textureCount = resources.textureCount;
   batch.maxLoopIterations = resources.limits.maxLoopIterations;
   batch.calls = calls;
-  const size_t failed = simdBackend(backend_)->run(simd_, sp, batch);
+  const simd::SimdBackend& b = *simdBackend(backend_);
+  const size_t failed = observer ? b.runObserved(simd_, sp, batch, *observer) : b.run(simd_, sp, batch);
   if (failed == SIZE_MAX) return {};
   return {false, failed,
           "the batch from invocation " + std::to_string(failed) + " ran more than " +

@@ -22,6 +22,8 @@
 #include <vector>
 
 #include "vm/Interpreter.h"
+#include "vm/UniformBranches.h"
+#include "vm/simd/SimdJob.h"
 
 namespace lanevm::vm {
 
@@ -45,6 +47,12 @@ class DrawPlan {
   const VerifiedProgram& program() const { return program_; }
   // The uniform region after the preshader.
   const std::vector<uint32_t>& uniforms() const { return uniforms_; }
+  // The code a SIMD backend runs (terminated), and for each of its offsets
+  // the offset in the program's code it came from; the uniform branches
+  // the plan decided.
+  const uint16_t* simdCode() const { return decidedCode_.empty() ? program_.terminatedCode() : decidedCode_.data(); }
+  uint32_t originOf(uint32_t pc) const { return decidedCode_.empty() ? pc : origins_.origin[pc]; }
+  const std::vector<DecidedOrigins::Branch>& decidedBranches() const { return origins_.decided; }
 
  private:
   friend std::shared_ptr<const DrawPlan> makeDrawPlan(Backend, const VerifiedProgram&, const uint32_t*, bool);
@@ -53,6 +61,7 @@ class DrawPlan {
   VerifiedProgram program_;
   std::vector<uint32_t> uniforms_;
   std::vector<uint16_t> decidedCode_;  // empty: the program's own code
+  DecidedOrigins origins_;
   uint64_t id_ = 0;
   bool threaded_ = true;
 };
@@ -73,8 +82,11 @@ class Executor {
   Backend backend() const { return backend_; }
 
   // Runs the invocations of a plan for this executor's backend, with the
-  // results of ScalarMachine::run, bit for bit.
-  ExecResult run(const DrawPlan& plan, const DrawResources& resources, const Invocations& invocations);
+  // results of ScalarMachine::run, bit for bit. An observer (SIMD backends
+  // only: the scalar machine has no batches) sees every batch and step, at
+  // offsets of the plan's simdCode().
+  ExecResult run(const DrawPlan& plan, const DrawResources& resources, const Invocations& invocations,
+                 const simd::SimdObserver* observer = nullptr);
 
  private:
   Backend backend_;

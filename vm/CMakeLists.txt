@@ -14,6 +14,8 @@ add_library(lanevm_vm
   UniformBranches.cpp
   Verifier.cpp
   CodeStructure.cpp
+  inspect/Profiler.cpp
+  inspect/Tracer.cpp
   simd/BackendGeneric.cpp
 )
 # Internal: a target that reads the VM's headers says so itself.

@@ -103,6 +103,9 @@ struct Program {
   std::vector<Binding> uniforms;    // into the uniform region
   std::vector<Binding> inputs;      // attributes (vertex) or varyings and built-ins (fragment)
   std::vector<Binding> outputs;     // varyings and gl_Position (vertex), gl_FragColor (fragment)
+  // The source's local variables, for traces (compiled with names only,
+  // and not kept in .lvm files): first is within the temporary region.
+  std::vector<Binding> locals;
   std::vector<SamplerBinding> samplers;
   std::vector<UniformBlock> uniformBlocks;
   std::vector<BlockMember> blockMembers;

@@ -11,15 +11,20 @@ namespace {
 
 class Resolver {
  public:
-  Resolver(const std::vector<uint16_t>& code, const UniformRegisters& r) : code_(code), r_(r) {}
+  Resolver(const std::vector<uint16_t>& code, const UniformRegisters& r, DecidedOrigins& origins)
+      : code_(code), r_(r), origins_(origins) {}
 
   std::vector<uint16_t> run() {
     if (!anyUniformBranch()) return {};  // most draws of most shaders: no copy at all
     for (uint32_t pc = 0; pc < code_.size(); pc += instructionUnits(opAt(pc))) visit(pc);
     // Cut verified code relinks by construction; were it ever not to, the
     // code as it is still runs correctly (a uniform if is merely coherent).
-    if (!relink()) return {};
+    if (!relink()) {
+      origins_ = {};
+      return {};
+    }
     out_.push_back(uint16_t(kOpCount));
+    origins_.origin.push_back(uint32_t(code_.size()));
     return std::move(out_);
   }
 
@@ -40,9 +45,16 @@ class Resolver {
     return (reg < r_.constantCount ? r_.constants[reg] : r_.uniforms[reg - r_.constantCount]) != 0;
   }
   void emit(uint32_t pc) {
+    origins_.origin.resize(out_.size() + instructionUnits(opAt(pc)));
+    origins_.origin[out_.size()] = pc;
     out_.insert(out_.end(), code_.begin() + pc, code_.begin() + pc + instructionUnits(opAt(pc)));
   }
-  void emitBreak() { out_.insert(out_.end(), {uint16_t(Op::BREAK), 0, 0}); }
+  void emitBreak(uint32_t pc) {
+    origins_.origin.resize(out_.size() + instructionUnits(Op::BREAK));
+    origins_.origin[out_.size()] = pc;
+    out_.insert(out_.end(), {uint16_t(Op::BREAK), 0, 0});
+  }
+  void decided(uint32_t pc, bool taken) { origins_.decided.push_back({pc, taken}); }
 
   void visit(uint32_t pc) {
     const Op op = opAt(pc);
@@ -60,6 +72,7 @@ class Resolver {
           return emit(pc);
         }
         open_.push_back(truth(code_[pc + 1]) ? Open::Taken : Open::NotTaken);
+        decided(pc, open_.back() == Open::Taken);
         if (open_.back() == Open::NotTaken) skipNesting_ = 0;
         return;
       case Op::ELSE:
@@ -76,7 +89,8 @@ class Resolver {
       case Op::ENDLOOP: open_.pop_back(); return emit(pc);
       case Op::BRKIF: case Op::BRKIFNOT:
         if (!isUniform(code_[pc + 1])) return emit(pc);
-        if (truth(code_[pc + 1]) == (op == Op::BRKIF)) emitBreak();
+        decided(pc, truth(code_[pc + 1]) == (op == Op::BRKIF));
+        if (origins_.decided.back().taken) emitBreak(pc);
         return;
       default: return emit(pc);
     }
@@ -90,6 +104,7 @@ class Resolver {
 
   const std::vector<uint16_t>& code_;
   const UniformRegisters& r_;
+  DecidedOrigins& origins_;
   std::vector<uint16_t> out_;
   std::vector<Open> open_;
   int skipNesting_ = -1;  // -1: emitting; else the nesting depth within the cut side
@@ -97,8 +112,10 @@ class Resolver {
 
 }  // namespace
 
-std::vector<uint16_t> resolveUniformBranches(const std::vector<uint16_t>& code, const UniformRegisters& registers) {
-  return Resolver(code, registers).run();
+std::vector<uint16_t> resolveUniformBranches(const std::vector<uint16_t>& code, const UniformRegisters& registers,
+                                             DecidedOrigins* origins) {
+  DecidedOrigins unused;
+  return Resolver(code, registers, origins ? *origins : unused).run();
 }
 
 }  // namespace lanevm::vm

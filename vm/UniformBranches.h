@@ -21,9 +21,21 @@ struct UniformRegisters {
   uint32_t uniformCount = 0;
 };
 
+// Where the decided copy came from, for tools that report on the
+// program's own offsets (the profiler, the tracer).
+struct DecidedOrigins {
+  std::vector<uint32_t> origin;  // at each instruction's offset in the copy: its offset in `code`
+  struct Branch {
+    uint32_t pc = 0;     // an if, break.if or break.ifnot of `code` on a uniform register
+    bool taken = false;  // the if's then side runs; the break happens
+  };
+  std::vector<Branch> decided;
+};
+
 // `code` is verified code. Returns the decided copy, ending in a word of
 // kOpCount as the interpreters expect; or an empty vector when no branch
-// is uniform, to run `code` as it is.
-std::vector<uint16_t> resolveUniformBranches(const std::vector<uint16_t>& code, const UniformRegisters& registers);
+// is uniform, to run `code` as it is (and `origins`, when given, empty).
+std::vector<uint16_t> resolveUniformBranches(const std::vector<uint16_t>& code, const UniformRegisters& registers,
+                                             DecidedOrigins* origins = nullptr);
 
 }  // namespace lanevm::vm

@@ -82,7 +82,7 @@ class Checker {
   bool checkBindings() {
     const RegisterLayout& l = p_.layout;
     if (!checkList(p_.uniforms, l.uniforms, "uniform") || !checkList(p_.inputs, l.inputs, "input") ||
-        !checkList(p_.outputs, l.outputs, "output"))
+        !checkList(p_.outputs, l.outputs, "output") || !checkList(p_.locals, l.temporaries, "local variable"))
       return false;
     for (const auto& s : p_.samplers)
       if (s.dim != SamplerDim::Tex2D && s.dim != SamplerDim::Cube)

@@ -88,7 +88,9 @@ template <class F> class SimdInterpreter {
   SimdInterpreter& operator=(const SimdInterpreter&) = delete;
 
   // SIZE_MAX, or the first invocation of the batch that ran past the budget.
-  size_t run(const SimdPlan& plan, const SimdBatch& batch) {
+  // With an observer, each batch and instruction is reported to it.
+  template <bool kObserved = false>
+  size_t run(const SimdPlan& plan, const SimdBatch& batch, const SimdObserver* observer = nullptr) {
     if (plan.id != loaded_) load(plan);
     plan_ = &plan, batch_ = &batch;
     // Input registers are read-only to the code: those no stream covers
@@ -107,7 +109,15 @@ template <class F> class SimdInterpreter {
     for (size_t first = 0; first < calls.count; first += W) {
       const uint32_t n = calls.count - first < W ? uint32_t(calls.count - first) : W;
       loadBatch(first, n);
-      if (!execute()) return first;
+      if constexpr (kObserved) {
+        BatchEvent event{first, n, W};
+        observer->batchStart(observer->context, event);
+        event.overBudget = !executeObserved(*observer);
+        observer->batchEnd(observer->context, event);
+        if (event.overBudget) return first;
+      } else if (!execute()) {
+        return first;
+      }
       storeBatch(first, n);
     }
     return SIZE_MAX;
@@ -506,6 +516,19 @@ template <class F> class SimdInterpreter {
 #endif
   }
 
+  // One instruction at a time through step(), each reported after it ran.
+  bool executeObserved(const SimdObserver& observer) {
+    const uint16_t* code = plan_->code;
+    budgetExceeded_ = false;
+    for (uint32_t pc = 0; code[pc] != kOpCount;) {
+      const uint32_t before = laneBits(exec_);
+      const uint32_t next = step(static_cast<Op>(code[pc]), pc, code + pc + 1);
+      observer.step(observer.context, {pc, next, before, laneBits(exec_), file_});
+      pc = next;
+    }
+    return !budgetExceeded_;
+  }
+
   // The table's value types: floats, and 32-bit words for the rest.
   using T_F = F;
   using T_I = I;
@@ -539,5 +562,8 @@ template <class F> class SimdInterpreter {
   const SimdBackend name = {                                                            \
       [] { return static_cast<void*>(new Machine()); },                                 \
       [](void* m) { delete static_cast<Machine*>(m); },                                 \
-      [](void* m, const SimdPlan& plan, const SimdBatch& batch) { return static_cast<Machine*>(m)->run(plan, batch); }}; \
+      [](void* m, const SimdPlan& plan, const SimdBatch& batch) { return static_cast<Machine*>(m)->run(plan, batch); }, \
+      [](void* m, const SimdPlan& plan, const SimdBatch& batch, const SimdObserver& observer) {                          \
+        return static_cast<Machine*>(m)->run<true>(plan, batch, &observer);                                            \
+      }};                                                                                                              \
   }

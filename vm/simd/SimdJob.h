@@ -35,6 +35,28 @@ struct SimdBatch {
   Invocations calls;
 };
 
+// An observed run (the profiler, the tracer) reports each batch and each
+// instruction a batch runs. Only an observed run pays for it: it is its
+// own instantiation of the interpreter's loop, and the plain run's code
+// does not change.
+struct BatchEvent {
+  size_t first = 0;    // the call's invocation in lane 0
+  uint32_t count = 0;  // invocations in the batch (the last may be partial)
+  uint32_t lanes = 0;  // the backend's batch width
+  bool overBudget = false;  // batchEnd: the batch ran past the loop budget
+};
+struct StepEvent {
+  uint32_t pc = 0, next = 0;                   // the instruction's offset in the plan's code; where it went on
+  uint32_t activeBefore = 0, activeAfter = 0;  // the execution mask as lane bits
+  const uint32_t* file = nullptr;              // register r of lane l, after the step: file[r * lanes + l]
+};
+struct SimdObserver {
+  void* context = nullptr;
+  void (*batchStart)(void* context, const BatchEvent& batch) = nullptr;
+  void (*step)(void* context, const StepEvent& step) = nullptr;
+  void (*batchEnd)(void* context, const BatchEvent& batch) = nullptr;
+};
+
 // A backend's machine: an interpreter with its register file and mask
 // stacks, made and run only by the backend's own file.
 struct SimdBackend {
@@ -42,6 +64,8 @@ struct SimdBackend {
   void (*destroy)(void* machine);
   // The first invocation of the batch that ran past the loop budget, or SIZE_MAX.
   size_t (*run)(void* machine, const SimdPlan& plan, const SimdBatch& batch);
+  // The same, reporting to the observer as it goes.
+  size_t (*runObserved)(void* machine, const SimdPlan& plan, const SimdBatch& batch, const SimdObserver& observer);
 };
 
 // Each defined only where vm/CMakeLists.txt builds it: the x86 three on

@@ -129,7 +129,11 @@ enum {
   /* mediump and lowp float values rounded to IEEE half precision where they
    * are made (range, precision, subnormals), as a mobile GPU computes them;
    * without it every value is highp */
-  LVM_PROGRAM_EMULATE_PRECISION = 1u << 4
+  LVM_PROGRAM_EMULATE_PRECISION = 1u << 4,
+  /* local variables kept in registers of their own and named (glslang's
+   * SPIR-V, unoptimised), so that lvm_state_trace shows them by name; a
+   * program's .lvm file does not keep the names */
+  LVM_PROGRAM_NAME_LOCALS = 1u << 5
 };
 
 typedef struct lvm_program_desc {
@@ -458,6 +462,58 @@ typedef enum lvm_index_type {
 /* The vertex stage for the vertices `count` indices name, each shaded once
  * however often it is named, its outputs at its index. */
 lvm_status lvm_draw_indexed(lvm_state* state, const void* indices, lvm_index_type type, size_t count);
+
+/* ------------------------------------------------ tools for shader authors */
+
+/* A profile counts a program stage's draws as the context's backend runs
+ * them, in its batches: per bytecode instruction, how many batches ran it
+ * and how many lanes were active; per branch, how often it was uniform
+ * (decided once per draw), coherent (every active lane the same way) or
+ * divergent; per loop, the trip counts of the invocations that entered it
+ * and the batches the loop budget stopped there. A profiled draw runs on
+ * the calling thread. The scalar backend runs no batches: a profiled draw
+ * on it fails with LVM_ERROR_UNSUPPORTED. Draws that are not profiled run
+ * exactly as before: the counting is a separate loop of the interpreter. */
+typedef struct lvm_profile lvm_profile;
+lvm_status lvm_profile_create(const lvm_program* program, lvm_stage stage, lvm_profile** profile);
+void lvm_profile_destroy(lvm_profile* profile);
+/* The state's draws of `stage` count into `profile` (of the state's
+ * program and that stage); NULL stops them. The state holds a reference. */
+lvm_status lvm_state_set_profile(lvm_state* state, lvm_stage stage, lvm_profile* profile);
+lvm_status lvm_profile_reset(lvm_profile* profile);
+/* Everything counted so far as JSON, with offsets, source lines and
+ * opcode names (the README's "lanevm profile" shows it). The text is the
+ * profile's until its next call or its destruction; NULL on failure. */
+const char* lvm_profile_json(lvm_profile* profile);
+
+/* A trace follows one invocation through its batch, source line by source
+ * line: for each run of instructions of one line (a visit), whether the
+ * invocation's lane was active (a visit while it was masked off is one the
+ * batch ran for other lanes), the innermost loop's iteration, which way an
+ * if went for it, and the values of the named variables and outputs the
+ * line wrote, as the line left them. Local variables are named in programs
+ * made with LVM_PROGRAM_NAME_LOCALS; outputs always. */
+typedef struct lvm_trace_value {
+  const char* name;       /* "gl_Position", "n", "light.color" */
+  lvm_type type;
+  uint32_t array_size;    /* 0: not an array */
+  uint32_t word_count;    /* components, times the array size */
+  const uint32_t* words;  /* float, int, uint or bool (0 or ~0) bits, by the type */
+} lvm_trace_value;
+typedef struct lvm_trace_line {
+  uint32_t line;       /* source line; 0 for code no line claims */
+  int active;          /* the invocation's lane ran the visit */
+  uint32_t iteration;  /* the innermost loop's, from 1; 0 outside loops */
+  int branch;          /* an if on the line: 1 its then side, 0 not; -1 none */
+  uint32_t value_count;
+  const lvm_trace_value* values;
+} lvm_trace_line;
+/* Called for each visit in order; `line` lasts for the call only. */
+typedef void (*lvm_trace_fn)(void* user, const lvm_trace_line* line);
+/* The state's draws of `stage` that run `invocation` (numbered as lvm_draw
+ * and lvm_draw_indexed name them) report its visits to `fn`; NULL stops
+ * them. A traced draw runs on the calling thread, on a SIMD backend. */
+lvm_status lvm_state_set_trace(lvm_state* state, lvm_stage stage, size_t invocation, lvm_trace_fn fn, void* user);
 
 #ifdef __cplusplus
 }

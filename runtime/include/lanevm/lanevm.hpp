@@ -13,6 +13,8 @@
 #ifndef LANEVM_LANEVM_HPP
 #define LANEVM_LANEVM_HPP
 
+#include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -176,6 +178,19 @@ class Texture : public Handle<lvm_texture, lvm_texture_destroy> {
   bool complete() const { return lvm_texture_complete(h_) != 0; }
 };
 
+// A profile of a program stage's draws (lvm_profile_create); a state counts
+// into it while State::profile has it attached.
+class Profile : public Handle<lvm_profile, lvm_profile_destroy> {
+ public:
+  Profile(const Program& program, lvm_stage stage) { check(lvm_profile_create(program.get(), stage, &h_)); }
+  std::string json() {
+    const char* text = lvm_profile_json(h_);
+    if (!text) throw Error(LVM_ERROR_INVALID_OPERATION, lvm_last_error());
+    return text;
+  }
+  void reset() { check(lvm_profile_reset(h_)); }
+};
+
 class State : public Handle<lvm_state, lvm_state_destroy> {
  public:
   explicit State(const Program& program) {
@@ -224,12 +239,32 @@ class State : public Handle<lvm_state, lvm_state_destroy> {
     check(lvm_draw_indexed(h_, indices, type, count));
   }
 
+  // lanevm's tools: the stage's draws count into `profile` (nullptr stops),
+  // or report invocation K's source lines to `onLine` (empty stops).
+  void profile(lvm_stage stage, Profile* profile) {
+    check(lvm_state_set_profile(h_, stage, profile ? profile->get() : nullptr));
+  }
+  using TraceFn = std::function<void(const lvm_trace_line&)>;
+  void trace(lvm_stage stage, size_t invocation, TraceFn onLine) {
+    if (!onLine) {
+      check(lvm_state_set_trace(h_, stage, invocation, nullptr, nullptr));
+      traceFn_.reset();
+      return;
+    }
+    auto fn = std::make_unique<TraceFn>(std::move(onLine));
+    check(lvm_state_set_trace(h_, stage, invocation,
+                              [](void* user, const lvm_trace_line* line) { (*static_cast<TraceFn*>(user))(*line); },
+                              fn.get()));
+    traceFn_ = std::move(fn);
+  }
+
  private:
   static uint32_t index(int32_t location, const char* what, const char* name) {
     if (location < 0) throw Error(LVM_ERROR_NOT_FOUND, std::string("no ") + what + " named '" + name + "'");
     return uint32_t(location);
   }
   const lvm_program* program_ = nullptr;  // the state's own reference
+  std::unique_ptr<TraceFn> traceFn_;      // where the trace's C callback goes
 };
 
 }  // namespace lanevm
