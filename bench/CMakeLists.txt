@@ -15,7 +15,7 @@ target_compile_definitions(lanevm_bench_support PUBLIC LANEVM_SOURCE_DIR="${PROJ
 
 # One binary, so that every lanevm and native figure of a run comes from the same run.
 add_executable(lanevm_bench NativeScalar.cpp NativeAvx2.cpp bench_api.cpp bench_backends.cpp bench_compile.cpp
-                            bench_divergence.cpp bench_fetch.cpp bench_interpreter.cpp)
+                            bench_divergence.cpp bench_fetch.cpp bench_interpreter.cpp bench_tools.cpp)
 # bench_interpreter measures the interpreter beneath the API, and the
 # native AVX2 baseline borrows the VM's lane maths: those two see the internals.
 target_link_libraries(lanevm_bench PRIVATE lanevm_bench_support lanevm_compiler lanevm_vm benchmark::benchmark_main)

@@ -267,6 +267,14 @@ def report(m, contexts):
     on, off = rate(m, "fixed_function.vert/avx2/4096"), rate(m, "fixed_function.vert/avx2-no-preshader/4096")
     out.append(f"- fixed_function.vert: preshader {mega(on)}, without {mega(off)}: {times(ratio(on, off))}")
     out.append("")
+    out.append("### Tools for shader authors: what they cost (4,096 vertices, best backend, side by side)")
+    out.append("")
+    out.append("| shader | tools present, off | profiling | tracing one vertex |")
+    out.append("| --- | --- | --- | --- |")
+    for s in ("directional_light.vert", "skinning.vert"):
+        cells = [m.get(f"tools/{s}/{t}") for t in ("off", "profile", "trace")]
+        out.append(f"| {s} | " + " | ".join(times(c["tool/plain"]) if c else "–" for c in cells) + " |")
+    out.append("")
     out.append("### Compile time and size")
     out.append("")
     out.append("| shader | GLSL to verified bytecode | again, from the cache | bytecode | SPIR-V |")

@@ -24,6 +24,8 @@ add_library(lanevm_compiler
   LowerInstructions.cpp
   LowerMemory.cpp
   Lowering.cpp
+  LowerPrecision.cpp
+  LowpVariables.cpp
   Packing.cpp
   PredefinedMacros.cpp
   Preshader.cpp

@@ -17,6 +17,7 @@
 #include "compiler/IrText.h"
 #include "compiler/IrValidator.h"
 #include "compiler/LimitCheck.h"
+#include "compiler/LowpVariables.h"
 #include "compiler/MadFusion.h"
 #include "compiler/Preprocessor.h"
 #include "compiler/Preshader.h"
@@ -72,7 +73,8 @@ void trace(CompiledShader& result, const CompileOptions& options, const char* pa
   if (options.trace) result.trace.push_back({pass, text});
 }
 
-void lowerSpirv(CompiledShader& result, std::string_view source, const CompileOptions& options, bool fromSpirv) {
+void lowerSpirv(CompiledShader& result, std::string_view source, const CompileOptions& options, bool fromSpirv,
+                const std::set<std::string>& lowpNames = {}) {
   const std::string& file = options.fileName;
   std::string error;
   // After each IR pass: its output kept if asked, and the IR's invariants checked.
@@ -105,7 +107,7 @@ void lowerSpirv(CompiledShader& result, std::string_view source, const CompileOp
   if (!readSpirv(lowerable, module, error)) return fail(result, file, "internal: " + error);
   IrProgram ir;
   if (!lowerToIr(module, options.stage, options.limits, file, ir, result.diagnostics,
-                 {options.emulatePrecision, options.nameLocals}) ||
+                 {options.emulatePrecision, lowpNames, options.nameLocals}) ||
       !after("lower", ir))
     return;
   // The IR passes, in order, by the names kTracedPasses gives them.
@@ -169,7 +171,7 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
   if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
     return fail(result, file, "glslang produced invalid SPIR-V: " + invalid), result;
   if (options.trace) trace(result, options, "spirv", disassembleSpirv(result.spirv));
-  lowerSpirv(result, source, options, false);
+  lowerSpirv(result, source, options, false, options.emulatePrecision ? lowpVariables(ast) : std::set<std::string>{});
   return result;
 }
 

@@ -86,22 +86,6 @@ std::vector<IrReg> LoweringContext::derivatives(Op op, uint32_t id) {
   return r;
 }
 
-bool LoweringContext::lower(const SpvInstruction& inst) {
-  if (!lowerInstruction(inst)) return false;
-  if (!options_.emulatePrecision || !inst.result || !m_.relaxedPrecision.count(inst.result)) return true;
-  auto it = values_.find(inst.result);
-  if (it == values_.end() || it->second.comps.empty() || types_.scalarKind(typeOf(inst.result)) != ScalarKind::Float)
-    return true;
-  it->second.comps = toHalf(it->second.comps);
-  return true;
-}
-
-// A new register for each component: what else shares the old ones keeps them.
-std::vector<IrReg> LoweringContext::toHalf(std::vector<IrReg> comps) {
-  for (IrReg& c : comps) c = op1(Op::H2F, op1(Op::F2H, c));
-  return comps;
-}
-
 bool LoweringContext::lowerInstruction(const SpvInstruction& inst) {
   if (inst.line) line_ = inst.line;
   if (inst.type) valueTypes_[inst.result] = inst.type;
@@ -132,10 +116,7 @@ bool LoweringContext::lowerInstruction(const SpvInstruction& inst) {
     case spv::OpStore: {
       const Value& dst = value(o[0]);
       if (!dst.pointer) return fail("store through something that is not a variable");
-      // A mediump or lowp variable holds what is stored at its precision.
-      const bool relaxed = options_.emulatePrecision && m_.relaxedPrecision.count(dst.pointer->variable) &&
-                           types_.scalarKind(dst.pointer->type) == ScalarKind::Float;
-      store(*dst.pointer, relaxed ? toHalf(comps(o[1])) : comps(o[1]));
+      store(*dst.pointer, storedAtPrecision(*dst.pointer, comps(o[1])));
       return !failed_;
     }
     case spv::OpCopyMemory: {

@@ -210,6 +210,7 @@ bool LoweringContext::run() {
       for (uint32_t c = 0; c < types_.components(inst.type); ++c) v.comps.push_back(fresh());
       values_[inst.result] = v;
     }
+  if (options_.emulatePrecision) findLowp();
   emitRegion(function_->blocks.front().label, 0);
   // A return at the very end says nothing.
   if (!out_.code.empty() && out_.code.back().op == Op::RET) out_.code.pop_back();

@@ -8,6 +8,7 @@
 // optimised code, with the source line.
 #pragma once
 
+#include <set>
 #include <string>
 
 #include "compiler/Diagnostics.h"
@@ -22,6 +23,10 @@ struct LoweringOptions {
   // alike: SPIR-V does not tell them apart) is rounded to IEEE half
   // precision where it is made, range, precision and subnormals as binary16.
   bool emulatePrecision = false;
+  // With it, the variables the source declares lowp (LowpVariables.h):
+  // they and the values computed from lowp operands alone are rounded to
+  // lowp's minimum instead, 2^-8 steps within [-2, 2].
+  std::set<std::string> lowpVariables;
   // The function's variables are listed by name in IrProgram::locals, for
   // traces (useful on unoptimised SPIR-V, where variables are still there).
   bool nameLocals = false;

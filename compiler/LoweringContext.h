@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "compiler/Diagnostics.h"
@@ -91,12 +92,19 @@ class LoweringContext {
   void emitConditional(const SpvBlock& b, uint32_t stop);
   void emitSwitch(const SpvBlock& b);
 
-  // Instructions.
-  // lowerInstruction, then a RelaxedPrecision float result rounded to half
+  // Precision emulation (LowerPrecision.cpp).
+  // lowerInstruction, then a RelaxedPrecision float result rounded to its
   // precision when emulating.
   bool lower(const SpvInstruction& inst);
-  // Each component through half precision.
+  // Which values and variables are lowp (the rest of RelaxedPrecision is mediump).
+  void findLowp();
+  // Each component at mediump (binary16) or at lowp (2^-8 steps within [-2, 2]).
   std::vector<IrReg> toHalf(std::vector<IrReg> comps);
+  std::vector<IrReg> toLowp(std::vector<IrReg> comps);
+  // A value as a store into the pointer's variable keeps it: at the variable's precision.
+  std::vector<IrReg> storedAtPrecision(const Pointer& p, std::vector<IrReg> comps);
+
+  // Instructions.
   bool lowerInstruction(const SpvInstruction& inst);
   bool lowerExtInst(const SpvInstruction& inst);
   bool lowerImage(const SpvInstruction& inst);
@@ -118,6 +126,7 @@ class LoweringContext {
   SpirvTypes types_;
   Stage stage_;
   const LoweringOptions options_;
+  std::unordered_set<uint32_t> lowp_;  // ids of lowp variables and values, when emulating
   const Limits& limits_;
   const std::string& file_;
   IrProgram& out_;

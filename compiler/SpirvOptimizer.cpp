@@ -263,6 +263,10 @@ bool checkInlinedSize(const std::vector<uint32_t>& spirv, const Limits& limits, 
 bool inlineCalls(std::vector<uint32_t>& spirv, std::string& error) {
   spvtools::Optimizer inliner(SPV_ENV_UNIVERSAL_1_0);
   inliner.SetMessageConsumer(reportTo(error));
+  // The inliner leaves a function with an early return (or a discard) as
+  // a call: merge-return gives it one return first, as in the full recipe.
+  inliner.RegisterPass(spvtools::CreateWrapOpKillPass());
+  inliner.RegisterPass(spvtools::CreateMergeReturnPass());
   inliner.RegisterPass(spvtools::CreateInlineExhaustivePass());
   inliner.RegisterPass(spvtools::CreateEliminateDeadFunctionsPass());
   if (run(inliner, spirv)) return true;

@@ -177,5 +177,13 @@ add_test(NAME deqp_conformance
 add_test(NAME deqp_conformance_gles3
   COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DENV_VAR=LANEVM_DEQP_GLES3_DIR
           -DDEFAULT_DIR=${PROJECT_SOURCE_DIR}/../shared/deqp-gles3 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.cmake)
-set_tests_properties(deqp_conformance deqp_conformance_gles3 PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: no dEQP cases"
+# The GLES2 cases again with mediump and lowp emulated: they pass as they
+# do on a phone, but for those that need more of lowp than its minimum.
+add_test(NAME deqp_conformance_emulated_precision
+  COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DENV_VAR=LANEVM_DEQP_DIR
+          -DDEFAULT_DIR=${PROJECT_SOURCE_DIR}/../shared/deqp-gles2 "-DARGS=--precision emulate"
+          -DEXPECTED=${PROJECT_SOURCE_DIR}/conform/expected-failures-emulated-precision.txt
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.cmake)
+set_tests_properties(deqp_conformance deqp_conformance_gles3 deqp_conformance_emulated_precision
+                     PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: no dEQP cases"
                      ENVIRONMENT LANEVM_VALIDATE_IR=1)

@@ -1,7 +1,9 @@
 // Precision emulation (LVM_PROGRAM_EMULATE_PRECISION, `--precision
-// emulate`): mediump and lowp float values rounded to IEEE half precision
-// where they are made and where they are stored, against values computed
-// by hand; highp values and the default mode untouched.
+// emulate`): mediump float values rounded to IEEE half precision and lowp
+// ones to lowp's minimum (2^-8 steps within [-2, 2]) where they are made and
+// where they are stored, against values computed by hand; an operation at
+// its highest-precision operand's precision; highp values and the default
+// mode untouched.
 #include <lanevm/lanevm.hpp>
 
 #include <gtest/gtest.h>
@@ -76,6 +78,40 @@ TEST(PrecisionEmulation, AMediumpSpecularPowDiffers) {
   EXPECT_NEAR(emulated[0], std::pow(0.990234375, 64.0), 1e-3);
   EXPECT_GT(std::fabs(emulated[0] - highp[0]), 2.0f / 255.0f) << "more than two steps of an 8-bit colour";
   EXPECT_EQ(emulated[4], highp[4]) << "the highp copy is the same in both modes";
+}
+
+const char* const kLowp =
+    "attribute vec4 a;\nvarying lowp vec4 v;\nvarying mediump vec4 h;\nvoid main() {\n"
+    "  lowp float x = a.x * 0.3;\n"    // 0.3: 76.8 steps of 2^-8, so 77
+    "  lowp float big = a.y * 5.0;\n"  // past lowp's range: 2
+    "  mediump float m = a.z * 0.3;\n"
+    "  lowp float l = a.x;\n"
+    "  v = vec4(x, big, l * 0.1, -a.w * 3.0);\n"  // l * 0.1: lowp, a constant has no precision
+    "  h = vec4(m, l * m, 0.0, 0.0);\n"           // l * m: mediump, the higher of the two
+    "  gl_Position = a;\n}\n";
+
+TEST(PrecisionEmulation, LowpRoundsToItsMinimumAndOperationsTakeTheHigherPrecision) {
+  const float a[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+  const std::vector<float> v = outputs(kLowp, a, LVM_PROGRAM_EMULATE_PRECISION);
+  EXPECT_EQ(v[0], 77.0f / 256.0f);
+  EXPECT_EQ(v[1], 2.0f);
+  EXPECT_EQ(v[2], 26.0f / 256.0f) << "0.1 is 25.6 steps";
+  EXPECT_EQ(v[3], -2.0f) << "the varying is lowp: -3 stored at lowp";
+  const float mediump03 = 1229.0f / 4096.0f;  // 0.3 in half precision: 0x34CD
+  EXPECT_EQ(v[4], mediump03);
+  EXPECT_EQ(v[5], mediump03) << "lowp 1 times mediump 0.3 is mediump";
+  const std::vector<float> highp = outputs(kLowp, a, 0);
+  EXPECT_EQ(highp[0], 0.3f);
+  EXPECT_EQ(highp[1], 5.0f);
+}
+
+TEST(PrecisionEmulation, APrecisionStatementSetsTheDefault) {
+  const char* source = "precision lowp float;\nattribute vec4 a;\nvarying vec4 v;\nvarying highp vec4 h;\n"
+                       "void main() {\n  float x = a.x * 0.3;\n  v = vec4(x);\n  h = vec4(x);\n  gl_Position = a;\n}\n";
+  const float a[4] = {1.0f, 0, 0, 0};
+  const std::vector<float> v = outputs(source, a, LVM_PROGRAM_EMULATE_PRECISION);
+  EXPECT_EQ(v[0], 77.0f / 256.0f);
+  EXPECT_EQ(v[4], 77.0f / 256.0f) << "a lowp value stored in a highp varying stays what it was";
 }
 
 }  // namespace
