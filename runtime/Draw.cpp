@@ -202,28 +202,27 @@ void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, si
     if (b.name == "gl_VertexID") sources.push_back({InputSource::VertexId, {nullptr, 4, nullptr, b.first, 1}});
 
   // A profiled or traced draw: one executor call on this thread, observed.
-  std::optional<vm::Profiler> profiler;
-  std::optional<vm::Tracer> tracer;
+  std::unique_ptr<vm::BatchObserver> watcher;
   std::unique_lock<std::mutex> profileLock;
-  vm::simd::SimdObserver observer;
-  const vm::simd::SimdObserver* observing = nullptr;
   if ((ss.profile || ss.trace) && plan.backend() == vm::Backend::Scalar)
     fail(LVM_ERROR_UNSUPPORTED, "the scalar backend runs no batches to profile or trace; choose a SIMD backend");
   if (ss.profile) {
     profileLock = ss.profile->lock();
-    profiler.emplace(p, ss.profile->counts());
-    profiler->draw(plan);
-    observer = profiler->observer(), observing = &observer;
+    watcher = std::make_unique<vm::Profiler>(p, ss.profile->counts());
   } else if (ss.trace) {
     // The traced invocation's place among the draw's, if it is one of them.
     const size_t k = ss.trace->invocation;
     const size_t at = ids ? size_t(std::lower_bound(ids, ids + count, k) - ids) : k - first;
     if (ids ? at < count && ids[at] == k : k >= first && at < count) {
       const TraceRequest request = *ss.trace;
-      tracer.emplace(p, at, [request](const vm::TraceLine& line) { deliverTraceLine(line, request); });
-      tracer->draw(plan);
-      observer = tracer->observer(), observing = &observer;
+      watcher = std::make_unique<vm::Tracer>(p, at, [request](const vm::TraceLine& line) { deliverTraceLine(line, request); });
     }
+  }
+  vm::simd::SimdObserver observer;
+  const vm::simd::SimdObserver* observing = nullptr;
+  if (watcher) {
+    watcher->draw(plan);
+    observer = watcher->observer(), observing = &observer;
   }
 
   const size_t threads = context->pool().threads();

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <map>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "runtime/ApiError.h"
 #include "runtime/Context.h"
+#include "vm/Disassembler.h"
 
 namespace lanevm::runtime {
 
@@ -27,13 +27,6 @@ void ProfileObject::reset() {
 
 namespace {
 
-std::vector<std::string> sourceLines(const std::string& source) {
-  std::vector<std::string> lines;
-  std::istringstream in(source);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
 double ratio(uint64_t part, uint64_t whole) { return whole ? double(part) / double(whole) : 0.0; }
 
 }  // namespace
@@ -42,7 +35,7 @@ const std::string& ProfileObject::json() {
   const auto held = lock();
   using Json = nlohmann::ordered_json;
   const vm::Program& p = code();
-  const std::vector<std::string> source = sourceLines(p.source);
+  const std::vector<std::string> source = vm::sourceLines(p.source);
   const uint64_t lanes = counts_.lanes;
   Json out;
   out["stage"] = stage_ == Stage::Vertex ? "vertex" : "fragment";

@@ -131,6 +131,22 @@ set_tests_properties(cli_run PROPERTIES
 add_test(NAME cli_run_lvm COMMAND ${LANEVM_CLI} run ${LVM} --input ${BAD}/transform.json --backend scalar)
 set_tests_properties(cli_run_lvm PROPERTIES FIXTURES_REQUIRED transform_lvm
                      PASS_REGULAR_EXPRESSION "\"v_color\": \\[\\[1, 0, 0, 1\\], \\[0, 1, 0, 1\\]\\]")
+# The README's examples of lanevm profile and lanevm trace (on the generic
+# backend, which every CPU has: the trip counts and the traced values are
+# the same on every backend).
+set(TOOLS_SAMPLE ${PROJECT_SOURCE_DIR}/samples/tools)
+add_test(NAME tools_profile_example COMMAND ${LANEVM_CLI} profile ${TOOLS_SAMPLE}/lights.vert
+                                            --input ${TOOLS_SAMPLE}/lights.json --backend generic)
+set_tests_properties(tools_profile_example PROPERTIES PASS_REGULAR_EXPRESSION
+                     "line   14 +[0-9]+ +64 +0 +1\\.97 +4 +0")
+add_test(NAME tools_trace_example COMMAND ${LANEVM_CLI} trace ${TOOLS_SAMPLE}/lights.vert
+                                          --input ${TOOLS_SAMPLE}/lights.json --backend generic --vertex 3)
+set_tests_properties(tools_trace_example PROPERTIES PASS_REGULAR_EXPRESSION
+                     "diffuse = 1\\.429119.*skipped for vertex 3.*color = \\(1\\.992455, 1\\.992455, 1\\.992455\\)")
+add_exit_test(cli_trace_past_the_draw 2 "--vertex 64: the draw has 64 invocations"
+              trace ${TOOLS_SAMPLE}/lights.vert --input ${TOOLS_SAMPLE}/lights.json --vertex 64)
+add_exit_test(cli_profile_on_scalar 1 "the scalar backend runs no batches to profile or trace"
+              profile ${TOOLS_SAMPLE}/lights.vert --input ${TOOLS_SAMPLE}/lights.json --backend scalar)
 add_exit_test(cli_run_bad_uniform 1 "uniform 'u_mvp_matrix' is a mat4: expected 16 numbers, got 2"
               run ${SHADERS}/transform.vert --input ${BAD}/bad_uniform.json)
 add_exit_test(cli_run_unknown_attribute 1 "no input named 'a_positon' (inputs: a_color, a_position)"

@@ -19,6 +19,12 @@ static int failures = 0, passes = 0;
     }                                                                           \
   } while (0)
 
+/* A trace callback: gl_Position.x of the traced vertex. */
+static void take_position_x(void* user, const lvm_trace_line* line) {
+  for (uint32_t i = 0; i < line->value_count; ++i)
+    if (strcmp(line->values[i].name, "gl_Position") == 0) memcpy(user, line->values[i].words, 4);
+}
+
 int main(void) {
   lvm_context* context = NULL;
   lvm_context_desc desc = {1, "scalar"};
@@ -66,6 +72,35 @@ int main(void) {
   none = program;
   CHECK(lvm_program_create(context, &pd, &none) == LVM_ERROR_COMPILE && none == NULL);
   CHECK(strstr(lvm_last_error(), "bad.vert:3:3: error:") != NULL);
+
+  /* The tools from C: a profile and a trace on the generic backend, every CPU's. */
+  lvm_context* simd = NULL;
+  lvm_context_desc generic = {1, "generic"};
+  CHECK(lvm_context_create(&generic, &simd) == LVM_OK);
+  pd.vertex.data = source, pd.vertex.name = "scale.vert";
+  pd.flags = LVM_PROGRAM_NAME_LOCALS;
+  lvm_program* traced = NULL;
+  CHECK(lvm_program_create(simd, &pd, &traced) == LVM_OK);
+  lvm_state* tools = NULL;
+  CHECK(lvm_state_create(traced, &tools) == LVM_OK);
+  CHECK(lvm_uniform_matrix4fv(tools, lvm_uniform_location(traced, "u_mvp"), 1, 0, scale) == LVM_OK);
+  CHECK(lvm_input_pointer(tools, LVM_STAGE_VERTEX, 0, 4, LVM_COMPONENT_FLOAT, 0, 0, positions, sizeof positions, 0) ==
+        LVM_OK);
+  lvm_profile* profile = NULL;
+  CHECK(lvm_profile_create(traced, LVM_STAGE_VERTEX, &profile) == LVM_OK);
+  CHECK(lvm_state_set_profile(tools, LVM_STAGE_VERTEX, profile) == LVM_OK);
+  CHECK(lvm_draw(tools, LVM_STAGE_VERTEX, 0, 2) == LVM_OK);
+  const char* json = lvm_profile_json(profile);
+  CHECK(json != NULL && strstr(json, "\"invocations\": 2") != NULL);
+  CHECK(lvm_state_set_profile(tools, LVM_STAGE_VERTEX, NULL) == LVM_OK);
+  float traced_x = 0;
+  CHECK(lvm_state_set_trace(tools, LVM_STAGE_VERTEX, 0, take_position_x, &traced_x) == LVM_OK);
+  CHECK(lvm_draw(tools, LVM_STAGE_VERTEX, 0, 2) == LVM_OK);
+  CHECK(traced_x == 3); /* vertex 0: 2 * 1 + 1 */
+  lvm_profile_destroy(profile);
+  lvm_state_destroy(tools);
+  lvm_program_destroy(traced);
+  lvm_context_destroy(simd);
 
   lvm_state_destroy(state);
   lvm_program_destroy(program);

@@ -20,14 +20,14 @@ std::string registerName(const RegisterLayout& l, uint32_t reg) {
   return "r" + std::to_string(reg - l.temporaryBase());
 }
 
-namespace {
-
 std::vector<std::string> sourceLines(const std::string& source) {
   std::vector<std::string> lines;
   std::istringstream in(source);
   for (std::string line; std::getline(in, line);) lines.push_back(line);
   return lines;
 }
+
+namespace {
 
 std::string trimmed(const std::string& line) {
   const size_t start = line.find_first_not_of(" \t");

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "vm/Program.h"
 
@@ -13,6 +14,9 @@ std::string disassemble(const Program& program);
 
 // The opcode table as Markdown, for vm/README.md (`lanevm opcodes`).
 std::string opcodeTableMarkdown();
+
+// A program's source text (Program::source) as lines, the first at index 0.
+std::vector<std::string> sourceLines(const std::string& source);
 
 // The register's name in disassembly: "c3", "u4", "in0", "out2", "r7".
 std::string registerName(const RegisterLayout& layout, uint32_t reg);

@@ -18,15 +18,6 @@ void Profiler::draw(const DrawPlan& plan) {
   loops_.read(code_);
 }
 
-simd::SimdObserver Profiler::observer() {
-  simd::SimdObserver o;
-  o.context = this;
-  o.batchStart = [](void* self, const simd::BatchEvent& b) { static_cast<Profiler*>(self)->batchStart(b); };
-  o.step = [](void* self, const simd::StepEvent& s) { static_cast<Profiler*>(self)->step(s); };
-  o.batchEnd = [](void* self, const simd::BatchEvent& b) { static_cast<Profiler*>(self)->batchEnd(b); };
-  return o;
-}
-
 void Profiler::batchStart(const simd::BatchEvent& batch) {
   counts_.lanes = batch.lanes;
   ++counts_.batches;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "vm/Backend.h"
+#include "vm/inspect/BatchObserver.h"
 #include "vm/inspect/PlanLoops.h"
 
 namespace lanevm::vm {
@@ -41,15 +42,15 @@ struct ProfileCounts {
   std::map<uint32_t, Loop> loops;         // by the loop row's offset
 };
 
-// Counts one program's draws into `counts`: draw() for each draw's plan,
-// then each executor run with observer().
-class Profiler {
+// Counts one program's draws into `counts`; a draw's uniform branches
+// count once, when it begins.
+class Profiler final : public BatchObserver {
  public:
   Profiler(const Program& program, ProfileCounts& counts);
-  // A draw of `plan` begins: its uniform branches count once, and the
-  // observer reports on its code.
-  void draw(const DrawPlan& plan);
-  simd::SimdObserver observer();
+  void draw(const DrawPlan& plan) override;
+  void batchStart(const simd::BatchEvent& batch) override;
+  void step(const simd::StepEvent& step) override;
+  void batchEnd(const simd::BatchEvent& batch) override;
 
  private:
   struct OpenLoop {
@@ -57,9 +58,6 @@ class Profiler {
     uint32_t entered = 0;   // lane bits
     uint32_t trips[32] = {};
   };
-  void batchStart(const simd::BatchEvent& batch);
-  void step(const simd::StepEvent& step);
-  void batchEnd(const simd::BatchEvent& batch);
   void closeLoop();
 
   ProfileCounts& counts_;

@@ -11,17 +11,9 @@ void Tracer::draw(const DrawPlan& plan) {
   loops_.read(code_);
 }
 
-simd::SimdObserver Tracer::observer() {
-  simd::SimdObserver o;
-  o.context = this;
-  o.batchStart = [](void* self, const simd::BatchEvent& b) { static_cast<Tracer*>(self)->batchStart(b); };
-  o.step = [](void* self, const simd::StepEvent& s) { static_cast<Tracer*>(self)->step(s); };
-  o.batchEnd = [](void* self, const simd::BatchEvent&) {
-    auto* t = static_cast<Tracer*>(self);
-    if (t->inBatch_) t->flush();
-    t->inBatch_ = false;
-  };
-  return o;
+void Tracer::batchEnd(const simd::BatchEvent&) {
+  if (inBatch_) flush();
+  inBatch_ = false;
 }
 
 void Tracer::batchStart(const simd::BatchEvent& batch) {

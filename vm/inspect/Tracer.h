@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "vm/Backend.h"
+#include "vm/inspect/BatchObserver.h"
 #include "vm/inspect/PlanLoops.h"
 
 namespace lanevm::vm {
@@ -33,17 +34,17 @@ struct TraceLine {
   std::vector<TraceValue> values;  // what the line wrote, as it left it
 };
 
-class Tracer {
+class Tracer final : public BatchObserver {
  public:
   using Sink = std::function<void(const TraceLine&)>;
   // `invocation` counts within each executor run (the call's invocations).
   Tracer(const Program& program, size_t invocation, Sink sink);
-  void draw(const DrawPlan& plan);
-  simd::SimdObserver observer();
+  void draw(const DrawPlan& plan) override;
+  void batchStart(const simd::BatchEvent& batch) override;
+  void step(const simd::StepEvent& step) override;
+  void batchEnd(const simd::BatchEvent& batch) override;
 
  private:
-  void batchStart(const simd::BatchEvent& batch);
-  void step(const simd::StepEvent& step);
   void flush();
 
   const Program& program_;
