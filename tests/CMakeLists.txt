@@ -186,9 +186,16 @@ add_test(NAME docs_opcode_table
 # dEQP's GLES2 library on every backend, and its GLES3 library on the best
 # (it is 2.5 times larger; the backends' agreement is the GLES2 run's and
 # make test-arm64's to show).
+# Under the sanitizers the best backend only: the Release run compares them
+# all, and five runs under ASan cost CI most of a minute.
+if(LANEVM_SANITIZE)
+  set(DEQP_BACKENDS "")
+else()
+  set(DEQP_BACKENDS --all-backends)
+endif()
 add_test(NAME deqp_conformance
   COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DENV_VAR=LANEVM_DEQP_DIR
-          -DDEFAULT_DIR=${PROJECT_SOURCE_DIR}/../shared/deqp-gles2 -DARGS=--all-backends
+          -DDEFAULT_DIR=${PROJECT_SOURCE_DIR}/../shared/deqp-gles2 "-DARGS=${DEQP_BACKENDS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_conform.cmake)
 add_test(NAME deqp_conformance_gles3
   COMMAND ${CMAKE_COMMAND} -DCMD=${LANEVM_CLI} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DENV_VAR=LANEVM_DEQP_GLES3_DIR
