@@ -20,7 +20,10 @@
 // handlers are written once, in step(), and each label calls it with a
 // constant opcode so that the compiler folds the switch away. The same
 // step() also runs from a plain switch loop: where `plan.threaded` is false
-// (for the benchmark), and on a compiler without labels as values.
+// (for the benchmark), and on a compiler without labels as values. An
+// observed run (the profiler, the tracer: vm/inspect/) goes through
+// executeObserved, a loop of its own that reports each step; run<false>
+// never reaches it, so an unobserved draw runs the same code as before.
 //
 // Nothing here is specific to an instruction set. The lane header included
 // before this file gives the lane types and, with internal linkage, the
