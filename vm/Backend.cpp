@@ -102,7 +102,7 @@ std::shared_ptr<const DrawPlan> makeDrawPlan(Backend backend, const VerifiedProg
   // its uniform branches decided.
   if (backend != Backend::Scalar)
     plan->decidedCode_ = resolveUniformBranches(
-        p.code, {p.constants.data(), p.layout.constants, plan->uniforms_.data(), p.layout.uniforms}, &plan->origins_);
+        p.code, {p.constants.data(), p.layout.constants, plan->uniforms_.data(), p.layout.uniforms});
   return plan;
 }
 

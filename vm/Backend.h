@@ -22,7 +22,6 @@
 #include <vector>
 
 #include "vm/Interpreter.h"
-#include "vm/UniformBranches.h"
 #include "vm/simd/SimdJob.h"
 
 namespace lanevm::vm {
@@ -47,12 +46,9 @@ class DrawPlan {
   const VerifiedProgram& program() const { return program_; }
   // The uniform region after the preshader.
   const std::vector<uint32_t>& uniforms() const { return uniforms_; }
-  // The code a SIMD backend runs (terminated), and for each of its offsets
-  // the offset in the program's code it came from; the uniform branches
-  // the plan decided.
+  // The code a SIMD backend runs, terminated: the program's, or its copy
+  // with the uniform branches decided.
   const uint16_t* simdCode() const { return decidedCode_.empty() ? program_.terminatedCode() : decidedCode_.data(); }
-  uint32_t originOf(uint32_t pc) const { return decidedCode_.empty() ? pc : origins_.origin[pc]; }
-  const std::vector<DecidedOrigins::Branch>& decidedBranches() const { return origins_.decided; }
 
  private:
   friend std::shared_ptr<const DrawPlan> makeDrawPlan(Backend, const VerifiedProgram&, const uint32_t*, bool);
@@ -61,7 +57,6 @@ class DrawPlan {
   VerifiedProgram program_;
   std::vector<uint32_t> uniforms_;
   std::vector<uint16_t> decidedCode_;  // empty: the program's own code
-  DecidedOrigins origins_;
   uint64_t id_ = 0;
   bool threaded_ = true;
 };

@@ -14,6 +14,7 @@ add_library(lanevm_vm
   UniformBranches.cpp
   Verifier.cpp
   CodeStructure.cpp
+  inspect/BatchObserver.cpp
   inspect/Profiler.cpp
   inspect/Tracer.cpp
   simd/BackendGeneric.cpp

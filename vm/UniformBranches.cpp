@@ -1,5 +1,6 @@
 #include "vm/UniformBranches.h"
 
+#include <iterator>
 #include <string>
 
 #include "vm/CodeStructure.h"
@@ -11,7 +12,7 @@ namespace {
 
 class Resolver {
  public:
-  Resolver(const std::vector<uint16_t>& code, const UniformRegisters& r, DecidedOrigins& origins)
+  Resolver(const std::vector<uint16_t>& code, const UniformRegisters& r, DecidedOrigins* origins)
       : code_(code), r_(r), origins_(origins) {}
 
   std::vector<uint16_t> run() {
@@ -20,11 +21,11 @@ class Resolver {
     // Cut verified code relinks by construction; were it ever not to, the
     // code as it is still runs correctly (a uniform if is merely coherent).
     if (!relink()) {
-      origins_ = {};
+      if (origins_) *origins_ = {};
       return {};
     }
-    out_.push_back(uint16_t(kOpCount));
-    origins_.origin.push_back(uint32_t(code_.size()));
+    const uint16_t end = uint16_t(kOpCount);
+    put(uint32_t(code_.size()), &end, 1);
     return std::move(out_);
   }
 
@@ -44,17 +45,22 @@ class Resolver {
   bool truth(uint16_t reg) const {
     return (reg < r_.constantCount ? r_.constants[reg] : r_.uniforms[reg - r_.constantCount]) != 0;
   }
-  void emit(uint32_t pc) {
-    origins_.origin.resize(out_.size() + instructionUnits(opAt(pc)));
-    origins_.origin[out_.size()] = pc;
-    out_.insert(out_.end(), code_.begin() + pc, code_.begin() + pc + instructionUnits(opAt(pc)));
+  // Words into the copy that stand for the code's instruction at `from`.
+  void put(uint32_t from, const uint16_t* words, uint32_t units) {
+    if (origins_) {
+      origins_->origin.resize(out_.size() + units);
+      origins_->origin[out_.size()] = from;
+    }
+    out_.insert(out_.end(), words, words + units);
   }
+  void emit(uint32_t pc) { put(pc, &code_[pc], instructionUnits(opAt(pc))); }
   void emitBreak(uint32_t pc) {
-    origins_.origin.resize(out_.size() + instructionUnits(Op::BREAK));
-    origins_.origin[out_.size()] = pc;
-    out_.insert(out_.end(), {uint16_t(Op::BREAK), 0, 0});
+    const uint16_t words[] = {uint16_t(Op::BREAK), 0, 0};
+    put(pc, words, uint32_t(std::size(words)));
   }
-  void decided(uint32_t pc, bool taken) { origins_.decided.push_back({pc, taken}); }
+  void decided(uint32_t pc, bool taken) {
+    if (origins_) origins_->decided.push_back({pc, taken});
+  }
 
   void visit(uint32_t pc) {
     const Op op = opAt(pc);
@@ -87,11 +93,13 @@ class Resolver {
       }
       case Op::LOOP: open_.push_back(Open::Kept); return emit(pc);
       case Op::ENDLOOP: open_.pop_back(); return emit(pc);
-      case Op::BRKIF: case Op::BRKIFNOT:
+      case Op::BRKIF: case Op::BRKIFNOT: {
         if (!isUniform(code_[pc + 1])) return emit(pc);
-        decided(pc, truth(code_[pc + 1]) == (op == Op::BRKIF));
-        if (origins_.decided.back().taken) emitBreak(pc);
+        const bool breaks = truth(code_[pc + 1]) == (op == Op::BRKIF);
+        decided(pc, breaks);
+        if (breaks) emitBreak(pc);
         return;
+      }
       default: return emit(pc);
     }
   }
@@ -104,7 +112,7 @@ class Resolver {
 
   const std::vector<uint16_t>& code_;
   const UniformRegisters& r_;
-  DecidedOrigins& origins_;
+  DecidedOrigins* origins_;  // null: nobody asked
   std::vector<uint16_t> out_;
   std::vector<Open> open_;
   int skipNesting_ = -1;  // -1: emitting; else the nesting depth within the cut side
@@ -114,8 +122,7 @@ class Resolver {
 
 std::vector<uint16_t> resolveUniformBranches(const std::vector<uint16_t>& code, const UniformRegisters& registers,
                                              DecidedOrigins* origins) {
-  DecidedOrigins unused;
-  return Resolver(code, registers, origins ? *origins : unused).run();
+  return Resolver(code, registers, origins).run();
 }
 
 }  // namespace lanevm::vm

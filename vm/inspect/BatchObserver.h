@@ -5,27 +5,39 @@
 #pragma once
 
 #include "vm/Backend.h"
+#include "vm/UniformBranches.h"
+#include "vm/inspect/PlanLoops.h"
 
 namespace lanevm::vm {
 
 class BatchObserver {
  public:
   virtual ~BatchObserver() = default;
-  // A draw of `plan` begins; the steps that follow are at its simdCode()'s offsets.
-  virtual void draw(const DrawPlan& plan) = 0;
+  // A draw of `plan` begins; the steps that follow are at its simdCode()'s
+  // offsets. What the observers need of the plan is worked out here, not
+  // by every plan: where each instruction came from (the uniform branches
+  // decided again, from the same code and uniforms as makeDrawPlan), and
+  // the loops.
+  void draw(const DrawPlan& plan);
   virtual void batchStart(const simd::BatchEvent& batch) = 0;
   virtual void step(const simd::StepEvent& step) = 0;
   virtual void batchEnd(const simd::BatchEvent& batch) = 0;
 
   // The interpreter's form of this observer.
-  simd::SimdObserver observer() {
-    simd::SimdObserver o;
-    o.context = this;
-    o.batchStart = [](void* self, const simd::BatchEvent& b) { static_cast<BatchObserver*>(self)->batchStart(b); };
-    o.step = [](void* self, const simd::StepEvent& s) { static_cast<BatchObserver*>(self)->step(s); };
-    o.batchEnd = [](void* self, const simd::BatchEvent& b) { static_cast<BatchObserver*>(self)->batchEnd(b); };
-    return o;
-  }
+  simd::SimdObserver observer();
+
+ protected:
+  // Called at the end of draw(), for what an observer does once a draw.
+  virtual void began() {}
+  // The offset in the program's code of the plan's instruction at `pc`.
+  uint32_t originOf(uint32_t pc) const { return origins_.origin.empty() ? pc : origins_.origin[pc]; }
+  const std::vector<DecidedOrigins::Branch>& decidedBranches() const { return origins_.decided; }
+
+  const uint16_t* code_ = nullptr;  // the plan's simdCode()
+  PlanLoops loops_;
+
+ private:
+  DecidedOrigins origins_;
 };
 
 }  // namespace lanevm::vm

@@ -9,13 +9,10 @@ Profiler::Profiler(const Program& program, ProfileCounts& counts) : counts_(coun
   counts_.instructions.resize(std::max(counts_.instructions.size(), program.code.size()));
 }
 
-void Profiler::draw(const DrawPlan& plan) {
-  plan_ = &plan;
-  code_ = plan.simdCode();
+void Profiler::began() {
   ++counts_.draws;
-  for (const DecidedOrigins::Branch& b : plan.decidedBranches())
+  for (const DecidedOrigins::Branch& b : decidedBranches())
     ++(b.taken ? counts_.branches[b.pc].uniformTaken : counts_.branches[b.pc].uniformNotTaken);
-  loops_.read(code_);
 }
 
 void Profiler::batchStart(const simd::BatchEvent& batch) {
@@ -27,7 +24,7 @@ void Profiler::batchStart(const simd::BatchEvent& batch) {
 
 void Profiler::step(const simd::StepEvent& s) {
   const Op op = static_cast<Op>(code_[s.pc]);
-  const uint32_t origin = plan_->originOf(s.pc);
+  const uint32_t origin = originOf(s.pc);
   ProfileCounts::Instruction& counted = counts_.instructions[origin];
   ++counted.executed;
   counted.activeLanes += uint32_t(std::popcount(s.activeBefore));
@@ -51,7 +48,7 @@ void Profiler::step(const simd::StepEvent& s) {
     for (uint32_t bits = s.activeAfter & open_.back().entered; bits; bits &= bits - 1)
       ++open_.back().trips[std::countr_zero(bits)];
   } else if (op == Op::ENDLOOP && s.activeBefore != 0 && s.next == loops_.end() && !open_.empty()) {
-    ++counts_.loops[plan_->originOf(open_.back().pc)].overBudget;  // active lanes, and it stopped: the budget
+    ++counts_.loops[originOf(open_.back().pc)].overBudget;  // active lanes, and it stopped: the budget
   }
   while (!open_.empty() && loops_.left(open_.back().pc, s.next)) closeLoop();
 }
@@ -62,7 +59,7 @@ void Profiler::batchEnd(const simd::BatchEvent&) {
 
 void Profiler::closeLoop() {
   const OpenLoop& open = open_.back();
-  ProfileCounts::Loop& loop = counts_.loops[plan_->originOf(open.pc)];
+  ProfileCounts::Loop& loop = counts_.loops[originOf(open.pc)];
   ++loop.batchEntries;
   for (uint32_t bits = open.entered; bits; bits &= bits - 1) {
     const uint64_t trips = open.trips[std::countr_zero(bits)];

@@ -16,7 +16,6 @@
 
 #include "vm/Backend.h"
 #include "vm/inspect/BatchObserver.h"
-#include "vm/inspect/PlanLoops.h"
 
 namespace lanevm::vm {
 
@@ -47,7 +46,6 @@ struct ProfileCounts {
 class Profiler final : public BatchObserver {
  public:
   Profiler(const Program& program, ProfileCounts& counts);
-  void draw(const DrawPlan& plan) override;
   void batchStart(const simd::BatchEvent& batch) override;
   void step(const simd::StepEvent& step) override;
   void batchEnd(const simd::BatchEvent& batch) override;
@@ -58,12 +56,10 @@ class Profiler final : public BatchObserver {
     uint32_t entered = 0;   // lane bits
     uint32_t trips[32] = {};
   };
+  void began() override;
   void closeLoop();
 
   ProfileCounts& counts_;
-  const DrawPlan* plan_ = nullptr;
-  const uint16_t* code_ = nullptr;  // the plan's
-  PlanLoops loops_;
   std::vector<OpenLoop> open_;      // the loops the batch is in, innermost last
 };
 

@@ -17,7 +17,6 @@
 
 #include "vm/Backend.h"
 #include "vm/inspect/BatchObserver.h"
-#include "vm/inspect/PlanLoops.h"
 
 namespace lanevm::vm {
 
@@ -39,7 +38,6 @@ class Tracer final : public BatchObserver {
   using Sink = std::function<void(const TraceLine&)>;
   // `invocation` counts within each executor run (the call's invocations).
   Tracer(const Program& program, size_t invocation, Sink sink);
-  void draw(const DrawPlan& plan) override;
   void batchStart(const simd::BatchEvent& batch) override;
   void step(const simd::StepEvent& step) override;
   void batchEnd(const simd::BatchEvent& batch) override;
@@ -50,9 +48,6 @@ class Tracer final : public BatchObserver {
   const Program& program_;
   const size_t invocation_;
   Sink sink_;
-  const DrawPlan* plan_ = nullptr;
-  const uint16_t* code_ = nullptr;
-  PlanLoops loops_;
   bool inBatch_ = false;
   uint32_t lane_ = 0, lanes_ = 0;
   std::vector<uint32_t> shadow_;      // the lane's registers as of the last step
