@@ -38,49 +38,40 @@ std::vector<uint32_t> idOperands(const SpvInstruction& inst) {
 
 }  // namespace
 
-void LoweringContext::findLowp() {
-  std::unordered_map<uint32_t, uint32_t> variableOf;  // pointer -> the variable it points into
-  std::unordered_map<uint32_t, uint32_t> typeOfValue;
-  auto variable = [&](const SpvInstruction& v) {
-    variableOf[v.result] = v.result;
+void LoweringContext::markLowpVariables() {
+  auto mark = [&](const SpvInstruction& v) {
     if (m_.relaxedPrecision.count(v.result) && options_.lowpVariables.count(m_.name(v.result))) lowp_.insert(v.result);
   };
-  for (const SpvInstruction& v : m_.globals) variable(v);
-  for (const SpvInstruction& v : function_->variables) variable(v);
-  // In code order: glslang's structured SPIR-V defines a value before its
-  // uses, but for a loop's phis, whose later operands are left out.
-  for (const SpvBlock& b : function_->blocks)
-    for (const SpvInstruction& inst : b.body) {
-      if (!inst.result) continue;
-      typeOfValue[inst.result] = inst.type;
-      const auto& o = inst.operands;
-      if ((inst.opcode == spv::OpAccessChain || inst.opcode == spv::OpInBoundsAccessChain) && !o.empty()) {
-        if (auto v = variableOf.find(o[0]); v != variableOf.end()) variableOf[inst.result] = v->second;
-        continue;
-      }
-      if (inst.opcode == spv::OpLoad && !o.empty()) {
-        if (auto v = variableOf.find(o[0]); v != variableOf.end() && lowp_.count(v->second)) lowp_.insert(inst.result);
-        continue;
-      }
-      if (!m_.relaxedPrecision.count(inst.result)) continue;
-      if (isImageLookup(inst.opcode)) {
-        if (!o.empty() && lowp_.count(o[0])) lowp_.insert(inst.result);
-        continue;
-      }
-      bool anyFloat = false, allLowp = true;
-      for (uint32_t id : idOperands(inst)) {
-        auto t = typeOfValue.find(id);
-        if (m_.constants.count(id) || t == typeOfValue.end() || types_.scalarKind(t->second) != ScalarKind::Float) continue;
-        anyFloat = true;
-        allLowp = allLowp && lowp_.count(id);
-      }
-      if (anyFloat && allLowp) lowp_.insert(inst.result);
-    }
+  for (const SpvInstruction& v : m_.globals) mark(v);
+  for (const SpvInstruction& v : function_->variables) mark(v);
+}
+
+// Instructions are lowered in structured order, so each operand is lowered
+// (and its precision known) before its uses, but for a loop's phis, whose
+// later operands are left out.
+bool LoweringContext::isLowp(const SpvInstruction& inst) {
+  const auto& o = inst.operands;
+  if (inst.opcode == spv::OpLoad) {
+    const Value& from = value(o[0]);
+    return from.pointer && lowp_.count(from.pointer->variable);
+  }
+  if (!m_.relaxedPrecision.count(inst.result)) return false;
+  if (isImageLookup(inst.opcode)) return !o.empty() && lowp_.count(o[0]);
+  bool anyFloat = false;
+  for (uint32_t id : idOperands(inst)) {
+    const uint32_t type = typeOf(id);
+    if (m_.constants.count(id) || type == 0 || types_.scalarKind(type) != ScalarKind::Float) continue;
+    if (!lowp_.count(id)) return false;
+    anyFloat = true;
+  }
+  return anyFloat;
 }
 
 bool LoweringContext::lower(const SpvInstruction& inst) {
   if (!lowerInstruction(inst)) return false;
-  if (!options_.emulatePrecision || !inst.result || !m_.relaxedPrecision.count(inst.result)) return true;
+  if (!options_.emulatePrecision || !inst.result) return true;
+  if (isLowp(inst)) lowp_.insert(inst.result);
+  if (!m_.relaxedPrecision.count(inst.result)) return true;
   auto it = values_.find(inst.result);
   if (it == values_.end() || it->second.comps.empty() || types_.scalarKind(typeOf(inst.result)) != ScalarKind::Float)
     return true;

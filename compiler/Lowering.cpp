@@ -169,8 +169,7 @@ bool LoweringContext::run() {
     const VariablePlace& place = places_.at(v.result);
     const uint32_t type = types_.pointee(v.type);
     values_[v.result].pointer = Pointer{place.space, place.base, type, std::nullopt, 0, 0,
-                                        types_.components(type), place.samplerSlot};
-    values_[v.result].pointer->variable = v.result;
+                                        types_.components(type), place.samplerSlot, std::nullopt, 1, v.result};
   }
   // Private variables start at their initialiser or zero (GLSL leaves them
   // undefined; zero makes every run reproducible). Locals of main too.
@@ -195,8 +194,7 @@ bool LoweringContext::run() {
                   " temporary registers, over the limit maxTemporaryRegisters = " +
                   std::to_string(limits_.maxTemporaryRegisters));
     values_[v.result].pointer = Pointer{Space::Local, out_.localRegisters, type, std::nullopt, 0, 0,
-                                        types_.components(type), -1};
-    values_[v.result].pointer->variable = v.result;
+                                        types_.components(type), -1, std::nullopt, 1, v.result};
     name(v, out_.localRegisters);
     out_.localRegisters += types_.components(type);
     initialise(v);
@@ -210,7 +208,7 @@ bool LoweringContext::run() {
       for (uint32_t c = 0; c < types_.components(inst.type); ++c) v.comps.push_back(fresh());
       values_[inst.result] = v;
     }
-  if (options_.emulatePrecision) findLowp();
+  if (options_.emulatePrecision) markLowpVariables();
   emitRegion(function_->blocks.front().label, 0);
   // A return at the very end says nothing.
   if (!out_.code.empty() && out_.code.back().op == Op::RET) out_.code.pop_back();

@@ -96,8 +96,11 @@ class LoweringContext {
   // lowerInstruction, then a RelaxedPrecision float result rounded to its
   // precision when emulating.
   bool lower(const SpvInstruction& inst);
-  // Which values and variables are lowp (the rest of RelaxedPrecision is mediump).
-  void findLowp();
+  // The variables declared lowp, before anything is lowered; then, as each
+  // instruction is, whether its result is lowp (the rest of
+  // RelaxedPrecision is mediump).
+  void markLowpVariables();
+  bool isLowp(const SpvInstruction& inst);
   // Each component at mediump (binary16) or at lowp (2^-8 steps within [-2, 2]).
   std::vector<IrReg> toHalf(std::vector<IrReg> comps);
   std::vector<IrReg> toLowp(std::vector<IrReg> comps);
