@@ -26,11 +26,10 @@ void runTool(benchmark::State& state, const char* shader, Tool tool) {
     const bench::Scene scene = bench::makeScene(shader, 4096);
     plain = bench::prepareDraw(scene, nullptr, 1), tooled = bench::prepareDraw(scene, nullptr, 1);
   }
-  std::optional<Profile> profile;
-  profile.emplace(*tooled->program, LVM_STAGE_VERTEX);
+  Profile profile(*tooled->program, LVM_STAGE_VERTEX);
   switch (tool) {
     case Tool::Off: tooled->state->trace(LVM_STAGE_VERTEX, tooled->count + 1, [](const lvm_trace_line&) {}); break;
-    case Tool::Profile: tooled->state->profile(LVM_STAGE_VERTEX, &*profile); break;
+    case Tool::Profile: tooled->state->profile(LVM_STAGE_VERTEX, &profile); break;
     case Tool::Trace: tooled->state->trace(LVM_STAGE_VERTEX, 0, [](const lvm_trace_line&) {}); break;
   }
   double off = 0, on = 0;
@@ -43,7 +42,7 @@ void runTool(benchmark::State& state, const char* shader, Tool tool) {
     off += std::chrono::duration<double>(t1 - t0).count(), on += std::chrono::duration<double>(t2 - t1).count();
     benchmark::DoNotOptimize(plain->outputs.data());
     benchmark::DoNotOptimize(tooled->outputs.data());
-    if (tool == Tool::Profile) profile->reset();  // the counts stay the size of one draw's
+    if (tool == Tool::Profile) profile.reset();  // the counts stay the size of one draw's
   }
   tooled->state->profile(LVM_STAGE_VERTEX, nullptr);
   tooled->state->trace(LVM_STAGE_VERTEX, 0, nullptr);

@@ -94,7 +94,7 @@ std::optional<Loaded> load(Context& context, const std::string& file, const Sour
     Program program = stage == LVM_STAGE_VERTEX ? Program(context, shader, {}, mode, flags)
                                                 : Program(context, {}, shader, mode, flags);
     std::fputs(program.log().c_str(), stderr);  // warnings
-    return Loaded{std::move(program), stage};
+    return Loaded{std::move(program), stage, lvm ? std::string() : std::move(bytes)};
   } catch (const Error& e) {
     std::string message = e.what();
     if (e.status() == LVM_ERROR_INVALID_PROGRAM) message = file + ": error: " + message + "\n";

@@ -43,6 +43,7 @@ bool applyLimits(Context& context, const std::vector<std::string>& limits);
 struct Loaded {
   Program program;
   lvm_stage stage;
+  std::string source;  // the GLSL text; empty for a .lvm file
 };
 std::optional<Loaded> load(Context& context, const std::string& file, const SourceOptions& o, int& code);
 

@@ -12,10 +12,8 @@ namespace lanevm::tools {
 
 namespace {
 
-std::vector<std::string> sourceLines(const std::string& file) {
-  std::string text;
+std::vector<std::string> sourceLines(const std::string& text) {
   std::vector<std::string> lines;
-  if (!readFile(file, text) || endsWith(file, ".lvm")) return lines;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) lines.push_back(line);
   return lines;
@@ -43,7 +41,8 @@ bool drawAll(PreparedDraw& draw, const std::string& file) {
   }
 }
 
-void printProfile(const nlohmann::json& p, const std::string& file, const std::vector<std::string>& source) {
+// The profile beside each line's source, which the profile's JSON holds.
+void printProfile(const nlohmann::json& p, const std::string& file) {
   std::printf("%s on %s (%" PRIu64 " lanes): %" PRIu64 " draw(s), %" PRIu64 " batches, %" PRIu64 " invocations\n",
               file.c_str(), p["backend"].get<std::string>().c_str(), p["lanes"].get<uint64_t>(),
               p["draws"].get<uint64_t>(), p["batches"].get<uint64_t>(), p["invocations"].get<uint64_t>());
@@ -52,7 +51,7 @@ void printProfile(const nlohmann::json& p, const std::string& file, const std::v
   std::printf("hottest lines   executed  lanes active\n");
   for (const auto& l : p["lines"]) {
     const uint32_t line = l["line"];
-    const std::string text = line && line <= source.size() ? trimmed(source[line - 1]) : "";
+    const std::string text = trimmed(l["source"].get<std::string>());
     std::printf("  %5s %10" PRIu64 "  %5s   %s\n", line ? std::to_string(line).c_str() : "-",
                 l["executed"].get<uint64_t>(), percent(l["utilisation"]).c_str(), text.c_str());
   }
@@ -149,7 +148,7 @@ int runProfile(const DrawOptions& o, bool json) {
     if (!drawAll(draw, o.file)) return 1;
     const std::string text = profile.json();
     if (json) std::fputs((text + "\n").c_str(), stdout);
-    else printProfile(nlohmann::json::parse(text), o.file, sourceLines(o.file));
+    else printProfile(nlohmann::json::parse(text), o.file);
     return 0;
   } catch (const Error& e) {
     std::fprintf(stderr, "lanevm: %s\n", e.what());
@@ -165,7 +164,7 @@ int runTrace(const DrawOptions& o, size_t invocation) {
     std::fprintf(stderr, "lanevm: --vertex %zu: the draw has %zu invocations\n", invocation, draw.data.count());
     return 2;
   }
-  const std::vector<std::string> source = sourceLines(o.file);
+  const std::vector<std::string> source = sourceLines(draw.loaded->source);
   const bool vertex = draw.loaded->stage == LVM_STAGE_VERTEX;
   TracePrinter printer{source, vertex ? "vertex" : "fragment", invocation};
   try {
