@@ -42,18 +42,24 @@ bench:
 	@$(MAKE) --no-print-directory build
 	@README=README.md bash scripts/bench.sh $(BUILD) bench/results
 
+# The sanitizer and fuzzing builds: optimised as the code ships, with line
+# tables only (-g1), which is all a sanitizer's report needs for FILE:LINE
+# and compiles a quarter faster than full debug information.
+SANITIZED = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+            -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
+
 # The whole suite under AddressSanitizer (with LeakSanitizer) and UBSan,
-# optimised (-O2 -g) as the code ships: the time bounds of the hostile-input
+# optimised (-O2 -g1) as the code ships: the time bounds of the hostile-input
 # tests hold there too. Only what the tests run is built (not the benchmarks).
 sanitize: deps
-	@cmake -S . -B $(BUILD)-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLANEVM_SANITIZE=address,undefined >/dev/null
+	@cmake -S . -B $(BUILD)-asan $(SANITIZED) -DLANEVM_SANITIZE=address,undefined >/dev/null
 	@cmake --build $(BUILD)-asan -j $(JOBS) --target lanevm lanevm-run-lvm lanevm_tests lanevm_c_api_test lanevm-demo lanevm_raster_tests -- --no-print-directory
 	@cd $(BUILD)-asan && ctest --output-on-failure -j $(JOBS)
 
 # ThreadSanitizer over the tests that run threads (compiles and draws from
 # several threads at once; the rasterizer's tiles on its workers).
 sanitize-thread: deps
-	@cmake -S . -B $(BUILD)-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLANEVM_SANITIZE=thread >/dev/null
+	@cmake -S . -B $(BUILD)-tsan $(SANITIZED) -DLANEVM_SANITIZE=thread >/dev/null
 	@cmake --build $(BUILD)-tsan -j $(JOBS) --target lanevm_thread_tests lanevm_raster_tests -- --no-print-directory
 	@$(BUILD)-tsan/tests/lanevm_thread_tests
 	@$(BUILD)-tsan/samples/rasterizer/lanevm_raster_tests
@@ -62,7 +68,7 @@ sanitize-thread: deps
 # CI runs the short default; `make fuzz FUZZ_SECONDS=3600` is a long run.
 FUZZ_SECONDS ?= 10
 fuzz: deps
-	@cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+	@cmake -S . -B $(BUILD)-fuzz $(SANITIZED) -DCMAKE_C_COMPILER=clang \
 	  -DCMAKE_CXX_COMPILER=clang++ -DLANEVM_FUZZ=ON -DLANEVM_SANITIZE=address,undefined -DBUILD_TESTING=OFF >/dev/null
 	@cmake --build $(BUILD)-fuzz -j $(JOBS) --target lanevm fuzz_compile fuzz_preprocess fuzz_bytecode fuzz_rundata fuzz_api -- --no-print-directory
 	@bash scripts/fuzz.sh $(BUILD)-fuzz $(FUZZ_SECONDS)
