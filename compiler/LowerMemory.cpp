@@ -12,6 +12,11 @@ namespace lanevm::compiler {
 using vm::Op;
 
 bool LoweringContext::lowerAccessChain(const SpvInstruction& inst) {
+  // ldx and stx take the count and stride as 16-bit immediates.
+  auto tooLarge = [&](uint64_t count, uint64_t stride) {
+    return fail("an array of " + std::to_string(count) + " elements of " + std::to_string(stride) +
+                " registers is indexed dynamically; the bytecode indexes at most 65535 of at most 65535");
+  };
   const Value& baseValue = value(inst.operands[0]);
   if (!baseValue.pointer) return fail("access chain on something that is not a variable");
   Pointer p = *baseValue.pointer;
@@ -22,7 +27,6 @@ bool LoweringContext::lowerAccessChain(const SpvInstruction& inst) {
     if (op == spv::OpTypeStruct) {
       if (!constIndex) return fail("struct member selected by a non-constant");
       p.base += types_.memberOffset(p.type, uint32_t(*constIndex));
-      p.extent -= types_.memberOffset(p.type, uint32_t(*constIndex));
       p.type = types_.memberType(p.type, uint32_t(*constIndex));
       continue;
     }
@@ -44,30 +48,33 @@ bool LoweringContext::lowerAccessChain(const SpvInstruction& inst) {
     }
     if (constIndex) {
       const uint32_t i = uint32_t(std::clamp<int64_t>(*constIndex, 0, n - 1));
-      p.base += i * stride, p.extent -= i * stride, p.type = element;
+      p.base += i * stride;
+      p.type = element;
       continue;
     }
-    if (p.space == Space::Input && stage_ == Stage::Vertex)
-      return fail("GLSL ES 1.00 Appendix A: attribute '" + m_.name(inst.operands[0]) +
-                  "' must be indexed by a constant expression (after optimisation the index is still not constant)");
     IrReg index = reg(indexId);
     if (p.index) {
-      // A second dynamic index: fold both into one register offset, each clamped to its own range.
+      // A further dynamic index: fold both into one register offset, each
+      // clamped to its own level's range (the documented clamp). The folded
+      // offset then spans every register the two levels can reach, from the
+      // first element of both to the last of both, so the ldx's own clamp
+      // never moves an offset that is already in range.
       auto clampTo = [&](IrReg i, uint32_t count) {
         return op2(Op::IMIN, op2(Op::IMAX, i, constantI(0)), constantI(int32_t(count) - 1));
       };
       IrReg first = op2(Op::IMUL, clampTo(*p.index, p.count), constantI(int32_t(p.stride)));
       IrReg second = op2(Op::IMUL, clampTo(index, n), constantI(int32_t(stride)));
       p.index = op2(Op::IADD, first, second);
-      p.count = p.extent, p.stride = 1;
+      const uint64_t span = uint64_t(p.count - 1) * p.stride + uint64_t(n - 1) * stride + 1;
+      if (span > UINT16_MAX) return tooLarge(span, 1);
+      p.count = uint32_t(span);
+      p.stride = 1;
     } else {
-      p.index = index, p.count = n, p.stride = stride;
+      if (n > UINT16_MAX || stride > UINT16_MAX) return tooLarge(n, stride);
+      p.index = index;
+      p.count = n;
+      p.stride = stride;
     }
-    // ldx and stx take the count and stride as 16-bit immediates.
-    if (p.count > UINT16_MAX || p.stride > UINT16_MAX)
-      return fail("an array of " + std::to_string(p.count) + " elements of " + std::to_string(p.stride) +
-                  " registers is indexed dynamically; the bytecode indexes at most 65535 of at most 65535");
-    p.extent = stride;  // what follows indexes within one element
     p.type = element;
   }
   values_[inst.result].pointer = p;

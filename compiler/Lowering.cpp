@@ -168,8 +168,8 @@ bool LoweringContext::run() {
   for (const SpvInstruction& v : m_.globals) {
     const VariablePlace& place = places_.at(v.result);
     const uint32_t type = types_.pointee(v.type);
-    values_[v.result].pointer = Pointer{place.space, place.base, type, std::nullopt, 0, 0,
-                                        types_.components(type), place.samplerSlot, std::nullopt, 1, v.result};
+    values_[v.result].pointer =
+        Pointer{.space = place.space, .base = place.base, .type = type, .samplerSlot = place.samplerSlot, .variable = v.result};
   }
   // Private variables start at their initialiser or zero (GLSL leaves them
   // undefined; zero makes every run reproducible). Locals of main too.
@@ -193,8 +193,8 @@ bool LoweringContext::run() {
       return fail("local variable '" + m_.name(v.result) + "' needs " + std::to_string(types_.components(type)) +
                   " temporary registers, over the limit maxTemporaryRegisters = " +
                   std::to_string(limits_.maxTemporaryRegisters));
-    values_[v.result].pointer = Pointer{Space::Local, out_.localRegisters, type, std::nullopt, 0, 0,
-                                        types_.components(type), -1, std::nullopt, 1, v.result};
+    values_[v.result].pointer =
+        Pointer{.space = Space::Local, .base = out_.localRegisters, .type = type, .variable = v.result};
     name(v, out_.localRegisters);
     out_.localRegisters += types_.components(type);
     initialise(v);

@@ -28,13 +28,12 @@ struct Pointer {
   Space space = Space::Local;
   uint32_t base = 0;
   uint32_t type = 0;  // pointee type
-  std::optional<IrReg> index;
+  std::optional<IrReg> index{};
   uint32_t stride = 0, count = 0;
-  uint32_t extent = 0;       // registers from base to the variable's end, for a combined index
   int32_t samplerSlot = -1;  // pointers to samplers
   // A sampler array's element chosen at run time: slot samplerSlot +
   // samplerIndex (clamped), of samplerCount.
-  std::optional<IrReg> samplerIndex;
+  std::optional<IrReg> samplerIndex{};
   uint32_t samplerCount = 1;
   uint32_t variable = 0;  // the OpVariable it points into
 };
@@ -43,7 +42,7 @@ struct Value {
   std::vector<IrReg> comps;        // one register per component
   std::optional<Pointer> pointer;  // OpVariable and access chains
   int32_t samplerSlot = -1;        // a loaded sampler, as Pointer's
-  std::optional<IrReg> samplerIndex;
+  std::optional<IrReg> samplerIndex{};
   uint32_t samplerCount = 1;
 };
 

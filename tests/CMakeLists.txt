@@ -26,6 +26,7 @@ add_executable(lanevm_tests
   test_api.cpp
   test_assembler.cpp
   test_appendix_a.cpp
+  test_access_chains.cpp
   test_backends.cpp
   test_bad_input.cpp
   test_builtins.cpp

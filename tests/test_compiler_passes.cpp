@@ -490,14 +490,15 @@ TEST(FeaturesOutOfReach, SamplersOtherThanFloat2DAndCubeAreRefusedByKind) {
                       5, 0, "offsets are not supported"));
 }
 
-TEST(AppendixAInTheBytecode, AnAttributeMatrixIndexedByAVaryingFails) {
-  auto shader = compile(R"(#version 300 es
-in mat4 a_m;
-in float a_i;
-void main() {
-  gl_Position = a_m[int(a_i)];
-})");
-  EXPECT_TRUE(failsAt(shader, 5, 0, "attribute 'a_m' must be indexed by a constant expression"));
+// Appendix A asks attributes to be indexed by constant-index expressions,
+// which the front end checks in strict mode. ES 3.00 indexes them freely,
+// and so may the bytecode (tests/test_access_chains.cpp reads them).
+TEST(AppendixAInTheBytecode, AnAttributeMatrixIndexedByAVaryingFailsInStrictModeOnly) {
+  const std::string body = "\nattribute mat4 a_m;\nattribute float a_i;\nvoid main() {\n  gl_Position = a_m[int(a_i)];\n}\n";
+  EXPECT_TRUE(failsAt(compile(body), 5, 21, "Appendix A: Non-constant-index-expression"));
+  EXPECT_TRUE(compiles(compile(body, Stage::Vertex, compiler::Mode::Relaxed)));
+  EXPECT_TRUE(compiles(compile("#version 300 es\nin mat4 a_m;\nin float a_i;\n"
+                               "void main() {\n  gl_Position = a_m[int(a_i)];\n}\n")));
 }
 
 TEST(AppendixAInTheBytecode, ALoopIndexThatBecomesConstantPasses) {
