@@ -163,6 +163,11 @@ std::string describe(const Token& t) {
   return "'" + std::string(t.text) + "'";
 }
 
+// The pragmas glslang acts on; it checks their syntax (`#pragma debug(1.23)`
+// is an error). Any other pragma is the implementation's, and lanevm knows
+// none: it is ignored, whatever bytes it holds (GLSL ES §3.4).
+constexpr std::string_view kGlslangPragmas[] = {"STDGL", "optimize", "debug"};
+
 class Preprocessor {
  public:
   Preprocessor(std::string_view source, const PreprocessOptions& options, Diagnostics& diagnostics)
@@ -171,7 +176,8 @@ class Preprocessor {
   bool run(PreprocessedSource& out) {
     try {
       readVersion();
-      lexer_.emplace(source_, options_.lineContinuationAlways || !version_.es || version_.number >= 300);
+      lineContinuation_ = options_.lineContinuationAlways || !version_.es || version_.number >= 300;
+      lexer_.emplace(source_, lineContinuation_);
       installPredefined();
       while (lexer_->peek().kind != TokenKind::End) {
         if (Stream::atDirective(lexer_->peek())) directive();
@@ -263,9 +269,11 @@ class Preprocessor {
            "the shader has more than maxPreprocessorTokens = " +
                std::to_string(options_.limits.maxPreprocessorTokens) + " tokens after preprocessing");
     written_ += tokens.size();
+    seenCode_ = seenCode_ || !tokens.empty();
     for (const Token& t : tokens) {
-      if (t.kind == TokenKind::Invalid)
-        fail(t, describe(t) + " is not in GLSL's character set (GLSL ES §3.1)");
+      if (t.kind == TokenKind::Invalid && inCharacterSet(t))
+        fail(t, "'\\' is not a token: a backslash only continues a line, and only at the line's end (GLSL ES 3.00 §3.1)");
+      if (t.kind == TokenKind::Invalid) fail(t, describe(t) + " is not in GLSL's character set (GLSL ES §3.1)");
       if (t.is("#") || t.is("##")) fail(t, "'" + std::string(t.text) + "' may only begin a directive (GLSL ES §3.4)");
       output_.token(t.text, t.line);
     }
@@ -438,18 +446,40 @@ class Preprocessor {
     if (n == "elif" || n == "else") return alternative(line);
     if (n == "endif") return endIf(line);
     if (skipping()) return;
+    if (n == "pragma") return pragma(line, lastLine);
     for (const Token& t : line)
-      if (t.kind == TokenKind::Invalid)
+      if (t.kind == TokenKind::Invalid && !inCharacterSet(t))
         fail(t, describe(t) + " is not in GLSL's character set (GLSL ES §3.1)");
     if (n == "version") return versionDirective(line, hash, lastLine);
     if (n == "define") return define(line, false);
     if (n == "undef") return undefine(line);
     if (n == "line") return lineDirective(line, lastLine);
     if (n == "error") fail(name, "#error" + (line.size() > 1 ? " " + joined(line, 1) : std::string()));
-    // Passed to glslang, which knows the extensions and pragmas, unexpanded
-    // as §3.4 says; kept on the directive's last line for glslang's numbering.
-    if (n == "extension" || n == "pragma") return output_.directive("#" + joined(line), lastLine);
+    if (n == "extension") {
+      if (version_.es && seenCode_)
+        fail(name, "#extension must come before the shader's first token that is not a directive (GLSL ES §3.4)");
+      // Passed to glslang, which knows the extensions, unexpanded as §3.4
+      // says; kept on the directive's last line for glslang's numbering.
+      return output_.directive("#" + joined(line), lastLine);
+    }
     fail(name, "unknown preprocessor directive #" + std::string(name.text));
+  }
+
+  // A backslash is in the character set of GLSL ES 3.00 and desktop GLSL,
+  // as the line continuation; one that does not end a line can still stand
+  // in a directive, such as a macro's body that is never expanded.
+  bool inCharacterSet(const Token& t) const { return t.kind != TokenKind::Invalid || (lineContinuation_ && t.is("\\")); }
+
+  // A pragma's tokens are the implementation's, not the shader's: the
+  // character set does not apply to them, and they are not expanded (§3.4).
+  // It must still name its pragma (dEQP's `#pragma ¤¤½` is an error); an
+  // empty one is allowed.
+  void pragma(const std::vector<Token>& line, uint32_t lastLine) {
+    if (line.size() < 2) return;
+    const Token& name = line[1];
+    if (name.kind != TokenKind::Identifier) fail(name, "#pragma needs a pragma's name, not " + describe(name));
+    for (std::string_view known : kGlslangPragmas)
+      if (name.text == known) return output_.directive("#" + joined(line), lastLine);
   }
 
   void versionDirective(const std::vector<Token>& line, const Token& hash, uint32_t lastLine) {
@@ -496,7 +526,10 @@ class Preprocessor {
     if (name.text.substr(0, 3) == "GL_")
       fail(name, std::string("#") + directive + " of " + std::string(name.text) +
                      ": names beginning with GL_ are reserved (GLSL ES §3.4)");
-    if (name.text == "defined") fail(name, "'defined' cannot be a macro name");
+    // ES 3.00 lets `defined` be a macro (dEQP's GLES3 cases define it):
+    // outside #if it expands, and inside one it is still the operator.
+    if (name.text == "defined" && !(version_.es && version_.number >= 300))
+      fail(name, "'defined' cannot be a macro name");
     if (name.text.find("__") != std::string_view::npos)
       warn(name, "macro names containing '__' are reserved (GLSL ES §3.4)");
     return name;
@@ -635,6 +668,8 @@ class Preprocessor {
   int64_t lineDelta_ = 0;  // logical line minus physical line, set by #line
   uint32_t fileNumber_ = 0;
   bool seenContent_ = false;  // anything but comments and white space so far
+  bool seenCode_ = false;     // a token that is not a directive's, so far
+  bool lineContinuation_ = false;  // the dialect's: GLSL ES 3.00, desktop GLSL, WebGL
   bool inCondition_ = false;  // expanding a #if or #elif: `defined` takes its operand unexpanded
 };
 

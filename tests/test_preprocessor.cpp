@@ -3,6 +3,7 @@
 // the text it hands glslang, line for line, and the errors it reports.
 #include <gtest/gtest.h>
 
+#include "ShaderRun.h"
 #include "TestUtil.h"
 #include "compiler/GlslFrontEnd.h"
 #include "compiler/Preprocessor.h"
@@ -264,13 +265,90 @@ TEST(Preprocessor, DirectivesAndCharacters) {
   EXPECT_TRUE(failsWith(preprocess("#error 1 * AAA /* comment */\n"), "#error 1 * AAA"));
   EXPECT_TRUE(failsWith(preprocess("#error\n"), "1:2: error: #error"));
   EXPECT_TRUE(failsWith(preprocess("float $x;\n"), "'$' is not in GLSL's character set"));
-  EXPECT_TRUE(failsWith(preprocess("#pragma \xc2\xa4\n"), "byte 0xc2 is not in GLSL's character set"));
   EXPECT_TRUE(failsWith(preprocess("a # b\n"), "'#' may only begin a directive"));
   // Characters GLSL lacks are fine in comments and skipped groups.
   EXPECT_TRUE(preprocess("// $ \xc2\xa4\n/* @ ` */\n#if 0\n$\n#endif\n").ok);
   // Line continuation is GLSL ES 3.00's (and desktop GLSL's), not ES 1.00's.
   EXPECT_EQ(text(preprocess("#version 300 es\n#define A 1 \\\n + 2\nA\n")), "#version 300 es | 1 + 2");
   EXPECT_TRUE(failsWith(preprocess("#define A 1 \\\n + 2\n"), "'\\' is not in GLSL's character set"));
+}
+
+// A pragma's tokens are the implementation's (§3.4): the character set does
+// not apply to them, they are not expanded, and those lanevm does not know
+// are dropped. glslang sees the pragmas it checks (STDGL, optimize, debug).
+TEST(Preprocessor, PragmasBelongToTheImplementation) {
+  const Result libretro = preprocess(
+      "#pragma parameter CRTgamma \"CRTGeom Target Gamma\" 2.4 0.1 5.0 0.1\n"
+      "#pragma parameter BLUR \"Flou \xc3\xa0 l\xe2\x80\x99\xc3\xa9" "cran \xe2\x80\x94 \xc2\xa4\" 1.0 0.0 2.0 0.1 $ @ `\n"
+      "a\n");
+  ASSERT_TRUE(libretro.ok) << libretro.log;
+  EXPECT_EQ(text(libretro), "a");
+  EXPECT_EQ(libretro.lines.size(), 4u) << "each line stays where it was";
+  EXPECT_EQ(text(preprocess("#pragma\n#pragma STDGL invariant(all)\n#pragma debug(off)\n#pragma optimize(on)\n")),
+            "#pragma STDGL invariant ( all ) | #pragma debug ( off ) | #pragma optimize ( on )");
+  // Not expanded (dEQP's pragma_macro_exp).
+  EXPECT_EQ(text(preprocess("#define off INVALID\n#pragma debug(off)\n")), "#pragma debug ( off )");
+  // A pragma still names its pragma (dEQP's invalid_pragma_invalid_token).
+  EXPECT_TRUE(failsWith(preprocess("#pragma \xc2\xa4\xc2\xa4\xc2\xbd\n"), "1:9: error: #pragma needs a pragma's name, not byte 0xc2"));
+  EXPECT_TRUE(failsWith(preprocess("#pragma \"x\"\n"), "#pragma needs a pragma's name, not '\"'"));
+  // Outside a pragma the character set holds, and a skipped pragma is not read.
+  EXPECT_TRUE(failsWith(preprocess("#pragma x\nfloat \"x\";\n"), "2:7: error: '\"' is not in GLSL's character set"));
+  EXPECT_TRUE(preprocess("#if 0\n#pragma \xc2\xa4\n#endif\n").ok);
+}
+
+// RetroArch's libretro shaders declare their parameters in pragmas, with
+// quoted descriptions in any language; the shader reads each as a macro or,
+// with PARAMETER_UNIFORM, as a uniform.
+TEST(Preprocessor, ALibretroShaderWithParametersCompilesAndRuns) {
+  const std::string shader =
+      "#pragma parameter CRTgamma \"CRTGeom Target Gamma\" 2.4 0.1 5.0 0.1\n"
+      "#pragma parameter BLUR \"Flou \xc3\xa0 l\xe2\x80\x99\xc3\xa9" "cran \xe2\x80\x94 net\" 1.0 0.0 2.0 0.1\n"
+      "#ifdef PARAMETER_UNIFORM\nuniform float CRTgamma;\nuniform float BLUR;\n#else\n"
+      "#define CRTgamma 2.4\n#define BLUR 1.0\n#endif\n"
+      "attribute vec4 VertexCoord;\nvarying vec2 v;\n"
+      "void main() { v = vec2(CRTgamma * 2.0, BLUR + 0.5); gl_Position = VertexCoord; }\n";
+  for (const bool uniforms : {false, true}) {
+    ShaderRun run((uniforms ? "#define PARAMETER_UNIFORM\n" : "") + shader, 1);
+    run.input("VertexCoord", std::vector<glm::vec4>{glm::vec4(1.0f)});
+    if (uniforms) run.uniform("CRTgamma", 3.0f), run.uniform("BLUR", 0.25f);
+    ASSERT_TRUE(run.run()) << run.error();
+    EXPECT_EQ(run.f("v", 0, 0), uniforms ? 6.0f : 2.4f * 2.0f);
+    EXPECT_EQ(run.f("v", 0, 1), uniforms ? 0.75f : 1.5f);
+  }
+}
+
+// GLSL ES 1.00 and 3.00 §3.4: #extension comes before the first token that
+// is not a directive's (desktop GLSL has no such rule).
+TEST(Preprocessor, ExtensionsComeBeforeTheCode) {
+  EXPECT_TRUE(preprocess("#extension all : warn\n#define A 1\n#extension all : disable\nfloat x;\n").ok);
+  for (const char* version : {"#version 100\n", "#version 300 es\n", ""})
+    EXPECT_TRUE(failsWith(preprocess(std::string(version) + "precision mediump float;\n#extension all : warn\n"),
+                          "#extension must come before the shader's first token that is not a directive"))
+        << version;
+  EXPECT_TRUE(failsWith(preprocess("void main()\n{\n#extension all : disable\n}\n"), "3:2: error: #extension must come"));
+  EXPECT_TRUE(preprocess("#version 450\nfloat x;\n#extension all : warn\n").ok);
+}
+
+// The backslash is in GLSL ES 3.00's character set (§3.1), for line
+// continuation: one in a directive is no error by itself (dEQP's
+// line_continuation.middle_of_line), one in the code is not a token.
+TEST(Preprocessor, BackslashesInGlslEs300) {
+  EXPECT_EQ(text(preprocess("#version 300 es\n#define A a \\ b\n#define B 1.0\nB\n")), "#version 300 es | 1.0");
+  EXPECT_TRUE(failsWith(preprocess("#version 300 es\n#define A a \\ b\nA\n"), "3:1: error: '\\' is not a token"));
+  EXPECT_TRUE(failsWith(preprocess("#version 300 es\nfloat x = 1.0 \\ 2.0;\n"), "2:15: error: '\\' is not a token"));
+  EXPECT_TRUE(failsWith(preprocess("#define A a \\ b\n"), "'\\' is not in GLSL's character set"));
+}
+
+// ES 3.00 lets `defined` be a macro (dEQP's GLES3 define_defined and
+// define_defined_outside_if): in #if it is still the operator, even where a
+// macro expands to it, and outside one it expands. ES 1.00 refuses it.
+TEST(Preprocessor, DefinedAsAMacroInGlslEs300) {
+  const std::string head = "#version 300 es\n#define CCC 1\n#define defined BBB\n#define AAA defined\n";
+  EXPECT_EQ(text(preprocess(head + "#if AAA CCC\nyes\n#else\nno\n#endif\n#if defined DDD\nno\n#endif\n")),
+            "#version 300 es | yes");
+  EXPECT_EQ(text(preprocess("#version 300 es\n#define defined 5\n#define AAA defined\nint x = AAA + defined;\n")),
+            "#version 300 es | int x = 5 + 5 ;");
+  EXPECT_TRUE(failsWith(preprocess("#version 100\n#define defined 1\n"), "'defined' cannot be a macro name"));
 }
 
 TEST(Preprocessor, TokenPastingInDesktopGlsl) {
