@@ -28,6 +28,7 @@ add_library(lanevm_compiler
   LowpVariables.cpp
   Packing.cpp
   PredefinedMacros.cpp
+  PreprocessedTokens.cpp
   Preshader.cpp
   Preprocessor.cpp
   PpExpression.cpp

@@ -150,12 +150,16 @@ CompiledShader compileOnThisThread(std::string_view source, const CompileOptions
       !checkStructs(preprocessed.text, options.limits, file, result.diagnostics))
     return result;
 
-  if (!applyEs100TextRules(preprocessed, options.stage, isStrict(options, preprocessed.version), file,
+  if (!applyEs100TextRules(preprocessed, source, options.stage, isStrict(options, preprocessed.version), file,
                            result.diagnostics))
+    return result;
+  if (webgl && !checkWebGl1Text(preprocessed.text, source, file, result.diagnostics, preprocessed.preamble))
     return result;
 
   ParsedShader parsed;
-  if (!parseGlsl(preprocessed, source, options, parsed, result.diagnostics)) return result;
+  const bool parsedOk = parseGlsl(preprocessed, source, options, parsed, result.diagnostics);
+  if (webgl) explainWebGl1Warnings(result.diagnostics);
+  if (!parsedOk) return result;
   glslang::TIntermediate& ast = *parsed.intermediate();
   if (!checkEs100Ast(ast, file, result.diagnostics) || (webgl && !checkWebGl1Ast(ast, file, result.diagnostics)))
     return result;

@@ -117,6 +117,13 @@ int locateColumn(std::string_view source, int line, std::string_view token, std:
   return static_cast<int>(pos) + 1;
 }
 
+int locateWord(std::string_view source, int line, std::string_view word, int occurrence) {
+  const std::string_view text = lineText(source, line);
+  size_t pos = findWord(text, word);
+  for (int k = 0; k < occurrence && pos != std::string_view::npos; ++k) pos = findWord(text, word, pos + 1);
+  return pos == std::string_view::npos ? 0 : int(pos) + 1;
+}
+
 bool locateDeclaration(std::string_view source, std::string_view name, int& line, int& column) {
   static const char* qualifiers[] = {"uniform", "attribute", "varying", "in", "out", "inout"};
   int l = 1;

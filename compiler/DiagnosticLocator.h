@@ -13,6 +13,10 @@ namespace lanevm::compiler {
 int locateColumn(std::string_view source, int line, std::string_view token,
                  std::string_view message);
 
+// The 1-based column of the `occurrence`-th (from 0) whole word `word` on
+// `line`, or 0 when the line has fewer.
+int locateWord(std::string_view source, int line, std::string_view word, int occurrence);
+
 // Where a global variable is declared: the first line that names it together
 // with a storage qualifier. glslang keeps no place for its interface
 // variables. Returns false when no such line exists.

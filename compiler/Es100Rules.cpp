@@ -3,10 +3,9 @@
 #include <glslang/MachineIndependent/localintermediate.h>
 
 #include <algorithm>
-#include <charconv>
 #include <vector>
 
-#include "compiler/PpLexer.h"
+#include "compiler/PreprocessedTokens.h"
 
 namespace lanevm::compiler {
 
@@ -15,52 +14,13 @@ namespace {
 using pp::Token;
 using pp::TokenKind;
 
-// The preprocessed text's tokens with their offsets and their lines as the
-// source numbers them (the preprocessor writes `#line` where lines moved).
-// Each keeps its own text: the lexer's copy is gone when they are used.
-struct Located {
-  struct Text {
-    std::string text;
-    TokenKind kind;
-    uint32_t column;
-    bool is(std::string_view s) const { return text == s; }
-  } token;
-  size_t offset;
-  int line;
-};
-
-std::vector<Located> tokens(const std::string& text) {
-  std::vector<size_t> lineStarts = {0};
-  for (size_t i = 0; i < text.size(); ++i)
-    if (text[i] == '\n') lineStarts.push_back(i + 1);
-  pp::Lexer lexer(text, false);
-  std::vector<Located> out;
-  int shift = 0;  // source line minus text line, from the last #line
-  for (Token t = lexer.next(); t.kind != TokenKind::End; t = lexer.next()) {
-    if (t.startsLine && t.is("#")) {
-      Token name = lexer.next();
-      if (name.is("line")) {
-        const Token number = lexer.next();
-        int value = 0;
-        if (number.kind == TokenKind::Number &&
-            std::from_chars(number.text.data(), number.text.data() + number.text.size(), value).ec == std::errc())
-          shift = value - int(t.line) - 1;
-      }
-      while (lexer.peek().kind != TokenKind::End && !lexer.peek().startsLine) lexer.next();
-      continue;
-    }
-    out.push_back({{std::string(t.text), t.kind, t.column}, lineStarts[t.line - 1] + t.column - 1, int(t.line) + shift});
-  }
-  return out;
-}
-
 // `for ( init ; condition ; ++i )`: the update's prefix form, rewritten in place.
-void rewritePrefixUpdates(const std::vector<Located>& t, std::string& text) {
+void rewritePrefixUpdates(const std::vector<LocatedToken>& t, std::string& text) {
   for (size_t i = 0; i + 1 < t.size(); ++i) {
     if (!t[i].token.is("for") || !t[i + 1].token.is("(")) continue;
     int depth = 0, semicolons = 0;
     for (size_t k = i + 1; k < t.size(); ++k) {
-      const Located::Text& tok = t[k].token;
+      const LocatedToken::Text& tok = t[k].token;
       if (tok.is("(")) ++depth;
       else if (tok.is(")") && --depth == 0) break;
       else if (tok.is(";") && depth == 1) ++semicolons;
@@ -83,55 +43,74 @@ bool isTypeKeyword(const std::string& t) {
   return false;
 }
 
-// ES 1.00 §4.3.3: an operator on constant expressions is one, the sequence
-// operator included (ES 3.00 took it out, and glslang applies that rule to
-// ES 1.00 too). In a const initializer, `(a, b)` whose left operands are
-// built of literals, constructors and const names is rewritten `b`, the
-// left blanked to spaces: they have no effect, and columns stay.
-void rewriteConstantSequences(const std::vector<Located>& t, std::string& text) {
-  std::vector<std::string> constNames;
-  // What a constant operand may be built of: anything but assignments and
-  // names other than constructors and consts.
-  static const char* const kWrites[] = {"=", "+=", "-=", "*=", "/=", "%=", "<<=", ">>=", "&=", "|=", "^=", "++", "--"};
-  auto known = [&](const Located::Text& tok) {
+// What a constant operand of `,` may be built of: anything but
+// assignments, and no names but constructors, literals, built-in constants
+// and the shader's const names.
+class ConstantOperands {
+ public:
+  void addConst(const std::string& name) { names_.push_back(name); }
+  bool accepts(const LocatedToken::Text& tok) const {
+    static const char* const kWrites[] = {"=", "+=", "-=", "*=", "/=", "%=", "<<=", ">>=", "&=", "|=", "^=", "++", "--"};
     if (tok.kind != TokenKind::Identifier)
       return std::none_of(std::begin(kWrites), std::end(kWrites), [&](const char* w) { return tok.is(w); });
     return isTypeKeyword(tok.text) || tok.is("true") || tok.is("false") || tok.text.rfind("gl_Max", 0) == 0 ||
-           std::find(constNames.begin(), constNames.end(), tok.text) != constNames.end();
-  };
+           std::find(names_.begin(), names_.end(), tok.text) != names_.end();
+  }
+
+ private:
+  std::vector<std::string> names_;
+};
+
+// `( a, b, c )` opening at t[open]: when every left operand is constant,
+// they are blanked to spaces, so `c` is left and columns stay.
+void blankConstantLeftOperands(const std::vector<LocatedToken>& t, size_t open, const ConstantOperands& constants,
+                               std::string& text, size_t& blankedTo) {
+  if (t[open].offset < blankedTo) return;
+  int inner = 0;
+  size_t lastComma = 0, close = open;
+  for (size_t j = open; j < t.size(); ++j) {
+    if (t[j].token.is("(")) ++inner;
+    else if (t[j].token.is(")") && --inner == 0) {
+      close = j;
+      break;
+    } else if (inner == 1 && t[j].token.is(",")) lastComma = j;
+  }
+  bool constant = lastComma != 0;
+  for (size_t j = open + 1; constant && j < lastComma; ++j) constant = constants.accepts(t[j].token);
+  if (!constant || close <= lastComma) return;
+  const size_t from = t[open + 1].offset, to = t[lastComma].offset + 1;
+  for (size_t c = from; c < to; ++c)
+    if (text[c] != '\n') text[c] = ' ';
+  blankedTo = to;
+}
+
+// ES 1.00 §4.3.3: an operator on constant expressions is one, the sequence
+// operator included (ES 3.00 took it out, and glslang applies that rule to
+// ES 1.00 too). So a parenthesised `(a, b)` whose left operands are
+// constant is rewritten `b` where glslang wants a constant expression: in a
+// const initializer, and as an array's size (`float a[(2, 3)]`).
+void rewriteConstantSequences(const std::vector<LocatedToken>& t, std::string& text) {
+  ConstantOperands constants;
   size_t blankedTo = 0;
   for (size_t i = 0; i + 2 < t.size(); ++i) {
+    if (t[i].token.is("[") && t[i + 1].token.is("(")) {
+      blankConstantLeftOperands(t, i + 1, constants, text, blankedTo);
+      continue;
+    }
     if (!t[i].token.is("const") || !isTypeKeyword(t[i + 1].token.text)) continue;
     // The declarators up to the ';': each NAME [= initializer].
     int depth = 0;
     size_t k = i + 2;
     bool inInitializer = false;
     for (; k < t.size() && !(depth == 0 && t[k].token.is(";")); ++k) {
-      const Located::Text& tok = t[k].token;
-      if (depth == 0 && tok.kind == TokenKind::Identifier && !inInitializer) constNames.push_back(tok.text);
+      const LocatedToken::Text& tok = t[k].token;
+      if (depth == 0 && tok.kind == TokenKind::Identifier && !inInitializer) constants.addConst(tok.text);
       if (depth == 0 && tok.is("=")) inInitializer = true;
       if (depth == 0 && tok.is(",")) inInitializer = false;
       if (tok.is("(")) {
-        if (inInitializer && t[k - 1].token.kind != TokenKind::Identifier && t[k].offset >= blankedTo) {
-          // A parenthesised expression, not a call: its top-level commas.
-          int inner = 0;
-          size_t lastComma = 0, close = k;
-          for (size_t j = k; j < t.size(); ++j) {
-            if (t[j].token.is("(")) ++inner;
-            else if (t[j].token.is(")") && --inner == 0) {
-              close = j;
-              break;
-            } else if (inner == 1 && t[j].token.is(",")) lastComma = j;
-          }
-          bool constant = lastComma != 0;
-          for (size_t j = k + 1; constant && j < lastComma; ++j) constant = known(t[j].token);
-          if (constant && close > lastComma) {
-            const size_t from = t[k + 1].offset, to = t[lastComma].offset + 1;
-            for (size_t c = from; c < to; ++c)
-              if (text[c] != '\n') text[c] = ' ';
-            blankedTo = to;
-          }
-        }
+        // A parenthesised expression, not a call: its top-level commas.
+        if (inInitializer && t[k - 1].token.kind != TokenKind::Identifier)
+          blankConstantLeftOperands(t, k, constants, text, blankedTo);
         ++depth;
       } else if (tok.is(")")) {
         --depth;
@@ -144,10 +123,10 @@ void rewriteConstantSequences(const std::vector<Located>& t, std::string& text) 
 // A struct declared in a function's parameter list has that function's
 // scope (ES 1.00 §4.2.2: parameters and body are one scope); glslang puts
 // it in the global one. Its first use after the function, or nothing.
-const Located* structEscapingItsFunction(const std::vector<Located>& t) {
+const LocatedToken* structEscapingItsFunction(const std::vector<LocatedToken>& t) {
   int braces = 0, parens = 0;
   for (size_t i = 0; i + 2 < t.size(); ++i) {
-    const Located::Text& tok = t[i].token;
+    const LocatedToken::Text& tok = t[i].token;
     if (tok.is("{")) ++braces;
     else if (tok.is("}")) --braces;
     else if (tok.is("(")) ++parens;
@@ -185,26 +164,27 @@ class ArraySelections : public glslang::TIntermTraverser {
 
 }  // namespace
 
-bool applyEs100TextRules(PreprocessedSource& source, Stage stage, bool strict, const std::string& file,
-                         Diagnostics& diagnostics) {
-  if (source.version.number != 100) return true;
-  const std::vector<Located> t = tokens(source.text);
+bool applyEs100TextRules(PreprocessedSource& preprocessed, std::string_view source, Stage stage, bool strict,
+                         const std::string& file, Diagnostics& diagnostics) {
+  if (preprocessed.version.number != 100) return true;
+  const std::vector<LocatedToken> t = locatedTokens(preprocessed.text);
+  const auto column = [&](const LocatedToken* token) { return sourceColumn(source, t, size_t(token - t.data())); };
   if (stage == Stage::Fragment)
     for (size_t i = 0; i + 1 < t.size(); ++i)
       if (t[i].token.is("invariant") && t[i + 1].token.is("gl_FrontFacing")) {
-        diagnostics.push_back({Diagnostic::Severity::Error, file, t[i].line, int(t[i].token.column),
+        diagnostics.push_back({Diagnostic::Severity::Error, file, t[i].line, column(&t[i]),
                                "'gl_FrontFacing' cannot be declared invariant (GLSL ES 1.00 §4.6.4: its invariance "
                                "is that of gl_Position)"});
         return false;
       }
-  if (const Located* use = structEscapingItsFunction(t)) {
-    diagnostics.push_back({Diagnostic::Severity::Error, file, use->line, int(use->token.column),
+  if (const LocatedToken* use = structEscapingItsFunction(t)) {
+    diagnostics.push_back({Diagnostic::Severity::Error, file, use->line, column(use),
                            "'" + std::string(use->token.text) + "': undeclared here; a struct declared in a function's "
                            "parameter list belongs to that function's scope (GLSL ES 1.00 §4.2.2)"});
     return false;
   }
-  if (strict) rewritePrefixUpdates(t, source.text);
-  rewriteConstantSequences(t, source.text);
+  if (strict) rewritePrefixUpdates(t, preprocessed.text);
+  rewriteConstantSequences(t, preprocessed.text);
   return true;
 }
 

@@ -33,7 +33,8 @@ std::string describeLimitation(const std::string& message) {
 }
 
 // One line of glslang's info log, "ERROR: <string>:<line>: '<token>' :
-// <message>" or "ERROR: <message>" (WARNING alike), taken apart by hand:
+// <message>", "ERROR: <string>:<line>: <message>" or "ERROR: <message>"
+// (WARNING alike), taken apart by hand:
 // building the std::regexes that did this cost a process's first compile
 // 1.8 M instructions (callgrind).
 struct LogLine {
@@ -55,11 +56,13 @@ bool parseLogLine(std::string_view text, LogLine& out) {
   int64_t line = 0;
   for (; at < text.size() && std::isdigit(static_cast<unsigned char>(text[at])); ++at)
     line = std::min<int64_t>(line * 10 + (text[at] - '0'), INT32_MAX);
-  if (at == colon + 1 || text.substr(at, 3) != ": '") return true;
-  const size_t tokenEnd = text.find('\'', at + 3);
-  if (tokenEnd == std::string_view::npos || text.substr(tokenEnd, 4) != "' : ") return true;
+  if (at == colon + 1 || text.substr(at, 2) != ": ") return true;
   out.located = true;
   out.line = int(line);
+  out.message = text.substr(at + 2);
+  const size_t tokenEnd = text.find('\'', at + 3);
+  if (text.substr(at, 3) != ": '" || tokenEnd == std::string_view::npos || text.substr(tokenEnd, 4) != "' : ")
+    return true;
   out.token = text.substr(at + 3, tokenEnd - at - 3);
   out.message = text.substr(tokenEnd + 4);
   while (!out.message.empty() && out.message.front() == ' ') out.message.remove_prefix(1);
@@ -129,6 +132,7 @@ bool parseGlsl(const PreprocessedSource& preprocessed, std::string_view source, 
   const char* text = preprocessed.text.data();
   const int length = static_cast<int>(preprocessed.text.size());
   parsed.shader->setStringsWithLengths(&text, &length, 1);
+  if (!preprocessed.preamble.empty()) parsed.shader->setPreamble(preprocessed.preamble.c_str());
   // No client and no target at parse time: glslang refuses #version 100 with
   // a SPIR-V target. The SPIR-V version is given to the AST after linking.
   const auto messages = EShMsgDefault;

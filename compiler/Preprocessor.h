@@ -48,6 +48,7 @@ struct PreprocessOptions {
 struct PreprocessedSource {
   std::string text;  // for glslang
   GlslVersion version;
+  std::string preamble;  // directives glslang reads before the text: the WebGL profile's extensions
 };
 
 // False, with errors in `diagnostics`, when the source breaks a preprocessor

@@ -17,6 +17,17 @@
 //     implementation lacks;
 //   - `\` continues a line, GLSL ES 3.00 §3.1's rule, which ANGLE applies to
 //     WebGL 1.0 shaders too (the preprocessor takes it).
+// And where WebGL implementations accept more than GLSL ES 1.00 does:
+//   - a global initialised by a non-constant expression (`float f = c;`)
+//     compiles with a warning (ES 1.00 §4.3 asks for a constant
+//     expression); glslang takes it under
+//     GL_EXT_shader_non_constant_global_initializers;
+//   - identifiers containing `__` compile: GLSL ES 3.00 §3.8 reads the
+//     reservation as "not an error by itself", and WebGL's conformance
+//     tests ask the same of 1.00 shaders. glslang takes them only under
+//     GL_EXT_spirv_intrinsics, which also lets a shader declare gl_ names
+//     and write its spirv_ keywords, so where the shader needs it those two
+//     are refused here.
 #pragma once
 
 #include <string>
@@ -32,6 +43,16 @@ namespace lanevm::compiler {
 
 // The source's tokens, before preprocessing: what the author wrote.
 bool checkWebGl1Source(std::string_view source, const std::string& file, Diagnostics& diagnostics);
+
+// The preprocessed text: the rules above that glslang needs told, in the
+// directives it is to read before the text (`preamble`); the #extension
+// lines of extensions WebGL lacks are blanked, so that glslang never turns
+// one on.
+bool checkWebGl1Text(std::string& text, std::string_view source, const std::string& file, Diagnostics& diagnostics,
+                     std::string& preamble);
+
+// glslang's warning for a non-constant global initializer, said as WebGL's.
+void explainWebGl1Warnings(Diagnostics& diagnostics);
 
 // The AST: struct nesting.
 bool checkWebGl1Ast(glslang::TIntermediate& ast, const std::string& file, Diagnostics& diagnostics);

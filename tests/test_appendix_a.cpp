@@ -85,6 +85,25 @@ TEST(AppendixA, Es100RulesGlslangMisses) {
   EXPECT_EQ(sequence.f("v", 0, 0), 2.0f);
   EXPECT_EQ(sequence.f("v", 0, 1), 6.0f);
   EXPECT_EQ(sequence.f("v", 0, 2), 4.0f);
+  // As an array's size too, in either stage.
+  for (const Stage stage : {Stage::Vertex, Stage::Fragment}) {
+    const std::string body = "float a[(2, 3)];\n  a[2] = 1.5;\n  float b[(1, 2)];\n  b[1] = a[2];\n";
+    EXPECT_TRUE(compiles(compile(stage == Stage::Vertex
+                                     ? vertexMain("", "  " + body)
+                                     : "precision mediump float;\nvoid main() {\n  " + body + "  gl_FragColor = vec4(a[2]);\n}\n",
+                                 stage)))
+        << int(stage);
+  }
+  // A function's body is a scope nested in its parameters' in ES 1.00
+  // (§4.2.2; dEQP GLES2's scoping.valid.local_variable_hides_function_parameter),
+  // and one scope with them in ES 3.00 (§4.2.2; dEQP GLES3's
+  // scoping.invalid.local_variable_hides_function_parameter).
+  const std::string hides = "int f(int k) { int k = 5; return k; }\n";
+  ShaderRun shadowed(hides + "attribute float a;\nvarying float v;\nvoid main() { v = float(f(1)); gl_Position = vec4(a); }\n", 1);
+  ASSERT_TRUE(shadowed.run()) << shadowed.error();
+  EXPECT_EQ(shadowed.f("v", 0), 5.0f);
+  EXPECT_TRUE(failsAt(compile("#version 300 es\n" + hides + "void main() { gl_Position = vec4(f(1)); }\n"), 2, 11,
+                      "'k' : redefinition"));
   // Not when an operand is not constant.
   EXPECT_TRUE(failsAt(compile("uniform float u;\nconst float c = (u, 1.0);\nvoid main() { gl_Position = vec4(c); }\n"), 2,
                       15, "must be constant"));

@@ -73,6 +73,59 @@ TEST(WebGl1, AlwaysStrict) {
   EXPECT_FALSE(compiles(compiler::compileGlsl(loop, options)));
 }
 
+bool warns(const compiler::CompiledShader& shader, const std::string& text, int line) {
+  for (const auto& d : shader.diagnostics)
+    if (d.severity == compiler::Diagnostic::Severity::Warning && d.line == line && d.message.find(text) != std::string::npos)
+      return true;
+  return false;
+}
+
+// GLSL ES 1.00 §4.3 asks a global's initializer to be a constant
+// expression; WebGL implementations accept another global's value with a
+// warning, and so does the profile. The ES profile keeps the rule.
+TEST(WebGl1, NonConstantGlobalInitializersCompileWithAWarning) {
+  const std::string source = "uniform float u;\nfloat c = 1.5;\nfloat f = c * 2.0;\nfloat g = u + f;\n"
+                             "void main() { gl_Position = vec4(f, g, 0.0, 1.0); }\n";
+  const auto shader = webgl(source);
+  ASSERT_TRUE(compiles(shader));
+  EXPECT_TRUE(warns(shader, "WebGL 1.0: a global initialised by a non-constant expression", 3));
+  EXPECT_FALSE(compiles(compile(source)));
+  Context context(1, "scalar");
+  Program program(context, Shader::glsl(source), Shader(), LVM_MODE_AUTO, LVM_PROGRAM_WEBGL1);
+  State state(program);
+  state.set("u", {0.25});
+  float position[4];
+  state.output(LVM_STAGE_VERTEX, "gl_Position", position, 0, sizeof position);
+  state.draw(LVM_STAGE_VERTEX, 0, 1);
+  EXPECT_EQ(position[0], 3.0f);
+  EXPECT_EQ(position[1], 3.25f);
+}
+
+// GLSL ES 3.00 §3.8 reads the reservation of names with "__" as no error
+// by itself, and WebGL's conformance tests ask the same of 1.00 shaders.
+// (glslang takes them under GL_EXT_spirv_intrinsics, which would also let a
+// shader declare gl_ names and write spirv_ keywords: both stay refused.)
+TEST(WebGl1, IdentifiersWithTwoUnderscores) {
+  EXPECT_TRUE(compiles(webgl("attribute vec4 a__position;\nfloat twice__(float x) { return 2.0 * x; }\n"
+                             "void main() { float b__ = twice__(1.0); gl_Position = a__position * b__; }\n")));
+  EXPECT_FALSE(compiles(compile("float a__b = 1.0;\n" + kMain))) << "GLSL ES 1.00 refuses them";
+  EXPECT_TRUE(failsAt(webgl("float a__b = 1.0;\nfloat gl_x = 2.0;\n" + kMain), 2, 7, "names beginning with gl_ are reserved"));
+  EXPECT_TRUE(failsAt(webgl("float a__b = 1.0;\nfloat spirv_type = 2.0;\n" + kMain), 2, 7, "'spirv_type' is reserved"));
+  EXPECT_TRUE(compiles(webgl("float a__b = 1.0;\ninvariant gl_Position;\n"
+                             "void main() { if (a__b > 0.0) gl_Position = vec4(a__b); else gl_Position = vec4(0.0); }\n")));
+  // An extension WebGL lacks is never turned on, whatever the shader asks.
+  EXPECT_TRUE(failsAt(webgl("#extension GL_EXT_spirv_intrinsics : enable\nfloat gl_x = 2.0;\n" + kMain), 2, 7,
+                      "identifiers starting with \"gl_\" are reserved"));
+}
+
+// The sequence operator on constant expressions is a constant expression in
+// GLSL ES 1.00 (§4.3.3), so it may size an array, in either stage.
+TEST(WebGl1, ConstantSequenceAsAnArraySize) {
+  EXPECT_TRUE(compiles(webgl("void main() { float a[(2, 3)]; a[2] = 1.0; gl_Position = vec4(a[2]); }\n")));
+  EXPECT_TRUE(compiles(webgl("precision mediump float;\nvoid main() { float a[(2, 3)]; a[2] = 1.0; gl_FragColor = vec4(a[2]); }\n",
+                             Stage::Fragment)));
+}
+
 TEST(WebGl1, ThroughTheApi) {
   Context context(1, "scalar");
   const std::string vs = "attribute vec4 webgl_a;\nvoid main() { gl_Position = webgl_a; }\n";
