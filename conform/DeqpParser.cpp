@@ -322,6 +322,22 @@ class Parser {
     }
   }
 
+  // A case without a `version` line is in the version its first source's
+  // #version names, as dEQP reads it; 100 without one.
+  static std::string sourceVersion(const DeqpCase& c) {
+    const std::string* source = c.both ? &*c.both : !c.vertex.empty() ? &c.vertex[0] : !c.fragment.empty() ? &c.fragment[0] : nullptr;
+    if (!source) return c.version;
+    size_t at = source->find_first_not_of(" \t\r\n");
+    if (at == std::string::npos || (*source)[at] != '#') return c.version;
+    at = source->find_first_not_of(" \t", at + 1);
+    if (at == std::string::npos || source->compare(at, 7, "version") != 0) return c.version;
+    const size_t from = source->find_first_not_of(" \t", at + 7), to = source->find_first_of("\r\n", at);
+    if (from == std::string::npos || from >= to) return c.version;
+    std::string version = source->substr(from, to == std::string::npos ? std::string::npos : to - from);
+    version.erase(version.find_last_not_of(" \t") + 1);
+    return version;
+  }
+
   DeqpCase parseCase() {
     DeqpCase c;
     c.line = line_;
@@ -329,11 +345,12 @@ class Parser {
     std::string name;
     for (const auto& g : groups_) name += g + ".";
     c.name = name + identifier();
-    bool valuesSeen = false;
+    bool valuesSeen = false, versionSeen = false;
     try {
       for (;;) {
         const std::string word = identifier();
         if (word == "end") break;
+        versionSeen = versionSeen || word == "version";
         parseItem(c, word, valuesSeen);
       }
     } catch (const std::string& why) {
@@ -348,6 +365,7 @@ class Parser {
         c.malformed = at + ": values have different sample counts";
       samples = std::max(samples, v.samples.size());
     }
+    if (!versionSeen) c.version = sourceVersion(c);
     if (c.both && (!c.vertex.empty() || !c.fragment.empty())) c.malformed = at + ": 'both' cannot be mixed with other stages";
     if (!c.both && (c.vertex.empty() || c.fragment.empty()) && c.unsupported.empty())
       c.malformed = at + " has no both source, nor vertex and fragment";

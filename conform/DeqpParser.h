@@ -30,7 +30,7 @@ struct DeqpCase {
   // (compiles and links, nothing runs); validation_fail (glValidateProgram).
   enum class Expect { Pass, CompileFail, LinkFail, CompileOrLinkFail, BuildSuccessful, ValidationFail };
   Expect expect = Expect::Pass;
-  std::string version = "100";  // from `version`: "100", "300 es"
+  std::string version = "100";  // from `version` ("100", "300 es"), or else the sources' #version
   // Each `require`, as written: "full_glsl_es_100_support",
   // "extension { "GL_A" | "GL_B" } in { vertex }", "limit "GL_X" > 0".
   std::vector<std::string> requirements;

@@ -269,6 +269,57 @@ TEST(DeqpRunner, TheDrawObserverSeesEachDrawsData) {
   EXPECT_EQ(fragment["uniforms"]["ref_out0"], nlohmann::json::parse("[9.0]"));
 }
 
+// A case without a `version` line takes its sources' #version, as dEQP
+// reads it: this ES 3.00 pair writes dEQP_FragColor, not gl_FragColor.
+TEST(DeqpRunner, TheVersionComesFromTheSourcesWithoutAVersionLine) {
+  const char* library = R"(
+case es3_pipeline
+    values { output float out0 = 2.0; }
+    vertex ""
+        #version 300 es
+        ${VERTEX_DECLARATIONS}
+        out mediump float v;
+        void main() { v = 2.0; ${VERTEX_OUTPUT} }
+    ""
+    fragment ""
+        #version 300 es
+        precision mediump float;
+        ${FRAGMENT_DECLARATIONS}
+        in mediump float v;
+        void main() { out0 = v; ${FRAGMENT_OUTPUT} }
+    ""
+end
+case es3_own_colour
+    vertex ""
+        #version 300 es
+        in highp vec4 dEQP_Position;
+        void main() { gl_Position = dEQP_Position; }
+    ""
+    fragment ""
+          #  version   300 es
+        layout(location = 0) out mediump vec4 dEQP_FragColor;
+        void main() { dEQP_FragColor = vec4(1.0); }
+    ""
+end
+case stated
+    version 100
+    both ""
+        precision mediump float;
+        ${DECLARATIONS}
+        void main() { ${OUTPUT} }
+    ""
+end
+)";
+  const auto cases = parse(library);
+  ASSERT_EQ(cases.size(), 3u);
+  EXPECT_EQ(cases[0].version, "300 es");
+  EXPECT_EQ(cases[1].version, "300 es");
+  EXPECT_EQ(cases[2].version, "100");
+  const auto results = runAll(library);
+  ASSERT_EQ(results.size(), 4u);
+  for (const auto& r : results) EXPECT_EQ(r.outcome, CaseResult::Outcome::Pass) << r.name << ": " << r.reason;
+}
+
 TEST(DeqpRunner, WrongResultsAndWrongExpectationsFail) {
   const auto results = runAll(R"(
 case wrong_value
