@@ -139,6 +139,13 @@ void LinkedProgram::addStage(Stage s, const StageProgram& stage) {
     const vm::Binding& b = p.uniforms[k];
     if (b.name.rfind("gl_", 0) == 0) continue;  // gl_DepthRange: the state's depth range
     UniformEntry& e = entry(b.name);
+    // A uniform's elements are written into each stage's binding (State's
+    // writeUniform), so the two stages' bytecode must bind it alike; the
+    // link rules compared the reflections, which a .lvm file states apart.
+    if (e.binding[1 - si] >= 0 && (e.type != b.type || e.arraySize != b.arraySize))
+      fail(LVM_ERROR_LINK, "link error: uniform '" + b.name + "' is bound as " + glslName(e.type, e.arraySize) +
+                               " by the vertex shader's bytecode and as " + glslName(b.type, b.arraySize) +
+                               " by the fragment shader's");
     e.name = b.name, e.type = b.type, e.arraySize = b.arraySize;
     if (const Variable* v = declared(r.uniforms, b.name)) e.precision = v->precision;
     e.binding[si] = int32_t(k);

@@ -11,10 +11,6 @@ namespace lanevm::runtime {
 
 namespace {
 
-std::string typeText(const BasicType& t, uint32_t arraySize) {
-  return glslName(t) + (arraySize ? "[" + std::to_string(arraySize) + "]" : "");
-}
-
 // One number as a component of `kind`, checked as JSON data and scripting
 // languages need: ints and uints whole and in range.
 uint32_t toComponent(double v, ScalarKind kind, const std::string& what) {
@@ -112,7 +108,7 @@ void State::uniform(int32_t location, Setter setter, uint32_t columns, uint32_t 
                         (setter == Setter::Int && t.kind == ScalarKind::Int) ||
                         (setter == Setter::UInt && t.kind == ScalarKind::UInt);
   if (!shapeFits || !kindFits || (columns > 1 && setter != Setter::Float))
-    fail(LVM_ERROR_INVALID_OPERATION, "uniform '" + e.name + "' is a " + typeText(t, e.arraySize) + ": a setter of " +
+    fail(LVM_ERROR_INVALID_OPERATION, "uniform '" + e.name + "' is a " + glslName(t, e.arraySize) + ": a setter of " +
                                           setterText + " does not fit it");
   const uint32_t n = columns * rows;
   // Elements past the end of the array are ignored, as GL does.
@@ -138,7 +134,7 @@ void State::uniformNumbers(int32_t location, size_t count, const double* values)
     const std::string expected = e.arraySize == 0 ? std::to_string(n)
                                                   : "a multiple of " + std::to_string(n) + ", at most " +
                                                         std::to_string(size_t(n) * (e.elements() - element));
-    fail(LVM_ERROR_INVALID_OPERATION, "uniform '" + e.name + "' is a " + typeText(e.type, e.arraySize) +
+    fail(LVM_ERROR_INVALID_OPERATION, "uniform '" + e.name + "' is a " + glslName(e.type, e.arraySize) +
                                           (element ? " (from element " + std::to_string(element) + ")" : "") +
                                           ": expected " + expected + " numbers, got " + std::to_string(count));
   }

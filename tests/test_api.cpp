@@ -21,6 +21,7 @@
 
 #include "TestUtil.h"
 #include "lanevm/lanevm.hpp"
+#include "vm/Serialization.h"
 
 namespace lanevm::test {
 namespace {
@@ -629,6 +630,33 @@ TEST(Api, ALvmFileCannotClaimMoreSamplersThanItsSlots) {
       EXPECT_EQ(u.array_size, 0u);
     }
   EXPECT_EQ(program.uniformLocation("s_texture[1]"), -1);
+}
+
+// Two .lvm files whose reflections agree (so the GLSL link rules pass)
+// while their bytecode binds a uniform at different sizes: setting the
+// larger array's last element would write past the smaller binding, into
+// another uniform or past the stage's uniforms. The link refuses them.
+TEST(Api, LinkingTwoLvmFilesComparesTheirBindings) {
+  const auto vs = compile("uniform vec4 u[4];\nuniform vec4 w;\nattribute vec4 a;\nvarying vec4 v;\n"
+                          "void main() { v = u[int(a.x)] + w; gl_Position = a; }\n");
+  const auto fs = compile("precision mediump float;\nuniform vec4 u[2];\nuniform vec4 w;\nvarying vec4 v;\n"
+                          "void main() { gl_FragColor = v + u[1] + w; }\n",
+                          Stage::Fragment);
+  ASSERT_TRUE(compiles(vs));
+  ASSERT_TRUE(compiles(fs));
+  vm::Program fragment = fs.program->program();
+  fragment.reflection.uniforms = vs.program->program().reflection.uniforms;
+  const std::vector<uint8_t> vsFile = vm::writeProgram(vs.program->program()), fsFile = vm::writeProgram(fragment);
+  Context context(1, "scalar");
+  try {
+    Program program(context, Shader::lvm(vsFile.data(), vsFile.size()), Shader::lvm(fsFile.data(), fsFile.size()));
+    ADD_FAILURE() << "linked";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.status(), LVM_ERROR_LINK);
+    EXPECT_NE(std::string(e.what()).find("uniform 'u' is bound as vec4[4] by the vertex shader's bytecode and as vec4[2]"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Api, ProgramsFromSpirvAndLvmFilesAndLinking) {

@@ -2,7 +2,8 @@
 
 namespace lanevm {
 
-std::string glslName(const BasicType& t) {
+std::string glslName(const BasicType& t, uint32_t arraySize) {
+  if (arraySize) return glslName(t) + "[" + std::to_string(arraySize) + "]";
   if (t.kind == ScalarKind::Sampler) {
     switch (t.sampler) {
       case SamplerDim::Tex2D: return "sampler2D";

@@ -38,8 +38,9 @@ struct BasicType {
   bool operator==(const BasicType&) const = default;
 };
 
-// GLSL spelling of a type: "vec4", "mat3", "bvec2", "sampler2D".
-std::string glslName(const BasicType& type);
+// GLSL spelling of a type: "vec4", "mat3", "bvec2", "sampler2D"; with an
+// array size above 0, "vec4[3]".
+std::string glslName(const BasicType& type, uint32_t arraySize = 0);
 const char* precisionName(Precision precision);
 const char* stageName(Stage stage);
 
