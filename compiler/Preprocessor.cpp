@@ -478,6 +478,9 @@ class Preprocessor {
     if (line.size() < 2) return;
     const Token& name = line[1];
     if (name.kind != TokenKind::Identifier) fail(name, "#pragma needs a pragma's name, not " + describe(name));
+    const bool switched = line.size() == 5 && line[2].is("(") && (line[3].is("on") || line[3].is("off")) && line[4].is(")");
+    if ((name.is("debug") || name.is("optimize")) && !switched)
+      fail(name, "#pragma " + std::string(name.text) + " takes (on) or (off) (GLSL ES §3.4)");
     for (std::string_view known : kGlslangPragmas)
       if (name.text == known) return output_.directive("#" + joined(line), lastLine);
   }

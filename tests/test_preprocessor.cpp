@@ -291,6 +291,9 @@ TEST(Preprocessor, PragmasBelongToTheImplementation) {
   // A pragma still names its pragma (dEQP's invalid_pragma_invalid_token).
   EXPECT_TRUE(failsWith(preprocess("#pragma \xc2\xa4\xc2\xa4\xc2\xbd\n"), "1:9: error: #pragma needs a pragma's name, not byte 0xc2"));
   EXPECT_TRUE(failsWith(preprocess("#pragma \"x\"\n"), "#pragma needs a pragma's name, not '\"'"));
+  // The standard pragmas have their syntax (dEQP's invalid_pragma_invalid_debug).
+  EXPECT_TRUE(failsWith(preprocess("#pragma debug(1.23)\n"), "1:9: error: #pragma debug takes (on) or (off)"));
+  EXPECT_TRUE(failsWith(preprocess("#pragma optimize on\n"), "#pragma optimize takes (on) or (off)"));
   // Outside a pragma the character set holds, and a skipped pragma is not read.
   EXPECT_TRUE(failsWith(preprocess("#pragma x\nfloat \"x\";\n"), "2:7: error: '\"' is not in GLSL's character set"));
   EXPECT_TRUE(preprocess("#if 0\n#pragma \xc2\xa4\n#endif\n").ok);
