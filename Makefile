@@ -50,9 +50,14 @@ SANITIZED = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="
 
 # The whole suite under AddressSanitizer (with LeakSanitizer) and UBSan,
 # optimised (-O2 -g1) as the code ships: the time bounds of the hostile-input
-# tests hold there too. Only what the tests run is built (not the benchmarks).
+# tests hold there too. One clang build serves the sanitizers and the
+# fuzzers: it carries libFuzzer's coverage too, so `make fuzz` links its
+# targets in this build instead of compiling everything again. Only what a
+# stage runs is built (not the benchmarks).
+SANITIZED_CLANG = $(SANITIZED) -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+                  -DLANEVM_SANITIZE=address,undefined -DLANEVM_FUZZ=ON
 sanitize: deps
-	@cmake -S . -B $(BUILD)-asan $(SANITIZED) -DLANEVM_SANITIZE=address,undefined >/dev/null
+	@cmake -S . -B $(BUILD)-asan $(SANITIZED_CLANG) >/dev/null
 	@cmake --build $(BUILD)-asan -j $(JOBS) --target lanevm lanevm-run-lvm lanevm_tests lanevm_c_api_test lanevm-demo lanevm_raster_tests -- --no-print-directory
 	@cd $(BUILD)-asan && ctest --output-on-failure -j $(JOBS)
 
@@ -64,14 +69,14 @@ sanitize-thread: deps
 	@$(BUILD)-tsan/tests/lanevm_thread_tests
 	@$(BUILD)-tsan/samples/rasterizer/lanevm_raster_tests
 
-# libFuzzer (clang, with ASan and UBSan): each target for FUZZ_SECONDS.
-# CI runs the short default; `make fuzz FUZZ_SECONDS=3600` is a long run.
+# libFuzzer (clang, with ASan and UBSan), in the sanitizer build: each
+# target for FUZZ_SECONDS. CI runs the short default; `make fuzz
+# FUZZ_SECONDS=3600` is a long run.
 FUZZ_SECONDS ?= 10
 fuzz: deps
-	@cmake -S . -B $(BUILD)-fuzz $(SANITIZED) -DCMAKE_C_COMPILER=clang \
-	  -DCMAKE_CXX_COMPILER=clang++ -DLANEVM_FUZZ=ON -DLANEVM_SANITIZE=address,undefined -DBUILD_TESTING=OFF >/dev/null
-	@cmake --build $(BUILD)-fuzz -j $(JOBS) --target lanevm fuzz_compile fuzz_preprocess fuzz_bytecode fuzz_rundata fuzz_api -- --no-print-directory
-	@bash scripts/fuzz.sh $(BUILD)-fuzz $(FUZZ_SECONDS)
+	@cmake -S . -B $(BUILD)-asan $(SANITIZED_CLANG) >/dev/null
+	@cmake --build $(BUILD)-asan -j $(JOBS) --target lanevm fuzz_compile fuzz_preprocess fuzz_bytecode fuzz_rundata fuzz_api -- --no-print-directory
+	@bash scripts/fuzz.sh $(BUILD)-asan $(FUZZ_SECONDS)
 
 # Rewrites the generated opcode list in vm/README.md from the opcode table.
 docs: build
@@ -79,4 +84,4 @@ docs: build
 	   sed -n '/<!-- opcodes end -->/,$$p' vm/README.md; } > vm/README.md.new && mv vm/README.md.new vm/README.md
 
 clean:
-	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-tsan $(BUILD)-fuzz $(BUILD)-arm64
+	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-tsan $(BUILD)-arm64

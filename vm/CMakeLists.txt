@@ -37,8 +37,11 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set_source_files_properties(simd/BackendSse4.cpp PROPERTIES COMPILE_OPTIONS "-msse4.1;-O2")
   set_source_files_properties(simd/BackendAvx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-O2")
   # GCC 12's own avx512fintrin.h trips -Wuninitialized (GCC bug 105593).
-  set_source_files_properties(simd/BackendAvx512.cpp PROPERTIES COMPILE_OPTIONS
-                              "-mavx512f;-mavx512dq;-O2;-Wno-uninitialized;-Wno-maybe-uninitialized")
+  set(avx512_options "-mavx512f;-mavx512dq;-O2;-Wno-uninitialized")
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND avx512_options "-Wno-maybe-uninitialized")
+  endif()
+  set_source_files_properties(simd/BackendAvx512.cpp PROPERTIES COMPILE_OPTIONS "${avx512_options}")
 elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
   target_sources(lanevm_vm PRIVATE simd/BackendNeon.cpp)
   target_compile_definitions(lanevm_vm PRIVATE LANEVM_NEON_BACKEND=1)
