@@ -39,6 +39,8 @@ add_executable(lanevm_tests
   test_fuzz_regressions.cpp
   test_limits.cpp
   test_packing.cpp
+  test_plane_api.cpp
+  test_plane_path.cpp
   test_precision.cpp
   test_preprocessor.cpp
   test_reflection.cpp

@@ -29,4 +29,26 @@ const Binding* Program::findOutput(const std::string& name) const {
   return nullptr;
 }
 
+std::vector<PlaneInput> planeInputs(const Program& program, uint32_t& planes, std::vector<int32_t>* plane) {
+  std::vector<PlaneInput> runs;
+  planes = 0;
+  if (plane) plane->clear();
+  for (const Binding& b : program.inputs) {
+    PlaneInput in{PlaneInput::Kind::Smooth, b.first, b.registers(), 0};
+    if (b.name == "gl_FragCoord") in.kind = PlaneInput::Kind::FragCoord;
+    else if (b.name == "gl_FrontFacing") in.kind = PlaneInput::Kind::FrontFacing;
+    else if (b.name == "gl_PointCoord") in.kind = PlaneInput::Kind::PointCoord;
+    else {
+      const bool flat = std::any_of(program.reflection.varyingsIn.begin(), program.reflection.varyingsIn.end(),
+                                    [&](const Variable& v) { return v.name == b.name && v.interpolation == Interpolation::Flat; });
+      if (flat || b.type.kind != ScalarKind::Float) in.kind = PlaneInput::Kind::Flat;
+      in.plane = planes;
+      planes += in.components;
+    }
+    if (plane) plane->push_back(in.kind == PlaneInput::Kind::Smooth || in.kind == PlaneInput::Kind::Flat ? int32_t(in.plane) : -1);
+    runs.push_back(in);
+  }
+  return runs;
+}
+
 }  // namespace lanevm::vm

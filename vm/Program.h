@@ -9,6 +9,7 @@
 
 #include "vm/Opcodes.h"
 #include "vm/Reflection.h"
+#include "vm/Streams.h"
 
 namespace lanevm::vm {
 
@@ -127,5 +128,13 @@ struct Program {
 
 // Bools are all ones when true, so that a bool is a lane mask.
 constexpr uint32_t kTrue = 0xffffffffu;
+
+// How the plane path (vm/Streams.h) fills a fragment program's inputs: a
+// run for each input binding, in binding order. The built-ins are derived;
+// every other input takes consecutive planes of its primitive, one a
+// component, flat where it is declared flat or holds integers. `planes`
+// receives how many a primitive needs, and `plane[i]` (if given) binding
+// i's first plane, or -1 for a built-in.
+std::vector<PlaneInput> planeInputs(const Program& program, uint32_t& planes, std::vector<int32_t>* plane = nullptr);
 
 }  // namespace lanevm::vm

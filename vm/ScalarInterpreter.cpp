@@ -26,6 +26,55 @@ const Texture* texture(const DrawResources& resources, uint16_t slot) {
   return slot < resources.textureCount ? resources.textures[slot] : nullptr;
 }
 
+// The plane path's inputs for invocation i: lane i % 4 of quad i / 4, by
+// the formula of vm/Streams.h (the SIMD backends compute the same bits).
+void fillPlaneInputs(const QuadInputs& q, size_t i, uint32_t* inputs) {
+  const Quad& quad = q.quads[i / 4];
+  const uint32_t lane = uint32_t(i % 4);
+  const QuadPrimitive& p = q.primitives[quad.primitive];
+  const float px = float(quad.x + int32_t(lane & 1)) + 0.5f, py = float(quad.y + int32_t(lane >> 1)) + 0.5f;
+  const float x = px - p.originX, y = py - p.originY;
+  const auto at = [&](const Plane& plane) { return (plane.a0 + plane.dx * x) + plane.dy * y; };
+  const float w = at(p.invW);
+  for (size_t k = 0; k < q.inputCount; ++k) {
+    const PlaneInput& in = q.inputs[k];
+    uint32_t* to = inputs + in.firstRegister;
+    switch (in.kind) {
+      case PlaneInput::Kind::Smooth:
+        for (uint32_t c = 0; c < in.components; ++c) to[c] = std::bit_cast<uint32_t>(at(p.planes[in.plane + c]) / w);
+        break;
+      case PlaneInput::Kind::Flat:
+        for (uint32_t c = 0; c < in.components; ++c) to[c] = std::bit_cast<uint32_t>(p.planes[in.plane + c].a0);
+        break;
+      case PlaneInput::Kind::FragCoord: {
+        const float v[4] = {px, py, at(p.z), w};
+        for (uint32_t c = 0; c < in.components; ++c) to[c] = std::bit_cast<uint32_t>(v[c]);
+        break;
+      }
+      case PlaneInput::Kind::FrontFacing: to[0] = p.frontFacing; break;
+      case PlaneInput::Kind::PointCoord: {
+        const bool point = p.pointSize > 0.0f;
+        const float v[2] = {point ? 0.5f + (px - p.pointX) / p.pointSize : 0.0f,
+                            point ? 0.5f - (py - p.pointY) / p.pointSize : 0.0f};
+        for (uint32_t c = 0; c < in.components; ++c) to[c] = std::bit_cast<uint32_t>(v[c]);
+        break;
+      }
+    }
+  }
+}
+
+// An Rgba8 output's word (vm/Streams.h), through the VM's own operations.
+uint32_t packRgba8(const uint32_t* components, uint32_t count) {
+  constexpr float kMissing[4] = {0, 0, 0, 1};
+  uint32_t word = 0;
+  for (uint32_t c = 0; c < 4; ++c) {
+    const float v = c < count ? std::bit_cast<float>(components[c]) : kMissing[c];
+    const float unit = Lane::FMIN(Lane::FMAX(v, 0.0f), 1.0f);
+    word |= uint32_t(Lane::F2I(Lane::FLOOR(Lane::FADD(Lane::FMUL(unit, 255.0f), 0.5f)))) << (8 * c);
+  }
+  return word;
+}
+
 }  // namespace
 
 void ScalarMachine::putTexel(const uint16_t* d, const Texel& t) {
@@ -200,6 +249,7 @@ ExecResult ScalarMachine::run(const DrawResources& resources, const Invocations&
         const auto* from = static_cast<const uint8_t*>(s.base) + (s.ids ? s.ids[i] : i) * s.stride;
         std::memcpy(&regs_[l.inputBase() + s.firstRegister], from, size_t(s.components) * 4);
       }
+      if (calls.quads) fillPlaneInputs(*calls.quads, i, regs_ + l.inputBase());
       execute(program_->code, resources, lanes[lane]);
     }
     // The lanes waiting at the lowest offset run its kQuad row, then go on.
@@ -221,13 +271,27 @@ ExecResult ScalarMachine::run(const DrawResources& resources, const Invocations&
     for (uint32_t lane = 0; lane < n; ++lane) {
       const size_t i = first + lane;
       regs_ = files_[lane].data();
+      const bool killed = lanes[lane].stop == Stop::Killed;
+      if (calls.killed) calls.killed[i] = killed;
+      // The plane path writes a covered lane that did not discard, only.
+      if (calls.quads) {
+        const uint32_t bit = 1u << (i % 4);
+        uint8_t* coverage = calls.quads->coverage;
+        if (coverage && i % 4 == 0) coverage[i / 4] = uint8_t(calls.quads->quads[i / 4].coverage & 15);
+        if (coverage && killed) coverage[i / 4] &= uint8_t(~bit);
+        if (killed || !(calls.quads->quads[i / 4].coverage & bit)) continue;
+      }
       for (size_t o = 0; o < calls.outputCount; ++o) {
         const OutputStream& s = calls.outputs[o];
         auto* to = static_cast<uint8_t*>(s.base) + (s.ids ? s.ids[i] : i) * s.stride;
-        for (uint32_t c = 0; c < s.components; ++c)
-          std::memcpy(to + c * s.componentStride, &regs_[l.outputBase() + s.firstRegister + c], 4);
+        const uint32_t* from = &regs_[l.outputBase() + s.firstRegister];
+        if (s.format == OutputFormat::Rgba8) {
+          const uint32_t word = packRgba8(from, s.components);
+          std::memcpy(to, &word, 4);
+          continue;
+        }
+        for (uint32_t c = 0; c < s.components; ++c) std::memcpy(to + c * s.componentStride, &from[c], 4);
       }
-      if (calls.killed) calls.killed[i] = lanes[lane].stop == Stop::Killed;
     }
     for (uint32_t lane = 0; lane < n; ++lane)
       if (lanes[lane].stop == Stop::OverBudget)

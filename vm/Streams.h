@@ -8,6 +8,13 @@
 
 namespace lanevm::vm {
 
+// How an output stream writes each invocation's components: a 32-bit word
+// each, or (Rgba8) the first four as one word of four unsigned bytes, R
+// lowest, each byte floor(clamp(v, 0, 1) * 255 + 0.5) with NaN as 0 and
+// components past the stream's `components` (at most 4) as (0, 0, 0, 1):
+// what an RGBA8 colour buffer holds, one word an invocation.
+enum class OutputFormat : uint8_t { Words, Rgba8 };
+
 // Where a run reads a run of input registers from, or writes output
 // registers to: `components` consecutive registers from `firstRegister`
 // (counted from the start of the region), invocation i's at
@@ -29,11 +36,58 @@ struct OutputStream {
   const uint32_t* ids = nullptr;
   uint32_t firstRegister = 0, components = 0;
   size_t componentStride = 4;
+  OutputFormat format = OutputFormat::Words;
+};
+
+
+// The plane path, for the fragment stage: the invocations are the lanes of
+// 2x2 quads (invocation 4q + l is lane l of quad q, the pixel (x + (l & 1),
+// y + (l >> 1))), and each input register is evaluated from its quad's
+// primitive at the lane's pixel centre instead of being read from a row.
+// With px = float(x + (l & 1)) + 0.5 and X = px - originX (likewise py, Y),
+// a plane's value is (a0 + dx * X) + dy * Y in float arithmetic, in that
+// order, on every backend. A smooth input is its plane over the 1/w
+// plane, perspective-correct: the planes are of a/w.
+struct Plane {
+  float a0 = 0, dx = 0, dy = 0;
+};
+struct QuadPrimitive {
+  float originX = 0, originY = 0;
+  Plane invW{1, 0, 0};  // 1 / clip w: the divisor of smooth inputs, and gl_FragCoord.w
+  Plane z;              // window depth: gl_FragCoord.z
+  const Plane* planes = nullptr;  // by PlaneInput::plane; a flat input's a0 holds its word's bits
+  uint32_t frontFacing = 0;       // gl_FrontFacing: 0 or ~0
+  float pointX = 0, pointY = 0, pointSize = 0;  // a point's centre and size for gl_PointCoord; size 0: not a point
+};
+struct Quad {
+  int32_t x = 0, y = 0;
+  uint32_t primitive = 0;
+  uint32_t coverage = 0;  // bit l: lane l is in the primitive; the others are helpers
+};
+// One run of input registers the plane path fills.
+struct PlaneInput {
+  enum class Kind : uint8_t { Smooth, Flat, FragCoord, FrontFacing, PointCoord };
+  Kind kind = Kind::Smooth;
+  uint32_t firstRegister = 0, components = 0;
+  uint32_t plane = 0;  // Smooth, Flat: the primitive's plane of the first component
+};
+// A call's quads (`count` of the call's invocations is four a quad). A
+// helper lane runs like the others but writes no output; an output is
+// written only for a covered lane that did not discard. `coverage` (may be
+// null) receives each quad's coverage less the lanes that discarded.
+struct QuadInputs {
+  const Quad* quads = nullptr;
+  const QuadPrimitive* primitives = nullptr;
+  const PlaneInput* inputs = nullptr;
+  size_t inputCount = 0;
+  uint8_t* coverage = nullptr;
 };
 
 // One call's invocations: `count` of them, read and written through
 // streams; `killed` (may be null) receives 1 for invocation i when it was
-// discarded and 0 otherwise.
+// discarded and 0 otherwise. With `quads`, the invocations are those quads'
+// lanes (count a multiple of 4), the plane inputs are evaluated as above,
+// and `inputs` gives the rest (a constant stream each).
 struct Invocations {
   size_t count = 0;
   const InputStream* inputs = nullptr;
@@ -41,6 +95,7 @@ struct Invocations {
   const OutputStream* outputs = nullptr;
   size_t outputCount = 0;
   uint8_t* killed = nullptr;
+  const QuadInputs* quads = nullptr;
 };
 
 }  // namespace lanevm::vm

@@ -223,22 +223,112 @@ template <class F> class SimdInterpreter {
         }
       }
     }
+    if (calls.quads) loadPlanes(first, n);
     std::memset(reg(uint16_t(outputBase_)), 0, size_t(total_ - outputBase_) * W * 4);
+  }
+
+  // The plane path (vm/Streams.h): each plane input evaluated at every
+  // lane's pixel centre, straight into its registers, by the formula the
+  // scalar reference uses. Lanes 4k .. 4k + 3 are quad (first / 4) + k; the
+  // lanes past the call take the batch's first quad, and are never stored.
+  void loadPlanes(size_t first, uint32_t n) {
+    const QuadInputs& q = *batch_->calls.quads;
+    const QuadPrimitive* primitives[W / 4];
+    alignas(64) int32_t xs[W], ys[W];
+    bool shared = true;  // every quad of the batch from one primitive: its values are broadcast
+    for (uint32_t k = 0; k < W / 4; ++k) {
+      const Quad& quad = q.quads[first / 4 + (4 * k < n ? k : 0)];
+      primitives[k] = &q.primitives[quad.primitive];
+      shared = shared && primitives[k] == primitives[0];
+      for (uint32_t l = 0; l < 4; ++l) xs[4 * k + l] = quad.x + int32_t(l & 1), ys[4 * k + l] = quad.y + int32_t(l >> 1);
+    }
+    auto perLane = [&](auto field) {
+      if (shared) return F(field(*primitives[0]));
+      alignas(64) float v[W];
+      for (uint32_t l = 0; l < W; ++l) v[l] = field(*primitives[l / 4]);
+      return F::load(v);
+    };
+    const F half(0.5f);
+    const F px = Lane::FADD(Lane::I2F(I::load(xs)), half), py = Lane::FADD(Lane::I2F(I::load(ys)), half);
+    const F x = Lane::FSUB(px, perLane([](const QuadPrimitive& p) { return p.originX; }));
+    const F y = Lane::FSUB(py, perLane([](const QuadPrimitive& p) { return p.originY; }));
+    auto at = [&](auto plane) {
+      const F a0 = perLane([&](const QuadPrimitive& p) { return plane(p).a0; });
+      const F dx = perLane([&](const QuadPrimitive& p) { return plane(p).dx; });
+      const F dy = perLane([&](const QuadPrimitive& p) { return plane(p).dy; });
+      return Lane::FADD(Lane::FADD(a0, Lane::FMUL(dx, x)), Lane::FMUL(dy, y));
+    };
+    const F w = at([](const QuadPrimitive& p) { return p.invW; });
+    for (size_t k = 0; k < q.inputCount; ++k) {
+      const PlaneInput& in = q.inputs[k];
+      auto into = [&](uint32_t c, F v) { v.store(reg(uint16_t(inputBase_ + in.firstRegister + c))); };
+      switch (in.kind) {
+        case PlaneInput::Kind::Smooth:
+          for (uint32_t c = 0; c < in.components; ++c)
+            into(c, Lane::FDIV(at([&](const QuadPrimitive& p) { return p.planes[in.plane + c]; }), w));
+          break;
+        case PlaneInput::Kind::Flat:
+          for (uint32_t c = 0; c < in.components; ++c) into(c, perLane([&](const QuadPrimitive& p) { return p.planes[in.plane + c].a0; }));
+          break;
+        case PlaneInput::Kind::FragCoord: {
+          const F v[4] = {px, py, at([](const QuadPrimitive& p) { return p.z; }), w};
+          for (uint32_t c = 0; c < in.components; ++c) into(c, v[c]);
+          break;
+        }
+        case PlaneInput::Kind::FrontFacing:
+          into(0, perLane([](const QuadPrimitive& p) { return asFloat(p.frontFacing); }));
+          break;
+        case PlaneInput::Kind::PointCoord: {
+          const F size = perLane([](const QuadPrimitive& p) { return p.pointSize; });
+          const I point = Lane::FLT(F(0.0f), size);
+          const F s = Lane::FADD(half, Lane::FDIV(Lane::FSUB(px, perLane([](const QuadPrimitive& p) { return p.pointX; })), size));
+          const F t = Lane::FSUB(half, Lane::FDIV(Lane::FSUB(py, perLane([](const QuadPrimitive& p) { return p.pointY; })), size));
+          const F v[2] = {floatOf(point & bitsOf(s)), floatOf(point & bitsOf(t))};
+          for (uint32_t c = 0; c < in.components; ++c) into(c, v[c]);
+          break;
+        }
+      }
+    }
   }
 
   void storeBatch(size_t first, uint32_t n) {
     const Invocations& calls = batch_->calls;
+    // The lanes whose outputs are written: all of the call's, or on the
+    // plane path the covered ones that did not discard.
+    uint32_t stored = batchBits_;
+    if (calls.quads) {
+      uint32_t covered = 0;
+      for (uint32_t k = 0; 4 * k < n; ++k) covered |= (calls.quads->quads[first / 4 + k].coverage & 15u) << (4 * k);
+      stored = covered & ~killedBits_;
+      if (uint8_t* coverage = calls.quads->coverage)
+        for (uint32_t k = 0; 4 * k < n; ++k) coverage[first / 4 + k] = uint8_t((stored >> (4 * k)) & 15u);
+    }
     for (size_t k = 0; k < calls.outputCount; ++k) {
       const OutputStream& s = calls.outputs[k];
+      const auto row = [&](uint32_t l) {
+        return static_cast<uint8_t*>(s.base) + (s.ids ? s.ids[first + l] : first + l) * s.stride;
+      };
+      if (s.format == OutputFormat::Rgba8) {
+        alignas(64) uint32_t words[W];
+        packRgba8(s).store(words);
+        for (uint32_t l = 0; l < n; ++l)
+          if ((stored >> l) & 1) std::memcpy(row(l), &words[l], 4);
+        continue;
+      }
+      if (stored != batchBits_) {
+        for (uint32_t c = 0; c < s.components; ++c) {
+          const uint32_t* src = reg(uint16_t(outputBase_ + s.firstRegister + c));
+          for (uint32_t l = 0; l < n; ++l)
+            if ((stored >> l) & 1) std::memcpy(row(l) + c * s.componentStride, &src[l], 4);
+        }
+        continue;
+      }
       if (!s.ids && s.stride == 4) {  // planar: each component's lanes are consecutive words
         for (uint32_t c = 0; c < s.components; ++c)
           std::memcpy(static_cast<uint8_t*>(s.base) + c * s.componentStride + first * 4,
                       reg(uint16_t(outputBase_ + s.firstRegister + c)), size_t(n) * 4);
         continue;
       }
-      const auto row = [&](uint32_t l) {
-        return static_cast<uint8_t*>(s.base) + (s.ids ? s.ids[first + l] : first + l) * s.stride;
-      };
       uint32_t c = 0;
       if (n == W && s.componentStride == 4)
         for (uint32_t l = 0; l < W; l += 4) {
@@ -255,6 +345,19 @@ template <class F> class SimdInterpreter {
     }
     if (calls.killed)
       for (uint32_t l = 0; l < n; ++l) calls.killed[first + l] = (killedBits_ >> l) & 1;
+  }
+
+  // An Rgba8 output's words (vm/Streams.h), every lane at once.
+  I packRgba8(const OutputStream& s) const {
+    constexpr float kMissing[4] = {0, 0, 0, 1};
+    I word(0);
+    for (uint32_t c = 0; c < 4; ++c) {
+      const F v = c < s.components ? getF(uint16_t(outputBase_ + s.firstRegister + c)) : F(kMissing[c]);
+      const F unit = Lane::FMIN(Lane::FMAX(v, F(0.0f)), F(1.0f));
+      const I byte = Lane::F2I(Lane::FLOOR(Lane::FADD(Lane::FMUL(unit, F(255.0f)), F(0.5f))));
+      word = Lane::OR(word, Lane::SHL(byte, I(int32_t(8 * c))));
+    }
+    return word;
   }
 
   const Texture* texture(uint16_t slot) const {
