@@ -87,11 +87,14 @@ lanevm::runtime::State& state(lvm_state* s) { return *need(s, "the state").impl;
 void describe(const lanevm::runtime::UniformEntry& e, lvm_variable_info& info) {
   info.name = e.name.c_str(), info.type = lanevm::runtime::glType(e.type), info.array_size = e.arraySize;
   info.location = e.location, info.precision = lvm_precision(e.precision);
+  info.interpolation = LVM_INTERPOLATION_SMOOTH, info.plane = -1;
 }
 
 void describe(const lanevm::runtime::InterfaceEntry& e, int32_t index, lvm_variable_info& info) {
   info.name = e.name.c_str(), info.type = lanevm::runtime::glType(e.type), info.array_size = e.arraySize;
   info.location = index, info.precision = lvm_precision(e.precision);
+  info.interpolation = e.interpolation == lanevm::Interpolation::Flat ? LVM_INTERPOLATION_FLAT : LVM_INTERPOLATION_SMOOTH;
+  info.plane = e.plane;
 }
 
 lanevm::runtime::ComponentType componentType(lvm_component_type t) {
@@ -588,6 +591,11 @@ lvm_status lvm_output_planes(lvm_state* s, lvm_stage stage, uint32_t index, void
   return guarded([&] { state(s).outputPlanes(toStage(stage), index, buffer, plane_stride, buffer_size); });
 }
 
+lvm_status lvm_output_rgba8(lvm_state* s, lvm_stage stage, uint32_t index, void* buffer, size_t stride,
+                            size_t buffer_size) {
+  return guarded([&] { state(s).outputRgba8(toStage(stage), index, buffer, stride, buffer_size); });
+}
+
 lvm_status lvm_discard_buffer(lvm_state* s, uint8_t* flags, size_t size) {
   return guarded([&] { state(s).discardBuffer(flags, size); });
 }
@@ -598,6 +606,43 @@ lvm_status lvm_draw(lvm_state* s, lvm_stage stage, size_t first, size_t count) {
 
 lvm_status lvm_draw_indexed(lvm_state* s, const void* indices, lvm_index_type type, size_t count) {
   return guarded([&] { state(s).drawIndexed(indices, type, count); });
+}
+
+uint32_t lvm_fragment_plane_count(const lvm_program* program) {
+  return answered<uint32_t>(0, [&] { return need(program, "the program").impl->planePath().planes; });
+}
+
+lvm_status lvm_draw_quads(lvm_state* s, const lvm_primitive* primitives, size_t primitive_count, const lvm_quad* quads,
+                          size_t quad_count, uint8_t* coverage) {
+  return guarded([&] { state(s).drawQuads(primitives, primitive_count, quads, quad_count, coverage); });
+}
+
+lvm_status lvm_state_set_threading(lvm_state* s, lvm_threading threading) {
+  return guarded([&] {
+    using Threading = lanevm::runtime::State::Threading;
+    if (threading != LVM_THREADING_POOL && threading != LVM_THREADING_CALLER)
+      fail(LVM_ERROR_INVALID_ARGUMENT, "unknown threading " + std::to_string(int(threading)));
+    state(s).setThreading(threading == LVM_THREADING_POOL ? Threading::Pool : Threading::Caller);
+  });
+}
+
+lvm_status lvm_state_clone(const lvm_state* s, lvm_state** out) {
+  return guarded([&] {
+    needPointer(out, "the clone pointer");
+    *out = nullptr;
+    const lvm_state& original = need(s, "the state");
+    auto made = std::make_unique<lvm_state>();
+    made->impl = original.impl->clone();
+    made->program.impl = original.program.impl;
+    *out = made.release();
+  });
+}
+
+lvm_status lvm_context_parallel_for(lvm_context* context, size_t count, lvm_task_fn fn, void* user) {
+  return guarded([&] {
+    needPointer(reinterpret_cast<const void*>(fn), "the task function");
+    need(context, "the context").impl->pool().run(count, [&](size_t task, size_t thread) { fn(user, task, uint32_t(thread)); });
+  });
 }
 
 lvm_status lvm_profile_create(const lvm_program* program, lvm_stage stage, lvm_profile** out) {

@@ -26,14 +26,21 @@ vm::Executor& executor(vm::Backend backend) {
   return *e;
 }
 
-// A chunk's converted inputs and vertex ids, one set a thread, kept from draw to draw.
-struct ChunkBuffers {
+}  // namespace
+
+// A chunk's converted inputs, vertex ids and quads, one set a thread, kept
+// from draw to draw, and the streams it hands the executor.
+struct State::ChunkBuffers {
   std::vector<uint32_t> converted, vertexIds;
   std::vector<vm::InputStream> inputs;
   std::vector<vm::OutputStream> outputs;
+  vm::QuadInputs quads;
 };
-ChunkBuffers& chunkBuffers() {
-  thread_local ChunkBuffers buffers;
+
+namespace {
+
+State::ChunkBuffers& chunkBuffers() {
+  thread_local State::ChunkBuffers buffers;
   return buffers;
 }
 
@@ -118,28 +125,16 @@ void State::drawIndexed(const void* indices, lvm_index_type type, size_t count) 
   run(Stage::Vertex, ids.data(), 0, ids.size(), maxIndex);
 }
 
-void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, size_t last) {
-  StageState& ss = stages_[stageIndex(stage)];
-  const StageProgram& sp = *program_->stage(stage);
-  const vm::Program& p = sp.program();
-  const auto& inputEntries = program_->inputs(stage);
+void State::checkOutputs(Stage stage, size_t last) const {
+  const StageState& ss = stages_[stageIndex(stage)];
+  const vm::Program& p = program_->stage(stage)->program();
   const auto& outputEntries = program_->outputs(stage);
   const char* what = stage == Stage::Vertex ? "vertex" : "invocation";
-
-  // Every buffer, for the last invocation the draw reaches, before anything runs.
-  for (size_t i = 0; i < inputEntries.size(); ++i) {
-    const Input& in = ss.inputs[i];
-    const vm::Binding& b = p.inputs[inputEntries[i].binding];
-    if (in.enabled && !fitsBuffer(b, in.format, in.size, last))
-      fail(LVM_ERROR_OUT_OF_RANGE, "input '" + b.name + "': " + what + " " + std::to_string(last) + " of " +
-                                       formatName(in.format) + " at offset " + std::to_string(in.format.offset) +
-                                       ", stride " + std::to_string(vertexStride(b, in.format)) +
-                                       " lies past the buffer's " + std::to_string(in.size) + " bytes");
-  }
   for (size_t o = 0; o < outputEntries.size(); ++o) {
     const Output& out = ss.outputs[o];
     if (!out.buffer) continue;
-    const uint32_t components = p.outputs[outputEntries[o].binding].registers();
+    // An Rgba8 output is one word an invocation.
+    const uint32_t components = out.format == vm::OutputFormat::Rgba8 ? 1 : p.outputs[outputEntries[o].binding].registers();
     // The last component of the last invocation ends the buffer's use.
     const uint64_t end = saturatingAdd(saturatingAdd(saturatingMul(uint64_t(last), uint64_t(out.stride)),
                                                      saturatingMul(uint64_t(components - 1), uint64_t(out.componentStride))),
@@ -158,17 +153,25 @@ void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, si
   if (stage == Stage::Fragment && discard_ && last >= discardSize_)
     fail(LVM_ERROR_OUT_OF_RANGE, "the discard buffer has " + std::to_string(discardSize_) + " flags; invocation " +
                                      std::to_string(last) + " needs more");
+}
 
-  const std::shared_ptr<Context>& context = program_->context();
-  if (!ss.plan || ss.planVersion != ss.version) {
-    ss.plan = vm::makeDrawPlan(context->backend(), sp.verified(), ss.uniforms.data());
-    ss.planVersion = ss.version;
+void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, size_t last) {
+  StageState& ss = stages_[stageIndex(stage)];
+  const vm::Program& p = program_->stage(stage)->program();
+  const auto& inputEntries = program_->inputs(stage);
+  const char* what = stage == Stage::Vertex ? "vertex" : "invocation";
+
+  // Every buffer, for the last invocation the draw reaches, before anything runs.
+  for (size_t i = 0; i < inputEntries.size(); ++i) {
+    const Input& in = ss.inputs[i];
+    const vm::Binding& b = p.inputs[inputEntries[i].binding];
+    if (in.enabled && !fitsBuffer(b, in.format, in.size, last))
+      fail(LVM_ERROR_OUT_OF_RANGE, "input '" + b.name + "': " + what + " " + std::to_string(last) + " of " +
+                                       formatName(in.format) + " at offset " + std::to_string(in.format.offset) +
+                                       ", stride " + std::to_string(vertexStride(b, in.format)) +
+                                       " lies past the buffer's " + std::to_string(in.size) + " bytes");
   }
-  const vm::DrawPlan& plan = *ss.plan;
-  const std::vector<const vm::Texture*> slots = textures(stage);
-  vm::DrawResources resources;
-  resources.textures = slots.data(), resources.textureCount = slots.size();
-  resources.limits = context->limits().execution;
+  checkOutputs(stage, last);
 
   // How each input register reaches the machine, for the whole draw.
   std::vector<InputSource> sources;
@@ -200,6 +203,112 @@ void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, si
   }
   for (const vm::Binding& b : p.inputs)
     if (b.name == "gl_VertexID") sources.push_back({InputSource::VertexId, {nullptr, 4, nullptr, b.first, 1}});
+  const bool vertexIds =
+      std::any_of(sources.begin(), sources.end(), [](const InputSource& s) { return s.kind == InputSource::VertexId; });
+
+  execute(stage, ids, first, count, [&](size_t start, size_t n, const uint32_t* chunkIds, ChunkBuffers& buf) {
+    buf.converted.resize(n * convertedWords);
+    // Converted inputs: each vertex's defaults first, then its components.
+    for (size_t i = 0; i < inputEntries.size(); ++i) {
+      if (convertedAt[i] < 0) continue;
+      const Input& in = ss.inputs[i];
+      const vm::Binding& b = p.inputs[inputEntries[i].binding];
+      const uint32_t* defaults = b.type.kind == ScalarKind::Float ? kFloatDefaults : kIntDefaults;
+      for (size_t v = 0; v < n; ++v)
+        for (uint32_t r = 0; r < b.registers(); ++r)
+          buf.converted[v * convertedWords + uint32_t(convertedAt[i]) + r] = defaults[r % b.type.rows];
+      vm::Binding place = b;
+      place.first = uint16_t(convertedAt[i]);
+      fetchVertices(place, convertedWords, in.format, in.buffer, chunkIds, first + start, n, buf.converted.data());
+    }
+    if (vertexIds) {
+      buf.vertexIds.resize(n);
+      for (size_t v = 0; v < n; ++v) buf.vertexIds[v] = uint32_t(chunkIds ? chunkIds[v] : first + start + v);
+    }
+    for (const InputSource& s : sources) {
+      vm::InputStream stream = s.stream;
+      switch (s.kind) {
+        case InputSource::Buffer:
+          if (chunkIds) stream.ids = chunkIds;
+          else stream.base = static_cast<const uint8_t*>(stream.base) + (first + start) * stream.stride;
+          break;
+        case InputSource::Converted:
+          stream.base = buf.converted.data() + s.convertedOffset, stream.stride = size_t(convertedWords) * 4;
+          break;
+        case InputSource::VertexId: stream.base = buf.vertexIds.data(); break;
+        case InputSource::Constant: break;
+      }
+      buf.inputs.push_back(stream);
+    }
+  });
+}
+
+void State::drawQuads(const lvm_primitive* primitives, size_t primitiveCount, const lvm_quad* quads, size_t quadCount,
+                      uint8_t* coverage) {
+  stageState(Stage::Fragment);
+  if (quadCount == 0) return;
+  if (quads == nullptr) fail(LVM_ERROR_INVALID_ARGUMENT, "the quads are NULL");
+  if (primitives == nullptr) fail(LVM_ERROR_INVALID_ARGUMENT, "the primitives are NULL");
+  if (quadCount > SIZE_MAX / 4) fail(LVM_ERROR_OUT_OF_RANGE, std::to_string(quadCount) + " quads overflow a draw");
+  const LinkedProgram::PlanePath& path = program_->planePath();
+  for (size_t k = 0; k < primitiveCount; ++k)
+    if (path.planes > 0 && primitives[k].planes == nullptr)
+      fail(LVM_ERROR_INVALID_ARGUMENT, "primitive " + std::to_string(k) + ": the planes are NULL, and the fragment " +
+                                           "shader's inputs take " + std::to_string(path.planes));
+  // Pixels within 2^24 of the origin are whole floats, and x + 1 cannot overflow.
+  constexpr int32_t kMaxPixel = 1 << 24;
+  for (size_t q = 0; q < quadCount; ++q) {
+    const lvm_quad& quad = quads[q];
+    if (quad.primitive >= primitiveCount)
+      fail(LVM_ERROR_OUT_OF_RANGE, "quad " + std::to_string(q) + " names primitive " + std::to_string(quad.primitive) +
+                                       " of " + std::to_string(primitiveCount));
+    if (quad.coverage > 15)
+      fail(LVM_ERROR_OUT_OF_RANGE, "quad " + std::to_string(q) + ": coverage " + std::to_string(quad.coverage) +
+                                       " has bits past the quad's four lanes");
+    if (quad.x < -kMaxPixel || quad.x >= kMaxPixel || quad.y < -kMaxPixel || quad.y >= kMaxPixel)
+      fail(LVM_ERROR_OUT_OF_RANGE, "quad " + std::to_string(q) + " at (" + std::to_string(quad.x) + ", " +
+                                       std::to_string(quad.y) + ") is more than 2^24 pixels from the origin");
+  }
+  checkOutputs(Stage::Fragment, 4 * quadCount - 1);
+
+  // The VM's own forms of the caller's structs (the VM depends on no API).
+  auto plane = [](const lvm_plane& p) { return vm::Plane{p.a0, p.dadx, p.dady}; };
+  std::vector<vm::Plane> planes(primitiveCount * path.planes);
+  std::vector<vm::QuadPrimitive> converted(primitiveCount);
+  for (size_t k = 0; k < primitiveCount; ++k) {
+    const lvm_primitive& from = primitives[k];
+    vm::QuadPrimitive& to = converted[k];
+    for (uint32_t i = 0; i < path.planes; ++i) planes[k * path.planes + i] = plane(from.planes[i]);
+    to.originX = from.origin_x, to.originY = from.origin_y;
+    to.invW = plane(from.inv_w), to.z = plane(from.z);
+    to.planes = planes.data() + k * path.planes;
+    to.frontFacing = from.front_facing ? vm::kTrue : 0;
+    to.pointX = from.point_x, to.pointY = from.point_y, to.pointSize = from.point_size;
+  }
+  std::vector<vm::Quad> vmQuads(quadCount);
+  for (size_t q = 0; q < quadCount; ++q) vmQuads[q] = {quads[q].x, quads[q].y, quads[q].primitive, quads[q].coverage};
+  execute(Stage::Fragment, nullptr, 0, 4 * quadCount, [&](size_t start, size_t, const uint32_t*, ChunkBuffers& buf) {
+    buf.quads = {vmQuads.data() + start / 4, converted.data(), path.inputs.data(), path.inputs.size(),
+                 coverage ? coverage + start / 4 : nullptr};
+  });
+}
+
+void State::execute(Stage stage, const uint32_t* ids, size_t first, size_t count, const ChunkInputs& chunkInputs) {
+  StageState& ss = stages_[stageIndex(stage)];
+  const StageProgram& sp = *program_->stage(stage);
+  const vm::Program& p = sp.program();
+  const auto& outputEntries = program_->outputs(stage);
+  const char* what = stage == Stage::Vertex ? "vertex" : "invocation";
+  const std::shared_ptr<Context>& context = program_->context();
+  if (!ss.plan || ss.planVersion != ss.version) {
+    ss.plan = vm::makeDrawPlan(context->backend(), sp.verified(), ss.uniforms.data());
+    ss.planVersion = ss.version;
+  }
+  const vm::DrawPlan& plan = *ss.plan;
+  const std::vector<const vm::Texture*> slots = textures(stage);
+  vm::DrawResources resources;
+  resources.textures = slots.data(), resources.textureCount = slots.size();
+  resources.limits = context->limits().execution;
 
   // A profiled or traced draw: one executor call on this thread, observed.
   std::unique_ptr<vm::BatchObserver> watcher;
@@ -225,64 +334,37 @@ void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, si
     observer = watcher->observer(), observing = &observer;
   }
 
+  // Chunks are whole batches (so whole quads); on the calling thread alone
+  // for a small draw, an observed one, or a state that asks for it.
   const size_t threads = context->pool().threads();
-  const size_t chunk = observing || count <= kInlineInvocations
-                           ? count
-                           : std::clamp((count / (threads * 4) + kBatch - 1) / kBatch * kBatch, kMinChunk, kMaxChunk);
+  const bool oneChunk = observing || threading_ == Threading::Caller || count <= kInlineInvocations;
+  const size_t chunk = oneChunk ? count
+                                : std::clamp((count / (threads * 4) + kBatch - 1) / kBatch * kBatch, kMinChunk, kMaxChunk);
   const size_t chunks = (count + chunk - 1) / chunk;
   std::vector<vm::ExecResult> results(chunks);
-  auto runChunk = [&](size_t c) {
+  auto runChunk = [&](size_t c, size_t) {
     const size_t start = c * chunk, n = std::min(chunk, count - start);
     const uint32_t* chunkIds = ids ? ids + start : nullptr;
     ChunkBuffers& buf = chunkBuffers();
     buf.inputs.clear(), buf.outputs.clear();
-    buf.converted.resize(n * convertedWords);
-    // Converted inputs: each vertex's defaults first, then its components.
-    for (size_t i = 0; i < inputEntries.size(); ++i) {
-      if (convertedAt[i] < 0) continue;
-      const Input& in = ss.inputs[i];
-      const vm::Binding& b = p.inputs[inputEntries[i].binding];
-      const uint32_t* defaults = b.type.kind == ScalarKind::Float ? kFloatDefaults : kIntDefaults;
-      for (size_t v = 0; v < n; ++v)
-        for (uint32_t r = 0; r < b.registers(); ++r)
-          buf.converted[v * convertedWords + uint32_t(convertedAt[i]) + r] = defaults[r % b.type.rows];
-      vm::Binding place = b;
-      place.first = uint16_t(convertedAt[i]);
-      fetchVertices(place, convertedWords, in.format, in.buffer, chunkIds, first + start, n, buf.converted.data());
-    }
-    if (std::any_of(sources.begin(), sources.end(), [](const InputSource& s) { return s.kind == InputSource::VertexId; })) {
-      buf.vertexIds.resize(n);
-      for (size_t v = 0; v < n; ++v) buf.vertexIds[v] = uint32_t(chunkIds ? chunkIds[v] : first + start + v);
-    }
-    for (const InputSource& s : sources) {
-      vm::InputStream stream = s.stream;
-      switch (s.kind) {
-        case InputSource::Buffer:
-          if (chunkIds) stream.ids = chunkIds;
-          else stream.base = static_cast<const uint8_t*>(stream.base) + (first + start) * stream.stride;
-          break;
-        case InputSource::Converted:
-          stream.base = buf.converted.data() + s.convertedOffset, stream.stride = size_t(convertedWords) * 4;
-          break;
-        case InputSource::VertexId: stream.base = buf.vertexIds.data(); break;
-        case InputSource::Constant: break;
-      }
-      buf.inputs.push_back(stream);
-    }
+    chunkInputs(start, n, chunkIds, buf);
     for (size_t o = 0; o < outputEntries.size(); ++o) {
       const Output& out = ss.outputs[o];
       if (!out.buffer) continue;
       const vm::Binding& b = p.outputs[outputEntries[o].binding];
-      vm::OutputStream stream{out.buffer, out.stride, chunkIds, b.first, b.registers(), out.componentStride};
+      vm::OutputStream stream{out.buffer, out.stride, chunkIds, b.first, b.registers(), out.componentStride, out.format};
+      if (out.format == vm::OutputFormat::Rgba8) stream.components = std::min(b.registers(), 4u);
       if (!chunkIds) stream.base = static_cast<uint8_t*>(out.buffer) + (first + start) * out.stride;
       buf.outputs.push_back(stream);
     }
     vm::Invocations calls{n, buf.inputs.data(), buf.inputs.size(), buf.outputs.data(), buf.outputs.size(), nullptr};
     if (stage == Stage::Fragment && discard_) calls.killed = discard_ + first + start;
+    if (buf.quads.quads) calls.quads = &buf.quads;
     results[c] = executor(plan.backend()).run(plan, resources, calls, observing);
+    buf.quads = {};
     if (!results[c].ok) results[c].invocation = chunkIds ? chunkIds[results[c].invocation] : first + start + results[c].invocation;
   };
-  if (chunks == 1) runChunk(0);
+  if (chunks == 1) runChunk(0, 0);
   else context->pool().run(chunks, runChunk);
   for (const vm::ExecResult& r : results)
     if (!r.ok)

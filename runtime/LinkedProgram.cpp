@@ -165,11 +165,19 @@ void LinkedProgram::addStage(Stage s, const StageProgram& stage) {
     if (index == 0) e.binding[si] = int32_t(slot);
   }
   const auto& inputDeclared = s == Stage::Vertex ? r.attributes : r.varyingsIn;
+  std::vector<int32_t> planes;
+  if (s == Stage::Fragment) planePath_.inputs = vm::planeInputs(p, planePath_.planes, &planes);
   for (uint32_t k = 0; k < p.inputs.size(); ++k) {
     const vm::Binding& b = p.inputs[k];
     if (b.name == "gl_VertexID" || b.name == "gl_InstanceID") continue;  // the draw's own
     const Variable* v = declared(inputDeclared, b.name);
-    inputs_[si].push_back({b.name, b.type, b.arraySize, v ? v->precision : Precision::None, k});
+    InterfaceEntry entry{b.name, b.type, b.arraySize, v ? v->precision : Precision::None, k};
+    if (s == Stage::Fragment) {
+      const vm::PlaneInput::Kind kind = planePath_.inputs[k].kind;
+      entry.plane = planes[k];
+      entry.interpolation = kind == vm::PlaneInput::Kind::Flat ? Interpolation::Flat : Interpolation::Smooth;
+    }
+    inputs_[si].push_back(entry);
   }
   for (uint32_t k = 0; k < p.outputs.size(); ++k) {
     const vm::Binding& b = p.outputs[k];

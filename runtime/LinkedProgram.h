@@ -41,6 +41,8 @@ struct InterfaceEntry {
   uint32_t arraySize = 0;
   Precision precision = Precision::None;
   uint32_t binding = 0;  // into the stage program's inputs or outputs
+  Interpolation interpolation = Interpolation::Smooth;  // a fragment input's, on the plane path
+  int32_t plane = -1;  // a fragment input's first plane on the plane path; -1: a built-in, or not a fragment input
 };
 
 struct BlockEntry {
@@ -92,6 +94,14 @@ class LinkedProgram {
 
   const std::vector<BlockEntry>& blocks() const { return blocks_; }
 
+  // How the plane path fills the fragment stage's inputs (vm::planeInputs),
+  // and the planes a primitive gives it.
+  struct PlanePath {
+    std::vector<vm::PlaneInput> inputs;
+    uint32_t planes = 0;
+  };
+  const PlanePath& planePath() const { return planePath_; }
+
   // Whether a shader declares it, used or not (lvm_declares_uniform, lvm_declares_input).
   bool declaresUniform(std::string_view name) const;
   bool declaresInput(Stage s, std::string_view name) const;
@@ -107,6 +117,7 @@ class LinkedProgram {
   uint32_t samplerUnits_ = 0;
   std::array<std::vector<InterfaceEntry>, kStages> inputs_, outputs_;
   std::vector<BlockEntry> blocks_;
+  PlanePath planePath_;
 };
 
 // GL's type number of a basic type (LVM_FLOAT_VEC3, LVM_SAMPLER_2D).

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -39,6 +40,7 @@ class State {
   void inputValue(Stage stage, uint32_t index, const uint32_t value[4], ScalarKind kind);
   void outputBuffer(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size);
   void outputPlanes(Stage stage, uint32_t index, void* buffer, size_t planeStride, size_t size);
+  void outputRgba8(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size);
   void discardBuffer(uint8_t* flags, size_t size);
 
   // lanevm's tools: a profile of the stage's draws (of this program and
@@ -49,6 +51,20 @@ class State {
   // Invocations first .. first + count - 1, or, with `ids`, those vertices.
   void draw(Stage stage, size_t first, size_t count);
   void drawIndexed(const void* indices, lvm_index_type type, size_t count);
+  // The plane path: the fragment stage over quads (lvm_draw_quads).
+  void drawQuads(const lvm_primitive* primitives, size_t primitiveCount, const lvm_quad* quads, size_t quadCount,
+                 uint8_t* coverage);
+
+  // Where a draw runs: split across the context's pool, or on the calling
+  // thread alone (a state an embedder's own worker draws with).
+  enum class Threading : uint8_t { Pool, Caller };
+  void setThreading(Threading threading) { threading_ = threading; }
+
+  // A state with the same values, bindings and threading, for another
+  // thread: everything but the tools (a profile or trace stays with this one).
+  std::unique_ptr<State> clone() const;
+
+  struct ChunkBuffers;
 
  private:
   struct Input {
@@ -63,6 +79,7 @@ class State {
     void* buffer = nullptr;
     size_t stride = 0, size = 0;
     size_t componentStride = 4;
+    vm::OutputFormat format = vm::OutputFormat::Words;
   };
   struct StageState {
     std::vector<uint32_t> uniforms;  // the uniform region as set
@@ -79,8 +96,15 @@ class State {
   const vm::Binding& outputBinding(Stage stage, uint32_t index);  // throws for an index it lacks
   const UniformEntry& located(int32_t location, uint32_t& element) const;
   void writeUniform(const UniformEntry& e, uint32_t element, uint32_t component, uint32_t bits);
+  // Every output buffer and the discard buffer, for invocation `last`.
+  void checkOutputs(Stage stage, size_t last) const;
   // Runs the invocations `ids` names (or first ..), after every check.
   void run(Stage stage, const uint32_t* ids, size_t first, size_t count, size_t last);
+  // Runs `count` invocations in chunks, each given its inputs by
+  // `chunkInputs(start, n, ids, buffers)`, its outputs where the state's
+  // buffers are; the plan, textures, tools and threads as the state says.
+  using ChunkInputs = std::function<void(size_t start, size_t n, const uint32_t* ids, ChunkBuffers& buffers)>;
+  void execute(Stage stage, const uint32_t* ids, size_t first, size_t count, const ChunkInputs& chunkInputs);
   std::vector<const vm::Texture*> textures(Stage stage) const;
 
   std::shared_ptr<const LinkedProgram> program_;
@@ -89,6 +113,7 @@ class State {
   std::vector<std::shared_ptr<const TextureObject>> units_;
   uint8_t* discard_ = nullptr;
   size_t discardSize_ = 0;
+  Threading threading_ = Threading::Pool;
 };
 
 }  // namespace lanevm::runtime

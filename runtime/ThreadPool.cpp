@@ -2,8 +2,14 @@
 
 namespace lanevm::runtime {
 
+namespace {
+// The pool whose job this thread is in, and its thread number there.
+thread_local const ThreadPool* currentPool = nullptr;
+thread_local size_t currentThread = 0;
+}  // namespace
+
 ThreadPool::ThreadPool(size_t threads) {
-  for (size_t i = 1; i < threads; ++i) workers_.emplace_back([this] { work(); });
+  for (size_t i = 1; i < threads; ++i) workers_.emplace_back([this, i] { work(i); });
 }
 
 ThreadPool::~ThreadPool() {
@@ -16,19 +22,20 @@ ThreadPool::~ThreadPool() {
 }
 
 // Takes tasks until none is left; the lock is held only to take one.
-void ThreadPool::takeTasks() {
+void ThreadPool::takeTasks(size_t thread) {
   std::unique_lock<std::mutex> lock(mutex_);
   while (next_ < tasks_) {
     const size_t task = next_++;
     const auto* fn = task_;
     lock.unlock();
-    (*fn)(task);
+    (*fn)(task, thread);
     lock.lock();
     if (++finished_ == tasks_) done_.notify_all();
   }
 }
 
-void ThreadPool::work() {
+void ThreadPool::work(size_t thread) {
+  currentPool = this, currentThread = thread;
   uint64_t seen = 0;
   while (true) {
     {
@@ -37,27 +44,33 @@ void ThreadPool::work() {
       if (stopping_) return;
       seen = generation_;
     }
-    takeTasks();
+    takeTasks(thread);
   }
 }
 
-void ThreadPool::run(size_t tasks, const std::function<void(size_t)>& task) {
+void ThreadPool::run(size_t tasks, const Task& task) {
   if (tasks == 0) return;
-  if (workers_.empty() || tasks == 1) {
-    for (size_t i = 0; i < tasks; ++i) task(i);
+  if (currentPool == this) {  // a task's own job: on its thread, which is its alone
+    for (size_t i = 0; i < tasks; ++i) task(i, currentThread);
     return;
   }
   std::lock_guard<std::mutex> job(jobMutex_);
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    task_ = &task, tasks_ = tasks, next_ = 0, finished_ = 0;
-    ++generation_;
+  currentPool = this, currentThread = 0;
+  if (workers_.empty() || tasks == 1) {
+    for (size_t i = 0; i < tasks; ++i) task(i, 0);
+  } else {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      task_ = &task, tasks_ = tasks, next_ = 0, finished_ = 0;
+      ++generation_;
+    }
+    wake_.notify_all();
+    takeTasks(0);
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [&] { return finished_ == tasks_; });
+    task_ = nullptr, tasks_ = 0;
   }
-  wake_.notify_all();
-  takeTasks();
-  std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [&] { return finished_ == tasks_; });
-  task_ = nullptr, tasks_ = 0;
+  currentPool = nullptr;
 }
 
 }  // namespace lanevm::runtime

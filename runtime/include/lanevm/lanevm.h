@@ -11,7 +11,8 @@
  *                between threads
  *   lvm_state    one user's values for a program: uniforms, vertex inputs,
  *                textures, where the outputs go. Not thread-safe: one per
- *                thread that draws (a draw itself runs on the pool)
+ *                thread that draws (lvm_state_clone); a draw itself runs
+ *                on the pool, or on the calling thread
  *   lvm_texture  a 2D or cube texture with its mipmaps
  *
  * Every enum has a *_MAX_ENUM member, so that it is 32 bits wide and any
@@ -183,6 +184,12 @@ typedef enum lvm_precision {
   LVM_PRECISION_MAX_ENUM = 0x7fffffff
 } lvm_precision;
 
+/* A fragment input's interpolation qualifier (GLSL ES 3.00 §4.3.9); integer
+ * inputs are flat. */
+typedef enum lvm_interpolation {
+  LVM_INTERPOLATION_SMOOTH = 0, LVM_INTERPOLATION_FLAT = 1, LVM_INTERPOLATION_MAX_ENUM = 0x7fffffff
+} lvm_interpolation;
+
 /* An active variable, as glGetActiveUniform and glGetActiveAttrib tell it.
  * The name is valid while the program lives. */
 typedef struct lvm_variable_info {
@@ -191,6 +198,12 @@ typedef struct lvm_variable_info {
   uint32_t array_size;    /* 0 for a non-array */
   int32_t location;       /* uniforms: the first element's; inputs and outputs: their index */
   lvm_precision precision;
+  /* Fragment inputs: how the plane path (lvm_draw_quads) fills it, and the
+   * first of its planes in a primitive's `planes`, one a component; -1 for
+   * gl_FragCoord, gl_FrontFacing and gl_PointCoord, which the VM derives.
+   * Other variables: smooth, -1. */
+  lvm_interpolation interpolation;
+  int32_t plane;
 } lvm_variable_info;
 
 /* Uniforms, as glGetUniformLocation: "light.position", "u_lights[2].color",
@@ -462,6 +475,97 @@ typedef enum lvm_index_type {
 /* The vertex stage for the vertices `count` indices name, each shaded once
  * however often it is named, its outputs at its index. */
 lvm_status lvm_draw_indexed(lvm_state* state, const void* indices, lvm_index_type type, size_t count);
+
+/* --------------------------------------------- the plane path (fragments) */
+
+/* A rasterizer's way to shade: it describes each primitive once, as planes
+ * over the window, and hands over 2x2 quads with their coverage; the VM
+ * evaluates every input at every pixel in SIMD, straight into its
+ * registers, so that no fragment row is written, copied or transposed.
+ * docs/embedding.md's "Writing a rasterizer" walks through it. */
+
+/* A value over the window: at a pixel centre (x, y) = (i + 0.5, j + 0.5) it
+ * is (a0 + dadx * (x - origin_x)) + dady * (y - origin_y), in float, in that
+ * order, the primitive's origin being near the primitive so that a0 is
+ * precise. */
+typedef struct lvm_plane {
+  float a0, dadx, dady;
+} lvm_plane;
+
+/* One primitive. A smooth input is its plane of value / w over the plane of
+ * 1 / w, perspective-correct (an inv_w of (1, 0, 0) interpolates affinely);
+ * a flat input's plane has its value's 32 bits in a0 (an int or uint
+ * reinterpreted), from the provoking vertex. `planes` holds
+ * lvm_fragment_plane_count of them: input i's components from its info's
+ * `plane`. The VM derives gl_FragCoord (x, y, the z plane, the 1 / w
+ * plane), gl_FrontFacing and gl_PointCoord ((0.5 + (x - point_x) /
+ * point_size, 0.5 - (y - point_y) / point_size); (0, 0) where point_size
+ * is 0, for a primitive that is not a point). */
+typedef struct lvm_primitive {
+  float origin_x, origin_y;
+  lvm_plane inv_w;
+  lvm_plane z;
+  const lvm_plane* planes;
+  int front_facing;
+  float point_x, point_y, point_size;
+} lvm_primitive;
+
+/* A 2x2 quad: lanes 0 to 3 are the pixels (x, y), (x + 1, y), (x, y + 1),
+ * (x + 1, y + 1); coverage bit l is set for a lane the primitive covers. */
+typedef struct lvm_quad {
+  int32_t x, y;
+  uint32_t primitive;  /* into the draw's primitives */
+  uint32_t coverage;   /* 0 to 15 */
+} lvm_quad;
+
+/* The planes a primitive holds for the program's fragment inputs. */
+uint32_t lvm_fragment_plane_count(const lvm_program* program);
+
+/* The fragment stage over quads: invocation 4q + l is lane l of quads[q],
+ * its outputs written where lvm_draw writes invocation 4q + l, each
+ * output's and the discard buffer's sizes checked for all of them first.
+ * An uncovered lane (a helper) runs, for derivatives, and writes no output;
+ * nor does a lane that discards. `coverage` (NULL, or quad_count bytes)
+ * receives each quad's coverage less its discarded lanes. Fails before
+ * anything runs for a quad whose primitive is not below primitive_count, a
+ * coverage above 15, or a pixel 2^24 or more from (0, 0). The fragment
+ * stage's input pointers are not read: the planes are its inputs. */
+lvm_status lvm_draw_quads(lvm_state* state, const lvm_primitive* primitives, size_t primitive_count,
+                          const lvm_quad* quads, size_t quad_count, uint8_t* coverage);
+
+/* Output `index` as an RGBA8 colour: one word an invocation, at `stride`
+ * bytes apart (0: 4), of four bytes r, g, b, a, each floor(clamp(v, 0, 1) *
+ * 255 + 0.5) (NaN as 0), an output of fewer components taking the rest
+ * from (0, 0, 0, 1): what an RGBA8 colour buffer holds. */
+lvm_status lvm_output_rgba8(lvm_state* state, lvm_stage stage, uint32_t index, void* buffer, size_t stride,
+                            size_t buffer_size);
+
+/* ------------------------------------------------------------- threads */
+
+typedef enum lvm_threading {
+  LVM_THREADING_POOL = 0,   /* a draw splits across the context's threads (the default) */
+  LVM_THREADING_CALLER = 1, /* a draw runs on the calling thread alone */
+  LVM_THREADING_MAX_ENUM = 0x7fffffff
+} lvm_threading;
+
+/* Where the state's draws run: for an embedder's own workers, each drawing
+ * with its own state, LVM_THREADING_CALLER. */
+lvm_status lvm_state_set_threading(lvm_state* state, lvm_threading threading);
+
+/* A new state with this one's uniforms, textures, inputs, outputs, discard
+ * buffer and threading (not its profile or trace): cheap, for another
+ * thread to draw with. The clone shares nothing it can change with the
+ * original; give it buffers of its own before both draw at once. */
+lvm_status lvm_state_clone(const lvm_state* state, lvm_state** clone);
+
+/* Calls fn(user, task, thread) for every task below `count`, spread over the
+ * context's threads, the caller's included, and returns when all have
+ * returned: the context's pool, lent, so that a process has one. `thread`
+ * is below lvm_context_threads, and no two calls at once share one (a
+ * per-thread state or buffer may be indexed by it). A task may draw, but
+ * only with a state whose threading is LVM_THREADING_CALLER. */
+typedef void (*lvm_task_fn)(void* user, size_t task, uint32_t thread);
+lvm_status lvm_context_parallel_for(lvm_context* context, size_t count, lvm_task_fn fn, void* user);
 
 /* ------------------------------------------------ tools for shader authors */
 

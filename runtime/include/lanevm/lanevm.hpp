@@ -83,6 +83,15 @@ class Context : public Handle<lvm_context, lvm_context_destroy> {
     return v;
   }
   void useEs2MinimumLimits() { check(lvm_context_use_es2_minimum_limits(h_)); }
+  // fn(task, thread) for every task below `count`, on the context's threads
+  // (lvm_context_parallel_for). fn must not throw.
+  void parallelFor(size_t count, const std::function<void(size_t task, uint32_t thread)>& fn) {
+    check(lvm_context_parallel_for(h_, count,
+                                   [](void* user, size_t task, uint32_t thread) {
+                                     (*static_cast<const std::function<void(size_t, uint32_t)>*>(user))(task, thread);
+                                   },
+                                   const_cast<void*>(static_cast<const void*>(&fn))));
+  }
 };
 
 // One stage's shader: GLSL text, a SPIR-V binary or a .lvm file's bytes.
@@ -219,24 +228,52 @@ class State : public Handle<lvm_state, lvm_state_destroy> {
   void depthRange(float nearValue, float farValue) { check(lvm_depth_range(h_, nearValue, farValue)); }
   void bindTexture(uint32_t unit, const Texture* texture) { check(lvm_bind_texture(h_, unit, texture ? texture->get() : nullptr)); }
 
-  // Inputs and outputs by name; a name the stage does not use is an error.
+  // Inputs and outputs by name, or by index (lvm_input_location,
+  // lvm_output_location); a name the stage does not use is an error.
   void input(lvm_stage stage, const char* name, int32_t size, lvm_component_type type, bool normalized, size_t stride,
              const void* buffer, size_t bufferSize, size_t offset = 0) {
-    check(lvm_input_pointer(h_, stage, index(lvm_input_location(program_, stage, name), "input", name), size, type,
-                            normalized, stride, buffer, bufferSize, offset));
+    input(stage, located(lvm_input_location(program_, stage, name), "input", name), size, type, normalized, stride,
+          buffer, bufferSize, offset);
+  }
+  void input(lvm_stage stage, int32_t index, int32_t size, lvm_component_type type, bool normalized, size_t stride,
+             const void* buffer, size_t bufferSize, size_t offset = 0) {
+    check(lvm_input_pointer(h_, stage, uint32_t(index), size, type, normalized, stride, buffer, bufferSize, offset));
   }
   void output(lvm_stage stage, const char* name, void* buffer, size_t stride, size_t bufferSize) {
-    check(lvm_output_buffer(h_, stage, index(lvm_output_location(program_, stage, name), "output", name), buffer, stride,
-                            bufferSize));
+    output(stage, located(lvm_output_location(program_, stage, name), "output", name), buffer, stride, bufferSize);
+  }
+  void output(lvm_stage stage, int32_t index, void* buffer, size_t stride, size_t bufferSize) {
+    check(lvm_output_buffer(h_, stage, uint32_t(index), buffer, stride, bufferSize));
   }
   void outputPlanes(lvm_stage stage, const char* name, void* buffer, size_t planeStride, size_t bufferSize) {
-    check(lvm_output_planes(h_, stage, index(lvm_output_location(program_, stage, name), "output", name), buffer,
-                            planeStride, bufferSize));
+    outputPlanes(stage, located(lvm_output_location(program_, stage, name), "output", name), buffer, planeStride,
+                 bufferSize);
+  }
+  void outputPlanes(lvm_stage stage, int32_t index, void* buffer, size_t planeStride, size_t bufferSize) {
+    check(lvm_output_planes(h_, stage, uint32_t(index), buffer, planeStride, bufferSize));
+  }
+  void outputRgba8(lvm_stage stage, const char* name, void* buffer, size_t stride, size_t bufferSize) {
+    outputRgba8(stage, located(lvm_output_location(program_, stage, name), "output", name), buffer, stride, bufferSize);
+  }
+  void outputRgba8(lvm_stage stage, int32_t index, void* buffer, size_t stride, size_t bufferSize) {
+    check(lvm_output_rgba8(h_, stage, uint32_t(index), buffer, stride, bufferSize));
   }
   void discards(uint8_t* flags, size_t size) { check(lvm_discard_buffer(h_, flags, size)); }
   void draw(lvm_stage stage, size_t first, size_t count) { check(lvm_draw(h_, stage, first, count)); }
   void drawIndexed(const void* indices, lvm_index_type type, size_t count) {
     check(lvm_draw_indexed(h_, indices, type, count));
+  }
+  // The plane path (lvm_draw_quads).
+  void drawQuads(const lvm_primitive* primitives, size_t primitiveCount, const lvm_quad* quads, size_t quadCount,
+                 uint8_t* coverage = nullptr) {
+    check(lvm_draw_quads(h_, primitives, primitiveCount, quads, quadCount, coverage));
+  }
+  void threading(lvm_threading threading) { check(lvm_state_set_threading(h_, threading)); }
+  // A state with this one's values, for another thread (lvm_state_clone).
+  State clone() const {
+    lvm_state* copy = nullptr;
+    check(lvm_state_clone(h_, &copy));
+    return State(copy);
   }
 
   // lanevm's tools: the stage's draws count into `profile` (nullptr stops),
@@ -259,9 +296,10 @@ class State : public Handle<lvm_state, lvm_state_destroy> {
   }
 
  private:
-  static uint32_t index(int32_t location, const char* what, const char* name) {
+  explicit State(lvm_state* adopted) : program_(lvm_state_program(adopted)) { h_ = adopted; }
+  static int32_t located(int32_t location, const char* what, const char* name) {
     if (location < 0) throw Error(LVM_ERROR_NOT_FOUND, std::string("no ") + what + " named '" + name + "'");
-    return uint32_t(location);
+    return location;
   }
   const lvm_program* program_ = nullptr;  // the state's own reference
   std::unique_ptr<TraceFn> traceFn_;      // where the trace's C callback goes
