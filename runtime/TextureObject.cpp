@@ -95,8 +95,10 @@ void TextureObject::image(lvm_face face, uint32_t level, lvm_texture_format form
                           const void* data, size_t size) {
   const size_t f = faceIndex(face);
   if (texelBytes(format) == 0) fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture format " + std::to_string(int(format)));
-  if (width == 0 || height == 0 || width > kMaxSize || height > kMaxSize)
-    fail(LVM_ERROR_OUT_OF_RANGE, "a texture level is 1 to " + std::to_string(kMaxSize) + " texels on a side, not " +
+  const uint32_t maxSize = target_ == LVM_TEXTURE_CUBE_MAP ? kMaxCubeSize : kMaxSize;
+  if (width == 0 || height == 0 || width > maxSize || height > maxSize)
+    fail(LVM_ERROR_OUT_OF_RANGE, std::string(target_ == LVM_TEXTURE_CUBE_MAP ? "a cube map's" : "a texture") +
+                                     " level is 1 to " + std::to_string(maxSize) + " texels on a side, not " +
                                      std::to_string(width) + " x " + std::to_string(height));
   if (level >= levelsOf(kMaxSize, kMaxSize))
     fail(LVM_ERROR_OUT_OF_RANGE, "level " + std::to_string(level) + " is past the last a texture can have");
@@ -116,6 +118,7 @@ void TextureObject::image(lvm_face face, uint32_t level, lvm_texture_format form
   auto& levels = faces_[f];
   if (levels.size() <= level) levels.resize(level + 1);
   levels[level] = std::move(converted);
+  levelsChanged_ = true;
   rebuild();
 }
 
@@ -150,6 +153,7 @@ void TextureObject::generateMipmap() {
       levels[l] = std::move(dst);
     }
   }
+  levelsChanged_ = true;
   rebuild();
 }
 
@@ -189,10 +193,14 @@ uint32_t TextureObject::completeLevels() const {
 
 void TextureObject::rebuild() {
   const uint32_t levels = completeLevels();
-  view_.levels.clear();
-  view_.levelCount = levels;
-  for (const auto& face : faces_)
-    for (uint32_t l = 0; l < levels; ++l) view_.levels.push_back({face[l].width, face[l].height, face[l].texels.data()});
+  if (levelsChanged_ || levels != sampledLevels_) {
+    sampled_ = {};
+    for (const auto& face : faces_)
+      for (uint32_t l = 0; l < levels; ++l) sampled_.addLevel(face[l].width, face[l].height, face[l].texels.data());
+    sampledLevels_ = levels;
+    levelsChanged_ = false;
+  }
+  sampled_.point(view_, levels);
   view_.wrapS = wrapOf(wrapS_), view_.wrapT = wrapOf(wrapT_);
   view_.magFilter = filterOf(magFilter_), view_.minFilter = filterOf(minFilter_);
   view_.mipmapped = mipmapFilter();

@@ -13,10 +13,14 @@
 
 namespace lanevm::runtime {
 
+// The texels of a square level and its mip chain.
+constexpr uint64_t chainTexels(uint64_t size) { return size ? size * size + chainTexels(size / 2) : 0; }
+
 class TextureObject {
  public:
-  // GL_MAX_TEXTURE_SIZE and GL_MAX_CUBE_MAP_TEXTURE_SIZE.
-  static constexpr uint32_t kMaxSize = 16384;
+  // GL_MAX_TEXTURE_SIZE and GL_MAX_CUBE_MAP_TEXTURE_SIZE: a texture with its
+  // mipmaps stays within vm::kMaxTexels.
+  static constexpr uint32_t kMaxSize = 16384, kMaxCubeSize = 8192;
 
   explicit TextureObject(lvm_texture_target target);
 
@@ -45,7 +49,14 @@ class TextureObject {
   std::vector<std::vector<Level>> faces_;  // one for 2D, six for a cube map
   int32_t minFilter_ = LVM_NEAREST_MIPMAP_LINEAR, magFilter_ = LVM_LINEAR;
   int32_t wrapS_ = LVM_REPEAT, wrapT_ = LVM_REPEAT;
+  // The levels the view samples, in one array; remade when the levels or
+  // the filter's need of them change, not for a wrap mode.
+  vm::TextureData sampled_;
+  uint32_t sampledLevels_ = 0;
+  bool levelsChanged_ = true;
   vm::Texture view_;
 };
+static_assert(chainTexels(TextureObject::kMaxSize) <= vm::kMaxTexels &&
+              6 * chainTexels(TextureObject::kMaxCubeSize) <= vm::kMaxTexels);
 
 }  // namespace lanevm::runtime

@@ -394,16 +394,19 @@ TEST(Opcodes, TextureLookups) {
   // A 2x2 texture, row t = 0 first: red, green / blue, white. A cube whose
   // face f is (f, f + 0.1, f + 0.2, f + 0.3).
   const float texels[16] = {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 1, 1, 1, 1};
+  vm::TextureData data2d, cubeData;
+  data2d.addLevel(2, 2, texels);
   vm::Texture tex2d;
-  tex2d.levels = {{2, 2, texels}};
+  data2d.point(tex2d, 1);
   tex2d.magFilter = tex2d.minFilter = vm::Filter::Nearest;
   float faces[6][4];
   vm::Texture cube;
   cube.dim = SamplerDim::Cube;
   for (int f = 0; f < 6; ++f) {
     for (int c = 0; c < 4; ++c) faces[f][c] = float(f) + 0.1f * float(c);
-    cube.levels.push_back({1, 1, faces[f]});
+    cubeData.addLevel(1, 1, faces[f]);
   }
+  cubeData.point(cube, 1);
   ProgramBuilder b(3, 28, 0, {bits(0.0f), bits(1.0f)});
   b.program().samplers = {{"s_2d", SamplerDim::Tex2D}, {"s_cube", SamplerDim::Cube}, {"s_unbound", SamplerDim::Tex2D}};
   auto dst = [&](uint32_t first) { return std::array<uint32_t, 4>{b.out(first), b.out(first + 1), b.out(first + 2), b.out(first + 3)}; };
@@ -446,9 +449,11 @@ TEST(Opcodes, TextureSizeAndTexelFetch) {
   const float level0[4 * 4 * 2] = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3,
                                    4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 6, 7, 7, 7, 7};  // 4x2
   const float level1[4 * 2] = {8, 8, 8, 8, 9, 9, 9, 9};                            // 2x1
+  vm::TextureData data;
+  data.addLevel(4, 2, level0);
+  data.addLevel(2, 1, level1);
   vm::Texture tex;
-  tex.levels = {{4, 2, level0}, {2, 1, level1}};
-  tex.levelCount = 2;
+  data.point(tex, 2);
   ProgramBuilder b(3, 6, 0);
   b.program().samplers = {{"s", SamplerDim::Tex2D}};
   b.op(Op::TEXSIZE, {b.out(0), b.out(1), 0, b.in(2)});
@@ -467,8 +472,10 @@ TEST(Opcodes, TextureSizeAndTexelFetch) {
 
 TEST(Opcodes, LinearFilteringAndWrapModes) {
   const float texels[8] = {0, 0, 0, 0, 1, 1, 1, 1};  // 2x1: black, white
+  vm::TextureData data;
+  data.addLevel(2, 1, texels);
   vm::Texture tex;
-  tex.levels = {{2, 1, texels}};
+  data.point(tex, 1);
   ProgramBuilder b(2, 4, 0);
   b.program().samplers = {{"s", SamplerDim::Tex2D}};
   b.op(Op::TEX2D, {b.out(0), b.out(1), b.out(2), b.out(3), 0, b.in(0), b.in(1)});
@@ -729,14 +736,18 @@ TEST_P(OpcodesOnBackends, DerivativesAreDifferencesWithinAQuad) {
 // is l everywhere, NEAREST_MIPMAP_NEAREST, on every backend.
 TEST_P(OpcodesOnBackends, GradientsChooseTheMipLevel) {
   if (!vm::cpuSupports(GetParam())) GTEST_SKIP();
-  std::vector<std::vector<float>> levels;
+  vm::TextureData data2d, cubeData;
   vm::Texture tex2d, cube;
   cube.dim = SamplerDim::Cube;
-  for (uint32_t l = 0, size = 8; l < 4; ++l, size /= 2) levels.emplace_back(size * size * 4, float(l));
-  for (uint32_t l = 0, size = 8; l < 4; ++l, size /= 2) tex2d.levels.push_back({size, size, levels[l].data()});
-  for (int face = 0; face < 6; ++face) cube.levels.insert(cube.levels.end(), tex2d.levels.begin(), tex2d.levels.end());
+  for (int face = 0; face < 7; ++face)
+    for (uint32_t l = 0, size = 8; l < 4; ++l, size /= 2) {
+      const std::vector<float> level(size * size * 4, float(l));
+      (face == 6 ? data2d : cubeData).addLevel(size, size, level.data());
+    }
+  data2d.point(tex2d, 4);
+  cubeData.point(cube, 4);
   for (vm::Texture* t : {&tex2d, &cube}) {
-    t->levelCount = 4, t->mipmapped = true;
+    t->mipmapped = true;
     t->minFilter = t->magFilter = vm::Filter::Nearest, t->mipFilter = vm::Filter::Nearest;
   }
   // Inputs: s, t, ds/dx, dt/dx, ds/dy, dt/dy, bias. The cube map looks down
@@ -777,6 +788,104 @@ TEST_P(OpcodesOnBackends, GradientsChooseTheMipLevel) {
     EXPECT_EQ(floatOf(out[8 * i]), cases[i].level) << "2D, case " << i;
     EXPECT_EQ(floatOf(out[8 * i + 4]), cases[i].level) << "cube, case " << i;
   }
+}
+
+}  // namespace
+}  // namespace lanevm::test
+
+namespace lanevm::test {
+namespace {
+
+// Every texture lookup on every backend, bit for bit against the scalar
+// reference: random 2D textures (square, oblong, one texel wide) and cube
+// maps, every wrap mode, every filter and mipmap filter, at coordinates,
+// levels of detail and gradients that stay inside the texture and that do
+// not (negative, huge, infinite, NaN), with the lanes of a batch on
+// different levels and faces.
+TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
+  if (!vm::cpuSupports(GetParam())) GTEST_SKIP();
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  auto randomTexture = [&](vm::TextureData& data, uint32_t faces, uint32_t width, uint32_t height) {
+    uint32_t levels = 0;
+    for (uint32_t f = 0; f < faces; ++f) {
+      levels = 0;
+      for (uint32_t w = width, h = height;; w = std::max(1u, w / 2), h = std::max(1u, h / 2)) {
+        std::vector<float> texels(size_t(w) * h * 4);
+        for (float& t : texels) t = unit(gen);
+        data.addLevel(w, h, texels.data());
+        ++levels;
+        if (w == 1 && h == 1) break;
+      }
+    }
+    return levels;
+  };
+  const float specials[] = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, 1e9f, -1e9f, std::numeric_limits<float>::infinity(),
+                            -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN()};
+  auto coordinate = [&] { return gen() % 5 == 0 ? specials[gen() % std::size(specials)] : 4.0f * unit(gen) - 1.5f; };
+  auto lod = [&] { return gen() % 5 == 0 ? specials[gen() % std::size(specials)] : 8.0f * unit(gen) - 2.0f; };
+  auto gradient = [&] { return gen() % 6 == 0 ? specials[gen() % std::size(specials)] : (unit(gen) - 0.5f) * 0.5f; };
+
+  // Inputs: s, t, r, lod, then six gradients; each lookup to its own outputs.
+  ProgramBuilder b(10, 24, 0, {}, 0, Stage::Fragment);
+  b.program().samplers = {{"s2d", SamplerDim::Tex2D}, {"scube", SamplerDim::Cube}};
+  auto d = [&](uint32_t k) { return std::array<uint32_t, 4>{b.out(4 * k), b.out(4 * k + 1), b.out(4 * k + 2), b.out(4 * k + 3)}; };
+  auto o = d(0);
+  b.op(vm::Op::TEX2DLOD, {o[0], o[1], o[2], o[3], 0, b.in(0), b.in(1), b.in(3)});
+  o = d(1);
+  b.op(vm::Op::TEX2DGRAD, {o[0], o[1], o[2], o[3], 0, b.in(0), b.in(1), b.in(4), b.in(5), b.in(6), b.in(7), b.in(3)});
+  o = d(2);
+  b.op(vm::Op::TEXCUBELOD, {o[0], o[1], o[2], o[3], 1, b.in(0), b.in(1), b.in(2), b.in(3)});
+  o = d(3);
+  b.op(vm::Op::TEXCUBEGRAD, {o[0], o[1], o[2], o[3], 1, b.in(0), b.in(1), b.in(2), b.in(4), b.in(5), b.in(6), b.in(7),
+                             b.in(8), b.in(9), b.in(3)});
+  o = d(4);
+  b.op(vm::Op::TEXFETCH, {o[0], o[1], o[2], o[3], 0, b.in(0), b.in(1), b.in(2)});
+  o = d(5);
+  b.op(vm::Op::TEX2D, {o[0], o[1], o[2], o[3], 0, b.in(0), b.in(1)});
+  std::string error;
+  auto verified = b.verify(error);
+  ASSERT_TRUE(verified) << error;
+
+  const std::pair<uint32_t, uint32_t> sizes[] = {{8, 8}, {13, 5}, {1, 16}, {32, 3}, {1, 1}};
+  const vm::Wrap wraps[] = {vm::Wrap::Repeat, vm::Wrap::ClampToEdge, vm::Wrap::MirroredRepeat};
+  const vm::Filter filters[] = {vm::Filter::Nearest, vm::Filter::Linear};
+  int round = 0;
+  for (auto [w, h] : sizes)
+    for (vm::Wrap ws : wraps)
+      for (vm::Filter mag : filters)
+        for (vm::Filter min : filters)
+          for (int mip = 0; mip < 3; ++mip, ++round) {
+            vm::TextureData data2d, cubeData;
+            vm::Texture tex2d, cube;
+            cube.dim = SamplerDim::Cube;
+            data2d.point(tex2d, randomTexture(data2d, 1, w, h));
+            cubeData.point(cube, randomTexture(cubeData, 6, w, w));
+            for (vm::Texture* t : {&tex2d, &cube}) {
+              t->wrapS = ws, t->wrapT = wraps[(size_t(ws) + 1) % 3];
+              t->magFilter = mag, t->minFilter = min;
+              t->mipmapped = mip > 0, t->mipFilter = filters[mip == 2];
+            }
+            const size_t count = 37;  // several batches and a partial one on every backend
+            std::vector<uint32_t> in;
+            for (size_t i = 0; i < count; ++i) {
+              // Integer texel coordinates and levels for the fetch ride in the same inputs' bits.
+              const bool fetch = i % 4 == 3;
+              in.insert(in.end(), {fetch ? uint32_t(int32_t(gen() % 20) - 3) : bits(coordinate()),
+                                   fetch ? uint32_t(int32_t(gen() % 20) - 3) : bits(coordinate()),
+                                   fetch ? uint32_t(int32_t(gen() % 7) - 1) : bits(coordinate()), bits(lod())});
+              for (int g = 0; g < 6; ++g) in.push_back(bits(gradient()));
+            }
+            const std::vector<const vm::Texture*> textures = {&tex2d, &cube};
+            vm::DrawState draw;
+            draw.textures = textures.data(), draw.textureCount = textures.size();
+            std::vector<uint32_t> want(count * 24), got(count * 24);
+            ASSERT_TRUE(vm::run(vm::Backend::Scalar, *verified, draw, in.data(), want.data(), nullptr, count).ok);
+            ASSERT_TRUE(vm::run(GetParam(), *verified, draw, in.data(), got.data(), nullptr, count).ok);
+            for (size_t i = 0; i < want.size(); ++i)
+              ASSERT_EQ(got[i], want[i]) << "round " << round << ", lane " << i / 24 << ", lookup " << (i % 24) / 4
+                                         << ", component " << i % 4;
+          }
 }
 
 }  // namespace

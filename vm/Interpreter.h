@@ -89,7 +89,7 @@ class ScalarMachine {
   void runQuadRow(uint32_t pc, uint32_t active);
   template <class T> T get(uint16_t r) const { return std::bit_cast<T>(regs_[r]); }
   template <class T> void put(uint16_t r, T v) { regs_[r] = std::bit_cast<uint32_t>(v); }
-  void putTexel(const uint16_t* d, const Texel& t);
+  void putTexel(const uint16_t* d, const float* rgba);  // after all four are computed
   uint32_t arrayIndex(uint16_t indexReg, uint16_t count) const;
 
   const Program* program_ = nullptr;

@@ -7,6 +7,7 @@
 
 #include "vm/Interpreter.h"
 #include "vm/LaneOps.h"
+#include "vm/TextureSampling.h"
 
 namespace lanevm::vm {
 
@@ -19,6 +20,7 @@ using T_U = int32_t;
 using T_B = int32_t;
 using T_W = int32_t;
 using Lane = Ops<float>;
+using Sampler = math::TextureSampler<float>;
 
 uint32_t target(const uint16_t* o) { return uint32_t(o[0]) | uint32_t(o[1]) << 16; }
 
@@ -77,8 +79,8 @@ uint32_t packRgba8(const uint32_t* components, uint32_t count) {
 
 }  // namespace
 
-void ScalarMachine::putTexel(const uint16_t* d, const Texel& t) {
-  for (int c = 0; c < 4; ++c) put<float>(d[c], t[c]);
+void ScalarMachine::putTexel(const uint16_t* d, const float* rgba) {
+  for (int c = 0; c < 4; ++c) put<float>(d[c], rgba[c]);
 }
 
 uint32_t ScalarMachine::arrayIndex(uint16_t indexReg, uint16_t count) const {
@@ -136,22 +138,24 @@ case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), g
       }
       case Op::STX: regs_[o[0] + arrayIndex(o[1], o[3]) * o[4]] = regs_[o[2]]; break;
       case Op::TEX2D: case Op::TEX2DBIAS: case Op::TEX2DLOD:
-        putTexel(o, sample2D(texture(resources, o[4]), get<float>(o[5]), get<float>(o[6]),
-                             samplesAtOperand(op, fragment) ? get<float>(o[7]) : 0.0f));
+        putTexel(o, Sampler(texture(resources, o[4])).sample2D(get<float>(o[5]), get<float>(o[6]),
+                                                                samplesAtOperand(op, fragment) ? get<float>(o[7]) : 0.0f).c);
         break;
-      case Op::TEXCUBE: case Op::TEXCUBEBIAS: case Op::TEXCUBELOD:
-        putTexel(o, sampleCube(texture(resources, o[4]), get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
-                               samplesAtOperand(op, fragment) ? get<float>(o[8]) : 0.0f));
+      case Op::TEXCUBE: case Op::TEXCUBEBIAS: case Op::TEXCUBELOD: {
+        const float r[3] = {get<float>(o[5]), get<float>(o[6]), get<float>(o[7])};
+        putTexel(o, Sampler(texture(resources, o[4])).sampleCube(r, samplesAtOperand(op, fragment) ? get<float>(o[8]) : 0.0f).c);
         break;
+      }
       case Op::TEX2DGRAD:
-        putTexel(o, sample2DGrad(texture(resources, o[4]), get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
-                                 get<float>(o[8]), get<float>(o[9]), get<float>(o[10]), get<float>(o[11])));
+        putTexel(o, Sampler(texture(resources, o[4])).sample2DGrad(get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
+                                                                    get<float>(o[8]), get<float>(o[9]), get<float>(o[10]),
+                                                                    get<float>(o[11])).c);
         break;
       case Op::TEXCUBEGRAD: {
         const float r[3] = {get<float>(o[5]), get<float>(o[6]), get<float>(o[7])};
         const float dx[3] = {get<float>(o[8]), get<float>(o[9]), get<float>(o[10])};
         const float dy[3] = {get<float>(o[11]), get<float>(o[12]), get<float>(o[13])};
-        putTexel(o, sampleCubeGrad(texture(resources, o[4]), r, dx, dy, get<float>(o[14])));
+        putTexel(o, Sampler(texture(resources, o[4])).sampleCubeGrad(r, dx, dy, get<float>(o[14])).c);
         break;
       }
       case Op::DFDX: case Op::DFDY: lane.stop = Stop::AtQuadRow; return;
@@ -161,7 +165,7 @@ case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), g
         break;
       }
       case Op::TEXFETCH:
-        putTexel(o, fetchTexel(texture(resources, o[4]), get<int32_t>(o[5]), get<int32_t>(o[6]), get<int32_t>(o[7])));
+        putTexel(o, Sampler(texture(resources, o[4])).fetch(get<int32_t>(o[5]), get<int32_t>(o[6]), get<int32_t>(o[7])).c);
         break;
       case Op::IF: if (!regs_[o[0]]) next = target(o + 1); break;
       case Op::ELSE: next = target(o); break;

@@ -1,7 +1,10 @@
 // A texture as the VM samples it: RGBA float texels, a mipmap chain, GL's
 // wrap and filter modes. The runtime converts uploaded formats to this; the
-// VM only reads it. Sampling is one function per lane, shared by every
-// backend, so they cannot disagree.
+// VM only reads it. The view is plain pointers and numbers, so that every
+// backend's code may read it (vm/simd/SimdJob.h says why nothing else
+// crosses into them), and its texels are one array, so that a SIMD backend
+// gathers every lane's texel from it whatever level or face the lane is on.
+// Sampling is written once over a lane type (vm/TextureSampling.h).
 #pragma once
 
 #include <array>
@@ -15,17 +18,20 @@ namespace lanevm::vm {
 enum class Wrap : uint8_t { Repeat, ClampToEdge, MirroredRepeat };
 enum class Filter : uint8_t { Nearest, Linear };
 
-struct TextureLevel {
-  uint32_t width = 0, height = 0;
-  const float* texels = nullptr;  // width * height RGBA, row after row from t = 0
-};
+// Texels a texture may hold, all levels and faces together: a texel's last
+// word, 4 * texel + 3, is a gather's 31-bit offset.
+constexpr uint32_t kMaxTexels = 1u << 29;
 
 struct Texture {
   SamplerDim dim = SamplerDim::Tex2D;
-  // Tex2D: levels[0..]. Cube: faces in GL order (+X, -X, +Y, -Y, +Z, -Z), each
-  // with the same number of levels: level l of face f is levels[f * levelCount + l].
-  std::vector<TextureLevel> levels;
-  uint32_t levelCount = 1;
+  // RGBA float bits, level after level: a 2D texture's levels[0..], a cube
+  // map's faces in GL order (+X, -X, +Y, -Y, +Z, -Z), each face's levels in turn.
+  const uint32_t* texels = nullptr;
+  // Three words a level, in the same order: width, height, and its first
+  // texel (an index into texels, in texels). Level l of face f is level
+  // f * levelCount + l.
+  const uint32_t* levels = nullptr;
+  uint32_t levelCount = 0;  // a face's; 0: incomplete, sampled as (0, 0, 0, 1)
   Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
   Filter magFilter = Filter::Linear;
   Filter minFilter = Filter::Linear;
@@ -33,27 +39,18 @@ struct Texture {
   Filter mipFilter = Filter::Nearest; // between levels, when mipmapped
 };
 
+// What a Texture points into, as the runtime and the tests build it: levels
+// appended in the view's order. point() makes `view` read it.
+struct TextureData {
+  std::vector<uint32_t> texels, levels;
+  void addLevel(uint32_t width, uint32_t height, const float* rgba);
+  void point(Texture& view, uint32_t levelCount) const;
+};
+
 using Texel = std::array<float, 4>;
 
-// lod is the level of detail: the explicit one (texture2DLod), or a bias to
-// level 0, or 0. A null or incomplete texture samples as (0, 0, 0, 1), as GL
-// says.
-Texel sample2D(const Texture* texture, float s, float t, float lod);
-Texel sampleCube(const Texture* texture, float s, float t, float r, float lod);
-
-// With the level of detail from the coordinates' screen-space gradients, as
-// GLES 3.0 3.8.10 gives it: log2 of the larger of the two scale factors
-// (the gradients' lengths in level 0's texels), plus the bias. A cube map
-// takes the gradients of the face's (s, t), from the major axis at the
-// coordinate. The fragment stage's implicit lookups come here with the
-// quad's derivatives.
-Texel sample2DGrad(const Texture* texture, float s, float t, float dsdx, float dtdx, float dsdy, float dtdy,
-                   float bias);
-Texel sampleCubeGrad(const Texture* texture, const float r[3], const float drdx[3], const float drdy[3], float bias);
-
-// textureSize: a level's width and height, (0, 0) for a level or texture that is not there.
+// textureSize: a level's width and height, (0, 0) for a level or texture
+// that is not there (face 0's, for a cube map).
 std::array<int32_t, 2> levelSize(const Texture* texture, int32_t lod);
-// texelFetch: one texel of a 2D level, unfiltered; (0, 0, 0, 0) outside it.
-Texel fetchTexel(const Texture* texture, int32_t x, int32_t y, int32_t lod);
 
 }  // namespace lanevm::vm

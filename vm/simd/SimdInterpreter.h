@@ -44,6 +44,7 @@
 #include <type_traits>
 
 #include "vm/Opcodes.h"
+#include "vm/TextureSampling.h"
 #include "vm/simd/SimdJob.h"
 
 namespace lanevm::vm::simd {
@@ -77,6 +78,7 @@ inline int32_t clampTo(int32_t v, int32_t lo, int32_t hi) { return v < lo ? lo :
 template <class F> class SimdInterpreter {
   using I = typename math::LaneTraits<F>::I;
   using Lane = Ops<F>;
+  using Sampler = math::TextureSampler<F>;
   static constexpr uint32_t W = math::LaneTraits<F>::kLanes;
   static_assert(W <= 32, "lane masks are 32-bit words");
 
@@ -364,14 +366,10 @@ template <class F> class SimdInterpreter {
     return slot < batch_->textureCount ? batch_->textures[slot] : nullptr;
   }
 
-  // Texture lookups run lane by lane through the shared sampling code.
-  template <class Sample> void lookup(const uint16_t* d, Sample sample) {
-    alignas(64) float out[4][W];
-    for (uint32_t l = 0; l < W; ++l) {
-      const Texel t = sample(l);
-      for (int c = 0; c < 4; ++c) out[c][l] = t[c];
-    }
-    for (int c = 0; c < 4; ++c) put(d[c], F::load(out[c]));
+  // A lookup's four results, written after all four are computed (a
+  // destination may be a coordinate).
+  void putTexel(const uint16_t* d, const typename Sampler::Rgba& texel) {
+    for (int c = 0; c < 4; ++c) put(d[c], texel.c[c]);
   }
   float laneF(uint16_t r, uint32_t l) const { return asFloat(reg(r)[l]); }
   int32_t laneI(uint16_t r, uint32_t l) const { return int32_t(reg(r)[l]); }
@@ -452,33 +450,26 @@ template <class F> class SimdInterpreter {
       }
       case Op::TEX2D: case Op::TEX2DBIAS: case Op::TEX2DLOD: {
         const bool atOperand = kSamplesAtOperand[plan_->fragment][uint8_t(op)];
-        lookup(o, [&](uint32_t l) {
-          return sample2D(texture(o[4]), laneF(o[5], l), laneF(o[6], l), atOperand ? laneF(o[7], l) : 0.0f);
-        });
+        putTexel(o, Sampler(texture(o[4])).sample2D(getF(o[5]), getF(o[6]), atOperand ? getF(o[7]) : F(0.0f)));
         break;
       }
       case Op::TEXCUBE: case Op::TEXCUBEBIAS: case Op::TEXCUBELOD: {
         const bool atOperand = kSamplesAtOperand[plan_->fragment][uint8_t(op)];
-        lookup(o, [&](uint32_t l) {
-          return sampleCube(texture(o[4]), laneF(o[5], l), laneF(o[6], l), laneF(o[7], l),
-                            atOperand ? laneF(o[8], l) : 0.0f);
-        });
+        const F r[3] = {getF(o[5]), getF(o[6]), getF(o[7])};
+        putTexel(o, Sampler(texture(o[4])).sampleCube(r, atOperand ? getF(o[8]) : F(0.0f)));
         break;
       }
       case Op::TEX2DGRAD:
-        lookup(o, [&](uint32_t l) {
-          return sample2DGrad(texture(o[4]), laneF(o[5], l), laneF(o[6], l), laneF(o[7], l), laneF(o[8], l),
-                              laneF(o[9], l), laneF(o[10], l), laneF(o[11], l));
-        });
+        putTexel(o, Sampler(texture(o[4])).sample2DGrad(getF(o[5]), getF(o[6]), getF(o[7]), getF(o[8]), getF(o[9]),
+                                                         getF(o[10]), getF(o[11])));
         break;
-      case Op::TEXCUBEGRAD:
-        lookup(o, [&](uint32_t l) {
-          const float r[3] = {laneF(o[5], l), laneF(o[6], l), laneF(o[7], l)};
-          const float dx[3] = {laneF(o[8], l), laneF(o[9], l), laneF(o[10], l)};
-          const float dy[3] = {laneF(o[11], l), laneF(o[12], l), laneF(o[13], l)};
-          return sampleCubeGrad(texture(o[4]), r, dx, dy, laneF(o[14], l));
-        });
+      case Op::TEXCUBEGRAD: {
+        const F r[3] = {getF(o[5]), getF(o[6]), getF(o[7])};
+        const F dx[3] = {getF(o[8]), getF(o[9]), getF(o[10])};
+        const F dy[3] = {getF(o[11]), getF(o[12]), getF(o[13])};
+        putTexel(o, Sampler(texture(o[4])).sampleCubeGrad(r, dx, dy, getF(o[14])));
         break;
+      }
       case Op::DFDX: case Op::DFDY: {
         // A batch is whole quads (lanes 4k .. 4k + 3), the partner lane is
         // the quad's other pixel of the row (dFdx) or column (dFdy), and an
@@ -503,9 +494,7 @@ template <class F> class SimdInterpreter {
         break;
       }
       case Op::TEXFETCH:
-        lookup(o, [&](uint32_t l) {
-          return fetchTexel(texture(o[4]), laneI(o[5], l), laneI(o[6], l), laneI(o[7], l));
-        });
+        putTexel(o, Sampler(texture(o[4])).fetch(getI(o[5]), getI(o[6]), getI(o[7])));
         break;
 
       case Op::IF: {

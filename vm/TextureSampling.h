@@ -1,0 +1,242 @@
+// Texture sampling, written once over a lane type as vm/LaneOps.h writes the
+// ALU rows: the scalar reference runs TextureSampler<float>, each SIMD
+// backend TextureSampler<its lanes>, whose texel reads are gathers. So every
+// backend filters with the same operations in the same order, and gets the
+// same bits. One call samples one texture (an instruction's slot) at one
+// coordinate a lane; each lane picks its own level and cube face.
+//
+// The rules are GL ES 2.0 3.7.7 and GL ES 3.0 3.8.10: magnify at lod <= 0
+// (and NaN), otherwise minify, through the mip chain when the texture has
+// one; nearest or linear within a level; wrap modes per axis; a cube map's
+// face by the major axis, GL ES 2.0 table 3.21, clamped to its edges. A
+// lane's level and texel are kept inside the texture whatever its
+// coordinate, so that the inactive lanes of a batch, which sample too, never
+// read outside it.
+#pragma once
+
+#include <cstdint>
+
+#include "vm/LaneOps.h"
+#include "vm/Texture.h"
+
+namespace lanevm::vm::math {
+
+// The scalar lane type's gather and lane mask (the SIMD lane headers have their own).
+inline int32_t gatherWords(const uint32_t* base, int32_t offset) { return int32_t(base[offset]); }
+inline uint32_t laneBits(int32_t mask) { return mask != 0; }
+
+template <class F> class TextureSampler {
+  using I = typename LaneTraits<F>::I;
+  using O = Ops<F>;
+
+ public:
+  struct Rgba {
+    F c[4];
+  };
+
+  explicit TextureSampler(const Texture* texture) : t_(texture) {}
+
+  // texture2D, texture2DLod; lod: the level of detail, or 0 to magnify.
+  Rgba sample2D(F s, F t, F lod) const {
+    if (!usable(SamplerDim::Tex2D)) return incomplete();
+    return sampleLevels(I(0), s, t, lod, t_->wrapS, t_->wrapT);
+  }
+
+  // textureGrad: the level of detail log2 of the larger scale factor (the
+  // gradients' lengths in level 0's texels) plus the bias, through the VM's
+  // own log2 so that it is the same bits on every CPU; a zero gradient
+  // gives -infinity, which magnifies.
+  Rgba sample2DGrad(F s, F t, F dsdx, F dtdx, F dsdy, F dtdy, F bias) const {
+    if (!usable(SamplerDim::Tex2D)) return incomplete();
+    return sampleLevels(I(0), s, t, O::FADD(gradientLod(dsdx, dtdx, dsdy, dtdy), bias), t_->wrapS, t_->wrapT);
+  }
+
+  Rgba sampleCube(const F r[3], F lod) const {
+    if (!usable(SamplerDim::Cube)) return incomplete();
+    const CubeFace f = faceAt(r);
+    return onFace(f, sampleFace(f, lod));
+  }
+
+  // The gradients of the face's (s, t), from the major axis at r:
+  // d(sc / ma) = (dsc * ma - sc * dma) / ma^2, halved for [0, 1].
+  Rgba sampleCubeGrad(const F r[3], const F drdx[3], const F drdy[3], F bias) const {
+    if (!usable(SamplerDim::Cube)) return incomplete();
+    const CubeFace f = faceAt(r);
+    const F ma2 = O::FMUL(f.ma, f.ma);
+    auto faceGradient = [&](const F d[3], F& ds, F& dt) {
+      const Axes a = f.axes(d);
+      ds = O::FDIV(O::FMUL(F(0.5f), O::FSUB(O::FMUL(a.sc, f.ma), O::FMUL(f.sc, a.ma))), ma2);
+      dt = O::FDIV(O::FMUL(F(0.5f), O::FSUB(O::FMUL(a.tc, f.ma), O::FMUL(f.tc, a.ma))), ma2);
+    };
+    F dsdx, dtdx, dsdy, dtdy;
+    faceGradient(drdx, dsdx, dtdx);
+    faceGradient(drdy, dsdy, dtdy);
+    return onFace(f, sampleFace(f, O::FADD(gradientLod(dsdx, dtdx, dsdy, dtdy), bias)));
+  }
+
+  // texelFetch: one texel of a 2D level, unfiltered; (0, 0, 0, 0) outside
+  // it or for a level that is not there.
+  Rgba fetch(I x, I y, I lod) const {
+    if (!usable(SamplerDim::Tex2D)) return {{F(0.0f), F(0.0f), F(0.0f), F(0.0f)}};
+    const I level = clampLevel(lod);
+    const I w = levelWord(level, 0), h = levelWord(level, 1);
+    const I inside = O::AND(O::AND(O::IEQ(level, lod), O::AND(O::ILE(I(0), x), O::ILT(x, w))),
+                            O::AND(O::ILE(I(0), y), O::ILT(y, h)));
+    const Rgba texel = read(level, O::SELECT(inside, x, I(0)), O::SELECT(inside, y, I(0)));
+    Rgba out;
+    for (int c = 0; c < 4; ++c) out.c[c] = floatOf(O::AND(inside, bitsOf(texel.c[c])));
+    return out;
+  }
+
+ private:
+  static Rgba incomplete() { return {{F(0.0f), F(0.0f), F(0.0f), F(1.0f)}}; }
+  static F pick(I mask, F a, F b) { return floatOf(O::SELECT(mask, bitsOf(a), bitsOf(b))); }
+  static Rgba pick(I mask, const Rgba& a, const Rgba& b) {
+    Rgba out;
+    for (int c = 0; c < 4; ++c) out.c[c] = pick(mask, a.c[c], b.c[c]);
+    return out;
+  }
+  // Exact when x == y, so filtering a uniform area returns its texel unchanged.
+  static F lerp(F x, F y, F t) { return O::FADD(x, O::FMUL(t, O::FSUB(y, x))); }
+  static Rgba lerp(const Rgba& x, const Rgba& y, F t) {
+    Rgba out;
+    for (int c = 0; c < 4; ++c) out.c[c] = lerp(x.c[c], y.c[c], t);
+    return out;
+  }
+  // std::min and std::max's rule: the first unless the second is smaller (larger).
+  static F minOf(F a, F b) { return pick(O::FLT(b, a), b, a); }
+  static F maxOf(F a, F b) { return pick(O::FLT(a, b), b, a); }
+
+  bool usable(SamplerDim dim) const { return t_ && t_->dim == dim && t_->levelCount > 0 && t_->texels && t_->levels; }
+
+  // A level's width (0), height (1) or first texel (2); `level` counts over every face.
+  I levelWord(I level, int field) const { return gatherWords(t_->levels, O::IADD(O::IMUL(level, I(3)), I(field))); }
+  I clampLevel(I level) const { return O::IMIN(O::IMAX(level, I(0)), I(int32_t(t_->levelCount) - 1)); }
+
+  // i mod n, floored, for n > 0: exact through float for |i| <= 2^20 and n
+  // <= 2^16, whose quotient rounds to within half of 1/n of itself.
+  static I floorMod(I i, I n) {
+    const I q = O::F2I(O::FLOOR(O::FDIV(O::I2F(i), O::I2F(n))));
+    return O::ISUB(i, O::IMUL(q, n));
+  }
+  static I wrap(I i, I size, Wrap mode) {
+    switch (mode) {
+      case Wrap::ClampToEdge: return O::IMIN(O::IMAX(i, I(0)), O::ISUB(size, I(1)));
+      case Wrap::MirroredRepeat: {
+        const I period = O::IADD(size, size), m = floorMod(i, period);
+        return O::SELECT(O::ILT(m, size), m, O::ISUB(O::ISUB(period, I(1)), m));
+      }
+      case Wrap::Repeat: break;
+    }
+    return floorMod(i, size);
+  }
+  // Texel coordinates, kept finite and small (NaN as 0) so that the int
+  // conversion is defined and the modulo exact.
+  static F texelSpace(F coordinate, F size) {
+    const F u = O::FMUL(coordinate, size);
+    return O::FMIN(O::FMAX(pick(O::ISNAN(u), F(0.0f), u), F(-1.0e6f)), F(1.0e6f));
+  }
+
+  Rgba read(I level, I x, I y) const {
+    const I texel = O::IADD(levelWord(level, 2), O::IADD(O::IMUL(y, levelWord(level, 0)), x));
+    const I word = O::IMUL(texel, I(4));
+    Rgba out;
+    for (int c = 0; c < 4; ++c) out.c[c] = floatOf(gatherWords(t_->texels, O::IADD(word, I(c))));
+    return out;
+  }
+
+  Rgba filterLevel(I level, F s, F t, Filter filter, Wrap ws, Wrap wt) const {
+    const I w = levelWord(level, 0), h = levelWord(level, 1);
+    const F u = texelSpace(s, O::I2F(w)), v = texelSpace(t, O::I2F(h));
+    if (filter == Filter::Nearest) return read(level, wrap(O::F2I(O::FLOOR(u)), w, ws), wrap(O::F2I(O::FLOOR(v)), h, wt));
+    const F uf = O::FSUB(u, F(0.5f)), vf = O::FSUB(v, F(0.5f));
+    const F i0f = O::FLOOR(uf), j0f = O::FLOOR(vf);
+    const F a = O::FSUB(uf, i0f), b = O::FSUB(vf, j0f);
+    const I i0 = O::F2I(i0f), j0 = O::F2I(j0f);
+    const I x0 = wrap(i0, w, ws), x1 = wrap(O::IADD(i0, I(1)), w, ws);
+    const I y0 = wrap(j0, h, wt), y1 = wrap(O::IADD(j0, I(1)), h, wt);
+    return lerp(lerp(read(level, x0, y0), read(level, x1, y0), a), lerp(read(level, x0, y1), read(level, x1, y1), a), b);
+  }
+
+  // The levels of a face from `base`: magnified from level 0, minified from
+  // level 0 or through the chain, each lane by its own lod.
+  Rgba sampleLevels(I base, F s, F t, F lod, Wrap ws, Wrap wt) const {
+    const I magnify = O::NOT(O::FLT(F(0.0f), lod));
+    const uint32_t magnified = laneBits(magnify), all = laneBits(O::IEQ(I(0), I(0)));
+    Rgba mag{}, min{};
+    if (magnified) mag = filterLevel(base, s, t, t_->magFilter, ws, wt);
+    if (magnified == all) return mag;
+    if (!t_->mipmapped) {
+      min = filterLevel(base, s, t, t_->minFilter, ws, wt);
+    } else {
+      const F maxLevel(float(t_->levelCount - 1));
+      const F d = minOf(lod, maxLevel);
+      if (t_->mipFilter == Filter::Nearest) {
+        const F above = minOf(O::FSUB(O::CEIL(O::FADD(d, F(0.5f))), F(1.0f)), maxLevel);
+        const I level = O::SELECT(O::FLE(d, F(0.5f)), I(0), O::F2I(above));
+        min = filterLevel(O::IADD(base, clampLevel(level)), s, t, t_->minFilter, ws, wt);
+      } else {
+        const F floorD = O::FLOOR(d);
+        const I l0 = clampLevel(O::F2I(floorD)), l1 = O::IMIN(O::IADD(l0, I(1)), I(int32_t(t_->levelCount) - 1));
+        min = lerp(filterLevel(O::IADD(base, l0), s, t, t_->minFilter, ws, wt),
+                   filterLevel(O::IADD(base, l1), s, t, t_->minFilter, ws, wt), O::FSUB(d, floorD));
+      }
+    }
+    return magnified ? pick(magnify, mag, min) : min;
+  }
+
+  F gradientLod(F dsdx, F dtdx, F dsdy, F dtdy) const {
+    const F width = O::I2F(levelWord(I(0), 0)), height = O::I2F(levelWord(I(0), 1));
+    const F ux = O::FMUL(dsdx, width), vx = O::FMUL(dtdx, height), uy = O::FMUL(dsdy, width), vy = O::FMUL(dtdy, height);
+    const F rho = maxOf(O::SQRT(O::FADD(O::FMUL(ux, ux), O::FMUL(vx, vx))), O::SQRT(O::FADD(O::FMUL(uy, uy), O::FMUL(vy, vy))));
+    return O::LOG2(rho);
+  }
+
+  // GL ES 2.0 table 3.21, lane by lane: the major axis picks the face (x
+  // first, then y, on ties), and the other two, with the face's signs, give
+  // sc and tc. A vector's (sc, tc, ma) by the same face rule: the signs of
+  // its own major component are taken from r's.
+  struct Axes {
+    F sc, tc, ma;
+  };
+  struct CubeFace {
+    I xMajor, yMajor, positive;  // masks; z major where neither
+    I face;
+    F sc, tc, ma;
+    Axes axes(const F d[3]) const {
+      const F pz = pick(positive, O::FNEG(d[2]), d[2]), nx = pick(positive, d[0], O::FNEG(d[0]));
+      const F ty = pick(positive, d[2], O::FNEG(d[2]));
+      const F sc = pick(xMajor, pz, pick(yMajor, d[0], nx));
+      const F tc = pick(yMajor, ty, O::FNEG(d[1]));
+      const F ma = pick(xMajor, pick(positive, d[0], O::FNEG(d[0])),
+                        pick(yMajor, pick(positive, d[1], O::FNEG(d[1])), pick(positive, d[2], O::FNEG(d[2]))));
+      return {sc, tc, ma};
+    }
+  };
+  CubeFace faceAt(const F r[3]) const {
+    const F ax = O::FABS(r[0]), ay = O::FABS(r[1]), az = O::FABS(r[2]);
+    CubeFace f;
+    f.xMajor = O::AND(O::FLE(ay, ax), O::FLE(az, ax));
+    f.yMajor = O::AND(O::NOT(f.xMajor), O::FLE(az, ay));
+    const F major = pick(f.xMajor, r[0], pick(f.yMajor, r[1], r[2]));
+    f.positive = O::FLE(F(0.0f), major);
+    const I axis = O::SELECT(f.xMajor, I(0), O::SELECT(f.yMajor, I(2), I(4)));
+    f.face = O::IADD(axis, O::SELECT(f.positive, I(0), I(1)));
+    const Axes a = f.axes(r);
+    f.sc = a.sc, f.tc = a.tc;
+    f.ma = pick(f.xMajor, ax, pick(f.yMajor, ay, az));
+    return f;
+  }
+  Rgba sampleFace(const CubeFace& f, F lod) const {
+    const F s = O::FMUL(F(0.5f), O::FADD(O::FDIV(f.sc, f.ma), F(1.0f)));
+    const F t = O::FMUL(F(0.5f), O::FADD(O::FDIV(f.tc, f.ma), F(1.0f)));
+    const I base = O::IMUL(f.face, I(int32_t(t_->levelCount)));
+    return sampleLevels(base, s, t, lod, Wrap::ClampToEdge, Wrap::ClampToEdge);
+  }
+  // r = 0 (no major axis) samples as incomplete.
+  static Rgba onFace(const CubeFace& f, const Rgba& texel) { return pick(O::FLT(F(0.0f), f.ma), texel, incomplete()); }
+
+  const Texture* t_;
+};
+
+}  // namespace lanevm::vm::math
