@@ -92,4 +92,14 @@ void runDraws(benchmark::State& state, ApiDraw& d) {
       benchmark::Counter(double(d.count) * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+void runFragmentDraws(benchmark::State& state, FragmentDraw& d, bool planes) {
+  for (auto _ : state) {
+    if (planes) d.drawPlanes();
+    else d.drawRows();
+    benchmark::DoNotOptimize(d.rgba.data());
+  }
+  state.counters["fragments/s"] = benchmark::Counter(double(d.quads.size() * 4) * double(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+}
+
 }  // namespace lanevm::bench

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/FragmentScenes.h"
 #include "bench/Scenes.h"
 #include "lanevm/lanevm.hpp"
 
@@ -44,5 +45,8 @@ void describeMachine();
 
 // Draws all the scene's vertices per iteration and reports vertices/s.
 void runDraws(benchmark::State& state, ApiDraw& draw);
+
+// Draws the viewport per iteration, by planes or rows, and reports fragments/s.
+void runFragmentDraws(benchmark::State& state, FragmentDraw& draw, bool planes);
 
 }  // namespace lanevm::bench

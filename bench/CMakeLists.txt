@@ -8,14 +8,14 @@ add_executable(lanevm_scene_data SceneData.cpp)
 target_link_libraries(lanevm_scene_data PRIVATE lanevm_scenes nlohmann_json::nlohmann_json)
 
 # What both benchmark binaries share: the scenes, drawn through the public API.
-add_library(lanevm_bench_support STATIC BenchSupport.cpp)
+add_library(lanevm_bench_support STATIC BenchSupport.cpp FragmentScenes.cpp)
 target_link_libraries(lanevm_bench_support PUBLIC lanevm_scenes lanevm_runtime benchmark::benchmark)
 target_include_directories(lanevm_bench_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lanevm_bench_support PUBLIC LANEVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # One binary, so that every lanevm and native figure of a run comes from the same run.
 add_executable(lanevm_bench NativeScalar.cpp NativeAvx2.cpp bench_api.cpp bench_backends.cpp bench_compile.cpp
-                            bench_divergence.cpp bench_fetch.cpp bench_interpreter.cpp bench_tools.cpp)
+                            bench_divergence.cpp bench_fetch.cpp bench_fragments.cpp bench_interpreter.cpp bench_tools.cpp)
 # bench_interpreter measures the interpreter beneath the API, and the
 # native AVX2 baseline borrows the VM's lane maths: those two see the internals.
 target_link_libraries(lanevm_bench PRIVATE lanevm_bench_support lanevm_compiler lanevm_vm benchmark::benchmark_main)

@@ -195,6 +195,118 @@ void runLanevm(benchmark::State& state, std::string shader) {
   bench::runDraws(state, *d);
 }
 
+// ---------------------------------------------------------------- fragments
+
+// A fragment scene on Mesa: the program, its textures and the triangle,
+// drawn into a viewport-sized RGBA8 framebuffer of its own.
+struct MesaFragments {
+  GLuint program = 0, vertexArray = 0, framebuffer = 0;
+  std::vector<GLuint> textures;
+};
+
+bool prepareFragments(const bench::FragmentScene& scene, MesaFragments& d, std::string& error) {
+  const GLuint vs = demo::compileShader(GL_VERTEX_SHADER, scene.vertexSource, "Mesa does not compile it", error);
+  const GLuint fs = demo::compileShader(GL_FRAGMENT_SHADER, scene.fragmentSource, "Mesa does not compile it", error);
+  if (!error.empty()) return false;
+  d.program = glCreateProgram();
+  glAttachShader(d.program, vs);
+  glAttachShader(d.program, fs);
+  glLinkProgram(d.program);
+  GLint ok = 0;
+  glGetProgramiv(d.program, GL_LINK_STATUS, &ok);
+  if (!ok) return error = "Mesa does not link it", false;
+  glUseProgram(d.program);
+  const std::map<std::string, GLenum> types = demo::activeUniformTypes(d.program);
+  for (const auto& u : scene.uniforms)
+    if (types.count(u.name)) demo::setUniformNumbers(glGetUniformLocation(d.program, u.name.c_str()), types.at(u.name), u.values);
+  for (size_t unit = 0; unit < scene.textures.size(); ++unit) {
+    const bench::FragmentTexture& t = scene.textures[unit];
+    const GLenum target = t.cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
+    GLuint texture;
+    glGenTextures(1, &texture);
+    d.textures.push_back(texture);
+    glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+    glBindTexture(target, texture);
+    for (size_t f = 0; f < t.faces.size(); ++f)
+      glTexImage2D(t.cube ? GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f) : GL_TEXTURE_2D, 0, GL_RGBA8, GLsizei(t.size),
+                   GLsizei(t.size), 0, GL_RGBA, GL_UNSIGNED_BYTE, t.faces[f].data());
+    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, t.mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    if (t.cube) {
+      glTexParameteri(target, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(target, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    }
+    if (t.mipmapped) glGenerateMipmap(target);
+    glUniform1i(glGetUniformLocation(d.program, t.sampler.c_str()), GLint(unit));
+  }
+  glGenVertexArrays(1, &d.vertexArray);
+  glBindVertexArray(d.vertexArray);
+  GLuint buffer;
+  glGenBuffers(1, &buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, sizeof bench::kFullScreenTriangle, bench::kFullScreenTriangle, GL_STATIC_DRAW);
+  const GLint location = glGetAttribLocation(d.program, "a_position");
+  glVertexAttribPointer(GLuint(location), 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(GLuint(location));
+  GLuint color;
+  glGenFramebuffers(1, &d.framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, d.framebuffer);
+  glGenRenderbuffers(1, &color);
+  glBindRenderbuffer(GL_RENDERBUFFER, color);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, bench::kFragmentViewport, bench::kFragmentViewport);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+  glViewport(0, 0, bench::kFragmentViewport, bench::kFragmentViewport);
+  return glGetError() == GL_NO_ERROR || (error = "setting up the draw failed", false);
+}
+
+void drawFragments() {
+  glDisable(GL_RASTERIZER_DISCARD);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glFinish();
+  glEnable(GL_RASTERIZER_DISCARD);
+}
+
+// Mesa's picture against lanevm's plane path (on the reference backend's
+// bits), as the rasterizer's Mesa oracle compares: both filter textures
+// their own way, so the tolerance is the oracle's, 35 dB.
+bool sameFragmentsAsLanevm(const bench::FragmentScene& scene, std::string& error) {
+  const auto reference = bench::prepareFragmentDraw(scene, "scalar");
+  reference->drawPlanes();
+  const std::vector<uint8_t> want = reference->picture();
+  std::vector<uint8_t> got(want.size());
+  drawFragments();
+  glReadPixels(0, 0, bench::kFragmentViewport, bench::kFragmentViewport, GL_RGBA, GL_UNSIGNED_BYTE, got.data());
+  double squares = 0;
+  for (size_t i = 0; i < got.size(); ++i) squares += (double(got[i]) - want[i]) * (double(got[i]) - want[i]);
+  const double mse = squares / double(got.size()), psnr = mse == 0 ? 99.0 : 10.0 * std::log10(255.0 * 255.0 / mse);
+  if (psnr < 35.0) return error = "Mesa's picture differs from lanevm's: " + std::to_string(psnr) + " dB", false;
+  return true;
+}
+
+void runMesaFragments(benchmark::State& state, size_t index) {
+  const bench::FragmentScene& scene = bench::fragmentScenes()[index];
+  MesaFragments d;
+  std::string error;
+  if (!prepareFragments(scene, d, error) || !sameFragmentsAsLanevm(scene, error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  for (auto _ : state) drawFragments();
+  state.counters["fragments/s"] = benchmark::Counter(double(bench::kFragmentViewport) * bench::kFragmentViewport *
+                                                         double(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+  glDeleteProgram(d.program);
+  glDeleteTextures(GLsizei(d.textures.size()), d.textures.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+// lanevm's plane path on AVX2 beside it, in this same process.
+void runLanevmFragments(benchmark::State& state, size_t index) {
+  const auto d = bench::prepareFragmentDraw(bench::fragmentScenes()[index], "avx2");
+  if (!d) return state.SkipWithError("this CPU lacks AVX2");
+  bench::runFragmentDraws(state, *d, true);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -225,6 +337,17 @@ int main(int argc, char** argv) {
         runMesa(state, bench::makeDivergenceScene(v, p, kDivergenceVertices));
       })->Unit(benchmark::kMicrosecond)->UseRealTime();
     }
+  // Fragments: one thread's shading (scripts/bench.sh runs these with LP_NUM_THREADS=1).
+  const std::string viewport = "/" + std::to_string(bench::kFragmentViewport);
+  for (size_t k = 0; k < bench::fragmentScenes().size(); ++k) {
+    const std::string name = "fragments/" + bench::fragmentScenes()[k].name;
+    benchmark::RegisterBenchmark((name + "/mesa-" + driverName + viewport).c_str(), runMesaFragments, k)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark((name + "/planes-avx2-beside-" + driverName + viewport).c_str(), runLanevmFragments, k)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
