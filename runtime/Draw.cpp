@@ -4,6 +4,7 @@
 // where the caller asked. A chunk depends on nothing but its invocations, so
 // the bits are the same on any number of threads.
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 
 #include "runtime/ApiError.h"
@@ -285,10 +286,12 @@ void State::drawQuads(const lvm_primitive* primitives, size_t primitiveCount, co
     to.frontFacing = from.front_facing ? vm::kTrue : 0;
     to.pointX = from.point_x, to.pointY = from.point_y, to.pointSize = from.point_size;
   }
-  std::vector<vm::Quad> vmQuads(quadCount);
-  for (size_t q = 0; q < quadCount; ++q) vmQuads[q] = {quads[q].x, quads[q].y, quads[q].primitive, quads[q].coverage};
+  // The caller's quads as they are: lvm_quad is the VM's four words.
+  static_assert(sizeof(lvm_quad) == sizeof(vm::Quad) && offsetof(lvm_quad, x) == offsetof(vm::Quad, x) &&
+                offsetof(lvm_quad, y) == offsetof(vm::Quad, y) && offsetof(lvm_quad, primitive) == offsetof(vm::Quad, primitive) &&
+                offsetof(lvm_quad, coverage) == offsetof(vm::Quad, coverage));
   execute(Stage::Fragment, nullptr, 0, 4 * quadCount, [&](size_t start, size_t, const uint32_t*, ChunkBuffers& buf) {
-    buf.quads = {vmQuads.data() + start / 4, converted.data(), path.inputs.data(), path.inputs.size(),
+    buf.quads = {quads + start / 4, converted.data(), path.inputs.data(), path.inputs.size(),
                  coverage ? coverage + start / 4 : nullptr};
   });
 }

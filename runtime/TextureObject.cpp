@@ -1,6 +1,8 @@
 #include "runtime/TextureObject.h"
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
 #include <cstring>
 
 #include "runtime/ApiError.h"
@@ -58,6 +60,31 @@ void convertTexel(lvm_texture_format f, const uint8_t* p, float* rgba) {
   }
 }
 
+// The formats whose values are bytes exactly: a packed word a texel, R lowest.
+bool bytesExact(lvm_texture_format f) {
+  return f == LVM_RGBA8 || f == LVM_RGB8 || f == LVM_LUMINANCE || f == LVM_LUMINANCE_ALPHA || f == LVM_ALPHA;
+}
+
+uint32_t packTexel(lvm_texture_format f, const uint8_t* p) {
+  auto pack = [](uint32_t r, uint32_t g, uint32_t b, uint32_t a) { return r | g << 8 | b << 16 | a << 24; };
+  switch (f) {
+    case LVM_RGBA8: return pack(p[0], p[1], p[2], p[3]);
+    case LVM_RGB8: return pack(p[0], p[1], p[2], 255);
+    case LVM_LUMINANCE: return pack(p[0], p[0], p[0], 255);
+    case LVM_LUMINANCE_ALPHA: return pack(p[0], p[0], p[0], p[1]);
+    default: return pack(0, 0, 0, p[0]);  // LVM_ALPHA
+  }
+}
+
+// A level's texels as RGBA floats, whichever form it keeps them in.
+std::vector<uint32_t> asFloats(const std::vector<uint32_t>& words, vm::TexelFormat format) {
+  if (format == vm::TexelFormat::Rgba32F) return words;
+  std::vector<uint32_t> floats(words.size() * 4);
+  for (size_t t = 0; t < words.size(); ++t)
+    for (int c = 0; c < 4; ++c) floats[t * 4 + size_t(c)] = std::bit_cast<uint32_t>(unorm((words[t] >> (8 * c)) & 255, 255));
+  return floats;
+}
+
 vm::Filter filterOf(int32_t f) {
   return f == LVM_LINEAR || f == LVM_LINEAR_MIPMAP_NEAREST || f == LVM_LINEAR_MIPMAP_LINEAR ? vm::Filter::Linear
                                                                                             : vm::Filter::Nearest;
@@ -112,9 +139,20 @@ void TextureObject::image(lvm_face face, uint32_t level, lvm_texture_format form
                                      std::to_string(bytes) + " bytes; the buffer has " + std::to_string(size));
   Level converted;
   converted.width = width, converted.height = height;
-  converted.texels.resize(size_t(width) * height * 4);
   const auto* p = static_cast<const uint8_t*>(data);
-  for (size_t t = 0; t < size_t(width) * height; ++t) convertTexel(format, p + t * texelBytes(format), &converted.texels[t * 4]);
+  const size_t texels = size_t(width) * height;
+  if (bytesExact(format)) {
+    converted.format = vm::TexelFormat::Rgba8;
+    converted.words.resize(texels);
+    for (size_t t = 0; t < texels; ++t) converted.words[t] = packTexel(format, p + t * texelBytes(format));
+  } else {
+    converted.words.resize(texels * 4);
+    for (size_t t = 0; t < texels; ++t) {
+      float rgba[4];
+      convertTexel(format, p + t * texelBytes(format), rgba);
+      std::memcpy(&converted.words[t * 4], rgba, sizeof rgba);
+    }
+  }
   auto& levels = faces_[f];
   if (levels.size() <= level) levels.resize(level + 1);
   levels[level] = std::move(converted);
@@ -136,8 +174,12 @@ void TextureObject::generateMipmap() {
       const Level& src = levels[l - 1];
       Level dst;
       dst.width = std::max(1u, src.width / 2), dst.height = std::max(1u, src.height / 2);
-      dst.texels.resize(size_t(dst.width) * dst.height * 4);
-      // A 2x2 box (2x1 or 1x2 where the level above has one texel on a side).
+      dst.format = levels[0].format;
+      const bool bytes = dst.format == vm::TexelFormat::Rgba8;
+      const std::vector<uint32_t> above = asFloats(src.words, src.format);
+      dst.words.assign(size_t(dst.width) * dst.height * (bytes ? 1 : 4), 0);
+      // A 2x2 box (2x1 or 1x2 where the level above has one texel on a side);
+      // a byte level's mean rounded to the nearest byte, as an RGBA8 level holds it.
       for (uint32_t y = 0; y < dst.height; ++y)
         for (uint32_t x = 0; x < dst.width; ++x)
           for (int c = 0; c < 4; ++c) {
@@ -146,9 +188,12 @@ void TextureObject::generateMipmap() {
             for (uint32_t dy = 0; dy < 2; ++dy)
               for (uint32_t dx = 0; dx < 2; ++dx) {
                 const uint32_t sx = 2 * x + dx, sy = 2 * y + dy;
-                if (sx < src.width && sy < src.height) sum += src.texels[(size_t(sy) * src.width + sx) * 4 + c], ++n;
+                if (sx < src.width && sy < src.height)
+                  sum += std::bit_cast<float>(above[(size_t(sy) * src.width + sx) * 4 + size_t(c)]), ++n;
               }
-            dst.texels[(size_t(y) * dst.width + x) * 4 + c] = sum / float(n);
+            const size_t texel = size_t(y) * dst.width + x;
+            if (bytes) dst.words[texel] |= uint32_t(std::lround(sum / float(n) * 255.0f)) << (8 * c);
+            else dst.words[texel * 4 + size_t(c)] = std::bit_cast<uint32_t>(sum / float(n));
           }
       levels[l] = std::move(dst);
     }
@@ -194,9 +239,23 @@ uint32_t TextureObject::completeLevels() const {
 void TextureObject::rebuild() {
   const uint32_t levels = completeLevels();
   if (levelsChanged_ || levels != sampledLevels_) {
-    sampled_ = {};
+    // Bytes when every level sampled keeps bytes; else every level as floats.
+    bool bytes = true;
     for (const auto& face : faces_)
-      for (uint32_t l = 0; l < levels; ++l) sampled_.addLevel(face[l].width, face[l].height, face[l].texels.data());
+      for (uint32_t l = 0; l < levels; ++l) bytes = bytes && face[l].format == vm::TexelFormat::Rgba8;
+    sampled_ = {};
+    sampled_.format = bytes ? vm::TexelFormat::Rgba8 : vm::TexelFormat::Rgba32F;
+    for (const auto& face : faces_)
+      for (uint32_t l = 0; l < levels; ++l) {
+        if (bytes) {
+          sampled_.addLevel(face[l].width, face[l].height, face[l].words.data());
+        } else {
+          const std::vector<uint32_t> floats = asFloats(face[l].words, face[l].format);
+          std::vector<float> rgba(floats.size());
+          std::memcpy(rgba.data(), floats.data(), floats.size() * 4);
+          sampled_.addLevel(face[l].width, face[l].height, rgba.data());
+        }
+      }
     sampledLevels_ = levels;
     levelsChanged_ = false;
   }

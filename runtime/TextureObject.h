@@ -35,9 +35,12 @@ class TextureObject {
   const vm::Texture& view() const { return view_; }
 
  private:
+  // A level as uploaded, in the form the VM samples: bytes packed a word a
+  // texel for the formats bytes hold exactly, else RGBA floats.
   struct Level {
     uint32_t width = 0, height = 0;
-    std::vector<float> texels;  // RGBA
+    vm::TexelFormat format = vm::TexelFormat::Rgba32F;
+    std::vector<uint32_t> words;
   };
   size_t faceIndex(lvm_face face) const;
   bool mipmapFilter() const;

@@ -193,8 +193,8 @@ TEST(PlanePath, TheReferenceEvaluatesThePlanesAsDocumented) {
       const float px = float(quad.x + int32_t(l & 1)) + 0.5f, py = float(quad.y + int32_t(l >> 1)) + 0.5f;
       const float x = px - prim.originX, y = py - prim.originY;
       auto at = [&](const vm::Plane& plane) { return (plane.a0 + plane.dx * x) + plane.dy * y; };
-      const float w = at(prim.invW);
-      const float c0 = at(prim.planes[input("v_c")]) / w;
+      const float w = at(prim.invW), clipW = 1.0f / w;
+      const float c0 = at(prim.planes[input("v_c")]) * clipW;
       const bool killedHere = c0 > 1.0f && px > 20.0f;
       EXPECT_EQ(o.killed[lane], killedHere ? 1 : 0) << lane;
       if (!((quad.coverage >> l) & 1) || killedHere) {
@@ -205,8 +205,8 @@ TEST(PlanePath, TheReferenceEvaluatesThePlanesAsDocumented) {
       }
       kept |= uint8_t(1u << l);
       ++checked;
-      for (uint32_t c = 0; c < 4; ++c) EXPECT_EQ(output(lane, "o_color", c), at(prim.planes[input("v_c") + c]) / w);
-      EXPECT_EQ(output(lane, "o_more", 0), at(prim.planes[input("v_t")]) / w);
+      for (uint32_t c = 0; c < 4; ++c) EXPECT_EQ(output(lane, "o_color", c), at(prim.planes[input("v_c") + c]) * clipW);
+      EXPECT_EQ(output(lane, "o_more", 0), at(prim.planes[input("v_t")]) * clipW);
       const int32_t i0 = std::bit_cast<int32_t>(prim.planes[input("v_i")].a0);
       const int32_t i1 = std::bit_cast<int32_t>(prim.planes[input("v_i") + 1].a0);
       EXPECT_EQ(output(lane, "o_more", 2), float(i0 - i1) + prim.planes[input("v_f")].a0);

@@ -28,22 +28,28 @@ const Texture* texture(const DrawResources& resources, uint16_t slot) {
   return slot < resources.textureCount ? resources.textures[slot] : nullptr;
 }
 
+Quad quadAt(const QuadInputs& q, size_t k) {
+  Quad quad;
+  std::memcpy(&quad, static_cast<const uint8_t*>(q.quads) + k * sizeof quad, sizeof quad);
+  return quad;
+}
+
 // The plane path's inputs for invocation i: lane i % 4 of quad i / 4, by
 // the formula of vm/Streams.h (the SIMD backends compute the same bits).
 void fillPlaneInputs(const QuadInputs& q, size_t i, uint32_t* inputs) {
-  const Quad& quad = q.quads[i / 4];
+  const Quad quad = quadAt(q, i / 4);
   const uint32_t lane = uint32_t(i % 4);
   const QuadPrimitive& p = q.primitives[quad.primitive];
   const float px = float(quad.x + int32_t(lane & 1)) + 0.5f, py = float(quad.y + int32_t(lane >> 1)) + 0.5f;
   const float x = px - p.originX, y = py - p.originY;
   const auto at = [&](const Plane& plane) { return (plane.a0 + plane.dx * x) + plane.dy * y; };
-  const float w = at(p.invW);
+  const float w = at(p.invW), clipW = 1.0f / w;
   for (size_t k = 0; k < q.inputCount; ++k) {
     const PlaneInput& in = q.inputs[k];
     uint32_t* to = inputs + in.firstRegister;
     switch (in.kind) {
       case PlaneInput::Kind::Smooth:
-        for (uint32_t c = 0; c < in.components; ++c) to[c] = std::bit_cast<uint32_t>(at(p.planes[in.plane + c]) / w);
+        for (uint32_t c = 0; c < in.components; ++c) to[c] = std::bit_cast<uint32_t>(at(p.planes[in.plane + c]) * clipW);
         break;
       case PlaneInput::Kind::Flat:
         for (uint32_t c = 0; c < in.components; ++c) to[c] = std::bit_cast<uint32_t>(p.planes[in.plane + c].a0);
@@ -281,9 +287,10 @@ ExecResult ScalarMachine::run(const DrawResources& resources, const Invocations&
       if (calls.quads) {
         const uint32_t bit = 1u << (i % 4);
         uint8_t* coverage = calls.quads->coverage;
-        if (coverage && i % 4 == 0) coverage[i / 4] = uint8_t(calls.quads->quads[i / 4].coverage & 15);
+        const uint32_t covered = quadAt(*calls.quads, i / 4).coverage;
+        if (coverage && i % 4 == 0) coverage[i / 4] = uint8_t(covered & 15);
         if (coverage && killed) coverage[i / 4] &= uint8_t(~bit);
-        if (killed || !(calls.quads->quads[i / 4].coverage & bit)) continue;
+        if (killed || !(covered & bit)) continue;
       }
       for (size_t o = 0; o < calls.outputCount; ++o) {
         const OutputStream& s = calls.outputs[o];

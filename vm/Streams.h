@@ -46,8 +46,9 @@ struct OutputStream {
 // primitive at the lane's pixel centre instead of being read from a row.
 // With px = float(x + (l & 1)) + 0.5 and X = px - originX (likewise py, Y),
 // a plane's value is (a0 + dx * X) + dy * Y in float arithmetic, in that
-// order, on every backend. A smooth input is its plane over the 1/w
-// plane, perspective-correct: the planes are of a/w.
+// order, on every backend. A smooth input is perspective-correct: its
+// plane (of a/w) times 1 / w, w = 1 / (the 1/w plane's value): one division
+// a lane, whatever the inputs.
 struct Plane {
   float a0 = 0, dx = 0, dy = 0;
 };
@@ -76,7 +77,9 @@ struct PlaneInput {
 // written only for a covered lane that did not discard. `coverage` (may be
 // null) receives each quad's coverage less the lanes that discarded.
 struct QuadInputs {
-  const Quad* quads = nullptr;
+  // Quads as four 32-bit words each, Quad's members in order, read with a
+  // copy: an embedder's own array of its own struct of that layout serves.
+  const void* quads = nullptr;
   const QuadPrimitive* primitives = nullptr;
   const PlaneInput* inputs = nullptr;
   size_t inputCount = 0;

@@ -1,5 +1,6 @@
 #include "vm/Texture.h"
 
+#include <bit>
 #include <cstring>
 
 namespace lanevm::vm {
@@ -11,10 +12,20 @@ void TextureData::addLevel(uint32_t width, uint32_t height, const float* rgba) {
   std::memcpy(texels.data() + first * 4, rgba, words * 4);
 }
 
+void TextureData::addLevel(uint32_t width, uint32_t height, const uint32_t* rgba8) {
+  const size_t first = texels.size(), words = size_t(width) * height;
+  levels.insert(levels.end(), {width, height, uint32_t(first)});
+  texels.insert(texels.end(), rgba8, rgba8 + words);
+}
+
 void TextureData::point(Texture& view, uint32_t levelCount) const {
+  view.format = format;
   view.texels = texels.data();
   view.levels = levels.data();
   view.levelCount = levelCount;
+  view.powerOfTwo = true;
+  for (size_t k = 0; k + 1 < levels.size(); k += 3)
+    view.powerOfTwo = view.powerOfTwo && std::has_single_bit(levels[k]) && std::has_single_bit(levels[k + 1]);
 }
 
 std::array<int32_t, 2> levelSize(const Texture* tex, int32_t lod) {

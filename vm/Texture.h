@@ -22,16 +22,23 @@ enum class Filter : uint8_t { Nearest, Linear };
 // word, 4 * texel + 3, is a gather's 31-bit offset.
 constexpr uint32_t kMaxTexels = 1u << 29;
 
+// How texels are stored: RGBA floats (four words a texel), or four unsigned
+// normalised bytes in one word (R lowest), for the formats whose values
+// bytes hold exactly (RGBA8, RGB8, luminance and alpha).
+enum class TexelFormat : uint8_t { Rgba32F, Rgba8 };
+
 struct Texture {
   SamplerDim dim = SamplerDim::Tex2D;
-  // RGBA float bits, level after level: a 2D texture's levels[0..], a cube
-  // map's faces in GL order (+X, -X, +Y, -Y, +Z, -Z), each face's levels in turn.
+  // The texels, level after level: a 2D texture's levels[0..], a cube map's
+  // faces in GL order (+X, -X, +Y, -Y, +Z, -Z), each face's levels in turn.
+  TexelFormat format = TexelFormat::Rgba32F;
   const uint32_t* texels = nullptr;
   // Three words a level, in the same order: width, height, and its first
   // texel (an index into texels, in texels). Level l of face f is level
   // f * levelCount + l.
   const uint32_t* levels = nullptr;
   uint32_t levelCount = 0;  // a face's; 0: incomplete, sampled as (0, 0, 0, 1)
+  bool powerOfTwo = false;  // every level's sides are powers of two: wrapping is a mask
   Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
   Filter magFilter = Filter::Linear;
   Filter minFilter = Filter::Linear;
@@ -40,10 +47,13 @@ struct Texture {
 };
 
 // What a Texture points into, as the runtime and the tests build it: levels
-// appended in the view's order. point() makes `view` read it.
+// appended in the view's order. point() makes `view` read it (its first
+// levelCount levels a face).
 struct TextureData {
+  TexelFormat format = TexelFormat::Rgba32F;
   std::vector<uint32_t> texels, levels;
-  void addLevel(uint32_t width, uint32_t height, const float* rgba);
+  void addLevel(uint32_t width, uint32_t height, const float* rgba);  // Rgba32F
+  void addLevel(uint32_t width, uint32_t height, const uint32_t* rgba8);  // Rgba8
   void point(Texture& view, uint32_t levelCount) const;
 };
 

@@ -5,6 +5,10 @@
 // same bits. One call samples one texture (an instruction's slot) at one
 // coordinate a lane; each lane picks its own level and cube face.
 //
+// RGBA8 textures keep their bytes (a word a texel, a quarter of the floats'
+// memory and one gather a texel) and are filtered as 0 to 255, scaled by
+// 1 / 255 once at the end.
+//
 // The rules are GL ES 2.0 3.7.7 and GL ES 3.0 3.8.10: magnify at lod <= 0
 // (and NaN), otherwise minify, through the mip chain when the texture has
 // one; nearest or linear within a level; wrap modes per axis; a cube map's
@@ -14,6 +18,8 @@
 // read outside it.
 #pragma once
 
+#include <bit>
+#include <cstddef>
 #include <cstdint>
 
 #include "vm/LaneOps.h"
@@ -24,8 +30,24 @@ namespace lanevm::vm::math {
 // The scalar lane type's gather and lane mask (the SIMD lane headers have their own).
 inline int32_t gatherWords(const uint32_t* base, int32_t offset) { return int32_t(base[offset]); }
 inline uint32_t laneBits(int32_t mask) { return mask != 0; }
+// Lane 0's word.
+inline int32_t firstLane(int32_t v) { return v; }
+template <class V> int32_t firstLane(const V& v) {
+  alignas(64) int32_t words[sizeof(V) / 4];
+  v.store(words);
+  return words[0];
+}
 
-template <class F> class TextureSampler {
+// Each lane's RGBA texel, its index in `texels` per lane: the scalar lane's
+// four words. A SIMD interpreter gives its own, which reads each lane's four
+// words at once and transposes them (what its vertex inputs do).
+struct ScalarTexels {
+  static void read(const uint32_t* texels, int32_t texel, float out[4]) {
+    for (int c = 0; c < 4; ++c) out[c] = std::bit_cast<float>(texels[size_t(texel) * 4 + size_t(c)]);
+  }
+};
+
+template <class F, class Texels = ScalarTexels> class TextureSampler {
   using I = typename LaneTraits<F>::I;
   using O = Ops<F>;
 
@@ -39,7 +61,7 @@ template <class F> class TextureSampler {
   // texture2D, texture2DLod; lod: the level of detail, or 0 to magnify.
   Rgba sample2D(F s, F t, F lod) const {
     if (!usable(SamplerDim::Tex2D)) return incomplete();
-    return sampleLevels(I(0), s, t, lod, t_->wrapS, t_->wrapT);
+    return finish(sampleLevels(I(0), s, t, lod, t_->wrapS, t_->wrapT));
   }
 
   // textureGrad: the level of detail log2 of the larger scale factor (the
@@ -48,13 +70,13 @@ template <class F> class TextureSampler {
   // gives -infinity, which magnifies.
   Rgba sample2DGrad(F s, F t, F dsdx, F dtdx, F dsdy, F dtdy, F bias) const {
     if (!usable(SamplerDim::Tex2D)) return incomplete();
-    return sampleLevels(I(0), s, t, O::FADD(gradientLod(dsdx, dtdx, dsdy, dtdy), bias), t_->wrapS, t_->wrapT);
+    return finish(sampleLevels(I(0), s, t, O::FADD(gradientLod(dsdx, dtdx, dsdy, dtdy), bias), t_->wrapS, t_->wrapT));
   }
 
   Rgba sampleCube(const F r[3], F lod) const {
     if (!usable(SamplerDim::Cube)) return incomplete();
     const CubeFace f = faceAt(r);
-    return onFace(f, sampleFace(f, lod));
+    return onFace(f, finish(sampleFace(f, lod)));
   }
 
   // The gradients of the face's (s, t), from the major axis at r:
@@ -71,18 +93,18 @@ template <class F> class TextureSampler {
     F dsdx, dtdx, dsdy, dtdy;
     faceGradient(drdx, dsdx, dtdx);
     faceGradient(drdy, dsdy, dtdy);
-    return onFace(f, sampleFace(f, O::FADD(gradientLod(dsdx, dtdx, dsdy, dtdy), bias)));
+    return onFace(f, finish(sampleFace(f, O::FADD(gradientLod(dsdx, dtdx, dsdy, dtdy), bias))));
   }
 
   // texelFetch: one texel of a 2D level, unfiltered; (0, 0, 0, 0) outside
   // it or for a level that is not there.
   Rgba fetch(I x, I y, I lod) const {
     if (!usable(SamplerDim::Tex2D)) return {{F(0.0f), F(0.0f), F(0.0f), F(0.0f)}};
-    const I level = clampLevel(lod);
-    const I w = levelWord(level, 0), h = levelWord(level, 1);
-    const I inside = O::AND(O::AND(O::IEQ(level, lod), O::AND(O::ILE(I(0), x), O::ILT(x, w))),
+    const Level level = levelAt(clampLevel(lod));
+    const I w = level.width, h = level.height;
+    const I inside = O::AND(O::AND(O::IEQ(clampLevel(lod), lod), O::AND(O::ILE(I(0), x), O::ILT(x, w))),
                             O::AND(O::ILE(I(0), y), O::ILT(y, h)));
-    const Rgba texel = read(level, O::SELECT(inside, x, I(0)), O::SELECT(inside, y, I(0)));
+    const Rgba texel = finish(read(level, O::SELECT(inside, x, I(0)), O::SELECT(inside, y, I(0))));
     Rgba out;
     for (int c = 0; c < 4; ++c) out.c[c] = floatOf(O::AND(inside, bitsOf(texel.c[c])));
     return out;
@@ -119,16 +141,18 @@ template <class F> class TextureSampler {
     const I q = O::F2I(O::FLOOR(O::FDIV(O::I2F(i), O::I2F(n))));
     return O::ISUB(i, O::IMUL(q, n));
   }
-  static I wrap(I i, I size, Wrap mode) {
+  // The same, by a mask where n is a power of two.
+  I modulo(I i, I n) const { return t_->powerOfTwo ? O::AND(i, O::ISUB(n, I(1))) : floorMod(i, n); }
+  I wrap(I i, I size, Wrap mode) const {
     switch (mode) {
       case Wrap::ClampToEdge: return O::IMIN(O::IMAX(i, I(0)), O::ISUB(size, I(1)));
       case Wrap::MirroredRepeat: {
-        const I period = O::IADD(size, size), m = floorMod(i, period);
+        const I period = O::IADD(size, size), m = modulo(i, period);
         return O::SELECT(O::ILT(m, size), m, O::ISUB(O::ISUB(period, I(1)), m));
       }
       case Wrap::Repeat: break;
     }
-    return floorMod(i, size);
+    return modulo(i, size);
   }
   // Texel coordinates, kept finite and small (NaN as 0) so that the int
   // conversion is defined and the modulo exact.
@@ -137,16 +161,43 @@ template <class F> class TextureSampler {
     return O::FMIN(O::FMAX(pick(O::ISNAN(u), F(0.0f), u), F(-1.0e6f)), F(1.0e6f));
   }
 
-  Rgba read(I level, I x, I y) const {
-    const I texel = O::IADD(levelWord(level, 2), O::IADD(O::IMUL(y, levelWord(level, 0)), x));
-    const I word = O::IMUL(texel, I(4));
+  // A level's place: its first texel and width, for each lane.
+  struct Level {
+    I first, width, height;
+  };
+  // Gathered a lane at a time, but read once when every lane is on the one
+  // level (most batches: a quad's lanes share their level nearly always).
+  Level levelAt(I level) const {
+    const int32_t first = firstLane(level);
+    if (laneBits(O::IEQ(level, I(first))) == laneBits(O::IEQ(I(0), I(0)))) {
+      const uint32_t* words = t_->levels + size_t(first) * 3;
+      return {I(int32_t(words[2])), I(int32_t(words[0])), I(int32_t(words[1]))};
+    }
+    return {levelWord(level, 2), levelWord(level, 0), levelWord(level, 1)};
+  }
+  // A texel in the storage's own units: floats as they are, bytes as 0 to 255.
+  Rgba read(const Level& level, I x, I y) const {
+    const I texel = O::IADD(level.first, O::IADD(O::IMUL(y, level.width), x));
     Rgba out;
-    for (int c = 0; c < 4; ++c) out.c[c] = floatOf(gatherWords(t_->texels, O::IADD(word, I(c))));
+    if (t_->format == TexelFormat::Rgba8) {
+      const I word = gatherWords(t_->texels, texel);
+      for (int c = 0; c < 4; ++c) out.c[c] = O::I2F(O::AND(O::USHR(word, I(8 * c)), I(255)));
+    } else {
+      Texels::read(t_->texels, texel, out.c);
+    }
     return out;
   }
+  // The filtered value in GL's units: RGBA8 texels were filtered as 0 to
+  // 255 and are scaled once, here (NEAREST gives exactly c / 255).
+  Rgba finish(Rgba rgba) const {
+    if (t_->format == TexelFormat::Rgba8)
+      for (int c = 0; c < 4; ++c) rgba.c[c] = O::FDIV(rgba.c[c], F(255.0f));
+    return rgba;
+  }
 
-  Rgba filterLevel(I level, F s, F t, Filter filter, Wrap ws, Wrap wt) const {
-    const I w = levelWord(level, 0), h = levelWord(level, 1);
+  Rgba filterLevel(I index, F s, F t, Filter filter, Wrap ws, Wrap wt) const {
+    const Level level = levelAt(index);
+    const I w = level.width, h = level.height;
     const F u = texelSpace(s, O::I2F(w)), v = texelSpace(t, O::I2F(h));
     if (filter == Filter::Nearest) return read(level, wrap(O::F2I(O::FLOOR(u)), w, ws), wrap(O::F2I(O::FLOOR(v)), h, wt));
     const F uf = O::FSUB(u, F(0.5f)), vf = O::FSUB(v, F(0.5f));

@@ -72,13 +72,35 @@ inline float asFloat(uint32_t bits) {
   return f;
 }
 inline int32_t clampTo(int32_t v, int32_t lo, int32_t hi) { return v < lo ? lo : v > hi ? hi : v; }
+inline Quad quadAt(const QuadInputs& q, size_t k) {
+  Quad quad;
+  std::memcpy(&quad, static_cast<const uint8_t*>(q.quads) + k * sizeof quad, sizeof quad);
+  return quad;
+}
 
 }  // namespace
 
 template <class F> class SimdInterpreter {
   using I = typename math::LaneTraits<F>::I;
   using Lane = Ops<F>;
-  using Sampler = math::TextureSampler<F>;
+  // Texture lookups read each lane's four texel words with one load and a
+  // 4x4 transpose, as the vertex inputs do, instead of a gather a component.
+  struct Texels {
+    static void read(const uint32_t* texels, I texel, F out[4]) {
+      alignas(64) int32_t at[W];
+      alignas(64) uint32_t components[4][W];
+      texel.store(at);
+      for (uint32_t l = 0; l < W; l += 4) {
+        const uint8_t* const four[4] = {reinterpret_cast<const uint8_t*>(texels + size_t(at[l]) * 4),
+                                        reinterpret_cast<const uint8_t*>(texels + size_t(at[l + 1]) * 4),
+                                        reinterpret_cast<const uint8_t*>(texels + size_t(at[l + 2]) * 4),
+                                        reinterpret_cast<const uint8_t*>(texels + size_t(at[l + 3]) * 4)};
+        rowsToLanes(four, &components[0][l], W);
+      }
+      for (int c = 0; c < 4; ++c) out[c] = F::load(components[c]);
+    }
+  };
+  using Sampler = math::TextureSampler<F, Texels>;
   static constexpr uint32_t W = math::LaneTraits<F>::kLanes;
   static_assert(W <= 32, "lane masks are 32-bit words");
 
@@ -233,60 +255,85 @@ template <class F> class SimdInterpreter {
   // lane's pixel centre, straight into its registers, by the formula the
   // scalar reference uses. Lanes 4k .. 4k + 3 are quad (first / 4) + k; the
   // lanes past the call take the batch's first quad, and are never stored.
+  // A batch whose quads share one primitive (nearly every batch) takes its
+  // coefficients broadcast; otherwise each lane takes its quad's.
+  struct BatchPlanes {
+    const QuadPrimitive* primitives[W / 4];
+    bool shared;
+    F x, y;  // each lane's pixel centre less its primitive's origin
+  };
+  template <class Get> [[gnu::always_inline]] inline F perLane(const BatchPlanes& b, Get get) const {
+    if (b.shared) return F(get(*b.primitives[0]));
+    alignas(64) float v[W];
+    for (uint32_t l = 0; l < W; ++l) v[l] = get(*b.primitives[l / 4]);
+    return F::load(v);
+  }
+  template <class Get> [[gnu::always_inline]] inline F planeAt(const BatchPlanes& b, Get plane) const {
+    F a0, dx, dy;
+    if (b.shared) {
+      const Plane& p = plane(*b.primitives[0]);
+      a0 = F(p.a0), dx = F(p.dx), dy = F(p.dy);
+    } else {
+      alignas(64) float v[3][W];
+      for (uint32_t l = 0; l < W; ++l) {
+        const Plane& p = plane(*b.primitives[l / 4]);
+        v[0][l] = p.a0, v[1][l] = p.dx, v[2][l] = p.dy;
+      }
+      a0 = F::load(v[0]), dx = F::load(v[1]), dy = F::load(v[2]);
+    }
+    return Lane::FADD(Lane::FADD(a0, Lane::FMUL(dx, b.x)), Lane::FMUL(dy, b.y));
+  }
+
   void loadPlanes(size_t first, uint32_t n) {
     const QuadInputs& q = *batch_->calls.quads;
-    const QuadPrimitive* primitives[W / 4];
-    alignas(64) int32_t xs[W], ys[W];
-    bool shared = true;  // every quad of the batch from one primitive: its values are broadcast
+    BatchPlanes b;
+    b.shared = true;
+    // Each lane's pixel: its quad's corner, broadcast into the quad's four
+    // lanes by selects (a vector loaded from words just stored one by one
+    // would wait on the stores), plus the lane's place in the quad.
+    I xs = laneIndex_ & I(1), ys = shiftRight(laneIndex_, 1) & I(1);
+    const I quadOfLane = shiftRight(laneIndex_, 2);
     for (uint32_t k = 0; k < W / 4; ++k) {
-      const Quad& quad = q.quads[first / 4 + (4 * k < n ? k : 0)];
-      primitives[k] = &q.primitives[quad.primitive];
-      shared = shared && primitives[k] == primitives[0];
-      for (uint32_t l = 0; l < 4; ++l) xs[4 * k + l] = quad.x + int32_t(l & 1), ys[4 * k + l] = quad.y + int32_t(l >> 1);
+      const Quad quad = quadAt(q, first / 4 + (4 * k < n ? k : 0));
+      b.primitives[k] = &q.primitives[quad.primitive];
+      b.shared = b.shared && b.primitives[k] == b.primitives[0];
+      const I mine = Lane::IEQ(quadOfLane, I(int32_t(k)));
+      xs = Lane::IADD(xs, mine & I(quad.x)), ys = Lane::IADD(ys, mine & I(quad.y));
     }
-    auto perLane = [&](auto field) {
-      if (shared) return F(field(*primitives[0]));
-      alignas(64) float v[W];
-      for (uint32_t l = 0; l < W; ++l) v[l] = field(*primitives[l / 4]);
-      return F::load(v);
-    };
     const F half(0.5f);
-    const F px = Lane::FADD(Lane::I2F(I::load(xs)), half), py = Lane::FADD(Lane::I2F(I::load(ys)), half);
-    const F x = Lane::FSUB(px, perLane([](const QuadPrimitive& p) { return p.originX; }));
-    const F y = Lane::FSUB(py, perLane([](const QuadPrimitive& p) { return p.originY; }));
-    auto at = [&](auto plane) {
-      const F a0 = perLane([&](const QuadPrimitive& p) { return plane(p).a0; });
-      const F dx = perLane([&](const QuadPrimitive& p) { return plane(p).dx; });
-      const F dy = perLane([&](const QuadPrimitive& p) { return plane(p).dy; });
-      return Lane::FADD(Lane::FADD(a0, Lane::FMUL(dx, x)), Lane::FMUL(dy, y));
-    };
-    const F w = at([](const QuadPrimitive& p) { return p.invW; });
+    const F px = Lane::FADD(Lane::I2F(xs), half), py = Lane::FADD(Lane::I2F(ys), half);
+    b.x = Lane::FSUB(px, perLane(b, [](const QuadPrimitive& p) { return p.originX; }));
+    b.y = Lane::FSUB(py, perLane(b, [](const QuadPrimitive& p) { return p.originY; }));
+    const F w = planeAt(b, [](const QuadPrimitive& p) -> const Plane& { return p.invW; });
+    const F clipW = Lane::FDIV(F(1.0f), w);
     for (size_t k = 0; k < q.inputCount; ++k) {
       const PlaneInput& in = q.inputs[k];
-      auto into = [&](uint32_t c, F v) { v.store(reg(uint16_t(inputBase_ + in.firstRegister + c))); };
+      uint32_t* to = reg(uint16_t(inputBase_ + in.firstRegister));
       switch (in.kind) {
         case PlaneInput::Kind::Smooth:
           for (uint32_t c = 0; c < in.components; ++c)
-            into(c, Lane::FDIV(at([&](const QuadPrimitive& p) { return p.planes[in.plane + c]; }), w));
+            Lane::FMUL(planeAt(b, [&](const QuadPrimitive& p) -> const Plane& { return p.planes[in.plane + c]; }), clipW)
+                .store(to + c * W);
           break;
         case PlaneInput::Kind::Flat:
-          for (uint32_t c = 0; c < in.components; ++c) into(c, perLane([&](const QuadPrimitive& p) { return p.planes[in.plane + c].a0; }));
+          for (uint32_t c = 0; c < in.components; ++c)
+            perLane(b, [&](const QuadPrimitive& p) { return p.planes[in.plane + c].a0; }).store(to + c * W);
           break;
         case PlaneInput::Kind::FragCoord: {
-          const F v[4] = {px, py, at([](const QuadPrimitive& p) { return p.z; }), w};
-          for (uint32_t c = 0; c < in.components; ++c) into(c, v[c]);
+          const F v[4] = {px, py, planeAt(b, [](const QuadPrimitive& p) -> const Plane& { return p.z; }), w};
+          for (uint32_t c = 0; c < in.components; ++c) v[c].store(to + c * W);
           break;
         }
         case PlaneInput::Kind::FrontFacing:
-          into(0, perLane([](const QuadPrimitive& p) { return asFloat(p.frontFacing); }));
+          perLane(b, [](const QuadPrimitive& p) { return asFloat(p.frontFacing); }).store(to);
           break;
         case PlaneInput::Kind::PointCoord: {
-          const F size = perLane([](const QuadPrimitive& p) { return p.pointSize; });
+          const F size = perLane(b, [](const QuadPrimitive& p) { return p.pointSize; });
           const I point = Lane::FLT(F(0.0f), size);
-          const F s = Lane::FADD(half, Lane::FDIV(Lane::FSUB(px, perLane([](const QuadPrimitive& p) { return p.pointX; })), size));
-          const F t = Lane::FSUB(half, Lane::FDIV(Lane::FSUB(py, perLane([](const QuadPrimitive& p) { return p.pointY; })), size));
+          const F s = Lane::FADD(half, Lane::FDIV(Lane::FSUB(px, perLane(b, [](const QuadPrimitive& p) { return p.pointX; })), size));
+          const F t = Lane::FSUB(half, Lane::FDIV(Lane::FSUB(py, perLane(b, [](const QuadPrimitive& p) { return p.pointY; })), size));
           const F v[2] = {floatOf(point & bitsOf(s)), floatOf(point & bitsOf(t))};
-          for (uint32_t c = 0; c < in.components; ++c) into(c, v[c]);
+          for (uint32_t c = 0; c < in.components; ++c) v[c].store(to + c * W);
           break;
         }
       }
@@ -300,7 +347,7 @@ template <class F> class SimdInterpreter {
     uint32_t stored = batchBits_;
     if (calls.quads) {
       uint32_t covered = 0;
-      for (uint32_t k = 0; 4 * k < n; ++k) covered |= (calls.quads->quads[first / 4 + k].coverage & 15u) << (4 * k);
+      for (uint32_t k = 0; 4 * k < n; ++k) covered |= (quadAt(*calls.quads, first / 4 + k).coverage & 15u) << (4 * k);
       stored = covered & ~killedBits_;
       if (uint8_t* coverage = calls.quads->coverage)
         for (uint32_t k = 0; 4 * k < n; ++k) coverage[first / 4 + k] = uint8_t((stored >> (4 * k)) & 15u);
@@ -313,6 +360,10 @@ template <class F> class SimdInterpreter {
       if (s.format == OutputFormat::Rgba8) {
         alignas(64) uint32_t words[W];
         packRgba8(s).store(words);
+        if (stored == (W == 32 ? ~0u : (1u << W) - 1) && !s.ids && s.stride == 4) {  // a whole batch: one copy
+          std::memcpy(row(0), words, sizeof words);
+          continue;
+        }
         for (uint32_t l = 0; l < n; ++l)
           if ((stored >> l) & 1) std::memcpy(row(l), &words[l], 4);
         continue;
@@ -349,15 +400,17 @@ template <class F> class SimdInterpreter {
       for (uint32_t l = 0; l < n; ++l) calls.killed[first + l] = (killedBits_ >> l) & 1;
   }
 
-  // An Rgba8 output's words (vm/Streams.h), every lane at once.
+  // An Rgba8 output's words (vm/Streams.h), every lane at once. The value
+  // converted is in [0.5, 255.5], where truncation is the floor and the
+  // plain conversion F2I, and the shifts are by constants: the scalar
+  // reference's bits, cheaper.
   I packRgba8(const OutputStream& s) const {
     constexpr float kMissing[4] = {0, 0, 0, 1};
     I word(0);
     for (uint32_t c = 0; c < 4; ++c) {
       const F v = c < s.components ? getF(uint16_t(outputBase_ + s.firstRegister + c)) : F(kMissing[c]);
       const F unit = Lane::FMIN(Lane::FMAX(v, F(0.0f)), F(1.0f));
-      const I byte = Lane::F2I(Lane::FLOOR(Lane::FADD(Lane::FMUL(unit, F(255.0f)), F(0.5f))));
-      word = Lane::OR(word, Lane::SHL(byte, I(int32_t(8 * c))));
+      word = word | shiftLeft(toInt(Lane::FADD(Lane::FMUL(unit, F(255.0f)), F(0.5f))), int(8 * c));
     }
     return word;
   }

@@ -492,8 +492,9 @@ typedef struct lvm_plane {
   float a0, dadx, dady;
 } lvm_plane;
 
-/* One primitive. A smooth input is its plane of value / w over the plane of
- * 1 / w, perspective-correct (an inv_w of (1, 0, 0) interpolates affinely);
+/* One primitive. A smooth input is its plane of value / w times w, w being
+ * 1 over the plane of 1 / w: perspective-correct (an inv_w of (1, 0, 0)
+ * interpolates affinely);
  * a flat input's plane has its value's 32 bits in a0 (an int or uint
  * reinterpreted), from the provoking vertex. `planes` holds
  * lvm_fragment_plane_count of them: input i's components from its info's
