@@ -150,12 +150,46 @@ def targets(m, backend="avx2"):
     d = divergence_costs(m, backend)
     for name, limit in (("mixed / (then + else)", 1.1), ("uniform / then", 1.05), ("coherent / uniform", 1.1)):
         rows.append((f"divergence, {name} ≤ {limit}", d[name], d[name] is not None and d[name] <= limit))
+    for s in FRAGMENT_SCENES:
+        r = fragment_ratio(m, s)
+        rows.append((f"fragments, {s}: the plane path ≥ 1× llvmpipe, one thread", r, r is not None and r >= 1))
     for s in SHADERS:
         b = m.get(f"compile/{s}/real_time")
         limit = 50 if s == "fixed_function.vert" else 5
         ms = seconds(b) * 1e3 if b else None
         rows.append((f"compile {s} ≤ {limit} ms", ms, ms is not None and ms <= limit))
     return rows
+
+
+FRAGMENT_SCENES = ["fixed_function.frag", "environment_map.frag", "grid_texture.frag", "vertex_color.frag"]
+FRAGMENT_BACKENDS = ["sse4", "avx2", "avx512", "generic"]
+VIEWPORT = "1024"
+
+
+def fragments(m, name):
+    b = m.get(name) or m.get(name + "/real_time")
+    return b.get("fragments/s") if b else None
+
+
+def fragment_ratio(m, scene):
+    """The plane path on AVX2 against llvmpipe on one thread, from the two
+    runs interleaved in the Mesa binary."""
+    return ratio(fragments(m, f"fragments/{scene}/planes-avx2-beside-llvmpipe/{VIEWPORT}"),
+                 fragments(m, f"fragments/{scene}/mesa-llvmpipe/{VIEWPORT}"))
+
+
+def fragment_table(m, out):
+    header = ["shader"] + [f"{b} planes (rows)" for b in FRAGMENT_BACKENDS] + ["llvmpipe", "avx2 planes / llvmpipe"]
+    out.append("| " + " | ".join(header) + " |")
+    out.append("|" + " --- |" * len(header))
+    for s in FRAGMENT_SCENES:
+        cells = [s]
+        for b in FRAGMENT_BACKENDS:
+            planes = fragments(m, f"fragments/{s}/planes-{b}/{VIEWPORT}")
+            rows = fragments(m, f"fragments/{s}/rows-{b}/{VIEWPORT}")
+            cells.append(f"{mega(planes)} ({mega(rows)})")
+        cells += [mega(fragments(m, f"fragments/{s}/mesa-llvmpipe/{VIEWPORT}")), times(fragment_ratio(m, s))]
+        out.append("| " + " | ".join(cells) + " |")
 
 
 README_BEGIN = "<!-- bench results begin: written by make bench (bench/report.py) -->"
@@ -216,6 +250,15 @@ def report(m, contexts):
         out.append(f"| {sh} | " + " | ".join(cells) + " |")
     out.append("")
     threads_end = len(out)
+    out.append(f"### Fragments per second, {VIEWPORT}x{VIEWPORT} (one thread)")
+    out.append("")
+    out.append("The demo's fragment shaders over a whole viewport (bench/FragmentScenes.h): the plane path "
+               "(lvm_draw_quads, colours packed as RGBA8) and, in brackets, the row path (the embedder "
+               "interpolates every fragment's inputs into rows for lvm_draw), each with the embedder's share; "
+               "llvmpipe with LP_NUM_THREADS=1, the ratio from lanevm's AVX2 run interleaved with it.")
+    out.append("")
+    fragment_table(m, out)
+    out.append("")
     out.append("### Divergence (4,096 vertices)")
     out.append("")
     header = ["backend", "then", "else", "uniform"] + [f"mixed {p}" for p in FRACTIONS] + \

@@ -1,5 +1,6 @@
 #include "fuzz/FuzzTargets.h"
 
+#include <atomic>
 #include <bit>
 #include <cctype>
 #include <cstring>
@@ -228,7 +229,7 @@ void callApi(const uint8_t* data, size_t size) {
   };
   for (int calls = 0; calls < 64 && !in.done(); ++calls) {
     size_t n = 0;
-    switch (in.u8() % 16) {
+    switch (in.u8() % 20) {
       case 0: {
         lvm_program_desc d{};
         d.vertex = {LVM_SOURCE_GLSL, kSources[in.u8() % 4], 0, nullptr};
@@ -342,6 +343,53 @@ void callApi(const uint8_t* data, size_t size) {
         lvm_program_lvm(p, stage(), &s);
         lvm_program_stats_get(p, stage(), &stats);
         lvm_uniform_block_size(p, in.u8() % 2, &s);
+        break;
+      }
+      case 15: {
+        // The plane path: primitives whose planes are `buffer`'s words (more
+        // than any test program's fragment shader takes), quads from bytes.
+        lvm_primitive primitives[3];
+        const auto* planes = reinterpret_cast<const lvm_plane*>(buffer);
+        for (lvm_primitive& prim : primitives) {
+          const float* f = reinterpret_cast<const float*>(buffer + in.u8() * 4);
+          prim = {f[0], f[1], {f[2], f[3], f[4]}, {f[5], f[6], f[7]}, in.u8() & 7 ? planes : nullptr, int(in.u8() & 1),
+                  f[8], f[9], in.u8() & 1 ? f[10] : 0.0f};
+        }
+        lvm_quad quads[16];
+        const size_t count = in.size(16) % 17;
+        for (size_t q = 0; q < count; ++q)
+          quads[q] = {in.u8() & 15 ? int32_t(int8_t(in.u8())) : int32_t(in.u32()), int32_t(int8_t(in.u8())),
+                      uint32_t(in.size(3)), uint32_t(in.u8() % 18)};
+        lvm_draw_quads(state(), in.u8() & 7 ? primitives : nullptr, in.u8() % 4, in.u8() & 7 ? quads : nullptr,
+                       in.u8() & 15 ? count : size_t(in.u32()), in.u8() & 1 ? outputs : nullptr);
+        lvm_fragment_plane_count(program());
+        break;
+      }
+      case 16: {
+        const size_t offset = in.size(sizeof outputs) % sizeof outputs;
+        const size_t limit = std::min<size_t>(in.size(sizeof outputs), sizeof outputs - offset);
+        lvm_output_rgba8(state(), stage(), in.u8() % 4, in.u8() & 7 ? outputs + offset : nullptr, in.size(16), limit);
+        break;
+      }
+      case 17: {
+        lvm_state* clone = nullptr;
+        if (lvm_state_clone(state(), &clone) == LVM_OK) states.push_back(clone);
+        lvm_state_set_threading(state(), in.pick({LVM_THREADING_POOL, LVM_THREADING_CALLER, lvm_threading(9)}));
+        break;
+      }
+      case 18: {
+        // A task that reads its numbers back: the thread is below the pool's count.
+        struct Tasks {
+          uint32_t threads;
+          std::atomic<size_t> ran{0};
+        } tasks{lvm_context_threads(context)};
+        auto task = [](void* user, size_t, uint32_t thread) {
+          auto* t = static_cast<Tasks*>(user);
+          if (thread >= t->threads) __builtin_trap();
+          ++t->ran;
+        };
+        const size_t count = in.size(40) % 41;
+        lvm_context_parallel_for(in.u8() & 7 ? context : nullptr, count, in.u8() & 7 ? +task : nullptr, &tasks);
         break;
       }
       case 14:

@@ -24,9 +24,14 @@ if [ -x "$BUILD/bench/lanevm_mesa_bench" ]; then
     # One thread, as lanevm's figures: no llvmpipe rasterizer threads (the
     # rasterizer is discarded anyway).
     GALLIUM_DRIVER=$driver LP_NUM_THREADS=0 "$BUILD/bench/lanevm_mesa_bench" "${common[@]}" \
-      --benchmark_min_time=0.5 --benchmark_out="$OUT/mesa-$driver.json"
+      --benchmark_filter=-fragments/ --benchmark_min_time=0.5 --benchmark_out="$OUT/mesa-$driver.json"
     [ -s "$OUT/mesa-$driver.json" ] && reports+=("$OUT/mesa-$driver.json")
   done
+  # Fragments on llvmpipe's one rasterizer thread, as its users draw them.
+  rm -f "$OUT/mesa-fragments.json"
+  GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=1 "$BUILD/bench/lanevm_mesa_bench" "${common[@]}" \
+    --benchmark_filter=fragments/ --benchmark_min_time=0.2 --benchmark_out="$OUT/mesa-fragments.json"
+  [ -s "$OUT/mesa-fragments.json" ] && reports+=("$OUT/mesa-fragments.json")
 else
   echo "bench: the Mesa peers are not built (EGL or GLES headers absent at configure time); skipped"
   rm -f "$OUT"/mesa-*.json

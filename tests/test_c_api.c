@@ -25,6 +25,18 @@ static void take_position_x(void* user, const lvm_trace_line* line) {
     if (strcmp(line->values[i].name, "gl_Position") == 0) memcpy(user, line->values[i].words, 4);
 }
 
+/* A lent-pool task: marks its task and checks its thread's number. */
+struct tasks {
+  int ran[8];
+  uint32_t threads;
+  int bad_thread;
+};
+static void mark(void* user, size_t task, uint32_t thread) {
+  struct tasks* t = (struct tasks*)user;
+  t->ran[task] += 1;
+  if (thread >= t->threads) t->bad_thread = 1;
+}
+
 int main(void) {
   lvm_context* context = NULL;
   lvm_context_desc desc = {1, "scalar"};
@@ -101,6 +113,48 @@ int main(void) {
   lvm_state_destroy(tools);
   lvm_program_destroy(traced);
   lvm_context_destroy(simd);
+
+  /* The plane path from C: a flat colour and gl_FragCoord.x, two quads, one
+   * lane discarding, RGBA8 out, a clone drawing on the lent pool. */
+  const char* vs = "attribute vec4 a;\nvarying vec4 v;\nvoid main() { v = a; gl_Position = a; }\n";
+  const char* fs = "precision mediump float;\nvarying vec4 v;\n"
+                   "void main() { if (gl_FragCoord.x > 3.0) discard; gl_FragColor = vec4(v.x, gl_FragCoord.x / 4.0, 0.0, 1.0); }\n";
+  lvm_program_desc pair = {0};
+  pair.vertex.kind = LVM_SOURCE_GLSL, pair.vertex.data = vs;
+  pair.fragment.kind = LVM_SOURCE_GLSL, pair.fragment.data = fs;
+  lvm_program* shaded = NULL;
+  CHECK(lvm_program_create(context, &pair, &shaded) == LVM_OK);
+  CHECK(lvm_fragment_plane_count(shaded) == 4);
+  lvm_variable_info varying;
+  int32_t v_index = lvm_input_location(shaded, LVM_STAGE_FRAGMENT, "v");
+  CHECK(v_index >= 0 && lvm_input(shaded, LVM_STAGE_FRAGMENT, (uint32_t)v_index, &varying) == LVM_OK);
+  CHECK(varying.plane == 0 && varying.interpolation == LVM_INTERPOLATION_SMOOTH);
+  lvm_plane planes[4] = {{0.5f, 0, 0}, {0, 0, 0}, {0, 0, 0}, {1, 0, 0}};
+  lvm_primitive prim = {0};
+  prim.inv_w.a0 = 1, prim.planes = planes;
+  const lvm_quad quads[2] = {{0, 0, 0, 0xf}, {2, 0, 0, 0x3}};
+  lvm_state* fragments = NULL;
+  CHECK(lvm_state_create(shaded, &fragments) == LVM_OK);
+  uint32_t colors[8] = {0};
+  uint8_t coverage[2] = {0};
+  const int32_t color = lvm_output_location(shaded, LVM_STAGE_FRAGMENT, "gl_FragColor");
+  CHECK(lvm_output_rgba8(fragments, LVM_STAGE_FRAGMENT, (uint32_t)color, colors, 0, sizeof colors) == LVM_OK);
+  lvm_state* worker = NULL;
+  CHECK(lvm_state_clone(fragments, &worker) == LVM_OK && worker != NULL);
+  CHECK(lvm_state_set_threading(worker, LVM_THREADING_CALLER) == LVM_OK);
+  CHECK(lvm_draw_quads(worker, &prim, 1, quads, 2, coverage) == LVM_OK);
+  CHECK(coverage[0] == 0xf && coverage[1] == 0x1); /* x = 3.5 discards */
+  CHECK(colors[0] == (128u | 32u << 8 | 255u << 24)); /* (0.5, 0.125, 0, 1): 127.5 + 0.5, 31.875 + 0.5 */
+  CHECK(colors[4] == (128u | 159u << 8 | 255u << 24) && colors[5] == 0); /* (2.5 / 4) * 255 + 0.5 */
+  CHECK(lvm_draw_quads(worker, &prim, 1, quads, 2, NULL) == LVM_OK);
+  CHECK(lvm_draw_quads(worker, &prim, 0, quads, 2, NULL) == LVM_ERROR_OUT_OF_RANGE);
+  lvm_state_destroy(worker);
+  lvm_state_destroy(fragments);
+  lvm_program_destroy(shaded);
+  struct tasks tasks = {{0}, lvm_context_threads(context), 0};
+  CHECK(lvm_context_parallel_for(context, 8, mark, &tasks) == LVM_OK);
+  for (int k = 0; k < 8; ++k) CHECK(tasks.ran[k] == 1);
+  CHECK(!tasks.bad_thread);
 
   lvm_state_destroy(state);
   lvm_program_destroy(program);

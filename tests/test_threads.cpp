@@ -87,5 +87,59 @@ TEST(Threads, ASharedContextAndProgramDrawFromSeveralThreads) {
   for (size_t t = 0; t < got.size(); ++t) EXPECT_EQ(got[t], expected[t % 4]) << "thread " << t;
 }
 
+// An embedder's workers on the lent pool: each task shades its tile's quads
+// with its thread's clone, on that thread, and some tasks draw vertices
+// through the pool from inside the task (a job nested in a job runs on the
+// task's own thread); meanwhile another thread of the application draws
+// with a state of its own. The same bits as one thread drawing it all.
+TEST(Threads, ClonesShadeTilesOnTheLentPool) {
+  const char* vs = "attribute vec4 a;\nvarying vec4 v;\nvoid main() { v = a * 2.0; gl_Position = a; }\n";
+  const char* fs = "#extension GL_OES_standard_derivatives : enable\nprecision mediump float;\nvarying vec4 v;\n"
+                   "void main() { gl_FragColor = vec4(fract(v.x * 7.0 + gl_FragCoord.x * 0.01), v.y, dFdx(v.x), 1.0); }\n";
+  Context context(2);
+  Program program(context, Shader::glsl(vs), Shader::glsl(fs));
+  std::vector<lvm_plane> planes = {{0.1f, 0.01f, 0.002f}, {0.3f, -0.001f, 0.004f}, {0, 0, 0}, {1, 0, 0}};
+  lvm_primitive prim{};
+  prim.inv_w = {1.0f, 0.001f, 0.0f}, prim.planes = planes.data();
+  constexpr size_t kTiles = 16, kQuads = 256;
+  std::vector<lvm_quad> quads;
+  for (size_t q = 0; q < kTiles * kQuads; ++q) quads.push_back({int32_t(2 * (q % 64)), int32_t(2 * (q / 64)), 0, 0xf});
+  State reference(program);
+  std::vector<uint32_t> want(quads.size() * 4);
+  reference.outputRgba8(LVM_STAGE_FRAGMENT, "gl_FragColor", want.data(), 0, want.size() * 4);
+  reference.drawQuads(&prim, 1, quads.data(), quads.size());
+
+  std::vector<State> workers;
+  for (uint32_t t = 0; t < context.threads(); ++t) {
+    workers.push_back(reference.clone());
+    workers.back().threading(LVM_THREADING_CALLER);
+  }
+  std::vector<float> positions(4 * 2048, 0.5f);
+  std::vector<std::vector<float>> clips(kTiles, std::vector<float>(4 * 2048));
+  std::vector<uint32_t> got(quads.size() * 4);
+  std::thread other([&] {  // an application thread with its own state, at the same time
+    State mine(program);
+    std::vector<float> clip(4 * 2048);
+    mine.input(LVM_STAGE_VERTEX, "a", 4, LVM_COMPONENT_FLOAT, false, 0, positions.data(), positions.size() * 4);
+    mine.output(LVM_STAGE_VERTEX, "gl_Position", clip.data(), 0, clip.size() * 4);
+    for (int k = 0; k < 8; ++k) mine.draw(LVM_STAGE_VERTEX, 0, 2048);
+    EXPECT_EQ(clip[4 * 2047], 0.5f);
+  });
+  context.parallelFor(kTiles, [&](size_t tile, uint32_t thread) {
+    State& w = workers[thread];
+    w.outputRgba8(LVM_STAGE_FRAGMENT, "gl_FragColor", got.data() + tile * kQuads * 4, 0, kQuads * 16);
+    w.drawQuads(&prim, 1, quads.data() + tile * kQuads, kQuads);
+    if (tile % 4 == 0) {
+      State nested(program);  // threading: the pool, from inside a task
+      nested.input(LVM_STAGE_VERTEX, "a", 4, LVM_COMPONENT_FLOAT, false, 0, positions.data(), positions.size() * 4);
+      nested.output(LVM_STAGE_VERTEX, "gl_Position", clips[tile].data(), 0, clips[tile].size() * 4);
+      nested.draw(LVM_STAGE_VERTEX, 0, 2048);
+    }
+  });
+  other.join();
+  EXPECT_EQ(got, want);
+  for (size_t tile = 0; tile < kTiles; tile += 4) EXPECT_EQ(clips[tile][4 * 2047 + 1], 0.5f) << tile;
+}
+
 }  // namespace
 }  // namespace lanevm::test
