@@ -608,6 +608,22 @@ lvm_status lvm_draw_indexed(lvm_state* s, const void* indices, lvm_index_type ty
   return guarded([&] { state(s).drawIndexed(indices, type, count); });
 }
 
+uint32_t lvm_program_stage_flags(const lvm_program* program, lvm_stage stage) {
+  return answered<uint32_t>(0, [&] {
+    const lanevm::runtime::StageProgram* sp = need(program, "the program").impl->stage(toStage(stage));
+    if (!sp) return 0u;
+    const lanevm::vm::Program& p = sp->program();
+    // From the verified code and bindings, which a .lvm file cannot misstate.
+    uint32_t flags = p.findOutput("gl_FragDepth") ? uint32_t(LVM_STAGE_WRITES_DEPTH) : 0u;
+    for (uint32_t pc = 0; pc < p.code.size(); pc += lanevm::vm::instructionUnits(lanevm::vm::Op(p.code[pc]))) {
+      const auto op = lanevm::vm::Op(p.code[pc]);
+      if (op == lanevm::vm::Op::KILL) flags |= LVM_STAGE_DISCARDS;
+      if (lanevm::vm::has(op, lanevm::vm::kQuad)) flags |= LVM_STAGE_TAKES_DERIVATIVES;
+    }
+    return flags;
+  });
+}
+
 uint32_t lvm_fragment_plane_count(const lvm_program* program) {
   return answered<uint32_t>(0, [&] { return need(program, "the program").impl->planePath().planes; });
 }

@@ -252,10 +252,6 @@ void State::drawQuads(const lvm_primitive* primitives, size_t primitiveCount, co
   if (primitives == nullptr) fail(LVM_ERROR_INVALID_ARGUMENT, "the primitives are NULL");
   if (quadCount > SIZE_MAX / 4) fail(LVM_ERROR_OUT_OF_RANGE, std::to_string(quadCount) + " quads overflow a draw");
   const LinkedProgram::PlanePath& path = program_->planePath();
-  for (size_t k = 0; k < primitiveCount; ++k)
-    if (path.planes > 0 && primitives[k].planes == nullptr)
-      fail(LVM_ERROR_INVALID_ARGUMENT, "primitive " + std::to_string(k) + ": the planes are NULL, and the fragment " +
-                                           "shader's inputs take " + std::to_string(path.planes));
   // Pixels within 2^24 of the origin are whole floats, and x + 1 cannot overflow.
   constexpr int32_t kMaxPixel = 1 << 24;
   for (size_t q = 0; q < quadCount; ++q) {
@@ -263,6 +259,11 @@ void State::drawQuads(const lvm_primitive* primitives, size_t primitiveCount, co
     if (quad.primitive >= primitiveCount)
       fail(LVM_ERROR_OUT_OF_RANGE, "quad " + std::to_string(q) + " names primitive " + std::to_string(quad.primitive) +
                                        " of " + std::to_string(primitiveCount));
+    // Only the primitives the quads name are read, so only they are checked:
+    // a tile's call costs its quads, not the draw's primitives.
+    if (path.planes > 0 && primitives[quad.primitive].planes == nullptr)
+      fail(LVM_ERROR_INVALID_ARGUMENT, "primitive " + std::to_string(quad.primitive) + ": the planes are NULL, and the " +
+                                           "fragment shader's inputs take " + std::to_string(path.planes));
     if (quad.coverage > 15)
       fail(LVM_ERROR_OUT_OF_RANGE, "quad " + std::to_string(q) + ": coverage " + std::to_string(quad.coverage) +
                                        " has bits past the quad's four lanes");
@@ -272,28 +273,36 @@ void State::drawQuads(const lvm_primitive* primitives, size_t primitiveCount, co
   }
   checkOutputs(Stage::Fragment, 4 * quadCount - 1);
 
-  // The VM's own forms of the caller's structs (the VM depends on no API).
-  auto plane = [](const lvm_plane& p) { return vm::Plane{p.a0, p.dadx, p.dady}; };
-  std::vector<vm::Plane> planes(primitiveCount * path.planes);
-  std::vector<vm::QuadPrimitive> converted(primitiveCount);
-  for (size_t k = 0; k < primitiveCount; ++k) {
-    const lvm_primitive& from = primitives[k];
-    vm::QuadPrimitive& to = converted[k];
-    for (uint32_t i = 0; i < path.planes; ++i) planes[k * path.planes + i] = plane(from.planes[i]);
-    to.originX = from.origin_x, to.originY = from.origin_y;
-    to.invW = plane(from.inv_w), to.z = plane(from.z);
-    to.planes = planes.data() + k * path.planes;
-    to.frontFacing = from.front_facing ? vm::kTrue : 0;
-    to.pointX = from.point_x, to.pointY = from.point_y, to.pointSize = from.point_size;
-  }
-  // The caller's quads as they are: lvm_quad is the VM's four words.
+  // The caller's structs as they are: lvm_primitive, lvm_plane and lvm_quad
+  // have the layouts of the VM's own (which depends on no API) and the VM
+  // reads them with copies, so a tile's call reads them in place, however
+  // many primitives the draw has.
+  static_assert(sizeof(lvm_plane) == sizeof(vm::Plane) && offsetof(lvm_plane, dadx) == offsetof(vm::Plane, dx) &&
+                offsetof(lvm_plane, dady) == offsetof(vm::Plane, dy));
+  static_assert(sizeof(lvm_primitive) == sizeof(vm::QuadPrimitive) &&
+                offsetof(lvm_primitive, origin_y) == offsetof(vm::QuadPrimitive, originY) &&
+                offsetof(lvm_primitive, inv_w) == offsetof(vm::QuadPrimitive, invW) &&
+                offsetof(lvm_primitive, z) == offsetof(vm::QuadPrimitive, z) &&
+                offsetof(lvm_primitive, planes) == offsetof(vm::QuadPrimitive, planes) &&
+                offsetof(lvm_primitive, front_facing) == offsetof(vm::QuadPrimitive, frontFacing) &&
+                offsetof(lvm_primitive, point_x) == offsetof(vm::QuadPrimitive, pointX) &&
+                offsetof(lvm_primitive, point_size) == offsetof(vm::QuadPrimitive, pointSize));
   static_assert(sizeof(lvm_quad) == sizeof(vm::Quad) && offsetof(lvm_quad, x) == offsetof(vm::Quad, x) &&
                 offsetof(lvm_quad, y) == offsetof(vm::Quad, y) && offsetof(lvm_quad, primitive) == offsetof(vm::Quad, primitive) &&
                 offsetof(lvm_quad, coverage) == offsetof(vm::Quad, coverage));
   execute(Stage::Fragment, nullptr, 0, 4 * quadCount, [&](size_t start, size_t, const uint32_t*, ChunkBuffers& buf) {
-    buf.quads = {quads + start / 4, converted.data(), path.inputs.data(), path.inputs.size(),
+    buf.quads = {quads + start / 4, primitives, path.inputs.data(), path.inputs.size(),
                  coverage ? coverage + start / 4 : nullptr};
   });
+}
+
+const vm::DrawPlan& State::preparedPlan(Stage stage) const {
+  const StageState& ss = stages_[stageIndex(stage)];
+  if (!ss.plan || ss.planVersion != ss.version) {
+    ss.plan = vm::makeDrawPlan(program_->context()->backend(), program_->stage(stage)->verified(), ss.uniforms.data());
+    ss.planVersion = ss.version;
+  }
+  return *ss.plan;
 }
 
 void State::execute(Stage stage, const uint32_t* ids, size_t first, size_t count, const ChunkInputs& chunkInputs) {
@@ -303,11 +312,7 @@ void State::execute(Stage stage, const uint32_t* ids, size_t first, size_t count
   const auto& outputEntries = program_->outputs(stage);
   const char* what = stage == Stage::Vertex ? "vertex" : "invocation";
   const std::shared_ptr<Context>& context = program_->context();
-  if (!ss.plan || ss.planVersion != ss.version) {
-    ss.plan = vm::makeDrawPlan(context->backend(), sp.verified(), ss.uniforms.data());
-    ss.planVersion = ss.version;
-  }
-  const vm::DrawPlan& plan = *ss.plan;
+  const vm::DrawPlan& plan = preparedPlan(stage);
   const std::vector<const vm::Texture*> slots = textures(stage);
   vm::DrawResources resources;
   resources.textures = slots.data(), resources.textureCount = slots.size();

@@ -274,6 +274,8 @@ void State::outputRgba8(Stage stage, uint32_t index, void* buffer, size_t stride
 }
 
 std::unique_ptr<State> State::clone() const {
+  for (Stage s : {Stage::Vertex, Stage::Fragment})
+    if (program_->stage(s)) preparedPlan(s);
   auto copy = std::make_unique<State>(*this);
   for (StageState& ss : copy->stages_) ss.profile.reset(), ss.trace.reset();
   return copy;

@@ -61,7 +61,8 @@ class State {
   void setThreading(Threading threading) { threading_ = threading; }
 
   // A state with the same values, bindings and threading, for another
-  // thread: everything but the tools (a profile or trace stays with this one).
+  // thread: everything but the tools (a profile or trace stays with this
+  // one). Clones share this state's plans, made now if the uniforms changed.
   std::unique_ptr<State> clone() const;
 
   struct ChunkBuffers;
@@ -84,8 +85,9 @@ class State {
   struct StageState {
     std::vector<uint32_t> uniforms;  // the uniform region as set
     uint64_t version = 1;            // bumped when a uniform changes
-    std::shared_ptr<const vm::DrawPlan> plan;
-    uint64_t planVersion = 0;
+    // The plan for the uniforms as set, made when a draw (or a clone) needs it.
+    mutable std::shared_ptr<const vm::DrawPlan> plan;
+    mutable uint64_t planVersion = 0;
     std::vector<Input> inputs;
     std::vector<Output> outputs;
     std::shared_ptr<ProfileObject> profile;
@@ -96,6 +98,8 @@ class State {
   const vm::Binding& outputBinding(Stage stage, uint32_t index);  // throws for an index it lacks
   const UniformEntry& located(int32_t location, uint32_t& element) const;
   void writeUniform(const UniformEntry& e, uint32_t element, uint32_t component, uint32_t bits);
+  // The stage's plan for the uniforms as set (made if they changed).
+  const vm::DrawPlan& preparedPlan(Stage stage) const;
   // Every output buffer and the discard buffer, for invocation `last`.
   void checkOutputs(Stage stage, size_t last) const;
   // Runs the invocations `ids` names (or first ..), after every check.

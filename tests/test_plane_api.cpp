@@ -169,6 +169,36 @@ TEST(PlaneApi, MisuseIsRefusedBeforeAnythingRuns) {
   EXPECT_EQ(lvm_context_parallel_for(s.context.get(), 3, nullptr, nullptr), LVM_ERROR_INVALID_ARGUMENT);
 }
 
+// What a rasterizer schedules by: a shader that may discard cannot have its
+// depth test first, one that writes gl_FragDepth neither, and one that takes
+// derivatives (dFdx, or a fragment texture lookup's implicit level of
+// detail) needs its quads' helper lanes.
+TEST(PlaneApi, StageFlagsSayWhatTheShaderDoes) {
+  Context context(1, "scalar");
+  const char* vertex = "void main() { gl_Position = vec4(0.0); }";
+  auto flags = [&](const char* body, const char* declarations = "") {
+    const std::string fragment = std::string(declarations) + "precision mediump float;\nvarying vec2 v;\n" +
+                                 "void main() {\n" + body + "\n}\n";
+    const std::string vs = std::string("varying vec2 v;\n") + vertex;
+    Program program(context, Shader::glsl(vs), Shader::glsl(fragment));
+    EXPECT_EQ(program.stageFlags(LVM_STAGE_VERTEX), 0u) << body;
+    return program.stageFlags(F);
+  };
+  EXPECT_EQ(flags("gl_FragColor = vec4(v, 0.0, 1.0);"), 0u);
+  EXPECT_EQ(flags("if (v.x > 0.5) discard; gl_FragColor = vec4(1.0);"), uint32_t(LVM_STAGE_DISCARDS));
+  EXPECT_EQ(flags("gl_FragColor = vec4(dFdx(v.x));", "#extension GL_OES_standard_derivatives : enable\n"),
+            uint32_t(LVM_STAGE_TAKES_DERIVATIVES));
+  EXPECT_EQ(flags("gl_FragColor = texture2D(s, v);", "uniform lowp sampler2D s;\n"),
+            uint32_t(LVM_STAGE_TAKES_DERIVATIVES));
+  EXPECT_EQ(flags("gl_FragColor = vec4(1.0); gl_FragDepthEXT = v.x;", "#extension GL_EXT_frag_depth : enable\n"),
+            uint32_t(LVM_STAGE_WRITES_DEPTH));
+  // A program without a fragment stage has no fragment flags; no program is an error.
+  Program vertexOnly(context, Shader::glsl(vertex));
+  EXPECT_EQ(vertexOnly.stageFlags(F), 0u);
+  EXPECT_EQ(lvm_program_stage_flags(nullptr, F), 0u);
+  EXPECT_NE(std::string(lvm_last_error()).find("program"), std::string::npos) << lvm_last_error();
+}
+
 // An embedder's workers: the context's pool lent through parallelFor, a
 // clone of the state for each thread drawing on its own thread, and the
 // same bits as one state drawing everything.

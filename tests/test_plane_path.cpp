@@ -187,6 +187,7 @@ TEST(PlanePath, TheReferenceEvaluatesThePlanesAsDocumented) {
   for (size_t q = 0; q < scene.quads.size(); ++q) {
     const vm::Quad& quad = scene.quads[q];
     const vm::QuadPrimitive& prim = scene.primitives[quad.primitive];
+    const std::vector<vm::Plane>& planes = scene.planes[quad.primitive];
     uint8_t kept = 0;
     for (uint32_t l = 0; l < 4; ++l) {
       const size_t lane = 4 * q + l;
@@ -194,7 +195,7 @@ TEST(PlanePath, TheReferenceEvaluatesThePlanesAsDocumented) {
       const float x = px - prim.originX, y = py - prim.originY;
       auto at = [&](const vm::Plane& plane) { return (plane.a0 + plane.dx * x) + plane.dy * y; };
       const float w = at(prim.invW), clipW = 1.0f / w;
-      const float c0 = at(prim.planes[input("v_c")]) * clipW;
+      const float c0 = at(planes[input("v_c")]) * clipW;
       const bool killedHere = c0 > 1.0f && px > 20.0f;
       EXPECT_EQ(o.killed[lane], killedHere ? 1 : 0) << lane;
       if (!((quad.coverage >> l) & 1) || killedHere) {
@@ -205,11 +206,11 @@ TEST(PlanePath, TheReferenceEvaluatesThePlanesAsDocumented) {
       }
       kept |= uint8_t(1u << l);
       ++checked;
-      for (uint32_t c = 0; c < 4; ++c) EXPECT_EQ(output(lane, "o_color", c), at(prim.planes[input("v_c") + c]) * clipW);
-      EXPECT_EQ(output(lane, "o_more", 0), at(prim.planes[input("v_t")]) * clipW);
-      const int32_t i0 = std::bit_cast<int32_t>(prim.planes[input("v_i")].a0);
-      const int32_t i1 = std::bit_cast<int32_t>(prim.planes[input("v_i") + 1].a0);
-      EXPECT_EQ(output(lane, "o_more", 2), float(i0 - i1) + prim.planes[input("v_f")].a0);
+      for (uint32_t c = 0; c < 4; ++c) EXPECT_EQ(output(lane, "o_color", c), at(planes[input("v_c") + c]) * clipW);
+      EXPECT_EQ(output(lane, "o_more", 0), at(planes[input("v_t")]) * clipW);
+      const int32_t i0 = std::bit_cast<int32_t>(planes[input("v_i")].a0);
+      const int32_t i1 = std::bit_cast<int32_t>(planes[input("v_i") + 1].a0);
+      EXPECT_EQ(output(lane, "o_more", 2), float(i0 - i1) + planes[input("v_f")].a0);
       EXPECT_EQ(output(lane, "o_more", 3), prim.frontFacing ? 1.0f : -1.0f);
       const float pointS = prim.pointSize > 0 ? 0.5f + (px - prim.pointX) / prim.pointSize : 0.0f;
       EXPECT_EQ(output(lane, "o_coord", 0), px + pointS);

@@ -28,18 +28,12 @@ const Texture* texture(const DrawResources& resources, uint16_t slot) {
   return slot < resources.textureCount ? resources.textures[slot] : nullptr;
 }
 
-Quad quadAt(const QuadInputs& q, size_t k) {
-  Quad quad;
-  std::memcpy(&quad, static_cast<const uint8_t*>(q.quads) + k * sizeof quad, sizeof quad);
-  return quad;
-}
-
 // The plane path's inputs for invocation i: lane i % 4 of quad i / 4, by
 // the formula of vm/Streams.h (the SIMD backends compute the same bits).
 void fillPlaneInputs(const QuadInputs& q, size_t i, uint32_t* inputs) {
   const Quad quad = quadAt(q, i / 4);
   const uint32_t lane = uint32_t(i % 4);
-  const QuadPrimitive& p = q.primitives[quad.primitive];
+  const QuadPrimitive p = primitiveAt(q, quad.primitive);
   const float px = float(quad.x + int32_t(lane & 1)) + 0.5f, py = float(quad.y + int32_t(lane >> 1)) + 0.5f;
   const float x = px - p.originX, y = py - p.originY;
   const auto at = [&](const Plane& plane) { return (plane.a0 + plane.dx * x) + plane.dy * y; };
@@ -49,17 +43,17 @@ void fillPlaneInputs(const QuadInputs& q, size_t i, uint32_t* inputs) {
     uint32_t* to = inputs + in.firstRegister;
     switch (in.kind) {
       case PlaneInput::Kind::Smooth:
-        for (uint32_t c = 0; c < in.components; ++c) to[c] = std::bit_cast<uint32_t>(at(p.planes[in.plane + c]) * clipW);
+        for (uint32_t c = 0; c < in.components; ++c) to[c] = std::bit_cast<uint32_t>(at(planeOf(p, in.plane + c)) * clipW);
         break;
       case PlaneInput::Kind::Flat:
-        for (uint32_t c = 0; c < in.components; ++c) to[c] = std::bit_cast<uint32_t>(p.planes[in.plane + c].a0);
+        for (uint32_t c = 0; c < in.components; ++c) to[c] = std::bit_cast<uint32_t>(planeOf(p, in.plane + c).a0);
         break;
       case PlaneInput::Kind::FragCoord: {
         const float v[4] = {px, py, at(p.z), w};
         for (uint32_t c = 0; c < in.components; ++c) to[c] = std::bit_cast<uint32_t>(v[c]);
         break;
       }
-      case PlaneInput::Kind::FrontFacing: to[0] = p.frontFacing; break;
+      case PlaneInput::Kind::FrontFacing: to[0] = p.frontFacing ? kTrue : 0; break;
       case PlaneInput::Kind::PointCoord: {
         const bool point = p.pointSize > 0.0f;
         const float v[2] = {point ? 0.5f + (px - p.pointX) / p.pointSize : 0.0f,

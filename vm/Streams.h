@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 namespace lanevm::vm {
 
@@ -56,8 +57,8 @@ struct QuadPrimitive {
   float originX = 0, originY = 0;
   Plane invW{1, 0, 0};  // 1 / clip w: the divisor of smooth inputs, and gl_FragCoord.w
   Plane z;              // window depth: gl_FragCoord.z
-  const Plane* planes = nullptr;  // by PlaneInput::plane; a flat input's a0 holds its word's bits
-  uint32_t frontFacing = 0;       // gl_FrontFacing: 0 or ~0
+  const void* planes = nullptr;  // Planes, by PlaneInput::plane; a flat input's a0 holds its word's bits
+  int32_t frontFacing = 0;        // gl_FrontFacing: nonzero is true
   float pointX = 0, pointY = 0, pointSize = 0;  // a point's centre and size for gl_PointCoord; size 0: not a point
 };
 struct Quad {
@@ -77,14 +78,34 @@ struct PlaneInput {
 // written only for a covered lane that did not discard. `coverage` (may be
 // null) receives each quad's coverage less the lanes that discarded.
 struct QuadInputs {
-  // Quads as four 32-bit words each, Quad's members in order, read with a
-  // copy: an embedder's own array of its own struct of that layout serves.
+  // Quads, primitives and their planes in the layouts of Quad, QuadPrimitive
+  // and Plane, read with copies (quadAt, primitiveAt, planeOf): an
+  // embedder's own arrays of its own structs of those layouts serve as
+  // they are.
   const void* quads = nullptr;
-  const QuadPrimitive* primitives = nullptr;
+  const void* primitives = nullptr;
   const PlaneInput* inputs = nullptr;
   size_t inputCount = 0;
   uint8_t* coverage = nullptr;
 };
+
+// Static (one copy a file) because the SIMD backends compile these with
+// their own instruction sets, which no other file may be handed.
+static inline Quad quadAt(const QuadInputs& q, size_t k) {
+  Quad quad;
+  std::memcpy(&quad, static_cast<const uint8_t*>(q.quads) + k * sizeof quad, sizeof quad);
+  return quad;
+}
+static inline QuadPrimitive primitiveAt(const QuadInputs& q, uint32_t k) {
+  QuadPrimitive primitive;
+  std::memcpy(&primitive, static_cast<const uint8_t*>(q.primitives) + size_t(k) * sizeof primitive, sizeof primitive);
+  return primitive;
+}
+static inline Plane planeOf(const QuadPrimitive& p, uint32_t i) {
+  Plane plane;
+  std::memcpy(&plane, static_cast<const uint8_t*>(p.planes) + size_t(i) * sizeof plane, sizeof plane);
+  return plane;
+}
 
 // One call's invocations: `count` of them, read and written through
 // streams; `killed` (may be null) receives 1 for invocation i when it was

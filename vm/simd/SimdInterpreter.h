@@ -72,11 +72,6 @@ inline float asFloat(uint32_t bits) {
   return f;
 }
 inline int32_t clampTo(int32_t v, int32_t lo, int32_t hi) { return v < lo ? lo : v > hi ? hi : v; }
-inline Quad quadAt(const QuadInputs& q, size_t k) {
-  Quad quad;
-  std::memcpy(&quad, static_cast<const uint8_t*>(q.quads) + k * sizeof quad, sizeof quad);
-  return quad;
-}
 
 }  // namespace
 
@@ -258,25 +253,25 @@ template <class F> class SimdInterpreter {
   // A batch whose quads share one primitive (nearly every batch) takes its
   // coefficients broadcast; otherwise each lane takes its quad's.
   struct BatchPlanes {
-    const QuadPrimitive* primitives[W / 4];
+    QuadPrimitive primitives[W / 4];
     bool shared;
     F x, y;  // each lane's pixel centre less its primitive's origin
   };
   template <class Get> [[gnu::always_inline]] inline F perLane(const BatchPlanes& b, Get get) const {
-    if (b.shared) return F(get(*b.primitives[0]));
+    if (b.shared) return F(get(b.primitives[0]));
     alignas(64) float v[W];
-    for (uint32_t l = 0; l < W; ++l) v[l] = get(*b.primitives[l / 4]);
+    for (uint32_t l = 0; l < W; ++l) v[l] = get(b.primitives[l / 4]);
     return F::load(v);
   }
   template <class Get> [[gnu::always_inline]] inline F planeAt(const BatchPlanes& b, Get plane) const {
     F a0, dx, dy;
     if (b.shared) {
-      const Plane& p = plane(*b.primitives[0]);
+      const Plane p = plane(b.primitives[0]);
       a0 = F(p.a0), dx = F(p.dx), dy = F(p.dy);
     } else {
       alignas(64) float v[3][W];
       for (uint32_t l = 0; l < W; ++l) {
-        const Plane& p = plane(*b.primitives[l / 4]);
+        const Plane p = plane(b.primitives[l / 4]);
         v[0][l] = p.a0, v[1][l] = p.dx, v[2][l] = p.dy;
       }
       a0 = F::load(v[0]), dx = F::load(v[1]), dy = F::load(v[2]);
@@ -293,10 +288,12 @@ template <class F> class SimdInterpreter {
     // would wait on the stores), plus the lane's place in the quad.
     I xs = laneIndex_ & I(1), ys = shiftRight(laneIndex_, 1) & I(1);
     const I quadOfLane = shiftRight(laneIndex_, 2);
+    uint32_t firstPrimitive = 0;
     for (uint32_t k = 0; k < W / 4; ++k) {
       const Quad quad = quadAt(q, first / 4 + (4 * k < n ? k : 0));
-      b.primitives[k] = &q.primitives[quad.primitive];
-      b.shared = b.shared && b.primitives[k] == b.primitives[0];
+      if (k == 0) firstPrimitive = quad.primitive;
+      b.shared = b.shared && quad.primitive == firstPrimitive;
+      b.primitives[k] = primitiveAt(q, quad.primitive);
       const I mine = Lane::IEQ(quadOfLane, I(int32_t(k)));
       xs = Lane::IADD(xs, mine & I(quad.x)), ys = Lane::IADD(ys, mine & I(quad.y));
     }
@@ -304,7 +301,7 @@ template <class F> class SimdInterpreter {
     const F px = Lane::FADD(Lane::I2F(xs), half), py = Lane::FADD(Lane::I2F(ys), half);
     b.x = Lane::FSUB(px, perLane(b, [](const QuadPrimitive& p) { return p.originX; }));
     b.y = Lane::FSUB(py, perLane(b, [](const QuadPrimitive& p) { return p.originY; }));
-    const F w = planeAt(b, [](const QuadPrimitive& p) -> const Plane& { return p.invW; });
+    const F w = planeAt(b, [](const QuadPrimitive& p) { return p.invW; });
     const F clipW = Lane::FDIV(F(1.0f), w);
     for (size_t k = 0; k < q.inputCount; ++k) {
       const PlaneInput& in = q.inputs[k];
@@ -312,20 +309,20 @@ template <class F> class SimdInterpreter {
       switch (in.kind) {
         case PlaneInput::Kind::Smooth:
           for (uint32_t c = 0; c < in.components; ++c)
-            Lane::FMUL(planeAt(b, [&](const QuadPrimitive& p) -> const Plane& { return p.planes[in.plane + c]; }), clipW)
+            Lane::FMUL(planeAt(b, [&](const QuadPrimitive& p) { return planeOf(p, in.plane + c); }), clipW)
                 .store(to + c * W);
           break;
         case PlaneInput::Kind::Flat:
           for (uint32_t c = 0; c < in.components; ++c)
-            perLane(b, [&](const QuadPrimitive& p) { return p.planes[in.plane + c].a0; }).store(to + c * W);
+            perLane(b, [&](const QuadPrimitive& p) { return planeOf(p, in.plane + c).a0; }).store(to + c * W);
           break;
         case PlaneInput::Kind::FragCoord: {
-          const F v[4] = {px, py, planeAt(b, [](const QuadPrimitive& p) -> const Plane& { return p.z; }), w};
+          const F v[4] = {px, py, planeAt(b, [](const QuadPrimitive& p) { return p.z; }), w};
           for (uint32_t c = 0; c < in.components; ++c) v[c].store(to + c * W);
           break;
         }
-        case PlaneInput::Kind::FrontFacing:
-          perLane(b, [](const QuadPrimitive& p) { return asFloat(p.frontFacing); }).store(to);
+        case PlaneInput::Kind::FrontFacing:  // a bool's true is all ones
+          perLane(b, [](const QuadPrimitive& p) { return asFloat(p.frontFacing ? ~0u : 0u); }).store(to);
           break;
         case PlaneInput::Kind::PointCoord: {
           const F size = perLane(b, [](const QuadPrimitive& p) { return p.pointSize; });

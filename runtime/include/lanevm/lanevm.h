@@ -522,6 +522,17 @@ typedef struct lvm_quad {
 /* The planes a primitive holds for the program's fragment inputs. */
 uint32_t lvm_fragment_plane_count(const lvm_program* program);
 
+/* What a stage's shader does that a rasterizer schedules around: it may
+ * discard (so a depth test cannot come first), it writes gl_FragDepth, it
+ * takes derivatives (dFdx, dFdy, fwidth, or a fragment shader's implicit
+ * texture level of detail), so that a quad's helpers matter. */
+enum {
+  LVM_STAGE_DISCARDS = 1u << 0,
+  LVM_STAGE_WRITES_DEPTH = 1u << 1,
+  LVM_STAGE_TAKES_DERIVATIVES = 1u << 2
+};
+uint32_t lvm_program_stage_flags(const lvm_program* program, lvm_stage stage);
+
 /* The fragment stage over quads: invocation 4q + l is lane l of quads[q],
  * its outputs written where lvm_draw writes invocation 4q + l, each
  * output's and the discard buffer's sizes checked for all of them first.
@@ -558,6 +569,8 @@ lvm_status lvm_state_set_threading(lvm_state* state, lvm_threading threading);
  * thread to draw with. The clone shares nothing it can change with the
  * original; give it buffers of its own before both draw at once. */
 lvm_status lvm_state_clone(const lvm_state* state, lvm_state** clone);
+/* (A clone shares the state's prepared draw: clone after setting the
+ * uniforms, and no clone pays for preparing it again.) */
 
 /* Calls fn(user, task, thread) for every task below `count`, spread over the
  * context's threads, the caller's included, and returns when all have

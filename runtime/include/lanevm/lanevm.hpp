@@ -144,6 +144,9 @@ class Program : public Handle<lvm_program, lvm_program_destroy> {
     for (uint32_t i = 0; i < list.size(); ++i) check(lvm_output(h_, stage, i, &list[i]));
     return list;
   }
+  // The plane path's planes a primitive holds, and a stage's LVM_STAGE_* flags.
+  uint32_t planeCount() const { return lvm_fragment_plane_count(h_); }
+  uint32_t stageFlags(lvm_stage stage) const { return lvm_program_stage_flags(h_, stage); }
   int32_t blockIndex(const char* name) const { return lvm_uniform_block_index(h_, name); }
   size_t blockSize(uint32_t block) const {
     size_t size = 0;
