@@ -21,7 +21,6 @@ add_library(lanevm_raster STATIC
   src/Framebuffer.cpp
   src/FragmentOps.cpp
   src/FragmentStage.cpp
-  src/Parallel.cpp
   src/Rasterize.cpp
   src/Renderer.cpp
   src/Setup.cpp
@@ -45,7 +44,7 @@ add_executable(lanevm-demo demo/main.cpp)
 target_link_libraries(lanevm-demo PRIVATE lanevm_demo_scene CLI11::CLI11)
 target_compile_definitions(lanevm-demo PRIVATE LANEVM_SAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")
 if(DEMO_MESA_FOUND)
-  target_sources(lanevm-demo PRIVATE demo/MesaRender.cpp demo/MesaGles.cpp)
+  target_sources(lanevm-demo PRIVATE demo/MesaRender.cpp demo/MesaGles.cpp demo/MesaProcess.cpp)
   target_link_libraries(lanevm-demo PRIVATE PkgConfig::DEMO_MESA)
   target_compile_definitions(lanevm-demo PRIVATE LANEVM_DEMO_MESA=1)
 endif()

@@ -1,3 +1,6 @@
+// The demo scene on Mesa (MesaRender.h): the scene's state turned into GL
+// calls one for one, so that the two pictures differ only where the two
+// implementations do.
 #include "MesaRender.h"
 
 #include <GLES3/gl3.h>
@@ -44,10 +47,24 @@ void setUniform(const GlProgram& p, const Uniform& u) {
 
 }  // namespace
 
-bool renderWithMesa(const Scene& scene, std::vector<uint8_t>& rgba, std::string& renderer, std::string& error) {
+// Vertex data in buffer objects, as an application keeps it, so that a
+// frame's time is not spent copying client arrays.
+struct MesaScene::Objects {
+  std::vector<GlProgram> programs;
+  std::vector<GLuint> textures;
+  std::vector<std::vector<GLuint>> attributeBuffers;  // a draw's, one an attribute
+  std::vector<GLuint> indexBuffers;                   // a draw's, 0 without indices
+};
+
+MesaScene::MesaScene(const Scene& scene) : scene_(scene), gl_(std::make_unique<Objects>()) {}
+
+MesaScene::~MesaScene() = default;
+
+std::unique_ptr<MesaScene> MesaScene::open(const Scene& scene, std::string& error) {
   setenv("GALLIUM_DRIVER", "llvmpipe", 0);
-  if (!makeSurfacelessGlesContext(error)) return false;
-  renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  if (!makeSurfacelessGlesContext(error)) return nullptr;
+  std::unique_ptr<MesaScene> mesa(new MesaScene(scene));
+  mesa->renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   GLuint framebuffer, color, depth;
   glGenFramebuffers(1, &framebuffer);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -59,22 +76,20 @@ bool renderWithMesa(const Scene& scene, std::vector<uint8_t>& rgba, std::string&
   glBindRenderbuffer(GL_RENDERBUFFER, depth);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, scene.width, scene.height);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return error = "incomplete framebuffer", false;
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return error = "incomplete framebuffer", nullptr;
 
-  std::vector<GlProgram> programs;
   for (const Program& p : scene.programs) {
-    GlProgram& gp = programs.emplace_back();
+    GlProgram& gp = mesa->gl_->programs.emplace_back();
     gp.id = glCreateProgram();
     glAttachShader(gp.id, compileShader(GL_VERTEX_SHADER, p.vertex, p.vertexFile, error));
     glAttachShader(gp.id, compileShader(GL_FRAGMENT_SHADER, p.fragment, p.fragmentFile, error));
-    if (!error.empty()) return false;
+    if (!error.empty()) return nullptr;
     glLinkProgram(gp.id);
     GLint ok = 0;
     glGetProgramiv(gp.id, GL_LINK_STATUS, &ok);
-    if (!ok) return error = p.vertexFile + " with " + p.fragmentFile + " does not link", false;
+    if (!ok) return error = p.vertexFile + " with " + p.fragmentFile + " does not link", nullptr;
     gp.types = activeUniformTypes(gp.id);
   }
-  std::vector<GLuint> textures;
   for (const Texture& t : scene.textures) {
     GLuint id;
     glGenTextures(1, &id);
@@ -88,28 +103,51 @@ bool renderWithMesa(const Scene& scene, std::vector<uint8_t>& rgba, std::string&
     glTexParameteri(target, GL_TEXTURE_MAG_FILTER, t.magFilter);
     glTexParameteri(target, GL_TEXTURE_WRAP_S, t.wrap);
     glTexParameteri(target, GL_TEXTURE_WRAP_T, t.wrap);
-    textures.push_back(id);
+    mesa->gl_->textures.push_back(id);
   }
+  for (const Draw& d : scene.draws) {
+    std::vector<GLuint>& buffers = mesa->gl_->attributeBuffers.emplace_back(d.attributes.size());
+    glGenBuffers(GLsizei(buffers.size()), buffers.data());
+    for (size_t a = 0; a < buffers.size(); ++a) {
+      glBindBuffer(GL_ARRAY_BUFFER, buffers[a]);
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(d.attributes[a].data.size() * 4), d.attributes[a].data.data(), GL_STATIC_DRAW);
+    }
+    GLuint indices = 0;
+    if (!d.indices.empty()) {
+      glGenBuffers(1, &indices);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(d.indices.size() * 2), d.indices.data(), GL_STATIC_DRAW);
+    }
+    mesa->gl_->indexBuffers.push_back(indices);
+  }
+  return mesa;
+}
 
+void MesaScene::draw() {
+  const Scene& scene = scene_;
   glViewport(0, 0, scene.width, scene.height);
   glClearColor(scene.clear[0], scene.clear[1], scene.clear[2], scene.clear[3]);
   glClearDepthf(1.0f);
+  glDepthMask(GL_TRUE);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  for (const Draw& d : scene.draws) {
-    const GlProgram& p = programs[d.program];
+  for (size_t i = 0; i < scene.draws.size(); ++i) {
+    const Draw& d = scene.draws[i];
+    const GlProgram& p = gl_->programs[d.program];
     glUseProgram(p.id);
     for (const Uniform& u : d.uniforms) setUniform(p, u);
     for (GLuint unit = 0; unit < d.samplers.size(); ++unit) {
       const Texture& t = scene.textures[d.samplers[unit].second];
       glActiveTexture(GL_TEXTURE0 + unit);
-      glBindTexture(t.cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D, textures[d.samplers[unit].second]);
+      glBindTexture(t.cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D, gl_->textures[d.samplers[unit].second]);
       glUniform1i(glGetUniformLocation(p.id, d.samplers[unit].first.c_str()), GLint(unit));
     }
     std::vector<GLint> enabled;
-    for (const Attribute& a : d.attributes) {
-      const GLint location = glGetAttribLocation(p.id, a.name.c_str());
+    for (size_t a = 0; a < d.attributes.size(); ++a) {
+      const GLint location = glGetAttribLocation(p.id, d.attributes[a].name.c_str());
       if (location < 0) continue;
-      glVertexAttribPointer(GLuint(location), a.size, GL_FLOAT, GL_FALSE, 0, a.data.data());
+      glBindBuffer(GL_ARRAY_BUFFER, gl_->attributeBuffers[i][a]);
+      glVertexAttribPointer(GLuint(location), d.attributes[a].size, GL_FLOAT, GL_FALSE, 0, nullptr);
       glEnableVertexAttribArray(GLuint(location));
       enabled.push_back(location);
     }
@@ -126,12 +164,22 @@ bool renderWithMesa(const Scene& scene, std::vector<uint8_t>& rgba, std::string&
     glBlendFuncSeparate(glEnum(s.srcRgb), glEnum(s.dstRgb), glEnum(s.srcAlpha), glEnum(s.dstAlpha));
     glBlendColor(s.blendColor[0], s.blendColor[1], s.blendColor[2], s.blendColor[3]);
     glColorMask(s.colorMask[0], s.colorMask[1], s.colorMask[2], s.colorMask[3]);
-    if (d.indices.empty()) glDrawArrays(glEnum(d.mode), 0, GLsizei(d.count));
-    else glDrawElements(glEnum(d.mode), GLsizei(d.count), GL_UNSIGNED_SHORT, d.indices.data());
+    s.polygonOffsetFill ? glEnable(GL_POLYGON_OFFSET_FILL) : glDisable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(s.polygonOffsetFactor, s.polygonOffsetUnits);
+    if (d.indices.empty()) {
+      glDrawArrays(glEnum(d.mode), 0, GLsizei(d.count));
+    } else {
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gl_->indexBuffers[i]);
+      glDrawElements(glEnum(d.mode), GLsizei(d.count), GL_UNSIGNED_SHORT, nullptr);
+    }
     for (GLint location : enabled) glDisableVertexAttribArray(GLuint(location));
   }
-  rgba.assign(size_t(scene.width) * size_t(scene.height) * 4, 0);
-  glReadPixels(0, 0, scene.width, scene.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glFinish();
+}
+
+bool MesaScene::pixels(std::vector<uint8_t>& rgba, std::string& error) const {
+  rgba.assign(size_t(scene_.width) * size_t(scene_.height) * 4, 0);
+  glReadPixels(0, 0, scene_.width, scene_.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) return error = "GL error " + std::to_string(e), false;
   return true;
 }

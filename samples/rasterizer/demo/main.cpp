@@ -22,6 +22,7 @@
 #include "LanevmRender.h"
 #include "Scene.h"
 #if LANEVM_DEMO_MESA
+#include "MesaProcess.h"
 #include "MesaRender.h"
 #endif
 
@@ -36,25 +37,77 @@ struct Tolerance {
 constexpr Tolerance kAgainstMesa{35.0, 0.005}, kAgainstReference{45.0, 0.001};
 constexpr int kThreshold = 8;
 
-struct Timing {
-  double milliseconds;
-  raster::Stats stats;  // of one frame
+// One renderer's frames at one size and thread count, best kept.
+struct Best {
+  double milliseconds = 1e30;
+  void add(double ms) { milliseconds = std::min(milliseconds, ms); }
 };
 
-Timing timeFrames(const demo::Scene& scene, uint32_t threads, const char* backend, int frames, raster::Framebuffer& fb) {
-  lanevm::Context context(threads, backend);
-  demo::LanevmScene lanevmScene(context, scene);
-  raster::Renderer renderer(context);
-  lanevmScene.render(renderer, fb);  // warm: caches, first-touch pages
-  renderer.resetStats();
-  double best = 1e30;
-  for (int f = 0; f < frames; ++f) {
-    renderer.resetStats();
-    const auto start = std::chrono::steady_clock::now();
-    lanevmScene.render(renderer, fb);
-    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+// lanevm's frame beside llvmpipe's (LP_NUM_THREADS matching), at the two
+// sizes the targets name, on one thread and on all: after a first frame
+// each (it warms caches and pages, and makes Mesa compile its shader
+// variants), `frames` frames each, alternating, the best kept. A frame is
+// what an application waits for: the clear, every draw, the finish.
+int benchmark([[maybe_unused]] const std::string& self, const std::string& samples, const char* backend, int frames) {
+  const unsigned all = std::max(1u, std::thread::hardware_concurrency());
+  struct Row {
+    int width, height;
+    unsigned threads;
+    Best lanevm, mesa;
+    bool hasMesa = false;
+  };
+  std::vector<Row> rows;
+  std::string backendName, mesaName = "llvmpipe", mesaMissing;
+  for (const auto& [width, height] : {std::pair{960, 540}, std::pair{1920, 1080}}) {
+    const demo::Scene scene = demo::makeDemoScene(width, height, samples);
+    raster::Framebuffer fb(width, height);
+    for (unsigned threads : {1u, all}) {
+      if (threads == 1 && all == 1 && !rows.empty() && rows.back().width == width) continue;
+      Row& row = rows.emplace_back(Row{width, height, threads, {}, {}});
+      lanevm::Context context(threads, backend);
+      backendName = context.backend();
+      demo::LanevmScene lanevmScene(context, scene);
+      raster::Renderer renderer(context);
+      lanevmScene.render(renderer, fb);
+#if LANEVM_DEMO_MESA
+      demo::MesaProcess mesa({self, "--serve-mesa-frames", "--width", std::to_string(width), "--height",
+                              std::to_string(height), "--samples", samples},
+                             threads);
+      row.hasMesa = mesa.ready(mesaName, mesaMissing);
+#else
+      mesaMissing = "built without EGL and GLES";
+#endif
+      for (int f = 0; f < frames; ++f) {
+        const auto start = std::chrono::steady_clock::now();
+        lanevmScene.render(renderer, fb);
+        row.lanevm.add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+#if LANEVM_DEMO_MESA
+        if (row.hasMesa) {
+          const double ms = mesa.frame();
+          if (ms < 0) row.hasMesa = false, mesaMissing = "the Mesa process failed";
+          row.mesa.add(ms);
+        }
+#endif
+      }
+    }
   }
-  return {best, renderer.stats()};
+  std::printf("frame time, best of %d after a first: lanevm (%s backend) beside %s (LP_NUM_THREADS as threads)\n",
+              frames, backendName.c_str(), mesaName.c_str());
+  std::printf("  size       threads    lanevm   llvmpipe   lanevm's speed\n");
+  for (const Row& r : rows) {
+    std::printf("  %-10s %7u %7.2f ms", (std::to_string(r.width) + "x" + std::to_string(r.height)).c_str(), r.threads,
+                r.lanevm.milliseconds);
+    if (r.hasMesa) std::printf(" %7.2f ms   %5.2fx\n", r.mesa.milliseconds, r.mesa.milliseconds / r.lanevm.milliseconds);
+    else std::printf("          -        -\n");
+  }
+  if (!mesaMissing.empty()) std::printf("  llvmpipe: %s\n", mesaMissing.c_str());
+  if (rows.size() == 4) {
+    const Row &one = rows[2], &many = rows[3];
+    std::printf("%u threads against 1 at 1920x1080: lanevm %.2fx", all, one.lanevm.milliseconds / many.lanevm.milliseconds);
+    if (one.hasMesa && many.hasMesa) std::printf(", llvmpipe %.2fx", one.mesa.milliseconds / many.mesa.milliseconds);
+    std::printf("\n");
+  }
+  return 0;
 }
 
 int check(const char* against, const Tolerance& tolerance, const std::vector<uint8_t>& ours,
@@ -105,7 +158,7 @@ double precisionDemo(const std::string& samples, int width, int height, const st
 
 int main(int argc, char** argv) {
   CLI::App app("The demo scene on lanevm's software rasterizer");
-  int width = 960, height = 540, frames = 5;
+  int width = 960, height = 540, frames = 0;  // frames 0: 5 timed, or 1 drawn
   uint32_t threads = 0;
   std::string out, backend, mesaOut, compareMesa, reference, samples = LANEVM_SAMPLES_DIR;
   bool bench = false;
@@ -114,8 +167,10 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "write the picture to this PNG");
   app.add_option("--threads", threads, "threads (0: one a core)");
   app.add_option("--backend", backend, "lanevm backend (default: the best)");
-  app.add_flag("--bench", bench, "time the frame on one thread and on all");
-  app.add_option("--frames", frames, "frames timed, the best kept")->check(CLI::Range(1, 1000));
+  app.add_flag("--bench", bench,
+               "time the frame at 960x540 and 1920x1080, on one thread and on all, beside Mesa's llvmpipe");
+  app.add_option("--frames", frames, "frames timed with --bench, the best kept; else frames drawn (for a profiler)")
+      ->check(CLI::Range(1, 1000));
   app.add_option("--mesa", mesaOut, "also draw the scene with Mesa's llvmpipe to this PNG");
   app.add_option("--compare-mesa", compareMesa, "compare with Mesa's picture; write the difference image here");
   app.add_option("--compare", reference, "compare with this reference PNG");
@@ -124,8 +179,13 @@ int main(int argc, char** argv) {
   app.add_option("--precision-demo", precisionOut,
                  "draw a shader with a precision bug as a desktop and as a mobile GPU computes it, side by side, "
                  "to this PNG; exit 1 if the two halves do not differ");
+  bool serveMesa = false;  // the child that --bench times llvmpipe in
+  app.add_flag("--serve-mesa-frames", serveMesa)->group("");
   CLI11_PARSE(app, argc, argv);
   try {
+#if LANEVM_DEMO_MESA
+    if (serveMesa) return demo::serveMesaFrames(demo::makeDemoScene(width, height, samples));
+#endif
     if (!precisionOut.empty()) {
       const double difference = precisionDemo(samples, width / 2, height, precisionOut);
       std::printf("%s: highp on the left, mediump emulated on the right; they differ by %.1f/255 on average\n",
@@ -138,7 +198,10 @@ int main(int argc, char** argv) {
     demo::LanevmScene lanevmScene(context, scene);
     raster::Renderer renderer(context);
     raster::Framebuffer fb(width, height);
-    lanevmScene.render(renderer, fb);
+    for (int f = 0; f < (bench || !frames ? 1 : frames); ++f) {
+      renderer.resetStats();
+      lanevmScene.render(renderer, fb);
+    }
     std::string error;
     if (!out.empty()) {
       if (!fb.writePng(out, error)) return std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str()), 1;
@@ -146,17 +209,7 @@ int main(int argc, char** argv) {
       std::printf("%s: %dx%d, %zu draws, %zu vertices, %zu primitives, %zu fragments, on %s\n", out.c_str(), width,
                   height, scene.draws.size(), s.vertices, s.primitives, s.fragments, context.backend().c_str());
     }
-    if (bench) {
-      const unsigned all = std::max(1u, std::thread::hardware_concurrency());
-      const Timing one = timeFrames(scene, 1, backendName, frames, fb);
-      const Timing many = timeFrames(scene, all, backendName, frames, fb);
-      for (const auto& [t, n] : {std::pair{one, 1u}, std::pair{many, all}})
-        std::printf("%u thread%s: %.2f ms a frame, %.1f M vertices/s, %.1f M fragments/s\n", n, n == 1 ? " " : "s",
-                    t.milliseconds, double(t.stats.vertices) / t.milliseconds / 1e3,
-                    double(t.stats.fragments) / t.milliseconds / 1e3);
-      std::printf("%u threads against 1: %.2fx (best of %d frames, %s backend)\n", all, one.milliseconds / many.milliseconds,
-                  frames, context.backend().c_str());
-    }
+    if (bench) benchmark("/proc/self/exe", samples, backendName, frames ? frames : 5);
     int status = 0;
     if (!reference.empty()) {
       int w = 0, h = 0;
@@ -169,11 +222,14 @@ int main(int argc, char** argv) {
     if (!mesaOut.empty() || !compareMesa.empty()) {
 #if LANEVM_DEMO_MESA
       std::vector<uint8_t> rgba;
-      std::string renderer;
-      if (!demo::renderWithMesa(scene, rgba, renderer, error)) {
+      const std::unique_ptr<demo::MesaScene> mesa = demo::MesaScene::open(scene, error);
+      if (!mesa) {
         std::printf("skipped: Mesa cannot draw here (%s)\n", error.c_str());
         return status ? status : 77;
       }
+      mesa->draw();
+      if (!mesa->pixels(rgba, error)) return std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str()), 1;
+      const std::string& renderer = mesa->renderer();
       if (!mesaOut.empty() && !raster::writePng(mesaOut, width, height, rgba, error))
         return std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str()), 1;
       if (!compareMesa.empty()) status |= check(renderer.c_str(), kAgainstMesa, fb.colors(), rgba, width, height, compareMesa);

@@ -37,9 +37,10 @@ uint32_t cut(VertexRows& rows, uint32_t a, uint32_t b, float t) {
 
 const float* position(const VertexRows& rows, uint32_t v) { return rows.row(v) + rows.position; }
 
-void clipTriangle(const uint32_t* corners, VertexRows& rows, PrimitiveList& out) {
+void clipTriangle(const uint32_t* corners, uint32_t provoking, VertexRows& rows, PrimitiveList& out) {
   if (inside(position(rows, corners[0])) && inside(position(rows, corners[1])) && inside(position(rows, corners[2]))) {
     out.vertices.insert(out.vertices.end(), corners, corners + 3);
+    out.provoking.push_back(provoking);
     return;
   }
   std::vector<uint32_t> polygon(corners, corners + 3), next;
@@ -53,10 +54,13 @@ void clipTriangle(const uint32_t* corners, VertexRows& rows, PrimitiveList& out)
     }
     polygon.swap(next);
   }
-  for (size_t i = 1; i + 1 < polygon.size(); ++i) out.vertices.insert(out.vertices.end(), {polygon[0], polygon[i], polygon[i + 1]});
+  for (size_t i = 1; i + 1 < polygon.size(); ++i) {
+    out.vertices.insert(out.vertices.end(), {polygon[0], polygon[i], polygon[i + 1]});
+    out.provoking.push_back(provoking);
+  }
 }
 
-void clipLine(const uint32_t* ends, VertexRows& rows, PrimitiveList& out) {
+void clipLine(const uint32_t* ends, uint32_t provoking, VertexRows& rows, PrimitiveList& out) {
   float t0 = 0, t1 = 1;
   for (int p = 0; p < 6; ++p) {
     const float d0 = distance(position(rows, ends[0]), p), d1 = distance(position(rows, ends[1]), p);
@@ -68,6 +72,7 @@ void clipLine(const uint32_t* ends, VertexRows& rows, PrimitiveList& out) {
   const uint32_t a = t0 > 0 ? cut(rows, ends[0], ends[1], t0) : ends[0];
   const uint32_t b = t1 < 1 ? cut(rows, ends[0], ends[1], t1) : ends[1];
   out.vertices.insert(out.vertices.end(), {a, b});
+  out.provoking.push_back(provoking);
 }
 
 }  // namespace
@@ -76,14 +81,14 @@ PrimitiveList clip(const PrimitiveList& in, VertexRows& rows) {
   PrimitiveList out;
   out.kind = in.kind;
   const size_t k = size_t(in.kind);
-  for (size_t i = 0; i + k <= in.vertices.size(); i += k) {
+  for (size_t i = 0, p = 0; i + k <= in.vertices.size(); i += k, ++p) {
     const uint32_t* v = in.vertices.data() + i;
     switch (in.kind) {
       case PrimitiveKind::Point:
-        if (inside(position(rows, v[0]))) out.vertices.push_back(v[0]);
+        if (inside(position(rows, v[0]))) out.vertices.push_back(v[0]), out.provoking.push_back(v[0]);
         break;
-      case PrimitiveKind::Line: clipLine(v, rows, out); break;
-      case PrimitiveKind::Triangle: clipTriangle(v, rows, out); break;
+      case PrimitiveKind::Line: clipLine(v, in.provoking[p], rows, out); break;
+      case PrimitiveKind::Triangle: clipTriangle(v, in.provoking[p], rows, out); break;
     }
   }
   return out;

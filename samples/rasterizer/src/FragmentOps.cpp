@@ -1,7 +1,9 @@
 // The per-fragment operations, GL ES 2.0 4.1, in their order: (scissor,
-// applied in Rasterize) stencil test, depth test, blending, colour mask,
-// and the writes. Colours are stored as 8 bits a channel, rounded to
-// nearest; the depth buffer keeps floats.
+// applied in Rasterize) stencil test, depth test (unless Rasterize ran it
+// early), blending, colour mask, and the writes. The shaded colours arrive
+// as RGBA8 (lanevm clamped and rounded them), as the colour buffer keeps
+// them; blending works on them as the fractions c / 255 and rounds back to
+// nearest. The depth buffer keeps floats.
 #include <algorithm>
 #include <cmath>
 
@@ -76,13 +78,13 @@ float combine(BlendEquation e, float s, float d) {
 
 uint8_t toByte(float c) { return uint8_t(std::floor(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f)); }
 
-void writeFragment(const RenderState& r, const float* color, int x, int y, float depth, Framebuffer& fb) {
+void writeFragment(const RenderState& r, uint32_t color, int x, int y, float depth, bool depthDone, Framebuffer& fb) {
   uint8_t& stencil = fb.stencil(x, y);
   if (r.stencilTest) {
     const uint8_t masked = uint8_t(stencil & r.stencilReadMask), ref = uint8_t(r.stencilRef & r.stencilReadMask);
     if (!passes(r.stencilFunc, ref, masked)) return updateStencil(r, r.stencilFail, stencil);
   }
-  if (r.depthTest) {
+  if (r.depthTest && !depthDone) {
     float& stored = fb.depth(x, y);
     if (!passes(r.depthFunc, depth, stored)) {
       if (r.stencilTest) updateStencil(r, r.depthFail, stencil);
@@ -92,13 +94,14 @@ void writeFragment(const RenderState& r, const float* color, int x, int y, float
   }
   if (r.stencilTest) updateStencil(r, r.depthPass, stencil);
   uint8_t* pixel = fb.pixel(x, y);
+  if (!r.blend) {
+    for (int c = 0; c < 4; ++c)
+      if (r.colorMask[c]) pixel[c] = uint8_t(color >> (8 * c));
+    return;
+  }
   float src[4], dst[4], out[4];
-  for (int c = 0; c < 4; ++c) src[c] = std::clamp(color[c], 0.0f, 1.0f), dst[c] = float(pixel[c]) / 255.0f;
+  for (int c = 0; c < 4; ++c) src[c] = float((color >> (8 * c)) & 255) / 255.0f, dst[c] = float(pixel[c]) / 255.0f;
   for (int c = 0; c < 4; ++c) {
-    if (!r.blend) {
-      out[c] = src[c];
-      continue;
-    }
     const bool alpha = c == 3;
     const float sf = factor(alpha ? r.srcAlpha : r.srcRgb, c, src, dst, r.blendColor);
     const float df = factor(alpha ? r.dstAlpha : r.dstRgb, c, src, dst, r.blendColor);
@@ -110,15 +113,18 @@ void writeFragment(const RenderState& r, const float* color, int x, int y, float
 
 }  // namespace
 
-void fragmentOps(const std::vector<Quad>& quads, const ShadedFragments& shaded, size_t first,
-                 const RenderState& render, Framebuffer& target) {
+void fragmentOps(const std::vector<lvm_quad>& quads, const ShadedQuads& shaded, const Setup& setup,
+                 const RenderState& render, bool depthDone, Framebuffer& target) {
   for (size_t q = 0; q < quads.size(); ++q) {
-    const Quad& quad = quads[q];
-    for (int l = 0; l < 4; ++l) {
-      const size_t f = first + 4 * q + size_t(l);
-      if (!((quad.coverage >> l) & 1) || shaded.discarded[f]) continue;
-      writeFragment(render, shaded.colors.data() + f * shaded.colorStride, quad.x + (l & 1), quad.y + (l >> 1),
-                    quad.depth[l], target);
+    const lvm_quad& quad = quads[q];
+    const uint32_t kept = shaded.coverage[q];
+    if (!kept) continue;
+    const lvm_primitive& prim = setup.primitives[quad.primitive];
+    for (uint32_t l = 0; l < 4; ++l) {
+      if (!((kept >> l) & 1)) continue;
+      const int x = quad.x + int(l & 1), y = quad.y + int(l >> 1);
+      const float depth = depthDone ? 0.0f : depthAt(prim, float(x) + 0.5f, float(y) + 0.5f);
+      writeFragment(render, shaded.colors[4 * q + l], x, y, depth, depthDone, target);
     }
   }
 }

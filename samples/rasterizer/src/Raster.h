@@ -8,10 +8,11 @@
 //   VertexStage    the vertex shader over the draw's vertices (lvm_draw)
 //   Assembly       primitives from the mode and the indices
 //   Clipping       against the view volume, in clip space
-//   Setup          divide, viewport, culling, fixed-point edge functions;
-//                  lines and points become triangles
-//   Rasterize      tiles, binning, 2x2 quads, perspective-correct inputs
-//   FragmentStage  the fragment shader over the quads (lvm_draw)
+//   Setup          divide, viewport, culling, fixed-point edge functions,
+//                  each triangle's planes; lines and points become triangles
+//   Rasterize      tiles, binning, 8x8 blocks, 2x2 quads with coverage,
+//                  an early depth test where the shader allows one
+//   FragmentStage  the fragment shader over a tile's quads (lvm_draw_quads)
 //   FragmentOps    scissor, stencil, depth, blending, colour mask
 #pragma once
 
@@ -64,7 +65,15 @@ struct RenderState {
   BlendFactor srcAlpha = BlendFactor::One, dstAlpha = BlendFactor::Zero;
   float blendColor[4] = {0, 0, 0, 0};
   bool colorMask[4] = {true, true, true, true};
+  // glPolygonOffset with GL_POLYGON_OFFSET_FILL: triangles' depth moved by
+  // factor times their steepest depth slope plus units of the smallest
+  // difference the float depth buffer resolves there.
+  bool polygonOffsetFill = false;
+  float polygonOffsetFactor = 0.0f, polygonOffsetUnits = 0.0f;
 };
+
+// GL_ALIASED_POINT_SIZE_RANGE's top: gl_PointSize is clamped to [1, this].
+constexpr float kMaxPointSize = 1024.0f;
 
 // RGBA8 colour, a float depth buffer in [0, 1] and an 8-bit stencil
 // buffer. Row 0 is the bottom row, as in GL's window coordinates.
@@ -109,9 +118,10 @@ struct DrawCall {
 
 class Renderer {
  public:
-  // Fragment shading runs on the context's thread pool; binning,
-  // rasterisation and the fragment operations on as many threads of this
-  // renderer's own, a tile each.
+  // Vertex shading runs on the context's thread pool; then each tile, from
+  // rasterisation through the fragment shader to the fragment operations,
+  // is one task on the same pool (lvm_context_parallel_for), its quads
+  // shaded by that thread's own state while the tile is in cache.
   explicit Renderer(lanevm::Context& context);
   ~Renderer();
 
@@ -125,7 +135,7 @@ class Renderer {
   void resetStats() { stats_ = {}; }
 
  private:
-  unsigned threads_;
+  lanevm::Context& context_;
   Stats stats_;
   // Buffers kept from draw to draw, so that a frame allocates (and the
   // kernel zeroes pages) once, not every draw.

@@ -1,10 +1,17 @@
-// A draw from buffer to pixel: the stages of Stages.h in order. The frame
-// is cut into tiles of kTileSize pixels and each triangle binned to the
-// tiles its bounds touch; tiles are rasterised in passes of at most
-// kTilesPerPass, each pass's quads shaded in one fragment draw on lanevm's
-// pool, then each tile's fragment operations run in draw order (a tile's
-// pixels are its own, so tiles run in parallel).
+// A draw from buffer to pixel: the stages of Stages.h in order. The vertex
+// shader runs on lanevm's pool; clipping, setup and binning on the calling
+// thread. The frame is cut into tiles of kTileSize pixels and each triangle
+// binned to the tiles its bounds touch; then each tile is one task on the
+// same pool, start to finish: rasterised into quads (an early depth test
+// where the shader allows it), shaded through the plane path by the task's
+// thread's own state, and its fragment operations run in draw order. A
+// tile's pixels are its own, so tiles need no order between them, and the
+// picture is the same bits on any number of threads. The buffers are kept
+// from draw to draw, so that a frame allocates (and the kernel zeroes
+// pages) once.
 #include <algorithm>
+#include <exception>
+#include <mutex>
 #include <numeric>
 
 #include "Stages.h"
@@ -12,20 +19,26 @@
 namespace raster {
 
 namespace {
-constexpr size_t kTilesPerPass = 64;
 constexpr int kMaxViewport = 16384;  // GL_MAX_VIEWPORT_DIMS of a large GPU
 }
 
-struct Renderer::Scratch {
-  explicit Scratch(unsigned threads) : workers(threads) {}
-  Workers workers;
-  std::vector<TileFragments> tiles;
-  FloatRows inputs;
-  ShadedFragments shaded;
+// One thread's tile buffers.
+struct TileScratch {
+  std::vector<lvm_quad> quads;
+  ShadedQuads shaded;
+  size_t quadCount = 0, fragments = 0;
 };
 
-Renderer::Renderer(lanevm::Context& context)
-    : threads_(std::max(1u, context.threads())), scratch_(std::make_unique<Scratch>(threads_)) {}
+struct Renderer::Scratch {
+  VertexRows rows;
+  Setup setup;
+  std::vector<std::vector<uint32_t>> bins;
+  std::vector<size_t> busy;
+  std::vector<TileScratch> threads;
+  std::vector<lanevm::State> workers;  // one a thread, LVM_THREADING_CALLER
+};
+
+Renderer::Renderer(lanevm::Context& context) : context_(context), scratch_(std::make_unique<Scratch>()) {}
 
 Renderer::~Renderer() = default;
 
@@ -41,20 +54,23 @@ void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const 
   vp.width = std::min(vp.width, kMaxViewport), vp.height = std::min(vp.height, kMaxViewport);
   vp.x = std::clamp(vp.x, -kMaxViewport, kMaxViewport), vp.y = std::clamp(vp.y, -kMaxViewport, kMaxViewport);
 
+  Scratch& s = *scratch_;
   state.depthRange(render.depthNear, render.depthFar);  // what gl_DepthRange reads
-  VertexRows rows = shadeVertices(state, program, call);
+  shadeVertices(state, program, call, s.rows);
   stats_.vertices += call.count;
-  const PrimitiveList primitives = clip(assemble(call), rows);
+  const PrimitiveList primitives = clip(assemble(call), s.rows);
   stats_.primitives += primitives.count();
-  const std::vector<SetupTriangle> triangles = setup(primitives, rows, render, target.width(), target.height());
-  if (triangles.empty()) return;
+  const FragmentLayout layout = fragmentLayout(program, s.rows);
+  setup(primitives, s.rows, layout, render, target.width(), target.height(), s.setup);
+  if (s.setup.triangles.empty()) return;
 
   const int tilesX = (target.width() + kTileSize - 1) / kTileSize, tilesY = (target.height() + kTileSize - 1) / kTileSize;
-  std::vector<std::vector<uint32_t>> bins(size_t(tilesX) * size_t(tilesY));
-  for (uint32_t i = 0; i < triangles.size(); ++i) {
-    const SetupTriangle& t = triangles[i];
+  s.bins.resize(size_t(tilesX) * size_t(tilesY));
+  for (auto& bin : s.bins) bin.clear();
+  for (uint32_t i = 0; i < s.setup.triangles.size(); ++i) {
+    const SetupTriangle& t = s.setup.triangles[i];
     for (int ty = t.minY / kTileSize; ty <= t.maxY / kTileSize; ++ty)
-      for (int tx = t.minX / kTileSize; tx <= t.maxX / kTileSize; ++tx) bins[size_t(ty) * tilesX + size_t(tx)].push_back(i);
+      for (int tx = t.minX / kTileSize; tx <= t.maxX / kTileSize; ++tx) s.bins[size_t(ty) * tilesX + size_t(tx)].push_back(i);
   }
   Rect bounds{0, 0, target.width(), target.height()};
   if (render.scissorTest) {
@@ -63,38 +79,47 @@ void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const 
     const int y1 = std::min(bounds.height, render.scissor.y + render.scissor.height);
     bounds = {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
   }
-  std::vector<size_t> busy;
-  for (size_t b = 0; b < bins.size(); ++b)
-    if (!bins[b].empty()) busy.push_back(b);
+  s.busy.clear();
+  for (size_t b = 0; b < s.bins.size(); ++b)
+    if (!s.bins[b].empty()) s.busy.push_back(b);
 
-  const FragmentInputs layout = fragmentInputs(program, rows);
-  std::vector<TileFragments>& tiles = scratch_->tiles;
-  FloatRows& inputs = scratch_->inputs;
-  ShadedFragments& shaded = scratch_->shaded;
-  if (tiles.size() < std::min(kTilesPerPass, busy.size())) tiles.resize(std::min(kTilesPerPass, busy.size()));
-  for (size_t pass = 0; pass < busy.size(); pass += kTilesPerPass) {
-    const size_t n = std::min(kTilesPerPass, busy.size() - pass);
-    scratch_->workers.run(n, [&](size_t i) {
-      const size_t b = busy[pass + i];
-      tiles[i].quads.clear(), tiles[i].inputs.clear();
-      rasterizeTile(triangles, bins[b], int(b % size_t(tilesX)) * kTileSize, int(b / size_t(tilesX)) * kTileSize,
-                    bounds, rows, layout, tiles[i]);
-    });
-    std::vector<size_t> firsts(n + 1, 0);
-    for (size_t i = 0; i < n; ++i) firsts[i + 1] = firsts[i] + 4 * tiles[i].quads.size();
-    if (firsts[n] == 0) continue;
-    inputs.clear();
-    float* all = inputs.append(firsts[n] * layout.stride);
-    scratch_->workers.run(n, [&](size_t i) {
-      std::copy(tiles[i].inputs.data(), tiles[i].inputs.data() + tiles[i].inputs.size(), all + firsts[i] * layout.stride);
-    });
-    shadeFragments(state, program, layout, all, firsts[n], shaded);
-    scratch_->workers.run(n, [&](size_t i) { fragmentOps(tiles[i].quads, shaded, firsts[i], render, target); });
-    for (size_t i = 0; i < n; ++i) {
-      stats_.quads += tiles[i].quads.size();
-      for (const Quad& q : tiles[i].quads) stats_.fragments += size_t(__builtin_popcount(q.coverage));
-    }
+  // The depth test before shading where it cannot change what is drawn: the
+  // shader neither discards nor writes depth, and no stencil test runs.
+  const uint32_t flags = program.stageFlags(LVM_STAGE_FRAGMENT);
+  const EarlyDepth early{render.depthTest && !render.stencilTest &&
+                             !(flags & (LVM_STAGE_DISCARDS | LVM_STAGE_WRITES_DEPTH)),
+                         render.depthFunc, render.depthWrite};
+  const uint32_t color = colorOutput(program);
+  const uint32_t threads = context_.threads();
+  s.threads.resize(threads);
+  s.workers.clear();  // clones share the state's prepared draw, made once here
+  for (uint32_t t = 0; t < threads; ++t) {
+    s.workers.push_back(state.clone());
+    s.workers.back().threading(LVM_THREADING_CALLER);
   }
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  context_.parallelFor(s.busy.size(), [&](size_t i, uint32_t thread) {
+    try {
+      const size_t b = s.busy[i];
+      TileScratch& tile = s.threads[thread];
+      rasterizeTile(s.setup, s.bins[b], int(b % size_t(tilesX)) * kTileSize, int(b / size_t(tilesX)) * kTileSize,
+                    bounds, early, target, tile.quads);
+      if (tile.quads.empty()) return;
+      shadeQuads(s.workers[thread], color, s.setup, tile.quads, tile.shaded);
+      fragmentOps(tile.quads, tile.shaded, s.setup, render, early.enabled, target);
+      tile.quadCount += tile.quads.size();
+      for (const lvm_quad& q : tile.quads) tile.fragments += size_t(__builtin_popcount(q.coverage));
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failureMutex);
+      if (!failure) failure = std::current_exception();
+    }
+  });
+  for (TileScratch& tile : s.threads) {
+    stats_.quads += tile.quadCount, stats_.fragments += tile.fragments;
+    tile.quadCount = tile.fragments = 0;
+  }
+  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace raster

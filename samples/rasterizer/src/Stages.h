@@ -3,13 +3,8 @@
 #pragma once
 
 #include <algorithm>
-#include <atomic>
-#include <condition_variable>
 #include <cstdint>
-#include <functional>
 #include <memory>
-#include <mutex>
-#include <thread>
 #include <string>
 #include <vector>
 
@@ -38,17 +33,20 @@ struct VertexRows {
 };
 
 // Shades the vertices `call` uses: first .. first + count - 1, or each index
-// once. Row v is vertex v.
-VertexRows shadeVertices(lanevm::State& state, const lanevm::Program& program, const DrawCall& call);
+// once. Row v is vertex v. The rows are the caller's, kept from draw to draw.
+void shadeVertices(lanevm::State& state, const lanevm::Program& program, const DrawCall& call, VertexRows& rows);
 
 // --------------------------------------------------------------- Assembly
 
 enum class PrimitiveKind : uint8_t { Point = 1, Line = 2, Triangle = 3 };
 
-// Vertex numbers (rows), `kind` of them per primitive, in draw order.
+// Vertex numbers (rows), `kind` of them per primitive, in draw order, and
+// each primitive's provoking vertex (GL ES 3.0 2.18: the last one), whose
+// values its flat inputs take.
 struct PrimitiveList {
   PrimitiveKind kind = PrimitiveKind::Triangle;
   std::vector<uint32_t> vertices;
+  std::vector<uint32_t> provoking;
   size_t count() const { return vertices.size() / size_t(kind); }
 };
 
@@ -59,7 +57,7 @@ PrimitiveList assemble(const DrawCall& call);
 // Clips against the view volume -w <= x, y, z <= w: a point goes when its
 // centre is outside; lines and triangles are cut, new vertices appended to
 // `rows`. A clipped triangle comes back as a fan of triangles, so that the
-// list stays the same kind.
+// list stays the same kind; every piece keeps its primitive's provoking vertex.
 PrimitiveList clip(const PrimitiveList& in, VertexRows& rows);
 
 // ------------------------------------------------------------------ Setup
@@ -68,134 +66,88 @@ PrimitiveList clip(const PrimitiveList& in, VertexRows& rows);
 constexpr int kSubpixelBits = 8;
 constexpr int64_t kSubpixel = 1 << kSubpixelBits;
 
-// A triangle ready to rasterise: its three corners in fixed point with their
-// depth and 1/w, and which vertex rows give their inputs. Lines and points
-// are two such triangles each (a one-pixel-wide rectangle, a square of
-// gl_PointSize), their corners' inputs those of their vertex.
+// Where the plane path finds each fragment input in a vertex row: the
+// input's first plane, its components, and its place in the row.
+struct FragmentLayout {
+  struct Input {
+    int32_t plane;
+    uint32_t components, vertexOffset;
+    bool flat;
+  };
+  std::vector<Input> inputs;
+  uint32_t planes = 0;  // a primitive's
+};
+FragmentLayout fragmentLayout(const lanevm::Program& program, const VertexRows& rows);
+
+// A triangle ready to rasterise: its corners in fixed point, counter-
+// clockwise, and its pixel bounds; its lvm_primitive (planes of every
+// fragment input, of 1/w and of depth, facing, a point's centre and size)
+// is primitives[k] for triangle k, and gives each fragment its depth too.
+// Lines and points are two triangles each (a one-pixel-wide rectangle, a
+// square of gl_PointSize), their corners' inputs those of their vertex.
 struct SetupTriangle {
-  int64_t x[3], y[3];  // counter-clockwise, fixed point
-  float z[3];          // window depth
-  float invW[3];
-  uint32_t row[3];
-  uint32_t primitive;  // its primitive's number in the draw, for ordering
-  bool frontFacing;
-  bool point;            // gl_PointCoord from the point's square:
-  float pointX, pointY;  // its centre, in pixels
-  float pointSize;
+  int64_t x[3], y[3];
   int minX, minY, maxX, maxY;  // pixel bounds, inside the viewport and framebuffer
 };
+struct Setup {
+  std::vector<SetupTriangle> triangles;
+  std::vector<lvm_primitive> primitives;  // one a triangle
+  std::vector<lvm_plane> planes;          // layout.planes a triangle
+  void clear() { triangles.clear(), primitives.clear(), planes.clear(); }
+};
 
-std::vector<SetupTriangle> setup(const PrimitiveList& primitives, const VertexRows& rows, const RenderState& render,
-                                 int width, int height);
+// Appends to `out` (cleared first), whose planes it points the primitives at.
+void setup(const PrimitiveList& primitives, const VertexRows& rows, const FragmentLayout& layout,
+           const RenderState& render, int width, int height, Setup& out);
+
+// The depth a primitive gives the pixel centre (x, y): its z plane, as the
+// VM evaluates it for gl_FragCoord.z, clamped to [0, 1].
+inline float depthAt(const lvm_primitive& p, float x, float y) {
+  return std::clamp((p.z.a0 + p.z.dadx * (x - p.origin_x)) + p.z.dady * (y - p.origin_y), 0.0f, 1.0f);
+}
 
 // -------------------------------------------------------------- Rasterize
 
 constexpr int kTileSize = 64;
+constexpr int kBlockSize = 8;  // the hierarchical test's blocks, within a tile
 
-// What the fragment shader reads, one row of floats a fragment (its inputs
-// one after another) and how to fill it.
-struct FragmentInputs {
-  enum class Source : uint8_t { Varying, FragCoord, FrontFacing, PointCoord };
-  struct Input {
-    uint32_t index;  // lvm_input_location
-    Source source;
-    uint32_t offset, components;  // in the fragment row
-    uint32_t vertexOffset;        // Varying: in the vertex row
-    int32_t columnSize;           // components a column (lvm_input_pointer's size)
-  };
-  std::vector<Input> inputs;
-  uint32_t stride = 0;
+// The tile's quads from the triangles binned to it, clipped to `bounds`,
+// in draw order: 8x8 blocks wholly outside a triangle are skipped and
+// blocks wholly inside taken whole; the rest pixel by pixel. With `early`,
+// the depth test runs here (the shader neither discards nor writes depth,
+// and no stencil test runs): fragments that fail it are dropped, those that
+// pass write their depth, in draw order, so that only visible fragments are
+// shaded.
+struct EarlyDepth {
+  bool enabled = false;
+  CompareFunc func = CompareFunc::Less;
+  bool write = true;
 };
-FragmentInputs fragmentInputs(const lanevm::Program& program, const VertexRows& rows);
-
-// A 2x2 quad: pixels (x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1), which
-// of them the triangle covers, and the depth at each.
-struct Quad {
-  int32_t x, y;
-  uint32_t triangle;
-  uint8_t coverage;  // bit l: lane l
-  float depth[4];
-};
-
-// Floats that grow without being zeroed first, for buffers whose every
-// float is written next: zeroing them would double the stores of a
-// memory-bound loop.
-class FloatRows {
- public:
-  float* append(size_t n) {
-    if (size_ + n > capacity_) {
-      capacity_ = std::max(2 * capacity_, size_ + n);
-      std::unique_ptr<float[]> grown(new float[capacity_]);
-      std::copy(data_.get(), data_.get() + size_, grown.get());
-      data_ = std::move(grown);
-    }
-    size_ += n;
-    return data_.get() + size_ - n;
-  }
-  void clear() { size_ = 0; }
-  size_t size() const { return size_; }
-  const float* data() const { return data_.get(); }
-
- private:
-  std::unique_ptr<float[]> data_;
-  size_t size_ = 0, capacity_ = 0;
-};
-
-// One tile's quads in draw order, and their fragments' inputs (four rows a
-// quad). A cache line each: threads fill neighbouring tiles at once.
-struct alignas(64) TileFragments {
-  std::vector<Quad> quads;
-  FloatRows inputs;
-};
-
-// Rasterises the triangles binned to the tile at (tileX, tileY), clipped to `bounds`.
-void rasterizeTile(const std::vector<SetupTriangle>& triangles, const std::vector<uint32_t>& binned, int tileX,
-                   int tileY, const Rect& bounds, const VertexRows& rows, const FragmentInputs& layout,
-                   TileFragments& out);
+void rasterizeTile(const Setup& setup, const std::vector<uint32_t>& binned, int tileX, int tileY, const Rect& bounds,
+                   const EarlyDepth& early, Framebuffer& target, std::vector<lvm_quad>& quads);
 
 // ---------------------------------------------------------- FragmentStage
 
-// The fragment shader over `count` fragments (whole quads) whose input rows
-// are `inputs`: RGBA of colour output 0 and the discard flags.
-struct ShadedFragments {
-  std::vector<float> colors;  // RGBA first of each fragment's `colorStride` floats
-  uint32_t colorStride = 4;
-  std::vector<uint8_t> discarded;
+// Colour output 0 (gl_FragColor, gl_FragData[0] or the ES 3.00 out at
+// location 0), which the tile's quads write as RGBA8.
+uint32_t colorOutput(const lanevm::Program& program);
+
+// The fragment shader over a tile's quads on the calling thread (the
+// worker's own state, LVM_THREADING_CALLER): each lane's RGBA8 colour, and
+// each quad's coverage less its discards.
+struct ShadedQuads {
+  std::vector<uint32_t> colors;
+  std::vector<uint8_t> coverage;
 };
-void shadeFragments(lanevm::State& state, const lanevm::Program& program, const FragmentInputs& layout,
-                    const float* inputs, size_t count, ShadedFragments& out);
+void shadeQuads(lanevm::State& worker, uint32_t colorOutput, const Setup& setup, const std::vector<lvm_quad>& quads,
+                ShadedQuads& out);
 
 // ------------------------------------------------------------ FragmentOps
 
 // The per-fragment operations, GL ES 2.0 chapter 4.1, for a tile's quads in
-// order: fragments `first` onwards of `shaded` are these quads' lanes.
-void fragmentOps(const std::vector<Quad>& quads, const ShadedFragments& shaded, size_t first,
-                 const RenderState& render, Framebuffer& target);
-
-// --------------------------------------------------------------- Parallel
-
-// Threads kept for the renderer's life: run(n, fn) calls fn(0) .. fn(n - 1)
-// on them and the calling thread, each index once, and returns when all
-// are done. (A draw runs several such steps; starting threads for each
-// would cost more than a small step.)
-class Workers {
- public:
-  explicit Workers(unsigned threads);
-  ~Workers();
-  void run(size_t n, const std::function<void(size_t)>& fn);
-
- private:
-  void work();
-  void loop();
-  std::mutex mutex_;
-  std::condition_variable wake_, finished_;
-  const std::function<void(size_t)>* job_ = nullptr;
-  size_t count_ = 0;
-  std::atomic<size_t> next_{0};
-  unsigned running_ = 0;
-  uint64_t generation_ = 0;
-  bool stop_ = false;
-  std::vector<std::thread> threads_;
-};
+// order, on the lanes shading kept. With the depth test done early, it is
+// not done again.
+void fragmentOps(const std::vector<lvm_quad>& quads, const ShadedQuads& shaded, const Setup& setup,
+                 const RenderState& render, bool depthDone, Framebuffer& target);
 
 }  // namespace raster
