@@ -202,7 +202,7 @@ std::unique_ptr<FragmentDraw> prepareFragmentDraw(const FragmentScene& scene, co
 }
 
 void FragmentDraw::drawPlanes() {
-  state->outputRgba8(LVM_STAGE_FRAGMENT, colorOutput, rgba.data(), 0, rgba.size() * 4);
+  state->outputRgba8(LVM_STAGE_FRAGMENT, colorOutput, rgba.data(), 0, 0, rgba.size() * 4);
   state->drawQuads(&primitive, 1, quads.data(), quads.size());
 }
 

@@ -78,6 +78,7 @@ void flatten(const TType& type, const std::string& name, bool used, Interpolatio
   v.staticallyUsed = used;
   v.interpolation = interpolation;
   v.rowMajor = rowMajor && v.type.isMatrix();
+  if (type.getQualifier().hasLocation()) v.location = int32_t(type.getQualifier().layoutLocation);
   (v.type.kind == ScalarKind::Sampler ? samplers : values).push_back(std::move(v));
 }
 

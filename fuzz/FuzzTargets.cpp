@@ -368,7 +368,8 @@ void callApi(const uint8_t* data, size_t size) {
       case 16: {
         const size_t offset = in.size(sizeof outputs) % sizeof outputs;
         const size_t limit = std::min<size_t>(in.size(sizeof outputs), sizeof outputs - offset);
-        lvm_output_rgba8(state(), stage(), in.u8() % 4, in.u8() & 7 ? outputs + offset : nullptr, in.size(16), limit);
+        lvm_output_rgba8(state(), stage(), in.u8() % 4, in.u8() & 7 ? outputs + offset : nullptr, in.size(16),
+                         in.size(64), limit);
         break;
       }
       case 17: {

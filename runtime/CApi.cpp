@@ -87,14 +87,14 @@ lanevm::runtime::State& state(lvm_state* s) { return *need(s, "the state").impl;
 void describe(const lanevm::runtime::UniformEntry& e, lvm_variable_info& info) {
   info.name = e.name.c_str(), info.type = lanevm::runtime::glType(e.type), info.array_size = e.arraySize;
   info.location = e.location, info.precision = lvm_precision(e.precision);
-  info.interpolation = LVM_INTERPOLATION_SMOOTH, info.plane = -1;
+  info.interpolation = LVM_INTERPOLATION_SMOOTH, info.plane = -1, info.layout_location = -1;
 }
 
 void describe(const lanevm::runtime::InterfaceEntry& e, int32_t index, lvm_variable_info& info) {
   info.name = e.name.c_str(), info.type = lanevm::runtime::glType(e.type), info.array_size = e.arraySize;
   info.location = index, info.precision = lvm_precision(e.precision);
   info.interpolation = e.interpolation == lanevm::Interpolation::Flat ? LVM_INTERPOLATION_FLAT : LVM_INTERPOLATION_SMOOTH;
-  info.plane = e.plane;
+  info.plane = e.plane, info.layout_location = e.layoutLocation;
 }
 
 lanevm::runtime::ComponentType componentType(lvm_component_type t) {
@@ -592,8 +592,8 @@ lvm_status lvm_output_planes(lvm_state* s, lvm_stage stage, uint32_t index, void
 }
 
 lvm_status lvm_output_rgba8(lvm_state* s, lvm_stage stage, uint32_t index, void* buffer, size_t stride,
-                            size_t buffer_size) {
-  return guarded([&] { state(s).outputRgba8(toStage(stage), index, buffer, stride, buffer_size); });
+                            size_t element_stride, size_t buffer_size) {
+  return guarded([&] { state(s).outputRgba8(toStage(stage), index, buffer, stride, element_stride, buffer_size); });
 }
 
 lvm_status lvm_discard_buffer(lvm_state* s, uint8_t* flags, size_t size) {

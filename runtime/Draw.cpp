@@ -134,8 +134,10 @@ void State::checkOutputs(Stage stage, size_t last) const {
   for (size_t o = 0; o < outputEntries.size(); ++o) {
     const Output& out = ss.outputs[o];
     if (!out.buffer) continue;
-    // An Rgba8 output is one word an invocation.
-    const uint32_t components = out.format == vm::OutputFormat::Rgba8 ? 1 : p.outputs[outputEntries[o].binding].registers();
+    // An Rgba8 output is one word an element.
+    const vm::Binding& b = p.outputs[outputEntries[o].binding];
+    const bool rgba8 = out.format == vm::OutputFormat::Rgba8;
+    const uint32_t components = rgba8 ? std::max(b.arraySize, 1u) : b.registers();
     // The last component of the last invocation ends the buffer's use.
     const uint64_t end = saturatingAdd(saturatingAdd(saturatingMul(uint64_t(last), uint64_t(out.stride)),
                                                      saturatingMul(uint64_t(components - 1), uint64_t(out.componentStride))),
@@ -144,8 +146,16 @@ void State::checkOutputs(Stage stage, size_t last) const {
       fail(LVM_ERROR_OUT_OF_RANGE, "output '" + outputEntries[o].name + "': " + what + " " + std::to_string(last) +
                                        " ends at byte " + std::to_string(end) + ", past the buffer's " +
                                        std::to_string(out.size));
+    // An invocation's elements side by side, or each element a plane of
+    // every invocation: either way no word is written twice.
+    if (rgba8 && components > 1 && out.stride < uint64_t(components) * out.componentStride &&
+        out.componentStride < (uint64_t(last) + 1) * out.stride)
+      fail(LVM_ERROR_OUT_OF_RANGE, "output '" + outputEntries[o].name + "': elements " +
+                                       std::to_string(out.componentStride) + " bytes apart and invocations " +
+                                       std::to_string(out.stride) + " apart overlap by " + what + " " +
+                                       std::to_string(last));
     // Planes must not run into each other: invocation `last` of plane c stays before plane c + 1.
-    if (out.componentStride != 4 && components > 1 && (uint64_t(last) + 1) * 4 > out.componentStride)
+    if (!rgba8 && out.componentStride != 4 && components > 1 && (uint64_t(last) + 1) * 4 > out.componentStride)
       fail(LVM_ERROR_OUT_OF_RANGE, "output '" + outputEntries[o].name + "': planes " +
                                        std::to_string(out.componentStride) + " bytes apart hold " +
                                        std::to_string(out.componentStride / 4) + " invocations; " + what + " " +
@@ -360,10 +370,15 @@ void State::execute(Stage stage, const uint32_t* ids, size_t first, size_t count
       const Output& out = ss.outputs[o];
       if (!out.buffer) continue;
       const vm::Binding& b = p.outputs[outputEntries[o].binding];
-      vm::OutputStream stream{out.buffer, out.stride, chunkIds, b.first, b.registers(), out.componentStride, out.format};
-      if (out.format == vm::OutputFormat::Rgba8) stream.components = std::min(b.registers(), 4u);
-      if (!chunkIds) stream.base = static_cast<uint8_t*>(out.buffer) + (first + start) * out.stride;
-      buf.outputs.push_back(stream);
+      uint8_t* base = static_cast<uint8_t*>(out.buffer) + (chunkIds ? 0 : (first + start) * out.stride);
+      if (out.format != vm::OutputFormat::Rgba8) {
+        buf.outputs.push_back({base, out.stride, chunkIds, b.first, b.registers(), out.componentStride, out.format});
+        continue;
+      }
+      // An RGBA8 word an element, each element its own stream.
+      for (uint32_t e = 0; e < std::max(b.arraySize, 1u); ++e)
+        buf.outputs.push_back({base + e * out.componentStride, out.stride, chunkIds, uint32_t(b.first + e * b.stride),
+                               std::min<uint32_t>(b.stride, 4u), 4, out.format});
     }
     vm::Invocations calls{n, buf.inputs.data(), buf.inputs.size(), buf.outputs.data(), buf.outputs.size(), nullptr};
     if (stage == Stage::Fragment && discard_) calls.killed = discard_ + first + start;

@@ -172,6 +172,7 @@ void LinkedProgram::addStage(Stage s, const StageProgram& stage) {
     if (b.name == "gl_VertexID" || b.name == "gl_InstanceID") continue;  // the draw's own
     const Variable* v = declared(inputDeclared, b.name);
     InterfaceEntry entry{b.name, b.type, b.arraySize, v ? v->precision : Precision::None, k};
+    entry.layoutLocation = v ? v->location : -1;
     if (s == Stage::Fragment) {
       const vm::PlaneInput::Kind kind = planePath_.inputs[k].kind;
       entry.plane = planes[k];
@@ -182,7 +183,9 @@ void LinkedProgram::addStage(Stage s, const StageProgram& stage) {
   for (uint32_t k = 0; k < p.outputs.size(); ++k) {
     const vm::Binding& b = p.outputs[k];
     const Variable* v = declared(r.varyingsOut, b.name);
-    outputs_[si].push_back({b.name, b.type, b.arraySize, v ? v->precision : Precision::None, k});
+    InterfaceEntry& entry = outputs_[si].emplace_back(
+        InterfaceEntry{b.name, b.type, b.arraySize, v ? v->precision : Precision::None, k});
+    entry.layoutLocation = v ? v->location : -1;
   }
   for (uint32_t k = 0; k < p.uniformBlocks.size(); ++k) {
     const vm::UniformBlock& b = p.uniformBlocks[k];

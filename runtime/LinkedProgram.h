@@ -43,6 +43,7 @@ struct InterfaceEntry {
   uint32_t binding = 0;  // into the stage program's inputs or outputs
   Interpolation interpolation = Interpolation::Smooth;  // a fragment input's, on the plane path
   int32_t plane = -1;  // a fragment input's first plane on the plane path; -1: a built-in, or not a fragment input
+  int32_t layoutLocation = -1;  // layout(location = n) as declared; -1: none
 };
 
 struct BlockEntry {

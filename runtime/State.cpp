@@ -264,13 +264,14 @@ void State::outputPlanes(Stage stage, uint32_t index, void* buffer, size_t plane
   stageState(stage).outputs[index] = {buffer, 4, buffer ? size : 0, planeStride};
 }
 
-void State::outputRgba8(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size) {
+void State::outputRgba8(Stage stage, uint32_t index, void* buffer, size_t stride, size_t elementStride, size_t size) {
   outputBinding(stage, index);
-  if (buffer != nullptr && stride != 0 && stride < 4)
-    fail(LVM_ERROR_OUT_OF_RANGE, "output '" + program_->outputs(stage)[index].name +
-                                     "': an RGBA8 colour takes 4 bytes an invocation, not a stride of " +
-                                     std::to_string(stride));
-  stageState(stage).outputs[index] = {buffer, stride ? stride : 4, buffer ? size : 0, 4, vm::OutputFormat::Rgba8};
+  for (const auto& [given, what] : {std::pair{stride, "an invocation"}, std::pair{elementStride, "an element"}})
+    if (buffer != nullptr && given != 0 && given < 4)
+      fail(LVM_ERROR_OUT_OF_RANGE, "output '" + program_->outputs(stage)[index].name + "': an RGBA8 colour takes 4 bytes " +
+                                       what + ", not a stride of " + std::to_string(given));
+  stageState(stage).outputs[index] = {buffer, stride ? stride : 4, buffer ? size : 0, elementStride ? elementStride : 4,
+                                      vm::OutputFormat::Rgba8};
 }
 
 std::unique_ptr<State> State::clone() const {

@@ -40,7 +40,7 @@ class State {
   void inputValue(Stage stage, uint32_t index, const uint32_t value[4], ScalarKind kind);
   void outputBuffer(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size);
   void outputPlanes(Stage stage, uint32_t index, void* buffer, size_t planeStride, size_t size);
-  void outputRgba8(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size);
+  void outputRgba8(Stage stage, uint32_t index, void* buffer, size_t stride, size_t elementStride, size_t size);
   void discardBuffer(uint8_t* flags, size_t size);
 
   // lanevm's tools: a profile of the stage's draws (of this program and
@@ -79,7 +79,7 @@ class State {
   struct Output {
     void* buffer = nullptr;
     size_t stride = 0, size = 0;
-    size_t componentStride = 4;
+    size_t componentStride = 4;  // Rgba8: between an array's elements
     vm::OutputFormat format = vm::OutputFormat::Words;
   };
   struct StageState {

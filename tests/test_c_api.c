@@ -138,7 +138,7 @@ int main(void) {
   uint32_t colors[8] = {0};
   uint8_t coverage[2] = {0};
   const int32_t color = lvm_output_location(shaded, LVM_STAGE_FRAGMENT, "gl_FragColor");
-  CHECK(lvm_output_rgba8(fragments, LVM_STAGE_FRAGMENT, (uint32_t)color, colors, 0, sizeof colors) == LVM_OK);
+  CHECK(lvm_output_rgba8(fragments, LVM_STAGE_FRAGMENT, (uint32_t)color, colors, 0, 0, sizeof colors) == LVM_OK);
   lvm_state* worker = NULL;
   CHECK(lvm_state_clone(fragments, &worker) == LVM_OK && worker != NULL);
   CHECK(lvm_state_set_threading(worker, LVM_THREADING_CALLER) == LVM_OK);

@@ -104,7 +104,7 @@ TEST(PlaneApi, QuadsAreShadedFromPlanesIntoTheCallersLayout) {
   std::vector<uint32_t> rgba(12, 0xdeadbeef);
   std::vector<float> extra(12 * 4, -99.0f);
   std::vector<uint8_t> coverage(3, 0xee);
-  state.outputRgba8(F, "o_color", rgba.data(), 0, rgba.size() * 4);
+  state.outputRgba8(F, "o_color", rgba.data(), 0, 0, rgba.size() * 4);
   state.output(F, "o_extra", extra.data(), 0, extra.size() * 4);
   state.drawQuads(primitives, 2, quads, 3, coverage.data());
   for (size_t q = 0; q < 3; ++q) {
@@ -141,7 +141,7 @@ TEST(PlaneApi, MisuseIsRefusedBeforeAnythingRuns) {
   State state(s.program);
   Primitive prim(s.program, 1);
   std::vector<uint32_t> rgba(8, 0xdeadbeef);
-  state.outputRgba8(F, "o_color", rgba.data(), 0, rgba.size() * 4);
+  state.outputRgba8(F, "o_color", rgba.data(), 0, 0, rgba.size() * 4);
   auto fails = [&](const lvm_primitive* p, size_t n, std::vector<lvm_quad> quads, lvm_status status, const char* text) {
     const lvm_status got = lvm_draw_quads(state.get(), p, n, quads.data(), quads.size(), nullptr);
     EXPECT_EQ(got, status) << lvm_last_error();
@@ -158,7 +158,7 @@ TEST(PlaneApi, MisuseIsRefusedBeforeAnythingRuns) {
   fails(&noPlanes, 1, {{0, 0, 0, 1}}, LVM_ERROR_INVALID_ARGUMENT, "the planes are NULL");
   EXPECT_EQ(lvm_draw_quads(state.get(), &prim.primitive, 1, nullptr, 1, nullptr), LVM_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(lvm_draw_quads(state.get(), &prim.primitive, 1, nullptr, 0, nullptr), LVM_OK) << "no quads, nothing to do";
-  EXPECT_EQ(lvm_output_rgba8(state.get(), F, 0, rgba.data(), 3, 32), LVM_ERROR_OUT_OF_RANGE);
+  EXPECT_EQ(lvm_output_rgba8(state.get(), F, 0, rgba.data(), 3, 0, 32), LVM_ERROR_OUT_OF_RANGE);
   // A vertex-only program has no fragment stage to draw.
   Program vertexOnly(s.context, Shader::glsl(kVertex));
   State vs(vertexOnly);
@@ -167,6 +167,59 @@ TEST(PlaneApi, MisuseIsRefusedBeforeAnythingRuns) {
   EXPECT_EQ(lvm_state_set_threading(state.get(), lvm_threading(7)), LVM_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(lvm_state_clone(nullptr, nullptr), LVM_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(lvm_context_parallel_for(s.context.get(), 3, nullptr, nullptr), LVM_ERROR_INVALID_ARGUMENT);
+}
+
+// Draw buffers: outputs at their declared locations, an array's elements
+// as RGBA8 planes (element_stride apart) or side by side; the location
+// survives a .lvm file; elements that would overlap are refused.
+TEST(PlaneApi, ArrayOutputsGoToTheirDrawBuffers) {
+  Context context(1, "scalar");
+  const char* vertex = "#version 300 es\nin vec4 a;\nvoid main() { gl_Position = a; }\n";
+  const char* fragment = R"(#version 300 es
+precision highp float;
+layout(location = 1) out vec4 o[2];
+layout(location = 0) out vec4 p;
+void main() { o[0] = vec4(1.0, 0.0, 0.0, 1.0); o[1] = vec4(0.0, 1.0, 0.0, 0.5); p = vec4(gl_FragCoord.xy / 8.0, 0.0, 1.0); }
+)";
+  Program glsl(context, Shader::glsl(vertex), Shader::glsl(fragment));
+  const std::vector<uint8_t> file = glsl.lvmFile(F);
+  Program fromFile(context, Shader::glsl(vertex), Shader::lvm(file.data(), file.size()));
+  for (const Program* program : {&glsl, &fromFile}) {
+    const auto outputs = program->outputs(F);
+    ASSERT_EQ(outputs.size(), 2u);
+    for (const auto& o : outputs) EXPECT_EQ(o.layout_location, std::string(o.name) == "o" ? 1 : 0) << o.name;
+  }
+  const int32_t o = glsl.outputLocation(F, "o");
+  State state(glsl);
+  lvm_primitive prim{};
+  prim.inv_w = {1, 0, 0};
+  const std::vector<lvm_quad> quads = {{0, 0, 0, 0xf}, {2, 0, 0, 0x9}};
+  // Planes: element e of quad q's lane l at word e * 8 + 4q + l.
+  std::vector<uint32_t> planes(16, 0xdeadbeef);
+  state.outputRgba8(F, o, planes.data(), 0, 8 * 4, planes.size() * 4);
+  state.drawQuads(&prim, 1, quads.data(), quads.size(), nullptr);
+  const uint32_t red = 0xff0000ffu, green = 0x8000ff00u;  // bytes r, g, b, a as little-endian words
+  for (uint32_t q = 0; q < 2; ++q)
+    for (uint32_t l = 0; l < 4; ++l) {
+      const bool written = (quads[q].coverage >> l) & 1;
+      EXPECT_EQ(planes[4 * q + l], written ? red : 0xdeadbeef) << q << ", " << l;
+      EXPECT_EQ(planes[8 + 4 * q + l], written ? green : 0xdeadbeef) << q << ", " << l;
+    }
+  // Side by side: two words an invocation.
+  std::vector<uint32_t> pairs(16, 0);
+  state.outputRgba8(F, o, pairs.data(), 8, 0, pairs.size() * 4);
+  state.drawQuads(&prim, 1, quads.data(), 1, nullptr);
+  for (uint32_t l = 0; l < 4; ++l) {
+    EXPECT_EQ(pairs[2 * l], red);
+    EXPECT_EQ(pairs[2 * l + 1], green);
+  }
+  // Elements 4 bytes apart and invocations 4 apart write each word twice.
+  std::vector<uint32_t> small(64, 0);
+  EXPECT_EQ(lvm_output_rgba8(state.get(), F, uint32_t(o), small.data(), 4, 4, small.size() * 4), LVM_OK);
+  EXPECT_EQ(lvm_draw_quads(state.get(), &prim, 1, quads.data(), 2, nullptr), LVM_ERROR_OUT_OF_RANGE);
+  EXPECT_NE(std::string(lvm_last_error()).find("overlap"), std::string::npos) << lvm_last_error();
+  for (uint32_t w : small) EXPECT_EQ(w, 0u);
+  EXPECT_EQ(lvm_output_rgba8(state.get(), F, uint32_t(o), small.data(), 4, 2, small.size() * 4), LVM_ERROR_OUT_OF_RANGE);
 }
 
 // What a rasterizer schedules by: a shader that may discard cannot have its
@@ -212,7 +265,7 @@ TEST(PlaneApi, ClonesDrawOnTheLentPoolWithTheSameBits) {
     for (size_t q = 0; q < kQuadsPerTile; ++q) quads.push_back({int32_t(2 * q), int32_t(2 * t), 0, uint32_t((q + t) % 16)});
   State reference(program);
   std::vector<uint32_t> want(quads.size() * 4, 0);
-  reference.outputRgba8(F, "o_color", want.data(), 0, want.size() * 4);
+  reference.outputRgba8(F, "o_color", want.data(), 0, 0, want.size() * 4);
   reference.drawQuads(&prim.primitive, 1, quads.data(), quads.size());
 
   std::vector<State> clones;
@@ -233,7 +286,7 @@ TEST(PlaneApi, ClonesDrawOnTheLentPoolWithTheSameBits) {
     ++ran[tile];
     State& mine = clones[thread];
     uint32_t* out = got.data() + tile * kQuadsPerTile * 4;
-    mine.outputRgba8(F, "o_color", out, 0, kQuadsPerTile * 16);
+    mine.outputRgba8(F, "o_color", out, 0, 0, kQuadsPerTile * 16);
     mine.drawQuads(&prim.primitive, 1, quads.data() + tile * kQuadsPerTile, kQuadsPerTile);
   });
   for (const auto& r : ran) EXPECT_EQ(r.load(), 1);
@@ -242,7 +295,7 @@ TEST(PlaneApi, ClonesDrawOnTheLentPoolWithTheSameBits) {
   // The clone kept the reference's binding until it was given its own: the
   // reference's buffer holds what it drew, untouched by the clones.
   std::vector<uint32_t> again(quads.size() * 4, 0);
-  reference.outputRgba8(F, "o_color", again.data(), 0, again.size() * 4);
+  reference.outputRgba8(F, "o_color", again.data(), 0, 0, again.size() * 4);
   reference.drawQuads(&prim.primitive, 1, quads.data(), quads.size());
   EXPECT_EQ(again, want);
 }

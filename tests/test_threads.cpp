@@ -106,7 +106,7 @@ TEST(Threads, ClonesShadeTilesOnTheLentPool) {
   for (size_t q = 0; q < kTiles * kQuads; ++q) quads.push_back({int32_t(2 * (q % 64)), int32_t(2 * (q / 64)), 0, 0xf});
   State reference(program);
   std::vector<uint32_t> want(quads.size() * 4);
-  reference.outputRgba8(LVM_STAGE_FRAGMENT, "gl_FragColor", want.data(), 0, want.size() * 4);
+  reference.outputRgba8(LVM_STAGE_FRAGMENT, "gl_FragColor", want.data(), 0, 0, want.size() * 4);
   reference.drawQuads(&prim, 1, quads.data(), quads.size());
 
   std::vector<State> workers;
@@ -127,7 +127,7 @@ TEST(Threads, ClonesShadeTilesOnTheLentPool) {
   });
   context.parallelFor(kTiles, [&](size_t tile, uint32_t thread) {
     State& w = workers[thread];
-    w.outputRgba8(LVM_STAGE_FRAGMENT, "gl_FragColor", got.data() + tile * kQuads * 4, 0, kQuads * 16);
+    w.outputRgba8(LVM_STAGE_FRAGMENT, "gl_FragColor", got.data() + tile * kQuads * 4, 0, 0, kQuads * 16);
     w.drawQuads(&prim, 1, quads.data() + tile * kQuads, kQuads);
     if (tile % 4 == 0) {
       State nested(program);  // threading: the pool, from inside a task

@@ -56,6 +56,7 @@ struct Variable {
   bool staticallyUsed = false; // referenced by code reachable from main
   Interpolation interpolation = Interpolation::Smooth;  // varyings
   bool rowMajor = false;       // a uniform block's matrix declared row_major
+  int32_t location = -1;       // an input's or output's layout(location = n); -1: none declared
 
   uint32_t elements() const { return arraySize == 0 ? 1 : arraySize; }
   bool operator==(const Variable&) const = default;

@@ -32,14 +32,14 @@ class Writer {
   void type(const BasicType& t) { u8(uint8_t(t.kind)), u8(t.rows), u8(t.columns), u8(uint8_t(t.sampler)); }
   void variable(const Variable& v) {
     str(v.name), type(v.type), u8(uint8_t(v.precision)), u32(v.arraySize), u8(v.staticallyUsed);
-    u8(uint8_t(v.interpolation)), u8(v.rowMajor);
+    u8(uint8_t(v.interpolation)), u8(v.rowMajor), u32(uint32_t(v.location));
   }
   void binding(const Binding& b) { str(b.name), type(b.type), u32(b.arraySize), u16(b.first), u16(b.stride); }
 };
 
 class Reader {
  public:
-  Reader(const uint8_t* p, size_t n) : p_(p), n_(n) {}
+  Reader(const uint8_t* p, size_t n, uint16_t version = kLvmVersion) : p_(p), n_(n), version_(version) {}
   bool ok() const { return ok_; }
   const std::string& why() const { return why_; }
 
@@ -76,6 +76,7 @@ class Reader {
     v.name = str(), v.type = type(), v.precision = enumOf<Precision>(uint8_t(Precision::High), "precision");
     v.arraySize = u32(), v.staticallyUsed = u8() != 0;
     v.interpolation = enumOf<Interpolation>(uint8_t(Interpolation::Flat), "interpolation"), v.rowMajor = u8() != 0;
+    v.location = version_ >= 5 ? int32_t(u32()) : -1;
   }
   void binding(Binding& b) { b.name = str(), b.type = type(), b.arraySize = u32(), b.first = u16(), b.stride = u16(); }
   bool atEnd() const { return at_ == n_; }
@@ -93,6 +94,7 @@ class Reader {
   const uint8_t* p_;
   size_t n_;
   size_t at_ = 0;
+  uint16_t version_;
   bool ok_ = true;
   std::string why_;
 };
@@ -159,9 +161,9 @@ bool readProgram(const std::vector<uint8_t>& bytes, Program& p, std::string& err
   const uint16_t version = header.u16();
   header.u16();
   const uint32_t size = header.u32(), checksum = header.u32();
-  if (version != kLvmVersion) {
+  if (version < kOldestLvmVersion || version > kLvmVersion) {
     error = "unsupported .lvm format version " + std::to_string(version) + " (this build reads " +
-            std::to_string(kLvmVersion) + ")";
+            std::to_string(kOldestLvmVersion) + " to " + std::to_string(kLvmVersion) + ")";
     return false;
   }
   if (size != bytes.size() - kHeaderBytes) {
@@ -174,7 +176,7 @@ bool readProgram(const std::vector<uint8_t>& bytes, Program& p, std::string& err
     error = "checksum mismatch: the file is corrupt";
     return false;
   }
-  Reader in(payload, size);
+  Reader in(payload, size, version);
   p = Program{};
   p.stage = in.enumOf<Stage>(uint8_t(Stage::Fragment), "stage");
   RegisterLayout& l = p.layout;

@@ -21,7 +21,9 @@
 
 namespace lanevm::vm {
 
-constexpr uint16_t kLvmVersion = 4;  // 2: the preshader; 3: uniform blocks; 4: interpolation and block layouts
+constexpr uint16_t kLvmVersion = 5;  // 2: the preshader; 3: uniform blocks; 4: interpolation and block layouts; 5: locations
+// The oldest format read: a version 4 file's variables have no declared locations.
+constexpr uint16_t kOldestLvmVersion = 4;
 
 std::vector<uint8_t> writeProgram(const Program& program);
 bool readProgram(const std::vector<uint8_t>& bytes, Program& program, std::string& error);

@@ -248,60 +248,72 @@ template <class F> class SimdInterpreter {
 
   // The plane path (vm/Streams.h): each plane input evaluated at every
   // lane's pixel centre, straight into its registers, by the formula the
-  // scalar reference uses. Lanes 4k .. 4k + 3 are quad (first / 4) + k; the
-  // lanes past the call take the batch's first quad, and are never stored.
-  // A batch whose quads share one primitive (nearly every batch) takes its
-  // coefficients broadcast; otherwise each lane takes its quad's.
+  // scalar reference uses. Lanes 4k .. 4k + 3 are quad (first / 4) + k.
+  // Runs of quads that share a primitive: a batch's coefficients are
+  // broadcast from its first run's primitive and blended in from each later
+  // run's, lanes 4 * start on, so that a batch of one primitive (nearly
+  // every batch) costs a broadcast, and one of three costs two blends more,
+  // never a vector built lane by lane in memory. Each coefficient is one
+  // float read from the caller's primitive or planes, then broadcast. The
+  // lanes past the call take the last run's primitive at pixels near
+  // (0, 0), and are never stored.
+  struct Run {
+    const uint8_t* primitive;  // the caller's, QuadPrimitive's layout
+    const uint8_t* planes;     // its planes, Plane's layout
+  };
   struct BatchPlanes {
-    QuadPrimitive primitives[W / 4];
-    bool shared;
+    Run runs[W / 4];
+    I from[W / 4];  // each run's lanes: this mask on
+    uint32_t count;
     F x, y;  // each lane's pixel centre less its primitive's origin
   };
-  template <class Get> [[gnu::always_inline]] inline F perLane(const BatchPlanes& b, Get get) const {
-    if (b.shared) return F(get(b.primitives[0]));
-    alignas(64) float v[W];
-    for (uint32_t l = 0; l < W; ++l) v[l] = get(b.primitives[l / 4]);
-    return F::load(v);
+  static float floatAt(const uint8_t* at) {
+    float f;
+    std::memcpy(&f, at, 4);
+    return f;
   }
+  template <class Get> [[gnu::always_inline]] inline F perLane(const BatchPlanes& b, Get get) const {
+    F v(get(b.runs[0]));
+    for (uint32_t r = 1; r < b.count; ++r) v = select(b.from[r], F(get(b.runs[r])), v);
+    return v;
+  }
+  // The plane at the address `plane` gives each run, at each lane's pixel.
   template <class Get> [[gnu::always_inline]] inline F planeAt(const BatchPlanes& b, Get plane) const {
-    F a0, dx, dy;
-    if (b.shared) {
-      const Plane p = plane(b.primitives[0]);
-      a0 = F(p.a0), dx = F(p.dx), dy = F(p.dy);
-    } else {
-      alignas(64) float v[3][W];
-      for (uint32_t l = 0; l < W; ++l) {
-        const Plane p = plane(b.primitives[l / 4]);
-        v[0][l] = p.a0, v[1][l] = p.dx, v[2][l] = p.dy;
-      }
-      a0 = F::load(v[0]), dx = F::load(v[1]), dy = F::load(v[2]);
-    }
+    const F a0 = perLane(b, [&](const Run& r) { return floatAt(plane(r) + offsetof(Plane, a0)); });
+    const F dx = perLane(b, [&](const Run& r) { return floatAt(plane(r) + offsetof(Plane, dx)); });
+    const F dy = perLane(b, [&](const Run& r) { return floatAt(plane(r) + offsetof(Plane, dy)); });
     return Lane::FADD(Lane::FADD(a0, Lane::FMUL(dx, b.x)), Lane::FMUL(dy, b.y));
   }
 
   void loadPlanes(size_t first, uint32_t n) {
     const QuadInputs& q = *batch_->calls.quads;
     BatchPlanes b;
-    b.shared = true;
+    b.count = 0;
     // Each lane's pixel: its quad's corner, broadcast into the quad's four
     // lanes by selects (a vector loaded from words just stored one by one
     // would wait on the stores), plus the lane's place in the quad.
     I xs = laneIndex_ & I(1), ys = shiftRight(laneIndex_, 1) & I(1);
     const I quadOfLane = shiftRight(laneIndex_, 2);
-    uint32_t firstPrimitive = 0;
-    for (uint32_t k = 0; k < W / 4; ++k) {
-      const Quad quad = quadAt(q, first / 4 + (4 * k < n ? k : 0));
-      if (k == 0) firstPrimitive = quad.primitive;
-      b.shared = b.shared && quad.primitive == firstPrimitive;
-      b.primitives[k] = primitiveAt(q, quad.primitive);
+    uint32_t runPrimitive = 0;
+    for (uint32_t k = 0; 4 * k < n; ++k) {
+      const Quad quad = quadAt(q, first / 4 + k);
+      if (k == 0 || quad.primitive != runPrimitive) {
+        runPrimitive = quad.primitive;
+        Run& run = b.runs[b.count];
+        run.primitive = static_cast<const uint8_t*>(q.primitives) + size_t(quad.primitive) * sizeof(QuadPrimitive);
+        const void* planes;
+        std::memcpy(&planes, run.primitive + offsetof(QuadPrimitive, planes), sizeof planes);
+        run.planes = static_cast<const uint8_t*>(planes);
+        b.from[b.count++] = Lane::ILT(I(int32_t(4 * k) - 1), laneIndex_);
+      }
       const I mine = Lane::IEQ(quadOfLane, I(int32_t(k)));
       xs = Lane::IADD(xs, mine & I(quad.x)), ys = Lane::IADD(ys, mine & I(quad.y));
     }
     const F half(0.5f);
     const F px = Lane::FADD(Lane::I2F(xs), half), py = Lane::FADD(Lane::I2F(ys), half);
-    b.x = Lane::FSUB(px, perLane(b, [](const QuadPrimitive& p) { return p.originX; }));
-    b.y = Lane::FSUB(py, perLane(b, [](const QuadPrimitive& p) { return p.originY; }));
-    const F w = planeAt(b, [](const QuadPrimitive& p) { return p.invW; });
+    b.x = Lane::FSUB(px, perLane(b, [](const Run& r) { return floatAt(r.primitive + offsetof(QuadPrimitive, originX)); }));
+    b.y = Lane::FSUB(py, perLane(b, [](const Run& r) { return floatAt(r.primitive + offsetof(QuadPrimitive, originY)); }));
+    const F w = planeAt(b, [](const Run& r) { return r.primitive + offsetof(QuadPrimitive, invW); });
     const F clipW = Lane::FDIV(F(1.0f), w);
     for (size_t k = 0; k < q.inputCount; ++k) {
       const PlaneInput& in = q.inputs[k];
@@ -309,26 +321,30 @@ template <class F> class SimdInterpreter {
       switch (in.kind) {
         case PlaneInput::Kind::Smooth:
           for (uint32_t c = 0; c < in.components; ++c)
-            Lane::FMUL(planeAt(b, [&](const QuadPrimitive& p) { return planeOf(p, in.plane + c); }), clipW)
+            Lane::FMUL(planeAt(b, [&](const Run& r) { return r.planes + (in.plane + c) * sizeof(Plane); }), clipW)
                 .store(to + c * W);
           break;
         case PlaneInput::Kind::Flat:
           for (uint32_t c = 0; c < in.components; ++c)
-            perLane(b, [&](const QuadPrimitive& p) { return planeOf(p, in.plane + c).a0; }).store(to + c * W);
+            perLane(b, [&](const Run& r) { return floatAt(r.planes + (in.plane + c) * sizeof(Plane)); }).store(to + c * W);
           break;
         case PlaneInput::Kind::FragCoord: {
-          const F v[4] = {px, py, planeAt(b, [](const QuadPrimitive& p) { return p.z; }), w};
+          const F v[4] = {px, py, planeAt(b, [](const Run& r) { return r.primitive + offsetof(QuadPrimitive, z); }), w};
           for (uint32_t c = 0; c < in.components; ++c) v[c].store(to + c * W);
           break;
         }
         case PlaneInput::Kind::FrontFacing:  // a bool's true is all ones
-          perLane(b, [](const QuadPrimitive& p) { return asFloat(p.frontFacing ? ~0u : 0u); }).store(to);
+          perLane(b, [](const Run& r) {
+            int32_t facing;
+            std::memcpy(&facing, r.primitive + offsetof(QuadPrimitive, frontFacing), 4);
+            return asFloat(facing ? ~0u : 0u);
+          }).store(to);
           break;
         case PlaneInput::Kind::PointCoord: {
-          const F size = perLane(b, [](const QuadPrimitive& p) { return p.pointSize; });
+          const F size = perLane(b, [](const Run& r) { return floatAt(r.primitive + offsetof(QuadPrimitive, pointSize)); });
           const I point = Lane::FLT(F(0.0f), size);
-          const F s = Lane::FADD(half, Lane::FDIV(Lane::FSUB(px, perLane(b, [](const QuadPrimitive& p) { return p.pointX; })), size));
-          const F t = Lane::FSUB(half, Lane::FDIV(Lane::FSUB(py, perLane(b, [](const QuadPrimitive& p) { return p.pointY; })), size));
+          const F s = Lane::FADD(half, Lane::FDIV(Lane::FSUB(px, perLane(b, [](const Run& r) { return floatAt(r.primitive + offsetof(QuadPrimitive, pointX)); })), size));
+          const F t = Lane::FSUB(half, Lane::FDIV(Lane::FSUB(py, perLane(b, [](const Run& r) { return floatAt(r.primitive + offsetof(QuadPrimitive, pointY)); })), size));
           const F v[2] = {floatOf(point & bitsOf(s)), floatOf(point & bitsOf(t))};
           for (uint32_t c = 0; c < in.components; ++c) v[c].store(to + c * W);
           break;
@@ -361,15 +377,19 @@ template <class F> class SimdInterpreter {
           std::memcpy(row(0), words, sizeof words);
           continue;
         }
-        for (uint32_t l = 0; l < n; ++l)
-          if ((stored >> l) & 1) std::memcpy(row(l), &words[l], 4);
+        for (uint32_t left = stored & batchBits_; left; left &= left - 1) {  // the set bits only
+          const uint32_t l = uint32_t(__builtin_ctz(left));
+          std::memcpy(row(l), &words[l], 4);
+        }
         continue;
       }
       if (stored != batchBits_) {
         for (uint32_t c = 0; c < s.components; ++c) {
           const uint32_t* src = reg(uint16_t(outputBase_ + s.firstRegister + c));
-          for (uint32_t l = 0; l < n; ++l)
-            if ((stored >> l) & 1) std::memcpy(row(l) + c * s.componentStride, &src[l], 4);
+          for (uint32_t left = stored & batchBits_; left; left &= left - 1) {
+            const uint32_t l = uint32_t(__builtin_ctz(left));
+            std::memcpy(row(l) + c * s.componentStride, &src[l], 4);
+          }
         }
         continue;
       }

@@ -204,6 +204,11 @@ typedef struct lvm_variable_info {
    * Other variables: smooth, -1. */
   lvm_interpolation interpolation;
   int32_t plane;
+  /* An input's or output's layout(location = n) as declared (ES 3.00): a
+   * fragment output's draw buffer. -1 where none was declared (a lone
+   * output, gl_FragColor and gl_FragData draw into buffer 0) and for
+   * uniforms. */
+  int32_t layout_location;
 } lvm_variable_info;
 
 /* Uniforms, as glGetUniformLocation: "light.position", "u_lights[2].color",
@@ -548,9 +553,13 @@ lvm_status lvm_draw_quads(lvm_state* state, const lvm_primitive* primitives, siz
 /* Output `index` as an RGBA8 colour: one word an invocation, at `stride`
  * bytes apart (0: 4), of four bytes r, g, b, a, each floor(clamp(v, 0, 1) *
  * 255 + 0.5) (NaN as 0), an output of fewer components taking the rest
- * from (0, 0, 0, 1): what an RGBA8 colour buffer holds. */
+ * from (0, 0, 0, 1): what an RGBA8 colour buffer holds. An array output
+ * (ES 3.00 `out vec4 colors[n]`, one colour a draw buffer) writes element
+ * e of invocation i at buffer + e * element_stride + i * stride
+ * (element_stride 0: 4, the elements side by side); the elements of all
+ * the invocations a draw writes must not overlap. */
 lvm_status lvm_output_rgba8(lvm_state* state, lvm_stage stage, uint32_t index, void* buffer, size_t stride,
-                            size_t buffer_size);
+                            size_t element_stride, size_t buffer_size);
 
 /* ------------------------------------------------------------- threads */
 

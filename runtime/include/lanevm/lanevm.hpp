@@ -255,11 +255,14 @@ class State : public Handle<lvm_state, lvm_state_destroy> {
   void outputPlanes(lvm_stage stage, int32_t index, void* buffer, size_t planeStride, size_t bufferSize) {
     check(lvm_output_planes(h_, stage, uint32_t(index), buffer, planeStride, bufferSize));
   }
-  void outputRgba8(lvm_stage stage, const char* name, void* buffer, size_t stride, size_t bufferSize) {
-    outputRgba8(stage, located(lvm_output_location(program_, stage, name), "output", name), buffer, stride, bufferSize);
+  void outputRgba8(lvm_stage stage, const char* name, void* buffer, size_t stride, size_t elementStride,
+                   size_t bufferSize) {
+    outputRgba8(stage, located(lvm_output_location(program_, stage, name), "output", name), buffer, stride,
+                elementStride, bufferSize);
   }
-  void outputRgba8(lvm_stage stage, int32_t index, void* buffer, size_t stride, size_t bufferSize) {
-    check(lvm_output_rgba8(h_, stage, uint32_t(index), buffer, stride, bufferSize));
+  void outputRgba8(lvm_stage stage, int32_t index, void* buffer, size_t stride, size_t elementStride,
+                   size_t bufferSize) {
+    check(lvm_output_rgba8(h_, stage, uint32_t(index), buffer, stride, elementStride, bufferSize));
   }
   void discards(uint8_t* flags, size_t size) { check(lvm_discard_buffer(h_, flags, size)); }
   void draw(lvm_stage stage, size_t first, size_t count) { check(lvm_draw(h_, stage, first, count)); }

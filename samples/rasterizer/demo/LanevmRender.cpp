@@ -32,12 +32,13 @@ LanevmScene::LanevmScene(lanevm::Context& context, const Scene& scene) : scene_(
 }
 
 void LanevmScene::render(raster::Renderer& renderer, raster::Framebuffer& target) {
-  target.clear(scene_.clear);
+  renderer.clear(target, scene_.clear);
   for (size_t i = 0; i < scene_.draws.size(); ++i) {
     const Draw& d = scene_.draws[i];
     raster::DrawCall call{d.mode, 0, d.count, d.indices.empty() ? nullptr : d.indices.data()};
     renderer.draw(states_[i], programs_[d.program], d.state, call, target);
   }
+  renderer.finish();
 }
 
 }  // namespace demo

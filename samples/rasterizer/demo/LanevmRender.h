@@ -1,5 +1,6 @@
 // The demo scene on this sample's rasterizer: programs, textures and one
-// lvm_state a draw, made once; render() draws the frame.
+// lvm_state a draw, made once; render() draws the frame: the clear, the
+// draws, the finish.
 #pragma once
 
 #include "Scene.h"

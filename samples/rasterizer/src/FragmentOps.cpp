@@ -6,6 +6,7 @@
 // nearest. The depth buffer keeps floats.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "Stages.h"
 
@@ -78,29 +79,36 @@ float combine(BlendEquation e, float s, float d) {
 
 uint8_t toByte(float c) { return uint8_t(std::floor(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f)); }
 
-void writeFragment(const RenderState& r, uint32_t color, int x, int y, float depth, bool depthDone, Framebuffer& fb) {
+// The tests of one fragment, in GL's order, with the stencil and depth
+// updates they make: whether its colour goes on.
+bool testFragment(const RenderState& r, int x, int y, float depth, bool depthDone, Framebuffer& fb) {
   uint8_t& stencil = fb.stencil(x, y);
   if (r.stencilTest) {
     const uint8_t masked = uint8_t(stencil & r.stencilReadMask), ref = uint8_t(r.stencilRef & r.stencilReadMask);
-    if (!passes(r.stencilFunc, ref, masked)) return updateStencil(r, r.stencilFail, stencil);
+    if (!passes(r.stencilFunc, ref, masked)) return updateStencil(r, r.stencilFail, stencil), false;
   }
   if (r.depthTest && !depthDone) {
     float& stored = fb.depth(x, y);
     if (!passes(r.depthFunc, depth, stored)) {
       if (r.stencilTest) updateStencil(r, r.depthFail, stencil);
-      return;
+      return false;
     }
     if (r.depthWrite) stored = depth;
   }
   if (r.stencilTest) updateStencil(r, r.depthPass, stencil);
-  uint8_t* pixel = fb.pixel(x, y);
+  return true;
+}
+
+// Blending and the colour mask, then the write, of one colour into one
+// colour buffer's pixel.
+void writeColor(const RenderState& r, const uint8_t* color, uint8_t* pixel) {
   if (!r.blend) {
     for (int c = 0; c < 4; ++c)
-      if (r.colorMask[c]) pixel[c] = uint8_t(color >> (8 * c));
+      if (r.colorMask[c]) pixel[c] = color[c];
     return;
   }
   float src[4], dst[4], out[4];
-  for (int c = 0; c < 4; ++c) src[c] = float((color >> (8 * c)) & 255) / 255.0f, dst[c] = float(pixel[c]) / 255.0f;
+  for (int c = 0; c < 4; ++c) src[c] = float(color[c]) / 255.0f, dst[c] = float(pixel[c]) / 255.0f;
   for (int c = 0; c < 4; ++c) {
     const bool alpha = c == 3;
     const float sf = factor(alpha ? r.srcAlpha : r.srcRgb, c, src, dst, r.blendColor);
@@ -111,10 +119,39 @@ void writeFragment(const RenderState& r, uint32_t color, int x, int y, float dep
     if (r.colorMask[c]) pixel[c] = toByte(out[c]);
 }
 
+// The common case, nothing to test or blend: each kept lane's colour
+// stored, a quad row's two pixels with one store when both are kept. The
+// buffers are held in locals, which byte stores cannot change.
+void storeColors(const std::vector<lvm_quad>& quads, const uint8_t* kept, const uint32_t* colors, uint8_t* pixels,
+                 size_t stride) {
+  const lvm_quad* quad = quads.data();
+  for (size_t q = 0; q < quads.size(); ++q) {
+    if (!kept[q]) continue;
+    uint8_t* row = pixels + size_t(quad[q].y) * stride + size_t(quad[q].x) * 4;
+    for (uint32_t r = 0; r < 2; ++r, row += stride) {
+      const uint32_t two = (kept[q] >> (2 * r)) & 3u;
+      const uint32_t* color = colors + 4 * q + 2 * r;
+      if (two == 3) std::memcpy(row, color, 8);
+      else if (two == 1) std::memcpy(row, color, 4);
+      else if (two == 2) std::memcpy(row + 4, color + 1, 4);
+    }
+  }
+}
+
 }  // namespace
 
-void fragmentOps(const std::vector<lvm_quad>& quads, const ShadedQuads& shaded, const Setup& setup,
+void fragmentOps(const std::vector<lvm_quad>& quads, const ShadedQuads& shaded, uint32_t written, const Setup& setup,
                  const RenderState& render, bool depthDone, Framebuffer& target) {
+  // Most fragments need nothing but their colour stored: no stencil, the
+  // depth test done early or off, no blending, every channel written.
+  if (!render.stencilTest && (!render.depthTest || depthDone) && !render.blend && render.colorMask[0] &&
+      render.colorMask[1] && render.colorMask[2] && render.colorMask[3]) {
+    for (int b = 0; b < target.colorBuffers(); ++b)
+      if ((written >> b) & 1)
+        storeColors(quads, shaded.coverage.data(), shaded.plane(uint32_t(b)), target.pixel(0, 0, b),
+                    size_t(target.width()) * 4);
+    return;
+  }
   for (size_t q = 0; q < quads.size(); ++q) {
     const lvm_quad& quad = quads[q];
     const uint32_t kept = shaded.coverage[q];
@@ -124,7 +161,11 @@ void fragmentOps(const std::vector<lvm_quad>& quads, const ShadedQuads& shaded, 
       if (!((kept >> l) & 1)) continue;
       const int x = quad.x + int(l & 1), y = quad.y + int(l >> 1);
       const float depth = depthDone ? 0.0f : depthAt(prim, float(x) + 0.5f, float(y) + 0.5f);
-      writeFragment(render, shaded.colors[4 * q + l], x, y, depth, depthDone, target);
+      if (!testFragment(render, x, y, depth, depthDone, target)) continue;
+      for (int b = 0; b < target.colorBuffers(); ++b)
+        if ((written >> b) & 1)
+          writeColor(render, reinterpret_cast<const uint8_t*>(shaded.plane(uint32_t(b)) + 4 * q + l),
+                     target.pixel(x, y, b));
     }
   }
 }

@@ -75,26 +75,34 @@ struct RenderState {
 // GL_ALIASED_POINT_SIZE_RANGE's top: gl_PointSize is clamped to [1, this].
 constexpr float kMaxPointSize = 1024.0f;
 
-// RGBA8 colour, a float depth buffer in [0, 1] and an 8-bit stencil
-// buffer. Row 0 is the bottom row, as in GL's window coordinates.
+// RGBA8 colour buffers (GL ES 3.0's draw buffers: fragment output location
+// k draws into colour buffer k), a float depth buffer in [0, 1] and an
+// 8-bit stencil buffer. Row 0 is the bottom row, as in GL's window
+// coordinates.
+constexpr int kMaxDrawBuffers = 8;  // GL_MAX_DRAW_BUFFERS
 class Framebuffer {
  public:
-  Framebuffer(int width, int height);
+  Framebuffer(int width, int height, int colorBuffers = 1);
   int width() const { return width_; }
   int height() const { return height_; }
+  int colorBuffers() const { return int(color_.size()); }
   void clear(const float rgba[4], float depth = 1.0f, uint8_t stencil = 0);
-  // Bytes r, g, b, a of pixel (x, y).
-  uint8_t* pixel(int x, int y) { return &color_[(size_t(y) * size_t(width_) + size_t(x)) * 4]; }
-  const uint8_t* pixel(int x, int y) const { return &color_[(size_t(y) * size_t(width_) + size_t(x)) * 4]; }
+  // The same within `area` (clipped to the framebuffer).
+  void clear(const Rect& area, const float rgba[4], float depth = 1.0f, uint8_t stencil = 0);
+  // Bytes r, g, b, a of pixel (x, y) in a colour buffer.
+  uint8_t* pixel(int x, int y, int buffer = 0) { return &color_[size_t(buffer)][(size_t(y) * size_t(width_) + size_t(x)) * 4]; }
+  const uint8_t* pixel(int x, int y, int buffer = 0) const {
+    return &color_[size_t(buffer)][(size_t(y) * size_t(width_) + size_t(x)) * 4];
+  }
   float& depth(int x, int y) { return depth_[size_t(y) * size_t(width_) + size_t(x)]; }
   uint8_t& stencil(int x, int y) { return stencil_[size_t(y) * size_t(width_) + size_t(x)]; }
-  const std::vector<uint8_t>& colors() const { return color_; }
-  // An 8-bit RGBA PNG, top row first (libpng); false with the reason.
+  const std::vector<uint8_t>& colors(int buffer = 0) const { return color_[size_t(buffer)]; }
+  // Colour buffer 0 as an 8-bit RGBA PNG, top row first (libpng); false with the reason.
   bool writePng(const std::string& path, std::string& error) const;
 
  private:
   int width_, height_;
-  std::vector<uint8_t> color_;
+  std::vector<std::vector<uint8_t>> color_;
   std::vector<float> depth_;
   std::vector<uint8_t> stencil_;
 };
@@ -124,6 +132,14 @@ class Renderer {
   // shaded by that thread's own state while the tile is in cache.
   explicit Renderer(lanevm::Context& context);
   ~Renderer();
+
+  // glClear of colour, depth and stencil, as llvmpipe does it: deferred to
+  // the first draw that touches each tile, which clears the tile while it
+  // is in cache on the worker that then draws it. finish() clears the
+  // tiles no draw touched; call it before reading the framebuffer. A draw
+  // to another framebuffer finishes this one first.
+  void clear(Framebuffer& target, const float rgba[4], float depth = 1.0f, uint8_t stencil = 0);
+  void finish();
 
   // The state's program needs both stages. The draw sets the state's
   // vertex outputs and fragment inputs and outputs; the rest is the

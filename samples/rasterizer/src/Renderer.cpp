@@ -20,6 +20,9 @@ namespace raster {
 
 namespace {
 constexpr int kMaxViewport = 16384;  // GL_MAX_VIEWPORT_DIMS of a large GPU
+// The lanes a coverage mask has (a table: a popcount without the CPU's
+// instruction is a library call).
+constexpr uint8_t kCoveredLanes[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
 }
 
 // One thread's tile buffers.
@@ -29,7 +32,25 @@ struct TileScratch {
   size_t quadCount = 0, fragments = 0;
 };
 
+// A clear not yet done: its values, and which tiles have had it.
+struct PendingClear {
+  Framebuffer* target = nullptr;
+  float color[4] = {0, 0, 0, 0};
+  float depth = 1.0f;
+  uint8_t stencil = 0;
+  int tilesX = 0;
+  std::vector<uint8_t> cleared;  // a tile
+  void clearTile(size_t tile) {
+    if (cleared[tile]) return;
+    const int x = int(tile % size_t(tilesX)) * kTileSize, y = int(tile / size_t(tilesX)) * kTileSize;
+    target->clear(Rect{x, y, kTileSize, kTileSize}, color, depth, stencil);
+    cleared[tile] = 1;
+  }
+};
+
 struct Renderer::Scratch {
+  PendingClear clear;
+  std::vector<size_t> uncleared;
   VertexRows rows;
   Setup setup;
   std::vector<std::vector<uint32_t>> bins;
@@ -41,6 +62,28 @@ struct Renderer::Scratch {
 Renderer::Renderer(lanevm::Context& context) : context_(context), scratch_(std::make_unique<Scratch>()) {}
 
 Renderer::~Renderer() = default;
+
+void Renderer::clear(Framebuffer& target, const float rgba[4], float depth, uint8_t stencil) {
+  PendingClear& c = scratch_->clear;
+  if (c.target && c.target != &target) finish();
+  c.target = &target;
+  std::copy(rgba, rgba + 4, c.color);
+  c.depth = depth, c.stencil = stencil;
+  c.tilesX = (target.width() + kTileSize - 1) / kTileSize;
+  const size_t tiles = size_t(c.tilesX) * size_t((target.height() + kTileSize - 1) / kTileSize);
+  c.cleared.assign(tiles, 0);  // capacity kept from frame to frame
+}
+
+void Renderer::finish() {
+  PendingClear& c = scratch_->clear;
+  if (!c.target) return;
+  std::vector<size_t>& left = scratch_->uncleared;
+  left.clear();
+  for (size_t t = 0; t < c.cleared.size(); ++t)
+    if (!c.cleared[t]) left.push_back(t);
+  context_.parallelFor(left.size(), [&](size_t i, uint32_t) { c.clearTile(left[i]); });
+  c.target = nullptr;
+}
 
 void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const RenderState& given,
                     const DrawCall& call, Framebuffer& target) {
@@ -55,6 +98,7 @@ void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const 
   vp.x = std::clamp(vp.x, -kMaxViewport, kMaxViewport), vp.y = std::clamp(vp.y, -kMaxViewport, kMaxViewport);
 
   Scratch& s = *scratch_;
+  if (s.clear.target && s.clear.target != &target) finish();
   state.depthRange(render.depthNear, render.depthFar);  // what gl_DepthRange reads
   shadeVertices(state, program, call, s.rows);
   stats_.vertices += call.count;
@@ -89,7 +133,7 @@ void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const 
   const EarlyDepth early{render.depthTest && !render.stencilTest &&
                              !(flags & (LVM_STAGE_DISCARDS | LVM_STAGE_WRITES_DEPTH)),
                          render.depthFunc, render.depthWrite};
-  const uint32_t color = colorOutput(program);
+  const ColorOutputs colors = colorOutputs(program, target.colorBuffers());
   const uint32_t threads = context_.threads();
   s.threads.resize(threads);
   s.workers.clear();  // clones share the state's prepared draw, made once here
@@ -102,14 +146,15 @@ void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const 
   context_.parallelFor(s.busy.size(), [&](size_t i, uint32_t thread) {
     try {
       const size_t b = s.busy[i];
+      if (s.clear.target) s.clear.clearTile(b);  // a tile belongs to one task: no race
       TileScratch& tile = s.threads[thread];
       rasterizeTile(s.setup, s.bins[b], int(b % size_t(tilesX)) * kTileSize, int(b / size_t(tilesX)) * kTileSize,
                     bounds, early, target, tile.quads);
       if (tile.quads.empty()) return;
-      shadeQuads(s.workers[thread], color, s.setup, tile.quads, tile.shaded);
-      fragmentOps(tile.quads, tile.shaded, s.setup, render, early.enabled, target);
+      shadeQuads(s.workers[thread], colors, s.setup, tile.quads, tile.shaded);
+      fragmentOps(tile.quads, tile.shaded, colors.written, s.setup, render, early.enabled, target);
       tile.quadCount += tile.quads.size();
-      for (const lvm_quad& q : tile.quads) tile.fragments += size_t(__builtin_popcount(q.coverage));
+      for (const lvm_quad& q : tile.quads) tile.fragments += kCoveredLanes[q.coverage & 15u];
     } catch (...) {
       std::lock_guard<std::mutex> lock(failureMutex);
       if (!failure) failure = std::current_exception();

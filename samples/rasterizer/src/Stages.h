@@ -128,26 +128,40 @@ void rasterizeTile(const Setup& setup, const std::vector<uint32_t>& binned, int 
 
 // ---------------------------------------------------------- FragmentStage
 
-// Colour output 0 (gl_FragColor, gl_FragData[0] or the ES 3.00 out at
-// location 0), which the tile's quads write as RGBA8.
-uint32_t colorOutput(const lanevm::Program& program);
+// Which fragment output draws into which colour buffer (GL ES 3.0 4.2.1):
+// the output at layout(location = k), element e of an array, into buffer
+// k + e; a lone output without a location, gl_FragColor and gl_FragData[0]
+// into buffer 0. Outputs past the framebuffer's buffers draw nowhere.
+struct ColorOutputs {
+  struct Output {
+    uint32_t index;        // the program's fragment output
+    uint32_t firstBuffer;  // its (first element's) colour buffer
+  };
+  std::vector<Output> outputs;
+  uint32_t planes = 0;   // colour planes a shaded quad has: past the last element
+  uint32_t written = 0;  // bit b: colour buffer b is drawn into
+};
+ColorOutputs colorOutputs(const lanevm::Program& program, int colorBuffers);
 
 // The fragment shader over a tile's quads on the calling thread (the
-// worker's own state, LVM_THREADING_CALLER): each lane's RGBA8 colour, and
-// each quad's coverage less its discards.
+// worker's own state, LVM_THREADING_CALLER): each lane's RGBA8 colour for
+// each colour buffer, and each quad's coverage less its discards.
 struct ShadedQuads {
+  // Plane b, colour buffer b's, is 4 words a quad: a lane's bytes r, g, b, a
+  // as lanevm writes them.
   std::vector<uint32_t> colors;
   std::vector<uint8_t> coverage;
+  const uint32_t* plane(uint32_t buffer) const { return colors.data() + size_t(buffer) * 4 * coverage.size(); }
 };
-void shadeQuads(lanevm::State& worker, uint32_t colorOutput, const Setup& setup, const std::vector<lvm_quad>& quads,
-                ShadedQuads& out);
+void shadeQuads(lanevm::State& worker, const ColorOutputs& outputs, const Setup& setup,
+                const std::vector<lvm_quad>& quads, ShadedQuads& out);
 
 // ------------------------------------------------------------ FragmentOps
 
 // The per-fragment operations, GL ES 2.0 chapter 4.1, for a tile's quads in
-// order, on the lanes shading kept. With the depth test done early, it is
-// not done again.
-void fragmentOps(const std::vector<lvm_quad>& quads, const ShadedQuads& shaded, const Setup& setup,
+// order, on the lanes shading kept, into every colour buffer `written`
+// names. With the depth test done early, it is not done again.
+void fragmentOps(const std::vector<lvm_quad>& quads, const ShadedQuads& shaded, uint32_t written, const Setup& setup,
                  const RenderState& render, bool depthDone, Framebuffer& target);
 
 }  // namespace raster

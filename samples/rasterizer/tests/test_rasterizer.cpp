@@ -2,7 +2,8 @@
 // coverage (the top-left rule, areas), depth functions, clipping,
 // perspective-correct interpolation, derivatives and the mip level they
 // choose on every backend, points and lines, and the other fragment
-// operations. Coverage is counted with additive blending: each fragment
+// operations; the early depth test, flat inputs from the provoking vertex,
+// polygon offset, wide points, draw buffers and the deferred clear. Coverage is counted with additive blending: each fragment
 // adds 1/255, so a pixel's red byte is how often it was drawn.
 #include <gtest/gtest.h>
 
@@ -23,8 +24,9 @@ struct Window {
   int width, height;
   std::vector<float> clip(const std::vector<float>& xy) const {
     std::vector<float> out;
+    out.reserve(xy.size() * 2);
     for (size_t i = 0; i + 1 < xy.size(); i += 2)
-      out.insert(out.end(), {xy[i] / float(width) * 2 - 1, xy[i + 1] / float(height) * 2 - 1, 0, 1});
+      for (float c : {xy[i] / float(width) * 2 - 1, xy[i + 1] / float(height) * 2 - 1, 0.0f, 1.0f}) out.push_back(c);
     return out;
   }
 };
@@ -37,16 +39,16 @@ const char* const kCountFs = "precision highp float;\nvoid main() { gl_FragColor
 class Scene {
  public:
   Scene(int width, int height, const char* fs = kCountFs, const char* vs = kPositionVs, uint32_t threads = 1,
-        const char* backend = nullptr)
+        const char* backend = nullptr, int colorBuffers = 1)
       : context_(threads, backend), program_(context_, lanevm::Shader::glsl(vs), lanevm::Shader::glsl(fs)),
-        state_(program_), renderer_(context_), fb_(width, height) {
+        state_(program_), renderer_(context_), fb_(width, height, colorBuffers) {
     const float black[4] = {0, 0, 0, 0};
     fb_.clear(black);
   }
   // Draws `positions` (clip space, 4 a vertex) with per-vertex `values` (4
   // a vertex; default 0).
   void draw(Primitive mode, const std::vector<float>& positions, const RenderState& state,
-            std::vector<float> values = {}, const std::vector<uint16_t>& indices = {}) {
+            std::vector<float> values = {}, const std::vector<uint16_t>& indices = {}, Framebuffer* into = nullptr) {
     const size_t count = positions.size() / 4;
     if (values.empty()) values.assign(positions.size(), 0.0f);
     positions_ = positions, values_ = values;
@@ -54,9 +56,10 @@ class Scene {
     if (program_.inputLocation(LVM_STAGE_VERTEX, "a_value") >= 0)
       state_.input(LVM_STAGE_VERTEX, "a_value", 4, LVM_COMPONENT_FLOAT, false, 0, values_.data(), values_.size() * 4);
     raster::DrawCall call{mode, 0, indices.empty() ? count : indices.size(), indices.empty() ? nullptr : indices.data()};
-    renderer_.draw(state_, program_, state, call, fb_);
+    renderer_.draw(state_, program_, state, call, into ? *into : fb_);
   }
   Framebuffer& fb() { return fb_; }
+  raster::Renderer& renderer() { return renderer_; }
   lanevm::Context& context() { return context_; }
   lanevm::State& state() { return state_; }
   // Pixels whose red byte is `times`.
@@ -431,6 +434,151 @@ TEST(Rasterizer, HostilePositionsAndViewports) {
   huge.viewport = {-2000000000, -2000000000, 2000000000, 2000000000};
   s.draw(Primitive::Triangles, {-1, -1, 0, 1, 1, -1, 0, 1, 0, 1, 0, 1}, huge);
   SUCCEED();
+}
+
+// The depth test before shading: a square behind one already drawn shades
+// no fragment at all, and gives the picture and depth buffer, bit for bit,
+// of the late test that a shader which may discard must take.
+TEST(Rasterizer, TheEarlyDepthTestShadesOnlyWhatIsSeen) {
+  const Window w{64, 64};
+  auto square = [&](float z) {
+    std::vector<float> p = w.clip({0, 0, 64, 0, 64, 64, 0, 0, 64, 64, 0, 64});
+    for (size_t i = 2; i < p.size(); i += 4) p[i] = z;
+    return p;
+  };
+  const char* discards = "precision highp float;\nvarying vec4 v_value;\n"
+                         "void main() { if (v_value.x > 2.0) discard; gl_FragColor = v_value; }\n";
+  Scene early(w.width, w.height, kValueFs), late(w.width, w.height, discards);
+  RenderState r;
+  r.depthTest = true;
+  std::vector<float> sloped = square(0.0f);
+  for (size_t i = 0; i < sloped.size(); i += 4) sloped[i + 2] = sloped[i] * 0.5f;  // depth varies across
+  for (Scene* s : {&early, &late}) {
+    s->draw(Primitive::Triangles, sloped, r, std::vector<float>(24, 0.2f));
+    s->renderer().resetStats();
+    s->draw(Primitive::Triangles, square(0.9f), r, std::vector<float>(24, 0.8f));  // behind all of it
+  }
+  EXPECT_EQ(early.renderer().stats().fragments, 0u) << "every fragment failed before shading";
+  EXPECT_EQ(late.renderer().stats().fragments, 64u * 64u) << "a shader that may discard is shaded first";
+  EXPECT_EQ(early.fb().colors(), late.fb().colors());
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) ASSERT_EQ(early.fb().depth(x, y), late.fb().depth(x, y)) << x << ", " << y;
+  EXPECT_EQ(early.fb().pixel(10, 10)[0], 51);
+}
+
+// A flat input takes the value of its primitive's provoking vertex, the
+// last (GL ES 3.0 2.18): for strip triangle i vertex i + 2, for a fan's
+// vertex i + 2 too, for a line its second vertex.
+TEST(Rasterizer, FlatInputsTakeTheProvokingVertex) {
+  const char* vs = "#version 300 es\nin vec4 a_position;\nin vec4 a_value;\nflat out vec4 v_flat;\nflat out int v_id;\n"
+                   "void main() { gl_Position = a_position; v_flat = a_value; v_id = gl_VertexID; }\n";
+  const char* fs = "#version 300 es\nprecision highp float;\nflat in vec4 v_flat;\nflat in int v_id;\nout vec4 o;\n"
+                   "void main() { o = vec4(v_flat.rgb, float(v_id) / 255.0); }\n";
+  const Window w{32, 32};
+  Scene s(w.width, w.height, fs, vs);
+  // A strip of two triangles: (0, 1, 2) over the left, (1, 3, 2) over the right.
+  const std::vector<float> values = {0.2f, 0, 0, 1, 0.4f, 0, 0, 1, 0.6f, 0, 0, 1, 0.8f, 0, 0, 1};
+  s.draw(Primitive::TriangleStrip, w.clip({0, 0, 32, 0, 0, 32, 32, 32}), RenderState{}, values);
+  EXPECT_EQ(s.fb().pixel(4, 4)[0], 153) << "triangle 0's provoking vertex is 2";
+  EXPECT_EQ(s.fb().pixel(4, 4)[3], 2);
+  EXPECT_EQ(s.fb().pixel(28, 28)[0], 204) << "triangle 1's is 3";
+  EXPECT_EQ(s.fb().pixel(28, 28)[3], 3);
+  Scene line(w.width, w.height, fs, vs);
+  line.draw(Primitive::Lines, w.clip({2, 5.5f, 30, 5.5f}), RenderState{}, {0.2f, 0, 0, 1, 0.4f, 0, 0, 1});
+  EXPECT_EQ(line.fb().pixel(3, 5)[0], 102) << "a line's provoking vertex is its second";
+}
+
+// glPolygonOffset: a triangle's depth moves by factor times its steepest
+// depth slope plus units of the depth buffer's resolution at its depth
+// (2^(e - 24) for a float whose exponent is e); lines and points do not move.
+TEST(Rasterizer, PolygonOffsetMovesTrianglesBySlopeAndUnits) {
+  const Window w{64, 64};
+  std::vector<float> p = w.clip({0, 0, 64, 0, 0, 64});
+  p[2] = 0.0f, p[6] = 0.5f, p[10] = 0.0f;  // window depth 0.5 to 0.75 across x: a slope of 0.25 / 64 a pixel
+  RenderState r;
+  r.depthTest = true, r.depthFunc = raster::CompareFunc::Always;
+  Scene plain(w.width, w.height, kValueFs), moved(w.width, w.height, kValueFs);
+  plain.draw(Primitive::Triangles, p, r);
+  r.polygonOffsetFill = true, r.polygonOffsetFactor = 2.0f, r.polygonOffsetUnits = 3.0f;
+  moved.draw(Primitive::Triangles, p, r);
+  const double slope = 0.25 / 64, unit = std::ldexp(1.0, -24);  // the largest depth, 0.75, has exponent 0
+  for (const auto& [x, y] : {std::pair{5, 5}, std::pair{30, 10}, std::pair{10, 40}})
+    EXPECT_NEAR(double(moved.fb().depth(x, y)) - double(plain.fb().depth(x, y)), 2 * slope + 3 * unit, 1e-7) << x;
+  Scene lines(w.width, w.height, kValueFs);
+  lines.draw(Primitive::Lines, w.clip({2, 5.5f, 60, 5.5f}), r);
+  EXPECT_EQ(lines.fb().depth(10, 5), 0.5f) << "the offset is GL_POLYGON_OFFSET_FILL's: triangles only";
+}
+
+// Points up to kMaxPointSize pixels across, and no further.
+TEST(Rasterizer, WidePointsReachTheLimitAndStopThere) {
+  const int size = int(raster::kMaxPointSize) + 64;
+  const Window w{size, size};
+  Scene s(w.width, w.height);
+  s.draw(Primitive::Points, w.clip({float(size / 2), float(size / 2)}), counting(), {0, 0, 0, 4 * raster::kMaxPointSize});
+  EXPECT_EQ(s.count(1), size_t(raster::kMaxPointSize) * size_t(raster::kMaxPointSize));
+  EXPECT_EQ(s.fb().pixel(size / 2 - 512, size / 2 - 512)[0], 1);
+  EXPECT_EQ(s.fb().pixel(size / 2 - 513, size / 2)[0], 0);
+  Scene small(16, 16);
+  small.draw(Primitive::Points, Window{16, 16}.clip({8, 8}), counting(), {0, 0, 0, 0.25f});
+  EXPECT_EQ(small.count(1), 1u) << "a point is at least a pixel";
+}
+
+// Draw buffers: each output at its layout location, an array's elements at
+// the next ones; gl_FragColor into buffer 0 alone.
+TEST(Rasterizer, ColourOutputsGoToTheirDrawBuffers) {
+  const char* vs = "#version 300 es\nin vec4 a_position;\nvoid main() { gl_Position = a_position; }\n";
+  const char* fs = R"(#version 300 es
+precision highp float;
+layout(location = 2) out vec4 last;
+layout(location = 0) out vec4 pair[2];
+void main() { pair[0] = vec4(0.2, 0.0, 0.0, 1.0); pair[1] = vec4(0.4, 0.0, 0.0, 1.0); last = vec4(0.6, 0.0, 0.0, 1.0); }
+)";
+  const Window w{16, 16};
+  const std::vector<float> square = w.clip({0, 0, 16, 0, 16, 16, 0, 0, 16, 16, 0, 16});
+  RenderState blended;  // blending and masks apply to every buffer
+  blended.blend = true;
+  blended.srcRgb = blended.dstRgb = blended.srcAlpha = blended.dstAlpha = raster::BlendFactor::One;
+  Scene s(w.width, w.height, fs, vs, 1, nullptr, 3);
+  s.draw(Primitive::Triangles, square, RenderState{});
+  s.draw(Primitive::Triangles, square, blended);
+  const int twice[3] = {102, 204, 255};  // 0.2, 0.4 and 0.6 added to themselves
+  for (int b = 0; b < 3; ++b) EXPECT_EQ(s.fb().pixel(5, 5, b)[0], twice[b]) << "buffer " << b;
+  Scene one(w.width, w.height, kValueFs, kPositionVs, 1, nullptr, 2);
+  one.draw(Primitive::Triangles, square, RenderState{}, std::vector<float>(24, 0.6f));
+  EXPECT_EQ(one.fb().pixel(5, 5, 0)[0], 153);
+  EXPECT_EQ(one.fb().pixel(5, 5, 1)[0], 0) << "gl_FragColor draws into buffer 0 alone";
+}
+
+// Renderer::clear is the clear of every tile, done by the first draw that
+// touches it or by finish(): the same bits as the framebuffer's own clear,
+// on one thread and on two, and a draw into another framebuffer finishes it.
+TEST(Rasterizer, ADeferredClearIsTheSameAsAnImmediateOne) {
+  const Window w{200, 150};  // tiles on the edges are partial
+  const float color[4] = {0.25f, 0.5f, 0.75f, 1.0f};
+  std::vector<float> xy;
+  for (int i = 0; i < 20; ++i) xy.insert(xy.end(), {float(10 * i), 5, float(10 * i + 30), 40, float(10 * i), 70});
+  RenderState r;
+  r.depthTest = true;
+  for (uint32_t threads : {1u, 2u}) {
+    Scene immediate(w.width, w.height, kValueFs, kPositionVs, threads), deferred(w.width, w.height, kValueFs, kPositionVs, threads);
+    immediate.fb().clear(color, 0.75f, 5);
+    immediate.draw(Primitive::Triangles, w.clip(xy), r, std::vector<float>(xy.size() * 2, 0.9f));
+    deferred.renderer().clear(deferred.fb(), color, 0.75f, 5);
+    deferred.draw(Primitive::Triangles, w.clip(xy), r, std::vector<float>(xy.size() * 2, 0.9f));
+    deferred.renderer().finish();
+    EXPECT_EQ(immediate.fb().colors(), deferred.fb().colors()) << threads;
+    for (int y = 0; y < w.height; ++y)
+      for (int x = 0; x < w.width; ++x) {
+        ASSERT_EQ(immediate.fb().depth(x, y), deferred.fb().depth(x, y)) << x << ", " << y;
+        ASSERT_EQ(immediate.fb().stencil(x, y), deferred.fb().stencil(x, y)) << x << ", " << y;
+      }
+    EXPECT_EQ(deferred.fb().pixel(199, 149)[2], 191) << "an untouched tile is cleared by finish()";
+  }
+  Scene s(w.width, w.height, kValueFs);
+  s.renderer().clear(s.fb(), color);
+  Framebuffer other(8, 8);
+  s.draw(Primitive::Triangles, Window{8, 8}.clip({0, 0, 8, 0, 0, 8}), RenderState{}, {}, {}, &other);
+  EXPECT_EQ(s.fb().pixel(100, 100)[1], 128) << "drawing elsewhere finished the clear";
 }
 
 TEST(Rasterizer, AProgramWithoutAFragmentShaderIsRefused) {
