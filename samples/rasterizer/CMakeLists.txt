@@ -62,6 +62,8 @@ if(BUILD_TESTING)
   add_test(NAME rasterizer_matches_mesa
     COMMAND lanevm-demo --width 320 --height 180 --compare-mesa ${CMAKE_CURRENT_BINARY_DIR}/mesa-difference.png)
   set_tests_properties(rasterizer_matches_mesa PROPERTIES SKIP_RETURN_CODE 77)
+  # The whole scene on one thread and on three: the same colour and depth bits.
+  add_test(NAME rasterizer_threads_agree COMMAND lanevm-demo --width 320 --height 180 --compare-threads 3)
   # The precision bug, drawn highp and with mediump emulated: the halves must differ.
   add_test(NAME rasterizer_precision_demo
     COMMAND lanevm-demo --width 256 --height 128 --precision-demo ${CMAKE_CURRENT_BINARY_DIR}/precision.png)

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <cstdio>
+#include <cstring>
 #include <thread>
 
 #include "Compare.h"
@@ -145,6 +146,7 @@ double precisionDemo(const std::string& samples, int width, int height, const st
     render.viewport = {half * width, 0, width, height};
     renderer.draw(state, program, render, {raster::Primitive::TriangleStrip, 0, 4, nullptr}, fb);
   }
+  renderer.finish();
   std::string error;
   if (!out.empty() && !fb.writePng(out, error)) throw std::runtime_error(error);
   double sum = 0;
@@ -179,6 +181,9 @@ int main(int argc, char** argv) {
   app.add_option("--precision-demo", precisionOut,
                  "draw a shader with a precision bug as a desktop and as a mobile GPU computes it, side by side, "
                  "to this PNG; exit 1 if the two halves do not differ");
+  uint32_t compareThreads = 0;
+  app.add_option("--compare-threads", compareThreads,
+                 "draw the scene on one thread and on this many; exit 1 unless colour and depth are the same bits");
   bool serveMesa = false;  // the child that --bench times llvmpipe in
   app.add_flag("--serve-mesa-frames", serveMesa)->group("");
   CLI11_PARSE(app, argc, argv);
@@ -211,6 +216,20 @@ int main(int argc, char** argv) {
     }
     if (bench) benchmark("/proc/self/exe", samples, backendName, frames ? frames : 5);
     int status = 0;
+    if (compareThreads > 0) {
+      raster::Framebuffer one(width, height), many(width, height);
+      for (auto [threadCount, fbp] : {std::pair{1u, &one}, std::pair{compareThreads, &many}}) {
+        lanevm::Context c(threadCount, backendName);
+        demo::LanevmScene s(c, scene);
+        raster::Renderer r(c);
+        s.render(r, *fbp);
+      }
+      bool same = one.colors() == many.colors();
+      for (int y = 0; same && y < height; ++y)
+        for (int x = 0; same && x < width; ++x) same = std::memcmp(&one.depth(x, y), &many.depth(x, y), 4) == 0;
+      std::printf("1 thread against %u: %s\n", compareThreads, same ? "the same bits" : "DIFFER");
+      status |= same ? 0 : 1;
+    }
     if (!reference.empty()) {
       int w = 0, h = 0;
       std::vector<uint8_t> rgba;

@@ -124,28 +124,31 @@ struct DrawCall {
   const uint16_t* indices = nullptr;  // optional
 };
 
+// A frame is drawn as llvmpipe draws one: draw() shades the vertices and
+// bins the primitives to tiles at once, and finish() draws every tile, on
+// the context's thread pool (lvm_context_parallel_for), from the clear
+// through every draw's fragments while the tile is in cache. Read the
+// framebuffer after finish(); a draw or clear into another framebuffer
+// finishes this one first.
 class Renderer {
  public:
-  // Vertex shading runs on the context's thread pool; then each tile, from
-  // rasterisation through the fragment shader to the fragment operations,
-  // is one task on the same pool (lvm_context_parallel_for), its quads
-  // shaded by that thread's own state while the tile is in cache.
   explicit Renderer(lanevm::Context& context);
   ~Renderer();
 
-  // glClear of colour, depth and stencil, as llvmpipe does it: deferred to
-  // the first draw that touches each tile, which clears the tile while it
-  // is in cache on the worker that then draws it. finish() clears the
-  // tiles no draw touched; call it before reading the framebuffer. A draw
-  // to another framebuffer finishes this one first.
+  // glClear of colour (every colour buffer), depth and stencil, done tile
+  // by tile by finish(). The draws before it are finished first.
   void clear(Framebuffer& target, const float rgba[4], float depth = 1.0f, uint8_t stencil = 0);
-  void finish();
 
   // The state's program needs both stages. The draw sets the state's
-  // vertex outputs and fragment inputs and outputs; the rest is the
-  // caller's. Throws lanevm::Error on a failing call.
+  // vertex outputs and fragment inputs and outputs, and copies the state
+  // for its fragments: the caller may change the state once draw()
+  // returns, but the textures it samples must keep their contents until
+  // finish(). Throws lanevm::Error on a failing call (a fragment shader's
+  // failure, from finish()).
   void draw(lanevm::State& state, const lanevm::Program& program, const RenderState& render, const DrawCall& call,
             Framebuffer& target);
+  // The frame's fragments: every tile's clear and draws, in order.
+  void finish();
 
   const Stats& stats() const { return stats_; }
   void resetStats() { stats_ = {}; }
@@ -153,8 +156,8 @@ class Renderer {
  private:
   lanevm::Context& context_;
   Stats stats_;
-  // Buffers kept from draw to draw, so that a frame allocates (and the
-  // kernel zeroes pages) once, not every draw.
+  // The frame's draws and buffers kept from frame to frame, so that the
+  // kernel zeroes pages once, not every frame.
   struct Scratch;
   std::unique_ptr<Scratch> scratch_;
 };

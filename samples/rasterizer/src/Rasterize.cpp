@@ -11,6 +11,7 @@
 // whole, and only the blocks an edge crosses are tested pixel by pixel.
 #include <algorithm>
 #include <cstring>
+#include <span>
 
 #include "Stages.h"
 
@@ -120,13 +121,13 @@ DepthRow depthRowFor(CompareFunc f) {
 
 }  // namespace
 
-void rasterizeTile(const Setup& setup, const std::vector<uint32_t>& binned, int tileX, int tileY, const Rect& bounds,
+void rasterizeTile(const Setup& setup, const uint32_t* triangles, size_t count, int tileX, int tileY, const Rect& bounds,
                    const EarlyDepth& early, Framebuffer& target, std::vector<lvm_quad>& quads) {
   quads.clear();
   const int x0 = std::max(tileX, bounds.x), x1 = std::min(tileX + kTileSize, bounds.x + bounds.width) - 1;
   const int y0 = std::max(tileY, bounds.y), y1 = std::min(tileY + kTileSize, bounds.y + bounds.height) - 1;
   const DepthRow depthTest = early.enabled ? depthRowFor(early.func) : nullptr;
-  for (uint32_t index : binned) {
+  for (const uint32_t index : std::span(triangles, count)) {
     const SetupTriangle& t = setup.triangles[index];
     const int minX = std::max(t.minX, x0), maxX = std::min(t.maxX, x1);
     const int minY = std::max(t.minY, y0), maxY = std::min(t.maxY, y1);

@@ -1,18 +1,20 @@
-// A draw from buffer to pixel: the stages of Stages.h in order. The vertex
-// shader runs on lanevm's pool; clipping, setup and binning on the calling
-// thread. The frame is cut into tiles of kTileSize pixels and each triangle
-// binned to the tiles its bounds touch; then each tile is one task on the
-// same pool, start to finish: rasterised into quads (an early depth test
-// where the shader allows it), shaded through the plane path by the task's
-// thread's own state, and its fragment operations run in draw order. A
-// tile's pixels are its own, so tiles need no order between them, and the
-// picture is the same bits on any number of threads. The buffers are kept
-// from draw to draw, so that a frame allocates (and the kernel zeroes
-// pages) once.
+// A frame from buffer to pixel: the stages of Stages.h in order, in two
+// halves, as llvmpipe splits them. draw() runs the vertex shader (on
+// lanevm's pool), clipping, setup and binning, on the calling thread but
+// for the shading, and keeps what the rest needs: the draw's setup, its
+// render state, and a clone of its lvm_state for each thread, so that the
+// caller may change its state for the next draw. finish() runs the rest:
+// each tile is one task on the same pool and takes every draw of the frame
+// in order, start to finish: the pending clear, then for each draw the
+// tile's quads (an early depth test where the shader allows it), shaded
+// through the plane path by the draw's clone for the task's thread, and the
+// fragment operations. A tile's colour, depth and stencil stay in cache for
+// the whole frame; its pixels are its own, so tiles need no order between
+// them, and the picture is the same bits on any number of threads. The
+// buffers are kept from frame to frame.
 #include <algorithm>
 #include <exception>
 #include <mutex>
-#include <numeric>
 
 #include "Stages.h"
 
@@ -23,7 +25,31 @@ constexpr int kMaxViewport = 16384;  // GL_MAX_VIEWPORT_DIMS of a large GPU
 // The lanes a coverage mask has (a table: a popcount without the CPU's
 // instruction is a library call).
 constexpr uint8_t kCoveredLanes[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
-}
+}  // namespace
+
+// What finish() needs of one draw.
+struct DeferredDraw {
+  RenderState render;
+  Rect bounds;  // the framebuffer, within the scissor box when it is on
+  Setup setup;
+  EarlyDepth early;
+  ColorOutputs colors;
+  std::vector<lanevm::State> workers;  // one a thread, LVM_THREADING_CALLER
+};
+
+// A tile's triangles in draw order, as runs of one draw each.
+struct TileBin {
+  struct Run {
+    uint32_t draw, end;  // the run is triangles[previous end, end) of draws[draw]
+  };
+  std::vector<uint32_t> triangles;
+  std::vector<Run> runs;
+  void add(uint32_t draw, uint32_t triangle) {
+    if (runs.empty() || runs.back().draw != draw) runs.push_back({draw, 0});
+    triangles.push_back(triangle);
+    runs.back().end = uint32_t(triangles.size());
+  }
+};
 
 // One thread's tile buffers.
 struct TileScratch {
@@ -32,31 +58,26 @@ struct TileScratch {
   size_t quadCount = 0, fragments = 0;
 };
 
-// A clear not yet done: its values, and which tiles have had it.
-struct PendingClear {
-  Framebuffer* target = nullptr;
-  float color[4] = {0, 0, 0, 0};
-  float depth = 1.0f;
-  uint8_t stencil = 0;
-  int tilesX = 0;
-  std::vector<uint8_t> cleared;  // a tile
-  void clearTile(size_t tile) {
-    if (cleared[tile]) return;
-    const int x = int(tile % size_t(tilesX)) * kTileSize, y = int(tile / size_t(tilesX)) * kTileSize;
-    target->clear(Rect{x, y, kTileSize, kTileSize}, color, depth, stencil);
-    cleared[tile] = 1;
-  }
-};
-
 struct Renderer::Scratch {
-  PendingClear clear;
-  std::vector<size_t> uncleared;
+  Framebuffer* target = nullptr;  // the frame's, from its first draw or clear to finish()
+  bool clearPending = false;
+  float clearColor[4] = {0, 0, 0, 0};
+  float clearDepth = 1.0f;
+  uint8_t clearStencil = 0;
+  int tilesX = 0, tilesY = 0;
   VertexRows rows;
-  Setup setup;
-  std::vector<std::vector<uint32_t>> bins;
+  std::vector<DeferredDraw> draws;  // the first `drawCount` are the frame's; the rest keep their buffers
+  size_t drawCount = 0;
+  std::vector<TileBin> bins;
   std::vector<size_t> busy;
   std::vector<TileScratch> threads;
-  std::vector<lanevm::State> workers;  // one a thread, LVM_THREADING_CALLER
+
+  void begin(Framebuffer& fb) {
+    target = &fb;
+    tilesX = (fb.width() + kTileSize - 1) / kTileSize, tilesY = (fb.height() + kTileSize - 1) / kTileSize;
+    bins.resize(size_t(tilesX) * size_t(tilesY));
+    for (TileBin& bin : bins) bin.triangles.clear(), bin.runs.clear();  // capacity kept
+  }
 };
 
 Renderer::Renderer(lanevm::Context& context) : context_(context), scratch_(std::make_unique<Scratch>()) {}
@@ -64,25 +85,13 @@ Renderer::Renderer(lanevm::Context& context) : context_(context), scratch_(std::
 Renderer::~Renderer() = default;
 
 void Renderer::clear(Framebuffer& target, const float rgba[4], float depth, uint8_t stencil) {
-  PendingClear& c = scratch_->clear;
-  if (c.target && c.target != &target) finish();
-  c.target = &target;
-  std::copy(rgba, rgba + 4, c.color);
-  c.depth = depth, c.stencil = stencil;
-  c.tilesX = (target.width() + kTileSize - 1) / kTileSize;
-  const size_t tiles = size_t(c.tilesX) * size_t((target.height() + kTileSize - 1) / kTileSize);
-  c.cleared.assign(tiles, 0);  // capacity kept from frame to frame
-}
-
-void Renderer::finish() {
-  PendingClear& c = scratch_->clear;
-  if (!c.target) return;
-  std::vector<size_t>& left = scratch_->uncleared;
-  left.clear();
-  for (size_t t = 0; t < c.cleared.size(); ++t)
-    if (!c.cleared[t]) left.push_back(t);
-  context_.parallelFor(left.size(), [&](size_t i, uint32_t) { c.clearTile(left[i]); });
-  c.target = nullptr;
+  Scratch& s = *scratch_;
+  // Draws before the clear come first, and another framebuffer's frame ends.
+  if (s.drawCount > 0 || (s.target && s.target != &target)) finish();
+  if (!s.target) s.begin(target);
+  s.clearPending = true;
+  std::copy(rgba, rgba + 4, s.clearColor);
+  s.clearDepth = depth, s.clearStencil = stencil;
 }
 
 void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const RenderState& given,
@@ -98,63 +107,76 @@ void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const 
   vp.x = std::clamp(vp.x, -kMaxViewport, kMaxViewport), vp.y = std::clamp(vp.y, -kMaxViewport, kMaxViewport);
 
   Scratch& s = *scratch_;
-  if (s.clear.target && s.clear.target != &target) finish();
+  if (s.target && s.target != &target) finish();
+  if (!s.target) s.begin(target);
+  if (s.draws.size() == s.drawCount) s.draws.emplace_back();
+  DeferredDraw& d = s.draws[s.drawCount];
+
   state.depthRange(render.depthNear, render.depthFar);  // what gl_DepthRange reads
   shadeVertices(state, program, call, s.rows);
   stats_.vertices += call.count;
   const PrimitiveList primitives = clip(assemble(call), s.rows);
   stats_.primitives += primitives.count();
-  const FragmentLayout layout = fragmentLayout(program, s.rows);
-  setup(primitives, s.rows, layout, render, target.width(), target.height(), s.setup);
-  if (s.setup.triangles.empty()) return;
+  setup(primitives, s.rows, fragmentLayout(program, s.rows), render, target.width(), target.height(), d.setup);
+  if (d.setup.triangles.empty()) return;
 
-  const int tilesX = (target.width() + kTileSize - 1) / kTileSize, tilesY = (target.height() + kTileSize - 1) / kTileSize;
-  s.bins.resize(size_t(tilesX) * size_t(tilesY));
-  for (auto& bin : s.bins) bin.clear();
-  for (uint32_t i = 0; i < s.setup.triangles.size(); ++i) {
-    const SetupTriangle& t = s.setup.triangles[i];
+  const uint32_t index = uint32_t(s.drawCount++);
+  for (uint32_t i = 0; i < d.setup.triangles.size(); ++i) {
+    const SetupTriangle& t = d.setup.triangles[i];
     for (int ty = t.minY / kTileSize; ty <= t.maxY / kTileSize; ++ty)
-      for (int tx = t.minX / kTileSize; tx <= t.maxX / kTileSize; ++tx) s.bins[size_t(ty) * tilesX + size_t(tx)].push_back(i);
+      for (int tx = t.minX / kTileSize; tx <= t.maxX / kTileSize; ++tx)
+        s.bins[size_t(ty) * size_t(s.tilesX) + size_t(tx)].add(index, i);
   }
-  Rect bounds{0, 0, target.width(), target.height()};
+  d.render = render;
+  d.bounds = {0, 0, target.width(), target.height()};
   if (render.scissorTest) {
-    const int x0 = std::max(bounds.x, render.scissor.x), y0 = std::max(bounds.y, render.scissor.y);
-    const int x1 = std::min(bounds.width, render.scissor.x + render.scissor.width);
-    const int y1 = std::min(bounds.height, render.scissor.y + render.scissor.height);
-    bounds = {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+    const int x0 = std::max(0, render.scissor.x), y0 = std::max(0, render.scissor.y);
+    const int x1 = std::min(target.width(), render.scissor.x + render.scissor.width);
+    const int y1 = std::min(target.height(), render.scissor.y + render.scissor.height);
+    d.bounds = {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
   }
-  s.busy.clear();
-  for (size_t b = 0; b < s.bins.size(); ++b)
-    if (!s.bins[b].empty()) s.busy.push_back(b);
-
   // The depth test before shading where it cannot change what is drawn: the
   // shader neither discards nor writes depth, and no stencil test runs.
   const uint32_t flags = program.stageFlags(LVM_STAGE_FRAGMENT);
-  const EarlyDepth early{render.depthTest && !render.stencilTest &&
-                             !(flags & (LVM_STAGE_DISCARDS | LVM_STAGE_WRITES_DEPTH)),
-                         render.depthFunc, render.depthWrite};
-  const ColorOutputs colors = colorOutputs(program, target.colorBuffers());
-  const uint32_t threads = context_.threads();
-  s.threads.resize(threads);
-  s.workers.clear();  // clones share the state's prepared draw, made once here
-  for (uint32_t t = 0; t < threads; ++t) {
-    s.workers.push_back(state.clone());
-    s.workers.back().threading(LVM_THREADING_CALLER);
+  d.early = {render.depthTest && !render.stencilTest && !(flags & (LVM_STAGE_DISCARDS | LVM_STAGE_WRITES_DEPTH)),
+             render.depthFunc, render.depthWrite};
+  d.colors = colorOutputs(program, target.colorBuffers());
+  d.workers.clear();  // clones share the state's prepared draw, made once here
+  for (uint32_t t = 0; t < context_.threads(); ++t) {
+    d.workers.push_back(state.clone());
+    d.workers.back().threading(LVM_THREADING_CALLER);
   }
+}
+
+void Renderer::finish() {
+  Scratch& s = *scratch_;
+  if (!s.target) return;
+  Framebuffer& target = *s.target;
+  s.busy.clear();
+  for (size_t b = 0; b < s.bins.size(); ++b)
+    if (s.clearPending || !s.bins[b].runs.empty()) s.busy.push_back(b);
+  s.threads.resize(context_.threads());
   std::exception_ptr failure;
   std::mutex failureMutex;
   context_.parallelFor(s.busy.size(), [&](size_t i, uint32_t thread) {
     try {
       const size_t b = s.busy[i];
-      if (s.clear.target) s.clear.clearTile(b);  // a tile belongs to one task: no race
+      const int tileX = int(b % size_t(s.tilesX)) * kTileSize, tileY = int(b / size_t(s.tilesX)) * kTileSize;
+      if (s.clearPending) target.clear(Rect{tileX, tileY, kTileSize, kTileSize}, s.clearColor, s.clearDepth, s.clearStencil);
       TileScratch& tile = s.threads[thread];
-      rasterizeTile(s.setup, s.bins[b], int(b % size_t(tilesX)) * kTileSize, int(b / size_t(tilesX)) * kTileSize,
-                    bounds, early, target, tile.quads);
-      if (tile.quads.empty()) return;
-      shadeQuads(s.workers[thread], colors, s.setup, tile.quads, tile.shaded);
-      fragmentOps(tile.quads, tile.shaded, colors.written, s.setup, render, early.enabled, target);
-      tile.quadCount += tile.quads.size();
-      for (const lvm_quad& q : tile.quads) tile.fragments += kCoveredLanes[q.coverage & 15u];
+      const TileBin& bin = s.bins[b];
+      uint32_t begin = 0;
+      for (const TileBin::Run& run : bin.runs) {
+        DeferredDraw& d = s.draws[run.draw];
+        rasterizeTile(d.setup, bin.triangles.data() + begin, run.end - begin, tileX, tileY, d.bounds, d.early, target,
+                      tile.quads);
+        begin = run.end;
+        if (tile.quads.empty()) continue;
+        shadeQuads(d.workers[thread], d.colors, d.setup, tile.quads, tile.shaded);
+        fragmentOps(tile.quads, tile.shaded, d.colors.written, d.setup, d.render, d.early.enabled, target);
+        tile.quadCount += tile.quads.size();
+        for (const lvm_quad& q : tile.quads) tile.fragments += kCoveredLanes[q.coverage & 15u];
+      }
     } catch (...) {
       std::lock_guard<std::mutex> lock(failureMutex);
       if (!failure) failure = std::current_exception();
@@ -164,6 +186,8 @@ void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const 
     stats_.quads += tile.quadCount, stats_.fragments += tile.fragments;
     tile.quadCount = tile.fragments = 0;
   }
+  for (size_t d = 0; d < s.drawCount; ++d) s.draws[d].workers.clear();
+  s.drawCount = 0, s.clearPending = false, s.target = nullptr;
   if (failure) std::rethrow_exception(failure);
 }
 

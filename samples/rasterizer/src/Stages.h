@@ -123,7 +123,7 @@ struct EarlyDepth {
   CompareFunc func = CompareFunc::Less;
   bool write = true;
 };
-void rasterizeTile(const Setup& setup, const std::vector<uint32_t>& binned, int tileX, int tileY, const Rect& bounds,
+void rasterizeTile(const Setup& setup, const uint32_t* triangles, size_t count, int tileX, int tileY, const Rect& bounds,
                    const EarlyDepth& early, Framebuffer& target, std::vector<lvm_quad>& quads);
 
 // ---------------------------------------------------------- FragmentStage

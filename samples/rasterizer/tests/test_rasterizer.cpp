@@ -57,6 +57,7 @@ class Scene {
       state_.input(LVM_STAGE_VERTEX, "a_value", 4, LVM_COMPONENT_FLOAT, false, 0, values_.data(), values_.size() * 4);
     raster::DrawCall call{mode, 0, indices.empty() ? count : indices.size(), indices.empty() ? nullptr : indices.data()};
     renderer_.draw(state_, program_, state, call, into ? *into : fb_);
+    renderer_.finish();
   }
   Framebuffer& fb() { return fb_; }
   raster::Renderer& renderer() { return renderer_; }
