@@ -19,8 +19,8 @@ build: configure
 	@cmake --build $(BUILD) -j $(JOBS) -- --no-print-directory
 
 # The demo scene (samples/rasterizer): the seed's shaders on lanevm's
-# software rasterizer, to build/demo.png, then its frame time on one thread
-# and on all of them.
+# software rasterizer, to build/demo.png, then its frame time beside Mesa's
+# llvmpipe at 960x540 and 1920x1080, on one thread and on all of them.
 demo: build
 	@$(BUILD)/samples/rasterizer/lanevm-demo --out $(BUILD)/demo.png --bench
 
