@@ -197,7 +197,6 @@ uint32_t lvm_type_column_size(lvm_type type) {
 lvm_status lvm_context_create(const lvm_context_desc* desc, lvm_context** context) {
   return guarded([&] {
     needPointer(context, "the context pointer");
-    *context = nullptr;
     const lvm_context_desc defaults{};
     const lvm_context_desc& d = desc ? *desc : defaults;
     uint32_t threads = d.threads ? d.threads : std::max(1u, std::thread::hardware_concurrency());
@@ -248,7 +247,6 @@ lvm_status lvm_context_use_es2_minimum_limits(lvm_context* context) {
 lvm_status lvm_program_create(lvm_context* context, const lvm_program_desc* desc, lvm_program** program) {
   return guarded([&] {
     needPointer(program, "the program pointer");
-    *program = nullptr;
     needPointer(desc, "the program description");
     auto linked = std::make_shared<const lanevm::runtime::LinkedProgram>(need(context, "the context").impl, *desc);
     auto made = std::make_unique<lvm_program>();
@@ -431,7 +429,6 @@ const char* lvm_program_trace(const lvm_program* program, lvm_stage stage, const
 lvm_status lvm_texture_create(lvm_context* context, lvm_texture_target target, lvm_texture** texture) {
   return guarded([&] {
     needPointer(texture, "the texture pointer");
-    *texture = nullptr;
     need(context, "the context");
     if (target != LVM_TEXTURE_2D && target != LVM_TEXTURE_CUBE_MAP)
       fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture target " + std::to_string(int(target)));
@@ -463,7 +460,6 @@ int lvm_texture_complete(const lvm_texture* texture) {
 lvm_status lvm_state_create(const lvm_program* program, lvm_state** out) {
   return guarded([&] {
     needPointer(out, "the state pointer");
-    *out = nullptr;
     auto made = std::make_unique<lvm_state>();
     made->impl = std::make_unique<lanevm::runtime::State>(need(program, "the program").impl);
     made->program.impl = program->impl;
@@ -645,7 +641,6 @@ lvm_status lvm_state_set_threading(lvm_state* s, lvm_threading threading) {
 lvm_status lvm_state_clone(const lvm_state* s, lvm_state** out) {
   return guarded([&] {
     needPointer(out, "the clone pointer");
-    *out = nullptr;
     const lvm_state& original = need(s, "the state");
     auto made = std::make_unique<lvm_state>();
     made->impl = original.impl->clone();
@@ -664,7 +659,6 @@ lvm_status lvm_context_parallel_for(lvm_context* context, size_t count, lvm_task
 lvm_status lvm_profile_create(const lvm_program* program, lvm_stage stage, lvm_profile** out) {
   return guarded([&] {
     needPointer(out, "the profile pointer");
-    *out = nullptr;
     auto made = std::make_unique<lvm_profile>();
     made->impl = std::make_shared<lanevm::runtime::ProfileObject>(need(program, "the program").impl, toStage(stage));
     *out = made.release();

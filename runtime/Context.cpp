@@ -1,5 +1,6 @@
 #include "runtime/Context.h"
 
+#include <climits>
 #include <cstring>
 
 #include "runtime/ApiError.h"
@@ -24,7 +25,10 @@ RuntimeLimits Context::limits() const {
 void Context::setLimit(const std::string& name, int64_t value) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (name == kLoopLimit) {
-    if (value < 1) fail(LVM_ERROR_OUT_OF_RANGE, "limit maxLoopIterations must be at least 1");
+    // Each lane counts its iterations in 32 bits.
+    if (value < 1 || value > INT32_MAX)
+      fail(LVM_ERROR_OUT_OF_RANGE, "limit maxLoopIterations takes 1 to " + std::to_string(INT32_MAX) + ", not " +
+                                       std::to_string(value));
     limits_.execution.maxLoopIterations = uint64_t(value);
     return;
   }

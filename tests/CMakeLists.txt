@@ -40,6 +40,7 @@ add_executable(lanevm_tests
   test_limits.cpp
   test_packing.cpp
   test_plane_api.cpp
+  test_runaway.cpp
   test_plane_path.cpp
   test_precision.cpp
   test_preprocessor.cpp

@@ -75,14 +75,20 @@ int main(void) {
   CHECK(lvm_draw(NULL, LVM_STAGE_VERTEX, 0, 1) == LVM_ERROR_INVALID_ARGUMENT);
   CHECK(lvm_uniform1f(state, -1, 1.0f) == LVM_OK); /* location -1 is ignored, as in GL */
   CHECK(lvm_uniform_location(NULL, "u_mvp") == -1);
+  /* A failed create leaves its out-pointer as it was, whatever the object. */
   lvm_program* none = program;
-  CHECK(lvm_program_create(context, NULL, &none) == LVM_ERROR_INVALID_ARGUMENT && none == NULL);
+  CHECK(lvm_program_create(context, NULL, &none) == LVM_ERROR_INVALID_ARGUMENT && none == program);
+  lvm_state* keptState = state;
+  CHECK(lvm_state_create(NULL, &keptState) == LVM_ERROR_INVALID_ARGUMENT && keptState == state);
+  lvm_context* keptContext = context;
+  const lvm_context_desc tooMany = {1000, NULL};
+  CHECK(lvm_context_create(&tooMany, &keptContext) == LVM_ERROR_OUT_OF_RANGE && keptContext == context);
 
   /* A shader that does not compile: the log, FILE:LINE:COL. */
   const char* bad = "void main() {\n  int i = 0;\n  while (i < 2) i++;\n  gl_Position = vec4(0.0);\n}\n";
   pd.vertex.data = bad, pd.vertex.name = "bad.vert";
   none = program;
-  CHECK(lvm_program_create(context, &pd, &none) == LVM_ERROR_COMPILE && none == NULL);
+  CHECK(lvm_program_create(context, &pd, &none) == LVM_ERROR_COMPILE && none == program);
   CHECK(strstr(lvm_last_error(), "bad.vert:3:3: error:") != NULL);
 
   /* The tools from C: a profile and a trace on the generic backend, every CPU's. */

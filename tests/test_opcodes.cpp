@@ -578,7 +578,7 @@ TEST(Opcodes, ARunawayLoopStopsAtTheBudget) {
   const vm::ExecResult result = vm::runScalar(*verified, draw, nullptr, &out, nullptr, 1);
   EXPECT_FALSE(result.ok);
   EXPECT_NE(result.error.find("1000 loop iterations"), std::string::npos) << result.error;
-  EXPECT_EQ(out, 1001u);
+  EXPECT_EQ(out, 0u) << "an invocation the budget stopped writes nothing";
 }
 
 // Every opcode of the table has a test in this file; a new opcode fails here until it gets one.

@@ -144,7 +144,7 @@ ExecResult Executor::run(const DrawPlan& plan, const DrawResources& resources, c
   const size_t failed = observer ? b.runObserved(simd_, sp, batch, *observer) : b.run(simd_, sp, batch);
   if (failed == SIZE_MAX) return {};
   return {false, failed,
-          "the batch from invocation " + std::to_string(failed) + " ran more than " +
+          "invocation " + std::to_string(failed) + " ran more than " +
               std::to_string(resources.limits.maxLoopIterations) + " loop iterations (the execution budget)"};
 }
 

@@ -241,6 +241,7 @@ Invocations rows(const Program& p, const uint32_t* inputs, uint32_t* outputs, ui
 ExecResult ScalarMachine::run(const DrawResources& resources, const Invocations& calls) {
   const RegisterLayout& l = program_->layout;
   const size_t group = quads_ ? 4 : 1;
+  ExecResult result;
   for (size_t first = 0; first < calls.count; first += group) {
     const uint32_t n = uint32_t(std::min(group, calls.count - first));
     LaneRun lanes[4];
@@ -276,6 +277,11 @@ ExecResult ScalarMachine::run(const DrawResources& resources, const Invocations&
       const size_t i = first + lane;
       regs_ = files_[lane].data();
       const bool killed = lanes[lane].stop == Stop::Killed;
+      // An invocation past the loop budget stopped there and writes nothing.
+      const bool over = lanes[lane].stop == Stop::OverBudget;
+      if (over && result.ok)
+        result = {false, i, "invocation " + std::to_string(i) + " ran more than " +
+                                std::to_string(resources.limits.maxLoopIterations) + " loop iterations (the execution budget)"};
       if (calls.killed) calls.killed[i] = killed;
       // The plane path writes a covered lane that did not discard, only.
       if (calls.quads) {
@@ -283,9 +289,10 @@ ExecResult ScalarMachine::run(const DrawResources& resources, const Invocations&
         uint8_t* coverage = calls.quads->coverage;
         const uint32_t covered = quadAt(*calls.quads, i / 4).coverage;
         if (coverage && i % 4 == 0) coverage[i / 4] = uint8_t(covered & 15);
-        if (coverage && killed) coverage[i / 4] &= uint8_t(~bit);
+        if (coverage && (killed || over)) coverage[i / 4] &= uint8_t(~bit);
         if (killed || !(covered & bit)) continue;
       }
+      if (over) continue;
       for (size_t o = 0; o < calls.outputCount; ++o) {
         const OutputStream& s = calls.outputs[o];
         auto* to = static_cast<uint8_t*>(s.base) + (s.ids ? s.ids[i] : i) * s.stride;
@@ -298,13 +305,8 @@ ExecResult ScalarMachine::run(const DrawResources& resources, const Invocations&
         for (uint32_t c = 0; c < s.components; ++c) std::memcpy(to + c * s.componentStride, &from[c], 4);
       }
     }
-    for (uint32_t lane = 0; lane < n; ++lane)
-      if (lanes[lane].stop == Stop::OverBudget)
-        return {false, first + lane,
-                "invocation " + std::to_string(first + lane) + " ran more than " +
-                    std::to_string(resources.limits.maxLoopIterations) + " loop iterations (the execution budget)"};
   }
-  return {};
+  return result;
 }
 
 ExecResult runScalar(const VerifiedProgram& verified, const DrawState& draw, const uint32_t* inputs,

@@ -47,8 +47,8 @@ void Profiler::step(const simd::StepEvent& s) {
     // An iteration is done for each lane that reaches the continue part.
     for (uint32_t bits = s.activeAfter & open_.back().entered; bits; bits &= bits - 1)
       ++open_.back().trips[std::countr_zero(bits)];
-  } else if (op == Op::ENDLOOP && s.activeBefore != 0 && s.next == loops_.end() && !open_.empty()) {
-    ++counts_.loops[originOf(open_.back().pc)].overBudget;  // active lanes, and it stopped: the budget
+  } else if (op == Op::ENDLOOP && s.stopped != 0 && !open_.empty()) {
+    ++counts_.loops[originOf(open_.back().pc)].overBudget;
   }
   while (!open_.empty() && loops_.left(open_.back().pc, s.next)) closeLoop();
 }

@@ -32,7 +32,7 @@ struct ProfileCounts {
     uint64_t batchEntries = 0;  // batches that reached it (once per enclosing iteration)
     uint64_t invocations = 0;   // lanes that entered it, over all entries
     uint64_t tripSum = 0, tripMin = UINT64_MAX, tripMax = 0;  // iterations an invocation began
-    uint64_t overBudget = 0;    // batches stopped here by the loop budget
+    uint64_t overBudget = 0;    // batches in which the loop budget stopped lanes here
   };
   uint32_t lanes = 0;  // the backend's batch width
   uint64_t draws = 0, batches = 0, invocations = 0;

@@ -109,8 +109,10 @@ template <class F> class SimdInterpreter {
   SimdInterpreter(const SimdInterpreter&) = delete;
   SimdInterpreter& operator=(const SimdInterpreter&) = delete;
 
-  // SIZE_MAX, or the first invocation of the batch that ran past the budget.
-  // With an observer, each batch and instruction is reported to it.
+  // SIZE_MAX, or the first invocation that ran past the loop budget. Such
+  // an invocation stops there and writes nothing; every other invocation
+  // runs to its end and is written, as on the scalar reference. With an
+  // observer, each batch and instruction is reported to it.
   template <bool kObserved = false>
   size_t run(const SimdPlan& plan, const SimdBatch& batch, const SimdObserver* observer = nullptr) {
     if (plan.id != loaded_) load(plan);
@@ -128,21 +130,22 @@ template <class F> class SimdInterpreter {
         for (uint32_t l = 0; l < W; ++l) reg(uint16_t(inputBase_ + s.firstRegister + c))[l] = word;
       }
     }
+    size_t failed = SIZE_MAX;
     for (size_t first = 0; first < calls.count; first += W) {
       const uint32_t n = calls.count - first < W ? uint32_t(calls.count - first) : W;
       loadBatch(first, n);
       if constexpr (kObserved) {
         BatchEvent event{first, n, W};
         observer->batchStart(observer->context, event);
-        event.overBudget = !executeObserved(*observer);
+        executeObserved(*observer);
         observer->batchEnd(observer->context, event);
-        if (event.overBudget) return first;
-      } else if (!execute()) {
-        return first;
+      } else {
+        execute();
       }
       storeBatch(first, n);
+      if (overBits_ && failed == SIZE_MAX) failed = first + uint32_t(__builtin_ctz(overBits_));
     }
-    return SIZE_MAX;
+    return failed;
   }
 
  private:
@@ -216,8 +219,8 @@ template <class F> class SimdInterpreter {
     for (uint32_t l = 0; l < W; ++l) lanes[l] = l < n ? -1 : 0;
     alive_ = I::load(lanes);
     setExec(alive_);
-    killedBits_ = 0;
-    depth_ = 0, loop_ = -1, iterations_ = 0;
+    killedBits_ = 0, overBits_ = 0;
+    depth_ = 0, loop_ = -1, iterations_ = 0, laneIterations_ = I(0);
     const Invocations& calls = batch_->calls;
     for (size_t k = 0; k < calls.inputCount; ++k) {
       const InputStream& s = calls.inputs[k];
@@ -357,11 +360,11 @@ template <class F> class SimdInterpreter {
     const Invocations& calls = batch_->calls;
     // The lanes whose outputs are written: all of the call's, or on the
     // plane path the covered ones that did not discard.
-    uint32_t stored = batchBits_;
+    uint32_t stored = batchBits_ & ~overBits_;
     if (calls.quads) {
       uint32_t covered = 0;
       for (uint32_t k = 0; 4 * k < n; ++k) covered |= (quadAt(*calls.quads, first / 4 + k).coverage & 15u) << (4 * k);
-      stored = covered & ~killedBits_;
+      stored = covered & ~killedBits_ & ~overBits_;
       if (uint8_t* coverage = calls.quads->coverage)
         for (uint32_t k = 0; 4 * k < n; ++k) coverage[first / 4 + k] = uint8_t((stored >> (4 * k)) & 15u);
     }
@@ -632,13 +635,9 @@ template <class F> class SimdInterpreter {
       }
       case Op::ENDLOOP: {
         Frame& loop = frames_[loop_];
-        if (any_) {
-          if (++iterations_ > batch_->maxLoopIterations) {
-            budgetExceeded_ = true;
-            return end_;
-          }
-          return target(o);
-        }
+        if (any_) countIteration();
+        if (!laneBits(alive_)) return end_;
+        if (any_) return target(o);
         depth_ = loop_;
         loop_ = loop.outerLoop;
         setExec(live(loop.saved));
@@ -654,13 +653,26 @@ template <class F> class SimdInterpreter {
     return pc + kUnits[uint16_t(op)];
   }
 
-  bool execute() {
+  // The budget counted as the scalar reference counts it, each lane's own
+  // loop iterations, so that a lane stops past it (and writes nothing)
+  // exactly where it would there. The batch's iterations bound every
+  // lane's, so the lanes are looked at only once the batch is past it.
+  void countIteration() {
+    laneIterations_ = Lane::ISUB(laneIterations_, exec_);  // an active lane is all ones: -1
+    if (++iterations_ <= batch_->maxLoopIterations) return;
+    const I over = exec_ & Lane::ILT(I(int32_t(std::min<uint64_t>(batch_->maxLoopIterations, INT32_MAX))), laneIterations_);
+    if (!laneBits(over)) return;
+    overBits_ |= laneBits(over);
+    alive_ = alive_ & notBits(over);
+    setExec(exec_ & notBits(over));
+  }
+
+  void execute() {
     const uint16_t* code = plan_->code;
-    budgetExceeded_ = false;
     uint32_t pc = 0;
     if (!LANEVM_LABELS_AS_VALUES || !plan_->threaded) {
       while (code[pc] != kOpCount) pc = step(static_cast<Op>(code[pc]), pc, code + pc + 1);
-      return !budgetExceeded_;
+      return;
     }
 #if LANEVM_LABELS_AS_VALUES
 #define LANEVM_LABEL(name, ...) &&op_##name,
@@ -677,21 +689,19 @@ template <class F> class SimdInterpreter {
     LANEVM_SPECIAL_OPS(LANEVM_HANDLER)
 #undef LANEVM_HANDLER
   done:
-    return !budgetExceeded_;
+    return;
 #endif
   }
 
   // One instruction at a time through step(), each reported after it ran.
-  bool executeObserved(const SimdObserver& observer) {
+  void executeObserved(const SimdObserver& observer) {
     const uint16_t* code = plan_->code;
-    budgetExceeded_ = false;
     for (uint32_t pc = 0; code[pc] != kOpCount;) {
-      const uint32_t before = laneBits(exec_);
+      const uint32_t before = laneBits(exec_), overBefore = overBits_;
       const uint32_t next = step(static_cast<Op>(code[pc]), pc, code + pc + 1);
-      observer.step(observer.context, {pc, next, before, laneBits(exec_), file_});
+      observer.step(observer.context, {pc, next, before, laneBits(exec_), overBits_ & ~overBefore, file_});
       pc = next;
     }
-    return !budgetExceeded_;
   }
 
   // The table's value types: floats, and 32-bit words for the rest.
@@ -712,8 +722,9 @@ template <class F> class SimdInterpreter {
   uint32_t batchBits_ = 0, killedBits_ = 0;
   Frame frames_[kMaxNesting + 1];
   int depth_ = 0, loop_ = -1;
-  uint64_t iterations_ = 0;
-  bool budgetExceeded_ = false;
+  uint64_t iterations_ = 0;  // the batch's loop iterations
+  I laneIterations_{};       // each lane's
+  uint32_t overBits_ = 0;    // the lanes past the budget
 };
 
 }  // namespace lanevm::vm::simd

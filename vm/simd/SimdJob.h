@@ -43,11 +43,11 @@ struct BatchEvent {
   size_t first = 0;    // the call's invocation in lane 0
   uint32_t count = 0;  // invocations in the batch (the last may be partial)
   uint32_t lanes = 0;  // the backend's batch width
-  bool overBudget = false;  // batchEnd: the batch ran past the loop budget
 };
 struct StepEvent {
   uint32_t pc = 0, next = 0;                   // the instruction's offset in the plan's code; where it went on
   uint32_t activeBefore = 0, activeAfter = 0;  // the execution mask as lane bits
+  uint32_t stopped = 0;                        // the lanes the loop budget stopped here
   const uint32_t* file = nullptr;              // register r of lane l, after the step: file[r * lanes + l]
 };
 struct SimdObserver {

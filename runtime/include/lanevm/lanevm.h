@@ -20,9 +20,11 @@
  * names nothing.
  *
  * Every function returns a status; LVM_OK is 0. On any other status the
- * call changed nothing, and lvm_last_error() tells why on this thread. Every
- * function accepts NULL handles and pointers and reports them, so that no
- * misuse is undefined behaviour.
+ * call changed nothing, and lvm_last_error() tells why on this thread: a
+ * function that makes an object writes its out-pointer on success only. The
+ * one exception is a draw that fails with LVM_ERROR_EXECUTION (a runaway
+ * loop): it writes what lvm_draw says. Every function accepts NULL handles
+ * and pointers and reports them, so that no misuse is undefined behaviour.
  */
 #ifndef LANEVM_LANEVM_H
 #define LANEVM_LANEVM_H
@@ -146,8 +148,8 @@ typedef struct lvm_program_desc {
 
 typedef struct lvm_program lvm_program;
 
-/* Compiles and links. On LVM_ERROR_COMPILE or LVM_ERROR_LINK, *program is
- * NULL and lvm_last_error() holds the whole log. Compiling the same source
+/* Compiles and links. On LVM_ERROR_COMPILE or LVM_ERROR_LINK,
+ * lvm_last_error() holds the whole log. Compiling the same source
  * with the same options and limits again is served from the context's
  * cache. Warnings of a successful compile are in lvm_program_log. */
 lvm_status lvm_program_create(lvm_context* context, const lvm_program_desc* desc, lvm_program** program);
@@ -469,7 +471,14 @@ lvm_status lvm_discard_buffer(lvm_state* state, uint8_t* flags, size_t size);
  * run like the others, with its inputs extrapolated; the caller ignores its
  * outputs. A fragment that has discarded or returned no longer counts: its
  * neighbours take their own value in its place, so that their derivative
- * across it is 0. */
+ * across it is 0.
+ *
+ * An invocation whose loops take more than maxLoopIterations iterations in
+ * all stops there and writes nothing; every other invocation runs to its
+ * end and writes its outputs as if the draw had succeeded, on every backend
+ * and thread count alike. The draw then fails with LVM_ERROR_EXECUTION,
+ * naming the first such invocation. (Staging every output to write nothing
+ * would double what every draw writes, to serve the failing ones.) */
 lvm_status lvm_draw(lvm_state* state, lvm_stage stage, size_t first, size_t count);
 
 typedef enum lvm_index_type {
