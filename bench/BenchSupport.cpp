@@ -48,8 +48,8 @@ std::unique_ptr<ApiDraw> prepareDraw(const Scene& scene, const char* backend, ui
         for (int c = 0; c < a.components; ++c)
           d->vertices[v * d->vertexFloats + d->inputOffset[a.name] + size_t(c)] = a.data[v * size_t(a.components) + size_t(c)];
     for (const auto& a : scene.attributes)
-      d->state->input(LVM_STAGE_VERTEX, a.name.c_str(), a.components, LVM_COMPONENT_FLOAT, false, d->vertexFloats * 4,
-                      d->vertices.data(), d->vertices.size() * 4, d->inputOffset[a.name] * 4);
+      d->state->input(LVM_STAGE_VERTEX, a.name.c_str(), d->vertices.data(), d->vertices.size() * 4,
+                      {a.components, LVM_COMPONENT_FLOAT, false, d->vertexFloats * 4, d->inputOffset[a.name] * 4});
     for (const auto& o : d->program->outputs(LVM_STAGE_VERTEX))
       d->outputOffset[o.name] = d->outputFloats, d->outputFloats += lvm_type_components(o.type) * (o.array_size ? o.array_size : 1);
     d->outputs.resize(d->count * d->outputFloats);

@@ -134,13 +134,13 @@ std::unique_ptr<FragmentDraw> prepareFragmentDraw(const FragmentScene& scene, co
     texture.parameter(LVM_TEXTURE_WRAP_S, LVM_REPEAT);
     if (t.mipmapped) texture.generateMipmap();
     state.set(t.sampler.c_str(), {double(unit)});
-    state.bindTexture(unit, &texture);
+    state.bindTexture(unit, texture);
   }
 
   // The vertex stage on the three corners, for the setup.
   const uint32_t vertexFloats = 4 * 3;
   std::vector<float> corners(&kFullScreenTriangle[0][0], &kFullScreenTriangle[0][0] + vertexFloats);
-  state.input(LVM_STAGE_VERTEX, "a_position", 4, LVM_COMPONENT_FLOAT, false, 0, corners.data(), corners.size() * 4);
+  state.input(LVM_STAGE_VERTEX, "a_position", corners.data(), corners.size() * 4);
   std::vector<std::vector<float>> outputs;
   for (const auto& o : d->program->outputs(LVM_STAGE_VERTEX)) {
     auto& values = outputs.emplace_back(3 * lvm_type_components(o.type) * std::max(1u, o.array_size));
@@ -196,8 +196,7 @@ std::unique_ptr<FragmentDraw> prepareFragmentDraw(const FragmentScene& scene, co
   d->rows.assign(fragments * d->rowFloats, 0.0f);
   d->colors.assign(fragments * 4, 0.0f);
   for (const FragmentDraw::RowInput& in : d->rowInputs)
-    state.input(LVM_STAGE_FRAGMENT, in.index, int32_t(in.components > 4 ? 4 : in.components), LVM_COMPONENT_FLOAT, false,
-                size_t(d->rowFloats) * 4, d->rows.data(), d->rows.size() * 4, size_t(in.offset) * 4);
+    state.input(LVM_STAGE_FRAGMENT, in.index, d->rows.data(), d->rows.size() * 4, {int32_t(in.components > 4 ? 4 : in.components), LVM_COMPONENT_FLOAT, false, size_t(d->rowFloats) * 4, size_t(in.offset) * 4});
   return d;
 }
 

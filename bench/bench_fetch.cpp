@@ -32,7 +32,7 @@ void fetch(benchmark::State& state, bool integer, lvm_component_type type, int c
   for (auto& b : buffer) b = static_cast<unsigned char>(gen() & 0x3f);  // half floats stay finite
   std::vector<float> clip(kCount * 4);
   State s(program);
-  s.input(LVM_STAGE_VERTEX, "a", components, type, normalized, 0, buffer.data(), buffer.size());
+  s.input(LVM_STAGE_VERTEX, "a", buffer.data(), buffer.size(), {components, type, normalized});
   s.output(LVM_STAGE_VERTEX, "gl_Position", clip.data(), 0, clip.size() * 4);
   for (auto _ : state) {
     s.draw(LVM_STAGE_VERTEX, 0, kCount);

@@ -285,6 +285,17 @@ lvm_status lvm_active_uniform(const lvm_program* program, uint32_t index, lvm_va
   });
 }
 
+lvm_status lvm_uniform_at(const lvm_program* program, int32_t location, lvm_variable_info* info, uint32_t* element) {
+  return guarded([&] {
+    needPointer(info, "the info");
+    uint32_t at = 0;
+    const lanevm::runtime::UniformEntry* e = need(program, "the program").impl->atLocation(location, at);
+    if (!e) fail(LVM_ERROR_NOT_FOUND, "no uniform has location " + std::to_string(location));
+    describe(*e, *info);
+    if (element) *element = at;
+  });
+}
+
 int32_t lvm_input_location(const lvm_program* program, lvm_stage stage, const char* name) {
   return answered<int32_t>(-1, [&] {
     needPointer(name, "the name");
@@ -319,6 +330,13 @@ int lvm_declares_uniform(const lvm_program* program, const char* name) {
   return answered(0, [&] {
     needPointer(name, "the name");
     return need(program, "the program").impl->declaresUniform(name) ? 1 : 0;
+  });
+}
+
+int lvm_declares_output(const lvm_program* program, lvm_stage stage, const char* name) {
+  return answered<int>(0, [&] {
+    needPointer(name, "the name");
+    return need(program, "the program").impl->declaresOutput(toStage(stage), name) ? 1 : 0;
   });
 }
 

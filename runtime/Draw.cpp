@@ -199,9 +199,9 @@ void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, si
     } else if (readsInPlace(b, in.format)) {
       const size_t stride = vertexStride(b, in.format);
       const auto* base = static_cast<const uint8_t*>(in.buffer) + in.format.offset;
-      const uint32_t given = uint32_t(in.format.components);
+      const uint32_t given = uint32_t(in.format.components), kept = std::min(given, uint32_t(b.type.rows));
       for (uint32_t c = 0; c < columns; ++c) {
-        sources.push_back({InputSource::Buffer, {base + c * given * 4, stride, nullptr, b.first + c * b.type.rows, given}});
+        sources.push_back({InputSource::Buffer, {base + c * given * 4, stride, nullptr, b.first + c * b.type.rows, kept}});
         if (given < b.type.rows)
           sources.push_back({InputSource::Constant,
                              {defaults + given, 0, nullptr, b.first + c * b.type.rows + given, b.type.rows - given}});

@@ -262,6 +262,15 @@ bool LinkedProgram::declaresInput(Stage st, std::string_view name) const {
   return false;
 }
 
+bool LinkedProgram::declaresOutput(Stage st, std::string_view name) const {
+  const auto& s = stages_[stageIndex(st)];
+  if (!s) return false;
+  if (declaresName(s->reflection().varyingsOut, name)) return true;
+  for (const auto& e : outputs_[stageIndex(st)])  // and built-in outputs
+    if (e.name == name) return true;
+  return false;
+}
+
 lvm_type glType(const BasicType& t) {
   if (t.kind == ScalarKind::Sampler) return t.sampler == SamplerDim::Cube ? LVM_SAMPLER_CUBE : LVM_SAMPLER_2D;
   if (t.isMatrix()) {

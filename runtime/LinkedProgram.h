@@ -103,9 +103,10 @@ class LinkedProgram {
   };
   const PlanePath& planePath() const { return planePath_; }
 
-  // Whether a shader declares it, used or not (lvm_declares_uniform, lvm_declares_input).
+  // Whether a shader declares it, used or not (lvm_declares_uniform, _input, _output).
   bool declaresUniform(std::string_view name) const;
   bool declaresInput(Stage s, std::string_view name) const;
+  bool declaresOutput(Stage s, std::string_view name) const;
 
  private:
   void addStage(Stage s, const StageProgram& stage);

@@ -204,6 +204,7 @@ void State::bindTexture(uint32_t unit, std::shared_ptr<const TextureObject> text
 
 void State::inputPointer(Stage stage, uint32_t index, const AttributeFormat& format, const void* buffer, size_t size) {
   StageState& ss = stageState(stage);
+  if (index == kInactive) return;
   const auto& entries = program_->inputs(stage);
   if (index >= entries.size())
     fail(LVM_ERROR_NOT_FOUND, std::string("the ") + stageName(stage) + " shader has " + std::to_string(entries.size()) +
@@ -217,12 +218,14 @@ void State::inputPointer(Stage stage, uint32_t index, const AttributeFormat& for
 
 void State::disableInput(Stage stage, uint32_t index) {
   StageState& ss = stageState(stage);
+  if (index == kInactive) return;
   if (index >= ss.inputs.size()) fail(LVM_ERROR_NOT_FOUND, "no input " + std::to_string(index));
   ss.inputs[index].enabled = false;
 }
 
 void State::inputValue(Stage stage, uint32_t index, const uint32_t value[4], ScalarKind kind) {
   StageState& ss = stageState(stage);
+  if (index == kInactive) return;
   const auto& entries = program_->inputs(stage);
   if (index >= entries.size()) fail(LVM_ERROR_NOT_FOUND, "no input " + std::to_string(index));
   const ScalarKind want = entries[index].type.kind == ScalarKind::Bool ? ScalarKind::Float : entries[index].type.kind;
@@ -246,6 +249,7 @@ const vm::Binding& State::outputBinding(Stage stage, uint32_t index) {
 }
 
 void State::outputBuffer(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size) {
+  if (index == kInactive) return stageState(stage), void();
   const vm::Binding& b = outputBinding(stage, index);
   const size_t bytes = size_t(b.registers()) * 4;
   if (buffer != nullptr && stride != 0 && stride < bytes)
@@ -256,6 +260,7 @@ void State::outputBuffer(Stage stage, uint32_t index, void* buffer, size_t strid
 }
 
 void State::outputPlanes(Stage stage, uint32_t index, void* buffer, size_t planeStride, size_t size) {
+  if (index == kInactive) return stageState(stage), void();
   const vm::Binding& b = outputBinding(stage, index);
   if (buffer != nullptr && b.registers() > 1 && planeStride < 4)
     fail(LVM_ERROR_OUT_OF_RANGE, "output '" + program_->outputs(stage)[index].name +
@@ -265,6 +270,7 @@ void State::outputPlanes(Stage stage, uint32_t index, void* buffer, size_t plane
 }
 
 void State::outputRgba8(Stage stage, uint32_t index, void* buffer, size_t stride, size_t elementStride, size_t size) {
+  if (index == kInactive) return stageState(stage), void();
   outputBinding(stage, index);
   for (const auto& [given, what] : {std::pair{stride, "an invocation"}, std::pair{elementStride, "an element"}})
     if (buffer != nullptr && given != 0 && given < 4)

@@ -41,6 +41,9 @@ class State {
   void outputBuffer(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size);
   void outputPlanes(Stage stage, uint32_t index, void* buffer, size_t planeStride, size_t size);
   void outputRgba8(Stage stage, uint32_t index, void* buffer, size_t stride, size_t elementStride, size_t size);
+  // The index -1 (as lvm_input_location gives an inactive name) is accepted
+  // and ignored by the input and output setters, as GL ignores location -1.
+  static constexpr uint32_t kInactive = UINT32_MAX;
   void discardBuffer(uint8_t* flags, size_t size);
 
   // lanevm's tools: a profile of the stage's draws (of this program and

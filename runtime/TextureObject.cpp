@@ -123,9 +123,9 @@ void TextureObject::image(lvm_face face, uint32_t level, lvm_texture_format form
   const size_t f = faceIndex(face);
   if (texelBytes(format) == 0) fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture format " + std::to_string(int(format)));
   const uint32_t maxSize = target_ == LVM_TEXTURE_CUBE_MAP ? kMaxCubeSize : kMaxSize;
-  if (width == 0 || height == 0 || width > maxSize || height > maxSize)
+  if (width > maxSize || height > maxSize)
     fail(LVM_ERROR_OUT_OF_RANGE, std::string(target_ == LVM_TEXTURE_CUBE_MAP ? "a cube map's" : "a texture") +
-                                     " level is 1 to " + std::to_string(maxSize) + " texels on a side, not " +
+                                     " level is 0 to " + std::to_string(maxSize) + " texels on a side, not " +
                                      std::to_string(width) + " x " + std::to_string(height));
   if (level >= levelsOf(kMaxSize, kMaxSize))
     fail(LVM_ERROR_OUT_OF_RANGE, "level " + std::to_string(level) + " is past the last a texture can have");
@@ -133,7 +133,8 @@ void TextureObject::image(lvm_face face, uint32_t level, lvm_texture_format form
     fail(LVM_ERROR_INVALID_OPERATION, "a cube map's faces are square, not " + std::to_string(width) + " x " +
                                           std::to_string(height));
   const size_t bytes = size_t(width) * height * texelBytes(format);
-  if (data == nullptr) fail(LVM_ERROR_INVALID_ARGUMENT, "the texels are NULL");
+  // An empty level, as GL allows one (its texture is incomplete), needs no texels.
+  if (data == nullptr && bytes > 0) fail(LVM_ERROR_INVALID_ARGUMENT, "the texels are NULL");
   if (size < bytes)
     fail(LVM_ERROR_OUT_OF_RANGE, std::to_string(width) + " x " + std::to_string(height) + " texels take " +
                                      std::to_string(bytes) + " bytes; the buffer has " + std::to_string(size));
@@ -162,8 +163,8 @@ void TextureObject::image(lvm_face face, uint32_t level, lvm_texture_format form
 
 void TextureObject::generateMipmap() {
   for (auto& levels : faces_) {
-    if (levels.empty() || levels[0].width == 0)
-      fail(LVM_ERROR_INVALID_OPERATION, "generating mipmaps needs a level 0 on every face");
+    if (levels.empty() || levels[0].width == 0 || levels[0].height == 0)
+      fail(LVM_ERROR_INVALID_OPERATION, "generating mipmaps needs a level 0 of at least 1 x 1 on every face");
     if (target_ == LVM_TEXTURE_CUBE_MAP && levels[0].width != faces_[0][0].width)
       fail(LVM_ERROR_INVALID_OPERATION, "generating a cube map's mipmaps needs faces of one size");
   }
@@ -225,7 +226,7 @@ bool TextureObject::mipmapFilter() const { return minFilter_ != LVM_NEAREST && m
 
 uint32_t TextureObject::completeLevels() const {
   const auto& base = faces_[0];
-  if (base.empty() || base[0].width == 0) return 0;
+  if (base.empty() || base[0].width == 0 || base[0].height == 0) return 0;
   const uint32_t w = base[0].width, h = base[0].height;
   const uint32_t needed = mipmapFilter() ? levelsOf(w, h) : 1;
   for (const auto& levels : faces_) {

@@ -64,11 +64,12 @@ void fetch(const vm::Binding& b, uint32_t wordsPerInvocation, const AttributeFor
            size_t stride, const uint32_t* ids, size_t first, size_t count, uint32_t* words) {
   const size_t bytes = componentBytes(kType);
   const uint32_t columns = b.type.columns * (b.arraySize ? b.arraySize : 1);
+  const int kept = std::min(f.components, int(b.type.rows));
   for (size_t v = 0; v < count; ++v) {
     const unsigned char* vertex = base + (ids ? ids[v] : first + v) * stride;
     uint32_t* row = words + v * wordsPerInvocation + b.first;
     for (uint32_t c = 0; c < columns; ++c)
-      for (int k = 0; k < f.components; ++k)
+      for (int k = 0; k < kept; ++k)
         row[c * b.type.rows + k] = convert<kType>(vertex + (c * f.components + k) * bytes, f.normalized, b.type.kind);
   }
 }
@@ -96,9 +97,10 @@ std::string formatName(const AttributeFormat& f) {
 
 std::string checkFormat(const vm::Binding& b, const AttributeFormat& f) {
   const bool isFloat = f.type == ComponentType::Float32 || f.type == ComponentType::Float16 || f.type == ComponentType::Fixed;
-  if (f.components < 1 || f.components > int(b.type.rows))
-    return "input '" + b.name + "' has " + std::to_string(b.type.rows) + " components a column; the format gives " +
-           std::to_string(f.components);
+  // As glVertexAttribPointer: 1 to 4 for any input, components past the
+  // input's dropped and missing ones from (0, 0, 0, 1).
+  if (f.components < 1 || f.components > 4)
+    return "input '" + b.name + "': a vertex format has 1 to 4 components a column, not " + std::to_string(f.components);
   if ((b.type.kind == ScalarKind::Int || b.type.kind == ScalarKind::UInt) && (isFloat || f.normalized))
     return "input '" + b.name + "' is an integer input: it takes integer formats only, not normalized (got " +
            formatName(f) + ")";

@@ -110,7 +110,7 @@ class ShaderRun {
       for (const auto& u : program_->uniforms())
         if ((u.type == LVM_SAMPLER_2D || u.type == LVM_SAMPLER_CUBE) && unit < textures.size())
           check(lvm_uniform1i(state_->get(), u.location, int32_t(unit++)));
-      for (size_t k = 0; k < textures.size(); ++k) state_->bindTexture(uint32_t(k), textures[k]);
+      for (size_t k = 0; k < textures.size(); ++k) state_->bindTexture(uint32_t(k), *textures[k]);
       const auto outputs = program_->outputs(stage_);
       outputs_.assign(outputs.size(), {});
       for (size_t o = 0; o < outputs.size(); ++o) {

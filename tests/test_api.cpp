@@ -411,7 +411,7 @@ TEST(Api, EveryTextureFormat) {
     tex.image(LVM_FACE_2D, 0, c.format, 2, 2, c.texels.data(), c.texels.size());
     tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
     EXPECT_TRUE(tex.complete());
-    d.state.bindTexture(0, &tex);
+    d.state.bindTexture(0, tex);
     const float uv[2] = {0.25f, 0.25f};
     check(lvm_input_pointer(d.state.get(), V, d.input("uv"), 2, LVM_COMPONENT_FLOAT, 0, 0, uv, sizeof uv, 0));
     d.run(1);
@@ -422,7 +422,7 @@ TEST(Api, EveryTextureFormat) {
 
 // Samples a 2D texture at `uv` with `lod`, through a vertex shader.
 glm::vec4 sampleAt(Draw& d, const Texture& tex, glm::vec2 uv, float lod) {
-  d.state.bindTexture(0, &tex);
+  d.state.bindTexture(0, tex);
   const float data[3] = {uv.x, uv.y, lod};
   check(lvm_input_pointer(d.state.get(), V, d.input("a"), 3, LVM_COMPONENT_FLOAT, 0, 0, data, sizeof data, 0));
   d.run(1);
@@ -483,7 +483,7 @@ TEST(Api, CubeMapsAndTargets) {
   }
   cube.parameter(LVM_TEXTURE_MIN_FILTER, LVM_LINEAR);
   EXPECT_TRUE(cube.complete());
-  d.state.bindTexture(0, &cube);
+  d.state.bindTexture(0, cube);
   const float directions[] = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
   check(lvm_input_pointer(d.state.get(), V, d.input("a"), 3, LVM_COMPONENT_FLOAT, 0, 0, directions, sizeof directions, 0));
   d.run(6);
@@ -497,7 +497,7 @@ TEST(Api, CubeMapsAndTargets) {
   Texture flat(d.context, LVM_TEXTURE_2D);
   flat.image(LVM_FACE_2D, 0, LVM_RGBA32F, 1, 1, texels, 16);
   flat.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
-  d.state.bindTexture(0, &flat);
+  d.state.bindTexture(0, flat);
   d.run(1);
   EXPECT_EQ(d.out("v", 0), glm::vec4(0, 0, 0, 1));
   EXPECT_TRUE(fails(lvm_texture_image(flat.get(), LVM_FACE_2D, 0, LVM_RGBA32F, 2, 2, texels, sizeof texels),
@@ -671,7 +671,7 @@ TEST(Api, ProgramsFromSpirvAndLvmFilesAndLinking) {
     s.set("k", {3});
     const float a[4] = {1, 2, 3, 4};
     float v[4] = {};
-    s.input(V, "a", 4, LVM_COMPONENT_FLOAT, false, 0, a, sizeof a);
+    s.input(V, "a", a, sizeof a);
     s.output(V, "v", v, 0, sizeof v);
     s.draw(V, 0, 1);
     EXPECT_EQ(glm::make_vec4(v), glm::vec4(3, 6, 9, 12));
@@ -739,7 +739,7 @@ TEST(Api, FragmentStageDraws) {
   State s(program);
   s.set("k", {2});
   const float v[8] = {1, 2, 3, 4, -1, 0, 0, 0};
-  s.input(F, "v", 4, LVM_COMPONENT_FLOAT, false, 0, v, sizeof v);
+  s.input(F, "v", v, sizeof v);
   check(lvm_input_value4f(s.get(), F, uint32_t(program.inputLocation(F, "gl_FrontFacing")), 1, 0, 0, 0));
   float color[8] = {};
   uint8_t discarded[2] = {7, 7};
@@ -778,7 +778,7 @@ TEST(Api, PlanarInterleavedAndSeparateOutputsAgree) {
     }
     const Program program(*context, Shader::glsl(source));
     State state(program);
-    state.input(V, "a", 4, LVM_COMPONENT_FLOAT, false, 0, a.data(), a.size() * 4);
+    state.input(V, "a", a.data(), a.size() * 4);
     const char* names[3] = {"n", "s", "gl_Position"};
     for (bool indexed : {false, true}) {
       SCOPED_TRACE(std::string(backend) + (indexed ? " indexed" : " direct"));
@@ -894,10 +894,10 @@ TEST(Api, AThreadedDrawIsBitIdenticalToOneThread) {
       State s(p);
       s.set("matrix_palette", palette.data(), palette.size());
       s.set("u_mvp_matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
-      s.input(V, "a_position", 4, LVM_COMPONENT_FLOAT, false, 0, position.data(), position.size() * 4);
-      s.input(V, "a_normal", 3, LVM_COMPONENT_FLOAT, false, 0, normal.data(), normal.size() * 4);
-      s.input(V, "a_matrix_indices", 4, LVM_COMPONENT_FLOAT, false, 0, indices.data(), indices.size() * 4);
-      s.input(V, "a_matrix_weights", 4, LVM_COMPONENT_FLOAT, false, 0, weights.data(), weights.size() * 4);
+      s.input(V, "a_position", position.data(), position.size() * 4);
+      s.input(V, "a_normal", normal.data(), normal.size() * 4, {3});
+      s.input(V, "a_matrix_indices", indices.data(), indices.size() * 4);
+      s.input(V, "a_matrix_weights", weights.data(), weights.size() * 4);
       std::vector<float>& out = results[threads - 1];
       out.assign(kCount * 8, 0.0f);
       s.output(V, "gl_Position", out.data(), 32, out.size() * 4);
@@ -910,6 +910,154 @@ TEST(Api, AThreadedDrawIsBitIdenticalToOneThread) {
     if (reference.empty()) reference = results[0];
     EXPECT_EQ(std::memcmp(reference.data(), results[0].data(), reference.size() * 4), 0) << backend << " against scalar";
   }
+}
+
+// GL's rule for names: a declared name the optimiser removed is accepted
+// and ignored; a name no shader declares is an error that says so, by name
+// in C++ and through the -1 location in C.
+TEST(Api, InactiveNamesAreIgnoredAndUnknownOnesRefused) {
+  Context context(1, "scalar");
+  const Program program(context, Shader::glsl("uniform vec4 u_unused;\nuniform vec4 u_used;\nattribute vec4 a_unused;\n"
+                                              "attribute vec4 a;\nvarying vec4 v;\n"
+                                              "void main() { v = a * u_used; gl_Position = vec4(0.0); }\n"));
+  State state(program);
+  const float a[4] = {1, 2, 3, 4};
+  EXPECT_EQ(program.inputLocation(V, "a_unused"), -1);
+  EXPECT_TRUE(program.declaresInput(V, "a_unused"));
+  EXPECT_NO_THROW(state.input(V, "a_unused", a, sizeof a));
+  EXPECT_NO_THROW(state.set("u_unused", {1, 2, 3, 4}));
+  EXPECT_NO_THROW(state.uniform("u_unused", {1.0f, 2.0f, 3.0f, 4.0f}));
+  auto refused = [](const std::function<void()>& call, const char* text) {
+    try {
+      call();
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.status(), LVM_ERROR_NOT_FOUND);
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  refused([&] { state.input(V, "a_nothing", a, sizeof a); }, "declares an input named 'a_nothing'");
+  refused([&] { state.set("u_nothing", {1}); }, "declares a uniform named 'u_nothing'");
+  float out[4];
+  refused([&] { state.output(V, "v_nothing", out, 0, sizeof out); }, "declares an output named 'v_nothing'");
+  // C: the -1 of an inactive name is accepted and ignored by every setter that takes an index.
+  const uint32_t inactive = uint32_t(lvm_input_location(program.get(), V, "a_unused"));
+  EXPECT_EQ(lvm_input_pointer(state.get(), V, inactive, 4, LVM_COMPONENT_FLOAT, 0, 0, a, sizeof a, 0), LVM_OK);
+  EXPECT_EQ(lvm_input_value4f(state.get(), V, inactive, 1, 2, 3, 4), LVM_OK);
+  EXPECT_EQ(lvm_disable_input(state.get(), V, inactive), LVM_OK);
+  EXPECT_EQ(lvm_output_buffer(state.get(), V, inactive, out, 0, sizeof out), LVM_OK);
+  EXPECT_EQ(lvm_output_rgba8(state.get(), V, inactive, out, 0, 0, sizeof out), LVM_OK);
+  EXPECT_EQ(lvm_input_pointer(state.get(), V, 7, 4, LVM_COMPONENT_FLOAT, 0, 0, a, sizeof a, 0), LVM_ERROR_NOT_FOUND);
+  EXPECT_EQ(lvm_declares_output(program.get(), V, "v"), 1);
+  EXPECT_EQ(lvm_declares_output(program.get(), V, "w"), 0);
+}
+
+// glVertexAttribPointer takes 1 to 4 components for any input: a vec2 fed
+// 4 a vertex keeps the first two; a vec4 fed 2 takes (z, w) = (0, 1). In
+// place (float32) and converted (int16).
+TEST(Api, AnyInputTakesOneToFourComponents) {
+  Context context(1, "scalar");
+  const Program program(context, Shader::glsl("attribute vec2 a_pair;\nattribute vec4 a_quad;\nvarying vec4 v;\n"
+                                              "void main() { v = vec4(a_pair, 0.0, 0.0) + a_quad; gl_Position = vec4(0.0); }\n"));
+  State state(program);
+  const float four[8] = {1, 2, 30, 40, 5, 6, 70, 80};
+  const int16_t two[4] = {100, 200, 300, 400};
+  float out[8];
+  state.output(V, "v", out, 0, sizeof out);
+  state.input(V, "a_pair", four, sizeof four, {4});
+  state.input(V, "a_quad", two, sizeof two, {2, LVM_COMPONENT_SHORT});
+  state.draw(V, 0, 2);
+  EXPECT_EQ(std::vector<float>(out, out + 8), (std::vector<float>{101, 202, 0, 1, 305, 406, 0, 1}));
+  const int16_t wide[8] = {1, 2, 30, 40, 5, 6, 70, 80};
+  state.input(V, "a_pair", wide, sizeof wide, {4, LVM_COMPONENT_SHORT});
+  state.draw(V, 0, 2);
+  EXPECT_EQ(out[4], 305.0f);
+  EXPECT_EQ(out[5], 406.0f);
+  EXPECT_EQ(lvm_input_pointer(state.get(), V, 0, 5, LVM_COMPONENT_FLOAT, 0, 0, four, sizeof four, 0),
+            LVM_ERROR_OUT_OF_RANGE);
+}
+
+// A 0 x 0 image is accepted, as glTexImage2D accepts it, and leaves the
+// texture incomplete: it samples (0, 0, 0, 1).
+TEST(Api, AnEmptyTextureImageIsAcceptedAndIncomplete) {
+  Context context(1, "scalar");
+  Texture texture(context, LVM_TEXTURE_2D);
+  texture.parameter(LVM_TEXTURE_MIN_FILTER, 0x2601);  // GL_LINEAR: no mipmaps needed
+  texture.image(LVM_FACE_2D, 0, LVM_RGBA8, 0, 0, nullptr, 0);
+  EXPECT_FALSE(texture.complete());
+  const uint8_t texel[4] = {255, 255, 255, 255};
+  texture.image(LVM_FACE_2D, 0, LVM_RGBA8, 1, 1, texel, 4);
+  EXPECT_TRUE(texture.complete());
+  texture.image(LVM_FACE_2D, 0, LVM_RGBA8, 4, 0, nullptr, 0);
+  EXPECT_FALSE(texture.complete());
+  Texture cube(context, LVM_TEXTURE_CUBE_MAP);
+  EXPECT_NO_THROW(cube.image(LVM_FACE_POSITIVE_X, 0, LVM_RGBA8, 0, 0, nullptr, 0));
+  EXPECT_EQ(lvm_texture_image(texture.get(), LVM_FACE_2D, 0, LVM_RGBA8, 2, 2, nullptr, 16), LVM_ERROR_INVALID_ARGUMENT);
+}
+
+// A fragment draw need not be a multiple of 4: the pixels a partial quad
+// lacks count as fragments that discarded, so a derivative across one is
+// 0, on every backend.
+TEST(Api, APartialQuadsMissingPixelsGiveNoDerivative) {
+  const char* fs = "#version 300 es\nprecision highp float;\nin float v;\nout vec4 o;\n"
+                   "void main() { o = vec4(dFdx(v), dFdy(v), v, 1.0); }\n";
+  const float v[6] = {1, 3, 10, 30, 100, 300};  // a whole quad, then lanes 0 and 1 of one
+  for (const std::string& backend : backendNames()) {
+    std::optional<Context> context;
+    try {
+      context.emplace(1, backend.c_str());
+    } catch (const Error&) {
+      continue;
+    }
+    const Program program(*context, Shader::glsl("#version 300 es\nin float a;\nout float v;\n"
+                                                 "void main() { v = a; gl_Position = vec4(0.0); }\n"),
+                          Shader::glsl(fs));
+    State state(program);
+    state.input(F, "v", v, sizeof v, {1});
+    float out[6][4] = {};
+    state.output(F, "o", out, 0, sizeof out);
+    state.draw(F, 0, 6);
+    EXPECT_EQ(out[0][0], 2.0f) << backend;
+    EXPECT_EQ(out[0][1], 9.0f) << backend;
+    EXPECT_EQ(out[4][0], 200.0f) << backend << ": the partial quad's row has both pixels";
+    EXPECT_EQ(out[4][1], 0.0f) << backend << ": its upper pixel is missing";
+    EXPECT_EQ(out[5][1], 0.0f) << backend;
+  }
+}
+
+// The C++ setters: typed by the uniform (floats, ints, uints; a matrix's
+// columns; an array's elements from a location), samplers by unit, and
+// whole elements only.
+TEST(Api, TypedUniformSettersFollowTheUniformsType) {
+  Context context(1, "scalar");
+  const Program program(context, Shader::glsl("#version 300 es\nuniform mat2 m;\nuniform ivec2 i;\nuniform uint u[3];\n"
+                                              "uniform sampler2D s;\nout vec4 v;\n"
+                                              "void main() { v = vec4(m[1], vec2(i)) + float(u[2]) + texture(s, vec2(0.5)); "
+                                              "gl_Position = vec4(0.0); }\n"));
+  State state(program);
+  state.uniform("m", {1.0f, 2.0f, 3.0f, 4.0f});
+  const std::vector<int32_t> ints = {5, 6};
+  state.uniform("i", ints);
+  const uint32_t uints[2] = {7, 8};
+  state.uniform(program.uniformLocation("u[1]"), uints);  // elements 1 and 2
+  Texture texture(context, LVM_TEXTURE_2D);
+  const uint8_t texel[4] = {0, 0, 0, 0};
+  texture.parameter(LVM_TEXTURE_MIN_FILTER, 0x2600);  // GL_NEAREST
+  texture.image(LVM_FACE_2D, 0, LVM_RGBA8, 1, 1, texel, 4);
+  state.sampler("s", 3);
+  state.bindTexture(3, texture);
+  float out[4];
+  state.output(V, "v", out, 0, sizeof out);
+  state.draw(V, 0, 1);
+  EXPECT_EQ(std::vector<float>(out, out + 4), (std::vector<float>{11, 12, 13, 14}));
+  lvm_variable_info info{};
+  uint32_t element = 0;
+  ASSERT_EQ(lvm_uniform_at(program.get(), program.uniformLocation("u[2]"), &info, &element), LVM_OK);
+  EXPECT_EQ(std::string(info.name), "u");
+  EXPECT_EQ(element, 2u);
+  EXPECT_THROW(state.uniform("m", {1.0f, 2.0f, 3.0f}), Error) << "three floats are no whole mat2";
+  EXPECT_THROW(state.uniform("i", {1.0f, 2.0f}), Error) << "floats for an ivec2";
+  EXPECT_NO_THROW(state.uniform(-1, {1.0f}));
 }
 
 }  // namespace

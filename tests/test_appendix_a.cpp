@@ -182,11 +182,11 @@ TEST(AppendixA, SamplerArraysByTheIndexOfALoopThatDoesNotUnroll) {
     tex.image(LVM_FACE_2D, 0, LVM_RGBA8, 1, 1, texel, 4);
     tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
     state.set(("uni[" + std::to_string(t) + "]").c_str(), {double(t)});
-    state.bindTexture(uint32_t(t), &tex);
+    state.bindTexture(uint32_t(t), tex);
   }
   const float limits[4] = {0, 1, 2, 3};
   float color[4][4] = {};
-  state.input(LVM_STAGE_FRAGMENT, "v_limit", 1, LVM_COMPONENT_FLOAT, false, 0, limits, sizeof limits);
+  state.input(LVM_STAGE_FRAGMENT, "v_limit", limits, sizeof limits, {1});
   state.output(LVM_STAGE_FRAGMENT, "gl_FragColor", color, 0, sizeof color);
   state.draw(LVM_STAGE_FRAGMENT, 0, 4);
   const float sums[4] = {0, 10, 30, 70};

@@ -40,7 +40,7 @@ struct Draw {
        lvm_mode mode = LVM_MODE_AUTO)
       : context(1, backend.c_str()), program(context, Shader::glsl(source), Shader(), mode, flags), state(program),
         x(std::move(values)) {
-    state.input(LVM_STAGE_VERTEX, "a_x", 1, LVM_COMPONENT_FLOAT, false, 0, x.data(), x.size() * 4);
+    state.input(LVM_STAGE_VERTEX, "a_x", x.data(), x.size() * 4, {1});
   }
   void draw() { state.draw(LVM_STAGE_VERTEX, 0, x.size()); }
 };
@@ -210,7 +210,7 @@ TEST(Profiler, MisuseIsAnError) {
   Program program(scalar, Shader::glsl(kBranchy));
   State state(program);
   std::vector<float> x(4, 1.0f);
-  state.input(LVM_STAGE_VERTEX, "a_x", 1, LVM_COMPONENT_FLOAT, false, 0, x.data(), 16);
+  state.input(LVM_STAGE_VERTEX, "a_x", x.data(), 16, {1});
   Profile profile(program, LVM_STAGE_VERTEX);
   state.profile(LVM_STAGE_VERTEX, &profile);
   try {

@@ -20,7 +20,7 @@ std::vector<float> outputs(const char* source, const float a[4], uint32_t flags)
   Context context(1, "scalar");
   Program program(context, Shader::glsl(source), Shader(), LVM_MODE_AUTO, flags);
   State state(program);
-  state.input(LVM_STAGE_VERTEX, "a", 4, LVM_COMPONENT_FLOAT, false, 0, a, 16);
+  state.input(LVM_STAGE_VERTEX, "a", a, 16);
   std::vector<float> v(8);
   state.output(LVM_STAGE_VERTEX, "v", v.data(), 0, 16);
   state.output(LVM_STAGE_VERTEX, "h", v.data() + 4, 0, 16);

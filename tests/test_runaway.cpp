@@ -51,7 +51,7 @@ Draw draw(const std::string& backend, uint32_t threads, const std::vector<float>
   context.setLimit("maxLoopIterations", budget);
   Program program(context, Shader::glsl(kLoops));
   State state(program);
-  state.input(V, "a", 4, LVM_COMPONENT_FLOAT, false, 0, a.data(), a.size() * 4);
+  state.input(V, "a", a.data(), a.size() * 4);
   Draw d{LVM_OK, "", std::vector<float>(a.size(), kUntouched)};
   state.output(V, "v", d.out.data(), 0, d.out.size() * 4);
   d.status = lvm_draw(state.get(), V, first, count);

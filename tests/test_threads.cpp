@@ -64,8 +64,8 @@ TEST(Threads, ASharedContextAndProgramDrawFromSeveralThreads) {
     state.set("material.specular_exponent", {light * 8});
     state.set("material.diffuse_color", {0.5, 0.5, 1, 1});
     state.set("material.specular_color", {1, 1, 0.5, 1});
-    state.input(LVM_STAGE_VERTEX, "a_position", 4, LVM_COMPONENT_FLOAT, false, 0, position.data(), position.size() * 4);
-    state.input(LVM_STAGE_VERTEX, "a_normal", 3, LVM_COMPONENT_FLOAT, false, 0, normal.data(), normal.size() * 4);
+    state.input(LVM_STAGE_VERTEX, "a_position", position.data(), position.size() * 4);
+    state.input(LVM_STAGE_VERTEX, "a_normal", normal.data(), normal.size() * 4, {3});
     std::vector<float> color(kCount * 4), clip(kCount * 4);
     state.output(LVM_STAGE_VERTEX, "v_color", color.data(), 0, color.size() * 4);
     state.output(LVM_STAGE_VERTEX, "gl_Position", clip.data(), 0, clip.size() * 4);
@@ -120,7 +120,7 @@ TEST(Threads, ClonesShadeTilesOnTheLentPool) {
   std::thread other([&] {  // an application thread with its own state, at the same time
     State mine(program);
     std::vector<float> clip(4 * 2048);
-    mine.input(LVM_STAGE_VERTEX, "a", 4, LVM_COMPONENT_FLOAT, false, 0, positions.data(), positions.size() * 4);
+    mine.input(LVM_STAGE_VERTEX, "a", positions.data(), positions.size() * 4);
     mine.output(LVM_STAGE_VERTEX, "gl_Position", clip.data(), 0, clip.size() * 4);
     for (int k = 0; k < 8; ++k) mine.draw(LVM_STAGE_VERTEX, 0, 2048);
     EXPECT_EQ(clip[4 * 2047], 0.5f);
@@ -131,7 +131,7 @@ TEST(Threads, ClonesShadeTilesOnTheLentPool) {
     w.drawQuads(&prim, 1, quads.data() + tile * kQuads, kQuads);
     if (tile % 4 == 0) {
       State nested(program);  // threading: the pool, from inside a task
-      nested.input(LVM_STAGE_VERTEX, "a", 4, LVM_COMPONENT_FLOAT, false, 0, positions.data(), positions.size() * 4);
+      nested.input(LVM_STAGE_VERTEX, "a", positions.data(), positions.size() * 4);
       nested.output(LVM_STAGE_VERTEX, "gl_Position", clips[tile].data(), 0, clips[tile].size() * 4);
       nested.draw(LVM_STAGE_VERTEX, 0, 2048);
     }

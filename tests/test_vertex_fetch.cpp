@@ -115,6 +115,10 @@ TEST(VertexFetch, InterleavedBuffersAndMatrixColumns) {
     EXPECT_EQ(pairs[v], (std::vector<uint32_t>{bits(float(v)), bits(float(v) + 0.5f)}));
     EXPECT_EQ(uints[v], (std::vector<uint32_t>{uint32_t(100 + v), uint32_t(200 + v)}));
   }
+  // More components than the input has, as glVertexAttribPointer allows:
+  // the extra ones are dropped, and the vertices keep their stride.
+  auto wide = fetched("a_pair", format(ComponentType::Float32, 4), std::vector<float>{1, 2, 3, 4, 5, 6, 7, 8}, 2);
+  EXPECT_EQ(wide[1], (std::vector<uint32_t>{bits(5), bits(6)}));
   // A matrix: both columns from each vertex, one after the other.
   auto m = fetched("a_matrix", format(ComponentType::Float32, 2), std::vector<float>{1, 2, 3, 4, 5, 6, 7, 8}, 2);
   EXPECT_EQ(m[1], (std::vector<uint32_t>{bits(5), bits(6), bits(7), bits(8)}));
@@ -142,9 +146,8 @@ TEST(VertexFetch, ShortBuffersAndMismatchedFormatsAreRefused) {
   expectRefused("a_float", format(ComponentType::Float32, 4, false, 0, 1000), 64, 1, "offset 1000");
   // A count whose byte size overflows is refused, not wrapped.
   expectRefused("a_float", format(ComponentType::Float32, 4, false, size_t(1) << 62), 64, 8, "need more");
-  expectRefused("a_float", format(ComponentType::Float32, 5), 1024, 1, "the format gives 5");
-  expectRefused("a_float", format(ComponentType::Float32, 0), 1024, 1, "the format gives 0");
-  expectRefused("a_pair", format(ComponentType::Float32, 3), 1024, 1, "has 2 components");
+  expectRefused("a_float", format(ComponentType::Float32, 5), 1024, 1, "1 to 4 components a column, not 5");
+  expectRefused("a_float", format(ComponentType::Float32, 0), 1024, 1, "1 to 4 components a column, not 0");
   expectRefused("a_int", format(ComponentType::Float32, 3), 1024, 1, "integer formats only");
   expectRefused("a_int", format(ComponentType::Int8, 3, true), 1024, 1, "not normalized");
 }

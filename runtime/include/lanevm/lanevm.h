@@ -134,7 +134,7 @@ enum {
    * without it every value is highp */
   LVM_PROGRAM_EMULATE_PRECISION = 1u << 4,
   /* local variables kept in registers of their own and named (glslang's
-   * SPIR-V, unoptimised), so that lvm_state_trace shows them by name; a
+   * SPIR-V, unoptimised), so that lvm_state_set_trace shows them by name; a
    * program's .lvm file does not keep the names */
   LVM_PROGRAM_NAME_LOCALS = 1u << 5
 };
@@ -221,12 +221,16 @@ typedef struct lvm_variable_info {
 int32_t lvm_uniform_location(const lvm_program* program, const char* name);
 uint32_t lvm_active_uniform_count(const lvm_program* program);
 lvm_status lvm_active_uniform(const lvm_program* program, uint32_t index, lvm_variable_info* info);
+/* The uniform a location names (an array element's: the array), and the
+ * element in *element (may be NULL); LVM_ERROR_NOT_FOUND for none. */
+lvm_status lvm_uniform_at(const lvm_program* program, int32_t location, lvm_variable_info* info, uint32_t* element);
 
 /* A stage's inputs (the vertex stage's are its attributes; the fragment
  * stage's its varyings and gl_FragCoord, gl_FrontFacing, gl_PointCoord) and
  * outputs (varyings, gl_Position, gl_PointSize; gl_FragColor, gl_FragData,
  * ES 3.00 outs), each by index. A location is -1 for a name the stage does
- * not have or does not use. */
+ * not have or does not use; the functions that take an input's or output's
+ * index accept -1 (as uint32_t) and ignore it, as glUniform ignores -1. */
 int32_t lvm_input_location(const lvm_program* program, lvm_stage stage, const char* name);
 uint32_t lvm_input_count(const lvm_program* program, lvm_stage stage);
 lvm_status lvm_input(const lvm_program* program, lvm_stage stage, uint32_t index, lvm_variable_info* info);
@@ -234,12 +238,15 @@ int32_t lvm_output_location(const lvm_program* program, lvm_stage stage, const c
 uint32_t lvm_output_count(const lvm_program* program, lvm_stage stage);
 lvm_status lvm_output(const lvm_program* program, lvm_stage stage, uint32_t index, lvm_variable_info* info);
 
-/* Whether the shaders declare a uniform or a stage's input of that name,
- * used or not: a name that has no location but is declared is inactive (the
- * optimiser removed it), which a tool may accept where it rejects a name no
- * shader has. Struct roots and array elements count ("light", "tex[1]"). */
+/* Whether the shaders declare a uniform or a stage's input or output of
+ * that name, used or not: a name that has no location but is declared is
+ * inactive (the optimiser removed it). GL accepts an inactive name and
+ * ignores it, and so do the C++ wrapper's setters by name, while they
+ * refuse a name no shader declares. Struct roots and array elements count
+ * ("light", "tex[1]"). */
 int lvm_declares_uniform(const lvm_program* program, const char* name);
 int lvm_declares_input(const lvm_program* program, lvm_stage stage, const char* name);
+int lvm_declares_output(const lvm_program* program, lvm_stage stage, const char* name);
 
 /* GLSL ES 3.00 uniform blocks, by block name ("Transform"); -1 if none.
  * `size` is the bytes its std140 buffer must have. */
@@ -332,7 +339,9 @@ void lvm_texture_destroy(lvm_texture* texture);
 
 /* glTexImage2D: `data` holds height rows of width texels, rows from t = 0,
  * tightly packed (bytes: width * height * the format's texel size; checked
- * against `size`). A cube map's faces must be square. */
+ * against `size`). A cube map's faces must be square. A width or height of
+ * 0 is an empty level, as in GL (data may be NULL): a texture whose level 0
+ * is empty is incomplete. */
 lvm_status lvm_texture_image(lvm_texture* texture, lvm_face face, uint32_t level, lvm_texture_format format,
                              uint32_t width, uint32_t height, const void* data, size_t size);
 /* glGenerateMipmap: every level below the base from level 0, by 2x2 box filtering. */
@@ -419,7 +428,8 @@ typedef enum lvm_component_type {
 } lvm_component_type;
 
 /* glVertexAttribPointer for a stage's input `index` (lvm_input_location):
- * `size` components (1 to 4; the rest come from (0, 0, 0, 1)) of `type`,
+ * `size` components (1 to 4 whatever the input's type, as in GL: those
+ * past the input's are dropped, the missing come from (0, 0, 0, 1)) of `type`,
  * normalised or not, `stride` bytes apart (0: tightly packed), vertex 0 at
  * `offset` bytes into a buffer of `buffer_size` bytes. It enables the
  * input. A float input takes any type; an int or uint input only integer
@@ -471,7 +481,8 @@ lvm_status lvm_discard_buffer(lvm_state* state, uint8_t* flags, size_t size);
  * run like the others, with its inputs extrapolated; the caller ignores its
  * outputs. A fragment that has discarded or returned no longer counts: its
  * neighbours take their own value in its place, so that their derivative
- * across it is 0.
+ * across it is 0. `count` need not be a multiple of 4: the pixels a last,
+ * partial quad lacks count as such fragments.
  *
  * An invocation whose loops take more than maxLoopIterations iterations in
  * all stops there and writes nothing; every other invocation runs to its

@@ -6,18 +6,21 @@
 //   lanevm::Context context;                      // threads: one per core
 //   lanevm::Program program(context, lanevm::Shader::glsl(source));
 //   lanevm::State state(program);
-//   state.set("u_mvp_matrix", mvp, 16);
-//   state.input(LVM_STAGE_VERTEX, "a_position", 4, LVM_COMPONENT_FLOAT, false, 0, positions, bytes);
+//   state.uniform("u_mvp_matrix", {mvp, 16});            // typed as the uniform is
+//   state.input(LVM_STAGE_VERTEX, "a_position", positions, bytes, {3});  // 3 floats a vertex
 //   state.output(LVM_STAGE_VERTEX, "gl_Position", clip, 0, clipBytes);
 //   state.draw(LVM_STAGE_VERTEX, 0, count);
 #ifndef LANEVM_LANEVM_HPP
 #define LANEVM_LANEVM_HPP
 
 #include <functional>
+#include <initializer_list>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -37,6 +40,36 @@ class Error : public std::runtime_error {
 inline void check(lvm_status status) {
   if (status != LVM_OK) throw Error(status, lvm_last_error());
 }
+
+// A run of values the caller owns, for the setters: a pointer and a count,
+// an array, a std::vector or std::array. (The setters take braced lists
+// too, as std::initializer_list.)
+template <class T>
+class Values {
+ public:
+  Values(const T* data, size_t size) : data_(data), size_(size) {}
+  template <size_t N>
+  Values(const T (&array)[N]) : data_(array), size_(N) {}
+  template <class C, class = std::enable_if_t<std::is_same_v<decltype(std::data(std::declval<const C&>())), const T*>>>
+  Values(const C& c) : data_(std::data(c)), size_(std::size(c)) {}
+  const T* data() const { return data_; }
+  size_t size() const { return size_; }
+
+ private:
+  const T* data_;
+  size_t size_;
+};
+
+// How a vertex buffer holds an input (glVertexAttribPointer's arguments
+// but the buffer): `components` (1 to 4) of `type` a vertex, normalised or
+// not, vertices `stride` bytes apart (0: tightly packed), vertex 0 at
+// `offset`. The default is 4 floats.
+struct VertexLayout {
+  int32_t components = 4;
+  lvm_component_type type = LVM_COMPONENT_FLOAT;
+  bool normalized = false;
+  size_t stride = 0, offset = 0;
+};
 
 // A move-only owner of a C handle.
 template <class T, void (*Destroy)(T*)>
@@ -129,6 +162,10 @@ class Program : public Handle<lvm_program, lvm_program_destroy> {
   int32_t uniformLocation(const char* name) const { return lvm_uniform_location(h_, name); }
   int32_t inputLocation(lvm_stage stage, const char* name) const { return lvm_input_location(h_, stage, name); }
   int32_t outputLocation(lvm_stage stage, const char* name) const { return lvm_output_location(h_, stage, name); }
+  // Declared, active or not (lvm_declares_uniform, _input, _output).
+  bool declaresUniform(const char* name) const { return lvm_declares_uniform(h_, name) != 0; }
+  bool declaresInput(lvm_stage stage, const char* name) const { return lvm_declares_input(h_, stage, name) != 0; }
+  bool declaresOutput(lvm_stage stage, const char* name) const { return lvm_declares_output(h_, stage, name) != 0; }
   std::vector<lvm_variable_info> uniforms() const {
     std::vector<lvm_variable_info> list(lvm_active_uniform_count(h_));
     for (uint32_t i = 0; i < list.size(); ++i) check(lvm_active_uniform(h_, i, &list[i]));
@@ -210,10 +247,11 @@ class State : public Handle<lvm_state, lvm_state_destroy> {
     program_ = lvm_state_program(h_);
   }
 
-  // Any uniform by GL name from numbers (lvm_uniform_numbers); a name that
-  // is not an active uniform is ignored, as GL ignores location -1.
+  // Any uniform by GL name from numbers (lvm_uniform_numbers). A declared
+  // but inactive name is ignored, as GL ignores location -1; a name no
+  // shader declares is an error.
   void set(const char* name, const double* values, size_t count) {
-    check(lvm_uniform_numbers(h_, lvm_uniform_location(program_, name), count, values));
+    check(lvm_uniform_numbers(h_, uniformLocationOf(name), count, values));
   }
   void set(const char* name, const float* values, size_t count) {
     const std::vector<double> numbers(values, values + count);
@@ -221,35 +259,97 @@ class State : public Handle<lvm_state, lvm_state_destroy> {
   }
   void set(const char* name, std::initializer_list<double> values) { set(name, values.begin(), values.size()); }
   void uniformMatrix4(const char* name, const float* columns, uint32_t count = 1) {
-    check(lvm_uniform_matrix4fv(h_, lvm_uniform_location(program_, name), count, 0, columns));
+    check(lvm_uniform_matrix4fv(h_, uniformLocationOf(name), count, 0, columns));
   }
   void uniformBlock(const char* name, const void* data, size_t size) {
     const int32_t block = lvm_uniform_block_index(program_, name);
     if (block < 0) throw Error(LVM_ERROR_NOT_FOUND, std::string("no uniform block named '") + name + "'");
     check(lvm_uniform_block(h_, uint32_t(block), data, size));
   }
+  // Uniforms by GL name or location, typed as glUniform* is: floats for
+  // float vectors and matrices (columns, as glUniformMatrix*fv without
+  // transpose), ints for ints, bools and samplers, uints for uints; the
+  // values make whole elements, an array's from the location on. A
+  // location of -1 is ignored, as GL ignores it.
+  void uniform(const char* name, Values<float> values) { uniform(uniformLocationOf(name), values); }
+  void uniform(const char* name, Values<int32_t> values) { uniform(uniformLocationOf(name), values); }
+  void uniform(const char* name, Values<uint32_t> values) { uniform(uniformLocationOf(name), values); }
+  template <class T>
+  void uniform(const char* name, std::initializer_list<T> values) {
+    uniform(name, Values<T>(values.begin(), values.size()));
+  }
+  template <class T>
+  void uniform(int32_t location, std::initializer_list<T> values) {
+    uniform(location, Values<T>(values.begin(), values.size()));
+  }
+  void uniform(int32_t location, Values<float> values) {
+    const uint32_t elements = elementsAt(location, values.size());
+    if (!elements) return;
+    const float* v = values.data();
+    switch (typeAt(location)) {
+      case LVM_FLOAT: return check(lvm_uniform1fv(h_, location, elements, v));
+      case LVM_FLOAT_VEC2: return check(lvm_uniform2fv(h_, location, elements, v));
+      case LVM_FLOAT_VEC3: return check(lvm_uniform3fv(h_, location, elements, v));
+      case LVM_FLOAT_VEC4: return check(lvm_uniform4fv(h_, location, elements, v));
+      case LVM_FLOAT_MAT2: return check(lvm_uniform_matrix2fv(h_, location, elements, 0, v));
+      case LVM_FLOAT_MAT3: return check(lvm_uniform_matrix3fv(h_, location, elements, 0, v));
+      case LVM_FLOAT_MAT4: return check(lvm_uniform_matrix4fv(h_, location, elements, 0, v));
+      case LVM_FLOAT_MAT2x3: return check(lvm_uniform_matrix2x3fv(h_, location, elements, 0, v));
+      case LVM_FLOAT_MAT3x2: return check(lvm_uniform_matrix3x2fv(h_, location, elements, 0, v));
+      case LVM_FLOAT_MAT2x4: return check(lvm_uniform_matrix2x4fv(h_, location, elements, 0, v));
+      case LVM_FLOAT_MAT4x2: return check(lvm_uniform_matrix4x2fv(h_, location, elements, 0, v));
+      case LVM_FLOAT_MAT3x4: return check(lvm_uniform_matrix3x4fv(h_, location, elements, 0, v));
+      case LVM_FLOAT_MAT4x3: return check(lvm_uniform_matrix4x3fv(h_, location, elements, 0, v));
+      default: return check(lvm_uniform1fv(h_, location, elements, v));  // refused with the uniform's type named
+    }
+  }
+  void uniform(int32_t location, Values<int32_t> values) {
+    const uint32_t elements = elementsAt(location, values.size());
+    if (!elements) return;
+    switch (lvm_type_components(typeAt(location))) {
+      case 2: return check(lvm_uniform2iv(h_, location, elements, values.data()));
+      case 3: return check(lvm_uniform3iv(h_, location, elements, values.data()));
+      case 4: return check(lvm_uniform4iv(h_, location, elements, values.data()));
+      default: return check(lvm_uniform1iv(h_, location, elements, values.data()));
+    }
+  }
+  void uniform(int32_t location, Values<uint32_t> values) {
+    const uint32_t elements = elementsAt(location, values.size());
+    if (!elements) return;
+    switch (lvm_type_components(typeAt(location))) {
+      case 2: return check(lvm_uniform2uiv(h_, location, elements, values.data()));
+      case 3: return check(lvm_uniform3uiv(h_, location, elements, values.data()));
+      case 4: return check(lvm_uniform4uiv(h_, location, elements, values.data()));
+      default: return check(lvm_uniform1uiv(h_, location, elements, values.data()));
+    }
+  }
+  // A sampler uniform's texture unit (glUniform1i), and the texture there.
+  void sampler(const char* name, uint32_t unit) {
+    const int32_t value[1] = {int32_t(unit)};
+    uniform(name, Values<int32_t>(value));
+  }
+  void bindTexture(uint32_t unit, const Texture& texture) { check(lvm_bind_texture(h_, unit, texture.get())); }
+  void unbindTexture(uint32_t unit) { check(lvm_bind_texture(h_, unit, nullptr)); }
   void depthRange(float nearValue, float farValue) { check(lvm_depth_range(h_, nearValue, farValue)); }
-  void bindTexture(uint32_t unit, const Texture* texture) { check(lvm_bind_texture(h_, unit, texture ? texture->get() : nullptr)); }
 
   // Inputs and outputs by name, or by index (lvm_input_location,
-  // lvm_output_location); a name the stage does not use is an error.
-  void input(lvm_stage stage, const char* name, int32_t size, lvm_component_type type, bool normalized, size_t stride,
-             const void* buffer, size_t bufferSize, size_t offset = 0) {
-    input(stage, located(lvm_input_location(program_, stage, name), "input", name), size, type, normalized, stride,
-          buffer, bufferSize, offset);
+  // lvm_output_location). A declared but inactive name is ignored; a name
+  // the stage does not declare is an error.
+  void input(lvm_stage stage, const char* name, const void* buffer, size_t bufferSize, const VertexLayout& layout = {}) {
+    input(stage, inputIndexOf(stage, name), buffer, bufferSize, layout);
   }
-  void input(lvm_stage stage, int32_t index, int32_t size, lvm_component_type type, bool normalized, size_t stride,
-             const void* buffer, size_t bufferSize, size_t offset = 0) {
-    check(lvm_input_pointer(h_, stage, uint32_t(index), size, type, normalized, stride, buffer, bufferSize, offset));
+  void input(lvm_stage stage, int32_t index, const void* buffer, size_t bufferSize, const VertexLayout& layout = {}) {
+    check(lvm_input_pointer(h_, stage, uint32_t(index), layout.components, layout.type, layout.normalized,
+                            layout.stride, buffer, bufferSize, layout.offset));
   }
   void output(lvm_stage stage, const char* name, void* buffer, size_t stride, size_t bufferSize) {
-    output(stage, located(lvm_output_location(program_, stage, name), "output", name), buffer, stride, bufferSize);
+    output(stage, outputIndexOf(stage, name), buffer, stride, bufferSize);
   }
   void output(lvm_stage stage, int32_t index, void* buffer, size_t stride, size_t bufferSize) {
     check(lvm_output_buffer(h_, stage, uint32_t(index), buffer, stride, bufferSize));
   }
   void outputPlanes(lvm_stage stage, const char* name, void* buffer, size_t planeStride, size_t bufferSize) {
-    outputPlanes(stage, located(lvm_output_location(program_, stage, name), "output", name), buffer, planeStride,
+    outputPlanes(stage, outputIndexOf(stage, name), buffer, planeStride,
                  bufferSize);
   }
   void outputPlanes(lvm_stage stage, int32_t index, void* buffer, size_t planeStride, size_t bufferSize) {
@@ -257,7 +357,7 @@ class State : public Handle<lvm_state, lvm_state_destroy> {
   }
   void outputRgba8(lvm_stage stage, const char* name, void* buffer, size_t stride, size_t elementStride,
                    size_t bufferSize) {
-    outputRgba8(stage, located(lvm_output_location(program_, stage, name), "output", name), buffer, stride,
+    outputRgba8(stage, outputIndexOf(stage, name), buffer, stride,
                 elementStride, bufferSize);
   }
   void outputRgba8(lvm_stage stage, int32_t index, void* buffer, size_t stride, size_t elementStride,
@@ -303,8 +403,36 @@ class State : public Handle<lvm_state, lvm_state_destroy> {
 
  private:
   explicit State(lvm_state* adopted) : program_(lvm_state_program(adopted)) { h_ = adopted; }
-  static int32_t located(int32_t location, const char* what, const char* name) {
-    if (location < 0) throw Error(LVM_ERROR_NOT_FOUND, std::string("no ") + what + " named '" + name + "'");
+  // A name's location, -1 for a declared but inactive one; an error for
+  // one no shader declares.
+  int32_t uniformLocationOf(const char* name) const {
+    return found(lvm_uniform_location(program_, name), lvm_declares_uniform(program_, name), "a uniform", name);
+  }
+  int32_t inputIndexOf(lvm_stage stage, const char* name) const {
+    return found(lvm_input_location(program_, stage, name), lvm_declares_input(program_, stage, name), "an input", name);
+  }
+  int32_t outputIndexOf(lvm_stage stage, const char* name) const {
+    return found(lvm_output_location(program_, stage, name), lvm_declares_output(program_, stage, name), "an output",
+                 name);
+  }
+  // The type of the uniform at a location, and the whole elements `count`
+  // values make of it (0 for location -1); an error if they are not whole.
+  lvm_type typeAt(int32_t location) const {
+    lvm_variable_info info{};
+    check(lvm_uniform_at(program_, location, &info, nullptr));
+    return info.type;
+  }
+  uint32_t elementsAt(int32_t location, size_t count) const {
+    if (location < 0) return 0;
+    const uint32_t words = lvm_type_components(typeAt(location));
+    if (words == 0 || count % words != 0)
+      throw Error(LVM_ERROR_INVALID_OPERATION, std::to_string(count) + " values do not make whole elements of a " +
+                                                   lvm_type_name(typeAt(location)));
+    return uint32_t(count / words);
+  }
+  static int32_t found(int32_t location, int declared, const char* what, const char* name) {
+    if (location < 0 && !declared)
+      throw Error(LVM_ERROR_NOT_FOUND, std::string("no shader of the program declares ") + what + " named '" + name + "'");
     return location;
   }
   const lvm_program* program_ = nullptr;  // the state's own reference

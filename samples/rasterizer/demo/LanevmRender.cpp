@@ -19,14 +19,15 @@ LanevmScene::LanevmScene(lanevm::Context& context, const Scene& scene) : scene_(
   for (const Draw& d : scene.draws) {
     const lanevm::Program& program = programs_[d.program];
     lanevm::State& state = states_.emplace_back(program);
-    for (const Uniform& u : d.uniforms) state.set(u.name.c_str(), u.values.data(), u.values.size());
+    // The scene's uniforms are shared by its draws; each program takes those it declares.
+    for (const Uniform& u : d.uniforms)
+      if (program.declaresUniform(u.name.c_str())) state.set(u.name.c_str(), u.values.data(), u.values.size());
     for (const Attribute& a : d.attributes)
       if (program.inputLocation(LVM_STAGE_VERTEX, a.name.c_str()) >= 0)
-        state.input(LVM_STAGE_VERTEX, a.name.c_str(), a.size, LVM_COMPONENT_FLOAT, false, 0, a.data.data(),
-                    a.data.size() * 4);
+        state.input(LVM_STAGE_VERTEX, a.name.c_str(), a.data.data(), a.data.size() * 4, {a.size});
     for (uint32_t unit = 0; unit < d.samplers.size(); ++unit) {
-      state.set(d.samplers[unit].first.c_str(), {double(unit)});
-      state.bindTexture(unit, &textures_[d.samplers[unit].second]);
+      state.sampler(d.samplers[unit].first.c_str(), unit);
+      state.bindTexture(unit, textures_[d.samplers[unit].second]);
     }
   }
 }

@@ -141,7 +141,7 @@ double precisionDemo(const std::string& samples, int width, int height, const st
                             lanevm::Shader::glsl(fs, "precision_bug.frag"), LVM_MODE_AUTO,
                             half ? LVM_PROGRAM_EMULATE_PRECISION : 0);
     lanevm::State state(program);
-    state.input(LVM_STAGE_VERTEX, "a_position", 4, LVM_COMPONENT_FLOAT, false, 0, quad, sizeof quad);
+    state.input(LVM_STAGE_VERTEX, "a_position", quad, sizeof quad);
     raster::RenderState render;
     render.viewport = {half * width, 0, width, height};
     renderer.draw(state, program, render, {raster::Primitive::TriangleStrip, 0, 4, nullptr}, fb);

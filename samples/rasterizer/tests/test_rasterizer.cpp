@@ -52,9 +52,9 @@ class Scene {
     const size_t count = positions.size() / 4;
     if (values.empty()) values.assign(positions.size(), 0.0f);
     positions_ = positions, values_ = values;
-    state_.input(LVM_STAGE_VERTEX, "a_position", 4, LVM_COMPONENT_FLOAT, false, 0, positions_.data(), positions_.size() * 4);
+    state_.input(LVM_STAGE_VERTEX, "a_position", positions_.data(), positions_.size() * 4);
     if (program_.inputLocation(LVM_STAGE_VERTEX, "a_value") >= 0)
-      state_.input(LVM_STAGE_VERTEX, "a_value", 4, LVM_COMPONENT_FLOAT, false, 0, values_.data(), values_.size() * 4);
+      state_.input(LVM_STAGE_VERTEX, "a_value", values_.data(), values_.size() * 4);
     raster::DrawCall call{mode, 0, indices.empty() ? count : indices.size(), indices.empty() ? nullptr : indices.data()};
     renderer_.draw(state_, program_, state, call, into ? *into : fb_);
     renderer_.finish();
@@ -272,7 +272,7 @@ TEST(Rasterizer, DerivativesChooseTheMipLevelOnEveryBackend) {
       }
       tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST_MIPMAP_NEAREST);
       tex.parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
-      s.state().bindTexture(0, &tex);
+      s.state().bindTexture(0, tex);
       // 32 pixels across; coordinates 0 .. 32 * texelsPerPixel / 64.
       const float top = 32 * texelsPerPixel / 64;
       s.draw(Primitive::TriangleStrip, w.clip({0, 0, 32, 0, 0, 32, 32, 32}), RenderState{},

@@ -20,8 +20,7 @@ int main() {
   for (size_t i = 0; i < vertices; ++i) {
     positions[i * 4] = float(i), positions[i * 4 + 1] = float(i) * 0.5f, positions[i * 4 + 2] = -1, positions[i * 4 + 3] = 1;
   }
-  state.input(LVM_STAGE_VERTEX, "a_position", 4, LVM_COMPONENT_FLOAT, false, 0, positions.data(),
-              positions.size() * sizeof(float));
+  state.input(LVM_STAGE_VERTEX, "a_position", positions.data(), positions.size() * sizeof(float));
   std::vector<float> clip(vertices * 4);
   state.output(LVM_STAGE_VERTEX, "gl_Position", clip.data(), 0, clip.size() * sizeof(float));
   state.draw(LVM_STAGE_VERTEX, 0, vertices);
