@@ -10,8 +10,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(LANEVM_WERROR "Treat warnings as errors" OFF)
-option(LANEVM_VM_ONLY "Build the VM library alone, with lanevm-run-lvm and the VM's own tests: no compiler, glslang or \
-runtime, as a device that runs .lvm files compiled ahead of time links (make test-arm64)" OFF)
+option(LANEVM_CORE_ONLY "Build the core library alone (the VM and the API for .lvm files, no compiler, glslang or \
+SPIRV-Tools), with lanevm-run-lvm and the VM's own tests, as a device that runs programs compiled ahead of time \
+links (make test-arm64)" OFF)
 option(LANEVM_FUZZ "Build the libFuzzer targets (needs clang; make fuzz)" OFF)
 set(LANEVM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
@@ -39,9 +40,12 @@ if(LANEVM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-if(LANEVM_VM_ONLY)
-  include(cmake/VmOnly.cmake)
+include(GNUInstallDirs)
+if(LANEVM_CORE_ONLY)
+  include(cmake/CoreOnly.cmake)
   add_subdirectory(vm)
+  add_subdirectory(compiler)
+  add_subdirectory(runtime)
   add_subdirectory(tools)
   include(CTest)
   if(BUILD_TESTING)
@@ -56,8 +60,6 @@ find_package(glslang CONFIG REQUIRED)
 find_package(SPIRV-Tools-opt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-
-include(GNUInstallDirs)
 
 add_subdirectory(vm)
 add_subdirectory(compiler)

@@ -1,6 +1,6 @@
 # Cross-compiling for AArch64 Linux with Debian's g++-aarch64-linux-gnu;
 # test binaries run under qemu-user (Debian's qemu-user). Used by
-# make test-arm64 with LANEVM_VM_ONLY=ON.
+# make test-arm64 with LANEVM_CORE_ONLY=ON.
 set(CMAKE_SYSTEM_NAME Linux)
 set(CMAKE_SYSTEM_PROCESSOR aarch64)
 set(CMAKE_C_COMPILER aarch64-linux-gnu-gcc)

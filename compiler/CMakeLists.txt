@@ -1,3 +1,12 @@
+# The GLSL resource limits (gl_MaxVertexUniformVectors, ...) and the
+# compile budget, by name: a table with no dependency, which the core's
+# contexts keep too, compiler or not.
+add_library(lanevm_compile_limits STATIC Limits.cpp)
+target_include_directories(lanevm_compile_limits PUBLIC ${PROJECT_SOURCE_DIR})
+if(LANEVM_CORE_ONLY)
+  return()
+endif()
+
 # GLSL to SPIR-V to lanevm bytecode: one pass per file, typed data between them.
 add_library(lanevm_compiler
   BytecodeEmitter.cpp
@@ -16,7 +25,6 @@ add_library(lanevm_compiler
   WebGl1Profile.cpp
   GlslFrontEnd.cpp
   InterfaceLayout.cpp
-  Limits.cpp
   LimitCheck.cpp
   LowerControlFlow.cpp
   LowerGlslStd450.cpp
@@ -46,6 +54,6 @@ add_library(lanevm_compiler
 set_source_files_properties(PredefinedMacros.cpp PROPERTIES COMPILE_OPTIONS "-fno-rtti")
 target_include_directories(lanevm_compiler PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(lanevm_compiler
-  PUBLIC lanevm_vm
+  PUBLIC lanevm_vm lanevm_compile_limits
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-opt SPIRV-Tools-static)

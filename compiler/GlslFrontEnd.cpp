@@ -8,12 +8,53 @@
 #include <string>
 
 #include <glslang/MachineIndependent/localintermediate.h>
+#include <glslang/Public/ResourceLimits.h>
 
 #include "compiler/DiagnosticLocator.h"
 
 namespace lanevm::compiler {
 
 namespace {
+
+// glslang's resource struct for `limits`. `strict` turns on glslang's GLSL
+// ES 1.00 Appendix A checks (as glslang's own Test/100.conf does for the
+// loop and sampler/attribute rules).
+TBuiltInResource toGlslangResources(const Limits& limits, bool strict) {
+  TBuiltInResource r = *GetDefaultResources();
+  r.maxVertexAttribs = limits.maxVertexAttribs;
+  r.maxVertexUniformVectors = limits.maxVertexUniformVectors;
+  r.maxVaryingVectors = limits.maxVaryingVectors;
+  r.maxVertexTextureImageUnits = limits.maxVertexTextureImageUnits;
+  r.maxCombinedTextureImageUnits = limits.maxCombinedTextureImageUnits;
+  r.maxTextureImageUnits = limits.maxTextureImageUnits;
+  r.maxFragmentUniformVectors = limits.maxFragmentUniformVectors;
+  r.maxDrawBuffers = limits.maxDrawBuffers;
+  // Desktop and ES 3.00 spellings of the same limits.
+  r.maxVertexUniformComponents = limits.maxVertexUniformVectors * 4;
+  r.maxFragmentUniformComponents = limits.maxFragmentUniformVectors * 4;
+  r.maxVaryingFloats = limits.maxVaryingVectors * 4;
+  r.maxVaryingComponents = limits.maxVaryingVectors * 4;
+  r.maxVertexOutputVectors = limits.maxVaryingVectors + 1;
+  r.maxFragmentInputVectors = limits.maxVaryingVectors;
+  r.maxTextureUnits = limits.maxTextureImageUnits;
+  r.maxTextureCoords = limits.maxVaryingVectors;
+
+  // Appendix A. Uniforms may always be indexed dynamically in a vertex
+  // shader (glslang applies generalUniformIndexing to other stages only).
+  // Beyond the Appendix A minimum, lanevm also indexes temporaries, varyings
+  // and constant vectors and matrices dynamically, so those stay allowed.
+  r.limits.nonInductiveForLoops = !strict;
+  r.limits.whileLoops = !strict;
+  r.limits.doWhileLoops = !strict;
+  r.limits.generalUniformIndexing = !strict;
+  r.limits.generalAttributeMatrixVectorIndexing = !strict;
+  r.limits.generalSamplerIndexing = !strict;
+  r.limits.generalVaryingIndexing = true;
+  r.limits.generalVariableIndexing = true;
+  r.limits.generalConstantMatrixVectorIndexing = true;
+  return r;
+}
+
 
 void initializeGlslangOnce() {
   static std::once_flag once;

@@ -8,8 +8,6 @@
 #include <string_view>
 #include <vector>
 
-struct TBuiltInResource;
-
 namespace lanevm::compiler {
 
 struct Limits {
@@ -85,10 +83,5 @@ const std::vector<LimitField>& limitFields();
 // False, with the reason, for an unknown name or a value out of the field's range.
 bool setLimit(Limits& limits, std::string_view name, int64_t value, std::string& error);
 bool getLimit(const Limits& limits, std::string_view name, int64_t& value);
-
-// glslang's resource struct for `limits`. `strict` turns on glslang's GLSL
-// ES 1.00 Appendix A checks (as glslang's own Test/100.conf does for the
-// loop and sampler/attribute rules).
-TBuiltInResource toGlslangResources(const Limits& limits, bool strict);
 
 }  // namespace lanevm::compiler

@@ -129,23 +129,40 @@ void preprocessSource(const uint8_t* data, size_t size) {
   }
 }
 
+// Gives a one-stage file's mutated payload a right size and checksum, so
+// that mutations get past the CRC to the reader and the verifier (the CRC
+// itself is tested).
+void fixStage(uint8_t* bytes, size_t size) {
+  if (size < 16) return;
+  const uint32_t payload = uint32_t(size - 16), crc = vm::crc32(bytes + 16, payload);
+  for (int k = 0; k < 4; ++k) bytes[8 + k] = uint8_t(payload >> (8 * k)), bytes[12 + k] = uint8_t(crc >> (8 * k));
+}
+
 void runBytecode(const uint8_t* data, size_t size) {
-  // Give the mutated payload a right size and checksum, so that mutations get
-  // past the CRC to the reader and the verifier (the CRC itself is tested).
   std::vector<uint8_t> bytes(data, data + size);
-  if (bytes.size() >= 16) {
-    const uint32_t payload = uint32_t(bytes.size() - 16), crc = vm::crc32(bytes.data() + 16, payload);
-    for (int k = 0; k < 4; ++k) bytes[8 + k] = uint8_t(payload >> (8 * k)), bytes[12 + k] = uint8_t(crc >> (8 * k));
+  if (bytes.size() >= 12 && std::memcmp(bytes.data(), "LVMP", 4) == 0) {
+    // A linked program: each stage's size kept within the file, and each fixed.
+    for (size_t at = 12; at + 4 <= bytes.size();) {
+      uint32_t n = 0;
+      for (int k = 0; k < 4; ++k) n |= uint32_t(bytes[at + k]) << (8 * k);
+      n = uint32_t(std::min<size_t>(n, bytes.size() - at - 4));
+      for (int k = 0; k < 4; ++k) bytes[at + k] = uint8_t(n >> (8 * k));
+      fixStage(bytes.data() + at + 4, n);
+      at += 4 + n;
+    }
+  } else {
+    fixStage(bytes.data(), bytes.size());
   }
-  lvm_stage stage;
-  if (lvm_file_stage(bytes.data(), bytes.size(), &stage) != LVM_OK) return;
+  uint32_t stages = 0;
+  if (lvm_lvm_stages(bytes.data(), bytes.size(), &stages) != LVM_OK) return;
+  const bool vertex = stages & (1u << LVM_STAGE_VERTEX);
   // Data from the input's own bytes, so that the fuzzer steers it too.
   std::vector<uint32_t> words(64);
   for (size_t i = 0; i < words.size(); ++i) words[i] = size ? uint32_t(data[i % size]) * 0x01010101u ^ uint32_t(i) : 0u;
   for (Context& context : everyBackend()) {
     const Shader file = Shader::lvm(bytes.data(), bytes.size());
     try {
-      const Program program(context, stage == LVM_STAGE_VERTEX ? file : Shader(), stage == LVM_STAGE_FRAGMENT ? file : Shader());
+      const Program program(context, vertex ? file : Shader(), vertex ? Shader() : file);
       drawWithWords(program, words, 19);
     } catch (const Error& e) {
       if (e.status() != LVM_ERROR_INVALID_PROGRAM) __builtin_trap();  // the reader or the verifier refuses it, or it runs

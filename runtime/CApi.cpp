@@ -383,6 +383,32 @@ const uint8_t* lvm_program_lvm(const lvm_program* program, lvm_stage stage, size
   });
 }
 
+const uint8_t* lvm_program_save(const lvm_program* program, uint32_t flags, size_t* size) {
+  if (size) *size = 0;
+  return answered<const uint8_t*>(nullptr, [&]() -> const uint8_t* {
+    if (flags & ~uint32_t(LVM_SAVE_STRIP)) fail(LVM_ERROR_INVALID_ARGUMENT, "unknown save flags " + std::to_string(flags));
+    const std::vector<uint8_t>& file = need(program, "the program").impl->file(flags & LVM_SAVE_STRIP);
+    if (size) *size = file.size();
+    return file.data();
+  });
+}
+
+lvm_status lvm_lvm_stages(const void* data, size_t size, uint32_t* stages) {
+  return guarded([&] {
+    needPointer(data, "the data");
+    needPointer(stages, "the stages pointer");
+    const auto* bytes = static_cast<const uint8_t*>(data);
+    std::vector<lanevm::vm::Program> programs;
+    std::string error;
+    if (!lanevm::vm::readLvmFile(std::vector<uint8_t>(bytes, bytes + size), programs, error))
+      fail(LVM_ERROR_INVALID_PROGRAM, error);
+    uint32_t bits = 0;
+    for (const auto& p : programs)
+      bits |= 1u << (p.stage == lanevm::Stage::Vertex ? LVM_STAGE_VERTEX : LVM_STAGE_FRAGMENT);
+    *stages = bits;
+  });
+}
+
 const uint32_t* lvm_program_spirv(const lvm_program* program, lvm_stage stage, size_t* word_count) {
   if (word_count) *word_count = 0;
   return answered<const uint32_t*>(nullptr, [&]() -> const uint32_t* {
@@ -412,17 +438,6 @@ lvm_status lvm_program_stats_get(const lvm_program* program, lvm_stage stage, lv
   });
 }
 
-lvm_status lvm_file_stage(const void* bytes, size_t size, lvm_stage* stage) {
-  return guarded([&] {
-    needPointer(bytes, "the bytes");
-    needPointer(stage, "the stage pointer");
-    lanevm::vm::Program p;
-    std::string error;
-    const auto* b = static_cast<const uint8_t*>(bytes);
-    if (!lanevm::vm::readProgram(std::vector<uint8_t>(b, b + size), p, error)) fail(LVM_ERROR_INVALID_PROGRAM, error);
-    *stage = p.stage == Stage::Vertex ? LVM_STAGE_VERTEX : LVM_STAGE_FRAGMENT;
-  });
-}
 
 const char* lvm_opcode_table(void) {
   static const std::string table = lanevm::vm::opcodeTableMarkdown();
@@ -430,7 +445,8 @@ const char* lvm_opcode_table(void) {
 }
 
 const char* lvm_compiler_pass(uint32_t index) {
-  return index < std::size(lanevm::compiler::kTracedPasses) ? lanevm::compiler::kTracedPasses[index] : nullptr;
+  const lanevm::runtime::ShaderCompiler* compiler = lanevm::runtime::shaderCompiler();
+  return compiler ? compiler->tracedPass(index) : nullptr;
 }
 
 const char* lvm_program_trace(const lvm_program* program, lvm_stage stage, const char* pass) {

@@ -56,25 +56,19 @@ void Context::useEs2MinimumLimits() {
 }
 
 std::shared_ptr<const CompiledStage> Context::compile(Stage stage, bool spirv, const std::string& bytes,
-                                                      const std::string& name, compiler::Mode mode, uint32_t flags) {
-  compiler::CompileOptions options;
-  options.stage = stage;
-  options.fileName = name;
-  options.mode = mode;
-  options.optimize = !(flags & LVM_PROGRAM_NO_OPTIMIZE);
-  options.preshader = !(flags & LVM_PROGRAM_NO_PRESHADER);
-  options.trace = flags & LVM_PROGRAM_TRACE;
-  options.profile = flags & LVM_PROGRAM_WEBGL1 ? compiler::Profile::WebGl1 : compiler::Profile::Gles;
-  options.emulatePrecision = flags & LVM_PROGRAM_EMULATE_PRECISION;
-  options.nameLocals = flags & LVM_PROGRAM_NAME_LOCALS;
-  options.limits = limits().compile;
+                                                      const std::string& name, lvm_mode mode, uint32_t flags) {
+  const ShaderCompiler* compiler = shaderCompiler();
+  if (!compiler)
+    fail(LVM_ERROR_UNSUPPORTED, name + ": this is lanevm's core library, which has no compiler: give the program as "
+                                       ".lvm files (lanevm compile), or link liblanevm for GLSL and SPIR-V");
+  const compiler::Limits limits = this->limits().compile;
   // The key: everything the result depends on.
   std::string key;
   key += char('0' + int(stage)), key += spirv ? 'S' : 'G', key += char('0' + int(mode));
   key += std::to_string(flags) + ",";
   for (const compiler::LimitField& f : compiler::limitFields()) {
     int64_t value = 0;
-    compiler::getLimit(options.limits, f.name, value);
+    compiler::getLimit(limits, f.name, value);
     key += std::to_string(value) + ",";
   }
   key += std::to_string(name.size()) + ":" + name + bytes;
@@ -85,26 +79,7 @@ std::shared_ptr<const CompiledStage> Context::compile(Stage stage, bool spirv, c
       return it->second->second;
     }
   }
-  compiler::CompiledShader shader;
-  if (spirv) {
-    std::vector<uint32_t> words(bytes.size() / 4);
-    std::memcpy(words.data(), bytes.data(), words.size() * 4);
-    if (bytes.size() % 4 != 0) {
-      shader.diagnostics.push_back({compiler::Diagnostic::Severity::Error, name, 0, 0,
-                                    "a SPIR-V module is a whole number of 32-bit words; this is " +
-                                        std::to_string(bytes.size()) + " bytes"});
-    } else {
-      shader = compiler::compileSpirv(words, options);
-    }
-  } else {
-    shader = compiler::compileGlsl(bytes, options);
-  }
-  auto compiled = std::make_shared<CompiledStage>();
-  compiled->log = compiler::format(shader.diagnostics);
-  compiled->reflection = shader.reflection;
-  compiled->spirv = std::move(shader.spirv);
-  compiled->trace = std::move(shader.trace);
-  if (shader.ok()) compiled->program = std::move(shader.program);
+  std::shared_ptr<const CompiledStage> compiled = compiler->compile({stage, spirv, bytes, name, mode, flags, limits});
   std::lock_guard<std::mutex> lock(mutex_);
   if (auto it = cacheIndex_.find(key); it != cacheIndex_.end()) return it->second->second;  // another thread's
   cache_.emplace_back(key, compiled);

@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "compiler/Compiler.h"
+#include "compiler/Limits.h"
+#include "runtime/ShaderCompiler.h"
 #include "runtime/ThreadPool.h"
 #include "vm/Backend.h"
 
@@ -21,15 +22,6 @@ namespace lanevm::runtime {
 struct RuntimeLimits {
   compiler::Limits compile;
   vm::ExecutionLimits execution;
-};
-
-// One stage's shader as compiled: shared by every program that uses it.
-struct CompiledStage {
-  std::optional<vm::VerifiedProgram> program;  // none when it failed
-  std::vector<uint32_t> spirv;                 // empty for a .lvm file
-  Reflection reflection;
-  std::string log;  // the diagnostics, FILE:LINE:COL: ... a line
-  std::vector<compiler::PassOutput> trace;  // with LVM_PROGRAM_TRACE: each pass's output
 };
 
 class Context {
@@ -46,9 +38,10 @@ class Context {
 
   // A GLSL or SPIR-V shader compiled with this mode, these LVM_PROGRAM_*
   // flags and the context's limits, from the cache when it has been
-  // compiled before.
+  // compiled before; LVM_ERROR_UNSUPPORTED where the library has no
+  // compiler (the core alone).
   std::shared_ptr<const CompiledStage> compile(Stage stage, bool spirv, const std::string& bytes,
-                                               const std::string& name, compiler::Mode mode, uint32_t flags);
+                                               const std::string& name, lvm_mode mode, uint32_t flags);
 
  private:
   vm::Backend backend_;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <set>
 
-#include "compiler/Compiler.h"
 #include "runtime/ApiError.h"
 #include "runtime/Linker.h"
 #include "vm/Disassembler.h"
@@ -30,29 +29,29 @@ std::string arrayBase(const std::string& name, uint32_t& index, bool& indexed) {
   return name.substr(0, open);
 }
 
-std::shared_ptr<const CompiledStage> readLvm(const lvm_shader_desc& d, Stage stage) {
+// A .lvm file's stages, verified. Given as the vertex shader, a file may
+// hold a linked program (both stages, the fragment shader then none).
+std::vector<std::shared_ptr<const CompiledStage>> readLvm(const lvm_shader_desc& d, Stage stage) {
+  const std::string name = d.name ? d.name : "<lvm>";
   const auto* bytes = static_cast<const uint8_t*>(d.data);
-  vm::Program program;
+  std::vector<vm::Program> programs;
   std::string error;
-  if (!vm::readProgram(std::vector<uint8_t>(bytes, bytes + d.size), program, error))
-    fail(LVM_ERROR_INVALID_PROGRAM, std::string(d.name ? d.name : "<lvm>") + ": " + error);
-  if (program.stage != stage)
-    fail(LVM_ERROR_INVALID_PROGRAM, std::string(d.name ? d.name : "<lvm>") + ": the file holds a " +
-                                        stageName(program.stage) + " shader, given as the " + stageName(stage) + " shader");
-  auto compiled = std::make_shared<CompiledStage>();
-  compiled->reflection = program.reflection;
-  compiled->program = vm::verify(std::move(program), error);
-  if (!compiled->program)
-    fail(LVM_ERROR_INVALID_PROGRAM, std::string(d.name ? d.name : "<lvm>") + ": the verifier rejects it: " + error);
-  return compiled;
-}
-
-compiler::Mode toMode(lvm_mode m) {
-  switch (m) {
-    case LVM_MODE_STRICT: return compiler::Mode::Strict;
-    case LVM_MODE_RELAXED: return compiler::Mode::Relaxed;
-    default: return compiler::Mode::Auto;
+  if (!vm::readLvmFile(std::vector<uint8_t>(bytes, bytes + d.size), programs, error))
+    fail(LVM_ERROR_INVALID_PROGRAM, name + ": " + error);
+  if (programs.size() > 1 && stage != Stage::Vertex)
+    fail(LVM_ERROR_INVALID_PROGRAM, name + ": a linked program's file is given as the vertex shader, with no fragment shader");
+  if (programs.size() == 1 && programs[0].stage != stage)
+    fail(LVM_ERROR_INVALID_PROGRAM, name + ": the file holds a " + stageName(programs[0].stage) + " shader, given as the " +
+                                        stageName(stage) + " shader");
+  std::vector<std::shared_ptr<const CompiledStage>> stages;
+  for (vm::Program& program : programs) {
+    auto compiled = std::make_shared<CompiledStage>();
+    compiled->reflection = program.reflection;
+    compiled->program = vm::verify(std::move(program), error);
+    if (!compiled->program) fail(LVM_ERROR_INVALID_PROGRAM, name + ": the verifier rejects it: " + error);
+    stages.push_back(std::move(compiled));
   }
+  return stages;
 }
 
 }  // namespace
@@ -64,7 +63,8 @@ const std::string& StageProgram::disassembly() const {
 
 const std::string& StageProgram::spirvAssembly() const {
   std::call_once(assembled_, [&] {
-    if (!spirv().empty()) spirvAssembly_ = compiler::disassembleSpirv(spirv());
+    // SPIR-V is there only where a compiler made it.
+    if (!spirv().empty() && shaderCompiler()) spirvAssembly_ = shaderCompiler()->disassembleSpirv(spirv());
   });
   return spirvAssembly_;
 }
@@ -92,12 +92,19 @@ LinkedProgram::LinkedProgram(std::shared_ptr<Context> context, const lvm_program
     if (d.data == nullptr) fail(LVM_ERROR_INVALID_ARGUMENT, std::string(stageName(stage)) + " shader: data is NULL");
     std::shared_ptr<const CompiledStage> compiled;
     if (d.kind == LVM_SOURCE_LVM) {
-      compiled = readLvm(d, stage);
+      const auto stages = readLvm(d, stage);
+      if (stages.size() > 1) {  // a linked program: both stages from the vertex shader's file
+        if (desc.fragment.kind != LVM_SOURCE_NONE)
+          fail(LVM_ERROR_INVALID_ARGUMENT, "the vertex shader's .lvm file holds a linked program: give no fragment shader");
+        stages_[0].emplace(stages[0]), stages_[1].emplace(stages[1]);
+        break;
+      }
+      compiled = stages[0];
     } else {
       const char* text = static_cast<const char*>(d.data);
       const std::string bytes = d.kind == LVM_SOURCE_GLSL && d.size == 0 ? std::string(text) : std::string(text, d.size);
       const std::string name = d.name ? d.name : std::string("<") + stageName(stage) + " shader>";
-      compiled = context_->compile(stage, d.kind == LVM_SOURCE_SPIRV, bytes, name, toMode(desc.mode), desc.flags);
+      compiled = context_->compile(stage, d.kind == LVM_SOURCE_SPIRV, bytes, name, desc.mode, desc.flags);
     }
     log_ += compiled->log;
     if (!compiled->program) failures += compiled->log;
@@ -194,6 +201,20 @@ void LinkedProgram::addStage(Stage s, const StageProgram& stage) {
     e.name = b.name, e.size = std::max(e.size, b.size);
     e.block[si] = int32_t(k);
   }
+}
+
+const std::vector<uint8_t>& LinkedProgram::file(bool strip) const {
+  std::call_once(saved_[strip], [&] {
+    std::vector<vm::Program> kept;
+    for (const auto& s : stages_)
+      if (s) kept.push_back(strip ? vm::stripped(s->program()) : s->program());
+    if (kept.size() == 1) {
+      file_[strip] = vm::writeProgram(kept[0]);
+      return;
+    }
+    file_[strip] = vm::writeLinkedProgram({&kept[0], &kept[1]});
+  });
+  return file_[strip];
 }
 
 int32_t LinkedProgram::uniformLocation(std::string_view name) const {

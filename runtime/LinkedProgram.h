@@ -60,7 +60,7 @@ class StageProgram {
   const vm::Program& program() const { return verified().program(); }
   const Reflection& reflection() const { return compiled_->reflection; }
   const std::vector<uint32_t>& spirv() const { return compiled_->spirv; }
-  const std::vector<compiler::PassOutput>& trace() const { return compiled_->trace; }
+  const std::vector<TracedPass>& trace() const { return compiled_->trace; }
   const std::string& disassembly() const;
   const std::string& spirvAssembly() const;
   const std::vector<uint8_t>& lvm() const;
@@ -108,6 +108,10 @@ class LinkedProgram {
   bool declaresInput(Stage s, std::string_view name) const;
   bool declaresOutput(Stage s, std::string_view name) const;
 
+  // The whole program as one .lvm file (both stages linked, or the one it
+  // has), stripped of what only tools read or not: made once each.
+  const std::vector<uint8_t>& file(bool strip) const;
+
  private:
   void addStage(Stage s, const StageProgram& stage);
 
@@ -120,6 +124,8 @@ class LinkedProgram {
   std::array<std::vector<InterfaceEntry>, kStages> inputs_, outputs_;
   std::vector<BlockEntry> blocks_;
   PlanePath planePath_;
+  mutable std::once_flag saved_[2];
+  mutable std::vector<uint8_t> file_[2];
 };
 
 // GL's type number of a basic type (LVM_FLOAT_VEC3, LVM_SAMPLER_2D).

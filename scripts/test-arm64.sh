@@ -2,8 +2,9 @@
 # make test-arm64: the VM on AArch64, cross-built with Debian's
 # g++-aarch64-linux-gnu and run under qemu-user, against the x86-64 host's
 # scalar reference, bit for bit.
-#   1. A VM-only build (LANEVM_VM_ONLY: no compiler, glslang or runtime) of
-#      the VM library, lanevm-run-lvm and the VM's tests.
+#   1. A core-only build (LANEVM_CORE_ONLY: no compiler, glslang or
+#      SPIRV-Tools) of the core library, lanevm-run-lvm (on its public API)
+#      and the VM's tests.
 #   2. Every opcode test on every backend the emulated CPU has: NEON,
 #      generic vectors and the scalar reference.
 #   3. Every seed shader, compiled to .lvm on the host and run on a
@@ -21,7 +22,7 @@ HOST=${1:-build}
 ARM=${2:-build-arm64}
 VERTICES=1001  # not a multiple of any batch: the last batch is partial
 
-cmake -S . -B "$ARM" -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake -DLANEVM_VM_ONLY=ON \
+cmake -S . -B "$ARM" -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu.cmake -DLANEVM_CORE_ONLY=ON \
   -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$ARM" -j "$(nproc)" --target lanevm_vm_tests lanevm-run-lvm -- --no-print-directory
 qemu=(qemu-aarch64 -L /usr/aarch64-linux-gnu)

@@ -1,7 +1,7 @@
-# The tests that need nothing but the VM: in a VM-only build (make
+# The tests that need nothing but the VM: in a core-only build (make
 # test-arm64) they are all there is, run on every backend the target has.
 set(VM_TESTS test_opcodes.cpp)
-if(LANEVM_VM_ONLY)
+if(LANEVM_CORE_ONLY)
   add_executable(lanevm_vm_tests ${VM_TESTS})
   target_link_libraries(lanevm_vm_tests PRIVATE lanevm_vm GTest::gtest_main)
   target_include_directories(lanevm_vm_tests PRIVATE ${PROJECT_SOURCE_DIR})
@@ -161,8 +161,8 @@ add_exit_test(cli_run_draw_too_large 1 "'count' is 1000000000000, more than the 
               run ${SHADERS}/transform.vert --input ${BAD}/huge_count.json)
 add_exit_test(cli_corrupt_lvm 1 "corrupt.lvm: error: unsupported .lvm format version" disasm ${BAD}/corrupt.lvm)
 
-# lanevm-run-lvm, the VM alone: the same outputs as `lanevm run`, byte for
-# byte, and a clear error for each kind of bad input.
+# lanevm-run-lvm, the core library alone: the same outputs as `lanevm
+# run`, byte for byte, and a clear error for each kind of bad input.
 set(RUN_LVM $<TARGET_FILE:lanevm-run-lvm>)
 add_test(NAME run_lvm_matches_lanevm_run
   COMMAND ${CMAKE_COMMAND} -DRUN_LVM=${RUN_LVM} -DCLI=${LANEVM_CLI} -DLVM=${LVM} -DSOURCE=${SHADERS}/transform.vert
@@ -172,9 +172,9 @@ add_tool_exit_test(${RUN_LVM} run_lvm_usage 2 "usage: lanevm-run-lvm PROGRAM.lvm
 add_tool_exit_test(${RUN_LVM} run_lvm_corrupt 1 "corrupt.lvm: unsupported .lvm format version"
                    ${BAD}/corrupt.lvm ${BAD}/transform.json)
 add_tool_exit_test(${RUN_LVM} run_lvm_missing_data 1 "cannot read ${BAD}/absent.json" ${LVM} ${BAD}/absent.json)
-add_tool_exit_test(${RUN_LVM} run_lvm_bad_uniform 1 "uniforms.u_mvp_matrix: 2 numbers, expected 16"
+add_tool_exit_test(${RUN_LVM} run_lvm_bad_uniform 1 "uniform 'u_mvp_matrix' is a mat4: expected 16 numbers, got 2"
                    ${LVM} ${BAD}/bad_uniform.json)
-add_tool_exit_test(${RUN_LVM} run_lvm_huge_count 1 "'count' must be a whole number of invocations, 0 to 1048576"
+add_tool_exit_test(${RUN_LVM} run_lvm_huge_count 1 "'count' is 1000000000000, more than the 1048576 this command runs"
                    ${LVM} ${BAD}/huge_count.json)
 add_tool_exit_test(${RUN_LVM} run_lvm_unknown_backend 1 "unknown backend 'mmx'" ${LVM} ${BAD}/transform.json mmx)
 add_tool_exit_test(${RUN_LVM} run_lvm_not_json 1 "is not a JSON object" ${LVM} ${BAD}/while_loop.vert)

@@ -64,6 +64,16 @@ bool applyLimits(Context& context, const std::vector<std::string>& limits) {
   return true;
 }
 
+lvm_mode programMode(const SourceOptions& o) {
+  return o.strict ? LVM_MODE_STRICT : o.relaxed ? LVM_MODE_RELAXED : LVM_MODE_AUTO;
+}
+
+uint32_t programFlags(const SourceOptions& o) {
+  return (o.noOptimize ? LVM_PROGRAM_NO_OPTIMIZE : 0) | (o.noPreshader ? LVM_PROGRAM_NO_PRESHADER : 0) |
+         (o.printAfter.empty() ? 0 : LVM_PROGRAM_TRACE) | (o.profile == "webgl1" ? LVM_PROGRAM_WEBGL1 : 0) |
+         (o.precision == "emulate" ? LVM_PROGRAM_EMULATE_PRECISION : 0) | o.extraFlags;
+}
+
 std::optional<Loaded> load(Context& context, const std::string& file, const SourceOptions& o, int& code) {
   std::string bytes;
   if (!readFile(file, bytes)) {
@@ -73,10 +83,13 @@ std::optional<Loaded> load(Context& context, const std::string& file, const Sour
   const bool lvm = endsWith(file, ".lvm");
   lvm_stage stage = LVM_STAGE_VERTEX;
   if (lvm) {
-    if (lvm_file_stage(bytes.data(), bytes.size(), &stage) != LVM_OK) {
+    uint32_t stages = 0;
+    if (lvm_lvm_stages(bytes.data(), bytes.size(), &stages) != LVM_OK) {
       std::fprintf(stderr, "%s: error: %s\n", file.c_str(), lvm_last_error());
       return code = 1, std::nullopt;
     }
+    // A linked program's file goes in as the vertex shader, as one stage's of its stage.
+    if (!(stages & (1u << LVM_STAGE_VERTEX))) stage = LVM_STAGE_FRAGMENT;
   } else if (o.stage == "vert" || o.stage == "frag") {
     stage = o.stage == "vert" ? LVM_STAGE_VERTEX : LVM_STAGE_FRAGMENT;
   } else if (auto s = stageOfName(file)) {
@@ -86,13 +99,9 @@ std::optional<Loaded> load(Context& context, const std::string& file, const Sour
     return code = 2, std::nullopt;
   }
   const Shader shader = lvm ? Shader::lvm(bytes.data(), bytes.size(), file) : Shader::glsl(bytes, file);
-  const lvm_mode mode = o.strict ? LVM_MODE_STRICT : o.relaxed ? LVM_MODE_RELAXED : LVM_MODE_AUTO;
-  const uint32_t flags = (o.noOptimize ? LVM_PROGRAM_NO_OPTIMIZE : 0) | (o.noPreshader ? LVM_PROGRAM_NO_PRESHADER : 0) |
-                         (o.printAfter.empty() ? 0 : LVM_PROGRAM_TRACE) | (o.profile == "webgl1" ? LVM_PROGRAM_WEBGL1 : 0) |
-                         (o.precision == "emulate" ? LVM_PROGRAM_EMULATE_PRECISION : 0) | o.extraFlags;
   try {
-    Program program = stage == LVM_STAGE_VERTEX ? Program(context, shader, {}, mode, flags)
-                                                : Program(context, {}, shader, mode, flags);
+    Program program = stage == LVM_STAGE_VERTEX ? Program(context, shader, {}, programMode(o), programFlags(o))
+                                                : Program(context, {}, shader, programMode(o), programFlags(o));
     std::fputs(program.log().c_str(), stderr);  // warnings
     return Loaded{std::move(program), stage, lvm ? std::string() : std::move(bytes)};
   } catch (const Error& e) {

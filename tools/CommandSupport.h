@@ -38,8 +38,13 @@ void addSourceOptions(CLI::App* command, SourceOptions& o);
 // Applies --limit NAME=VALUE; false (usage) with a message for a bad one.
 bool applyLimits(Context& context, const std::vector<std::string>& limits);
 
-// A program of one stage from a GLSL or .lvm file, its diagnostics on
-// stderr. The exit code through `code` on failure.
+// The LVM_MODE_* and LVM_PROGRAM_* flags the options ask for.
+lvm_mode programMode(const SourceOptions& o);
+uint32_t programFlags(const SourceOptions& o);
+
+// A program from a GLSL or .lvm file (one stage, or a linked program's
+// file: `stage` is then the vertex stage), its diagnostics on stderr. The
+// exit code through `code` on failure.
 struct Loaded {
   Program program;
   lvm_stage stage;

@@ -70,7 +70,7 @@ std::string unknownName(const std::string& kind, const std::string& name, const 
 }  // namespace
 
 bool RunData::read(const std::string& text, const Program& program, State& state, lvm_stage stage, size_t maxCount,
-                   std::string& error) {
+                   std::string& error, bool ignoreUnknown) {
   const json data = json::parse(text, nullptr, false);
   if (data.is_discarded() || !data.is_object()) return error = "the data is not a JSON object", false;
   for (auto it = data.begin(); it != data.end(); ++it)
@@ -93,7 +93,7 @@ bool RunData::read(const std::string& text, const Program& program, State& state
         const std::string where = std::string(key) + "." + it.key();
         const int32_t index = program.inputLocation(stage, it.key().c_str());
         if (index < 0) {
-          if (lvm_declares_input(program.get(), stage, it.key().c_str())) continue;  // inactive
+          if (ignoreUnknown || program.declaresInput(stage, it.key().c_str())) continue;  // inactive
           return error = "no input named '" + it.key() + "' (inputs: " + namesOf(inputs) + ")", false;
         }
         const lvm_variable_info& info = inputs[size_t(index)];
@@ -140,7 +140,7 @@ bool RunData::read(const std::string& text, const Program& program, State& state
         if (location < 0) {
           const std::string why = unknownName("uniform", it.key(), uniforms);
           const bool structRoot = why.rfind("no ", 0) != 0;
-          if (!structRoot && lvm_declares_uniform(program.get(), it.key().c_str())) continue;  // inactive
+          if (!structRoot && (ignoreUnknown || program.declaresUniform(it.key().c_str()))) continue;  // inactive
           return error = why, false;
         }
         check(lvm_uniform_numbers(state.get(), location, values.size(), values.data()));

@@ -16,8 +16,10 @@ class RunData {
  public:
   // Parses `text` and sets the state's uniforms and the stage's inputs from
   // it; the input buffers live in this object, so it must outlive the draw.
+  // With `ignoreUnknown`, data for a name the program does not declare is
+  // ignored too (as for one stage of a program whose data names both's).
   bool read(const std::string& text, const Program& program, State& state, lvm_stage stage, size_t maxCount,
-            std::string& error);
+            std::string& error, bool ignoreUnknown = false);
   size_t count() const { return count_; }
 
  private:

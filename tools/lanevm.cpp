@@ -37,8 +37,34 @@ void printVariables(const char* title, const std::vector<lvm_variable_info>& var
   }
 }
 
+// A vertex and a fragment shader compiled and linked into one .lvm file.
+int runLink(const std::string& vertexFile, const std::string& fragmentFile, const SourceOptions& o,
+            const std::string& outFile, bool strip) {
+  Context context(1);
+  if (!applyLimits(context, o.limits)) return 2;
+  std::string vertex, fragment;
+  for (const auto& [path, text] : {std::pair{&vertexFile, &vertex}, std::pair{&fragmentFile, &fragment}})
+    if (!readFile(*path, *text)) {
+      std::fprintf(stderr, "%s: error: cannot read the file\n", path->c_str());
+      return 1;
+    }
+  try {
+    const Program p(context, Shader::glsl(vertex, vertexFile), Shader::glsl(fragment, fragmentFile), programMode(o),
+                    programFlags(o));
+    std::fputs(p.log().c_str(), stderr);  // warnings
+    const std::vector<uint8_t> bytes = p.save(strip);
+    if (!outFile.empty() && !writeFile(outFile, bytes.data(), bytes.size())) return 1;
+    std::printf("%s + %s: ok, linked, %zu bytes as a .lvm file%s\n", vertexFile.c_str(), fragmentFile.c_str(),
+                bytes.size(), strip ? " (stripped)" : "");
+    return 0;
+  } catch (const Error& e) {
+    std::fputs(e.what(), stderr);
+    return 1;
+  }
+}
+
 int runCompile(const std::string& file, const SourceOptions& o, const std::string& outFile, bool spirvDis,
-               bool reflect) {
+               bool reflect, bool strip) {
   Context context(1);
   if (!applyLimits(context, o.limits)) return 2;
   int code = 0;
@@ -59,7 +85,7 @@ int runCompile(const std::string& file, const SourceOptions& o, const std::strin
     std::printf("; ---- after %s%s\n%s", pass, text ? "" : ": did not run (--no-optimize?)", text ? text : "");
   }
   if (!outFile.empty()) {
-    const std::vector<uint8_t> bytes = p.lvmFile(stage);
+    const std::vector<uint8_t> bytes = p.save(strip);
     if (!writeFile(outFile, bytes.data(), bytes.size())) return 1;
   }
   if (!reflect && !spirvDis && o.printAfter.empty()) {
@@ -79,7 +105,13 @@ int runDisasm(const std::string& file, const SourceOptions& o) {
   int code = 0;
   auto loaded = load(context, file, o, code);
   if (!loaded) return code;
-  std::fputs(loaded->program.disassembly(loaded->stage).c_str(), stdout);
+  const Program& p = loaded->program;
+  const bool linked = p.hasStage(LVM_STAGE_VERTEX) && p.hasStage(LVM_STAGE_FRAGMENT);
+  for (lvm_stage stage : {LVM_STAGE_VERTEX, LVM_STAGE_FRAGMENT}) {
+    if (!p.hasStage(stage)) continue;
+    if (linked) std::printf("; ---- %s stage\n", stage == LVM_STAGE_VERTEX ? "vertex" : "fragment");
+    std::fputs(p.disassembly(stage).c_str(), stdout);
+  }
   return 0;
 }
 
@@ -239,10 +271,15 @@ int main(int argc, char** argv) {
   }
   drawing.maxIterations = uint64_t(defaultIterations);
 
-  CLI::App* compile = app.add_subcommand("compile", "Compile a GLSL shader to bytecode and report errors");
+  CLI::App* compile = app.add_subcommand("compile", "Compile a GLSL shader, or link a vertex and a fragment shader, to "
+                                                    "bytecode and report errors");
+  std::string fragmentFile;
+  bool strip = false;
   compile->add_option("file", file, "GLSL source (.vert or .frag)")->required();
+  compile->add_option("fragment", fragmentFile, "a fragment shader to link with the vertex shader `file`");
   addSourceOptions(compile, source);
-  compile->add_option("-o,--output", outFile, "Write the program as a .lvm file");
+  compile->add_option("-o,--output", outFile, "Write the program as a .lvm file (a linked program: one file)");
+  compile->add_flag("--strip", strip, "Leave the source text, its name and the line table out of the .lvm file");
   compile->add_flag("--spirv-dis", spirvDis, "Print the SPIR-V assembly");
   compile->add_flag("--reflect", reflect, "Print the inputs, uniforms and outputs");
   std::vector<std::string> passes{"all"};
@@ -314,7 +351,8 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (*compile) return runCompile(file, source, outFile, spirvDis, reflect);
+  if (*compile && !fragmentFile.empty()) return runLink(file, fragmentFile, source, outFile, strip);
+  if (*compile) return runCompile(file, source, outFile, spirvDis, reflect, strip);
   if (*disasm) return runDisasm(file, source);
   if (*run) return runShader(drawing, outFile);
   if (*profile) return runProfile(drawing, profileJson);

@@ -158,12 +158,15 @@ bool readProgram(const std::vector<uint8_t>& bytes, Program& p, std::string& err
     return false;
   }
   Reader header(bytes.data() + 4, kHeaderBytes - 4);
-  const uint16_t version = header.u16();
-  header.u16();
+  const uint16_t version = header.u16(), reserved = header.u16();
   const uint32_t size = header.u32(), checksum = header.u32();
   if (version < kOldestLvmVersion || version > kLvmVersion) {
     error = "unsupported .lvm format version " + std::to_string(version) + " (this build reads " +
             std::to_string(kOldestLvmVersion) + " to " + std::to_string(kLvmVersion) + ")";
+    return false;
+  }
+  if (reserved != 0) {
+    error = "the header's reserved bytes 6-7 are not 0";
     return false;
   }
   if (size != bytes.size() - kHeaderBytes) {
@@ -205,6 +208,65 @@ bool readProgram(const std::vector<uint8_t>& bytes, Program& p, std::string& err
     return false;
   }
   return true;
+}
+
+namespace {
+constexpr char kLinkedMagic[4] = {'L', 'V', 'M', 'P'};
+constexpr size_t kLinkedHeaderBytes = 12;
+}  // namespace
+
+std::vector<uint8_t> writeLinkedProgram(const std::vector<const Program*>& stages) {
+  Writer file;
+  for (char c : kLinkedMagic) file.u8(uint8_t(c));
+  file.u16(kLvmVersion), file.u16(0), file.u32(uint32_t(stages.size()));
+  for (const Program* p : stages) {
+    const std::vector<uint8_t> one = writeProgram(*p);
+    file.u32(uint32_t(one.size()));
+    file.bytes.insert(file.bytes.end(), one.begin(), one.end());
+  }
+  return file.bytes;
+}
+
+bool readLvmFile(const std::vector<uint8_t>& bytes, std::vector<Program>& stages, std::string& error) {
+  stages.clear();
+  if (bytes.size() < 4 || std::memcmp(bytes.data(), kLinkedMagic, 4) != 0) {
+    Program one;
+    if (!readProgram(bytes, one, error)) return false;
+    stages.push_back(std::move(one));
+    return true;
+  }
+  if (bytes.size() < kLinkedHeaderBytes) return error = "the file ends in the middle of its header", false;
+  Reader header(bytes.data() + 4, kLinkedHeaderBytes - 4);
+  const uint16_t version = header.u16(), reserved = header.u16();
+  const uint32_t count = header.u32();
+  if (version < kOldestLvmVersion || version > kLvmVersion)
+    return error = "unsupported .lvm format version " + std::to_string(version), false;
+  if (reserved != 0) return error = "the header's reserved bytes 6-7 are not 0", false;
+  if (count < 1 || count > 2) return error = "a linked program has 1 or 2 stages, not " + std::to_string(count), false;
+  size_t at = kLinkedHeaderBytes;
+  for (uint32_t k = 0; k < count; ++k) {
+    if (bytes.size() - at < 4) return error = "the file ends before stage " + std::to_string(k), false;
+    Reader sizeReader(bytes.data() + at, 4);
+    const uint32_t size = sizeReader.u32();
+    at += 4;
+    if (size > bytes.size() - at) return error = "stage " + std::to_string(k) + " runs past the end of the file", false;
+    Program p;
+    if (!readProgram(std::vector<uint8_t>(bytes.begin() + ptrdiff_t(at), bytes.begin() + ptrdiff_t(at + size)), p, error))
+      return error = "stage " + std::to_string(k) + ": " + error, false;
+    if (!stages.empty() && stages.back().stage >= p.stage)
+      return error = "a linked program's stages are a vertex and then a fragment shader", false;
+    stages.push_back(std::move(p));
+    at += size;
+  }
+  if (at != bytes.size()) return error = "bytes left over after the last stage", false;
+  return true;
+}
+
+Program stripped(Program program) {
+  program.source.clear(), program.sourceName.clear();
+  program.lines.clear(), program.preshaderLines.clear();
+  program.locals.clear();
+  return program;
 }
 
 }  // namespace lanevm::vm

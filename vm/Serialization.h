@@ -1,16 +1,27 @@
-// The .lvm file: a compiled program that loads without the compiler.
+// The .lvm file: a compiled program that loads without the compiler. One
+// stage:
 //
 //   offset 0  "LVM1"                magic
 //          4  u16 format version    (kLvmVersion)
-//          6  u16 0                 reserved
+//          6  u16 0                 reserved: must be 0
 //          8  u32 payload bytes
 //         12  u32 CRC-32 of the payload (IEEE polynomial, as zlib)
 //         16  payload: the Program, field after field, little-endian;
 //             strings and lists are a u32 count and their items.
 //
-// Reading checks the magic, version, size, checksum and every count against
-// the bytes left, so a truncated or corrupt file is an error, never a crash.
-// A program read from a file still goes through the verifier before it runs.
+// Or a linked program, its stages in order, vertex first:
+//
+//   offset 0  "LVMP"                magic
+//          4  u16 format version    (kLvmVersion)
+//          6  u16 0                 reserved: must be 0
+//          8  u32 stages (1 or 2)
+//         12  for each stage: u32 bytes, then a one-stage file as above
+//
+// Reading checks the magic, version, reserved bytes, sizes, checksum and
+// every count against the bytes left, so a truncated or corrupt file is an
+// error, never a crash. A program read from a file still goes through the
+// verifier before it runs. A file holds the shader's source and line table
+// for tools unless it was written stripped.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +38,14 @@ constexpr uint16_t kOldestLvmVersion = 4;
 
 std::vector<uint8_t> writeProgram(const Program& program);
 bool readProgram(const std::vector<uint8_t>& bytes, Program& program, std::string& error);
+
+// A linked program's file, from its stages in order.
+std::vector<uint8_t> writeLinkedProgram(const std::vector<const Program*>& stages);
+// Either kind of file: its stages, vertex before fragment, each at most once.
+bool readLvmFile(const std::vector<uint8_t>& bytes, std::vector<Program>& stages, std::string& error);
+// The program without what only tools read: the source text and its name,
+// the line tables, the local variables' names. It runs the same.
+Program stripped(Program program);
 
 uint32_t crc32(const uint8_t* data, size_t size);
 

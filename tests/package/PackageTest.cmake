@@ -1,8 +1,11 @@
 # Installs the build into WORK/prefix and builds consumers against what was
 # installed, and nothing else: consumer.c with the C compiler through
-# pkg-config; cpp/ with CMake through find_package(lanevm), which builds
-# cpp/consumer.cpp and the README's API example. The consumers draw 1,000
-# vertices and check them; the example must print what its comment says.
+# pkg-config (lanevm.pc); core/core_consumer.c through lanevm-core.pc, on a
+# linked program the installed `lanevm compile` made; cpp/ with CMake
+# through find_package(lanevm), which builds cpp/consumer.cpp, the README's
+# API example and the core consumer against lanevm::core. The consumers
+# draw and check what they draw; the example must print what its comment
+# says.
 # Then samples/rasterizer, built alone against the install.
 # Run by CTest (tests/CMakeLists.txt) with -DBUILD=... -DSOURCE=...
 # -DWORK=... -DCC=... -DREADME=... -DSAMPLES=...
@@ -27,15 +30,37 @@ if(NOT found EQUAL 1)
 endif()
 get_filename_component(pc_dir ${pc_files} DIRECTORY)
 set(ENV{PKG_CONFIG_PATH} ${pc_dir})
-execute_process(COMMAND pkg-config --cflags --libs lanevm OUTPUT_VARIABLE flags OUTPUT_STRIP_TRAILING_WHITESPACE
-                RESULT_VARIABLE code)
-if(NOT code EQUAL 0)
-  message(FATAL_ERROR "pkg-config does not find lanevm in ${pc_dir}")
-endif()
-execute_process(COMMAND pkg-config --variable=libdir lanevm OUTPUT_VARIABLE libdir OUTPUT_STRIP_TRAILING_WHITESPACE)
-separate_arguments(flags UNIX_COMMAND "${flags}")
-run(${CC} -std=c99 -Wall -Werror ${SOURCE}/consumer.c ${flags} -Wl,-rpath,${libdir} -o ${WORK}/c_consumer)
+# A C program built through a pkg-config file; its flags and library directory.
+function(pc_build package source output)
+  execute_process(COMMAND pkg-config --cflags --libs ${package} OUTPUT_VARIABLE flags OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE code)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "pkg-config does not find ${package} in ${pc_dir}")
+  endif()
+  execute_process(COMMAND pkg-config --variable=libdir ${package} OUTPUT_VARIABLE libdir OUTPUT_STRIP_TRAILING_WHITESPACE)
+  separate_arguments(flags UNIX_COMMAND "${flags}")
+  run(${CC} -std=c99 -Wall -Werror ${source} ${flags} -Wl,-rpath,${libdir} -o ${output})
+endfunction()
+pc_build(lanevm ${SOURCE}/consumer.c ${WORK}/c_consumer)
 run(${WORK}/c_consumer)
+
+# The core alone: a linked program compiled ahead of time by the installed
+# `lanevm compile`, loaded and drawn by a C program that links
+# liblanevm_core and nothing of the compiler.
+run(${prefix}/bin/lanevm compile ${SOURCE}/core/aot.vert ${SOURCE}/core/aot.frag -o ${WORK}/aot.lvm --strip)
+pc_build(lanevm-core ${SOURCE}/core/core_consumer.c ${WORK}/core_consumer)
+run(${WORK}/core_consumer ${WORK}/aot.lvm)
+execute_process(COMMAND readelf -d ${WORK}/core_consumer OUTPUT_VARIABLE needed)
+if(NOT needed MATCHES "liblanevm_core[.]so" OR needed MATCHES "liblanevm[.]so")
+  message(FATAL_ERROR "the core consumer should need liblanevm_core.so and not liblanevm.so:\n${needed}")
+endif()
+# Neither needed nor linked in: no glslang or SPIRV-Tools symbol at all.
+file(GLOB_RECURSE core_library ${prefix}/*/liblanevm_core.so.*.*.*)
+execute_process(COMMAND readelf -d ${core_library} OUTPUT_VARIABLE needed)
+execute_process(COMMAND nm -C ${core_library} OUTPUT_VARIABLE symbols ERROR_QUIET)
+if(needed MATCHES "glslang|SPIRV" OR symbols MATCHES "glslang::|spvtools::")
+  message(FATAL_ERROR "liblanevm_core.so holds or needs the compiler:\n${needed}")
+endif()
 
 # The README's example: the first C++ block after "## The embedding API",
 # and what its last line's comment says it prints.
@@ -64,6 +89,7 @@ run(${CMAKE_COMMAND} -S ${SOURCE}/cpp -B ${WORK}/cpp -DCMAKE_PREFIX_PATH=${prefi
     -DREADME_EXAMPLE=${WORK}/readme_example.cpp)
 run(${CMAKE_COMMAND} --build ${WORK}/cpp)
 run(${WORK}/cpp/cpp_consumer)
+run(${WORK}/cpp/core_consumer ${WORK}/aot.lvm)
 run(${WORK}/cpp/readme_example)
 string(STRIP "${output}" output)
 if(NOT output STREQUAL expected)

@@ -259,6 +259,20 @@ lvm_status lvm_uniform_block_size(const lvm_program* program, uint32_t block, si
  * SPIR-V for a program made from a .lvm file. */
 const char* lvm_program_disassembly(const lvm_program* program, lvm_stage stage);
 const uint8_t* lvm_program_lvm(const lvm_program* program, lvm_stage stage, size_t* size);
+
+/* The whole program as one .lvm file, to ship and load without the
+ * compiler (lvm_program_create with it as the vertex shader's LVM_SOURCE_LVM
+ * data, and no fragment shader): both stages linked, or the one the program
+ * has. A .lvm file keeps the shader's source text, its name and the line
+ * table, for disassembly, traces and profiles by source line;
+ * LVM_SAVE_STRIP leaves them out (and runs the same). Valid while the
+ * program lives. */
+enum { LVM_SAVE_STRIP = 1u << 0 };
+const uint8_t* lvm_program_save(const lvm_program* program, uint32_t flags, size_t* size);
+/* Which stages a .lvm file holds, without loading it: 1 << LVM_STAGE_VERTEX
+ * and 1 << LVM_STAGE_FRAGMENT ORed; LVM_ERROR_INVALID_PROGRAM for bytes
+ * that are not a .lvm file. */
+lvm_status lvm_lvm_stages(const void* data, size_t size, uint32_t* stages);
 const uint32_t* lvm_program_spirv(const lvm_program* program, lvm_stage stage, size_t* word_count);
 const char* lvm_program_spirv_assembly(const lvm_program* program, lvm_stage stage);
 /* The instruction set as a Markdown table. */
@@ -266,7 +280,8 @@ const char* lvm_opcode_table(void);
 
 /* The compiler's passes whose output a program made with LVM_PROGRAM_TRACE
  * keeps, in the order they run: "preprocess", "spirv", "spirv-opt",
- * "lower", then the IR passes; NULL past the last. */
+ * "lower", then the IR passes; NULL past the last, and always NULL in the
+ * core library, which has no compiler. */
 const char* lvm_compiler_pass(uint32_t index);
 /* A stage's output of that pass, as text (the preprocessed source, SPIR-V
  * assembly, or the IR: compiler/IrText.h); valid while the program lives.
@@ -282,9 +297,6 @@ typedef struct lvm_program_stats {
 } lvm_program_stats;
 lvm_status lvm_program_stats_get(const lvm_program* program, lvm_stage stage, lvm_program_stats* stats);
 
-/* The stage a .lvm file holds, from its header; LVM_ERROR_INVALID_PROGRAM
- * for bytes that are not a .lvm file. */
-lvm_status lvm_file_stage(const void* bytes, size_t size, lvm_stage* stage);
 
 /* --------------------------------------------------------------- texture */
 

@@ -194,6 +194,14 @@ class Program : public Handle<lvm_program, lvm_program_destroy> {
     const char* text = lvm_program_disassembly(h_, stage);
     return text ? text : "";
   }
+  // The whole program as one .lvm file to ship (lvm_program_save); load it
+  // as Program(context, Shader::lvm(bytes, size)).
+  std::vector<uint8_t> save(bool strip = false) const {
+    size_t size = 0;
+    const uint8_t* bytes = lvm_program_save(h_, strip ? LVM_SAVE_STRIP : 0, &size);
+    if (!bytes) throw Error(LVM_ERROR_INVALID_OPERATION, lvm_last_error());
+    return std::vector<uint8_t>(bytes, bytes + size);
+  }
   std::vector<uint8_t> lvmFile(lvm_stage stage) const {
     size_t size = 0;
     const uint8_t* bytes = lvm_program_lvm(h_, stage, &size);

@@ -1,5 +1,5 @@
-# What a VM-only build (LANEVM_VM_ONLY) needs besides the VM: nlohmann-json
-# for lanevm-run-lvm, and GoogleTest for the VM's tests. A cross build
+# What a core-only build (LANEVM_CORE_ONLY) needs besides the VM: nlohmann-json
+# for the core, and GoogleTest for the VM's tests. A cross build
 # (cmake/aarch64-linux-gnu.cmake) finds neither for the target: both come
 # from the host's Debian packages, nlohmann-json as the headers it is and
 # GoogleTest built from the sources that libgtest-dev ships.
