@@ -246,7 +246,7 @@ void callApi(const uint8_t* data, size_t size) {
   };
   for (int calls = 0; calls < 64 && !in.done(); ++calls) {
     size_t n = 0;
-    switch (in.u8() % 20) {
+    switch (in.u8() % 24) {
       case 0: {
         lvm_program_desc d{};
         d.vertex = {LVM_SOURCE_GLSL, kSources[in.u8() % 4], 0, nullptr};
@@ -408,6 +408,46 @@ void callApi(const uint8_t* data, size_t size) {
         };
         const size_t count = in.size(40) % 41;
         lvm_context_parallel_for(in.u8() & 7 ? context : nullptr, count, in.u8() & 7 ? +task : nullptr, &tasks);
+        break;
+      }
+      case 19: {
+        // A program saved (stripped or not, with bad flags too) and loaded back as
+        // the one file of a linked program, or the fuzzer's bytes as one.
+        size_t size = 0;
+        const uint8_t* saved = lvm_program_save(program(), in.pick<uint32_t>({0, LVM_SAVE_STRIP, 6}), &size);
+        const uint8_t* file = saved && (in.u8() & 3) ? saved : bytes(size);
+        uint32_t stages = 0;
+        lvm_lvm_stages(file, size, &stages);
+        lvm_program_desc d{};
+        d.vertex = {LVM_SOURCE_LVM, file, size, nullptr};
+        if (in.u8() & 1) d.fragment = {LVM_SOURCE_GLSL, kFragment, 0, nullptr};
+        lvm_program* p = nullptr;
+        if (lvm_program_create(context, &d, &p) == LVM_OK) programs.push_back(p);
+        break;
+      }
+      case 20: {
+        lvm_variable_info info{};
+        uint32_t element = 0;
+        lvm_uniform_at(program(), int32_t(int8_t(in.u8())), in.u8() & 7 ? &info : nullptr, in.u8() & 1 ? &element : nullptr);
+        break;
+      }
+      case 21: {
+        const char* name = in.pick<const char*>({"v", "v_color", "gl_Position", "gl_FragColor", "nothing", nullptr});
+        lvm_declares_output(program(), stage(), name);
+        lvm_declares_input(program(), stage(), name);
+        lvm_declares_uniform(program(), name);
+        break;
+      }
+      case 22: {
+        // The index -1 of an inactive name, given to every setter that takes an index.
+        const uint32_t inactive = UINT32_MAX;
+        const lvm_stage st = stage();
+        lvm_input_pointer(state(), st, inactive, int32_t(in.u8() % 6), LVM_COMPONENT_FLOAT, 0, 0, bytes(n), n, 0);
+        lvm_input_value4f(state(), st, inactive, 1, 2, 3, 4);
+        lvm_disable_input(state(), st, inactive);
+        lvm_output_buffer(state(), st, inactive, outputs, 0, sizeof outputs);
+        lvm_output_planes(state(), st, inactive, outputs, 16, sizeof outputs);
+        lvm_output_rgba8(state(), st, inactive, outputs, 0, 0, sizeof outputs);
         break;
       }
       case 14:

@@ -1060,5 +1060,97 @@ TEST(Api, TypedUniformSettersFollowTheUniformsType) {
   EXPECT_NO_THROW(state.uniform(-1, {1.0f}));
 }
 
+// Shipping ahead of time: a linked program saved as one .lvm file draws as
+// the GLSL program does; stripped, it lacks the source and line table and
+// still draws the same; the file says which stages it holds; and the
+// reserved header bytes must be zero.
+TEST(Api, ALinkedProgramShipsAsOneLvmFile) {
+  Context context(1, "scalar");
+  const char* vs = "uniform float k;\nattribute vec4 a;\nvarying vec4 v;\nvoid main() { v = a * k; gl_Position = a; }\n";
+  const char* fs = "precision mediump float;\nvarying vec4 v;\nvoid main() { gl_FragColor = v + 0.25; }\n";
+  const Program glsl(context, Shader::glsl(vs, "ship.vert"), Shader::glsl(fs, "ship.frag"));
+  const std::vector<uint8_t> whole = glsl.save(), stripped = glsl.save(true);
+  EXPECT_LT(stripped.size(), whole.size());
+  uint32_t stages = 0;
+  ASSERT_EQ(lvm_lvm_stages(whole.data(), whole.size(), &stages), LVM_OK);
+  EXPECT_EQ(stages, 3u);
+  const std::vector<uint8_t> vertexOnly = glsl.lvmFile(V);
+  ASSERT_EQ(lvm_lvm_stages(vertexOnly.data(), vertexOnly.size(), &stages), LVM_OK);
+  EXPECT_EQ(stages, 1u);
+  const Program fromFile(context, Shader::lvm(whole.data(), whole.size())), fromStripped(context, Shader::lvm(stripped.data(), stripped.size()));
+  EXPECT_NE(fromFile.disassembly(V).find("line 4: void main()"), std::string::npos) << fromFile.disassembly(V);
+  EXPECT_EQ(fromStripped.disassembly(V).find("line "), std::string::npos) << fromStripped.disassembly(V);
+  EXPECT_EQ(fromStripped.disassembly(V).find("ship.vert"), std::string::npos);
+  auto drawn = [&](const Program& p) {
+    State s(p);
+    s.uniform("k", {2.0f});
+    const float a[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+    s.input(V, "a", a, sizeof a);
+    float v[8], color[8];
+    s.output(V, "v", v, 0, sizeof v);
+    s.draw(V, 0, 2);
+    s.input(F, "v", v, sizeof v);
+    s.output(F, "gl_FragColor", color, 0, sizeof color);
+    s.draw(F, 0, 2);
+    return std::vector<float>(color, color + 8);
+  };
+  const std::vector<float> want = {2.25f, 4.25f, 6.25f, 8.25f, 10.25f, 12.25f, 14.25f, 16.25f};
+  EXPECT_EQ(drawn(glsl), want);
+  EXPECT_EQ(drawn(fromFile), want);
+  EXPECT_EQ(drawn(fromStripped), want);
+  // A linked file is the vertex shader's data, with no fragment shader.
+  auto refused = [&](const Shader& vertex, const Shader& fragment, const char* text) {
+    try {
+      Program p(context, vertex, fragment);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  refused(Shader(), Shader::lvm(whole.data(), whole.size()), "given as the vertex shader");
+  refused(Shader::lvm(whole.data(), whole.size()), Shader::glsl(fs), "give no fragment shader");
+  // Reserved bytes 6 and 7, of a one-stage file and of a linked one.
+  for (std::vector<uint8_t> file : {vertexOnly, whole}) {
+    file[6] = 1;
+    EXPECT_EQ(lvm_lvm_stages(file.data(), file.size(), &stages), LVM_ERROR_INVALID_PROGRAM);
+    EXPECT_NE(std::string(lvm_last_error()).find("reserved bytes 6-7 are not 0"), std::string::npos) << lvm_last_error();
+  }
+  std::vector<uint8_t> truncated(whole.begin(), whole.end() - 3);
+  EXPECT_EQ(lvm_lvm_stages(truncated.data(), truncated.size(), &stages), LVM_ERROR_INVALID_PROGRAM);
+  const char junk[] = "not a program";
+  EXPECT_EQ(lvm_lvm_stages(junk, sizeof junk, &stages), LVM_ERROR_INVALID_PROGRAM);
+  size_t size = 0;
+  EXPECT_EQ(lvm_program_save(glsl.get(), 8, &size), nullptr);
+}
+
+// docs/embedding.md's fragment draw, as written there: quad order, the
+// built-ins as rows, a discard, a helper pixel, derivatives within the quad.
+TEST(Api, TheEmbeddingGuidesFragmentExampleRuns) {
+  Context context(1);
+  lanevm::Program program(context, lanevm::Shader::glsl("#version 300 es\nout float v_u;\nvoid main() { v_u = 0.0; gl_Position = vec4(0.0); }\n"),
+                          lanevm::Shader::glsl(R"(#version 300 es
+precision highp float;
+in float v_u;
+out vec4 o_color;
+void main() {
+  if (v_u < 0.0) discard;
+  o_color = vec4(v_u, dFdx(v_u), gl_FragCoord.y / 8.0, gl_FrontFacing ? 1.0 : 0.0);
+})"));
+  lanevm::State state(program);
+  const float u[4] = {0.25f, 0.5f, -1.0f, 0.75f};
+  const float coord[4][4] = {{0.5f, 0.5f, 0.5f, 1}, {1.5f, 0.5f, 0.5f, 1}, {0.5f, 1.5f, 0.5f, 1}, {1.5f, 1.5f, 0.5f, 1}};
+  const uint32_t facing[4] = {~0u, ~0u, ~0u, ~0u};
+  state.input(LVM_STAGE_FRAGMENT, "v_u", u, sizeof u, {1});
+  state.input(LVM_STAGE_FRAGMENT, "gl_FragCoord", coord, sizeof coord);
+  state.input(LVM_STAGE_FRAGMENT, "gl_FrontFacing", facing, sizeof facing, {1, LVM_COMPONENT_UNSIGNED_INT});
+  float color[4][4] = {};
+  uint8_t discarded[4];
+  state.output(LVM_STAGE_FRAGMENT, "o_color", color, 0, sizeof color);
+  state.discards(discarded, sizeof discarded);
+  state.draw(LVM_STAGE_FRAGMENT, 0, 4);
+  EXPECT_EQ(std::vector<uint8_t>(discarded, discarded + 4), (std::vector<uint8_t>{0, 0, 1, 0}));
+  EXPECT_EQ(std::vector<float>(color[0], color[0] + 4), (std::vector<float>{0.25f, 0.25f, 0.0625f, 1.0f}));
+}
+
 }  // namespace
 }  // namespace lanevm::test
