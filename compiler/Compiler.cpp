@@ -1,6 +1,6 @@
 #include "compiler/Compiler.h"
-#include "compiler/Es100Rules.h"
-#include "compiler/WebGl1Profile.h"
+#include "compiler/frontend/Es100Rules.h"
+#include "compiler/frontend/WebGl1Profile.h"
 
 #include <pthread.h>
 
@@ -11,25 +11,25 @@
 #include <spirv-tools/libspirv.hpp>
 #include <spirv/unified1/spirv.hpp>
 
-#include "compiler/BytecodeEmitter.h"
-#include "compiler/CopyCoalescing.h"
-#include "compiler/GlslFrontEnd.h"
-#include "compiler/IrText.h"
-#include "compiler/IrValidator.h"
-#include "compiler/LimitCheck.h"
-#include "compiler/LowpVariables.h"
-#include "compiler/MadFusion.h"
-#include "compiler/Preprocessor.h"
-#include "compiler/Preshader.h"
-#include "compiler/Lowering.h"
-#include "compiler/ReflectionBuilder.h"
-#include "compiler/RegisterAllocator.h"
-#include "compiler/SizeCheck.h"
-#include "compiler/SourceGuard.h"
-#include "compiler/SpirvEmitter.h"
-#include "compiler/SpirvModule.h"
-#include "compiler/SpirvOptimizer.h"
-#include "compiler/SpirvWords.h"
+#include "compiler/ir/BytecodeEmitter.h"
+#include "compiler/ir/CopyCoalescing.h"
+#include "compiler/frontend/GlslFrontEnd.h"
+#include "compiler/ir/IrText.h"
+#include "compiler/ir/IrValidator.h"
+#include "compiler/frontend/LimitCheck.h"
+#include "compiler/frontend/LowpVariables.h"
+#include "compiler/ir/MadFusion.h"
+#include "compiler/preprocess/Preprocessor.h"
+#include "compiler/ir/Preshader.h"
+#include "compiler/lowering/Lowering.h"
+#include "compiler/frontend/ReflectionBuilder.h"
+#include "compiler/ir/RegisterAllocator.h"
+#include "compiler/frontend/SizeCheck.h"
+#include "compiler/frontend/SourceGuard.h"
+#include "compiler/spirv/SpirvEmitter.h"
+#include "compiler/spirv/SpirvModule.h"
+#include "compiler/spirv/SpirvOptimizer.h"
+#include "compiler/spirv/SpirvWords.h"
 
 namespace lanevm::compiler {
 

@@ -9,8 +9,8 @@
 #include <sstream>
 #include <string>
 
-#include "compiler/GlslFrontEnd.h"
-#include "compiler/Preprocessor.h"
+#include "compiler/frontend/GlslFrontEnd.h"
+#include "compiler/preprocess/Preprocessor.h"
 #include "lanevm/lanevm.hpp"
 #include "tools/JsonData.h"
 #include "vm/Serialization.h"

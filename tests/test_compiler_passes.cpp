@@ -7,13 +7,13 @@
 #include <sstream>
 
 #include "TestUtil.h"
-#include "compiler/CopyCoalescing.h"
-#include "compiler/IrLiveness.h"
-#include "compiler/IrText.h"
-#include "compiler/IrValidator.h"
-#include "compiler/MadFusion.h"
-#include "compiler/ParallelCopy.h"
-#include "compiler/RegisterAllocator.h"
+#include "compiler/ir/CopyCoalescing.h"
+#include "compiler/ir/IrLiveness.h"
+#include "compiler/ir/IrText.h"
+#include "compiler/ir/IrValidator.h"
+#include "compiler/ir/MadFusion.h"
+#include "compiler/lowering/ParallelCopy.h"
+#include "compiler/ir/RegisterAllocator.h"
 
 namespace lanevm::test {
 namespace {

@@ -2,7 +2,7 @@
 // SPIR-V, precision rules hold, and the seed's shaders all compile.
 #include "TestUtil.h"
 
-#include "compiler/SpirvEmitter.h"
+#include "compiler/spirv/SpirvEmitter.h"
 
 namespace lanevm::test {
 namespace {

@@ -2,7 +2,7 @@
 // whose packed size can be worked out on paper.
 #include <gtest/gtest.h>
 
-#include "compiler/Packing.h"
+#include "compiler/frontend/Packing.h"
 
 namespace lanevm::compiler {
 namespace {

@@ -5,8 +5,8 @@
 
 #include "ShaderRun.h"
 #include "TestUtil.h"
-#include "compiler/GlslFrontEnd.h"
-#include "compiler/Preprocessor.h"
+#include "compiler/frontend/GlslFrontEnd.h"
+#include "compiler/preprocess/Preprocessor.h"
 
 namespace lanevm::test {
 namespace {

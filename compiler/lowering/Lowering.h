@@ -1,0 +1,40 @@
+// Pass: optimised SPIR-V to IR. Every value becomes one virtual register per
+// component; composites, swizzles and loads of uniforms and inputs cost no
+// instructions (they only rename registers). Structured control flow
+// (selection and loop merges, switches) becomes if/else/endif and
+// loop/loopcont/endloop markers; OpPhi nodes become parallel copies on each
+// incoming edge. The GLSL ES 1.00 Appendix A rule that samplers and
+// attributes are indexed by constants only is enforced here, on the
+// optimised code, with the source line.
+#pragma once
+
+#include <set>
+#include <string>
+
+#include "compiler/Diagnostics.h"
+#include "compiler/ir/Ir.h"
+#include "compiler/Limits.h"
+#include "compiler/spirv/SpirvModule.h"
+
+namespace lanevm::compiler {
+
+struct LoweringOptions {
+  // Every float value SPIR-V marks RelaxedPrecision (mediump and lowp
+  // alike: SPIR-V does not tell them apart) is rounded to IEEE half
+  // precision where it is made, range, precision and subnormals as binary16.
+  bool emulatePrecision = false;
+  // With it, the variables the source declares lowp (LowpVariables.h):
+  // they and the values computed from lowp operands alone are rounded to
+  // lowp's minimum instead, 2^-8 steps within [-2, 2].
+  std::set<std::string> lowpVariables;
+  // The function's variables are listed by name in IrProgram::locals, for
+  // traces (useful on unoptimised SPIR-V, where variables are still there).
+  bool nameLocals = false;
+};
+
+// Stops with an error past limits.maxIrInstructions, and for a local
+// variable larger than limits.maxTemporaryRegisters.
+bool lowerToIr(const SpvModule& module, Stage stage, const Limits& limits, const std::string& fileName,
+               IrProgram& program, Diagnostics& diagnostics, const LoweringOptions& options = {});
+
+}  // namespace lanevm::compiler
