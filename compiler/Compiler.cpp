@@ -4,6 +4,7 @@
 
 #include <pthread.h>
 
+#include <array>
 #include <cstdlib>
 #include <functional>
 
@@ -69,115 +70,44 @@ Reflection reflectionOfBindings(const IrProgram& ir, const SpvModule& module) {
   return r;
 }
 
-void trace(CompiledShader& result, const CompileOptions& options, const char* pass, const std::string& text) {
-  if (options.trace) result.trace.push_back({pass, text});
-}
-
-void lowerSpirv(CompiledShader& result, std::string_view source, const CompileOptions& options, bool fromSpirv,
-                const std::set<std::string>& lowpNames = {}) {
-  const std::string& file = options.fileName;
-  std::string error;
-  // After each IR pass: its output kept if asked, and the IR's invariants checked.
-  auto after = [&](const char* pass, const IrProgram& ir, const Allocation* allocation = nullptr) {
-    if (options.trace) trace(result, options, pass, allocation ? printIr(ir, *allocation) : printIr(ir));
-    if (!options.validateIr) return true;
-    const std::string broken = validateIr(ir);
-    if (!broken.empty()) fail(result, file, std::string("internal compiler error: the IR after ") + pass + " is invalid: " + broken);
-    return broken.empty();
-  };
-  if (int line = 0; !checkInlinedSize(result.spirv, options.limits, error, line)) {
-    result.diagnostics.push_back({Diagnostic::Severity::Error, file, line, 0, error});
-    return;
-  }
-  // Emulating precision and naming locals keep glslang's SPIR-V: the
-  // optimiser turns the variables that carry mediump and lowp, and names,
-  // into SSA values that carry neither.
-  const bool optimize = options.optimize && !options.emulatePrecision && !options.nameLocals;
-  if (optimize) {
-    if (!optimizeSpirv(result.spirv, options.limits, error)) return fail(result, file, error);
-    // SPIRV-Tools keeps valid SPIR-V valid; checking that costs a fifth of a
-    // compile, so only builds that check the compiler's own work do.
-    if (std::string invalid = options.validateIr ? validateSpirv(result.spirv) : std::string(); !invalid.empty())
-      return fail(result, file, "internal compiler error: optimised SPIR-V is invalid: " + invalid);
-    if (options.trace) trace(result, options, "spirv-opt", disassembleSpirv(result.spirv));
-  }
-  std::vector<uint32_t> lowerable = result.spirv;
-  if (!optimize && !inlineCalls(lowerable, error)) return fail(result, file, error);
-  SpvModule module;
-  if (!readSpirv(lowerable, module, error)) return fail(result, file, "internal: " + error);
-  IrProgram ir;
-  if (!lowerToIr(module, options.stage, options.limits, file, ir, result.diagnostics,
-                 {options.emulatePrecision, lowpNames, options.nameLocals}) ||
-      !after("lower", ir))
-    return;
-  // The IR passes, in order, by the names kTracedPasses gives them.
-  const std::pair<const char*, void (*)(IrProgram&)> passes[] = {
-      {"preshader", options.preshader ? splitPreshader : nullptr},
-      {"mad-fusion", fuseMultiplyAdds},
-      {"copy-coalescing", coalesceCopies}};
-  for (const auto& [name, run] : passes) {
-    if (run) run(ir);
-    if (!after(name, ir)) return;
-  }
-  const Allocation allocation = allocateRegisters(ir);
-  dropSelfCopies(ir, allocation);
-  if (!after("register-allocation", ir, &allocation)) return;
-  if (fromSpirv) result.reflection = reflectionOfBindings(ir, module);
-  result.program = emitBytecode(ir, allocation, options.limits, {result.reflection, file, std::string(source)}, error);
-  if (!result.program) fail(result, file, error);
-}
-
-CompiledShader compileOnThisThread(std::string_view source, const CompileOptions& options) {
-  CompiledShader result;
-  const std::string& file = options.fileName;
-  if (std::string bad = options.limits.validate(); !bad.empty()) {
-    fail(result, file, "invalid limits: " + bad);
-    return result;
-  }
-  if (!checkSource(source, options.limits, file, result.diagnostics)) return result;
-  const bool webgl = options.profile == Profile::WebGl1;
-  if (webgl && !checkWebGl1Source(source, file, result.diagnostics)) return result;
-
-  PreprocessOptions preprocessing;
-  preprocessing.fileName = file;
-  preprocessing.limits = options.limits;
-  preprocessing.predefinedMacros = [&](const GlslVersion& v) { return predefinedMacros(v, options.stage); };
-  preprocessing.lineContinuationAlways = webgl;
+// What the passes hand one another: each reads what earlier ones left
+// here and adds its own.
+struct Work {
+  Work(std::string_view source, const CompileOptions& options, CompiledShader& result,
+       const std::vector<uint32_t>* spirvInput)
+      : source(source), options(options), result(result), spirvInput(spirvInput) {}
+  std::string_view source;  // the GLSL text; empty for SPIR-V
+  const CompileOptions& options;
+  CompiledShader& result;   // diagnostics, reflection, SPIR-V, the program, the trace
+  const std::vector<uint32_t>* spirvInput;  // a SPIR-V module compiled as it is, or null
   PreprocessedSource preprocessed;
-  if (!preprocess(source, preprocessing, preprocessed, result.diagnostics)) return result;
-  trace(result, options, "preprocess", preprocessed.text);
-  if (!checkText(preprocessed.text, options.limits, file, result.diagnostics) ||
-      !checkStructs(preprocessed.text, options.limits, file, result.diagnostics))
-    return result;
-
-  if (!applyEs100TextRules(preprocessed, source, options.stage, isStrict(options, preprocessed.version), file,
-                           result.diagnostics))
-    return result;
-  if (webgl && !checkWebGl1Text(preprocessed.text, source, file, result.diagnostics, preprocessed.preamble))
-    return result;
-
   ParsedShader parsed;
-  const bool parsedOk = parseGlsl(preprocessed, source, options, parsed, result.diagnostics);
-  if (webgl) explainWebGl1Warnings(result.diagnostics);
-  if (!parsedOk) return result;
-  glslang::TIntermediate& ast = *parsed.intermediate();
-  if (!checkEs100Ast(ast, file, result.diagnostics) || (webgl && !checkWebGl1Ast(ast, file, result.diagnostics)))
-    return result;
-  if (!checkVariableSizes(ast, options.limits, source, file, result.diagnostics)) return result;
+  std::set<std::string> lowpNames;
+  bool optimized = false;
+  SpvModule module;
+  IrProgram ir;
+  Allocation allocation;
 
-  result.reflection = buildReflection(ast, options.stage);
-  checkLimits(result.reflection, options.limits, source, file, result.diagnostics);
-  if (hasErrors(result.diagnostics)) return result;
+  const std::string& file() const { return options.fileName; }
+  bool webgl() const { return options.profile == Profile::WebGl1; }
+  bool error(const std::string& message) {
+    fail(result, file(), message);
+    return false;
+  }
+  bool clean() const { return !hasErrors(result.diagnostics); }
+};
 
-  std::string error;
-  result.spirv = emitSpirv(ast, error);
-  if (result.spirv.empty()) return fail(result, file, error), result;
-  if (std::string invalid = validateSpirv(result.spirv); !invalid.empty())
-    return fail(result, file, "glslang produced invalid SPIR-V: " + invalid), result;
-  if (options.trace) trace(result, options, "spirv", disassembleSpirv(result.spirv));
-  lowerSpirv(result, source, options, false, options.emulatePrecision ? lowpVariables(ast) : std::set<std::string>{});
-  return result;
-}
+// One stage of the pipeline. `run` does it (false: stop; the diagnostics
+// say why); `print` is its output as text for --print-after and
+// LVM_PROGRAM_TRACE (null for a check, which makes nothing); `validate`
+// checks its output where the compiler checks its own work
+// (CompileOptions::validateIr), "" when it is sound.
+struct Pass {
+  const char* name;
+  bool (*run)(Work&);
+  std::string (*print)(const Work&) = nullptr;
+  std::string (*validate)(const Work&) = nullptr;
+};
 
 // The entry point's stage, from its execution model.
 bool spirvStage(const std::vector<uint32_t>& words, Stage& stage) {
@@ -190,27 +120,214 @@ bool spirvStage(const std::vector<uint32_t>& words, Stage& stage) {
   return found;
 }
 
-CompiledShader compileSpirvOnThisThread(const std::vector<uint32_t>& words, const CompileOptions& options) {
+std::string spirvText(const Work& w) { return disassembleSpirv(w.result.spirv); }
+std::string irText(const Work& w) { return printIr(w.ir); }
+std::string irValid(const Work& w) { return validateIr(w.ir); }
+
+// The GLSL source checked, preprocessed, parsed and checked again, its
+// reflection built: up to glslang's SPIR-V.
+constexpr Pass kFrontEnd[] = {
+    {"source-guard",
+     [](Work& w) {
+       return checkSource(w.source, w.options.limits, w.file(), w.result.diagnostics) &&
+              (!w.webgl() || checkWebGl1Source(w.source, w.file(), w.result.diagnostics));
+     }},
+    {"preprocess",
+     [](Work& w) {
+       PreprocessOptions o;
+       o.fileName = w.file();
+       o.limits = w.options.limits;
+       o.predefinedMacros = [stage = w.options.stage](const GlslVersion& v) { return predefinedMacros(v, stage); };
+       o.lineContinuationAlways = w.webgl();
+       return preprocess(w.source, o, w.preprocessed, w.result.diagnostics);
+     },
+     [](const Work& w) { return w.preprocessed.text; }},
+    {"text-check",
+     [](Work& w) {
+       return checkText(w.preprocessed.text, w.options.limits, w.file(), w.result.diagnostics) &&
+              checkStructs(w.preprocessed.text, w.options.limits, w.file(), w.result.diagnostics);
+     }},
+    {"text-rules",
+     [](Work& w) {
+       return applyEs100TextRules(w.preprocessed, w.source, w.options.stage, isStrict(w.options, w.preprocessed.version),
+                                  w.file(), w.result.diagnostics) &&
+              (!w.webgl() ||
+               checkWebGl1Text(w.preprocessed.text, w.source, w.file(), w.result.diagnostics, w.preprocessed.preamble));
+     }},
+    {"parse",
+     [](Work& w) {
+       const bool parsed = parseGlsl(w.preprocessed, w.source, w.options, w.parsed, w.result.diagnostics);
+       if (w.webgl()) explainWebGl1Warnings(w.result.diagnostics);
+       return parsed;
+     }},
+    {"ast-rules",
+     [](Work& w) {
+       glslang::TIntermediate& ast = *w.parsed.intermediate();
+       return checkEs100Ast(ast, w.file(), w.result.diagnostics) &&
+              (!w.webgl() || checkWebGl1Ast(ast, w.file(), w.result.diagnostics));
+     }},
+    {"size-check",
+     [](Work& w) {
+       return checkVariableSizes(*w.parsed.intermediate(), w.options.limits, w.source, w.file(), w.result.diagnostics);
+     }},
+    {"reflection",
+     [](Work& w) {
+       w.result.reflection = buildReflection(*w.parsed.intermediate(), w.options.stage);
+       if (w.options.emulatePrecision) w.lowpNames = lowpVariables(*w.parsed.intermediate());
+       return true;
+     }},
+    {"limit-check",
+     [](Work& w) {
+       checkLimits(w.result.reflection, w.options.limits, w.source, w.file(), w.result.diagnostics);
+       return w.clean();
+     }},
+    {"spirv",
+     [](Work& w) {
+       std::string error;
+       w.result.spirv = emitSpirv(*w.parsed.intermediate(), error);
+       if (w.result.spirv.empty()) return w.error(error);
+       if (std::string invalid = validateSpirv(w.result.spirv); !invalid.empty())
+         return w.error("glslang produced invalid SPIR-V: " + invalid);
+       return true;
+     },
+     spirvText},
+};
+
+// A SPIR-V module given as it is: checked, then on as glslang's is.
+constexpr Pass kSpirvInput[] = {
+    {"spirv",
+     [](Work& w) {
+       const std::vector<uint32_t>& words = *w.spirvInput;
+       if (words.size() < kSpirvHeaderWords || words[0] != spv::MagicNumber)
+         return w.error("not a SPIR-V module: bad magic number");
+       if (words.size() > w.options.limits.maxInlinedWords)
+         return w.error("the module is " + std::to_string(words.size()) + " words, over the limit maxInlinedWords = " +
+                        std::to_string(w.options.limits.maxInlinedWords));
+       Stage stage;
+       if (!spirvStage(words, stage)) return w.error("the module has no vertex or fragment entry point");
+       if (stage != w.options.stage)
+         return w.error(std::string("the module's entry point is a ") + stageName(stage) + " shader, not a " +
+                        stageName(w.options.stage) + " shader");
+       if (std::string invalid = validateSpirv(words); !invalid.empty()) return w.error("invalid SPIR-V: " + invalid);
+       w.result.spirv = words;
+       return true;
+     },
+     spirvText},
+};
+
+// From validated SPIR-V to verified bytecode: the optimiser, the lowering,
+// the IR passes, allocation and the emitter.
+constexpr Pass kBackEnd[] = {
+    {"inline-budget",
+     [](Work& w) {
+       std::string error;
+       int line = 0;
+       if (checkInlinedSize(w.result.spirv, w.options.limits, error, line)) return true;
+       w.result.diagnostics.push_back({Diagnostic::Severity::Error, w.file(), line, 0, error});
+       return false;
+     }},
+    // Emulating precision and naming locals keep glslang's SPIR-V: the
+    // optimiser turns the variables that carry mediump and lowp, and
+    // names, into SSA values that carry neither.
+    {"spirv-opt",
+     [](Work& w) {
+       w.optimized = w.options.optimize && !w.options.emulatePrecision && !w.options.nameLocals;
+       std::string error;
+       return !w.optimized || optimizeSpirv(w.result.spirv, w.options.limits, error) || w.error(error);
+     },
+     [](const Work& w) { return w.optimized ? disassembleSpirv(w.result.spirv) : std::string(); },
+     // SPIRV-Tools keeps valid SPIR-V valid; checking that costs a fifth of a compile.
+     [](const Work& w) { return w.optimized ? validateSpirv(w.result.spirv) : std::string(); }},
+    {"read-module",
+     [](Work& w) {
+       std::vector<uint32_t> lowerable = w.result.spirv;
+       std::string error;
+       if (!w.optimized && !inlineCalls(lowerable, error)) return w.error(error);
+       return readSpirv(lowerable, w.module, error) || w.error("internal: " + error);
+     }},
+    {"lower",
+     [](Work& w) {
+       return lowerToIr(w.module, w.options.stage, w.options.limits, w.file(), w.ir, w.result.diagnostics,
+                        {w.options.emulatePrecision, w.lowpNames, w.options.nameLocals});
+     },
+     irText, irValid},
+    {"preshader",
+     [](Work& w) {
+       if (w.options.preshader) splitPreshader(w.ir);
+       return true;
+     },
+     irText, irValid},
+    {"mad-fusion",
+     [](Work& w) {
+       fuseMultiplyAdds(w.ir);
+       return true;
+     },
+     irText, irValid},
+    {"copy-coalescing",
+     [](Work& w) {
+       coalesceCopies(w.ir);
+       return true;
+     },
+     irText, irValid},
+    {"register-allocation",
+     [](Work& w) {
+       w.allocation = allocateRegisters(w.ir);
+       dropSelfCopies(w.ir, w.allocation);
+       return true;
+     },
+     [](const Work& w) { return printIr(w.ir, w.allocation); }, irValid},
+    {"emit",
+     [](Work& w) {
+       if (w.spirvInput) w.result.reflection = reflectionOfBindings(w.ir, w.module);
+       std::string error;
+       w.result.program = emitBytecode(w.ir, w.allocation, w.options.limits,
+                                       {w.result.reflection, w.file(), std::string(w.source)}, error);
+       return w.result.program.has_value() || w.error(error);
+     }},
+};
+
+// The passes in order, each traced and validated as its entry says.
+template <size_t N>
+bool runPasses(const Pass (&passes)[N], Work& w) {
+  for (const Pass& p : passes) {
+    if (!p.run(w)) return false;
+    if (w.options.trace && p.print) {
+      std::string text = p.print(w);
+      if (!text.empty()) w.result.trace.push_back({p.name, std::move(text)});
+    }
+    if (w.options.validateIr && p.validate)
+      if (const std::string broken = p.validate(w); !broken.empty())
+        return w.error(std::string("internal compiler error: the output of ") + p.name + " is invalid: " + broken);
+  }
+  return true;
+}
+
+// Every pass that prints, in the order a GLSL compile runs them.
+constexpr size_t kPrinting = [] {
+  size_t n = 0;
+  for (const Pass& p : kFrontEnd) n += p.print != nullptr;
+  for (const Pass& p : kBackEnd) n += p.print != nullptr;
+  return n;
+}();
+constexpr std::array<const char*, kPrinting> kPrintingNames = [] {
+  std::array<const char*, kPrinting> names{};
+  size_t n = 0;
+  for (const Pass& p : kFrontEnd)
+    if (p.print) names[n++] = p.name;
+  for (const Pass& p : kBackEnd)
+    if (p.print) names[n++] = p.name;
+  return names;
+}();
+
+CompiledShader compileOnThisThread(std::string_view source, const std::vector<uint32_t>* spirv,
+                                   const CompileOptions& options) {
   CompiledShader result;
-  const std::string& file = options.fileName;
-  if (std::string bad = options.limits.validate(); !bad.empty()) return fail(result, file, "invalid limits: " + bad), result;
-  if (words.size() < kSpirvHeaderWords || words[0] != spv::MagicNumber)
-    return fail(result, file, "not a SPIR-V module: bad magic number"), result;
-  if (words.size() > options.limits.maxInlinedWords)
-    return fail(result, file, "the module is " + std::to_string(words.size()) +
-                                  " words, over the limit maxInlinedWords = " + std::to_string(options.limits.maxInlinedWords)),
-           result;
-  Stage stage;
-  if (!spirvStage(words, stage)) return fail(result, file, "the module has no vertex or fragment entry point"), result;
-  if (stage != options.stage)
-    return fail(result, file, std::string("the module's entry point is a ") + stageName(stage) + " shader, not a " +
-                                  stageName(options.stage) + " shader"),
-           result;
-  if (std::string invalid = validateSpirv(words); !invalid.empty())
-    return fail(result, file, "invalid SPIR-V: " + invalid), result;
-  result.spirv = words;
-  if (options.trace) trace(result, options, "spirv", disassembleSpirv(result.spirv));
-  lowerSpirv(result, "", options, true);
+  if (std::string bad = options.limits.validate(); !bad.empty()) {
+    fail(result, options.fileName, "invalid limits: " + bad);
+    return result;
+  }
+  Work w{source, options, result, spirv};
+  if (spirv ? runPasses(kSpirvInput, w) : runPasses(kFrontEnd, w)) runPasses(kBackEnd, w);
   return result;
 }
 
@@ -246,15 +363,17 @@ void onCompilerStack(const std::function<void()>& work) {
 
 CompiledShader compileGlsl(std::string_view source, const CompileOptions& options) {
   CompiledShader result;
-  onCompilerStack([&] { result = compileOnThisThread(source, options); });
+  onCompilerStack([&] { result = compileOnThisThread(source, nullptr, options); });
   return result;
 }
 
 CompiledShader compileSpirv(const std::vector<uint32_t>& spirv, const CompileOptions& options) {
   CompiledShader result;
-  onCompilerStack([&] { result = compileSpirvOnThisThread(spirv, options); });
+  onCompilerStack([&] { result = compileOnThisThread({}, &spirv, options); });
   return result;
 }
+
+const std::span<const char* const> kTracedPasses(kPrintingNames);
 
 bool validateIrByDefault() {
 #ifndef NDEBUG

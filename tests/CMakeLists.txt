@@ -38,6 +38,7 @@ add_executable(lanevm_tests
   test_hostile.cpp
   test_fuzz_regressions.cpp
   test_limits.cpp
+  test_lowering.cpp
   test_packing.cpp
   test_plane_api.cpp
   test_runaway.cpp
@@ -53,7 +54,7 @@ add_executable(lanevm_tests
   test_webgl1.cpp
 )
 target_link_libraries(lanevm_tests PRIVATE lanevm_compiler lanevm_conform lanevm_fuzz_targets lanevm_runtime lanevm_vm
-                      nlohmann_json::nlohmann_json GTest::gtest_main)
+                      nlohmann_json::nlohmann_json SPIRV-Tools-static GTest::gtest_main)
 # White-box tests read the internal headers of every library.
 target_include_directories(lanevm_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(lanevm_tests PRIVATE

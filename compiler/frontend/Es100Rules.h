@@ -18,7 +18,8 @@
 
 #include <string>
 
-#include "compiler/Compiler.h"
+#include "compiler/CompileOptions.h"
+#include "compiler/Diagnostics.h"
 #include "compiler/Diagnostics.h"
 #include "compiler/preprocess/Preprocessor.h"
 

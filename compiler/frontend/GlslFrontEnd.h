@@ -9,7 +9,8 @@
 
 #include <glslang/Public/ShaderLang.h>
 
-#include "compiler/Compiler.h"
+#include "compiler/CompileOptions.h"
+#include "compiler/Diagnostics.h"
 #include "compiler/preprocess/Preprocessor.h"
 
 namespace glslang {
