@@ -40,7 +40,7 @@ test-arm64: build
 bench:
 	@bash scripts/install-deps.sh --bench
 	@$(MAKE) --no-print-directory build
-	@README=README.md bash scripts/bench.sh $(BUILD) bench/results
+	@DOC=docs/speed.md bash scripts/bench.sh $(BUILD) bench/results
 
 # The sanitizer and fuzzing builds: optimised as the code ships, with line
 # tables only (-g1), which is all a sanitizer's report needs for FILE:LINE

@@ -2,12 +2,12 @@
 """The benchmark report: Google Benchmark JSON in, a Markdown table and a
 plot out.
 
-    report.py OUT_DIR lanevm.json [mesa-llvmpipe.json mesa-softpipe.json] [--readme README.md]
+    report.py OUT_DIR lanevm.json [mesa-llvmpipe.json mesa-softpipe.json] [--doc docs/speed.md]
 
 Every figure is the median over the run's repetitions, and every ratio sets
 two medians of the same run side by side. Writes OUT_DIR/report.md and
 OUT_DIR/divergence.svg (with gnuplot, when it is installed), and prints the
-report. With --readme, the README's block between the bench markers gets
+report. With --doc, that file's block between the bench markers gets
 the machine, the 1,000,000-vertex table and the targets.
 """
 import json
@@ -192,12 +192,12 @@ def fragment_table(m, out):
         out.append("| " + " | ".join(cells) + " |")
 
 
-README_BEGIN = "<!-- bench results begin: written by make bench (bench/report.py) -->"
-README_END = "<!-- bench results end -->"
+DOC_BEGIN = "<!-- bench results begin: written by make bench (bench/report.py) -->"
+DOC_END = "<!-- bench results end -->"
 
 
 def report(m, contexts):
-    """The whole report, and the part of it the README shows."""
+    """The whole report, and the part of it docs/speed.md shows."""
     out = [f"Machine: {machine(contexts)}; one thread; medians of "
            f"{context_value(contexts, 'repetitions') or 'several'} repetitions."]
     renderer = context_value(contexts, "mesa_llvmpipe")
@@ -215,7 +215,7 @@ def report(m, contexts):
     out.append("")
     throughput_table(m, BIG, out)
     out.append("")
-    readme_tables = len(out)
+    doc_tables = len(out)
     out.append("### Vertices per second, 4,096 vertices")
     out.append("")
     throughput_table(m, "4096", out)
@@ -338,8 +338,8 @@ def report(m, contexts):
             _, target, fmt = name.split("/")
             out.append(f"| {target} | {fmt} | {mega(b['vertices/s'])} | {b['bytes/s'] / 1e9:.2f} GB |")
     targets_start = next(i for i, line in enumerate(out) if line.startswith("### Targets"))
-    readme = out[:readme_tables] + out[targets_start:threads_end]
-    return "\n".join(out) + "\n", "\n".join(readme) + "\n"
+    doc = out[:doc_tables] + out[targets_start:threads_end]
+    return "\n".join(out) + "\n", "\n".join(doc) + "\n"
 
 
 MESA_DIVERGENCE_VERTICES = "98,304"
@@ -378,31 +378,31 @@ def plot(m, contexts, path):
     return True
 
 
-def update_readme(path, block):
+def update_doc(path, block):
     with open(path) as f:
         text = f.read()
-    begin, end = text.find(README_BEGIN), text.find(README_END)
+    begin, end = text.find(DOC_BEGIN), text.find(DOC_END)
     if begin < 0 or end < begin:
         print(f"report: {path} has no bench markers; left alone", file=sys.stderr)
         return
     with open(path, "w") as f:
-        f.write(text[:begin + len(README_BEGIN)] + "\n" + block + text[end:])
+        f.write(text[:begin + len(DOC_BEGIN)] + "\n" + block + text[end:])
 
 
 def main():
     args = sys.argv[1:]
-    readme = None
-    if "--readme" in args:
-        k = args.index("--readme")
-        readme = args[k + 1]
+    doc = None
+    if "--doc" in args:
+        k = args.index("--doc")
+        doc = args[k + 1]
         del args[k:k + 2]
     if len(args) < 2:
         sys.exit(__doc__)
     out_dir, paths = args[0], [p for p in args[1:] if os.path.exists(p)]
     m, contexts = load(paths)
     text, block = report(m, contexts)
-    if readme:
-        update_readme(readme, block)
+    if doc:
+        update_doc(doc, block)
     os.makedirs(out_dir, exist_ok=True)
     with open(os.path.join(out_dir, "report.md"), "w") as f:
         f.write(text)

@@ -27,7 +27,7 @@ class ProfileObject {
   std::unique_lock<std::mutex> lock() { return std::unique_lock<std::mutex>(mutex_); }
   vm::ProfileCounts& counts() { return counts_; }
   void reset();
-  // Everything counted, as JSON (README's "lanevm profile" describes it).
+  // Everything counted, as JSON (docs/tools.md's "lanevm profile" describes it).
   const std::string& json();
 
  private:

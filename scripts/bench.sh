@@ -2,7 +2,7 @@
 # make bench: every benchmark, lanevm's and (when installed) Mesa's llvmpipe
 # and softpipe, in one run; then the report (bench/report.py): Google
 # Benchmark JSON, a Markdown table and the divergence plot in OUT, the
-# table printed; with README set, that file's results block too. Medians
+# table printed; with DOC set (make bench: docs/speed.md), that file's results block too. Medians
 # over REPETITIONS.
 set -euo pipefail
 BUILD=${1:-build}
@@ -37,4 +37,4 @@ else
   rm -f "$OUT"/mesa-*.json
 fi
 
-python3 bench/report.py "$OUT" "${reports[@]}" ${README:+--readme "$README"}
+python3 bench/report.py "$OUT" "${reports[@]}" ${DOC:+--doc "$DOC"}

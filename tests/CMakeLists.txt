@@ -136,7 +136,7 @@ set_tests_properties(cli_run PROPERTIES
 add_test(NAME cli_run_lvm COMMAND ${LANEVM_CLI} run ${LVM} --input ${BAD}/transform.json --backend scalar)
 set_tests_properties(cli_run_lvm PROPERTIES FIXTURES_REQUIRED transform_lvm
                      PASS_REGULAR_EXPRESSION "\"v_color\": \\[\\[1, 0, 0, 1\\], \\[0, 1, 0, 1\\]\\]")
-# The README's examples of lanevm profile and lanevm trace (on the generic
+# docs/tools.md's examples of lanevm profile and lanevm trace (on the generic
 # backend, which every CPU has: the trip counts and the traced values are
 # the same on every backend).
 set(TOOLS_SAMPLE ${PROJECT_SOURCE_DIR}/samples/tools)

@@ -10,7 +10,7 @@
 // chains are read from locals, uniforms, vertex inputs and fragment inputs,
 // and written to locals and vertex outputs; the run-time indices fall in
 // range, below it and above it. Out of range, each index is clamped to its
-// own level's range (the README's robustness table), and the model clamps
+// own level's range (docs/robustness.md's table), and the model clamps
 // the same way.
 #include <gtest/gtest.h>
 

@@ -641,7 +641,7 @@ void lvm_profile_destroy(lvm_profile* profile);
 lvm_status lvm_state_set_profile(lvm_state* state, lvm_stage stage, lvm_profile* profile);
 lvm_status lvm_profile_reset(lvm_profile* profile);
 /* Everything counted so far as JSON, with offsets, source lines and
- * opcode names (the README's "lanevm profile" shows it). The text is the
+ * opcode names (docs/tools.md's "lanevm profile" shows it). The text is the
  * profile's until its next call or its destruction; NULL on failure. */
 const char* lvm_profile_json(lvm_profile* profile);
 
