@@ -27,8 +27,8 @@ std::string chainShader(int chains) {
   return s + ");\n}\n";
 }
 
-const vm::VerifiedProgram& compiled(const std::string& source) {
-  static auto* programs = new std::map<std::string, vm::VerifiedProgram>;
+const vm::VerifiedCode& compiled(const std::string& source) {
+  static auto* programs = new std::map<std::string, vm::VerifiedCode>;
   auto it = programs->find(source);
   if (it != programs->end()) return it->second;
   compiler::CompiledShader shader = compiler::compileGlsl(source, {});
@@ -40,10 +40,10 @@ const vm::VerifiedProgram& compiled(const std::string& source) {
 }
 
 // `count` invocations per iteration on the executor, inputs all 1.0.
-void runExecutor(benchmark::State& state, const vm::VerifiedProgram& program, vm::Backend backend, bool threaded) {
+void runExecutor(benchmark::State& state, const vm::VerifiedCode& program, vm::Backend backend, bool threaded) {
   if (!vm::cpuSupports(backend)) return state.SkipWithError("this CPU lacks the backend");
   constexpr size_t kCount = 4096;
-  const vm::Program& p = program.program();
+  const vm::StageCode& p = program.program();
   std::vector<uint32_t> uniforms(p.layout.uniforms, 0), inputs(kCount * p.layout.inputs, 0x3f800000u);
   std::vector<uint32_t> outputs(kCount * p.layout.outputs);
   const auto plan = vm::makeDrawPlan(backend, program, uniforms.data(), threaded);
@@ -58,9 +58,9 @@ void runExecutor(benchmark::State& state, const vm::VerifiedProgram& program, vm
 }
 
 void runChains(benchmark::State& state, int chains, vm::Backend backend) {
-  const vm::VerifiedProgram& program = compiled(chainShader(chains));
+  const vm::VerifiedCode& program = compiled(chainShader(chains));
   runExecutor(state, program, backend, true);
-  const vm::Program& p = program.program();
+  const vm::StageCode& p = program.program();
   size_t instructions = 0;
   for (size_t pc = 0; pc < p.code.size(); pc += vm::instructionUnits(static_cast<vm::Op>(p.code[pc]))) ++instructions;
   state.counters["instructions"] = double(instructions);

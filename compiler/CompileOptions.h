@@ -37,7 +37,7 @@ struct CompileOptions {
   // are made (compiler/Lowering.h), to show on a desktop what a mobile GPU
   // computes; false is all-highp, as GLSL lets an implementation do.
   bool emulatePrecision = false;
-  // Name the local variables in the program (vm::Program::locals), on
+  // Name the local variables in the program (vm::StageCode::locals), on
   // glslang's SPIR-V, where they are still variables: for traces.
   bool nameLocals = false;
   // Check the compiler's own work: SPIRV-Tools' output against the SPIR-V

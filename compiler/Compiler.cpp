@@ -44,7 +44,7 @@ void fail(CompiledShader& result, const std::string& file, std::string message) 
 // From validated SPIR-V to verified bytecode: optimisation, lowering, the
 // IR passes, allocation and emission.
 // A program from SPIR-V has no AST to reflect: its reflection is its interface.
-Reflection reflectionOfBindings(const IrProgram& ir, const SpvModule& module) {
+Reflection reflectionOfBindings(const IrCode& ir, const SpvModule& module) {
   Reflection r;
   r.stage = ir.stage;
   r.glslVersion = module.sourceVersion;
@@ -85,7 +85,7 @@ struct Work {
   std::set<std::string> lowpNames;
   bool optimized = false;
   SpvModule module;
-  IrProgram ir;
+  IrCode ir;
   Allocation allocation;
 
   const std::string& file() const { return options.fileName; }

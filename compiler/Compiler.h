@@ -32,7 +32,7 @@ struct CompiledShader {
   Diagnostics diagnostics;   // errors make the result unusable; warnings do not
   Reflection reflection;
   std::vector<uint32_t> spirv;  // validated; optimised unless asked not to
-  std::optional<vm::VerifiedProgram> program;  // the bytecode, verified once, by the emitter
+  std::optional<vm::VerifiedCode> program;  // the bytecode, verified once, by the emitter
   std::vector<PassOutput> trace;  // with CompileOptions::trace: the passes that ran, in order
 
   bool ok() const { return !hasErrors(diagnostics) && program.has_value(); }

@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-#include "vm/Program.h"
+#include "vm/StageCode.h"
 
 namespace lanevm::compiler {
 

@@ -12,8 +12,8 @@
 #include "runtime/ApiError.h"
 #include "runtime/Context.h"
 #include "runtime/LinkedProgram.h"
-#include "runtime/State.h"
-#include "runtime/TextureObject.h"
+#include "runtime/ProgramState.h"
+#include "runtime/TextureStorage.h"
 #include "vm/Disassembler.h"
 #include "vm/Serialization.h"
 
@@ -28,11 +28,11 @@ struct lvm_program {
   std::shared_ptr<const lanevm::runtime::LinkedProgram> impl;
 };
 struct lvm_state {
-  std::unique_ptr<lanevm::runtime::State> impl;
+  std::unique_ptr<lanevm::runtime::ProgramState> impl;
   lvm_program program;  // the program it was made for, held with it
 };
 struct lvm_texture {
-  std::shared_ptr<lanevm::runtime::TextureObject> impl;
+  std::shared_ptr<lanevm::runtime::TextureStorage> impl;
 };
 struct lvm_profile {
   std::shared_ptr<lanevm::runtime::ProfileObject> impl;
@@ -82,7 +82,7 @@ Stage toStage(lvm_stage s) {
   return s == LVM_STAGE_VERTEX ? Stage::Vertex : Stage::Fragment;
 }
 
-lanevm::runtime::State& state(lvm_state* s) { return *need(s, "the state").impl; }
+lanevm::runtime::ProgramState& state(lvm_state* s) { return *need(s, "the state").impl; }
 
 void describe(const lanevm::runtime::UniformEntry& e, lvm_variable_info& info) {
   info.name = e.name.c_str(), info.type = lanevm::runtime::glType(e.type), info.array_size = e.arraySize;
@@ -114,7 +114,7 @@ lanevm::runtime::ComponentType componentType(lvm_component_type t) {
   fail(LVM_ERROR_INVALID_ARGUMENT, "unknown component type " + std::to_string(int(t)));
 }
 
-using Setter = lanevm::runtime::State::Setter;
+using Setter = lanevm::runtime::ProgramState::Setter;
 using lanevm::runtime::LinkedProgram;
 
 // lvm_input and lvm_output: entry `index` of one of a stage's lists.
@@ -398,7 +398,7 @@ lvm_status lvm_lvm_stages(const void* data, size_t size, uint32_t* stages) {
     needPointer(data, "the data");
     needPointer(stages, "the stages pointer");
     const auto* bytes = static_cast<const uint8_t*>(data);
-    std::vector<lanevm::vm::Program> programs;
+    std::vector<lanevm::vm::StageCode> programs;
     std::string error;
     if (!lanevm::vm::readLvmFile(std::vector<uint8_t>(bytes, bytes + size), programs, error))
       fail(LVM_ERROR_INVALID_PROGRAM, error);
@@ -431,7 +431,7 @@ lvm_status lvm_program_stats_get(const lvm_program* program, lvm_stage stage, lv
     needPointer(stats, "the stats");
     const auto* s = need(program, "the program").impl->stage(toStage(stage));
     if (!s) fail(LVM_ERROR_INVALID_OPERATION, std::string("the program has no ") + lanevm::stageName(toStage(stage)) + " shader");
-    const lanevm::vm::Program& p = s->program();
+    const lanevm::vm::StageCode& p = s->program();
     stats->code_bytes = p.code.size() * 2, stats->preshader_bytes = p.preshader.size() * 2;
     stats->constant_bytes = p.constants.size() * 4, stats->spirv_bytes = s->spirv().size() * 4;
     stats->temporary_registers = p.layout.temporaries;
@@ -467,7 +467,7 @@ lvm_status lvm_texture_create(lvm_context* context, lvm_texture_target target, l
     if (target != LVM_TEXTURE_2D && target != LVM_TEXTURE_CUBE_MAP)
       fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture target " + std::to_string(int(target)));
     auto made = std::make_unique<lvm_texture>();
-    made->impl = std::make_shared<lanevm::runtime::TextureObject>(target);
+    made->impl = std::make_shared<lanevm::runtime::TextureStorage>(target);
     *texture = made.release();
   });
 }
@@ -495,7 +495,7 @@ lvm_status lvm_state_create(const lvm_program* program, lvm_state** out) {
   return guarded([&] {
     needPointer(out, "the state pointer");
     auto made = std::make_unique<lvm_state>();
-    made->impl = std::make_unique<lanevm::runtime::State>(need(program, "the program").impl);
+    made->impl = std::make_unique<lanevm::runtime::ProgramState>(need(program, "the program").impl);
     made->program.impl = program->impl;
     *out = made.release();
   });
@@ -640,9 +640,9 @@ lvm_status lvm_draw_indexed(lvm_state* s, const void* indices, lvm_index_type ty
 
 uint32_t lvm_program_stage_flags(const lvm_program* program, lvm_stage stage) {
   return answered<uint32_t>(0, [&] {
-    const lanevm::runtime::StageProgram* sp = need(program, "the program").impl->stage(toStage(stage));
+    const lanevm::runtime::ProgramStage* sp = need(program, "the program").impl->stage(toStage(stage));
     if (!sp) return 0u;
-    const lanevm::vm::Program& p = sp->program();
+    const lanevm::vm::StageCode& p = sp->program();
     // From the verified code and bindings, which a .lvm file cannot misstate.
     uint32_t flags = p.findOutput("gl_FragDepth") ? uint32_t(LVM_STAGE_WRITES_DEPTH) : 0u;
     for (uint32_t pc = 0; pc < p.code.size(); pc += lanevm::vm::instructionUnits(lanevm::vm::Op(p.code[pc]))) {
@@ -665,7 +665,7 @@ lvm_status lvm_draw_quads(lvm_state* s, const lvm_primitive* primitives, size_t 
 
 lvm_status lvm_state_set_threading(lvm_state* s, lvm_threading threading) {
   return guarded([&] {
-    using Threading = lanevm::runtime::State::Threading;
+    using Threading = lanevm::runtime::ProgramState::Threading;
     if (threading != LVM_THREADING_POOL && threading != LVM_THREADING_CALLER)
       fail(LVM_ERROR_INVALID_ARGUMENT, "unknown threading " + std::to_string(int(threading)));
     state(s).setThreading(threading == LVM_THREADING_POOL ? Threading::Pool : Threading::Caller);

@@ -12,8 +12,8 @@ add_library(lanevm_core_objects OBJECT
   Inspection.cpp
   LinkedProgram.cpp
   Linker.cpp
-  State.cpp
-  TextureObject.cpp
+  ProgramState.cpp
+  TextureStorage.cpp
   ThreadPool.cpp
   VertexFetch.cpp
 )

@@ -8,7 +8,7 @@
 #include <cstring>
 
 #include "runtime/ApiError.h"
-#include "runtime/State.h"
+#include "runtime/ProgramState.h"
 #include "vm/CheckedMath.h"
 
 namespace lanevm::runtime {
@@ -31,7 +31,7 @@ vm::Executor& executor(vm::Backend backend) {
 
 // A chunk's converted inputs, vertex ids and quads, one set a thread, kept
 // from draw to draw, and the streams it hands the executor.
-struct State::ChunkBuffers {
+struct ProgramState::ChunkBuffers {
   std::vector<uint32_t> converted, vertexIds;
   std::vector<vm::InputStream> inputs;
   std::vector<vm::OutputStream> outputs;
@@ -40,8 +40,8 @@ struct State::ChunkBuffers {
 
 namespace {
 
-State::ChunkBuffers& chunkBuffers() {
-  thread_local State::ChunkBuffers buffers;
+ProgramState::ChunkBuffers& chunkBuffers() {
+  thread_local ProgramState::ChunkBuffers buffers;
   return buffers;
 }
 
@@ -69,15 +69,15 @@ struct InputSource {
 
 }  // namespace
 
-std::vector<const vm::Texture*> State::textures(Stage stage) const {
-  const vm::Program& p = program_->stage(stage)->program();
-  std::vector<const vm::Texture*> slots(p.samplers.size(), nullptr);
+std::vector<const vm::TextureView*> ProgramState::textures(Stage stage) const {
+  const vm::StageCode& p = program_->stage(stage)->program();
+  std::vector<const vm::TextureView*> slots(p.samplers.size(), nullptr);
   for (const UniformEntry& e : program_->uniforms()) {
     const int32_t first = e.binding[stageIndex(stage)];
     if (!e.isSampler() || first < 0) continue;
     for (uint32_t k = 0; k < e.elements() && size_t(first) + k < slots.size(); ++k) {
       const uint32_t unit = samplerUnits_[e.firstUnit + k];
-      const TextureObject* t = unit < units_.size() ? units_[unit].get() : nullptr;
+      const TextureStorage* t = unit < units_.size() ? units_[unit].get() : nullptr;
       // A texture of the other target, or an incomplete one, samples as incomplete.
       if (t && t->complete() && t->dim() == e.type.sampler) slots[size_t(first) + k] = &t->view();
     }
@@ -85,7 +85,7 @@ std::vector<const vm::Texture*> State::textures(Stage stage) const {
   return slots;
 }
 
-void State::draw(Stage stage, size_t first, size_t count) {
+void ProgramState::draw(Stage stage, size_t first, size_t count) {
   stageState(stage);
   if (count == 0) return;
   if (first > SIZE_MAX - (count - 1))
@@ -93,7 +93,7 @@ void State::draw(Stage stage, size_t first, size_t count) {
   run(stage, nullptr, first, count, first + count - 1);
 }
 
-void State::drawIndexed(const void* indices, lvm_index_type type, size_t count) {
+void ProgramState::drawIndexed(const void* indices, lvm_index_type type, size_t count) {
   stageState(Stage::Vertex);
   if (type != LVM_INDEX_UINT8 && type != LVM_INDEX_UINT16 && type != LVM_INDEX_UINT32)
     fail(LVM_ERROR_INVALID_ARGUMENT, "unknown index type " + std::to_string(int(type)));
@@ -126,9 +126,9 @@ void State::drawIndexed(const void* indices, lvm_index_type type, size_t count) 
   run(Stage::Vertex, ids.data(), 0, ids.size(), maxIndex);
 }
 
-void State::checkOutputs(Stage stage, size_t last) const {
+void ProgramState::checkOutputs(Stage stage, size_t last) const {
   const StageState& ss = stages_[stageIndex(stage)];
-  const vm::Program& p = program_->stage(stage)->program();
+  const vm::StageCode& p = program_->stage(stage)->program();
   const auto& outputEntries = program_->outputs(stage);
   const char* what = stage == Stage::Vertex ? "vertex" : "invocation";
   for (size_t o = 0; o < outputEntries.size(); ++o) {
@@ -166,9 +166,9 @@ void State::checkOutputs(Stage stage, size_t last) const {
                                      std::to_string(last) + " needs more");
 }
 
-void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, size_t last) {
+void ProgramState::run(Stage stage, const uint32_t* ids, size_t first, size_t count, size_t last) {
   StageState& ss = stages_[stageIndex(stage)];
-  const vm::Program& p = program_->stage(stage)->program();
+  const vm::StageCode& p = program_->stage(stage)->program();
   const auto& inputEntries = program_->inputs(stage);
   const char* what = stage == Stage::Vertex ? "vertex" : "invocation";
 
@@ -254,7 +254,7 @@ void State::run(Stage stage, const uint32_t* ids, size_t first, size_t count, si
   });
 }
 
-void State::drawQuads(const lvm_primitive* primitives, size_t primitiveCount, const lvm_quad* quads, size_t quadCount,
+void ProgramState::drawQuads(const lvm_primitive* primitives, size_t primitiveCount, const lvm_quad* quads, size_t quadCount,
                       uint8_t* coverage) {
   stageState(Stage::Fragment);
   if (quadCount == 0) return;
@@ -306,7 +306,7 @@ void State::drawQuads(const lvm_primitive* primitives, size_t primitiveCount, co
   });
 }
 
-const vm::DrawPlan& State::preparedPlan(Stage stage) const {
+const vm::DrawPlan& ProgramState::preparedPlan(Stage stage) const {
   const StageState& ss = stages_[stageIndex(stage)];
   if (!ss.plan || ss.planVersion != ss.version) {
     ss.plan = vm::makeDrawPlan(program_->context()->backend(), program_->stage(stage)->verified(), ss.uniforms.data());
@@ -315,15 +315,15 @@ const vm::DrawPlan& State::preparedPlan(Stage stage) const {
   return *ss.plan;
 }
 
-void State::execute(Stage stage, const uint32_t* ids, size_t first, size_t count, const ChunkInputs& chunkInputs) {
+void ProgramState::execute(Stage stage, const uint32_t* ids, size_t first, size_t count, const ChunkInputs& chunkInputs) {
   StageState& ss = stages_[stageIndex(stage)];
-  const StageProgram& sp = *program_->stage(stage);
-  const vm::Program& p = sp.program();
+  const ProgramStage& sp = *program_->stage(stage);
+  const vm::StageCode& p = sp.program();
   const auto& outputEntries = program_->outputs(stage);
   const char* what = stage == Stage::Vertex ? "vertex" : "invocation";
   const std::shared_ptr<Context>& context = program_->context();
   const vm::DrawPlan& plan = preparedPlan(stage);
-  const std::vector<const vm::Texture*> slots = textures(stage);
+  const std::vector<const vm::TextureView*> slots = textures(stage);
   vm::DrawResources resources;
   resources.textures = slots.data(), resources.textureCount = slots.size();
   resources.limits = context->limits().execution;

@@ -18,7 +18,7 @@ ProfileObject::ProfileObject(std::shared_ptr<const LinkedProgram> program, Stage
                                          " stage to profile");
 }
 
-const vm::Program& ProfileObject::code() const { return program_->stage(stage_)->program(); }
+const vm::StageCode& ProfileObject::code() const { return program_->stage(stage_)->program(); }
 
 void ProfileObject::reset() {
   const auto held = lock();
@@ -34,7 +34,7 @@ double ratio(uint64_t part, uint64_t whole) { return whole ? double(part) / doub
 const std::string& ProfileObject::json() {
   const auto held = lock();
   using Json = nlohmann::ordered_json;
-  const vm::Program& p = code();
+  const vm::StageCode& p = code();
   const std::vector<std::string> source = vm::sourceLines(p.source);
   const uint64_t lanes = counts_.lanes;
   Json out;
@@ -56,7 +56,7 @@ const std::string& ProfileObject::json() {
     const vm::ProfileCounts::Instruction& c = counts_.instructions[pc];
     if (!c.executed) continue;
     const char* mnemonic = vm::info(static_cast<vm::Op>(p.code[pc])).mnemonic;
-    const uint32_t line = vm::Program::lineAt(p.lines, pc);
+    const uint32_t line = vm::StageCode::lineAt(p.lines, pc);
     for (Sum* s : {&opcodes[mnemonic], &lines[line], &total}) s->executed += c.executed, s->activeLanes += c.activeLanes;
     instructions.push_back({{"offset", pc}, {"opcode", mnemonic}, {"line", line}, {"executed", c.executed},
                             {"active_lanes", c.activeLanes}, {"utilisation", ratio(c.activeLanes, c.executed * lanes)}});
@@ -82,7 +82,7 @@ const std::string& ProfileObject::json() {
   Json branches = Json::array();
   for (const auto& [pc, b] : counts_.branches)
     branches.push_back({{"offset", pc}, {"opcode", vm::info(static_cast<vm::Op>(p.code[pc])).mnemonic},
-                        {"line", vm::Program::lineAt(p.lines, pc)}, {"uniform_taken", b.uniformTaken},
+                        {"line", vm::StageCode::lineAt(p.lines, pc)}, {"uniform_taken", b.uniformTaken},
                         {"uniform_not_taken", b.uniformNotTaken}, {"coherent_taken", b.coherentTaken},
                         {"coherent_not_taken", b.coherentNotTaken}, {"divergent", b.divergent}});
   out["branches"] = std::move(branches);
@@ -91,7 +91,7 @@ const std::string& ProfileObject::json() {
     Json trips = nullptr;
     if (l.invocations)
       trips = {{"min", l.tripMin}, {"mean", ratio(l.tripSum, l.invocations)}, {"max", l.tripMax}};
-    loops.push_back({{"offset", pc}, {"line", vm::Program::lineAt(p.lines, pc)}, {"batch_entries", l.batchEntries},
+    loops.push_back({{"offset", pc}, {"line", vm::StageCode::lineAt(p.lines, pc)}, {"batch_entries", l.batchEntries},
                      {"invocations", l.invocations}, {"trips", trips}, {"budget_hit", l.overBudget}});
   }
   out["loops"] = std::move(loops);

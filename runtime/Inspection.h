@@ -21,7 +21,7 @@ class ProfileObject {
   ProfileObject(std::shared_ptr<const LinkedProgram> program, Stage stage);
   const LinkedProgram& program() const { return *program_; }
   Stage stage() const { return stage_; }
-  const vm::Program& code() const;
+  const vm::StageCode& code() const;
 
   // A draw counts into the profile while holding its lock.
   std::unique_lock<std::mutex> lock() { return std::unique_lock<std::mutex>(mutex_); }

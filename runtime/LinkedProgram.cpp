@@ -34,7 +34,7 @@ std::string arrayBase(const std::string& name, uint32_t& index, bool& indexed) {
 std::vector<std::shared_ptr<const CompiledStage>> readLvm(const lvm_shader_desc& d, Stage stage) {
   const std::string name = d.name ? d.name : "<lvm>";
   const auto* bytes = static_cast<const uint8_t*>(d.data);
-  std::vector<vm::Program> programs;
+  std::vector<vm::StageCode> programs;
   std::string error;
   if (!vm::readLvmFile(std::vector<uint8_t>(bytes, bytes + d.size), programs, error))
     fail(LVM_ERROR_INVALID_PROGRAM, name + ": " + error);
@@ -44,7 +44,7 @@ std::vector<std::shared_ptr<const CompiledStage>> readLvm(const lvm_shader_desc&
     fail(LVM_ERROR_INVALID_PROGRAM, name + ": the file holds a " + stageName(programs[0].stage) + " shader, given as the " +
                                         stageName(stage) + " shader");
   std::vector<std::shared_ptr<const CompiledStage>> stages;
-  for (vm::Program& program : programs) {
+  for (vm::StageCode& program : programs) {
     auto compiled = std::make_shared<CompiledStage>();
     compiled->reflection = program.reflection;
     compiled->program = vm::verify(std::move(program), error);
@@ -56,12 +56,12 @@ std::vector<std::shared_ptr<const CompiledStage>> readLvm(const lvm_shader_desc&
 
 }  // namespace
 
-const std::string& StageProgram::disassembly() const {
+const std::string& ProgramStage::disassembly() const {
   std::call_once(disassembled_, [&] { disassembly_ = vm::disassemble(program()); });
   return disassembly_;
 }
 
-const std::string& StageProgram::spirvAssembly() const {
+const std::string& ProgramStage::spirvAssembly() const {
   std::call_once(assembled_, [&] {
     // SPIR-V is there only where a compiler made it.
     if (!spirv().empty() && shaderCompiler()) spirvAssembly_ = shaderCompiler()->disassembleSpirv(spirv());
@@ -69,7 +69,7 @@ const std::string& StageProgram::spirvAssembly() const {
   return spirvAssembly_;
 }
 
-const std::vector<uint8_t>& StageProgram::lvm() const {
+const std::vector<uint8_t>& ProgramStage::lvm() const {
   std::call_once(serialized_, [&] { lvm_ = vm::writeProgram(program()); });
   return lvm_;
 }
@@ -131,9 +131,9 @@ LinkedProgram::LinkedProgram(std::shared_ptr<Context> context, const lvm_program
   }
 }
 
-void LinkedProgram::addStage(Stage s, const StageProgram& stage) {
+void LinkedProgram::addStage(Stage s, const ProgramStage& stage) {
   const size_t si = stageIndex(s);
-  const vm::Program& p = stage.program();
+  const vm::StageCode& p = stage.program();
   const Reflection& r = stage.reflection();
   auto entry = [&](const std::string& name) -> UniformEntry& {
     for (auto& e : uniforms_)
@@ -205,7 +205,7 @@ void LinkedProgram::addStage(Stage s, const StageProgram& stage) {
 
 const std::vector<uint8_t>& LinkedProgram::file(bool strip) const {
   std::call_once(saved_[strip], [&] {
-    std::vector<vm::Program> kept;
+    std::vector<vm::StageCode> kept;
     for (const auto& s : stages_)
       if (s) kept.push_back(strip ? vm::stripped(s->program()) : s->program());
     if (kept.size() == 1) {

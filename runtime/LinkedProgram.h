@@ -53,11 +53,11 @@ struct BlockEntry {
 };
 
 // What a stage is, and the tools' views of it, made when first asked for.
-class StageProgram {
+class ProgramStage {
  public:
-  explicit StageProgram(std::shared_ptr<const CompiledStage> compiled) : compiled_(std::move(compiled)) {}
-  const vm::VerifiedProgram& verified() const { return *compiled_->program; }
-  const vm::Program& program() const { return verified().program(); }
+  explicit ProgramStage(std::shared_ptr<const CompiledStage> compiled) : compiled_(std::move(compiled)) {}
+  const vm::VerifiedCode& verified() const { return *compiled_->program; }
+  const vm::StageCode& program() const { return verified().program(); }
   const Reflection& reflection() const { return compiled_->reflection; }
   const std::vector<uint32_t>& spirv() const { return compiled_->spirv; }
   const std::vector<TracedPass>& trace() const { return compiled_->trace; }
@@ -79,7 +79,7 @@ class LinkedProgram {
   LinkedProgram(std::shared_ptr<Context> context, const lvm_program_desc& desc);
 
   const std::shared_ptr<Context>& context() const { return context_; }
-  const StageProgram* stage(Stage s) const { return stages_[stageIndex(s)] ? &*stages_[stageIndex(s)] : nullptr; }
+  const ProgramStage* stage(Stage s) const { return stages_[stageIndex(s)] ? &*stages_[stageIndex(s)] : nullptr; }
   const std::string& log() const { return log_; }
 
   const std::vector<UniformEntry>& uniforms() const { return uniforms_; }
@@ -113,10 +113,10 @@ class LinkedProgram {
   const std::vector<uint8_t>& file(bool strip) const;
 
  private:
-  void addStage(Stage s, const StageProgram& stage);
+  void addStage(Stage s, const ProgramStage& stage);
 
   std::shared_ptr<Context> context_;
-  std::array<std::optional<StageProgram>, kStages> stages_;
+  std::array<std::optional<ProgramStage>, kStages> stages_;
   std::string log_;
   std::vector<UniformEntry> uniforms_;
   std::vector<std::pair<uint32_t, uint32_t>> locations_;  // location -> uniform, element

@@ -26,7 +26,7 @@ struct TracedPass {
 
 // One stage's shader as compiled: shared by every program that uses it.
 struct CompiledStage {
-  std::optional<vm::VerifiedProgram> program;  // none when it failed
+  std::optional<vm::VerifiedCode> program;  // none when it failed
   std::vector<uint32_t> spirv;                 // empty for a .lvm file
   Reflection reflection;
   std::string log;                  // the diagnostics, FILE:LINE:COL: ... a line

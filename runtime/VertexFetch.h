@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-#include "vm/Program.h"
+#include "vm/StageCode.h"
 
 namespace lanevm::runtime {
 

@@ -13,14 +13,14 @@
 
 #include "vm/Assembler.h"
 #include "vm/Interpreter.h"
-#include "vm/Program.h"
+#include "vm/StageCode.h"
 #include "vm/Verifier.h"
 
 namespace lanevm::test {
 
 // A program from readable bytecode (vm/Assembler.h), unverified.
-inline vm::Program assembled(std::string_view text) {
-  vm::Program p;
+inline vm::StageCode assembled(std::string_view text) {
+  vm::StageCode p;
   std::string error;
   EXPECT_TRUE(vm::assemble(text, p, error)) << error;
   return p;
@@ -36,7 +36,7 @@ class ProgramBuilder {
   }
 
   // A program made elsewhere (by the assembler, say), to verify and run.
-  explicit ProgramBuilder(vm::Program program) : p_(std::move(program)) {}
+  explicit ProgramBuilder(vm::StageCode program) : p_(std::move(program)) {}
 
   uint16_t c(uint32_t i) const { return uint16_t(i); }
   uint16_t u(uint32_t i) const { return uint16_t(p_.layout.uniformBase() + i); }
@@ -59,13 +59,13 @@ class ProgramBuilder {
     return *this;
   }
 
-  vm::Program& program() { return p_; }
+  vm::StageCode& program() { return p_; }
 
-  std::optional<vm::VerifiedProgram> verify(std::string& error) const { return vm::verify(p_, error); }
+  std::optional<vm::VerifiedCode> verify(std::string& error) const { return vm::verify(p_, error); }
 
   // Verifies and runs over `inputs` (layout.inputs words per invocation).
   std::vector<uint32_t> run(const std::vector<uint32_t>& inputs, size_t count, const std::vector<uint32_t>& uniforms = {},
-                            const std::vector<const vm::Texture*>& textures = {}) const {
+                            const std::vector<const vm::TextureView*>& textures = {}) const {
     std::string error;
     auto verified = verify(error);
     EXPECT_TRUE(verified) << error;
@@ -81,7 +81,7 @@ class ProgramBuilder {
   }
 
  private:
-  vm::Program p_;
+  vm::StageCode p_;
 };
 
 inline uint32_t bits(float f) { return std::bit_cast<uint32_t>(f); }

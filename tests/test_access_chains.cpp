@@ -283,8 +283,8 @@ class Case {
     limits.maxDrawBuffers = 64;
     const auto shader = compile(source_, stage_, compiler::Mode::Auto, limits);
     ASSERT_TRUE(compiles(shader));
-    const vm::VerifiedProgram& program = *shader.program;
-    const vm::Program& p = program.program();
+    const vm::VerifiedCode& program = *shader.program;
+    const vm::StageCode& p = program.program();
     const size_t count = 70;
     std::mt19937 gen(uint32_t(std::hash<std::string>{}(source_)));
     std::uniform_int_distribution<int32_t> index(-2, 5);

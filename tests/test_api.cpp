@@ -644,7 +644,7 @@ TEST(Api, LinkingTwoLvmFilesComparesTheirBindings) {
                           Stage::Fragment);
   ASSERT_TRUE(compiles(vs));
   ASSERT_TRUE(compiles(fs));
-  vm::Program fragment = fs.program->program();
+  vm::StageCode fragment = fs.program->program();
   fragment.reflection.uniforms = vs.program->program().reflection.uniforms;
   const std::vector<uint8_t> vsFile = vm::writeProgram(vs.program->program()), fsFile = vm::writeProgram(fragment);
   Context context(1, "scalar");

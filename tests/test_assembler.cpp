@@ -20,8 +20,8 @@ TEST(Assembler, ReadsBackTheDisassemblyOfEverySeedShader) {
     compiler::stageFromFileName(s, stage);
     const auto shader = compile(readSample(s), stage);
     ASSERT_TRUE(shader.ok());
-    const vm::Program& p = shader.program->program();
-    vm::Program q;
+    const vm::StageCode& p = shader.program->program();
+    vm::StageCode q;
     std::string error;
     ASSERT_TRUE(vm::assemble(vm::disassemble(p), q, error)) << error;
     EXPECT_EQ(q.stage, p.stage);
@@ -45,7 +45,7 @@ TEST(Assembler, ReadsBackTheDisassemblyOfEverySeedShader) {
 // A loop whose targets the assembler links: out0 = the number of doublings
 // of in0 that stay below 100 (with continue and an if/else inside).
 TEST(Assembler, LinksJumpsWrittenAsAt) {
-  const vm::Program p = assembled(R"(
+  const vm::StageCode p = assembled(R"(
       ; registers: 3 constant, 0 uniform, 1 input, 1 output, 2 temporary
       ; c0 = 100
       ; c1 = 1
@@ -79,7 +79,7 @@ TEST(Assembler, LinksJumpsWrittenAsAt) {
 }
 
 TEST(Assembler, ErrorsNameTheLine) {
-  vm::Program p;
+  vm::StageCode p;
   std::string error;
   const std::string layout = "; registers: 0 constant, 0 uniform, 1 input, 1 output, 0 temporary\n";
   EXPECT_FALSE(vm::assemble(layout + "mov out0, in0\nfrobnicate out0\n", p, error));

@@ -44,7 +44,7 @@ void fill(std::vector<uint32_t>& words, size_t stride, size_t rows, const std::v
       for (uint32_t c = 0; c < b.registers(); ++c) words[row * stride + b.first + c] = randomWord(gen, b.type.kind);
 }
 
-Data randomData(const vm::Program& p, size_t count, Divergence divergence, uint32_t seed) {
+Data randomData(const vm::StageCode& p, size_t count, Divergence divergence, uint32_t seed) {
   std::mt19937 gen(seed);
   Data d;
   fill(d.uniforms, p.layout.uniforms, 1, p.uniforms, gen);
@@ -64,7 +64,7 @@ struct Outcome {
   vm::ExecResult result;
 };
 
-Outcome runOn(Backend backend, const vm::VerifiedProgram& program, const Data& data, size_t count,
+Outcome runOn(Backend backend, const vm::VerifiedCode& program, const Data& data, size_t count,
               uint64_t budget = vm::ExecutionLimits{}.maxLoopIterations) {
   Outcome o;
   o.outputs.assign(count * program.program().layout.outputs, 0xdeadbeef);
@@ -88,7 +88,7 @@ class Backends : public ::testing::TestWithParam<Backend> {
     auto shader = compile(source, stage, compiler::Mode::Relaxed);
     ASSERT_TRUE(compiles(shader));
     std::string error;
-    std::optional<vm::VerifiedProgram> program = shader.program;
+    std::optional<vm::VerifiedCode> program = shader.program;
     ASSERT_TRUE(program) << error;
     const Data data = randomData(program->program(), count, divergence, seed);
     const Outcome want = runOn(Backend::Scalar, *program, data, count);
@@ -247,7 +247,7 @@ TEST_P(Backends, ARunawayLoopStopsAtTheBudget) {
                         Stage::Vertex, compiler::Mode::Relaxed);
   ASSERT_TRUE(compiles(shader));
   std::string error;
-  std::optional<vm::VerifiedProgram> program = shader.program;
+  std::optional<vm::VerifiedCode> program = shader.program;
   const Data data = randomData(program->program(), 40, Divergence::Random, 3);
   const Outcome got = runOn(GetParam(), *program, data, 40, 1000);
   EXPECT_FALSE(got.result.ok);
@@ -278,7 +278,7 @@ TEST(BackendChoice, UnknownNamesAndTheEnvironment) {
 namespace lanevm::test {
 namespace {
 
-std::optional<vm::VerifiedProgram> compileWithPreshader(const char* sample, bool preshader) {
+std::optional<vm::VerifiedCode> compileWithPreshader(const char* sample, bool preshader) {
   compiler::CompileOptions options;
   options.preshader = preshader;
   auto shader = compiler::compileGlsl(readSample(sample), options);
@@ -324,7 +324,7 @@ TEST(Preshader, TheVerifierKeepsItStraightAndInItsRegisters) {
   auto program = compileWithPreshader("spot_light.vert", true);
   ASSERT_TRUE(program);
   std::string error;
-  vm::Program p = program->program();
+  vm::StageCode p = program->program();
   p.preshader[1] = uint16_t(p.layout.outputBase());  // the first instruction's destination
   EXPECT_FALSE(vm::verify(p, error));
   EXPECT_NE(error.find("not a derived uniform"), std::string::npos) << error;

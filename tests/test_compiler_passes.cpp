@@ -20,7 +20,7 @@ namespace {
 
 using compiler::Copy;
 using compiler::IrInst;
-using compiler::IrProgram;
+using compiler::IrCode;
 using compiler::IrReg;
 using compiler::Space;
 using vm::Op;
@@ -59,8 +59,8 @@ TEST(ParallelCopy, ChainsAndCyclesTogether) {
 }
 
 // The IR of `text` (compiler/IrText.h), which must be valid.
-IrProgram ir(std::string_view text) {
-  IrProgram p;
+IrCode ir(std::string_view text) {
+  IrCode p;
   std::string error;
   EXPECT_TRUE(compiler::parseIr(text, p, error)) << error;
   EXPECT_EQ(compiler::validateIr(p), "") << text;
@@ -83,8 +83,8 @@ std::string instructions(std::string_view text) {
 
 // A pass turns `before` into `after`, as SPIRV-Tools' pass fixtures check:
 // the printed IR after the pass, instruction for instruction, and still valid.
-::testing::AssertionResult transforms(void (*pass)(IrProgram&), std::string_view before, std::string_view after) {
-  IrProgram p = ir(before);
+::testing::AssertionResult transforms(void (*pass)(IrCode&), std::string_view before, std::string_view after) {
+  IrCode p = ir(before);
   pass(p);
   const std::string got = compiler::printIr(p);
   if (const std::string broken = compiler::validateIr(p); !broken.empty())
@@ -191,7 +191,7 @@ TEST(CopyCoalescing, APhiCopiedIntoAnOutputIsWrittenThereOnBothSides) {
 // to the endif, endloop back to the loop's first instruction, break past
 // the endloop, ret nowhere.
 TEST(IrLiveness, SuccessorsFollowTheNesting) {
-  const IrProgram p = ir(R"(
+  const IrCode p = ir(R"(
       if c0          ; 0
         fadd %0, c0, c1
       else           ; 2
@@ -209,7 +209,7 @@ TEST(IrLiveness, SuccessorsFollowTheNesting) {
 }
 
 TEST(IrLiveness, SidesOfAnIfAndTheBackEdgeOfALoop) {
-  const IrProgram p = ir(R"(
+  const IrCode p = ir(R"(
       fadd %0, c0, c1  ; 0
       if c0            ; 1
         fmul %1, %0, c1
@@ -311,7 +311,7 @@ TEST(CopyCoalescing, KeepsCopiesBetweenValuesThatMustStayApart) {
 }
 
 TEST(RegisterAllocator, ReusesRegistersOfDeadValues) {
-  const IrProgram p = ir(R"(
+  const IrCode p = ir(R"(
       fadd %0, c0, c1
       fmul %1, %0, %0    ; %0 dies here
       fadd %2, %1, c0
@@ -334,7 +334,7 @@ TEST(RegisterAllocator, KeepsValuesAliveAcrossTheLoopsTheyCross) {
   // %0 is defined before the loop and read inside it: it must survive every
   // iteration, so %1 (defined and dead inside the loop, after %0's last read)
   // cannot take its register. %2 is loop-carried: read at the top, written at the end.
-  const IrProgram p = ir(R"(
+  const IrCode p = ir(R"(
       fadd %0, c0, c1
       mov %2, c0
       loop
@@ -354,7 +354,7 @@ TEST(RegisterAllocator, KeepsValuesAliveAcrossTheLoopsTheyCross) {
 // The IR's text reads back to the same IR, and the validator names what is
 // broken in IR that a pass must never leave.
 TEST(IrText, PrintsAndReadsBackTheSameProgram) {
-  const IrProgram p = ir(R"(
+  const IrCode p = ir(R"(
       ; registers: 2 constant, 8 uniform, 2 input, 4 output, 4 local, 3 virtual; 1 derived
       ; c0 = 1.5
       ; c1 = nan | 0x7fc00001
@@ -375,7 +375,7 @@ TEST(IrText, PrintsAndReadsBackTheSameProgram) {
       mov %2, %1
     )");
   const std::string text = compiler::printIr(p);
-  IrProgram q;
+  IrCode q;
   std::string error;
   ASSERT_TRUE(compiler::parseIr(text, q, error)) << error;
   EXPECT_EQ(compiler::printIr(q), text);
@@ -387,7 +387,7 @@ TEST(IrText, PrintsAndReadsBackTheSameProgram) {
 
 TEST(IrValidator, NamesWhatIsBroken) {
   auto broken = [](std::string_view text) {
-    IrProgram p;
+    IrCode p;
     std::string error;
     EXPECT_TRUE(compiler::parseIr(text, p, error)) << error;
     return compiler::validateIr(p);
@@ -405,7 +405,7 @@ TEST(IrValidator, NamesWhatIsBroken) {
   EXPECT_EQ(broken(layout + "if c0"), "if at offset 0 is never closed");
   EXPECT_EQ(broken(layout + "kill"), "instruction 0 (kill): only in a fragment shader");
   EXPECT_EQ(broken(layout + "tex2d out0, %0, %1, %1, slot 0, c0, c0"), "instruction 0 (tex2d): sampler slot 0 does not exist");
-  IrProgram wrongArity = ir(layout + "mov out0, c0");
+  IrCode wrongArity = ir(layout + "mov out0, c0");
   wrongArity.code[0].regs.pop_back();
   EXPECT_EQ(compiler::validateIr(wrongArity), "instruction 0 (mov): takes 2 registers and 0 immediates, has 1 and 0");
 }

@@ -46,7 +46,7 @@ std::string instructions(std::string_view text) {
   compiler::SpvModule module;
   std::string error;
   if (!compiler::readSpirv(words, module, error)) return ::testing::AssertionFailure() << error;
-  compiler::IrProgram program;
+  compiler::IrCode program;
   compiler::Diagnostics diagnostics;
   if (!compiler::lowerToIr(module, Stage::Vertex, compiler::Limits{}, "fixture", program, diagnostics))
     return ::testing::AssertionFailure() << compiler::format(diagnostics);

@@ -396,11 +396,11 @@ TEST(Opcodes, TextureLookups) {
   const float texels[16] = {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 1, 1, 1, 1};
   vm::TextureData data2d, cubeData;
   data2d.addLevel(2, 2, texels);
-  vm::Texture tex2d;
+  vm::TextureView tex2d;
   data2d.point(tex2d, 1);
   tex2d.magFilter = tex2d.minFilter = vm::Filter::Nearest;
   float faces[6][4];
-  vm::Texture cube;
+  vm::TextureView cube;
   cube.dim = SamplerDim::Cube;
   for (int f = 0; f < 6; ++f) {
     for (int c = 0; c < 4; ++c) faces[f][c] = float(f) + 0.1f * float(c);
@@ -452,7 +452,7 @@ TEST(Opcodes, TextureSizeAndTexelFetch) {
   vm::TextureData data;
   data.addLevel(4, 2, level0);
   data.addLevel(2, 1, level1);
-  vm::Texture tex;
+  vm::TextureView tex;
   data.point(tex, 2);
   ProgramBuilder b(3, 6, 0);
   b.program().samplers = {{"s", SamplerDim::Tex2D}};
@@ -474,7 +474,7 @@ TEST(Opcodes, LinearFilteringAndWrapModes) {
   const float texels[8] = {0, 0, 0, 0, 1, 1, 1, 1};  // 2x1: black, white
   vm::TextureData data;
   data.addLevel(2, 1, texels);
-  vm::Texture tex;
+  vm::TextureView tex;
   data.point(tex, 1);
   ProgramBuilder b(2, 4, 0);
   b.program().samplers = {{"s", SamplerDim::Tex2D}};
@@ -737,7 +737,7 @@ TEST_P(OpcodesOnBackends, DerivativesAreDifferencesWithinAQuad) {
 TEST_P(OpcodesOnBackends, GradientsChooseTheMipLevel) {
   if (!vm::cpuSupports(GetParam())) GTEST_SKIP();
   vm::TextureData data2d, cubeData;
-  vm::Texture tex2d, cube;
+  vm::TextureView tex2d, cube;
   cube.dim = SamplerDim::Cube;
   for (int face = 0; face < 7; ++face)
     for (uint32_t l = 0, size = 8; l < 4; ++l, size /= 2) {
@@ -746,7 +746,7 @@ TEST_P(OpcodesOnBackends, GradientsChooseTheMipLevel) {
     }
   data2d.point(tex2d, 4);
   cubeData.point(cube, 4);
-  for (vm::Texture* t : {&tex2d, &cube}) {
+  for (vm::TextureView* t : {&tex2d, &cube}) {
     t->mipmapped = true;
     t->minFilter = t->magFilter = vm::Filter::Nearest, t->mipFilter = vm::Filter::Nearest;
   }
@@ -779,7 +779,7 @@ TEST_P(OpcodesOnBackends, GradientsChooseTheMipLevel) {
   std::vector<uint32_t> in, out(8 * std::size(cases));
   for (const Case& c : cases)
     in.insert(in.end(), {bits(0.5f), bits(0.5f), bits(c.dsdx), 0, 0, bits(c.dtdy), bits(c.bias)});
-  const std::vector<const vm::Texture*> textures = {&tex2d, &cube};
+  const std::vector<const vm::TextureView*> textures = {&tex2d, &cube};
   vm::DrawState draw;
   draw.textures = textures.data();
   draw.textureCount = textures.size();
@@ -857,11 +857,11 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
         for (vm::Filter min : filters)
           for (int mip = 0; mip < 3; ++mip, ++round) {
             vm::TextureData data2d, cubeData;
-            vm::Texture tex2d, cube;
+            vm::TextureView tex2d, cube;
             cube.dim = SamplerDim::Cube;
             data2d.point(tex2d, randomTexture(data2d, 1, w, h));
             cubeData.point(cube, randomTexture(cubeData, 6, w, w));
-            for (vm::Texture* t : {&tex2d, &cube}) {
+            for (vm::TextureView* t : {&tex2d, &cube}) {
               t->wrapS = ws, t->wrapT = wraps[(size_t(ws) + 1) % 3];
               t->magFilter = mag, t->minFilter = min;
               t->mipmapped = mip > 0, t->mipFilter = filters[mip == 2];
@@ -876,7 +876,7 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
                                    fetch ? uint32_t(int32_t(gen() % 7) - 1) : bits(coordinate()), bits(lod())});
               for (int g = 0; g < 6; ++g) in.push_back(bits(gradient()));
             }
-            const std::vector<const vm::Texture*> textures = {&tex2d, &cube};
+            const std::vector<const vm::TextureView*> textures = {&tex2d, &cube};
             vm::DrawState draw;
             draw.textures = textures.data(), draw.textureCount = textures.size();
             std::vector<uint32_t> want(count * 24), got(count * 24);

@@ -26,7 +26,7 @@ struct Scene {
   std::vector<vm::Quad> quads;
 };
 
-Scene randomScene(const vm::Program& p, size_t quadCount, uint32_t seed) {
+Scene randomScene(const vm::StageCode& p, size_t quadCount, uint32_t seed) {
   std::mt19937 gen(seed);
   std::uniform_real_distribution<float> coefficient(-2.0f, 2.0f), slope(-0.05f, 0.05f), origin(0.0f, 64.0f);
   uint32_t planeCount = 0;
@@ -68,8 +68,8 @@ constexpr uint32_t kUntouched = 0xdeadbeef;
 
 // The scene's quads on `backend`: every output as rows of words, and the
 // first output also packed as RGBA8.
-Outcome runQuads(Backend backend, const vm::VerifiedProgram& program, const Scene& s) {
-  const vm::Program& p = program.program();
+Outcome runQuads(Backend backend, const vm::VerifiedCode& program, const Scene& s) {
+  const vm::StageCode& p = program.program();
   uint32_t planes = 0;
   const std::vector<vm::PlaneInput> inputs = vm::planeInputs(p, planes);
   const vm::QuadInputs quads{s.quads.data(), s.primitives.data(), inputs.data(), inputs.size(), nullptr};
@@ -135,7 +135,7 @@ class PlanePath : public ::testing::TestWithParam<Backend> {
   void expectSameAsScalar(const char* source) {
     const auto shader = compile(source, Stage::Fragment);
     ASSERT_TRUE(compiles(shader));
-    const vm::VerifiedProgram& program = *shader.program;
+    const vm::VerifiedCode& program = *shader.program;
     uint32_t seed = 1;
     for (size_t quads : {size_t(1), size_t(2), size_t(3), size_t(4), size_t(5), size_t(8), size_t(9), size_t(17), size_t(40)})
       for (int repeat = 0; repeat < 3; ++repeat, ++seed) {
@@ -168,7 +168,7 @@ TEST_P(PlanePath, DerivativesInUniformAndDivergentFlow) { expectSameAsScalar(kDe
 TEST(PlanePath, TheReferenceEvaluatesThePlanesAsDocumented) {
   const auto shader = compile(kInterpolation, Stage::Fragment);
   ASSERT_TRUE(compiles(shader));
-  const vm::Program& p = shader.program->program();
+  const vm::StageCode& p = shader.program->program();
   const Scene scene = randomScene(p, 64, 99);
   const Outcome o = runQuads(Backend::Scalar, *shader.program, scene);
   ASSERT_TRUE(o.result.ok) << o.result.error;

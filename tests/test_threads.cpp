@@ -15,8 +15,8 @@ namespace {
 std::vector<uint32_t> compileAndRun(const std::string& sample, vm::Backend backend) {
   auto shader = compile(readSample(sample));
   if (!shader.ok()) return {};
-  const vm::VerifiedProgram& program = *shader.program;
-  const vm::Program& p = program.program();
+  const vm::VerifiedCode& program = *shader.program;
+  const vm::StageCode& p = program.program();
   std::vector<uint32_t> uniforms(p.layout.uniforms, 0x3f000000u), inputs(64 * p.layout.inputs, 0x3e800000u);
   std::vector<uint32_t> outputs(64 * p.layout.outputs);
   vm::DrawState draw;

@@ -42,8 +42,8 @@ struct Decided {
   std::vector<uint32_t> uniforms;
 };
 
-const vm::VerifiedProgram& program() {
-  static const vm::VerifiedProgram p = [] {
+const vm::VerifiedCode& program() {
+  static const vm::VerifiedCode p = [] {
     const compiler::CompiledShader s = test::compile(kShader);
     EXPECT_TRUE(test::compiles(s));
     return *s.program;
@@ -52,7 +52,7 @@ const vm::VerifiedProgram& program() {
 }
 
 Decided decide(bool a, bool b, bool c) {
-  const vm::Program& p = program().program();
+  const vm::StageCode& p = program().program();
   Decided d{{}, std::vector<uint32_t>(p.layout.uniforms, 0u)};
   for (const vm::Binding& u : p.uniforms)
     d.uniforms[u.first] = (u.name == "u_a" ? a : u.name == "u_b" ? b : c) ? vm::kTrue : 0u;
@@ -69,13 +69,13 @@ size_t count(const std::vector<uint16_t>& code, vm::Op op) {
 }
 
 TEST(UniformBranches, TheDecidedCodeIsWellFormedAndHasNoUniformBranch) {
-  const vm::Program& p = program().program();
+  const vm::StageCode& p = program().program();
   const uint32_t uniformEnd = p.layout.inputBase();
   for (int k = 0; k < 8; ++k) {
     const Decided d = decide(k & 1, k & 2, k & 4);
     ASSERT_FALSE(d.code.empty());
     ASSERT_EQ(d.code.back(), uint16_t(vm::kOpCount));
-    vm::Program cut = p;
+    vm::StageCode cut = p;
     cut.code.assign(d.code.begin(), d.code.end() - 1);
     cut.lines.clear();
     std::string error;
@@ -108,14 +108,14 @@ TEST(UniformBranches, NothingToDecideLeavesTheCodeAlone) {
   const compiler::CompiledShader s = test::compile(
       "attribute vec4 a_p;\nvoid main() { gl_Position = a_p.x > 0.0 ? a_p : -a_p; if (a_p.y > 0.0) gl_Position.x = 1.0; }\n");
   ASSERT_TRUE(test::compiles(s));
-  const vm::Program& p = s.program->program();
+  const vm::StageCode& p = s.program->program();
   std::vector<uint32_t> uniforms(p.layout.uniforms, 0);
   EXPECT_TRUE(vm::resolveUniformBranches(p.code, {p.constants.data(), p.layout.constants, uniforms.data(),
                                                   p.layout.uniforms}).empty());
 }
 
 TEST(UniformBranches, EveryBackendComputesWhatTheCodeAsCompiledComputes) {
-  const vm::Program& p = program().program();
+  const vm::StageCode& p = program().program();
   constexpr size_t kCount = 77;
   std::mt19937 gen(5);
   std::uniform_real_distribution<float> d(-1, 1);

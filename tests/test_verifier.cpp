@@ -13,15 +13,15 @@ namespace {
 
 using vm::Op;
 
-vm::Program compiled(const std::string& sample) {
+vm::StageCode compiled(const std::string& sample) {
   Stage stage = Stage::Vertex;
   compiler::stageFromFileName(sample, stage);
   auto shader = compile(readSample(sample), stage);
   EXPECT_TRUE(compiles(shader));
-  return shader.ok() ? shader.program->program() : vm::Program{};
+  return shader.ok() ? shader.program->program() : vm::StageCode{};
 }
 
-::testing::AssertionResult rejected(const vm::Program& p, const std::string& reason) {
+::testing::AssertionResult rejected(const vm::StageCode& p, const std::string& reason) {
   std::string error;
   if (vm::verify(p, error)) return ::testing::AssertionFailure() << "the verifier accepted it";
   if (error.find(reason) == std::string::npos)
@@ -30,7 +30,7 @@ vm::Program compiled(const std::string& sample) {
 }
 
 // Offset of the first instruction with opcode `op`.
-uint32_t find(const vm::Program& p, Op op) {
+uint32_t find(const vm::StageCode& p, Op op) {
   for (uint32_t pc = 0; pc < p.code.size(); pc += vm::instructionUnits(Op(p.code[pc])))
     if (Op(p.code[pc]) == op) return pc;
   ADD_FAILURE() << "no " << vm::info(op).mnemonic;
@@ -45,13 +45,13 @@ TEST(Verifier, AcceptsEverySeedShader) {
 }
 
 TEST(Verifier, RejectsTruncatedCode) {
-  vm::Program p = compiled("spot_light.vert");
+  vm::StageCode p = compiled("spot_light.vert");
   p.code.pop_back();
   EXPECT_TRUE(rejected(p, "cut off by the end of the code"));
 }
 
 TEST(Verifier, RejectsABadOpcode) {
-  vm::Program p = compiled("transform.vert");
+  vm::StageCode p = compiled("transform.vert");
   p.code[0] = uint16_t(vm::kOpCount);
   EXPECT_TRUE(rejected(p, "unknown opcode"));
   p.code[0] = uint16_t(Op::MOV) | 0x100;
@@ -59,19 +59,19 @@ TEST(Verifier, RejectsABadOpcode) {
 }
 
 TEST(Verifier, RejectsARegisterOutOfRange) {
-  vm::Program p = compiled("transform.vert");
+  vm::StageCode p = compiled("transform.vert");
   p.code[find(p, Op::DP4) + 2] = 60000;
   EXPECT_TRUE(rejected(p, "register 60000 is outside the register file"));
 }
 
 TEST(Verifier, RejectsWritesToReadOnlyRegions) {
-  vm::Program p = compiled("transform.vert");
+  vm::StageCode p = compiled("transform.vert");
   p.code[find(p, Op::DP4) + 1] = uint16_t(p.layout.uniformBase());
   EXPECT_TRUE(rejected(p, "is read-only"));
 }
 
 TEST(Verifier, RejectsAJumpOutOfRange) {
-  vm::Program p = compiled("spot_light.vert");
+  vm::StageCode p = compiled("spot_light.vert");
   const uint32_t at = find(p, Op::IF);
   p.code[at + 2] = uint16_t(p.code.size() + 100);
   EXPECT_TRUE(rejected(p, "jump target"));
@@ -81,7 +81,7 @@ TEST(Verifier, RejectsAJumpOutOfRange) {
 }
 
 TEST(Verifier, RejectsBrokenNesting) {
-  vm::Program p = compiled("spot_light.vert");
+  vm::StageCode p = compiled("spot_light.vert");
   p.code[find(p, Op::ENDIF)] = uint16_t(Op::LOOPCONT);
   EXPECT_TRUE(rejected(p, "loopcont outside its loop"));
   const char* kLayout = "; registers: 1 constant, 0 uniform, 0 input, 1 output, 0 temporary\n; c0 = 1\n";
@@ -147,7 +147,7 @@ TEST(Verifier, RejectsKillInAVertexShader) {
 }
 
 TEST(Verifier, RejectsInconsistentTables) {
-  vm::Program p = compiled("spot_light.vert");
+  vm::StageCode p = compiled("spot_light.vert");
   p.constants.pop_back();
   EXPECT_TRUE(rejected(p, "constant pool"));
   p = compiled("spot_light.vert");
@@ -172,10 +172,10 @@ TEST(Verifier, RejectsInconsistentTables) {
 // without a crash (ASan and UBSan builds check the "without" part).
 TEST(Verifier, RandomCorruptionIsRejectedOrRunsSafely) {
   std::mt19937 gen(11);
-  const vm::Program original = compiled("fixed_function.vert");
+  const vm::StageCode original = compiled("fixed_function.vert");
   int accepted = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    vm::Program p = original;
+    vm::StageCode p = original;
     for (int k = 0; k < 3; ++k) {
       const size_t at = std::uniform_int_distribution<size_t>(0, p.code.size() - 1)(gen);
       p.code[at] = uint16_t(std::uniform_int_distribution<uint32_t>(0, 0xffff)(gen) % (k == 0 ? 0x10000 : 512));
@@ -198,9 +198,9 @@ TEST(Verifier, RandomCorruptionIsRejectedOrRunsSafely) {
 
 TEST(LvmFile, RoundTripsExactly) {
   for (const char* s : {"fixed_function.vert", "skinning.vert", "color.frag"}) {
-    const vm::Program p = compiled(s);
+    const vm::StageCode p = compiled(s);
     const std::vector<uint8_t> bytes = vm::writeProgram(p);
-    vm::Program back;
+    vm::StageCode back;
     std::string error;
     ASSERT_TRUE(vm::readProgram(bytes, back, error)) << error;
     EXPECT_EQ(back, p) << s;
@@ -210,7 +210,7 @@ TEST(LvmFile, RoundTripsExactly) {
 
 TEST(LvmFile, RefusesDamagedFiles) {
   const std::vector<uint8_t> good = vm::writeProgram(compiled("spot_light.vert"));
-  vm::Program p;
+  vm::StageCode p;
   std::string error;
   auto refuses = [&](std::vector<uint8_t> bytes, const std::string& reason) {
     error.clear();

@@ -17,7 +17,7 @@ namespace {
 using runtime::AttributeFormat;
 using runtime::ComponentType;
 
-const vm::Program& program() {
+const vm::StageCode& program() {
   static const compiler::CompiledShader shader = test::compile(
       "#version 300 es\nin vec4 a_float;\nin vec2 a_pair;\nin ivec3 a_int;\nin uvec2 a_uint;\nin mat2 a_matrix;\n"
       "in vec4 a_unused;\nout vec4 v_out;\n"

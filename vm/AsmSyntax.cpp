@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "vm/Program.h"
+#include "vm/StageCode.h"
 
 namespace lanevm::vm::asmtext {
 

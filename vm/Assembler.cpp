@@ -11,7 +11,7 @@ using asmtext::trim;
 
 class Reader {
  public:
-  explicit Reader(Program& p) : p_(p) {}
+  explicit Reader(StageCode& p) : p_(p) {}
 
   bool line(std::string_view text, std::string& why) {
     text = trim(text);
@@ -185,7 +185,7 @@ class Reader {
 
   RegisterLayout& l() { return p_.layout; }
 
-  Program& p_;
+  StageCode& p_;
   bool haveLayout_ = false;
   std::vector<Binding>* table_ = nullptr;
   std::string prefix_;
@@ -196,8 +196,8 @@ class Reader {
 
 }  // namespace
 
-bool assemble(std::string_view text, Program& program, std::string& error) {
-  program = Program{};
+bool assemble(std::string_view text, StageCode& program, std::string& error) {
+  program = StageCode{};
   Reader reader(program);
   if (!asmtext::readLines(text, [&](std::string_view line, std::string& why) { return reader.line(line, why); }, error))
     return false;

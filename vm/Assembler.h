@@ -1,4 +1,4 @@
-// The disassembler's inverse: readable bytecode to a Program, so that VM and
+// The disassembler's inverse: readable bytecode to a StageCode, so that VM and
 // verifier tests can be written as text. It reads what disassemble() writes:
 // the header, the interface tables, the sampler slots, the constants, the
 // preshader and the code with their line marks; comments it does not know
@@ -14,11 +14,11 @@
 #include <string>
 #include <string_view>
 
-#include "vm/Program.h"
+#include "vm/StageCode.h"
 
 namespace lanevm::vm {
 
 // False, with the line and the reason in `error`, for text it cannot read.
-bool assemble(std::string_view text, Program& program, std::string& error);
+bool assemble(std::string_view text, StageCode& program, std::string& error);
 
 }  // namespace lanevm::vm

@@ -87,14 +87,14 @@ std::atomic<uint64_t> nextPlanId{1};
 
 }  // namespace
 
-std::shared_ptr<const DrawPlan> makeDrawPlan(Backend backend, const VerifiedProgram& program,
+std::shared_ptr<const DrawPlan> makeDrawPlan(Backend backend, const VerifiedCode& program,
                                              const uint32_t* uniforms, bool threaded) {
   auto plan = std::make_shared<DrawPlan>();
   plan->backend_ = backend;
   plan->program_ = program;
   plan->id_ = nextPlanId++;
   plan->threaded_ = threaded;
-  const Program& p = program.program();
+  const StageCode& p = program.program();
   // The preshader, when there is one, runs once for the plan on the scalar interpreter.
   if (p.preshader.empty()) plan->uniforms_.assign(uniforms, uniforms + p.layout.uniforms);
   else plan->uniforms_ = uniformsAfterPreshader(program, uniforms);
@@ -119,7 +119,7 @@ ExecResult Executor::run(const DrawPlan& plan, const DrawResources& resources, c
   if (plan.backend_ != backend_)
     return {false, 0, std::string("a plan for the ") + backendName(plan.backend_) + " backend given to the " +
                           backendName(backend_) + " executor"};
-  const Program& p = plan.program_.program();
+  const StageCode& p = plan.program_.program();
   if (backend_ == Backend::Scalar) {
     if (observer) return {false, 0, "the scalar backend runs no batches to observe: profile and trace on a SIMD backend"};
     if (loaded_ != plan.id_) scalar_.load(p, plan.uniforms_.data()), loaded_ = plan.id_;
@@ -148,7 +148,7 @@ ExecResult Executor::run(const DrawPlan& plan, const DrawResources& resources, c
               std::to_string(resources.limits.maxLoopIterations) + " loop iterations (the execution budget)"};
 }
 
-ExecResult run(Backend backend, const VerifiedProgram& program, const DrawState& draw, const uint32_t* inputs,
+ExecResult run(Backend backend, const VerifiedCode& program, const DrawState& draw, const uint32_t* inputs,
                uint32_t* outputs, uint8_t* killed, size_t count, bool threaded) {
   if (!cpuSupports(backend))
     return {false, 0, std::string("this CPU cannot run the ") + backendName(backend) + " backend"};

@@ -43,7 +43,7 @@ bool chooseBackend(std::string_view requested, Backend& chosen, std::string& err
 class DrawPlan {
  public:
   Backend backend() const { return backend_; }
-  const VerifiedProgram& program() const { return program_; }
+  const VerifiedCode& program() const { return program_; }
   // The uniform region after the preshader.
   const std::vector<uint32_t>& uniforms() const { return uniforms_; }
   // The code a SIMD backend runs, terminated: the program's, or its copy
@@ -51,10 +51,10 @@ class DrawPlan {
   const uint16_t* simdCode() const { return decidedCode_.empty() ? program_.terminatedCode() : decidedCode_.data(); }
 
  private:
-  friend std::shared_ptr<const DrawPlan> makeDrawPlan(Backend, const VerifiedProgram&, const uint32_t*, bool);
+  friend std::shared_ptr<const DrawPlan> makeDrawPlan(Backend, const VerifiedCode&, const uint32_t*, bool);
   friend class Executor;
   Backend backend_ = Backend::Scalar;
-  VerifiedProgram program_;
+  VerifiedCode program_;
   std::vector<uint32_t> uniforms_;
   std::vector<uint16_t> decidedCode_;  // empty: the program's own code
   uint64_t id_ = 0;
@@ -65,7 +65,7 @@ class DrawPlan {
 // derived ones are ignored). `threaded` false dispatches with a plain switch
 // instead of computed goto; it exists for the benchmark. The backend must
 // be one the CPU supports.
-std::shared_ptr<const DrawPlan> makeDrawPlan(Backend backend, const VerifiedProgram& program,
+std::shared_ptr<const DrawPlan> makeDrawPlan(Backend backend, const VerifiedCode& program,
                                              const uint32_t* uniforms, bool threaded = true);
 
 class Executor {
@@ -92,7 +92,7 @@ class Executor {
 
 // A whole draw on a fresh plan and executor, as runScalar does: for tests
 // and one-off runs.
-ExecResult run(Backend backend, const VerifiedProgram& program, const DrawState& draw, const uint32_t* inputs,
+ExecResult run(Backend backend, const VerifiedCode& program, const DrawState& draw, const uint32_t* inputs,
                uint32_t* outputs, uint8_t* killed, size_t count, bool threaded = true);
 
 }  // namespace lanevm::vm

@@ -6,11 +6,11 @@ add_library(lanevm_vm
   Backend.cpp
   Disassembler.cpp
   LaneOps.cpp
-  Program.cpp
+  StageCode.cpp
   Reflection.cpp
   ScalarInterpreter.cpp
   Serialization.cpp
-  Texture.cpp
+  TextureView.cpp
   UniformBranches.cpp
   Verifier.cpp
   CodeStructure.cpp

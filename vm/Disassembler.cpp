@@ -49,7 +49,7 @@ void describeTable(std::ostringstream& out, const char* title, const std::vector
 
 // One code listing with its source lines; a branch on a constant or
 // uniform register is marked uniform: every backend takes it for all lanes.
-void listCode(std::ostringstream& out, const Program& p, const std::vector<uint16_t>& code,
+void listCode(std::ostringstream& out, const StageCode& p, const std::vector<uint16_t>& code,
               const std::vector<LineEntry>& lines, const std::vector<std::string>& src) {
   const RegisterLayout& l = p.layout;
   uint32_t lastLine = 0;
@@ -66,7 +66,7 @@ void listCode(std::ostringstream& out, const Program& p, const std::vector<uint1
       out << "  ; " << info(op).mnemonic << " is cut off\n";
       break;
     }
-    if (const uint32_t line = Program::lineAt(lines, pc); line && line != lastLine) {
+    if (const uint32_t line = StageCode::lineAt(lines, pc); line && line != lastLine) {
       out << "; line " << line;
       if (line <= src.size()) out << ": " << trimmed(src[line - 1]);
       out << "\n";
@@ -118,7 +118,7 @@ std::string opcodeTableMarkdown() {
   return out.str();
 }
 
-std::string disassemble(const Program& p) {
+std::string disassemble(const StageCode& p) {
   std::ostringstream out;
   const RegisterLayout& l = p.layout;
   out << "; lanevm bytecode: " << stageName(p.stage) << " shader"

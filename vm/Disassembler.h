@@ -6,16 +6,16 @@
 #include <string>
 #include <vector>
 
-#include "vm/Program.h"
+#include "vm/StageCode.h"
 
 namespace lanevm::vm {
 
-std::string disassemble(const Program& program);
+std::string disassemble(const StageCode& program);
 
 // The opcode table as Markdown, for vm/README.md (`lanevm opcodes`).
 std::string opcodeTableMarkdown();
 
-// A program's source text (Program::source) as lines, the first at index 0.
+// A program's source text (StageCode::source) as lines, the first at index 0.
 std::vector<std::string> sourceLines(const std::string& source);
 
 // The register's name in disassembly: "c3", "u4", "in0", "out2", "r7".

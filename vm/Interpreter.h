@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "vm/Streams.h"
-#include "vm/Texture.h"
+#include "vm/TextureView.h"
 #include "vm/Verifier.h"
 
 namespace lanevm::vm {
@@ -23,7 +23,7 @@ struct ExecutionLimits {
 // What a draw reads besides its uniforms and inputs: the textures, one per
 // sampler slot (null samples as incomplete), and the loop budget.
 struct DrawResources {
-  const Texture* const* textures = nullptr;
+  const TextureView* const* textures = nullptr;
   size_t textureCount = 0;
   ExecutionLimits limits;
 };
@@ -42,7 +42,7 @@ struct RowStreams {
   InputStream input;
   OutputStream output;
 };
-Invocations rows(const Program& program, const uint32_t* inputs, uint32_t* outputs, uint8_t* killed, size_t count,
+Invocations rows(const StageCode& program, const uint32_t* inputs, uint32_t* outputs, uint8_t* killed, size_t count,
                  RowStreams& storage);
 
 struct ExecResult {
@@ -53,7 +53,7 @@ struct ExecResult {
 
 // The whole uniform region after the preshader has run on `uniforms` (the
 // words the runtime set), on the scalar interpreter.
-std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram& program, const uint32_t* uniforms);
+std::vector<uint32_t> uniformsAfterPreshader(const VerifiedCode& program, const uint32_t* uniforms);
 
 // The scalar reference: one invocation at a time, the golden model for the
 // SIMD backends. A machine is one thread's: its registers are reused from
@@ -67,14 +67,14 @@ std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram& program, con
 class ScalarMachine {
  public:
   // The program's constants and its uniform region, after the preshader.
-  void load(const Program& program, const uint32_t* uniforms);
+  void load(const StageCode& program, const uint32_t* uniforms);
 
   // Runs the invocations of the loaded program (outputs the shader does not
   // write are 0).
   ExecResult run(const DrawResources& resources, const Invocations& invocations);
 
  private:
-  friend std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram&, const uint32_t*);
+  friend std::vector<uint32_t> uniformsAfterPreshader(const VerifiedCode&, const uint32_t*);
   enum class Stop : uint8_t { Done, Killed, OverBudget, AtQuadRow };
   // One lane of a quad (or the one invocation): its registers and where it stopped.
   struct LaneRun {
@@ -92,14 +92,14 @@ class ScalarMachine {
   void putTexel(const uint16_t* d, const float* rgba);  // after all four are computed
   uint32_t arrayIndex(uint16_t indexReg, uint16_t count) const;
 
-  const Program* program_ = nullptr;
+  const StageCode* program_ = nullptr;
   bool quads_ = false;                 // the code has kQuad rows
   std::vector<uint32_t> files_[4];     // a register file per lane of a quad (one when !quads_)
   uint32_t* regs_ = nullptr;           // the file of the lane running
 };
 
 // A whole draw on a fresh machine: the preshader, then every invocation.
-ExecResult runScalar(const VerifiedProgram& program, const DrawState& draw, const uint32_t* inputs,
+ExecResult runScalar(const VerifiedCode& program, const DrawState& draw, const uint32_t* inputs,
                      uint32_t* outputs, uint8_t* killed, size_t count);
 
 }  // namespace lanevm::vm

@@ -24,7 +24,7 @@ using Sampler = math::TextureSampler<float>;
 
 uint32_t target(const uint16_t* o) { return uint32_t(o[0]) | uint32_t(o[1]) << 16; }
 
-const Texture* texture(const DrawResources& resources, uint16_t slot) {
+const TextureView* texture(const DrawResources& resources, uint16_t slot) {
   return slot < resources.textureCount ? resources.textures[slot] : nullptr;
 }
 
@@ -206,8 +206,8 @@ void ScalarMachine::runQuadRow(uint32_t pc, uint32_t active) {
     if ((active >> l) & 1) files_[l][o[0]] = std::bit_cast<uint32_t>(result[l]);
 }
 
-std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram& verified, const uint32_t* uniforms) {
-  const Program& p = verified.program();
+std::vector<uint32_t> uniformsAfterPreshader(const VerifiedCode& verified, const uint32_t* uniforms) {
+  const StageCode& p = verified.program();
   std::vector<uint32_t> region(p.layout.uniforms, 0u);
   std::copy_n(uniforms, p.layout.uniforms - p.derivedUniforms, region.begin());
   ScalarMachine machine;
@@ -217,7 +217,7 @@ std::vector<uint32_t> uniformsAfterPreshader(const VerifiedProgram& verified, co
   return std::vector<uint32_t>(machine.regs_ + p.layout.uniformBase(), machine.regs_ + p.layout.inputBase());
 }
 
-void ScalarMachine::load(const Program& program, const uint32_t* uniforms) {
+void ScalarMachine::load(const StageCode& program, const uint32_t* uniforms) {
   program_ = &program;
   quads_ = false;
   for (uint32_t pc = 0; pc < program.code.size(); pc += instructionUnits(static_cast<Op>(program.code[pc])))
@@ -230,7 +230,7 @@ void ScalarMachine::load(const Program& program, const uint32_t* uniforms) {
   regs_ = files_[0].data();
 }
 
-Invocations rows(const Program& p, const uint32_t* inputs, uint32_t* outputs, uint8_t* killed, size_t count,
+Invocations rows(const StageCode& p, const uint32_t* inputs, uint32_t* outputs, uint8_t* killed, size_t count,
                  RowStreams& storage) {
   storage.input = {inputs, size_t(p.layout.inputs) * 4, nullptr, 0, p.layout.inputs};
   storage.output = {outputs, size_t(p.layout.outputs) * 4, nullptr, 0, p.layout.outputs};
@@ -309,7 +309,7 @@ ExecResult ScalarMachine::run(const DrawResources& resources, const Invocations&
   return result;
 }
 
-ExecResult runScalar(const VerifiedProgram& verified, const DrawState& draw, const uint32_t* inputs,
+ExecResult runScalar(const VerifiedCode& verified, const DrawState& draw, const uint32_t* inputs,
                      uint32_t* outputs, uint8_t* killed, size_t count) {
   ScalarMachine machine;
   machine.load(verified.program(), uniformsAfterPreshader(verified, draw.uniforms).data());

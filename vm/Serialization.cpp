@@ -124,7 +124,7 @@ void readReflection(Reader& in, Reflection& r) {
 
 }  // namespace
 
-std::vector<uint8_t> writeProgram(const Program& p) {
+std::vector<uint8_t> writeProgram(const StageCode& p) {
   Writer w;
   w.u8(uint8_t(p.stage));
   const RegisterLayout& l = p.layout;
@@ -152,7 +152,7 @@ std::vector<uint8_t> writeProgram(const Program& p) {
   return file.bytes;
 }
 
-bool readProgram(const std::vector<uint8_t>& bytes, Program& p, std::string& error) {
+bool readProgram(const std::vector<uint8_t>& bytes, StageCode& p, std::string& error) {
   if (bytes.size() < kHeaderBytes || std::memcmp(bytes.data(), kMagic, 4) != 0) {
     error = "not a lanevm program (.lvm): bad magic";
     return false;
@@ -180,7 +180,7 @@ bool readProgram(const std::vector<uint8_t>& bytes, Program& p, std::string& err
     return false;
   }
   Reader in(payload, size, version);
-  p = Program{};
+  p = StageCode{};
   p.stage = in.enumOf<Stage>(uint8_t(Stage::Fragment), "stage");
   RegisterLayout& l = p.layout;
   l.constants = in.u16(), l.uniforms = in.u16(), l.inputs = in.u16(), l.outputs = in.u16(), l.temporaries = in.u16();
@@ -215,11 +215,11 @@ constexpr char kLinkedMagic[4] = {'L', 'V', 'M', 'P'};
 constexpr size_t kLinkedHeaderBytes = 12;
 }  // namespace
 
-std::vector<uint8_t> writeLinkedProgram(const std::vector<const Program*>& stages) {
+std::vector<uint8_t> writeLinkedProgram(const std::vector<const StageCode*>& stages) {
   Writer file;
   for (char c : kLinkedMagic) file.u8(uint8_t(c));
   file.u16(kLvmVersion), file.u16(0), file.u32(uint32_t(stages.size()));
-  for (const Program* p : stages) {
+  for (const StageCode* p : stages) {
     const std::vector<uint8_t> one = writeProgram(*p);
     file.u32(uint32_t(one.size()));
     file.bytes.insert(file.bytes.end(), one.begin(), one.end());
@@ -227,10 +227,10 @@ std::vector<uint8_t> writeLinkedProgram(const std::vector<const Program*>& stage
   return file.bytes;
 }
 
-bool readLvmFile(const std::vector<uint8_t>& bytes, std::vector<Program>& stages, std::string& error) {
+bool readLvmFile(const std::vector<uint8_t>& bytes, std::vector<StageCode>& stages, std::string& error) {
   stages.clear();
   if (bytes.size() < 4 || std::memcmp(bytes.data(), kLinkedMagic, 4) != 0) {
-    Program one;
+    StageCode one;
     if (!readProgram(bytes, one, error)) return false;
     stages.push_back(std::move(one));
     return true;
@@ -250,7 +250,7 @@ bool readLvmFile(const std::vector<uint8_t>& bytes, std::vector<Program>& stages
     const uint32_t size = sizeReader.u32();
     at += 4;
     if (size > bytes.size() - at) return error = "stage " + std::to_string(k) + " runs past the end of the file", false;
-    Program p;
+    StageCode p;
     if (!readProgram(std::vector<uint8_t>(bytes.begin() + ptrdiff_t(at), bytes.begin() + ptrdiff_t(at + size)), p, error))
       return error = "stage " + std::to_string(k) + ": " + error, false;
     if (!stages.empty() && stages.back().stage >= p.stage)
@@ -262,7 +262,7 @@ bool readLvmFile(const std::vector<uint8_t>& bytes, std::vector<Program>& stages
   return true;
 }
 
-Program stripped(Program program) {
+StageCode stripped(StageCode program) {
   program.source.clear(), program.sourceName.clear();
   program.lines.clear(), program.preshaderLines.clear();
   program.locals.clear();

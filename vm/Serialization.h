@@ -6,7 +6,7 @@
 //          6  u16 0                 reserved: must be 0
 //          8  u32 payload bytes
 //         12  u32 CRC-32 of the payload (IEEE polynomial, as zlib)
-//         16  payload: the Program, field after field, little-endian;
+//         16  payload: the StageCode, field after field, little-endian;
 //             strings and lists are a u32 count and their items.
 //
 // Or a linked program, its stages in order, vertex first:
@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "vm/Program.h"
+#include "vm/StageCode.h"
 
 namespace lanevm::vm {
 
@@ -36,16 +36,16 @@ constexpr uint16_t kLvmVersion = 5;  // 2: the preshader; 3: uniform blocks; 4: 
 // The oldest format read: a version 4 file's variables have no declared locations.
 constexpr uint16_t kOldestLvmVersion = 4;
 
-std::vector<uint8_t> writeProgram(const Program& program);
-bool readProgram(const std::vector<uint8_t>& bytes, Program& program, std::string& error);
+std::vector<uint8_t> writeProgram(const StageCode& program);
+bool readProgram(const std::vector<uint8_t>& bytes, StageCode& program, std::string& error);
 
 // A linked program's file, from its stages in order.
-std::vector<uint8_t> writeLinkedProgram(const std::vector<const Program*>& stages);
+std::vector<uint8_t> writeLinkedProgram(const std::vector<const StageCode*>& stages);
 // Either kind of file: its stages, vertex before fragment, each at most once.
-bool readLvmFile(const std::vector<uint8_t>& bytes, std::vector<Program>& stages, std::string& error);
+bool readLvmFile(const std::vector<uint8_t>& bytes, std::vector<StageCode>& stages, std::string& error);
 // The program without what only tools read: the source text and its name,
 // the line tables, the local variables' names. It runs the same.
-Program stripped(Program program);
+StageCode stripped(StageCode program);
 
 uint32_t crc32(const uint8_t* data, size_t size);
 

@@ -23,7 +23,7 @@
 #include <cstdint>
 
 #include "vm/LaneOps.h"
-#include "vm/Texture.h"
+#include "vm/TextureView.h"
 
 namespace lanevm::vm::math {
 
@@ -56,7 +56,7 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
     F c[4];
   };
 
-  explicit TextureSampler(const Texture* texture) : t_(texture) {}
+  explicit TextureSampler(const TextureView* texture) : t_(texture) {}
 
   // texture2D, texture2DLod; lod: the level of detail, or 0 to magnify.
   Rgba sample2D(F s, F t, F lod) const {
@@ -287,7 +287,7 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
   // r = 0 (no major axis) samples as incomplete.
   static Rgba onFace(const CubeFace& f, const Rgba& texel) { return pick(O::FLT(F(0.0f), f.ma), texel, incomplete()); }
 
-  const Texture* t_;
+  const TextureView* t_;
 };
 
 }  // namespace lanevm::vm::math

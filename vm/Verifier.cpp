@@ -12,7 +12,7 @@ namespace {
 
 class Checker {
  public:
-  Checker(const Program& p, std::string& error)
+  Checker(const StageCode& p, std::string& error)
       : p_(p), error_(error), structure_([this](uint32_t pc, uint32_t target, std::string& why) {
           if (targetAt(pc) == target) return true;
           jumpAt_ = pc;
@@ -200,7 +200,7 @@ class Checker {
     return fail(at, why);
   }
 
-  const Program& p_;
+  const StageCode& p_;
   std::string& error_;
   CodeStructure structure_;
   std::optional<uint32_t> jumpAt_;  // the jump whose target is wrong
@@ -208,13 +208,13 @@ class Checker {
 
 }  // namespace
 
-std::optional<VerifiedProgram> verify(Program program, std::string& error) {
+std::optional<VerifiedCode> verify(StageCode program, std::string& error) {
   if (!Checker(program, error).run()) return std::nullopt;
-  VerifiedProgram v;
+  VerifiedCode v;
   auto terminated = std::make_shared<std::vector<uint16_t>>(program.code);
   terminated->push_back(uint16_t(kOpCount));
   v.terminated_ = std::move(terminated);
-  v.program_ = std::make_shared<const Program>(std::move(program));
+  v.program_ = std::make_shared<const StageCode>(std::move(program));
   return v;
 }
 

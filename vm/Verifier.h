@@ -11,25 +11,25 @@
 #include <optional>
 #include <string>
 
-#include "vm/Program.h"
+#include "vm/StageCode.h"
 
 namespace lanevm::vm {
 
-class VerifiedProgram {
+class VerifiedCode {
  public:
-  const Program& program() const { return *program_; }
+  const StageCode& program() const { return *program_; }
   // The code followed by one word of kOpCount, which no instruction uses: the
   // SIMD interpreters dispatch on it to stop, with no bounds check per step.
   const uint16_t* terminatedCode() const { return terminated_->data(); }
 
  private:
-  friend std::optional<VerifiedProgram> verify(Program program, std::string& error);
-  std::shared_ptr<const Program> program_;
+  friend std::optional<VerifiedCode> verify(StageCode program, std::string& error);
+  std::shared_ptr<const StageCode> program_;
   std::shared_ptr<const std::vector<uint16_t>> terminated_;
 };
 
 // On failure, returns nothing and says why in `error` ("code offset 12:
 // register 70000 is outside the register file (1024 registers)").
-std::optional<VerifiedProgram> verify(Program program, std::string& error);
+std::optional<VerifiedCode> verify(StageCode program, std::string& error);
 
 }  // namespace lanevm::vm

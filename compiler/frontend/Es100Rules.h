@@ -1,4 +1,4 @@
-// Pass 2b, GLSL ES 1.00 only: the rules where glslang reads the spec
+// Pass, GLSL ES 1.00 only: the rules where glslang reads the spec
 // otherwise than the rest of the world does. On the preprocessed text,
 // before glslang parses it:
 //   - strict mode accepts `++i` and `--i` as a for loop's update, as ANGLE

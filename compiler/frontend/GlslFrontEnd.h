@@ -1,4 +1,4 @@
-// Pass 3: preprocessed GLSL to glslang's linked AST. In strict mode glslang's own
+// Pass: preprocessed GLSL to glslang's linked AST. In strict mode glslang's own
 // GLSL ES 1.00 Appendix A checks run (loop form, while/do-while, constant-index
 // sampler and attribute access); its line-only messages get columns from the
 // DiagnosticLocator.

@@ -1,4 +1,4 @@
-// Pass 3: the resource limits glslang does not check. Attribute slots (a mat4
+// Pass: the resource limits glslang does not check. Attribute slots (a mat4
 // takes four), uniform and varying vectors as packed by Appendix A.7, and
 // sampler units. Each error names the limit, the count and the maximum.
 #pragma once

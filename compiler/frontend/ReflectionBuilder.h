@@ -1,4 +1,4 @@
-// Pass 2: the linked AST's interface, as GL reflection presents it (struct
+// Pass: the linked AST's interface, as GL reflection presents it (struct
 // members and elements of struct arrays flattened to their GL names), with
 // precision, static use and which built-ins the shader writes or reads.
 #pragma once

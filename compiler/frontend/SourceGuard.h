@@ -1,4 +1,4 @@
-// Pass 1: rejects source text that glslang should never see: too large,
+// Pass: rejects source text that glslang should never see: too large,
 // binary, or nested so deeply that a recursive parser or tree walk could
 // exhaust the stack. It runs on the source and again on the preprocessor's
 // output, where macros may have built the deep nesting.

@@ -37,7 +37,7 @@ void encode(const std::vector<IrInst>& ir, const Physical& physical, std::vector
 
 }  // namespace
 
-std::optional<vm::VerifiedProgram> emitBytecode(const IrProgram& ir, const Allocation& allocation,
+std::optional<vm::VerifiedCode> emitBytecode(const IrCode& ir, const Allocation& allocation,
                                                 const Limits& limits, const ProgramInfo& info, std::string& error) {
   if (ir.code.size() + ir.preshader.size() > limits.maxInstructions) {
     error = over("instructions", uint32_t(ir.code.size() + ir.preshader.size()), limits.maxInstructions);
@@ -47,7 +47,7 @@ std::optional<vm::VerifiedProgram> emitBytecode(const IrProgram& ir, const Alloc
     error = over("temporary registers", allocation.temporaries, limits.maxTemporaryRegisters);
     return std::nullopt;
   }
-  vm::Program p;
+  vm::StageCode p;
   p.stage = ir.stage;
   auto& l = p.layout;
   const uint64_t total = uint64_t(ir.constants.size()) + ir.uniformRegisters + ir.inputRegisters +

@@ -1,4 +1,4 @@
-// Pass: allocated IR to a vm::Program. Lays out the register file, encodes
+// Pass: allocated IR to a vm::StageCode. Lays out the register file, encodes
 // each instruction, fills in jump targets from the structure, builds the
 // line table, checks the program-length and register limits, and runs the
 // verifier, so a program the compiler returns is one the VM will run.
@@ -21,7 +21,7 @@ struct ProgramInfo {
 };
 
 // On a limit or verifier failure returns nothing and sets `error`.
-std::optional<vm::VerifiedProgram> emitBytecode(const IrProgram& ir, const Allocation& allocation,
+std::optional<vm::VerifiedCode> emitBytecode(const IrCode& ir, const Allocation& allocation,
                                                 const Limits& limits, const ProgramInfo& info, std::string& error);
 
 }  // namespace lanevm::compiler

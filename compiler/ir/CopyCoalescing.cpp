@@ -16,7 +16,7 @@ namespace {
 // unwritten value reads), no ret or kill comes first (which would make the
 // output visible early), and no loop runs between the first definition and
 // the copy (whose back edge could carry the value around).
-void mergeIntoOutputs(IrProgram& p) {
+void mergeIntoOutputs(IrCode& p) {
   const DefsAndUses du = countDefsAndUses(p);
   size_t firstExit = p.code.size(), firstOutputArray = p.code.size();
   std::vector<size_t> firstMention(p.outputRegisters, p.code.size());
@@ -64,7 +64,7 @@ constexpr size_t kMaxLivenessWords = size_t(1) << 21;
 // register read before any write (relying on the 0 it starts with) is left
 // alone: the allocator keeps such a register across loops by its first
 // read, which merging could hide.
-void mergeNonInterfering(IrProgram& p) {
+void mergeNonInterfering(IrCode& p) {
   std::vector<size_t> copies;
   std::vector<uint32_t> tracked;
   std::vector<int32_t> slot(p.virtualRegisters, -1);
@@ -130,7 +130,7 @@ void mergeNonInterfering(IrProgram& p) {
 
 }  // namespace
 
-void coalesceCopies(IrProgram& p) {
+void coalesceCopies(IrCode& p) {
   mergeIntoOutputs(p);
   const DefsAndUses du = countDefsAndUses(p);
   std::vector<bool> dropped(p.code.size(), false);
@@ -154,7 +154,7 @@ void coalesceCopies(IrProgram& p) {
   mergeNonInterfering(p);
 }
 
-void dropSelfCopies(IrProgram& p, const Allocation& a) {
+void dropSelfCopies(IrCode& p, const Allocation& a) {
   auto same = [&](const IrReg& x, const IrReg& y) {
     return x.space == Space::Virtual && y.space == Space::Virtual && a.physical[x.index] == a.physical[y.index];
   };

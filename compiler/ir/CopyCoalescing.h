@@ -14,10 +14,10 @@
 
 namespace lanevm::compiler {
 
-void coalesceCopies(IrProgram& program);
+void coalesceCopies(IrCode& program);
 
 // After allocation, a copy whose source and destination got the same
 // register does nothing; drops those.
-void dropSelfCopies(IrProgram& program, const Allocation& allocation);
+void dropSelfCopies(IrCode& program, const Allocation& allocation);
 
 }  // namespace lanevm::compiler

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "vm/Program.h"
+#include "vm/StageCode.h"
 
 namespace lanevm::compiler {
 
@@ -30,7 +30,7 @@ struct IrInst {
   uint32_t line = 0;           // source line, 0 if unknown
 };
 
-struct IrProgram {
+struct IrCode {
   Stage stage = Stage::Vertex;
   std::vector<IrInst> code;
   std::vector<IrInst> preshader;  // run once per draw; writes the derived uniforms

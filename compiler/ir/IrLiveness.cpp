@@ -24,7 +24,7 @@ std::vector<std::vector<uint32_t>> successorsOf(const std::vector<IrInst>& code)
   return next;
 }
 
-Liveness::Liveness(const IrProgram& p, const std::vector<uint32_t>& tracked) {
+Liveness::Liveness(const IrCode& p, const std::vector<uint32_t>& tracked) {
   const size_t n = p.code.size();
   words_ = (tracked.size() + 63) / 64;
   std::vector<int32_t> slot(p.virtualRegisters, -1);

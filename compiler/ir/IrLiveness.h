@@ -23,7 +23,7 @@ std::vector<std::vector<uint32_t>> successorsOf(const std::vector<IrInst>& code)
 // about). Registers are named by their position in `tracked`.
 class Liveness {
  public:
-  Liveness(const IrProgram& program, const std::vector<uint32_t>& tracked);
+  Liveness(const IrCode& program, const std::vector<uint32_t>& tracked);
 
   // Live after instruction i: some path from there reads it before writing it.
   bool liveAfter(size_t i, uint32_t k) const { return test(out_, i * words_, k); }

@@ -45,7 +45,7 @@ void printCode(std::ostringstream& out, const std::vector<IrInst>& code, const A
   }
 }
 
-std::string print(const IrProgram& p, const Allocation* allocation) {
+std::string print(const IrCode& p, const Allocation* allocation) {
   std::ostringstream out;
   out << "; registers: " << p.constants.size() << " constant, " << p.uniformRegisters << " uniform, "
       << p.inputRegisters << " input, " << p.outputRegisters << " output, " << p.localRegisters << " local, "
@@ -66,7 +66,7 @@ std::string print(const IrProgram& p, const Allocation* allocation) {
 
 class Parser {
  public:
-  explicit Parser(IrProgram& p) : p_(p) {}
+  explicit Parser(IrCode& p) : p_(p) {}
 
   bool line(std::string_view text, std::string& why) {
     text = trim(text);
@@ -183,7 +183,7 @@ class Parser {
     return true;
   }
 
-  IrProgram& p_;
+  IrCode& p_;
   std::vector<IrInst>* code_ = &p_.code;
   uint32_t line_ = 0;
   bool sized_ = false;
@@ -191,12 +191,12 @@ class Parser {
 
 }  // namespace
 
-std::string printIr(const IrProgram& program) { return print(program, nullptr); }
+std::string printIr(const IrCode& program) { return print(program, nullptr); }
 std::string printIrRegister(const IrReg& reg) { return regName(reg, nullptr); }
-std::string printIr(const IrProgram& program, const Allocation& allocation) { return print(program, &allocation); }
+std::string printIr(const IrCode& program, const Allocation& allocation) { return print(program, &allocation); }
 
-bool parseIr(std::string_view text, IrProgram& program, std::string& error) {
-  program = IrProgram{};
+bool parseIr(std::string_view text, IrCode& program, std::string& error) {
+  program = IrCode{};
   Parser parser(program);
   if (!vm::asmtext::readLines(text, [&](std::string_view line, std::string& why) { return parser.line(line, why); },
                               error))

@@ -24,13 +24,13 @@
 
 namespace lanevm::compiler {
 
-std::string printIr(const IrProgram& program);
+std::string printIr(const IrCode& program);
 std::string printIrRegister(const IrReg& reg);  // "in3", "%7"
 // After register allocation: the virtual registers by the temporary each
 // got (r3), locals before them, as the bytecode will name them.
-std::string printIr(const IrProgram& program, const Allocation& allocation);
+std::string printIr(const IrCode& program, const Allocation& allocation);
 
 // False, with the line and the reason, for text it cannot read.
-bool parseIr(std::string_view text, IrProgram& program, std::string& error);
+bool parseIr(std::string_view text, IrCode& program, std::string& error);
 
 }  // namespace lanevm::compiler

@@ -14,7 +14,7 @@ bool mentions(const IrInst& inst, const IrReg& r) {
   return std::find(inst.regs.begin(), inst.regs.end(), r) != inst.regs.end();
 }
 
-DefsAndUses countDefsAndUses(const IrProgram& p) {
+DefsAndUses countDefsAndUses(const IrCode& p) {
   DefsAndUses du{std::vector<uint32_t>(p.virtualRegisters, 0), std::vector<uint32_t>(p.virtualRegisters, 0),
                  std::vector<size_t>(p.virtualRegisters, 0), std::vector<size_t>(p.virtualRegisters, 0)};
   for (size_t i = 0; i < p.code.size(); ++i)

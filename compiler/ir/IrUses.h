@@ -30,6 +30,6 @@ struct DefsAndUses {
   std::vector<uint32_t> defs, uses;  // per virtual register
   std::vector<size_t> firstDef, lastDef;  // the instructions that first and last define it
 };
-DefsAndUses countDefsAndUses(const IrProgram& program);
+DefsAndUses countDefsAndUses(const IrCode& program);
 
 }  // namespace lanevm::compiler

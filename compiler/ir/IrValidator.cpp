@@ -9,7 +9,7 @@ namespace {
 
 class Validator {
  public:
-  explicit Validator(const IrProgram& p) : p_(p), written_(p.virtualRegisters, false) {}
+  explicit Validator(const IrCode& p) : p_(p), written_(p.virtualRegisters, false) {}
 
   std::string run() {
     if (p_.derivedUniforms > p_.uniformRegisters) return "more derived uniforms than uniform registers";
@@ -93,12 +93,12 @@ class Validator {
     return "";
   }
 
-  const IrProgram& p_;
+  const IrCode& p_;
   std::vector<bool> written_;
 };
 
 }  // namespace
 
-std::string validateIr(const IrProgram& program) { return Validator(program).run(); }
+std::string validateIr(const IrCode& program) { return Validator(program).run(); }
 
 }  // namespace lanevm::compiler

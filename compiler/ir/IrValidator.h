@@ -20,6 +20,6 @@ namespace lanevm::compiler {
 //   - if/else/endif and loop/loopcont/endloop nest, jumps sit in a loop,
 //     kill only in a fragment shader;
 //   - every virtual register read is written somewhere.
-std::string validateIr(const IrProgram& program);
+std::string validateIr(const IrCode& program);
 
 }  // namespace lanevm::compiler

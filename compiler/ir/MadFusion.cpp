@@ -7,7 +7,7 @@ namespace lanevm::compiler {
 namespace {
 
 // Can `a * b`, computed at `from`, be computed at `to` instead?
-bool unchangedBetween(const IrProgram& p, const std::vector<bool>& dropped, size_t from, size_t to, const IrReg& a,
+bool unchangedBetween(const IrCode& p, const std::vector<bool>& dropped, size_t from, size_t to, const IrReg& a,
                       const IrReg& b) {
   auto inArray = [](const IrReg& r) { return r.space == Space::Local || r.space == Space::Output; };
   for (size_t i = from + 1; i < to; ++i) {
@@ -21,7 +21,7 @@ bool unchangedBetween(const IrProgram& p, const std::vector<bool>& dropped, size
 
 }  // namespace
 
-void fuseMultiplyAdds(IrProgram& p) {
+void fuseMultiplyAdds(IrCode& p) {
   const DefsAndUses du = countDefsAndUses(p);
   std::vector<bool> dropped(p.code.size(), false);
   for (size_t i = 0; i < p.code.size(); ++i) {

@@ -9,6 +9,6 @@
 
 namespace lanevm::compiler {
 
-void fuseMultiplyAdds(IrProgram& program);
+void fuseMultiplyAdds(IrCode& program);
 
 }  // namespace lanevm::compiler

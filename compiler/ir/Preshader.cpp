@@ -4,7 +4,7 @@
 
 namespace lanevm::compiler {
 
-void splitPreshader(IrProgram& p) {
+void splitPreshader(IrCode& p) {
   const std::vector<bool> uniform = findUniformValues(p);
   std::vector<int64_t> derived(p.virtualRegisters, -1);
   auto rewrite = [&](IrInst& inst) {

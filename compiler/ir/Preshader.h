@@ -10,6 +10,6 @@
 
 namespace lanevm::compiler {
 
-void splitPreshader(IrProgram& program);
+void splitPreshader(IrCode& program);
 
 }  // namespace lanevm::compiler

@@ -35,7 +35,7 @@ std::vector<std::pair<uint32_t, uint32_t>> loopSpans(const std::vector<IrInst>& 
 
 }  // namespace
 
-Allocation allocateRegisters(const IrProgram& p) {
+Allocation allocateRegisters(const IrCode& p) {
   std::vector<Interval> live(p.virtualRegisters);
   for (uint32_t i = 0; i < p.code.size(); ++i) {
     forEachRegister(p.code[i], [&](const IrReg& reg, char letter) {

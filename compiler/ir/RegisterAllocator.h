@@ -11,6 +11,6 @@
 
 namespace lanevm::compiler {
 
-Allocation allocateRegisters(const IrProgram& program);
+Allocation allocateRegisters(const IrCode& program);
 
 }  // namespace lanevm::compiler

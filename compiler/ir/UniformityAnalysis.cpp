@@ -2,7 +2,7 @@
 
 namespace lanevm::compiler {
 
-std::vector<bool> findUniformValues(const IrProgram& p) {
+std::vector<bool> findUniformValues(const IrCode& p) {
   std::vector<uint32_t> defs(p.virtualRegisters, 0);
   for (const IrInst& inst : p.code)
     if (vm::info(inst.op).signature[0] == 'd')

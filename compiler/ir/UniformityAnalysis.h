@@ -14,6 +14,6 @@
 namespace lanevm::compiler {
 
 // One flag per virtual register.
-std::vector<bool> findUniformValues(const IrProgram& program);
+std::vector<bool> findUniformValues(const IrCode& program);
 
 }  // namespace lanevm::compiler

@@ -41,7 +41,7 @@ class Layout {
 
   // Adds the bindings of a value of `type` named `name` at register
   // `first`, and, inside a uniform block, where each lies in its buffer.
-  bool add(IrProgram& p, std::vector<vm::Binding>& list, const std::string& name, uint32_t type, uint32_t first,
+  bool add(IrCode& p, std::vector<vm::Binding>& list, const std::string& name, uint32_t type, uint32_t first,
            const std::optional<BlockPlace>& place = std::nullopt) {
     auto bind = [&](const BasicType& basic, uint32_t arraySize, uint32_t arrayStride) {
       if (place)
@@ -133,14 +133,14 @@ std::set<std::pair<uint32_t, uint32_t>> unwrittenBuiltins(const SpvModule& m, co
 
 }  // namespace
 
-void nameLocal(const SpvModule& m, const SpirvTypes& t, IrProgram& p, const std::string& name, uint32_t type,
+void nameLocal(const SpvModule& m, const SpirvTypes& t, IrCode& p, const std::string& name, uint32_t type,
                uint32_t base) {
   const std::set<std::pair<uint32_t, uint32_t>> none;
   const size_t before = p.locals.size();
   if (!Layout(m, t, none).add(p, p.locals, name, type, base)) p.locals.resize(before);
 }
 
-bool layoutInterface(const SpvModule& m, const SpirvTypes& t, IrProgram& p, VariablePlaces& places,
+bool layoutInterface(const SpvModule& m, const SpirvTypes& t, IrCode& p, VariablePlaces& places,
                      std::string& error) {
   const auto unwritten = unwrittenBuiltins(m, t);
   Layout layout(m, t, unwritten);

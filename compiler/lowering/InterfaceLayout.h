@@ -21,13 +21,13 @@ struct VariablePlace {
 
 using VariablePlaces = std::unordered_map<uint32_t, VariablePlace>;
 
-bool layoutInterface(const SpvModule& module, const SpirvTypes& types, IrProgram& program,
+bool layoutInterface(const SpvModule& module, const SpirvTypes& types, IrCode& program,
                      VariablePlaces& places, std::string& error);
 
 // Lists a local (or private) variable's leaves in program.locals, named as
 // the interface's are, at local register `base`: the names a trace shows.
 // A type the bindings cannot describe (a sampler, say) is left out.
-void nameLocal(const SpvModule& module, const SpirvTypes& types, IrProgram& program, const std::string& name,
+void nameLocal(const SpvModule& module, const SpirvTypes& types, IrCode& program, const std::string& name,
                uint32_t type, uint32_t base);
 
 }  // namespace lanevm::compiler

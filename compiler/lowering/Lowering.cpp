@@ -18,8 +18,8 @@ namespace lanevm::compiler {
 using vm::Op;
 
 bool lowerToIr(const SpvModule& module, Stage stage, const Limits& limits, const std::string& fileName,
-               IrProgram& program, Diagnostics& diagnostics, const LoweringOptions& options) {
-  program = IrProgram{};
+               IrCode& program, Diagnostics& diagnostics, const LoweringOptions& options) {
+  program = IrCode{};
   program.stage = stage;
   LoweringContext context(module, stage, limits, fileName, program, diagnostics, options);
   return context.run();

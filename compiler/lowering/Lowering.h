@@ -27,7 +27,7 @@ struct LoweringOptions {
   // they and the values computed from lowp operands alone are rounded to
   // lowp's minimum instead, 2^-8 steps within [-2, 2].
   std::set<std::string> lowpVariables;
-  // The function's variables are listed by name in IrProgram::locals, for
+  // The function's variables are listed by name in IrCode::locals, for
   // traces (useful on unoptimised SPIR-V, where variables are still there).
   bool nameLocals = false;
 };
@@ -35,6 +35,6 @@ struct LoweringOptions {
 // Stops with an error past limits.maxIrInstructions, and for a local
 // variable larger than limits.maxTemporaryRegisters.
 bool lowerToIr(const SpvModule& module, Stage stage, const Limits& limits, const std::string& fileName,
-               IrProgram& program, Diagnostics& diagnostics, const LoweringOptions& options = {});
+               IrCode& program, Diagnostics& diagnostics, const LoweringOptions& options = {});
 
 }  // namespace lanevm::compiler

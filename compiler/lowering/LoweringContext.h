@@ -48,7 +48,7 @@ struct Value {
 
 class LoweringContext {
  public:
-  LoweringContext(const SpvModule& m, Stage stage, const Limits& limits, const std::string& file, IrProgram& out,
+  LoweringContext(const SpvModule& m, Stage stage, const Limits& limits, const std::string& file, IrCode& out,
                   Diagnostics& d, const LoweringOptions& options)
       : m_(m), types_(m), stage_(stage), options_(options), limits_(limits), file_(file), out_(out), diagnostics_(d) {}
 
@@ -131,7 +131,7 @@ class LoweringContext {
   std::unordered_set<uint32_t> lowp_;  // ids of lowp variables and values, when emulating
   const Limits& limits_;
   const std::string& file_;
-  IrProgram& out_;
+  IrCode& out_;
   Diagnostics& diagnostics_;
   VariablePlaces places_;
   const SpvFunction* function_ = nullptr;

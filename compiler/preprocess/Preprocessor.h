@@ -1,4 +1,4 @@
-// Pass 2: lanevm's own GLSL preprocessor, in front of glslang's (GLSL ES
+// Pass: lanevm's own GLSL preprocessor, in front of glslang's (GLSL ES
 // 1.00 and 3.00 §3.3-3.4). It expands every macro and resolves every
 // conditional, so glslang is handed text with no macros left and cannot
 // recurse on hostile ones: Debian's glslang 12 overflows its stack on

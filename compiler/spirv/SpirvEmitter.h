@@ -1,4 +1,4 @@
-// Pass 4: SPIR-V from glslang's linked AST, checked by the SPIRV-Tools
+// Pass: SPIR-V from glslang's linked AST, checked by the SPIRV-Tools
 // validator.
 //
 // lanevm's SPIR-V is the OpenGL dialect with one liberty: GLSL ES 1.00's

@@ -3,7 +3,7 @@
 namespace lanevm::vm {
 
 void BatchObserver::draw(const DrawPlan& plan) {
-  const Program& p = plan.program().program();
+  const StageCode& p = plan.program().program();
   code_ = plan.simdCode();
   origins_ = {};
   resolveUniformBranches(p.code, {p.constants.data(), p.layout.constants, plan.uniforms().data(), p.layout.uniforms},

@@ -5,7 +5,7 @@
 
 namespace lanevm::vm {
 
-Profiler::Profiler(const Program& program, ProfileCounts& counts) : counts_(counts) {
+Profiler::Profiler(const StageCode& program, ProfileCounts& counts) : counts_(counts) {
   counts_.instructions.resize(std::max(counts_.instructions.size(), program.code.size()));
 }
 

@@ -36,7 +36,7 @@ struct ProfileCounts {
   };
   uint32_t lanes = 0;  // the backend's batch width
   uint64_t draws = 0, batches = 0, invocations = 0;
-  std::vector<Instruction> instructions;  // by offset in Program::code (at instruction starts)
+  std::vector<Instruction> instructions;  // by offset in StageCode::code (at instruction starts)
   std::map<uint32_t, Branch> branches;    // by the branch's offset
   std::map<uint32_t, Loop> loops;         // by the loop row's offset
 };
@@ -45,7 +45,7 @@ struct ProfileCounts {
 // count once, when it begins.
 class Profiler final : public BatchObserver {
  public:
-  Profiler(const Program& program, ProfileCounts& counts);
+  Profiler(const StageCode& program, ProfileCounts& counts);
   void batchStart(const simd::BatchEvent& batch) override;
   void step(const simd::StepEvent& step) override;
   void batchEnd(const simd::BatchEvent& batch) override;

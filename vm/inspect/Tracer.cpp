@@ -2,7 +2,7 @@
 
 namespace lanevm::vm {
 
-Tracer::Tracer(const Program& program, size_t invocation, Sink sink)
+Tracer::Tracer(const StageCode& program, size_t invocation, Sink sink)
     : program_(program), invocation_(invocation), sink_(std::move(sink)) {}
 
 void Tracer::batchEnd(const simd::BatchEvent&) {
@@ -27,7 +27,7 @@ void Tracer::step(const simd::StepEvent& s) {
   const Op op = static_cast<Op>(code_[s.pc]);
   const uint16_t* o = code_ + s.pc + 1;
   const bool active = (s.activeBefore >> lane_) & 1;
-  const uint32_t line = Program::lineAt(program_.lines, originOf(s.pc));
+  const uint32_t line = StageCode::lineAt(program_.lines, originOf(s.pc));
   if (visiting_ && line != visit_.line) flush();
   if (!visiting_) {
     visit_ = TraceLine{};

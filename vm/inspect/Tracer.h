@@ -37,7 +37,7 @@ class Tracer final : public BatchObserver {
  public:
   using Sink = std::function<void(const TraceLine&)>;
   // `invocation` counts within each executor run (the call's invocations).
-  Tracer(const Program& program, size_t invocation, Sink sink);
+  Tracer(const StageCode& program, size_t invocation, Sink sink);
   void batchStart(const simd::BatchEvent& batch) override;
   void step(const simd::StepEvent& step) override;
   void batchEnd(const simd::BatchEvent& batch) override;
@@ -45,7 +45,7 @@ class Tracer final : public BatchObserver {
  private:
   void flush();
 
-  const Program& program_;
+  const StageCode& program_;
   const size_t invocation_;
   Sink sink_;
   bool inBatch_ = false;

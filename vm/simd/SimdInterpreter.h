@@ -435,7 +435,7 @@ template <class F> class SimdInterpreter {
     return word;
   }
 
-  const Texture* texture(uint16_t slot) const {
+  const TextureView* texture(uint16_t slot) const {
     return slot < batch_->textureCount ? batch_->textures[slot] : nullptr;
   }
 

@@ -9,7 +9,7 @@
 #include <cstdint>
 
 #include "vm/Streams.h"
-#include "vm/Texture.h"
+#include "vm/TextureView.h"
 
 namespace lanevm::vm::simd {
 
@@ -29,7 +29,7 @@ struct SimdPlan {
 
 // The invocations of one call.
 struct SimdBatch {
-  const Texture* const* textures = nullptr;
+  const TextureView* const* textures = nullptr;
   size_t textureCount = 0;
   uint64_t maxLoopIterations = 0;
   Invocations calls;

@@ -1,4 +1,4 @@
-#include "runtime/State.h"
+#include "runtime/ProgramState.h"
 
 #include <algorithm>
 #include <bit>
@@ -30,15 +30,15 @@ uint32_t toComponent(double v, ScalarKind kind, const std::string& what) {
   return 0;
 }
 
-const char* setterName(State::Setter s) {
-  return s == State::Setter::Float ? "float" : s == State::Setter::Int ? "int" : "uint";
+const char* setterName(ProgramState::Setter s) {
+  return s == ProgramState::Setter::Float ? "float" : s == ProgramState::Setter::Int ? "int" : "uint";
 }
 
 }  // namespace
 
-State::State(std::shared_ptr<const LinkedProgram> program) : program_(std::move(program)) {
+ProgramState::ProgramState(std::shared_ptr<const LinkedProgram> program) : program_(std::move(program)) {
   for (Stage s : {Stage::Vertex, Stage::Fragment}) {
-    const StageProgram* stage = program_->stage(s);
+    const ProgramStage* stage = program_->stage(s);
     if (!stage) continue;
     StageState& ss = stages_[stageIndex(s)];
     ss.uniforms.assign(stage->program().layout.uniforms, 0u);
@@ -54,19 +54,19 @@ State::State(std::shared_ptr<const LinkedProgram> program) : program_(std::move(
   depthRange(0.0f, 1.0f);
 }
 
-State::StageState& State::stageState(Stage stage) {
+ProgramState::StageState& ProgramState::stageState(Stage stage) {
   if (!program_->stage(stage))
     fail(LVM_ERROR_INVALID_OPERATION, std::string("the program has no ") + stageName(stage) + " shader");
   return stages_[stageIndex(stage)];
 }
 
-const UniformEntry& State::located(int32_t location, uint32_t& element) const {
+const UniformEntry& ProgramState::located(int32_t location, uint32_t& element) const {
   const UniformEntry* e = program_->atLocation(location, element);
   if (!e) fail(LVM_ERROR_INVALID_OPERATION, "no uniform has location " + std::to_string(location));
   return *e;
 }
 
-void State::writeUniform(const UniformEntry& e, uint32_t element, uint32_t component, uint32_t bits) {
+void ProgramState::writeUniform(const UniformEntry& e, uint32_t element, uint32_t component, uint32_t bits) {
   for (Stage s : {Stage::Vertex, Stage::Fragment}) {
     const int32_t binding = e.binding[stageIndex(s)];
     if (binding < 0) continue;
@@ -77,7 +77,7 @@ void State::writeUniform(const UniformEntry& e, uint32_t element, uint32_t compo
   }
 }
 
-void State::uniform(int32_t location, Setter setter, uint32_t columns, uint32_t rows, uint32_t count,
+void ProgramState::uniform(int32_t location, Setter setter, uint32_t columns, uint32_t rows, uint32_t count,
                     const void* values, bool transpose) {
   if (location == -1) return;  // GL ignores location -1
   if (values == nullptr && count > 0) fail(LVM_ERROR_INVALID_ARGUMENT, "the values are NULL");
@@ -124,7 +124,7 @@ void State::uniform(int32_t location, Setter setter, uint32_t columns, uint32_t 
       }
 }
 
-void State::uniformNumbers(int32_t location, size_t count, const double* values) {
+void ProgramState::uniformNumbers(int32_t location, size_t count, const double* values) {
   if (location == -1) return;
   if (values == nullptr && count > 0) fail(LVM_ERROR_INVALID_ARGUMENT, "the values are NULL");
   uint32_t element = 0;
@@ -149,7 +149,7 @@ void State::uniformNumbers(int32_t location, size_t count, const double* values)
   for (size_t k = 0; k < count; ++k) writeUniform(e, element + uint32_t(k / n), uint32_t(k % n), bits[k]);
 }
 
-void State::uniformBlock(uint32_t block, const void* data, size_t size) {
+void ProgramState::uniformBlock(uint32_t block, const void* data, size_t size) {
   const auto& blocks = program_->blocks();
   if (block >= blocks.size())
     fail(LVM_ERROR_NOT_FOUND, "the program has " + std::to_string(blocks.size()) + " uniform blocks; " +
@@ -163,7 +163,7 @@ void State::uniformBlock(uint32_t block, const void* data, size_t size) {
   for (Stage s : {Stage::Vertex, Stage::Fragment}) {
     const int32_t index = be.block[stageIndex(s)];
     if (index < 0) continue;
-    const vm::Program& p = program_->stage(s)->program();
+    const vm::StageCode& p = program_->stage(s)->program();
     StageState& ss = stages_[stageIndex(s)];
     for (const vm::BlockMember& m : p.blockMembers) {
       if (m.block != uint32_t(index)) continue;
@@ -181,7 +181,7 @@ void State::uniformBlock(uint32_t block, const void* data, size_t size) {
   }
 }
 
-void State::depthRange(float nearValue, float farValue) {
+void ProgramState::depthRange(float nearValue, float farValue) {
   const float n = std::clamp(nearValue, 0.0f, 1.0f), f = std::clamp(farValue, 0.0f, 1.0f);
   for (Stage s : {Stage::Vertex, Stage::Fragment}) {
     if (!program_->stage(s)) continue;
@@ -193,7 +193,7 @@ void State::depthRange(float nearValue, float farValue) {
   }
 }
 
-void State::bindTexture(uint32_t unit, std::shared_ptr<const TextureObject> texture) {
+void ProgramState::bindTexture(uint32_t unit, std::shared_ptr<const TextureStorage> texture) {
   const int64_t units = program_->context()->limit("gl_MaxCombinedTextureImageUnits");
   if (unit >= units)
     fail(LVM_ERROR_OUT_OF_RANGE, "texture unit " + std::to_string(unit) + " is not below gl_MaxCombinedTextureImageUnits = " +
@@ -202,7 +202,7 @@ void State::bindTexture(uint32_t unit, std::shared_ptr<const TextureObject> text
   units_[unit] = std::move(texture);
 }
 
-void State::inputPointer(Stage stage, uint32_t index, const AttributeFormat& format, const void* buffer, size_t size) {
+void ProgramState::inputPointer(Stage stage, uint32_t index, const AttributeFormat& format, const void* buffer, size_t size) {
   StageState& ss = stageState(stage);
   if (index == kInactive) return;
   const auto& entries = program_->inputs(stage);
@@ -216,14 +216,14 @@ void State::inputPointer(Stage stage, uint32_t index, const AttributeFormat& for
   in.enabled = true, in.format = format, in.buffer = buffer, in.size = size;
 }
 
-void State::disableInput(Stage stage, uint32_t index) {
+void ProgramState::disableInput(Stage stage, uint32_t index) {
   StageState& ss = stageState(stage);
   if (index == kInactive) return;
   if (index >= ss.inputs.size()) fail(LVM_ERROR_NOT_FOUND, "no input " + std::to_string(index));
   ss.inputs[index].enabled = false;
 }
 
-void State::inputValue(Stage stage, uint32_t index, const uint32_t value[4], ScalarKind kind) {
+void ProgramState::inputValue(Stage stage, uint32_t index, const uint32_t value[4], ScalarKind kind) {
   StageState& ss = stageState(stage);
   if (index == kInactive) return;
   const auto& entries = program_->inputs(stage);
@@ -239,7 +239,7 @@ void State::inputValue(Stage stage, uint32_t index, const uint32_t value[4], Sca
                                     : value[k];
 }
 
-const vm::Binding& State::outputBinding(Stage stage, uint32_t index) {
+const vm::Binding& ProgramState::outputBinding(Stage stage, uint32_t index) {
   stageState(stage);
   const auto& entries = program_->outputs(stage);
   if (index >= entries.size())
@@ -248,7 +248,7 @@ const vm::Binding& State::outputBinding(Stage stage, uint32_t index) {
   return program_->stage(stage)->program().outputs[entries[index].binding];
 }
 
-void State::outputBuffer(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size) {
+void ProgramState::outputBuffer(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size) {
   if (index == kInactive) return stageState(stage), void();
   const vm::Binding& b = outputBinding(stage, index);
   const size_t bytes = size_t(b.registers()) * 4;
@@ -259,7 +259,7 @@ void State::outputBuffer(Stage stage, uint32_t index, void* buffer, size_t strid
   stageState(stage).outputs[index] = {buffer, stride ? stride : bytes, buffer ? size : 0, 4};
 }
 
-void State::outputPlanes(Stage stage, uint32_t index, void* buffer, size_t planeStride, size_t size) {
+void ProgramState::outputPlanes(Stage stage, uint32_t index, void* buffer, size_t planeStride, size_t size) {
   if (index == kInactive) return stageState(stage), void();
   const vm::Binding& b = outputBinding(stage, index);
   if (buffer != nullptr && b.registers() > 1 && planeStride < 4)
@@ -269,7 +269,7 @@ void State::outputPlanes(Stage stage, uint32_t index, void* buffer, size_t plane
   stageState(stage).outputs[index] = {buffer, 4, buffer ? size : 0, planeStride};
 }
 
-void State::outputRgba8(Stage stage, uint32_t index, void* buffer, size_t stride, size_t elementStride, size_t size) {
+void ProgramState::outputRgba8(Stage stage, uint32_t index, void* buffer, size_t stride, size_t elementStride, size_t size) {
   if (index == kInactive) return stageState(stage), void();
   outputBinding(stage, index);
   for (const auto& [given, what] : {std::pair{stride, "an invocation"}, std::pair{elementStride, "an element"}})
@@ -280,20 +280,20 @@ void State::outputRgba8(Stage stage, uint32_t index, void* buffer, size_t stride
                                       vm::OutputFormat::Rgba8};
 }
 
-std::unique_ptr<State> State::clone() const {
+std::unique_ptr<ProgramState> ProgramState::clone() const {
   for (Stage s : {Stage::Vertex, Stage::Fragment})
     if (program_->stage(s)) preparedPlan(s);
-  auto copy = std::make_unique<State>(*this);
+  auto copy = std::make_unique<ProgramState>(*this);
   for (StageState& ss : copy->stages_) ss.profile.reset(), ss.trace.reset();
   return copy;
 }
 
-void State::discardBuffer(uint8_t* flags, size_t size) {
+void ProgramState::discardBuffer(uint8_t* flags, size_t size) {
   discard_ = flags;
   discardSize_ = flags ? size : 0;
 }
 
-void State::setProfile(Stage stage, std::shared_ptr<ProfileObject> profile) {
+void ProgramState::setProfile(Stage stage, std::shared_ptr<ProfileObject> profile) {
   StageState& ss = stageState(stage);
   if (profile && (&profile->program() != program_.get() || profile->stage() != stage))
     fail(LVM_ERROR_INVALID_ARGUMENT, "the profile is of another program or stage than the state's");
@@ -301,7 +301,7 @@ void State::setProfile(Stage stage, std::shared_ptr<ProfileObject> profile) {
   ss.profile = std::move(profile);
 }
 
-void State::setTrace(Stage stage, std::optional<TraceRequest> trace) {
+void ProgramState::setTrace(Stage stage, std::optional<TraceRequest> trace) {
   StageState& ss = stageState(stage);
   if (trace && ss.profile) fail(LVM_ERROR_INVALID_OPERATION, "the stage is being profiled: stop the profile first");
   ss.trace = trace;

@@ -27,7 +27,7 @@ constexpr uint32_t kMaxTexels = 1u << 29;
 // bytes hold exactly (RGBA8, RGB8, luminance and alpha).
 enum class TexelFormat : uint8_t { Rgba32F, Rgba8 };
 
-struct Texture {
+struct TextureView {
   SamplerDim dim = SamplerDim::Tex2D;
   // The texels, level after level: a 2D texture's levels[0..], a cube map's
   // faces in GL order (+X, -X, +Y, -Y, +Z, -Z), each face's levels in turn.
@@ -46,7 +46,7 @@ struct Texture {
   Filter mipFilter = Filter::Nearest; // between levels, when mipmapped
 };
 
-// What a Texture points into, as the runtime and the tests build it: levels
+// What a TextureView points into, as the runtime and the tests build it: levels
 // appended in the view's order. point() makes `view` read it (its first
 // levelCount levels a face).
 struct TextureData {
@@ -54,13 +54,13 @@ struct TextureData {
   std::vector<uint32_t> texels, levels;
   void addLevel(uint32_t width, uint32_t height, const float* rgba);  // Rgba32F
   void addLevel(uint32_t width, uint32_t height, const uint32_t* rgba8);  // Rgba8
-  void point(Texture& view, uint32_t levelCount) const;
+  void point(TextureView& view, uint32_t levelCount) const;
 };
 
 using Texel = std::array<float, 4>;
 
 // textureSize: a level's width and height, (0, 0) for a level or texture
 // that is not there (face 0's, for a cube map).
-std::array<int32_t, 2> levelSize(const Texture* texture, int32_t lod);
+std::array<int32_t, 2> levelSize(const TextureView* texture, int32_t lod);
 
 }  // namespace lanevm::vm

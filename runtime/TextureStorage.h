@@ -1,6 +1,6 @@
 // A texture as the API has it: uploaded levels in their GL formats,
 // converted once into the RGBA floats the VM samples, GL's filters and wrap
-// modes, and the view (vm::Texture) the VM reads. An incomplete texture's
+// modes, and the view (vm::TextureView) the VM reads. An incomplete texture's
 // view has no levels, so it samples (0, 0, 0, 1) as GLES says.
 #pragma once
 
@@ -9,20 +9,20 @@
 #include <vector>
 
 #include "lanevm/lanevm.h"
-#include "vm/Texture.h"
+#include "vm/TextureView.h"
 
 namespace lanevm::runtime {
 
 // The texels of a square level and its mip chain.
 constexpr uint64_t chainTexels(uint64_t size) { return size ? size * size + chainTexels(size / 2) : 0; }
 
-class TextureObject {
+class TextureStorage {
  public:
   // GL_MAX_TEXTURE_SIZE and GL_MAX_CUBE_MAP_TEXTURE_SIZE: a texture with its
   // mipmaps stays within vm::kMaxTexels.
   static constexpr uint32_t kMaxSize = 16384, kMaxCubeSize = 8192;
 
-  explicit TextureObject(lvm_texture_target target);
+  explicit TextureStorage(lvm_texture_target target);
 
   // Each throws ApiError for arguments GL would reject.
   void image(lvm_face face, uint32_t level, lvm_texture_format format, uint32_t width, uint32_t height,
@@ -32,7 +32,7 @@ class TextureObject {
 
   bool complete() const { return view_.levelCount > 0; }
   SamplerDim dim() const { return view_.dim; }
-  const vm::Texture& view() const { return view_; }
+  const vm::TextureView& view() const { return view_; }
 
  private:
   // A level as uploaded, in the form the VM samples: bytes packed a word a
@@ -57,9 +57,9 @@ class TextureObject {
   vm::TextureData sampled_;
   uint32_t sampledLevels_ = 0;
   bool levelsChanged_ = true;
-  vm::Texture view_;
+  vm::TextureView view_;
 };
-static_assert(chainTexels(TextureObject::kMaxSize) <= vm::kMaxTexels &&
-              6 * chainTexels(TextureObject::kMaxCubeSize) <= vm::kMaxTexels);
+static_assert(chainTexels(TextureStorage::kMaxSize) <= vm::kMaxTexels &&
+              6 * chainTexels(TextureStorage::kMaxCubeSize) <= vm::kMaxTexels);
 
 }  // namespace lanevm::runtime

@@ -1,4 +1,4 @@
-#include "runtime/TextureObject.h"
+#include "runtime/TextureStorage.h"
 
 #include <algorithm>
 #include <bit>
@@ -102,13 +102,13 @@ uint32_t levelsOf(uint32_t width, uint32_t height) {
 
 }  // namespace
 
-TextureObject::TextureObject(lvm_texture_target target) : target_(target) {
+TextureStorage::TextureStorage(lvm_texture_target target) : target_(target) {
   faces_.resize(target == LVM_TEXTURE_CUBE_MAP ? 6 : 1);
   view_.dim = target == LVM_TEXTURE_CUBE_MAP ? SamplerDim::Cube : SamplerDim::Tex2D;
   rebuild();
 }
 
-size_t TextureObject::faceIndex(lvm_face face) const {
+size_t TextureStorage::faceIndex(lvm_face face) const {
   if (target_ == LVM_TEXTURE_2D) {
     if (face != LVM_FACE_2D) fail(LVM_ERROR_INVALID_ARGUMENT, "a 2D texture has no cube faces: give LVM_FACE_2D");
     return 0;
@@ -118,7 +118,7 @@ size_t TextureObject::faceIndex(lvm_face face) const {
   return size_t(face - LVM_FACE_POSITIVE_X);
 }
 
-void TextureObject::image(lvm_face face, uint32_t level, lvm_texture_format format, uint32_t width, uint32_t height,
+void TextureStorage::image(lvm_face face, uint32_t level, lvm_texture_format format, uint32_t width, uint32_t height,
                           const void* data, size_t size) {
   const size_t f = faceIndex(face);
   if (texelBytes(format) == 0) fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture format " + std::to_string(int(format)));
@@ -149,7 +149,7 @@ void TextureObject::image(lvm_face face, uint32_t level, lvm_texture_format form
   } else {
     converted.words.resize(texels * 4);
     for (size_t t = 0; t < texels; ++t) {
-      float rgba[4];
+      float rgba[4] = {};
       convertTexel(format, p + t * texelBytes(format), rgba);
       std::memcpy(&converted.words[t * 4], rgba, sizeof rgba);
     }
@@ -161,7 +161,7 @@ void TextureObject::image(lvm_face face, uint32_t level, lvm_texture_format form
   rebuild();
 }
 
-void TextureObject::generateMipmap() {
+void TextureStorage::generateMipmap() {
   for (auto& levels : faces_) {
     if (levels.empty() || levels[0].width == 0 || levels[0].height == 0)
       fail(LVM_ERROR_INVALID_OPERATION, "generating mipmaps needs a level 0 of at least 1 x 1 on every face");
@@ -203,7 +203,7 @@ void TextureObject::generateMipmap() {
   rebuild();
 }
 
-void TextureObject::parameter(lvm_texture_param parameter, int32_t value) {
+void TextureStorage::parameter(lvm_texture_param parameter, int32_t value) {
   auto oneOf = [&](std::initializer_list<int32_t> allowed) {
     if (std::find(allowed.begin(), allowed.end(), value) == allowed.end())
       fail(LVM_ERROR_INVALID_ARGUMENT, "value " + std::to_string(value) + " is not allowed for this parameter");
@@ -222,9 +222,9 @@ void TextureObject::parameter(lvm_texture_param parameter, int32_t value) {
   rebuild();
 }
 
-bool TextureObject::mipmapFilter() const { return minFilter_ != LVM_NEAREST && minFilter_ != LVM_LINEAR; }
+bool TextureStorage::mipmapFilter() const { return minFilter_ != LVM_NEAREST && minFilter_ != LVM_LINEAR; }
 
-uint32_t TextureObject::completeLevels() const {
+uint32_t TextureStorage::completeLevels() const {
   const auto& base = faces_[0];
   if (base.empty() || base[0].width == 0 || base[0].height == 0) return 0;
   const uint32_t w = base[0].width, h = base[0].height;
@@ -237,7 +237,7 @@ uint32_t TextureObject::completeLevels() const {
   return needed;
 }
 
-void TextureObject::rebuild() {
+void TextureStorage::rebuild() {
   const uint32_t levels = completeLevels();
   if (levelsChanged_ || levels != sampledLevels_) {
     // Bytes when every level sampled keeps bytes; else every level as floats.

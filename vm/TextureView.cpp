@@ -1,4 +1,4 @@
-#include "vm/Texture.h"
+#include "vm/TextureView.h"
 
 #include <bit>
 #include <cstring>
@@ -18,7 +18,7 @@ void TextureData::addLevel(uint32_t width, uint32_t height, const uint32_t* rgba
   texels.insert(texels.end(), rgba8, rgba8 + words);
 }
 
-void TextureData::point(Texture& view, uint32_t levelCount) const {
+void TextureData::point(TextureView& view, uint32_t levelCount) const {
   view.format = format;
   view.texels = texels.data();
   view.levels = levels.data();
@@ -28,7 +28,7 @@ void TextureData::point(Texture& view, uint32_t levelCount) const {
     view.powerOfTwo = view.powerOfTwo && std::has_single_bit(levels[k]) && std::has_single_bit(levels[k + 1]);
 }
 
-std::array<int32_t, 2> levelSize(const Texture* tex, int32_t lod) {
+std::array<int32_t, 2> levelSize(const TextureView* tex, int32_t lod) {
   if (!tex || tex->levelCount == 0 || !tex->levels || lod < 0 || uint32_t(lod) >= tex->levelCount) return {0, 0};
   return {int32_t(tex->levels[size_t(lod) * 3]), int32_t(tex->levels[size_t(lod) * 3 + 1])};
 }

@@ -1,4 +1,4 @@
-#include "vm/Program.h"
+#include "vm/StageCode.h"
 
 #include <algorithm>
 
@@ -12,7 +12,7 @@ Region RegisterLayout::regionOf(uint32_t reg) const {
   return Region::Temporary;
 }
 
-uint32_t Program::lineAt(const std::vector<LineEntry>& lines, uint32_t offset) {
+uint32_t StageCode::lineAt(const std::vector<LineEntry>& lines, uint32_t offset) {
   auto after = std::upper_bound(lines.begin(), lines.end(), offset,
                                 [](uint32_t o, const LineEntry& e) { return o < e.offset; });
   return after == lines.begin() ? 0 : std::prev(after)->line;
@@ -23,13 +23,13 @@ uint64_t blockMemberEnd(const BlockMember& m, const Binding& b) {
   return m.byteOffset(elements - 1, b.type.columns - 1, b.type.rows - 1) + 4;
 }
 
-const Binding* Program::findOutput(const std::string& name) const {
+const Binding* StageCode::findOutput(const std::string& name) const {
   for (const auto& b : outputs)
     if (b.name == name) return &b;
   return nullptr;
 }
 
-std::vector<PlaneInput> planeInputs(const Program& program, uint32_t& planes, std::vector<int32_t>* plane) {
+std::vector<PlaneInput> planeInputs(const StageCode& program, uint32_t& planes, std::vector<int32_t>* plane) {
   std::vector<PlaneInput> runs;
   planes = 0;
   if (plane) plane->clear();

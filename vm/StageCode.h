@@ -91,7 +91,7 @@ struct LineEntry {
   bool operator==(const LineEntry&) const = default;
 };
 
-struct Program {
+struct StageCode {
   Stage stage = Stage::Vertex;
   RegisterLayout layout;
   std::vector<uint32_t> constants;  // bit patterns, one per constant register
@@ -116,7 +116,7 @@ struct Program {
   std::string sourceName;  // file the program was compiled from
   std::string source;      // its text, for disassembly with source lines; may be empty
 
-  bool operator==(const Program&) const = default;
+  bool operator==(const StageCode&) const = default;
 
   // Bytes of bytecode: the code and the constant pool, what a VM must hold to run it.
   size_t bytecodeBytes() const { return (code.size() + preshader.size()) * 2 + constants.size() * 4; }
@@ -135,6 +135,6 @@ constexpr uint32_t kTrue = 0xffffffffu;
 // component, flat where it is declared flat or holds integers. `planes`
 // receives how many a primitive needs, and `plane[i]` (if given) binding
 // i's first plane, or -1 for a built-in.
-std::vector<PlaneInput> planeInputs(const Program& program, uint32_t& planes, std::vector<int32_t>* plane = nullptr);
+std::vector<PlaneInput> planeInputs(const StageCode& program, uint32_t& planes, std::vector<int32_t>* plane = nullptr);
 
 }  // namespace lanevm::vm

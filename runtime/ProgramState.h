@@ -14,14 +14,14 @@
 #include "lanevm/lanevm.h"
 #include "runtime/Inspection.h"
 #include "runtime/LinkedProgram.h"
-#include "runtime/TextureObject.h"
+#include "runtime/TextureStorage.h"
 #include "runtime/VertexFetch.h"
 
 namespace lanevm::runtime {
 
-class State {
+class ProgramState {
  public:
-  explicit State(std::shared_ptr<const LinkedProgram> program);
+  explicit ProgramState(std::shared_ptr<const LinkedProgram> program);
 
   const LinkedProgram& program() const { return *program_; }
 
@@ -33,7 +33,7 @@ class State {
   void uniformNumbers(int32_t location, size_t count, const double* values);
   void uniformBlock(uint32_t block, const void* data, size_t size);
   void depthRange(float nearValue, float farValue);
-  void bindTexture(uint32_t unit, std::shared_ptr<const TextureObject> texture);
+  void bindTexture(uint32_t unit, std::shared_ptr<const TextureStorage> texture);
 
   void inputPointer(Stage stage, uint32_t index, const AttributeFormat& format, const void* buffer, size_t size);
   void disableInput(Stage stage, uint32_t index);
@@ -66,7 +66,7 @@ class State {
   // A state with the same values, bindings and threading, for another
   // thread: everything but the tools (a profile or trace stays with this
   // one). Clones share this state's plans, made now if the uniforms changed.
-  std::unique_ptr<State> clone() const;
+  std::unique_ptr<ProgramState> clone() const;
 
   struct ChunkBuffers;
 
@@ -112,12 +112,12 @@ class State {
   // buffers are; the plan, textures, tools and threads as the state says.
   using ChunkInputs = std::function<void(size_t start, size_t n, const uint32_t* ids, ChunkBuffers& buffers)>;
   void execute(Stage stage, const uint32_t* ids, size_t first, size_t count, const ChunkInputs& chunkInputs);
-  std::vector<const vm::Texture*> textures(Stage stage) const;
+  std::vector<const vm::TextureView*> textures(Stage stage) const;
 
   std::shared_ptr<const LinkedProgram> program_;
   std::array<StageState, kStages> stages_;
   std::vector<uint32_t> samplerUnits_;  // one per sampler element, LinkedProgram::samplerUnits()
-  std::vector<std::shared_ptr<const TextureObject>> units_;
+  std::vector<std::shared_ptr<const TextureStorage>> units_;
   uint8_t* discard_ = nullptr;
   size_t discardSize_ = 0;
   Threading threading_ = Threading::Pool;
