@@ -165,7 +165,9 @@ void runBytecode(const uint8_t* data, size_t size) {
       const Program program(context, vertex ? file : Shader(), vertex ? Shader() : file);
       drawWithWords(program, words, 19);
     } catch (const Error& e) {
-      if (e.status() != LVM_ERROR_INVALID_PROGRAM) __builtin_trap();  // the reader or the verifier refuses it, or it runs
+      // The reader or the verifier refuses it, or a linked file's stages
+      // (mutated apart) fail to link again, or it runs.
+      if (e.status() != LVM_ERROR_INVALID_PROGRAM && e.status() != LVM_ERROR_LINK) __builtin_trap();
       return;
     }
   }
