@@ -53,6 +53,7 @@ add_library(lanevm_compiler
   ir/UniformityAnalysis.cpp
   ir/Preshader.cpp
   ir/MadFusion.cpp
+  ir/PrecisionEmulation.cpp
   ir/CopyCoalescing.cpp
   ir/RegisterAllocator.cpp
   ir/BytecodeEmitter.cpp

@@ -20,6 +20,7 @@
 #include "compiler/frontend/LimitCheck.h"
 #include "compiler/frontend/LowpVariables.h"
 #include "compiler/ir/MadFusion.h"
+#include "compiler/ir/PrecisionEmulation.h"
 #include "compiler/preprocess/Preprocessor.h"
 #include "compiler/ir/Preshader.h"
 #include "compiler/lowering/Lowering.h"
@@ -249,6 +250,12 @@ constexpr Pass kBackEnd[] = {
      [](Work& w) {
        return lowerToIr(w.module, w.options.stage, w.options.limits, w.file(), w.ir, w.result.diagnostics,
                         {w.options.emulatePrecision, w.lowpNames, w.options.nameLocals});
+     },
+     irText, irValid},
+    {"precision-emulation",
+     [](Work& w) {
+       if (w.options.emulatePrecision) emulatePrecision(w.ir);
+       return true;
      },
      irText, irValid},
     {"preshader",

@@ -3,6 +3,7 @@
 // lowering and the emitter enforce, through the whole compiler.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <map>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "compiler/ir/IrText.h"
 #include "compiler/ir/IrValidator.h"
 #include "compiler/ir/MadFusion.h"
+#include "compiler/ir/PrecisionEmulation.h"
 #include "compiler/lowering/ParallelCopy.h"
 #include "compiler/ir/RegisterAllocator.h"
 
@@ -155,6 +157,57 @@ TEST(MadFusion, KeepsAProductWithOtherUsesOrAcrossControlFlowOrAChangedOperand) 
       mov out4, %5
     )";
   EXPECT_TRUE(transforms(compiler::fuseMultiplyAdds, kept, kept));
+}
+
+TEST(PrecisionEmulation, AMarkedCopyRoundsItsSourceAndAMarkedOperationItsResult) {
+  EXPECT_TRUE(transforms(compiler::emulatePrecision, R"(
+      fmul %0, in0, in1
+      mediump mov %1, %0
+      mediump fadd %2, %1, in2
+      mov out0, %1
+      mov out1, %2
+    )", R"(
+      fmul %0, in0, in1
+      f2h %3, %0
+      h2f %1, %3
+      fadd %4, %1, in2
+      f2h %5, %4
+      h2f %2, %5
+      mov out0, %1
+      mov out1, %2
+    )"));
+}
+
+TEST(PrecisionEmulation, LowpIsStepsOf2ToTheMinus8WithinPlusMinus2) {
+  IrCode p = ir(R"(
+      ; registers: 1 constant, 0 uniform, 1 input, 1 output, 0 local, 1 virtual; 0 derived
+      ; c0 = 2.0
+      lowp mov %0, in0
+      mov out0, %0
+    )");
+  compiler::emulatePrecision(p);
+  EXPECT_EQ(compiler::validateIr(p), "");
+  EXPECT_EQ(instructions(compiler::printIr(p)), instructions(R"(
+      fmul %1, in0, c1
+      roundeven %2, %1
+      fmul %3, %2, c2
+      clamp %0, %3, c3, c0
+      mov out0, %0
+    )"));
+  // 2.0 was in the pool already and is shared; 256, 1/256 and -2 are added.
+  EXPECT_EQ(p.constants, (std::vector<uint32_t>{std::bit_cast<uint32_t>(2.0f), std::bit_cast<uint32_t>(256.0f),
+                                                std::bit_cast<uint32_t>(1.0f / 256.0f),
+                                                std::bit_cast<uint32_t>(-2.0f)}));
+}
+
+TEST(PrecisionEmulation, AMarkOnAnInstructionWithoutOneResultIsInvalidIr) {
+  IrCode p;
+  std::string error;
+  ASSERT_TRUE(compiler::parseIr(R"(
+      mediump if in0
+      endif
+    )", p, error)) << error;
+  EXPECT_NE(compiler::validateIr(p).find("no one result"), std::string::npos) << compiler::validateIr(p);
 }
 
 // A phi (a value defined on both sides of an if) copied into an output:
@@ -419,8 +472,13 @@ TEST(Pipeline, TraceKeepsEachPassInOrder) {
   std::vector<std::string> passes;
   for (const auto& t : shader.trace) passes.push_back(t.pass);
   EXPECT_EQ(passes, std::vector<std::string>(std::begin(compiler::kTracedPasses), std::end(compiler::kTracedPasses)));
-  EXPECT_NE(shader.trace[1].text.find("OpFunctionCall"), std::string::npos);  // glslang's SPIR-V, before inlining
-  EXPECT_NE(shader.trace[4].text.find("; preshader"), std::string::npos);     // spot_light has a preshader
+  auto after = [&](std::string_view pass) {
+    for (const auto& t : shader.trace)
+      if (t.pass == pass) return t.text;
+    return std::string();
+  };
+  EXPECT_NE(after("spirv").find("OpFunctionCall"), std::string::npos);  // glslang's SPIR-V, before inlining
+  EXPECT_NE(after("preshader").find("; preshader"), std::string::npos);  // spot_light has a preshader
   EXPECT_NE(shader.trace.back().text.find(" r0"), std::string::npos);         // allocated registers
 }
 

@@ -34,7 +34,8 @@ std::string instructions(std::string_view text) {
   return out;
 }
 
-::testing::AssertionResult lowers(std::string_view spirvAssembly, std::string_view ir) {
+::testing::AssertionResult lowers(std::string_view spirvAssembly, std::string_view ir,
+                                  const compiler::LoweringOptions& options = {}) {
   spvtools::SpirvTools tools(SPV_ENV_UNIVERSAL_1_0);
   std::string messages;
   tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t& at, const char* m) {
@@ -48,7 +49,7 @@ std::string instructions(std::string_view text) {
   if (!compiler::readSpirv(words, module, error)) return ::testing::AssertionFailure() << error;
   compiler::IrCode program;
   compiler::Diagnostics diagnostics;
-  if (!compiler::lowerToIr(module, Stage::Vertex, compiler::Limits{}, "fixture", program, diagnostics))
+  if (!compiler::lowerToIr(module, Stage::Vertex, compiler::Limits{}, "fixture", program, diagnostics, options))
     return ::testing::AssertionFailure() << compiler::format(diagnostics);
   const std::string got = compiler::printIr(program);
   if (const std::string broken = compiler::validateIr(program); !broken.empty())
@@ -95,6 +96,57 @@ TEST(Lowering, AVectorTimesAScalarIsOneMultiplyAComponent) {
       mov out2, %2
       mov out3, %3
     )"));
+}
+
+// v = a * u with the product RelaxedPrecision (mediump), emulating
+// precision: the product marked, for the precision-emulation pass to round;
+// the same product of a variable declared lowp, marked lowp.
+TEST(Lowering, AMediumpOrLowpValueIsACopyMarkedWithItsPrecision) {
+  const char* spirv = R"(
+               OpCapability Shader
+               OpMemoryModel Logical GLSL450
+               OpEntryPoint Vertex %main "main" %v %a
+               OpName %a "a"
+               OpName %u "u"
+               OpName %v "v"
+               OpDecorate %a RelaxedPrecision
+               OpDecorate %u RelaxedPrecision
+               OpDecorate %la RelaxedPrecision
+               OpDecorate %lu RelaxedPrecision
+               OpDecorate %product RelaxedPrecision
+       %void = OpTypeVoid
+          %4 = OpTypeFunction %void
+      %float = OpTypeFloat 32
+%_ptr_Output_float = OpTypePointer Output %float
+          %v = OpVariable %_ptr_Output_float Output
+%_ptr_Input_float = OpTypePointer Input %float
+          %a = OpVariable %_ptr_Input_float Input
+%_ptr_UniformConstant_float = OpTypePointer UniformConstant %float
+          %u = OpVariable %_ptr_UniformConstant_float UniformConstant
+       %main = OpFunction %void None %4
+          %6 = OpLabel
+         %la = OpLoad %float %a
+         %lu = OpLoad %float %u
+    %product = OpFMul %float %la %lu
+               OpStore %v %product
+               OpReturn
+               OpFunctionEnd
+)";
+  EXPECT_TRUE(lowers(spirv, R"(
+      mediump mov %0, in0
+      mediump mov %1, u0
+      fmul %2, %0, %1
+      mediump mov %3, %2
+      mov out0, %3
+    )", {.emulatePrecision = true}));
+  EXPECT_TRUE(lowers(spirv, R"(
+      lowp mov %0, in0
+      lowp mov %1, u0
+      fmul %2, %0, %1
+      lowp mov %3, %2
+      mov out0, %3
+    )", {.emulatePrecision = true, .lowpVariables = {"a", "u"}}));
+  EXPECT_TRUE(lowers(spirv, "fmul %0, in0, u0\nmov out0, %0\n"));  // not emulating: no marks
 }
 
 // v = a.x > 0.5 ? a.y : -a.z, as glslang branches it: the phi is a copy at

@@ -28,6 +28,10 @@ struct IrInst {
   std::vector<IrReg> regs;     // the d, s, r and w operands, in signature order
   std::vector<uint16_t> imms;  // the n, k and p operands, in signature order
   uint32_t line = 0;           // source line, 0 if unknown
+  // The precision the result is kept at (GLSL ES §4.5). Lowering marks
+  // mediump and lowp values when emulating precision; the
+  // precision-emulation pass rounds them and leaves every mark High.
+  Precision precision = Precision::High;
 };
 
 struct IrCode {

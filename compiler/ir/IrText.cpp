@@ -19,13 +19,20 @@ std::string regName(const IrReg& r, const Allocation* allocation) {
   return kPrefixes[size_t(r.space)] + std::to_string(r.index);
 }
 
+// A precision mark, before the mnemonic as GLSL writes its qualifiers.
+// Precision::None and High print nothing: neither is rounded.
+constexpr const char* kPrecisionPrefixes[] = {"", "lowp ", "mediump ", ""};  // by Precision
+
+const char* precisionPrefix(Precision p) { return kPrecisionPrefixes[size_t(p)]; }
+
 void printCode(std::ostringstream& out, const std::vector<IrInst>& code, const Allocation* allocation) {
   uint32_t line = 0;
   int depth = 0;
   for (const IrInst& inst : code) {
     if (inst.line && inst.line != line) out << "; line " << (line = inst.line) << "\n";
     if (vm::has(inst.op, vm::kCloses)) --depth;
-    out << std::string(size_t(std::max(depth, 0)) * 2, ' ') << vm::info(inst.op).mnemonic;
+    out << std::string(size_t(std::max(depth, 0)) * 2, ' ') << precisionPrefix(inst.precision)
+        << vm::info(inst.op).mnemonic;
     size_t r = 0, k = 0;
     bool first = true;
     for (const char* s = vm::info(inst.op).signature; *s; ++s) {
@@ -156,12 +163,19 @@ class Parser {
   }
 
   bool instruction(std::string_view text, std::string& why) {
+    Precision precision = Precision::High;
+    for (Precision p : {Precision::Low, Precision::Medium}) {
+      if (text.starts_with(kPrecisionPrefixes[size_t(p)])) {
+        precision = p;
+        text.remove_prefix(std::string_view(kPrecisionPrefixes[size_t(p)]).size());
+      }
+    }
     std::string_view mnemonic;
     std::vector<std::string_view> operands;
     vm::asmtext::splitInstruction(text, mnemonic, operands);
     const std::optional<vm::Op> op = vm::asmtext::opcodeNamed(mnemonic);
     if (!op) return why = "unknown instruction '" + std::string(mnemonic) + "'", false;
-    IrInst inst{*op, {}, {}, line_};
+    IrInst inst{*op, {}, {}, line_, precision};
     size_t k = 0;
     for (const char* s = vm::info(*op).signature; *s; ++s) {
       if (*s == 't') continue;

@@ -1,7 +1,8 @@
 // The IR as text, and back: what `lanevm compile --print-after` shows and
 // what the pass tests are written in. One instruction a line, in the
 // bytecode's syntax (vm/AsmSyntax.h), nested blocks indented, registers by
-// space: c constant, u uniform, in input, out output, l local, % virtual.
+// space: c constant, u uniform, in input, out output, l local, % virtual;
+// a mediump or lowp mark (Precision) before the mnemonic.
 //
 //   ; registers: 1 constant, 0 uniform, 4 input, 4 output, 0 local, 2 virtual; 0 derived
 //   ; c0 = 2
@@ -9,7 +10,7 @@
 //   ; line 3
 //   fmul %0, in0, c0
 //   if %1
-//     mov out0, %0
+//     mediump mov out0, %0
 //   endif
 //
 // The parser reads the same; the registers line may be left out (each

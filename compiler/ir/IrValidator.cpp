@@ -57,6 +57,8 @@ class Validator {
       return "takes " + std::to_string(regs) + " registers and " + std::to_string(imms) + " immediates, has " +
              std::to_string(inst.regs.size()) + " and " + std::to_string(inst.imms.size());
     if (preshader && !vm::isPure(inst.op)) return "not pure, so not allowed in the preshader";
+    if ((inst.precision == Precision::Low || inst.precision == Precision::Medium) && (sig[0] != 'd' || regs < 1 || vm::isControl(inst.op)))
+      return "marked with a precision, but has no one result to round";
     if (vm::has(inst.op, vm::kFragmentOnly) && p_.stage != Stage::Fragment) return "only in a fragment shader";
     size_t r = 0, k = 0;
     for (const char* s = sig; *s; ++s) {

@@ -1,12 +1,12 @@
 // Lowering, precision emulation: with LoweringOptions::emulatePrecision,
-// each float value SPIR-V marks RelaxedPrecision is rounded where it is
-// made and where it is stored, as a conservative mobile GPU computes it.
-// mediump is IEEE binary16: range, precision and subnormals. lowp is the
-// least GLSL ES 1.00 §4.5.2 allows: steps of 2^-8 within [-2, 2]. An
+// each float value SPIR-V marks RelaxedPrecision is marked mediump or lowp
+// where it is made and where it is stored (a mov that carries the mark;
+// the precision-emulation pass, ir/PrecisionEmulation, rounds it). An
 // operation is lowp when its float operands are (constants have no
 // precision), as the spec's rule that an operation has the precision of
 // its highest-precision operand says; a load, when its variable is lowp;
-// a texture lookup, when its sampler is.
+// a texture lookup, when its sampler is. The rest of RelaxedPrecision is
+// mediump.
 #include "compiler/lowering/LoweringContext.h"
 
 #include <spirv/unified1/spirv.hpp>
@@ -75,20 +75,17 @@ bool LoweringContext::lower(const SpvInstruction& inst) {
   auto it = values_.find(inst.result);
   if (it == values_.end() || it->second.comps.empty() || types_.scalarKind(typeOf(inst.result)) != ScalarKind::Float)
     return true;
-  it->second.comps = lowp_.count(inst.result) ? toLowp(it->second.comps) : toHalf(it->second.comps);
+  it->second.comps = atPrecision(lowp_.count(inst.result) ? Precision::Low : Precision::Medium, it->second.comps);
   return true;
 }
 
 // A new register for each component: what else shares the old ones keeps them.
-std::vector<IrReg> LoweringContext::toHalf(std::vector<IrReg> comps) {
-  for (IrReg& c : comps) c = op1(Op::H2F, op1(Op::F2H, c));
-  return comps;
-}
-
-std::vector<IrReg> LoweringContext::toLowp(std::vector<IrReg> comps) {
+std::vector<IrReg> LoweringContext::atPrecision(Precision precision, std::vector<IrReg> comps) {
   for (IrReg& c : comps) {
-    const IrReg steps = op1(Op::ROUNDEVEN, op2(Op::FMUL, c, constantF(256.0f)));
-    c = op3(Op::CLAMP, op2(Op::FMUL, steps, constantF(1.0f / 256.0f)), constantF(-2.0f), constantF(2.0f));
+    const IrReg kept = fresh();
+    emit(Op::MOV, {kept, c});
+    if (!failed_) out_.code.back().precision = precision;
+    c = kept;
   }
   return comps;
 }
@@ -97,7 +94,7 @@ std::vector<IrReg> LoweringContext::storedAtPrecision(const Pointer& p, std::vec
   if (!options_.emulatePrecision || !m_.relaxedPrecision.count(p.variable) ||
       types_.scalarKind(p.type) != ScalarKind::Float)
     return comps;
-  return lowp_.count(p.variable) ? toLowp(std::move(comps)) : toHalf(std::move(comps));
+  return atPrecision(lowp_.count(p.variable) ? Precision::Low : Precision::Medium, std::move(comps));
 }
 
 }  // namespace lanevm::compiler

@@ -20,12 +20,11 @@ namespace lanevm::compiler {
 
 struct LoweringOptions {
   // Every float value SPIR-V marks RelaxedPrecision (mediump and lowp
-  // alike: SPIR-V does not tell them apart) is rounded to IEEE half
-  // precision where it is made, range, precision and subnormals as binary16.
+  // alike: SPIR-V does not tell them apart) is marked mediump where it is
+  // made and stored, for the precision-emulation pass to round.
   bool emulatePrecision = false;
   // With it, the variables the source declares lowp (LowpVariables.h):
-  // they and the values computed from lowp operands alone are rounded to
-  // lowp's minimum instead, 2^-8 steps within [-2, 2].
+  // they and the values computed from lowp operands alone are marked lowp.
   std::set<std::string> lowpVariables;
   // The function's variables are listed by name in IrCode::locals, for
   // traces (useful on unoptimised SPIR-V, where variables are still there).

@@ -92,7 +92,7 @@ class LoweringContext {
   void emitSwitch(const SpvBlock& b);
 
   // Precision emulation (LowerPrecision.cpp).
-  // lowerInstruction, then a RelaxedPrecision float result rounded to its
+  // lowerInstruction, then a RelaxedPrecision float result marked with its
   // precision when emulating.
   bool lower(const SpvInstruction& inst);
   // The variables declared lowp, before anything is lowered; then, as each
@@ -100,9 +100,8 @@ class LoweringContext {
   // RelaxedPrecision is mediump).
   void markLowpVariables();
   bool isLowp(const SpvInstruction& inst);
-  // Each component at mediump (binary16) or at lowp (2^-8 steps within [-2, 2]).
-  std::vector<IrReg> toHalf(std::vector<IrReg> comps);
-  std::vector<IrReg> toLowp(std::vector<IrReg> comps);
+  // Each component copied into a new register marked with the precision.
+  std::vector<IrReg> atPrecision(Precision precision, std::vector<IrReg> comps);
   // A value as a store into the pointer's variable keeps it: at the variable's precision.
   std::vector<IrReg> storedAtPrecision(const Pointer& p, std::vector<IrReg> comps);
 
