@@ -21,6 +21,11 @@ add_compile_options(-Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)
 endif()
+# One statement a line: clang (the sanitizer and fuzzer build) warns where
+# the comma operator joins statements.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_compile_options(-Wcomma)
+endif()
 # Every backend must round a * b + c twice, as the scalar reference does:
 # no silent fusing into FMA.
 add_compile_options(-ffp-contract=off)

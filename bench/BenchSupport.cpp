@@ -41,7 +41,10 @@ std::unique_ptr<ApiDraw> prepareDraw(const Scene& scene, const char* backend, ui
       d->state->set(u.name.c_str(), u.values.data(), u.values.size());
     }
     d->count = scene.count;
-    for (const auto& a : scene.attributes) d->inputOffset[a.name] = d->vertexFloats, d->vertexFloats += size_t(a.components);
+    for (const auto& a : scene.attributes) {
+      d->inputOffset[a.name] = d->vertexFloats;
+      d->vertexFloats += size_t(a.components);
+    }
     d->vertices.resize(d->count * d->vertexFloats);
     for (const auto& a : scene.attributes)
       for (size_t v = 0; v < d->count; ++v)
@@ -50,8 +53,10 @@ std::unique_ptr<ApiDraw> prepareDraw(const Scene& scene, const char* backend, ui
     for (const auto& a : scene.attributes)
       d->state->input(LVM_STAGE_VERTEX, a.name.c_str(), d->vertices.data(), d->vertices.size() * 4,
                       {a.components, LVM_COMPONENT_FLOAT, false, d->vertexFloats * 4, d->inputOffset[a.name] * 4});
-    for (const auto& o : d->program->outputs(LVM_STAGE_VERTEX))
-      d->outputOffset[o.name] = d->outputFloats, d->outputFloats += lvm_type_components(o.type) * (o.array_size ? o.array_size : 1);
+    for (const auto& o : d->program->outputs(LVM_STAGE_VERTEX)) {
+      d->outputOffset[o.name] = d->outputFloats;
+      d->outputFloats += lvm_type_components(o.type) * (o.array_size ? o.array_size : 1);
+    }
     d->outputs.resize(d->count * d->outputFloats);
     for (const auto& o : d->program->outputs(LVM_STAGE_VERTEX))
       d->state->output(LVM_STAGE_VERTEX, o.name, d->outputs.data() + d->outputOffset[o.name], d->outputFloats * 4,

@@ -165,7 +165,8 @@ std::unique_ptr<FragmentDraw> prepareFragmentDraw(const FragmentScene& scene, co
     z[v] = position[4 * v + 2] * invW[v] * 0.5 + 0.5;
   }
   lvm_primitive& prim = d->primitive;
-  prim.origin_x = float(x[0]), prim.origin_y = float(y[0]);
+  prim.origin_x = float(x[0]);
+  prim.origin_y = float(y[0]);
   prim.inv_w = planeThrough(x, y, invW);
   prim.z = planeThrough(x, y, z);
   prim.front_facing = 1;
@@ -215,7 +216,10 @@ void FragmentDraw::drawRows() {
       for (const RowInput& in : rowInputs) {
         float* to = row + in.offset;
         if (in.fragCoord) {
-          to[0] = px, to[1] = py, to[2] = at(primitive.z, px, py, primitive), to[3] = w;
+          to[0] = px;
+          to[1] = py;
+          to[2] = at(primitive.z, px, py, primitive);
+          to[3] = w;
           continue;
         }
         for (uint32_t c = 0; c < in.components; ++c) to[c] = at(planes[size_t(in.plane) + c], px, py, primitive) * clipW;

@@ -20,8 +20,10 @@ void columnsOf(const float* const at[8], __m256 out[4]) {
     a[l] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(at[l])), _mm_loadu_ps(at[l + 4]), 1);
   const __m256 t0 = _mm256_unpacklo_ps(a[0], a[1]), t1 = _mm256_unpackhi_ps(a[0], a[1]);
   const __m256 t2 = _mm256_unpacklo_ps(a[2], a[3]), t3 = _mm256_unpackhi_ps(a[2], a[3]);
-  out[0] = _mm256_shuffle_ps(t0, t2, 0x44), out[1] = _mm256_shuffle_ps(t0, t2, 0xee);
-  out[2] = _mm256_shuffle_ps(t1, t3, 0x44), out[3] = _mm256_shuffle_ps(t1, t3, 0xee);
+  out[0] = _mm256_shuffle_ps(t0, t2, 0x44);
+  out[1] = _mm256_shuffle_ps(t0, t2, 0xee);
+  out[2] = _mm256_shuffle_ps(t1, t3, 0x44);
+  out[3] = _mm256_shuffle_ps(t1, t3, 0xee);
 }
 
 // Components 0..3 of one variable in eight consecutive rows. A vec3 reads
@@ -44,9 +46,11 @@ void scatter(const Rows& r, size_t v, int k, const __m256 in[4], int components)
   for (int l = 0; l < 4; ++l) {
     const __m128 lo = _mm256_castps256_ps128(a[l]), hi = _mm256_extractf128_ps(a[l], 1);
     if (components == 4) {
-      _mm_storeu_ps(p + l * r.outStride, lo), _mm_storeu_ps(p + (l + 4) * r.outStride, hi);
+      _mm_storeu_ps(p + l * r.outStride, lo);
+      _mm_storeu_ps(p + (l + 4) * r.outStride, hi);
     } else {
-      _mm_maskstore_ps(p + l * r.outStride, three, lo), _mm_maskstore_ps(p + (l + 4) * r.outStride, three, hi);
+      _mm_maskstore_ps(p + l * r.outStride, three, lo);
+      _mm_maskstore_ps(p + (l + 4) * r.outStride, three, hi);
     }
   }
 }
@@ -81,7 +85,9 @@ size_t vectorVertices(size_t count) { return count == 0 ? 0 : (count - 1) / 8 * 
 
 Rows tail(const Rows& r, size_t done) {
   Rows t = r;
-  t.in += done * r.inStride, t.out += done * r.outStride, t.count -= done;
+  t.in += done * r.inStride;
+  t.out += done * r.outStride;
+  t.count -= done;
   return t;
 }
 
@@ -112,8 +118,15 @@ void directionalLightAvx2(const DirectionalLightUniforms& u, const Rows& r) {
   const Splatted m(u.mvp);
   __m256 normalMatrix[9], direction[3], halfplane[3], ambient[4], diffuse[4], specular[4];
   for (int i = 0; i < 9; ++i) normalMatrix[i] = splat(u.normalMatrix[i]);
-  for (int c = 0; c < 3; ++c) direction[c] = splat(u.direction[c]), halfplane[c] = splat(u.halfplane[c]);
-  for (int c = 0; c < 4; ++c) ambient[c] = splat(u.ambient[c]), diffuse[c] = splat(u.diffuse[c]), specular[c] = splat(u.specular[c]);
+  for (int c = 0; c < 3; ++c) {
+    direction[c] = splat(u.direction[c]);
+    halfplane[c] = splat(u.halfplane[c]);
+  }
+  for (int c = 0; c < 4; ++c) {
+    ambient[c] = splat(u.ambient[c]);
+    diffuse[c] = splat(u.diffuse[c]);
+    specular[c] = splat(u.specular[c]);
+  }
   const vm::avx2::F8 exponent(u.specularExponent);
   inBatches(u, r, directionalLightScalar, [&](size_t v) {
     __m256 p[4], a[4], o[4], n[3], color[4];

@@ -153,6 +153,9 @@ void registerAll() {
   add("fixed_function.vert/avx2-no-preshader", "fixed_function.vert", "avx2", LVM_PROGRAM_NO_PRESHADER, 4096);
 }
 
-const int kRegistered = (registerAll(), 0);
+const int kRegistered = [] {
+  registerAll();
+  return 0;
+}();
 
 }  // namespace

@@ -38,6 +38,9 @@ void registerAll() {
   }
 }
 
-const int kRegistered = (registerAll(), 0);
+const int kRegistered = [] {
+  registerAll();
+  return 0;
+}();
 
 }  // namespace

@@ -24,7 +24,8 @@ void runTool(benchmark::State& state, const char* shader, Tool tool) {
   auto& [plain, tooled] = draws[{shader, tool}];
   if (!plain) {
     const bench::Scene scene = bench::makeScene(shader, 4096);
-    plain = bench::prepareDraw(scene, nullptr, 1), tooled = bench::prepareDraw(scene, nullptr, 1);
+    plain = bench::prepareDraw(scene, nullptr, 1);
+    tooled = bench::prepareDraw(scene, nullptr, 1);
   }
   Profile profile(*tooled->program, LVM_STAGE_VERTEX);
   switch (tool) {
@@ -39,7 +40,8 @@ void runTool(benchmark::State& state, const char* shader, Tool tool) {
     const auto t1 = Clock::now();
     tooled->state->draw(LVM_STAGE_VERTEX, 0, tooled->count);
     const auto t2 = Clock::now();
-    off += std::chrono::duration<double>(t1 - t0).count(), on += std::chrono::duration<double>(t2 - t1).count();
+    off += std::chrono::duration<double>(t1 - t0).count();
+    on += std::chrono::duration<double>(t2 - t1).count();
     benchmark::DoNotOptimize(plain->outputs.data());
     benchmark::DoNotOptimize(tooled->outputs.data());
     if (tool == Tool::Profile) profile.reset();  // the counts stay the size of one draw's

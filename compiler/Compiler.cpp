@@ -59,7 +59,8 @@ Reflection reflectionOfBindings(const IrCode& ir, const SpvModule& module) {
   list(ir.outputs, r.varyingsOut);
   for (const vm::SamplerBinding& s : ir.samplers) {
     BasicType t;
-    t.kind = ScalarKind::Sampler, t.sampler = s.dim;
+    t.kind = ScalarKind::Sampler;
+    t.sampler = s.dim;
     r.samplers.push_back({s.name, t, Precision::None, 0, true});
   }
   for (const vm::Binding& b : ir.outputs) {
@@ -404,8 +405,14 @@ bool stageFromFileName(std::string_view name, Stage& stage) {
   auto endsWith = [&](std::string_view suffix) {
     return name.size() >= suffix.size() && name.substr(name.size() - suffix.size()) == suffix;
   };
-  if (endsWith(".vert") || endsWith(".vs")) return stage = Stage::Vertex, true;
-  if (endsWith(".frag") || endsWith(".fs")) return stage = Stage::Fragment, true;
+  if (endsWith(".vert") || endsWith(".vs")) {
+    stage = Stage::Vertex;
+    return true;
+  }
+  if (endsWith(".frag") || endsWith(".fs")) {
+    stage = Stage::Fragment;
+    return true;
+  }
   return false;
 }
 

@@ -51,8 +51,12 @@ bool setLimit(Limits& limits, std::string_view name, int64_t value, std::string&
 }
 
 bool getLimit(const Limits& limits, std::string_view name, int64_t& value) {
-  for (const LimitField& f : limitFields())
-    if (name == f.name) return value = f.glsl ? limits.*f.glsl : limits.*f.own, true;
+  for (const LimitField& f : limitFields()) {
+    if (name == f.name) {
+      value = f.glsl ? limits.*f.glsl : limits.*f.own;
+      return true;
+    }
+  }
   return false;
 }
 

@@ -31,7 +31,7 @@ class Parser {
   bool parse(std::vector<DeqpCase>& cases, std::string& error) {
     const size_t outerGroups = groups_.size();
     try {
-      while (skipSpace(), !atEnd()) {
+      while (moreAfterSpace()) {
         const std::string word = identifier();
         if (word == "group") {
           groups_.push_back(identifier());
@@ -62,6 +62,18 @@ class Parser {
   void advance() {
     if (s_[at_++] == '\n') ++line_;
   }
+  // The next character, consumed: an escape decoded.
+  char take() {
+    if (peek() == '\\') return escaped();
+    const char c = peek();
+    advance();
+    return c;
+  }
+  // Whether anything but space and comments is left, skipping them.
+  bool moreAfterSpace() {
+    skipSpace();
+    return !atEnd();
+  }
   void skipSpace() {
     for (;;) {
       while (!atEnd() && std::isspace(static_cast<unsigned char>(peek()))) advance();
@@ -80,7 +92,10 @@ class Parser {
   std::string identifier() {
     skipSpace();
     std::string id;
-    while (!atEnd() && (std::isalnum(static_cast<unsigned char>(peek())) || peek() == '_' || peek() == '.')) id += s_[at_], advance();
+    while (!atEnd() && (std::isalnum(static_cast<unsigned char>(peek())) || peek() == '_' || peek() == '.')) {
+      id += s_[at_];
+      advance();
+    }
     if (id.empty()) fail(std::string("expected a name, found '") + peek() + "'");
     return id;
   }
@@ -99,7 +114,7 @@ class Parser {
     if (close != '"' && close != '\'') fail("expected a string");
     advance();
     std::string text;
-    while (!atEnd() && peek() != close && peek() != '\n') text += peek() == '\\' ? escaped() : (advance(), s_[at_ - 1]);
+    while (!atEnd() && peek() != close && peek() != '\n') text += take();
     if (peek() != close) fail("a string is never closed");
     advance();
     return text;
@@ -116,7 +131,7 @@ class Parser {
     std::string raw;
     while (!(peek() == '"' && at_ + 1 < s_.size() && s_[at_ + 1] == '"')) {
       if (atEnd()) fail("a \"\" source is never closed");
-      raw += peek() == '\\' ? escaped() : (advance(), s_[at_ - 1]);
+      raw += take();
     }
     expect("\"\"");
     int indent = 0;
@@ -131,7 +146,8 @@ class Parser {
       } else if (c == '\r' || c == '\n') {
         if (c == '\r' && i + 1 < raw.size() && raw[i + 1] == '\n') ++i;
         out += '\n';
-        lineStart = true, omitted = 0;
+        lineStart = true;
+        omitted = 0;
       } else {
         out += c;
         lineStart = false;
@@ -143,7 +159,7 @@ class Parser {
   // strings, sources and braces skipped whole, nested pipeline_program blocks counted.
   void skipToCaseEnd() {
     int open = 1;
-    while (skipSpace(), !atEnd()) {
+    while (moreAfterSpace()) {
       if (lookingAt("\"\"")) {
         try {
           sourceBlock();
@@ -176,7 +192,10 @@ class Parser {
   std::string restOfLine() {
     while (!atEnd() && (peek() == ' ' || peek() == '\t')) advance();
     std::string text;
-    while (!atEnd() && peek() != '\n' && peek() != '#') text += s_[at_], advance();
+    while (!atEnd() && peek() != '\n' && peek() != '#') {
+      text += s_[at_];
+      advance();
+    }
     while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
     return text;
   }

@@ -135,7 +135,10 @@ void preprocessSource(const uint8_t* data, size_t size) {
 void fixStage(uint8_t* bytes, size_t size) {
   if (size < 16) return;
   const uint32_t payload = uint32_t(size - 16), crc = vm::crc32(bytes + 16, payload);
-  for (int k = 0; k < 4; ++k) bytes[8 + k] = uint8_t(payload >> (8 * k)), bytes[12 + k] = uint8_t(crc >> (8 * k));
+  for (int k = 0; k < 4; ++k) {
+    bytes[8 + k] = uint8_t(payload >> (8 * k));
+    bytes[12 + k] = uint8_t(crc >> (8 * k));
+  }
 }
 
 void runBytecode(const uint8_t* data, size_t size) {
@@ -253,7 +256,8 @@ void callApi(const uint8_t* data, size_t size) {
         lvm_program_desc d{};
         d.vertex = {LVM_SOURCE_GLSL, kSources[in.u8() % 4], 0, nullptr};
         if (in.u8() & 1) d.fragment = {LVM_SOURCE_GLSL, kFragment, 0, nullptr};
-        d.mode = lvm_mode(in.u8() % 4), d.flags = in.u8() % 5;
+        d.mode = lvm_mode(in.u8() % 4);
+        d.flags = in.u8() % 5;
         lvm_program* p = nullptr;
         if (lvm_program_create(context, &d, &p) == LVM_OK) programs.push_back(p);
         break;

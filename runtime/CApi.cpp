@@ -85,16 +85,25 @@ Stage toStage(lvm_stage s) {
 lanevm::runtime::ProgramState& state(lvm_state* s) { return *need(s, "the state").impl; }
 
 void describe(const lanevm::runtime::UniformEntry& e, lvm_variable_info& info) {
-  info.name = e.name.c_str(), info.type = lanevm::runtime::glType(e.type), info.array_size = e.arraySize;
-  info.location = e.location, info.precision = lvm_precision(e.precision);
-  info.interpolation = LVM_INTERPOLATION_SMOOTH, info.plane = -1, info.layout_location = -1;
+  info.name = e.name.c_str();
+  info.type = lanevm::runtime::glType(e.type);
+  info.array_size = e.arraySize;
+  info.location = e.location;
+  info.precision = lvm_precision(e.precision);
+  info.interpolation = LVM_INTERPOLATION_SMOOTH;
+  info.plane = -1;
+  info.layout_location = -1;
 }
 
 void describe(const lanevm::runtime::InterfaceEntry& e, int32_t index, lvm_variable_info& info) {
-  info.name = e.name.c_str(), info.type = lanevm::runtime::glType(e.type), info.array_size = e.arraySize;
-  info.location = index, info.precision = lvm_precision(e.precision);
+  info.name = e.name.c_str();
+  info.type = lanevm::runtime::glType(e.type);
+  info.array_size = e.arraySize;
+  info.location = index;
+  info.precision = lvm_precision(e.precision);
   info.interpolation = e.interpolation == lanevm::Interpolation::Flat ? LVM_INTERPOLATION_FLAT : LVM_INTERPOLATION_SMOOTH;
-  info.plane = e.plane, info.layout_location = e.layoutLocation;
+  info.plane = e.plane;
+  info.layout_location = e.layoutLocation;
 }
 
 lanevm::runtime::ComponentType componentType(lvm_component_type t) {
@@ -432,8 +441,10 @@ lvm_status lvm_program_stats_get(const lvm_program* program, lvm_stage stage, lv
     const auto* s = need(program, "the program").impl->stage(toStage(stage));
     if (!s) fail(LVM_ERROR_INVALID_OPERATION, std::string("the program has no ") + lanevm::stageName(toStage(stage)) + " shader");
     const lanevm::vm::StageCode& p = s->program();
-    stats->code_bytes = p.code.size() * 2, stats->preshader_bytes = p.preshader.size() * 2;
-    stats->constant_bytes = p.constants.size() * 4, stats->spirv_bytes = s->spirv().size() * 4;
+    stats->code_bytes = p.code.size() * 2;
+    stats->preshader_bytes = p.preshader.size() * 2;
+    stats->constant_bytes = p.constants.size() * 4;
+    stats->spirv_bytes = s->spirv().size() * 4;
     stats->temporary_registers = p.layout.temporaries;
   });
 }
@@ -578,7 +589,10 @@ lvm_status lvm_input_pointer(lvm_state* s, lvm_stage stage, uint32_t index, int3
     lanevm::runtime::AttributeFormat f;
     f.type = componentType(type);
     if (size < 1 || size > 4) fail(LVM_ERROR_OUT_OF_RANGE, "an input has 1 to 4 components a column, not " + std::to_string(size));
-    f.components = size, f.normalized = normalized != 0, f.stride = stride, f.offset = offset;
+    f.components = size;
+    f.normalized = normalized != 0;
+    f.stride = stride;
+    f.offset = offset;
     state(s).inputPointer(toStage(stage), index, f, buffer, buffer_size);
   });
 }

@@ -64,7 +64,9 @@ std::shared_ptr<const CompiledStage> Context::compile(Stage stage, bool spirv, c
   const compiler::Limits limits = this->limits().compile;
   // The key: everything the result depends on.
   std::string key;
-  key += char('0' + int(stage)), key += spirv ? 'S' : 'G', key += char('0' + int(mode));
+  key += char('0' + int(stage));
+  key += spirv ? 'S' : 'G';
+  key += char('0' + int(mode));
   key += std::to_string(flags) + ",";
   for (const compiler::LimitField& f : compiler::limitFields()) {
     int64_t value = 0;

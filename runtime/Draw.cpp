@@ -244,7 +244,8 @@ void ProgramState::run(Stage stage, const uint32_t* ids, size_t first, size_t co
           else stream.base = static_cast<const uint8_t*>(stream.base) + (first + start) * stream.stride;
           break;
         case InputSource::Converted:
-          stream.base = buf.converted.data() + s.convertedOffset, stream.stride = size_t(convertedWords) * 4;
+          stream.base = buf.converted.data() + s.convertedOffset;
+          stream.stride = size_t(convertedWords) * 4;
           break;
         case InputSource::VertexId: stream.base = buf.vertexIds.data(); break;
         case InputSource::Constant: break;
@@ -325,7 +326,8 @@ void ProgramState::execute(Stage stage, const uint32_t* ids, size_t first, size_
   const vm::DrawPlan& plan = preparedPlan(stage);
   const std::vector<const vm::TextureView*> slots = textures(stage);
   vm::DrawResources resources;
-  resources.textures = slots.data(), resources.textureCount = slots.size();
+  resources.textures = slots.data();
+  resources.textureCount = slots.size();
   resources.limits = context->limits().execution;
 
   // A profiled or traced draw: one executor call on this thread, observed.
@@ -349,7 +351,8 @@ void ProgramState::execute(Stage stage, const uint32_t* ids, size_t first, size_
   const vm::simd::SimdObserver* observing = nullptr;
   if (watcher) {
     watcher->draw(plan);
-    observer = watcher->observer(), observing = &observer;
+    observer = watcher->observer();
+    observing = &observer;
   }
 
   // Chunks are whole batches (so whole quads); on the calling thread alone
@@ -364,7 +367,8 @@ void ProgramState::execute(Stage stage, const uint32_t* ids, size_t first, size_
     const size_t start = c * chunk, n = std::min(chunk, count - start);
     const uint32_t* chunkIds = ids ? ids + start : nullptr;
     ChunkBuffers& buf = chunkBuffers();
-    buf.inputs.clear(), buf.outputs.clear();
+    buf.inputs.clear();
+    buf.outputs.clear();
     chunkInputs(start, n, chunkIds, buf);
     for (size_t o = 0; o < outputEntries.size(); ++o) {
       const Output& out = ss.outputs[o];

@@ -41,7 +41,9 @@ const std::string& ProfileObject::json() {
   out["stage"] = stage_ == Stage::Vertex ? "vertex" : "fragment";
   out["backend"] = vm::backendName(program_->context()->backend());
   out["lanes"] = lanes;
-  out["draws"] = counts_.draws, out["batches"] = counts_.batches, out["invocations"] = counts_.invocations;
+  out["draws"] = counts_.draws;
+  out["batches"] = counts_.batches;
+  out["invocations"] = counts_.invocations;
 
   // Per instruction in code order; per opcode and per line summed, hottest (most batches) first.
   struct Sum {
@@ -57,11 +59,15 @@ const std::string& ProfileObject::json() {
     if (!c.executed) continue;
     const char* mnemonic = vm::info(static_cast<vm::Op>(p.code[pc])).mnemonic;
     const uint32_t line = vm::StageCode::lineAt(p.lines, pc);
-    for (Sum* s : {&opcodes[mnemonic], &lines[line], &total}) s->executed += c.executed, s->activeLanes += c.activeLanes;
+    for (Sum* s : {&opcodes[mnemonic], &lines[line], &total}) {
+      s->executed += c.executed;
+      s->activeLanes += c.activeLanes;
+    }
     instructions.push_back({{"offset", pc}, {"opcode", mnemonic}, {"line", line}, {"executed", c.executed},
                             {"active_lanes", c.activeLanes}, {"utilisation", ratio(c.activeLanes, c.executed * lanes)}});
   }
-  out["executed"] = total.executed, out["active_lanes"] = total.activeLanes;
+  out["executed"] = total.executed;
+  out["active_lanes"] = total.activeLanes;
   out["utilisation"] = ratio(total.activeLanes, total.executed * lanes);
   auto hottest = [](auto& map) {
     std::vector<std::pair<typename std::decay_t<decltype(map)>::key_type, Sum>> v(map.begin(), map.end());

@@ -20,12 +20,14 @@ const Variable* declared(const std::vector<Variable>& list, const std::string& n
 
 // "u_tex[2]" -> "u_tex", 2; "u_tex" -> "u_tex", 0 (and `indexed` false).
 std::string arrayBase(const std::string& name, uint32_t& index, bool& indexed) {
-  index = 0, indexed = false;
+  index = 0;
+  indexed = false;
   const size_t open = name.rfind('[');
   if (open == std::string::npos || name.back() != ']') return name;
   const std::string digits = name.substr(open + 1, name.size() - open - 2);
   if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return name;
-  index = uint32_t(std::stoul(digits)), indexed = true;
+  index = uint32_t(std::stoul(digits));
+  indexed = true;
   return name.substr(0, open);
 }
 
@@ -96,7 +98,8 @@ LinkedProgram::LinkedProgram(std::shared_ptr<Context> context, const lvm_program
       if (stages.size() > 1) {  // a linked program: both stages from the vertex shader's file
         if (desc.fragment.kind != LVM_SOURCE_NONE)
           fail(LVM_ERROR_INVALID_ARGUMENT, "the vertex shader's .lvm file holds a linked program: give no fragment shader");
-        stages_[0].emplace(stages[0]), stages_[1].emplace(stages[1]);
+        stages_[0].emplace(stages[0]);
+        stages_[1].emplace(stages[1]);
         break;
       }
       compiled = stages[0];
@@ -127,7 +130,10 @@ LinkedProgram::LinkedProgram(std::shared_ptr<Context> context, const lvm_program
     }
     e.location = int32_t(locations_.size());
     for (uint32_t k = 0; k < e.elements(); ++k) locations_.push_back({u, k});
-    if (e.isSampler()) e.firstUnit = samplerUnits_, samplerUnits_ += e.elements();
+    if (e.isSampler()) {
+      e.firstUnit = samplerUnits_;
+      samplerUnits_ += e.elements();
+    }
   }
 }
 
@@ -153,7 +159,9 @@ void LinkedProgram::addStage(Stage s, const ProgramStage& stage) {
       fail(LVM_ERROR_LINK, "link error: uniform '" + b.name + "' is bound as " + glslName(e.type, e.arraySize) +
                                " by the vertex shader's bytecode and as " + glslName(b.type, b.arraySize) +
                                " by the fragment shader's");
-    e.name = b.name, e.type = b.type, e.arraySize = b.arraySize;
+    e.name = b.name;
+    e.type = b.type;
+    e.arraySize = b.arraySize;
     if (const Variable* v = declared(r.uniforms, b.name)) e.precision = v->precision;
     e.binding[si] = int32_t(k);
     if (inBlocks.count(k)) e.location = -2;  // marks a block member until locations are given
@@ -198,7 +206,8 @@ void LinkedProgram::addStage(Stage s, const ProgramStage& stage) {
     const vm::UniformBlock& b = p.uniformBlocks[k];
     auto it = std::find_if(blocks_.begin(), blocks_.end(), [&](const BlockEntry& e) { return e.name == b.name; });
     BlockEntry& e = it != blocks_.end() ? *it : blocks_.emplace_back();
-    e.name = b.name, e.size = std::max(e.size, b.size);
+    e.name = b.name;
+    e.size = std::max(e.size, b.size);
     e.block[si] = int32_t(k);
   }
 }

@@ -188,7 +188,10 @@ void ProgramState::depthRange(float nearValue, float farValue) {
     StageState& ss = stages_[stageIndex(s)];
     for (const vm::Binding& b : program_->stage(s)->program().uniforms) {
       const float v = b.name == "gl_DepthRange.near" ? n : b.name == "gl_DepthRange.far" ? f : f - n;
-      if (b.name.rfind("gl_DepthRange.", 0) == 0) ss.uniforms[b.first] = std::bit_cast<uint32_t>(v), ++ss.version;
+      if (b.name.rfind("gl_DepthRange.", 0) == 0) {
+        ss.uniforms[b.first] = std::bit_cast<uint32_t>(v);
+        ++ss.version;
+      }
     }
   }
 }
@@ -213,7 +216,10 @@ void ProgramState::inputPointer(Stage stage, uint32_t index, const AttributeForm
   const vm::Binding& b = program_->stage(stage)->program().inputs[entries[index].binding];
   if (std::string why = checkFormat(b, format); !why.empty()) fail(LVM_ERROR_INVALID_OPERATION, why);
   Input& in = ss.inputs[index];
-  in.enabled = true, in.format = format, in.buffer = buffer, in.size = size;
+  in.enabled = true;
+  in.format = format;
+  in.buffer = buffer;
+  in.size = size;
 }
 
 void ProgramState::disableInput(Stage stage, uint32_t index) {
@@ -249,7 +255,10 @@ const vm::Binding& ProgramState::outputBinding(Stage stage, uint32_t index) {
 }
 
 void ProgramState::outputBuffer(Stage stage, uint32_t index, void* buffer, size_t stride, size_t size) {
-  if (index == kInactive) return stageState(stage), void();
+  if (index == kInactive) {
+    stageState(stage);
+    return void();
+  }
   const vm::Binding& b = outputBinding(stage, index);
   const size_t bytes = size_t(b.registers()) * 4;
   if (buffer != nullptr && stride != 0 && stride < bytes)
@@ -260,7 +269,10 @@ void ProgramState::outputBuffer(Stage stage, uint32_t index, void* buffer, size_
 }
 
 void ProgramState::outputPlanes(Stage stage, uint32_t index, void* buffer, size_t planeStride, size_t size) {
-  if (index == kInactive) return stageState(stage), void();
+  if (index == kInactive) {
+    stageState(stage);
+    return void();
+  }
   const vm::Binding& b = outputBinding(stage, index);
   if (buffer != nullptr && b.registers() > 1 && planeStride < 4)
     fail(LVM_ERROR_OUT_OF_RANGE, "output '" + program_->outputs(stage)[index].name +
@@ -270,7 +282,10 @@ void ProgramState::outputPlanes(Stage stage, uint32_t index, void* buffer, size_
 }
 
 void ProgramState::outputRgba8(Stage stage, uint32_t index, void* buffer, size_t stride, size_t elementStride, size_t size) {
-  if (index == kInactive) return stageState(stage), void();
+  if (index == kInactive) {
+    stageState(stage);
+    return void();
+  }
   outputBinding(stage, index);
   for (const auto& [given, what] : {std::pair{stride, "an invocation"}, std::pair{elementStride, "an element"}})
     if (buffer != nullptr && given != 0 && given < 4)
@@ -284,7 +299,10 @@ std::unique_ptr<ProgramState> ProgramState::clone() const {
   for (Stage s : {Stage::Vertex, Stage::Fragment})
     if (program_->stage(s)) preparedPlan(s);
   auto copy = std::make_unique<ProgramState>(*this);
-  for (StageState& ss : copy->stages_) ss.profile.reset(), ss.trace.reset();
+  for (StageState& ss : copy->stages_) {
+    ss.profile.reset();
+    ss.trace.reset();
+  }
   return copy;
 }
 

@@ -36,7 +36,9 @@ void convertTexel(lvm_texture_format f, const uint8_t* p, float* rgba) {
     case LVM_RGBA8: for (int c = 0; c < 4; ++c) rgba[c] = unorm(p[c], 255); break;
     case LVM_RGB8: for (int c = 0; c < 3; ++c) rgba[c] = unorm(p[c], 255); rgba[3] = 1; break;
     case LVM_RGB565:
-      rgba[0] = unorm(packed >> 11, 31), rgba[1] = unorm((packed >> 5) & 63, 63), rgba[2] = unorm(packed & 31, 31);
+      rgba[0] = unorm(packed >> 11, 31);
+      rgba[1] = unorm((packed >> 5) & 63, 63);
+      rgba[2] = unorm(packed & 31, 31);
       rgba[3] = 1;
       break;
     case LVM_RGBA4: for (int c = 0; c < 4; ++c) rgba[c] = unorm((packed >> (12 - 4 * c)) & 15, 15); break;
@@ -44,9 +46,18 @@ void convertTexel(lvm_texture_format f, const uint8_t* p, float* rgba) {
       for (int c = 0; c < 3; ++c) rgba[c] = unorm((packed >> (11 - 5 * c)) & 31, 31);
       rgba[3] = float(packed & 1);
       break;
-    case LVM_LUMINANCE: rgba[0] = rgba[1] = rgba[2] = unorm(p[0], 255), rgba[3] = 1; break;
-    case LVM_LUMINANCE_ALPHA: rgba[0] = rgba[1] = rgba[2] = unorm(p[0], 255), rgba[3] = unorm(p[1], 255); break;
-    case LVM_ALPHA: rgba[0] = rgba[1] = rgba[2] = 0, rgba[3] = unorm(p[0], 255); break;
+    case LVM_LUMINANCE:
+      rgba[0] = rgba[1] = rgba[2] = unorm(p[0], 255);
+      rgba[3] = 1;
+      break;
+    case LVM_LUMINANCE_ALPHA:
+      rgba[0] = rgba[1] = rgba[2] = unorm(p[0], 255);
+      rgba[3] = unorm(p[1], 255);
+      break;
+    case LVM_ALPHA:
+      rgba[0] = rgba[1] = rgba[2] = 0;
+      rgba[3] = unorm(p[0], 255);
+      break;
     case LVM_RGBA16F:
       for (int c = 0; c < 4; ++c) {
         uint16_t h;
@@ -139,7 +150,8 @@ void TextureStorage::image(lvm_face face, uint32_t level, lvm_texture_format for
     fail(LVM_ERROR_OUT_OF_RANGE, std::to_string(width) + " x " + std::to_string(height) + " texels take " +
                                      std::to_string(bytes) + " bytes; the buffer has " + std::to_string(size));
   Level converted;
-  converted.width = width, converted.height = height;
+  converted.width = width;
+  converted.height = height;
   const auto* p = static_cast<const uint8_t*>(data);
   const size_t texels = size_t(width) * height;
   if (bytesExact(format)) {
@@ -174,7 +186,8 @@ void TextureStorage::generateMipmap() {
     for (uint32_t l = 1; l < count; ++l) {
       const Level& src = levels[l - 1];
       Level dst;
-      dst.width = std::max(1u, src.width / 2), dst.height = std::max(1u, src.height / 2);
+      dst.width = std::max(1u, src.width / 2);
+      dst.height = std::max(1u, src.height / 2);
       dst.format = levels[0].format;
       const bool bytes = dst.format == vm::TexelFormat::Rgba8;
       const std::vector<uint32_t> above = asFloats(src.words, src.format);
@@ -189,8 +202,10 @@ void TextureStorage::generateMipmap() {
             for (uint32_t dy = 0; dy < 2; ++dy)
               for (uint32_t dx = 0; dx < 2; ++dx) {
                 const uint32_t sx = 2 * x + dx, sy = 2 * y + dy;
-                if (sx < src.width && sy < src.height)
-                  sum += std::bit_cast<float>(above[(size_t(sy) * src.width + sx) * 4 + size_t(c)]), ++n;
+                if (sx < src.width && sy < src.height) {
+                  sum += std::bit_cast<float>(above[(size_t(sy) * src.width + sx) * 4 + size_t(c)]);
+                  ++n;
+                }
               }
             const size_t texel = size_t(y) * dst.width + x;
             if (bytes) dst.words[texel] |= uint32_t(std::lround(sum / float(n) * 255.0f)) << (8 * c);
@@ -214,9 +229,18 @@ void TextureStorage::parameter(lvm_texture_param parameter, int32_t value) {
              LVM_LINEAR_MIPMAP_LINEAR});
       minFilter_ = value;
       break;
-    case LVM_TEXTURE_MAG_FILTER: oneOf({LVM_NEAREST, LVM_LINEAR}), magFilter_ = value; break;
-    case LVM_TEXTURE_WRAP_S: oneOf({LVM_REPEAT, LVM_CLAMP_TO_EDGE, LVM_MIRRORED_REPEAT}), wrapS_ = value; break;
-    case LVM_TEXTURE_WRAP_T: oneOf({LVM_REPEAT, LVM_CLAMP_TO_EDGE, LVM_MIRRORED_REPEAT}), wrapT_ = value; break;
+    case LVM_TEXTURE_MAG_FILTER:
+      oneOf({LVM_NEAREST, LVM_LINEAR});
+      magFilter_ = value;
+      break;
+    case LVM_TEXTURE_WRAP_S:
+      oneOf({LVM_REPEAT, LVM_CLAMP_TO_EDGE, LVM_MIRRORED_REPEAT});
+      wrapS_ = value;
+      break;
+    case LVM_TEXTURE_WRAP_T:
+      oneOf({LVM_REPEAT, LVM_CLAMP_TO_EDGE, LVM_MIRRORED_REPEAT});
+      wrapT_ = value;
+      break;
     default: fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture parameter " + std::to_string(int(parameter)));
   }
   rebuild();
@@ -261,8 +285,10 @@ void TextureStorage::rebuild() {
     levelsChanged_ = false;
   }
   sampled_.point(view_, levels);
-  view_.wrapS = wrapOf(wrapS_), view_.wrapT = wrapOf(wrapT_);
-  view_.magFilter = filterOf(magFilter_), view_.minFilter = filterOf(minFilter_);
+  view_.wrapS = wrapOf(wrapS_);
+  view_.wrapT = wrapOf(wrapT_);
+  view_.magFilter = filterOf(magFilter_);
+  view_.minFilter = filterOf(minFilter_);
   view_.mipmapped = mipmapFilter();
   view_.mipFilter = minFilter_ == LVM_NEAREST_MIPMAP_LINEAR || minFilter_ == LVM_LINEAR_MIPMAP_LINEAR ? vm::Filter::Linear
                                                                                                     : vm::Filter::Nearest;

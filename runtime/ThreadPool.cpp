@@ -35,7 +35,8 @@ void ThreadPool::takeTasks(size_t thread) {
 }
 
 void ThreadPool::work(size_t thread) {
-  currentPool = this, currentThread = thread;
+  currentPool = this;
+  currentThread = thread;
   uint64_t seen = 0;
   while (true) {
     {
@@ -55,20 +56,25 @@ void ThreadPool::run(size_t tasks, const Task& task) {
     return;
   }
   std::lock_guard<std::mutex> job(jobMutex_);
-  currentPool = this, currentThread = 0;
+  currentPool = this;
+  currentThread = 0;
   if (workers_.empty() || tasks == 1) {
     for (size_t i = 0; i < tasks; ++i) task(i, 0);
   } else {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      task_ = &task, tasks_ = tasks, next_ = 0, finished_ = 0;
+      task_ = &task;
+      tasks_ = tasks;
+      next_ = 0;
+      finished_ = 0;
       ++generation_;
     }
     wake_.notify_all();
     takeTasks(0);
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [&] { return finished_ == tasks_; });
-    task_ = nullptr, tasks_ = 0;
+    task_ = nullptr;
+    tasks_ = 0;
   }
   currentPool = nullptr;
 }

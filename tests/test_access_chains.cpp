@@ -42,7 +42,10 @@ Type array(Type element, uint32_t n) { return {Type::Array, n, 1, {std::move(ele
 Type record(std::string name, std::vector<std::pair<std::string, Type>> members) {
   Type t{Type::Struct};
   t.structName = std::move(name);
-  for (auto& [member, type] : members) t.names.push_back(member), t.children.push_back(std::move(type));
+  for (auto& [member, type] : members) {
+    t.names.push_back(member);
+    t.children.push_back(std::move(type));
+  }
   return t;
 }
 

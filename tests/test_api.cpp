@@ -340,14 +340,26 @@ void main() {
   std::vector<float> buffer(48, 0.0f);
   auto at = [&](size_t offset) -> float& { return buffer[offset / 4]; };
   at(0) = 1;
-  at(16) = 2, at(20) = 3, at(24) = 4;
-  at(32) = 5, at(36) = 6, at(48) = 7, at(52) = 8;
-  at(96) = 9, at(100) = 10, at(104) = 11;  // column 2 of m
-  at(112) = 12, at(124) = 13;              // s.x, s.y.y
+  at(16) = 2;
+  at(20) = 3;
+  at(24) = 4;
+  at(32) = 5;
+  at(36) = 6;
+  at(48) = 7;
+  at(52) = 8;
+  // column 2 of m
+  at(96) = 9;
+  at(100) = 10;
+  at(104) = 11;
+  // s.x, s.y.y
+  at(112) = 12;
+  at(124) = 13;
   uint32_t yes = 1;
   std::memcpy(&at(128), &yes, 4);
   // r = mat2x3 (2 columns of 3), row-major: row k holds r[0][k], r[1][k] at 144 + 16 k.
-  at(144 + 4) = 14, at(160 + 4) = 15, at(176 + 4) = 16;
+  at(144 + 4) = 14;
+  at(160 + 4) = 15;
+  at(176 + 4) = 16;
   d.state.uniformBlock("Block", buffer.data(), buffer.size() * 4);
   d.run(1);
   EXPECT_EQ(d.out("o0", 0), glm::vec4(1, 2, 3, 4));
@@ -370,7 +382,8 @@ TEST(Api, DepthRangeAndStatesOfOneProgram) {
   float outA[4], outB[4];
   a.output(V, "gl_Position", outA, 0, sizeof outA);
   b.output(V, "gl_Position", outB, 0, sizeof outB);
-  a.draw(V, 0, 1), b.draw(V, 0, 1);
+  a.draw(V, 0, 1);
+  b.draw(V, 0, 1);
   EXPECT_EQ(glm::make_vec4(outA), glm::vec4(0, 1, 1, 1));
   EXPECT_EQ(glm::make_vec4(outB), glm::vec4(0.25f, 1, 0.75f, 1));
 }
@@ -385,7 +398,10 @@ struct FormatCase {
 TEST(Api, EveryTextureFormat) {
   auto u16 = [](std::initializer_list<uint16_t> v) {
     std::vector<uint8_t> b;
-    for (uint16_t x : v) b.push_back(uint8_t(x)), b.push_back(uint8_t(x >> 8));
+    for (uint16_t x : v) {
+    b.push_back(uint8_t(x));
+    b.push_back(uint8_t(x >> 8));
+  }
     return b;
   };
   std::vector<uint8_t> f32(64), f16 = u16({0x3c00, 0x3800, 0x3400, 0x3c00, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});

@@ -33,7 +33,10 @@ void checkBuiltin(const std::string& expr, const std::function<glm::vec4(glm::ve
   std::mt19937 gen(uint32_t(std::hash<std::string>()(expr)));
   std::uniform_real_distribution<float> d(domain.lo, domain.hi);
   std::vector<glm::vec4> as(kSamples), bs(kSamples);
-  for (size_t i = 0; i < kSamples; ++i) as[i] = {d(gen), d(gen), d(gen), d(gen)}, bs[i] = {d(gen), d(gen), d(gen), d(gen)};
+  for (size_t i = 0; i < kSamples; ++i) {
+    as[i] = {d(gen), d(gen), d(gen), d(gen)};
+    bs[i] = {d(gen), d(gen), d(gen), d(gen)};
+  }
   ShaderRun run(source, kSamples);
   run.input("a", as);
   run.input("b", bs);

@@ -46,7 +46,9 @@ int main(void) {
       "uniform mat4 u_mvp;\nattribute vec4 a_position;\nvoid main() { gl_Position = u_mvp * a_position; }\n";
   lvm_program_desc pd;
   memset(&pd, 0, sizeof pd);
-  pd.vertex.kind = LVM_SOURCE_GLSL, pd.vertex.data = source, pd.vertex.name = "scale.vert";
+  pd.vertex.kind = LVM_SOURCE_GLSL;
+  pd.vertex.data = source;
+  pd.vertex.name = "scale.vert";
   lvm_program* program = NULL;
   CHECK(lvm_program_create(context, &pd, &program) == LVM_OK);
 
@@ -86,7 +88,8 @@ int main(void) {
 
   /* A shader that does not compile: the log, FILE:LINE:COL. */
   const char* bad = "void main() {\n  int i = 0;\n  while (i < 2) i++;\n  gl_Position = vec4(0.0);\n}\n";
-  pd.vertex.data = bad, pd.vertex.name = "bad.vert";
+  pd.vertex.data = bad;
+  pd.vertex.name = "bad.vert";
   none = program;
   CHECK(lvm_program_create(context, &pd, &none) == LVM_ERROR_COMPILE && none == program);
   CHECK(strstr(lvm_last_error(), "bad.vert:3:3: error:") != NULL);
@@ -95,7 +98,8 @@ int main(void) {
   lvm_context* simd = NULL;
   lvm_context_desc generic = {1, "generic"};
   CHECK(lvm_context_create(&generic, &simd) == LVM_OK);
-  pd.vertex.data = source, pd.vertex.name = "scale.vert";
+  pd.vertex.data = source;
+  pd.vertex.name = "scale.vert";
   pd.flags = LVM_PROGRAM_NAME_LOCALS;
   lvm_program* traced = NULL;
   CHECK(lvm_program_create(simd, &pd, &traced) == LVM_OK);
@@ -126,8 +130,10 @@ int main(void) {
   const char* fs = "precision mediump float;\nvarying vec4 v;\n"
                    "void main() { if (gl_FragCoord.x > 3.0) discard; gl_FragColor = vec4(v.x, gl_FragCoord.x / 4.0, 0.0, 1.0); }\n";
   lvm_program_desc pair = {0};
-  pair.vertex.kind = LVM_SOURCE_GLSL, pair.vertex.data = vs;
-  pair.fragment.kind = LVM_SOURCE_GLSL, pair.fragment.data = fs;
+  pair.vertex.kind = LVM_SOURCE_GLSL;
+  pair.vertex.data = vs;
+  pair.fragment.kind = LVM_SOURCE_GLSL;
+  pair.fragment.data = fs;
   lvm_program* shaded = NULL;
   CHECK(lvm_program_create(context, &pair, &shaded) == LVM_OK);
   CHECK(lvm_fragment_plane_count(shaded) == 4);
@@ -137,7 +143,8 @@ int main(void) {
   CHECK(varying.plane == 0 && varying.interpolation == LVM_INTERPOLATION_SMOOTH);
   lvm_plane planes[4] = {{0.5f, 0, 0}, {0, 0, 0}, {0, 0, 0}, {1, 0, 0}};
   lvm_primitive prim = {0};
-  prim.inv_w.a0 = 1, prim.planes = planes;
+  prim.inv_w.a0 = 1;
+  prim.planes = planes;
   const lvm_quad quads[2] = {{0, 0, 0, 0xf}, {2, 0, 0, 0x3}};
   lvm_state* fragments = NULL;
   CHECK(lvm_state_create(shaded, &fragments) == LVM_OK);

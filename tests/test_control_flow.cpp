@@ -114,7 +114,10 @@ void main() {
 })", xs);
   expectEach(xs, got, [](float x) {
     int steps = 0;
-    while (x > 1.0f) x = x / 2.0f, steps++;
+    while (x > 1.0f) {
+      x = x / 2.0f;
+      steps++;
+    }
     do steps += 10; while (steps < 3);
     return float(steps) + x;
   });
@@ -147,7 +150,9 @@ void main() {
     float a = 1, b = 2, c = 3;
     for (int i = 0; i < int(x); i++) {
       float t = a;
-      a = b, b = c, c = t;
+      a = b;
+      b = c;
+      c = t;
     }
     return a * 100 + b * 10 + c;
   });

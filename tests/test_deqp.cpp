@@ -198,7 +198,9 @@ TEST(DeqpFormat, ImportReadsAFileBesideTheImportingOne) {
   files = {{"dir/other.test", "case imported\nboth \"\"x\"\"\nend\n"}, {"dir/self.test", "import \"self.test\"\n"}};
   const conform::FileReader read = [](const std::string& path, std::string& text) {
     const auto it = files.find(path);
-    return it != files.end() && (text = it->second, true);
+    if (it == files.end()) return false;
+    text = it->second;
+    return true;
   };
   std::vector<DeqpCase> cases;
   std::string error;

@@ -132,20 +132,24 @@ TEST(Lowering, AMediumpOrLowpValueIsACopyMarkedWithItsPrecision) {
                OpReturn
                OpFunctionEnd
 )";
+  compiler::LoweringOptions emulating;
+  emulating.emulatePrecision = true;
+  compiler::LoweringOptions lowp = emulating;
+  lowp.lowpVariables = {"a", "u"};
   EXPECT_TRUE(lowers(spirv, R"(
       mediump mov %0, in0
       mediump mov %1, u0
       fmul %2, %0, %1
       mediump mov %3, %2
       mov out0, %3
-    )", {.emulatePrecision = true}));
+    )", emulating));
   EXPECT_TRUE(lowers(spirv, R"(
       lowp mov %0, in0
       lowp mov %1, u0
       fmul %2, %0, %1
       lowp mov %3, %2
       mov out0, %3
-    )", {.emulatePrecision = true, .lowpVariables = {"a", "u"}}));
+    )", lowp));
   EXPECT_TRUE(lowers(spirv, "fmul %0, in0, u0\nmov out0, %0\n"));  // not emulating: no marks
 }
 

@@ -532,8 +532,11 @@ TEST(Opcodes, ControlFlowByHand) {
     const uint32_t units = vm::instructionUnits(Op(b.program().code[at]));
     b.program().code[at + units - 2] = uint16_t(target);
   };
-  patch(breakAt, afterLoop), patch(ifAt, endifAt), patch(continueAt, loopCont);
-  patch(if2, elseBody), patch(elseAt, endif2);
+  patch(breakAt, afterLoop);
+  patch(ifAt, endifAt);
+  patch(continueAt, loopCont);
+  patch(if2, elseBody);
+  patch(elseAt, endif2);
 
   const auto out = b.run({0, 3, 6}, 3);
   EXPECT_EQ(out[0], 0u);  // n = 0
@@ -748,7 +751,8 @@ TEST_P(OpcodesOnBackends, GradientsChooseTheMipLevel) {
   cubeData.point(cube, 4);
   for (vm::TextureView* t : {&tex2d, &cube}) {
     t->mipmapped = true;
-    t->minFilter = t->magFilter = vm::Filter::Nearest, t->mipFilter = vm::Filter::Nearest;
+    t->minFilter = t->magFilter = vm::Filter::Nearest;
+    t->mipFilter = vm::Filter::Nearest;
   }
   // Inputs: s, t, ds/dx, dt/dx, ds/dy, dt/dy, bias. The cube map looks down
   // +Z, where the face's s is (x + 1) / 2, so its x gradient is twice the
@@ -862,9 +866,12 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
             data2d.point(tex2d, randomTexture(data2d, 1, w, h));
             cubeData.point(cube, randomTexture(cubeData, 6, w, w));
             for (vm::TextureView* t : {&tex2d, &cube}) {
-              t->wrapS = ws, t->wrapT = wraps[(size_t(ws) + 1) % 3];
-              t->magFilter = mag, t->minFilter = min;
-              t->mipmapped = mip > 0, t->mipFilter = filters[mip == 2];
+              t->wrapS = ws;
+              t->wrapT = wraps[(size_t(ws) + 1) % 3];
+              t->magFilter = mag;
+              t->minFilter = min;
+              t->mipmapped = mip > 0;
+              t->mipFilter = filters[mip == 2];
             }
             const size_t count = 37;  // several batches and a partial one on every backend
             std::vector<uint32_t> in;
@@ -878,7 +885,8 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
             }
             const std::vector<const vm::TextureView*> textures = {&tex2d, &cube};
             vm::DrawState draw;
-            draw.textures = textures.data(), draw.textureCount = textures.size();
+            draw.textures = textures.data();
+            draw.textureCount = textures.size();
             std::vector<uint32_t> want(count * 24), got(count * 24);
             ASSERT_TRUE(vm::run(vm::Backend::Scalar, *verified, draw, in.data(), want.data(), nullptr, count).ok);
             ASSERT_TRUE(vm::run(GetParam(), *verified, draw, in.data(), got.data(), nullptr, count).ok);

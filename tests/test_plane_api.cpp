@@ -61,7 +61,8 @@ struct Primitive {
     planes[size_t(color) + 1] = {0.0f, 0.0f, 2.0f / 100};
     planes[size_t(color) + 2] = {1.0f, 0.0f, 0.0f};
     planes[size_t(color) + 3] = {2.0f, -2.0f / 10, 0.0f};
-    planes[size_t(id) + 0].a0 = std::bit_cast<float>(3), planes[size_t(id) + 1].a0 = std::bit_cast<float>(4);
+    planes[size_t(id) + 0].a0 = std::bit_cast<float>(3);
+    planes[size_t(id) + 1].a0 = std::bit_cast<float>(4);
     primitive.inv_w = {2.0f, 0.0f, 0.0f};
     primitive.z = {0.25f, 0.0f, 0.0f};
     primitive.planes = planes.data();

@@ -42,11 +42,16 @@ Scene randomScene(const vm::StageCode& p, size_t quadCount, uint32_t seed) {
         for (uint32_t c = 0; c < inputs[i].components; ++c)
           s.planes[k][inputs[i].plane + c].a0 = std::bit_cast<float>(uint32_t(int32_t(gen() % 200) - 100));
     vm::QuadPrimitive prim;
-    prim.originX = origin(gen), prim.originY = origin(gen);
+    prim.originX = origin(gen);
+    prim.originY = origin(gen);
     prim.invW = {0.5f + std::fabs(coefficient(gen)), 0.01f * slope(gen), 0.01f * slope(gen)};
     prim.z = {0.5f + 0.2f * coefficient(gen), 0.01f * slope(gen), 0.01f * slope(gen)};
     prim.frontFacing = gen() & 1 ? vm::kTrue : 0;
-    if (gen() % 3 == 0) prim.pointX = origin(gen), prim.pointY = origin(gen), prim.pointSize = 1.0f + origin(gen);
+    if (gen() % 3 == 0) {
+      prim.pointX = origin(gen);
+      prim.pointY = origin(gen);
+      prim.pointSize = 1.0f + origin(gen);
+    }
     s.primitives.push_back(prim);
   }
   for (size_t k = 0; k < primitiveCount; ++k) s.primitives[k].planes = s.planes[k].data();

@@ -313,7 +313,10 @@ TEST(Preprocessor, ALibretroShaderWithParametersCompilesAndRuns) {
   for (const bool uniforms : {false, true}) {
     ShaderRun run((uniforms ? "#define PARAMETER_UNIFORM\n" : "") + shader, 1);
     run.input("VertexCoord", std::vector<glm::vec4>{glm::vec4(1.0f)});
-    if (uniforms) run.uniform("CRTgamma", 3.0f), run.uniform("BLUR", 0.25f);
+    if (uniforms) {
+      run.uniform("CRTgamma", 3.0f);
+      run.uniform("BLUR", 0.25f);
+    }
     ASSERT_TRUE(run.run()) << run.error();
     EXPECT_EQ(run.f("v", 0, 0), uniforms ? 6.0f : 2.4f * 2.0f);
     EXPECT_EQ(run.f("v", 0, 1), uniforms ? 0.75f : 1.5f);

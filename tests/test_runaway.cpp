@@ -34,7 +34,10 @@ std::vector<std::string> backends() {
   for (uint32_t i = 0; lvm_backend_name(i); ++i) {
     lvm_context* c = nullptr;
     const lvm_context_desc desc{1, lvm_backend_name(i)};
-    if (lvm_context_create(&desc, &c) == LVM_OK) names.push_back(lvm_backend_name(i)), lvm_context_destroy(c);
+    if (lvm_context_create(&desc, &c) == LVM_OK) {
+      names.push_back(lvm_backend_name(i));
+      lvm_context_destroy(c);
+    }
   }
   return names;
 }
@@ -79,7 +82,10 @@ TEST(Runaway, TheErrorNamesTheInvocationThatRanAway) {
 TEST(Runaway, AFailingDrawWritesExactlyTheInvocationsThatFinished) {
   const size_t n = 2048;
   std::vector<float> a(4 * n);
-  for (size_t i = 0; i < n; ++i) a[4 * i] = float(i % 7), a[4 * i + 1] = float(i % 5);
+  for (size_t i = 0; i < n; ++i) {
+    a[4 * i] = float(i % 7);
+    a[4 * i + 1] = float(i % 5);
+  }
   a[4 * 2000] = -1.0f;
   std::vector<float> reference;
   for (const std::string& backend : backends())
@@ -109,7 +115,9 @@ TEST(Runaway, TheBudgetIsEachInvocationsOwn) {
     EXPECT_EQ(d.out[4 * 5], 900.0f) << backend;
     EXPECT_EQ(d.out[4 * 6], 1800.0f) << backend;
     std::vector<float> over = a;
-    over[4 * 9] = 600.0f, over[4 * 9 + 1] = 401.0f;  // 1001 in all
+    // 1001 in all
+    over[4 * 9] = 600.0f;
+    over[4 * 9 + 1] = 401.0f;
     const Draw e = draw(backend, 1, over, 0, 40, 1000);
     EXPECT_NE(e.error.find("vertex 9: ran more than 1000"), std::string::npos) << backend << ": " << e.error;
   }

@@ -514,9 +514,13 @@ FixedFunctionOut fixedFunction(const FixedFunctionState& s, glm::vec4 position, 
 
 FixedFunctionState randomState(Random& r, int config) {
   FixedFunctionState s;
-  s.mvp = r.mat4(-1, 1), s.modelview = r.mat4(-1, 1), s.invModelview = r.mat3(-1, 1);
+  s.mvp = r.mat4(-1, 1);
+  s.modelview = r.mat4(-1, 1);
+  s.invModelview = r.mat3(-1, 1);
   s.lighting = config != 3;
-  s.colorMaterial = config & 1, s.rescale = config & 2, s.normalize = config != 2;
+  s.colorMaterial = config & 1;
+  s.rescale = config & 2;
+  s.normalize = config != 2;
   s.rescaleFactor = r.uniform(0.5f, 2.0f);
   s.modelAmbient = r.color();
   for (int i = 0; i < 8; ++i) {
@@ -525,16 +529,30 @@ FixedFunctionState randomState(Random& r, int config) {
     const int kind = i % 3;  // directional, point, spot
     l.position = r.vec4(-10, 10);
     l.position.w = kind == 0 ? 0.0f : 1.0f;
-    l.ambient = r.color(), l.diffuse = r.color(), l.specular = r.color();
-    l.direction = r.unit(), l.attenuation = r.vec3(0.1f, 1.0f);
-    l.exponent = r.uniform(1, 16), l.cutoff = kind == 2 ? r.uniform(30, 90) : 180.0f;
+    l.ambient = r.color();
+    l.diffuse = r.color();
+    l.specular = r.color();
+    l.direction = r.unit();
+    l.attenuation = r.vec3(0.1f, 1.0f);
+    l.exponent = r.uniform(1, 16);
+    l.cutoff = kind == 2 ? r.uniform(30, 90) : 180.0f;
   }
   s.material = randomMaterial(r);
-  for (int u = 0; u < 2; ++u) s.tex[u] = r.coin(), s.texMatrix[u] = r.coin(), s.texMatrices[u] = r.mat4(-1, 1);
-  s.fog = config != 1, s.fogMode = config % 3;
-  s.fogDensity = r.uniform(0.01f, 0.2f), s.fogStart = r.uniform(0, 5), s.fogEnd = r.uniform(10, 30);
-  s.ucp = config != 0, s.ucpEquation = r.vec4(-1, 1);
-  s.pointSize = r.uniform(1, 10), s.pointAttenuation = r.vec3(0.1f, 1.0f), s.pointRange = {1.0f, 8.0f};
+  for (int u = 0; u < 2; ++u) {
+    s.tex[u] = r.coin();
+    s.texMatrix[u] = r.coin();
+    s.texMatrices[u] = r.mat4(-1, 1);
+  }
+  s.fog = config != 1;
+  s.fogMode = config % 3;
+  s.fogDensity = r.uniform(0.01f, 0.2f);
+  s.fogStart = r.uniform(0, 5);
+  s.fogEnd = r.uniform(10, 30);
+  s.ucp = config != 0;
+  s.ucpEquation = r.vec4(-1, 1);
+  s.pointSize = r.uniform(1, 10);
+  s.pointAttenuation = r.vec3(0.1f, 1.0f);
+  s.pointRange = {1.0f, 8.0f};
   return s;
 }
 

@@ -100,7 +100,8 @@ TEST(Threads, ClonesShadeTilesOnTheLentPool) {
   Program program(context, Shader::glsl(vs), Shader::glsl(fs));
   std::vector<lvm_plane> planes = {{0.1f, 0.01f, 0.002f}, {0.3f, -0.001f, 0.004f}, {0, 0, 0}, {1, 0, 0}};
   lvm_primitive prim{};
-  prim.inv_w = {1.0f, 0.001f, 0.0f}, prim.planes = planes.data();
+  prim.inv_w = {1.0f, 0.001f, 0.0f};
+  prim.planes = planes.data();
   constexpr size_t kTiles = 16, kQuads = 256;
   std::vector<lvm_quad> quads;
   for (size_t q = 0; q < kTiles * kQuads; ++q) quads.push_back({int32_t(2 * (q % 64)), int32_t(2 * (q / 64)), 0, 0xf});

@@ -158,10 +158,12 @@ TEST(Verifier, RejectsInconsistentTables) {
   EXPECT_TRUE(rejected(p, "stride"));
   // A binding's type must be a GLSL type (fuzz_bytecode: a one-row "matrix").
   p = compiled("spot_light.vert");
-  p.uniforms.back().type.columns = 2, p.uniforms.back().type.rows = 1;
+  p.uniforms.back().type.columns = 2;
+  p.uniforms.back().type.rows = 1;
   EXPECT_TRUE(rejected(p, "has an invalid type"));
   p = compiled("spot_light.vert");
-  p.inputs[0].type.kind = ScalarKind::Int, p.inputs[0].type.columns = 2;
+  p.inputs[0].type.kind = ScalarKind::Int;
+  p.inputs[0].type.columns = 2;
   EXPECT_TRUE(rejected(p, "has an invalid type"));
   p = compiled("spot_light.vert");
   p.layout.temporaries = 65500;

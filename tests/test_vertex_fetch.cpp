@@ -36,7 +36,11 @@ const vm::Binding& input(const char* name) {
 AttributeFormat format(ComponentType type, int components, bool normalized = false, size_t stride = 0,
                        size_t offset = 0) {
   AttributeFormat f;
-  f.type = type, f.components = components, f.normalized = normalized, f.stride = stride, f.offset = offset;
+  f.type = type;
+  f.components = components;
+  f.normalized = normalized;
+  f.stride = stride;
+  f.offset = offset;
   return f;
 }
 

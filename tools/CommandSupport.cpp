@@ -78,7 +78,8 @@ std::optional<Loaded> load(Context& context, const std::string& file, const Sour
   std::string bytes;
   if (!readFile(file, bytes)) {
     std::fprintf(stderr, "%s: error: cannot read the file\n", file.c_str());
-    return code = 1, std::nullopt;
+    code = 1;
+    return std::nullopt;
   }
   const bool lvm = endsWith(file, ".lvm");
   lvm_stage stage = LVM_STAGE_VERTEX;
@@ -86,7 +87,8 @@ std::optional<Loaded> load(Context& context, const std::string& file, const Sour
     uint32_t stages = 0;
     if (lvm_lvm_stages(bytes.data(), bytes.size(), &stages) != LVM_OK) {
       std::fprintf(stderr, "%s: error: %s\n", file.c_str(), lvm_last_error());
-      return code = 1, std::nullopt;
+      code = 1;
+      return std::nullopt;
     }
     // A linked program's file goes in as the vertex shader, as one stage's of its stage.
     if (!(stages & (1u << LVM_STAGE_VERTEX))) stage = LVM_STAGE_FRAGMENT;
@@ -96,7 +98,8 @@ std::optional<Loaded> load(Context& context, const std::string& file, const Sour
     stage = *s;
   } else {
     std::fprintf(stderr, "lanevm: cannot tell the stage of %s: name it .vert or .frag, or give --stage\n", file.c_str());
-    return code = 2, std::nullopt;
+    code = 2;
+    return std::nullopt;
   }
   const Shader shader = lvm ? Shader::lvm(bytes.data(), bytes.size(), file) : Shader::glsl(bytes, file);
   try {
@@ -108,7 +111,8 @@ std::optional<Loaded> load(Context& context, const std::string& file, const Sour
     std::string message = e.what();
     if (e.status() == LVM_ERROR_INVALID_PROGRAM) message = file + ": error: " + message + "\n";
     std::fputs(message.c_str(), stderr);
-    return code = 1, std::nullopt;
+    code = 1;
+    return std::nullopt;
   }
 }
 
@@ -136,21 +140,27 @@ bool prepareDraw(const DrawOptions& o, PreparedDraw& draw, int& code) {
     draw.context->setLimit("maxLoopIterations", int64_t(o.maxIterations));
   } catch (const Error& e) {
     std::fprintf(stderr, "lanevm: %s\n", e.what());
-    return code = 2, false;
+    code = 2;
+    return false;
   }
-  if (!applyLimits(*draw.context, o.source.limits)) return code = 2, false;
+  if (!applyLimits(*draw.context, o.source.limits)) {
+    code = 2;
+    return false;
+  }
   draw.loaded = load(*draw.context, o.file, o.source, code);
   if (!draw.loaded) return false;
   std::string text, error;
   if (!readFile(o.dataFile, text)) {
     std::fprintf(stderr, "%s: error: cannot read the file\n", o.dataFile.c_str());
-    return code = 1, false;
+    code = 1;
+    return false;
   }
   constexpr size_t kMaxCount = size_t(1) << 24;
   draw.state = std::make_unique<State>(draw.loaded->program);
   if (!draw.data.read(text, draw.loaded->program, *draw.state, draw.loaded->stage, kMaxCount, error)) {
     std::fprintf(stderr, "%s: error: %s\n", o.dataFile.c_str(), error.c_str());
-    return code = 1, false;
+    code = 1;
+    return false;
   }
   return true;
 }

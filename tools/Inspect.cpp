@@ -121,7 +121,8 @@ struct TracePrinter {
     ++lines;
     if (!l.active) {
       if (!skipped) skippedFrom = skippedTo = l.line;
-      skippedFrom = std::min(skippedFrom, l.line), skippedTo = std::max(skippedTo, l.line);
+      skippedFrom = std::min(skippedFrom, l.line);
+      skippedTo = std::max(skippedTo, l.line);
       ++skipped;
       return;
     }

@@ -72,37 +72,53 @@ std::string unknownName(const std::string& kind, const std::string& name, const 
 bool RunData::read(const std::string& text, const Program& program, State& state, lvm_stage stage, size_t maxCount,
                    std::string& error, bool ignoreUnknown) {
   const json data = json::parse(text, nullptr, false);
-  if (data.is_discarded() || !data.is_object()) return error = "the data is not a JSON object", false;
+  if (data.is_discarded() || !data.is_object()) {
+    error = "the data is not a JSON object";
+    return false;
+  }
   for (auto it = data.begin(); it != data.end(); ++it)
-    if (it.key() != "count" && it.key() != "attributes" && it.key() != "inputs" && it.key() != "uniforms")
-      return error = "unknown key '" + it.key() + "' (expected count, attributes, uniforms)", false;
-  if (!data.contains("count") || !data["count"].is_number_integer() || data["count"].get<int64_t>() < 0)
-    return error = "'count' must be a whole number of vertices, 0 or more", false;
-  if (data["count"].get<uint64_t>() > maxCount)
-    return error = "'count' is " + std::to_string(data["count"].get<uint64_t>()) + ", more than the " +
-                   std::to_string(maxCount) + " this command runs",
-           false;
+    if (it.key() != "count" && it.key() != "attributes" && it.key() != "inputs" && it.key() != "uniforms") {
+      error = "unknown key '" + it.key() + "' (expected count, attributes, uniforms)";
+      return false;
+    }
+  if (!data.contains("count") || !data["count"].is_number_integer() || data["count"].get<int64_t>() < 0) {
+    error = "'count' must be a whole number of vertices, 0 or more";
+    return false;
+  }
+  if (data["count"].get<uint64_t>() > maxCount) {
+    error = "'count' is " + std::to_string(data["count"].get<uint64_t>()) + ", more than the " +
+            std::to_string(maxCount) + " this command runs";
+    return false;
+  }
   count_ = data["count"].get<size_t>();
   const auto inputs = program.inputs(stage);
   try {
     for (const char* key : {"attributes", "inputs"}) {
       if (!data.contains(key)) continue;
       const json& list = data[key];
-      if (!list.is_object()) return error = std::string("'") + key + "' must be an object", false;
+      if (!list.is_object()) {
+        error = std::string("'") + key + "' must be an object";
+        return false;
+      }
       for (auto it = list.begin(); it != list.end(); ++it) {
         const std::string where = std::string(key) + "." + it.key();
         const int32_t index = program.inputLocation(stage, it.key().c_str());
         if (index < 0) {
           if (ignoreUnknown || program.declaresInput(stage, it.key().c_str())) continue;  // inactive
-          return error = "no input named '" + it.key() + "' (inputs: " + namesOf(inputs) + ")", false;
+          error = "no input named '" + it.key() + "' (inputs: " + namesOf(inputs) + ")";
+          return false;
         }
         const lvm_variable_info& info = inputs[size_t(index)];
         const Shape shape = shapeOf(info.type);
-        if (!it->is_array()) return error = where + ": expected one list per vertex", false;
-        if (it->size() != count_)
-          return error = "input '" + it.key() + "' has " + std::to_string(it->size()) + " values for " +
-                         std::to_string(count_) + " vertices",
-                 false;
+        if (!it->is_array()) {
+          error = where + ": expected one list per vertex";
+          return false;
+        }
+        if (it->size() != count_) {
+          error = "input '" + it.key() + "' has " + std::to_string(it->size()) + " values for " +
+                  std::to_string(count_) + " vertices";
+          return false;
+        }
         // A vector may be given fewer components, as glVertexAttribPointer
         // allows; the rest come from (0, 0, 0, 1). A matrix is given whole.
         const bool partial = shape.columns == 1;
@@ -111,15 +127,18 @@ bool RunData::read(const std::string& text, const Program& program, State& state
         for (size_t v = 0; v < count_; ++v) {
           std::vector<double> n;
           if (!readNumbers((*it)[v], n, where + "[" + std::to_string(v) + "]", error)) return false;
-          if (n.size() > size || n.empty() || (!partial && n.size() != size))
-            return error = "input '" + it.key() + "': vertex " + std::to_string(v) + " has " + std::to_string(n.size()) +
-                           " numbers, expected " + (partial ? "1 to " : "") + std::to_string(size),
-                   false;
+          if (n.size() > size || n.empty() || (!partial && n.size() != size)) {
+            error = "input '" + it.key() + "': vertex " + std::to_string(v) + " has " + std::to_string(n.size()) +
+                    " numbers, expected " + (partial ? "1 to " : "") + std::to_string(size);
+            return false;
+          }
           for (uint32_t c = 0; c < size; ++c) {
             const double value = c < n.size() ? n[c] : c == 3 ? 1.0 : 0.0;
             std::string why;
-            if (!componentWord(value, shape.kind == 'b' ? 'f' : shape.kind, buffer[v * size + c], why))
-              return error = "input '" + it.key() + "' vertex " + std::to_string(v) + ": " + why, false;
+            if (!componentWord(value, shape.kind == 'b' ? 'f' : shape.kind, buffer[v * size + c], why)) {
+              error = "input '" + it.key() + "' vertex " + std::to_string(v) + ": " + why;
+              return false;
+            }
           }
         }
         const lvm_component_type type = shape.kind == 'f' || shape.kind == 'b' ? LVM_COMPONENT_FLOAT
@@ -131,7 +150,10 @@ bool RunData::read(const std::string& text, const Program& program, State& state
     }
     if (data.contains("uniforms")) {
       const json& list = data["uniforms"];
-      if (!list.is_object()) return error = "'uniforms' must be an object", false;
+      if (!list.is_object()) {
+        error = "'uniforms' must be an object";
+        return false;
+      }
       const auto uniforms = program.uniforms();
       for (auto it = list.begin(); it != list.end(); ++it) {
         std::vector<double> values;
@@ -141,7 +163,8 @@ bool RunData::read(const std::string& text, const Program& program, State& state
           const std::string why = unknownName("uniform", it.key(), uniforms);
           const bool structRoot = why.rfind("no ", 0) != 0;
           if (!structRoot && (ignoreUnknown || program.declaresUniform(it.key().c_str()))) continue;  // inactive
-          return error = why, false;
+          error = why;
+          return false;
         }
         check(lvm_uniform_numbers(state.get(), location, values.size(), values.data()));
       }

@@ -52,8 +52,14 @@ std::string componentText(uint32_t bits, char kind) {
 }
 
 bool componentWord(double value, char kind, uint32_t& word, std::string& why) {
-  if (kind == 'f') return word = std::bit_cast<uint32_t>(float(value)), true;
-  if (kind == 'b') return word = value != 0 ? ~0u : 0u, true;
+  if (kind == 'f') {
+    word = std::bit_cast<uint32_t>(float(value));
+    return true;
+  }
+  if (kind == 'b') {
+    word = value != 0 ? ~0u : 0u;
+    return true;
+  }
   const bool whole = value == std::floor(value);
   if (!whole || (kind == 'u' ? value < 0 || value > 4294967295.0 : value < -2147483648.0 || value > 2147483647.0)) {
     why = std::to_string(value) + " is not " + (kind == 'u' ? "a uint" : "an int");

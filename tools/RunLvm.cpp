@@ -37,12 +37,20 @@ bool readFile(const std::string& path, std::string& bytes) {
 bool run(const std::string& programPath, const std::string& dataPath, const std::string& backend, bool listed,
          std::string& out, std::string& error) {
   std::string bytes, data;
-  if (!readFile(programPath, bytes)) return error = "cannot read " + programPath, false;
-  if (!readFile(dataPath, data)) return error = "cannot read " + dataPath, false;
+  if (!readFile(programPath, bytes)) {
+    error = "cannot read " + programPath;
+    return false;
+  }
+  if (!readFile(dataPath, data)) {
+    error = "cannot read " + dataPath;
+    return false;
+  }
   try {
     uint32_t stages = 0;
-    if (lvm_lvm_stages(bytes.data(), bytes.size(), &stages) != LVM_OK)
-      return error = programPath + ": " + lvm_last_error(), false;
+    if (lvm_lvm_stages(bytes.data(), bytes.size(), &stages) != LVM_OK) {
+      error = programPath + ": " + lvm_last_error();
+      return false;
+    }
     const bool vertex = stages & (1u << LVM_STAGE_VERTEX);
     lanevm::Context context(1, backend.empty() ? nullptr : backend.c_str());
     const lanevm::Shader file = lanevm::Shader::lvm(bytes.data(), bytes.size(), programPath);

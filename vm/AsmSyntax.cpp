@@ -57,7 +57,10 @@ bool readImmediate(char letter, std::string_view text, uint32_t& value) {
     case 'n': return after("n=");
     case 'k': return after("stride=");
     case 'p': return after("slot ");
-    case 't': return text == "@" ? (value = 0, true) : after("@");
+    case 't':
+      if (text != "@") return after("@");
+      value = 0;  // linked later
+      return true;
   }
   return false;
 }
@@ -108,7 +111,10 @@ bool readConstant(std::string_view text, uint32_t& bits) {
   const size_t bar = text.find('|');
   if (bar != std::string_view::npos) {
     const std::string_view exact = trim(text.substr(bar + 1));
-    if (exact == "true") return bits = kTrue, true;
+    if (exact == "true") {
+      bits = kTrue;
+      return true;
+    }
     if (exact.substr(0, 2) == "0x") return readNumber(exact.substr(2), bits, 16);
     return readNumber(exact, bits);
   }
@@ -126,12 +132,18 @@ bool readBasicType(std::string_view name, BasicType& type) {
       for (uint8_t rows = 1; rows <= 4; ++rows) {
         if (columns > 1 && (kind != ScalarKind::Float || rows == 1)) continue;
         const BasicType t{kind, rows, columns, SamplerDim::None};
-        if (glslName(t) == name) return type = t, true;
+        if (glslName(t) == name) {
+          type = t;
+          return true;
+        }
       }
   for (SamplerDim dim : {SamplerDim::Tex2D, SamplerDim::Cube, SamplerDim::Tex3D, SamplerDim::Tex2DShadow,
                          SamplerDim::Tex2DArray}) {
     const BasicType t{ScalarKind::Sampler, 1, 1, dim};
-    if (glslName(t) == name) return type = t, true;
+    if (glslName(t) == name) {
+      type = t;
+      return true;
+    }
   }
   return false;
 }

@@ -26,8 +26,14 @@ class Reader {
     std::vector<uint16_t> linked = p_.code;
     std::string ignored;
     if (!unlinked_.empty() && linkJumps(linked, ignored))
-      for (uint32_t at : unlinked_) p_.code[at] = linked[at], p_.code[at + 1] = linked[at + 1];
-    if (!haveLayout_ && !p_.code.empty()) return why = "no registers line before the code", false;
+      for (uint32_t at : unlinked_) {
+        p_.code[at] = linked[at];
+        p_.code[at + 1] = linked[at + 1];
+      }
+    if (!haveLayout_ && !p_.code.empty()) {
+      why = "no registers line before the code";
+      return false;
+    }
     return true;
   }
 
@@ -39,9 +45,21 @@ class Reader {
       return true;
     }
     if (const size_t at = c.find("registers: "); at != std::string_view::npos) return layout(c.substr(at + 11), why);
-    if (c == "uniforms:") return table_ = &p_.uniforms, prefix_ = "u", true;
-    if (c == "inputs:") return table_ = &p_.inputs, prefix_ = "in", true;
-    if (c == "outputs:") return table_ = &p_.outputs, prefix_ = "out", true;
+    if (c == "uniforms:") {
+      table_ = &p_.uniforms;
+      prefix_ = "u";
+      return true;
+    }
+    if (c == "inputs:") {
+      table_ = &p_.inputs;
+      prefix_ = "in";
+      return true;
+    }
+    if (c == "outputs:") {
+      table_ = &p_.outputs;
+      prefix_ = "out";
+      return true;
+    }
     if (c.substr(0, 13) == "sampler slot ") return sampler(c.substr(13), why);
     if (c.substr(0, 10) == "preshader:") {
       const size_t dots = c.rfind("..u"), u = c.rfind(" u", dots);
@@ -49,17 +67,27 @@ class Reader {
       std::string_view prefix;
       if (dots == std::string_view::npos || u == std::string_view::npos ||
           !asmtext::splitRegister(c.substr(u + 1, dots - u - 1), prefix, first) ||
-          !asmtext::splitRegister(c.substr(dots + 2), prefix, last) || last < first)
-        return why = "a preshader line needs its registers: into uA..uB", false;
+          !asmtext::splitRegister(c.substr(dots + 2), prefix, last) || last < first) {
+        why = "a preshader line needs its registers: into uA..uB";
+        return false;
+      }
       p_.derivedUniforms = uint16_t(last - first + 1);
-      code_ = &p_.preshader, lines_ = &p_.preshaderLines;
+      code_ = &p_.preshader;
+      lines_ = &p_.preshaderLines;
       return true;
     }
-    if (c == "per-invocation code") return code_ = &p_.code, lines_ = &p_.lines, true;
+    if (c == "per-invocation code") {
+      code_ = &p_.code;
+      lines_ = &p_.lines;
+      return true;
+    }
     if (c.substr(0, 5) == "line ") {
       uint32_t line = 0;
       std::string_view prefix;
-      if (!asmtext::splitRegister(c.substr(0, c.find(':')), prefix, line)) return why = "a line mark needs a number", false;
+      if (!asmtext::splitRegister(c.substr(0, c.find(':')), prefix, line)) {
+        why = "a line mark needs a number";
+        return false;
+      }
       lines_->push_back({uint32_t(code_->size()), line});
       return true;
     }
@@ -76,8 +104,10 @@ class Reader {
       uint32_t n = 0;
       std::string_view unused;
       if (space == std::string_view::npos || !asmtext::splitRegister("r" + std::string(text.substr(0, space)), unused, n) ||
-          trim(text.substr(space)).substr(0, std::char_traits<char>::length(names[k])) != names[k] || n > 0xffff)
-        return why = std::string("the registers line needs five counts: ... ") + names[k], false;
+          trim(text.substr(space)).substr(0, std::char_traits<char>::length(names[k])) != names[k] || n > 0xffff) {
+        why = std::string("the registers line needs five counts: ... ") + names[k];
+        return false;
+      }
       *fields[k] = uint16_t(n);
       const size_t comma = text.find(',');
       text = comma == std::string_view::npos ? std::string_view() : trim(text.substr(comma + 1));
@@ -98,16 +128,21 @@ class Reader {
     if (const size_t bracket = type.find('['); bracket != std::string_view::npos) {
       std::string_view prefix;
       if (!asmtext::splitRegister("a" + std::string(type.substr(bracket + 1, type.size() - bracket - 2)), prefix,
-                                  b.arraySize))
-        return why = "bad array size in '" + std::string(type) + "'", false;
+                                  b.arraySize)) {
+        why = "bad array size in '" + std::string(type) + "'";
+        return false;
+      }
       type = type.substr(0, bracket);
     }
     uint32_t first = 0;
     std::string_view prefix;
     if (!asmtext::readBasicType(type, b.type) || !asmtext::splitRegister(range.substr(0, range.find("..")), prefix, first) ||
-        prefix != prefix_ || b.name.empty())
-      return why = "a table row is REGISTER TYPE NAME, not '" + std::string(row) + "'", false;
-    b.first = uint16_t(first), b.stride = uint16_t(b.type.components());
+        prefix != prefix_ || b.name.empty()) {
+      why = "a table row is REGISTER TYPE NAME, not '" + std::string(row) + "'";
+      return false;
+    }
+    b.first = uint16_t(first);
+    b.stride = uint16_t(b.type.components());
     table_->push_back(std::move(b));
     return true;
   }
@@ -118,8 +153,10 @@ class Reader {
     const size_t space = rest.find(' ');
     BasicType type;
     if (space == std::string_view::npos || !asmtext::readBasicType(rest.substr(0, space), type) ||
-        type.kind != ScalarKind::Sampler)
-      return why = "a sampler slot is 'sampler slot N: TYPE NAME'", false;
+        type.kind != ScalarKind::Sampler) {
+      why = "a sampler slot is 'sampler slot N: TYPE NAME'";
+      return false;
+    }
     p_.samplers.push_back({std::string(trim(rest.substr(space))), type.sampler});
     return true;
   }
@@ -129,8 +166,10 @@ class Reader {
     uint32_t index = 0, bits = 0;
     std::string_view prefix;
     if (!asmtext::splitRegister(c.substr(0, eq), prefix, index) || prefix != "c" || index != p_.constants.size() ||
-        !asmtext::readConstant(c.substr(eq + 3), bits))
-      return why = "constants are '; cN = VALUE', in order from c0", false;
+        !asmtext::readConstant(c.substr(eq + 3), bits)) {
+      why = "constants are '; cN = VALUE', in order from c0";
+      return false;
+    }
     p_.constants.push_back(bits);
     return true;
   }
@@ -154,11 +193,16 @@ class Reader {
     std::vector<std::string_view> operands;
     asmtext::splitInstruction(text, mnemonic, operands);
     const std::optional<Op> op = asmtext::opcodeNamed(mnemonic);
-    if (!op) return why = "unknown instruction '" + std::string(mnemonic) + "'", false;
+    if (!op) {
+      why = "unknown instruction '" + std::string(mnemonic) + "'";
+      return false;
+    }
     const char* sig = info(*op).signature;
-    if (operands.size() != std::char_traits<char>::length(sig))
-      return why = std::string(mnemonic) + " takes " + std::to_string(std::char_traits<char>::length(sig)) +
-                   " operands, given " + std::to_string(operands.size()), false;
+    if (operands.size() != std::char_traits<char>::length(sig)) {
+      why = std::string(mnemonic) + " takes " + std::to_string(std::char_traits<char>::length(sig)) +
+            " operands, given " + std::to_string(operands.size());
+      return false;
+    }
     std::vector<uint16_t>& code = *code_;
     code.push_back(uint16_t(*op));
     for (size_t k = 0; sig[k]; ++k) {
@@ -170,12 +214,15 @@ class Reader {
         continue;
       }
       uint32_t value = 0;
-      if (!asmtext::readImmediate(letter, operands[k], value))
-        return why = "operand " + std::to_string(k + 1) + " of " + std::string(mnemonic) + " should read like '" +
-                     asmtext::immediate(letter, 1) + "', not '" + std::string(operands[k]) + "'", false;
+      if (!asmtext::readImmediate(letter, operands[k], value)) {
+        why = "operand " + std::to_string(k + 1) + " of " + std::string(mnemonic) + " should read like '" +
+              asmtext::immediate(letter, 1) + "', not '" + std::string(operands[k]) + "'";
+        return false;
+      }
       if (letter == 't') {
         if (operands[k] == "@") unlinked_.push_back(uint32_t(code.size()));
-        code.push_back(uint16_t(value)), code.push_back(uint16_t(value >> 16));
+        code.push_back(uint16_t(value));
+        code.push_back(uint16_t(value >> 16));
       } else {
         code.push_back(uint16_t(value));
       }
@@ -201,7 +248,10 @@ bool assemble(std::string_view text, StageCode& program, std::string& error) {
   Reader reader(program);
   if (!asmtext::readLines(text, [&](std::string_view line, std::string& why) { return reader.line(line, why); }, error))
     return false;
-  if (std::string why; !reader.finish(why)) return error = why, false;
+  if (std::string why; !reader.finish(why)) {
+    error = why;
+    return false;
+  }
   return true;
 }
 

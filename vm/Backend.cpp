@@ -21,19 +21,25 @@ const char* backendName(Backend b) {
 }
 
 bool parseBackend(std::string_view name, Backend& backend) {
-  for (Backend b : kAllBackends)
-    if (name == backendName(b)) return backend = b, true;
+  for (Backend b : kAllBackends) {
+    if (name == backendName(b)) {
+      backend = b;
+      return true;
+    }
+  }
   return false;
 }
 
 bool cpuSupports(Backend b) {
+#if LANEVM_X86_BACKENDS
+  __builtin_cpu_init();
+#endif
   switch (b) {
     case Backend::Scalar: case Backend::Generic: return true;
 #if LANEVM_X86_BACKENDS
-    case Backend::Sse4: return __builtin_cpu_init(), __builtin_cpu_supports("sse4.1");
-    case Backend::Avx2: return __builtin_cpu_init(), __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    case Backend::Avx512:
-      return __builtin_cpu_init(), __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+    case Backend::Sse4: return __builtin_cpu_supports("sse4.1");
+    case Backend::Avx2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case Backend::Avx512: return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
 #endif
 #if LANEVM_NEON_BACKEND
     case Backend::Neon: return true;  // Advanced SIMD is part of AArch64
@@ -51,7 +57,10 @@ Backend bestBackend() {
 bool chooseBackend(std::string_view requested, Backend& chosen, std::string& error) {
   const char* env = std::getenv("LANEVM_BACKEND");
   const std::string_view name = !requested.empty() ? requested : env && *env ? std::string_view(env) : "";
-  if (name.empty()) return chosen = bestBackend(), true;
+  if (name.empty()) {
+    chosen = bestBackend();
+    return true;
+  }
   const std::string from = requested.empty() ? " (from LANEVM_BACKEND)" : "";
   if (!parseBackend(name, chosen)) {
     error = "unknown backend '" + std::string(name) + "'" + from + ": use one of";
@@ -122,7 +131,10 @@ ExecResult Executor::run(const DrawPlan& plan, const DrawResources& resources, c
   const StageCode& p = plan.program_.program();
   if (backend_ == Backend::Scalar) {
     if (observer) return {false, 0, "the scalar backend runs no batches to observe: profile and trace on a SIMD backend"};
-    if (loaded_ != plan.id_) scalar_.load(p, plan.uniforms_.data()), loaded_ = plan.id_;
+    if (loaded_ != plan.id_) {
+      scalar_.load(p, plan.uniforms_.data());
+      loaded_ = plan.id_;
+    }
     return scalar_.run(resources, calls);
   }
   if (simd_ == nullptr) return {false, 0, std::string("this build has no ") + backendName(backend_) + " backend"};
@@ -131,13 +143,16 @@ ExecResult Executor::run(const DrawPlan& plan, const DrawResources& resources, c
   sp.code = plan.simdCode();
   sp.constants = p.constants.data();
   sp.uniforms = plan.uniforms_.data();
-  sp.constantRegisters = p.layout.constants, sp.uniformRegisters = p.layout.uniforms;
-  sp.inputRegisters = p.layout.inputs, sp.outputRegisters = p.layout.outputs;
+  sp.constantRegisters = p.layout.constants;
+  sp.uniformRegisters = p.layout.uniforms;
+  sp.inputRegisters = p.layout.inputs;
+  sp.outputRegisters = p.layout.outputs;
   sp.temporaryRegisters = p.layout.temporaries;
   sp.fragment = p.stage == Stage::Fragment;
   sp.threaded = plan.threaded_;
   simd::SimdBatch batch;
-  batch.textures = resources.textures, batch.textureCount = resources.textureCount;
+  batch.textures = resources.textures;
+  batch.textureCount = resources.textureCount;
   batch.maxLoopIterations = resources.limits.maxLoopIterations;
   batch.calls = calls;
   const simd::SimdBackend& b = *simdBackend(backend_);

@@ -79,7 +79,8 @@ bool CodeStructure::step(uint32_t pc, Op op, uint32_t units, std::string& why) {
 bool linkJumps(std::vector<uint16_t>& code, std::string& why) {
   CodeStructure structure([&code](uint32_t pc, uint32_t target, std::string&) {
     const uint32_t end = pc + instructionUnits(static_cast<Op>(code[pc]));
-    code[end - 2] = uint16_t(target), code[end - 1] = uint16_t(target >> 16);
+    code[end - 2] = uint16_t(target);
+    code[end - 1] = uint16_t(target >> 16);
     return true;
   });
   for (uint32_t pc = 0; pc < code.size();) {

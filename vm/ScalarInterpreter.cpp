@@ -161,7 +161,8 @@ case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), g
       case Op::DFDX: case Op::DFDY: lane.stop = Stop::AtQuadRow; return;
       case Op::TEXSIZE: {
         const auto size = levelSize(texture(resources, o[2]), get<int32_t>(o[3]));
-        put<int32_t>(o[0], size[0]), put<int32_t>(o[1], size[1]);
+        put<int32_t>(o[0], size[0]);
+        put<int32_t>(o[1], size[1]);
         break;
       }
       case Op::TEXFETCH:

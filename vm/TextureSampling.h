@@ -274,7 +274,8 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
     const I axis = O::SELECT(f.xMajor, I(0), O::SELECT(f.yMajor, I(2), I(4)));
     f.face = O::IADD(axis, O::SELECT(f.positive, I(0), I(1)));
     const Axes a = f.axes(r);
-    f.sc = a.sc, f.tc = a.tc;
+    f.sc = a.sc;
+    f.tc = a.tc;
     f.ma = pick(f.xMajor, ax, pick(f.yMajor, ay, az));
     return f;
   }

@@ -68,7 +68,10 @@ class Resolver {
       if (opensLevel(op)) ++skipNesting_;
       else if (closesLevel(op) && skipNesting_ > 0) --skipNesting_;
       else if (skipNesting_ == 0 && op == Op::ELSE) skipNesting_ = -1;  // the else side was the one taken
-      else if (skipNesting_ == 0 && op == Op::ENDIF) skipNesting_ = -1, open_.pop_back();
+      else if (skipNesting_ == 0 && op == Op::ENDIF) {
+        skipNesting_ = -1;
+        open_.pop_back();
+      }
       return;
     }
     switch (op) {

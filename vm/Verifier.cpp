@@ -167,7 +167,10 @@ class Checker {
         case 'd': if (!checkRegister(pc, v, true)) return false; break;
         case 's': if (!checkRegister(pc, v, false)) return false; break;
         case 'r': arrayBase = v; break;
-        case 'w': arrayBase = v, arrayWrite = true; break;
+        case 'w':
+        arrayBase = v;
+        arrayWrite = true;
+        break;
         case 'n': case 'k': small.push_back(v); break;
         case 'p': {
           if (v >= p_.samplers.size()) return fail(pc, "sampler slot " + std::to_string(v) + " does not exist");

@@ -25,6 +25,13 @@
 
 namespace {
 
+// True when GL has reported no error; otherwise false, with `what` failed.
+bool noGlError(const char* what, std::string& error) {
+  if (glGetError() == GL_NO_ERROR) return true;
+  error = what;
+  return false;
+}
+
 using namespace lanevm;
 
 constexpr size_t kVertices = 1000000 / 3 * 3;  // whole triangles
@@ -72,10 +79,12 @@ bool setUniforms(GLuint program, const bench::Scene& scene, std::string& error) 
   for (const auto& u : scene.uniforms) {
     const auto t = types.find(u.name);
     if (t == types.end()) continue;  // inactive in Mesa's compile
-    if (!demo::setUniformNumbers(glGetUniformLocation(program, u.name.c_str()), t->second, u.values))
-      return error = "uniform " + u.name + " has a type this harness does not set", false;
+    if (!demo::setUniformNumbers(glGetUniformLocation(program, u.name.c_str()), t->second, u.values)) {
+      error = "uniform " + u.name + " has a type this harness does not set";
+      return false;
+    }
   }
-  return glGetError() == GL_NO_ERROR || (error = "setting the uniforms failed", false);
+  return noGlError("setting the uniforms failed", error);
 }
 
 bool prepare(const bench::Scene& scene, const std::string& source, const std::vector<std::string>& varyings,
@@ -96,7 +105,8 @@ bool prepare(const bench::Scene& scene, const std::string& source, const std::ve
   if (!ok) {
     char log[2048] = {};
     glGetProgramInfoLog(d.program, sizeof log, nullptr, log);
-    return error = std::string("Mesa does not link it: ") + log, false;
+    error = std::string("Mesa does not link it: ") + log;
+    return false;
   }
   glUseProgram(d.program);
   if (!setUniforms(d.program, scene, error)) return false;
@@ -125,7 +135,7 @@ bool prepare(const bench::Scene& scene, const std::string& source, const std::ve
   glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, d.capture);
   glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, GLsizeiptr(scene.count * d.captureFloats * sizeof(float)), nullptr,
                GL_DYNAMIC_COPY);
-  return glGetError() == GL_NO_ERROR || (error = "setting up the draw failed", false);
+  return noGlError("setting up the draw failed", error);
 }
 
 void draw(size_t count) {
@@ -140,13 +150,19 @@ void draw(size_t count) {
 // the first vertices.
 bool sameAsLanevm(const bench::Scene& scene, const MesaDraw& d, std::string& error) {
   const auto reference = bench::prepareDraw(scene, "scalar");
-  if (d.captureFloats != reference->outputFloats) return error = "Mesa captures a different number of outputs", false;
+  if (d.captureFloats != reference->outputFloats) {
+    error = "Mesa captures a different number of outputs";
+    return false;
+  }
   const size_t checked = std::min<size_t>(scene.count, 3000) / 3 * 3;
   reference->state->draw(LVM_STAGE_VERTEX, 0, checked);
   draw(checked);
   const auto* got = static_cast<const float*>(
       glMapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(checked * d.captureFloats * 4), GL_MAP_READ_BIT));
-  if (!got) return error = "cannot read back the captured outputs", false;
+  if (!got) {
+    error = "cannot read back the captured outputs";
+    return false;
+  }
   bool same = true;
   for (size_t i = 0; i < checked * d.captureFloats && same; ++i) {
     const float e = reference->outputs[i];
@@ -214,7 +230,10 @@ bool prepareFragments(const bench::FragmentScene& scene, MesaFragments& d, std::
   glLinkProgram(d.program);
   GLint ok = 0;
   glGetProgramiv(d.program, GL_LINK_STATUS, &ok);
-  if (!ok) return error = "Mesa does not link it", false;
+  if (!ok) {
+    error = "Mesa does not link it";
+    return false;
+  }
   glUseProgram(d.program);
   const std::map<std::string, GLenum> types = demo::activeUniformTypes(d.program);
   for (const auto& u : scene.uniforms)
@@ -256,7 +275,7 @@ bool prepareFragments(const bench::FragmentScene& scene, MesaFragments& d, std::
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, bench::kFragmentViewport, bench::kFragmentViewport);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
   glViewport(0, 0, bench::kFragmentViewport, bench::kFragmentViewport);
-  return glGetError() == GL_NO_ERROR || (error = "setting up the draw failed", false);
+  return noGlError("setting up the draw failed", error);
 }
 
 void drawFragments() {
@@ -279,7 +298,10 @@ bool sameFragmentsAsLanevm(const bench::FragmentScene& scene, std::string& error
   double squares = 0;
   for (size_t i = 0; i < got.size(); ++i) squares += (double(got[i]) - want[i]) * (double(got[i]) - want[i]);
   const double mse = squares / double(got.size()), psnr = mse == 0 ? 99.0 : 10.0 * std::log10(255.0 * 255.0 / mse);
-  if (psnr < 35.0) return error = "Mesa's picture differs from lanevm's: " + std::to_string(psnr) + " dB", false;
+  if (psnr < 35.0) {
+    error = "Mesa's picture differs from lanevm's: " + std::to_string(psnr) + " dB";
+    return false;
+  }
   return true;
 }
 

@@ -148,7 +148,8 @@ const LocatedToken* structEscapingItsFunction(const std::vector<LocatedToken>& t
       return &t[k];
     }
     i = end;
-    braces = 0, parens = 0;
+    braces = 0;
+    parens = 0;
   }
   return nullptr;
 }

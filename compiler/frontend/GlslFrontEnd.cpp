@@ -87,9 +87,13 @@ struct LogLine {
 
 bool parseLogLine(std::string_view text, LogLine& out) {
   while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
-  if (text.substr(0, 7) == "ERROR: ") out.severity = Diagnostic::Severity::Error, text.remove_prefix(7);
-  else if (text.substr(0, 9) == "WARNING: ") out.severity = Diagnostic::Severity::Warning, text.remove_prefix(9);
-  else return false;
+  if (text.substr(0, 7) == "ERROR: ") {
+    out.severity = Diagnostic::Severity::Error;
+    text.remove_prefix(7);
+  } else if (text.substr(0, 9) == "WARNING: ") {
+    out.severity = Diagnostic::Severity::Warning;
+    text.remove_prefix(9);
+  } else return false;
   out.message = text;
   const size_t colon = text.find(':');
   if (colon == std::string_view::npos) return true;

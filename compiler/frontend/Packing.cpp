@@ -62,8 +62,13 @@ class Columns {
   // topmost of equal ones): its top and size, or false.
   bool bestFit(uint32_t column, uint64_t count, uint64_t& top, uint64_t& size) const {
     bool found = false;
-    for (const Run& r : free_[column])
-      if (r.size >= count && (!found || r.size < size)) found = true, top = r.top, size = r.size;
+    for (const Run& r : free_[column]) {
+      if (r.size >= count && (!found || r.size < size)) {
+        found = true;
+        top = r.top;
+        size = r.size;
+      }
+    }
     return found;
   }
 
@@ -120,7 +125,9 @@ bool packsInto(const std::vector<Variable>& variables, uint32_t maxRows) {
       uint64_t t = 0, s = 0;
       if (grid.bestFit(c, blocks[i].rows, t, s) && (!found || s < bestSize)) {
         found = true;
-        bestTop = t, bestSize = s, bestColumn = c;
+        bestTop = t;
+        bestSize = s;
+        bestColumn = c;
       }
     }
     if (!found) return false;

@@ -94,7 +94,8 @@ bool checkVariableSizes(const glslang::TIntermediate& ast, const Limits& limits,
     d.file = fileName;
     if (isOwn(storage) && counter.registers(type) > limits.maxTemporaryRegisters) {
       // A local's first appearance in the tree: its declaration, or its first use.
-      d.line = s->getLoc().line, d.column = s->getLoc().column;
+      d.line = s->getLoc().line;
+      d.column = s->getLoc().column;
       d.message = "variable '" + name + "' needs " + std::to_string(counter.registers(type)) +
                   " temporary registers, over the limit maxTemporaryRegisters = " +
                   std::to_string(limits.maxTemporaryRegisters);

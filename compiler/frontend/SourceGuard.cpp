@@ -58,7 +58,8 @@ bool checkText(std::string_view source, const Limits& limits, const std::string&
           state = BlockComment;
           commentLine = line;
           commentColumn = column;
-          ++i, ++column;
+          ++i;
+          ++column;
         } else if (c == ';' || c == '{' || c == '}') {
           operators = 0;
         } else if (std::strchr("+-*/%<>=!&|^?:~,", c) != nullptr ||
@@ -88,7 +89,8 @@ bool checkText(std::string_view source, const Limits& limits, const std::string&
       case BlockComment:
         if (c == '*' && next == '/') {
           state = Code;
-          ++i, ++column;
+          ++i;
+          ++column;
         }
         break;
     }
@@ -140,10 +142,13 @@ class StructCounter {
       bool typed = false;
       while (pos_ < tokens_.size() && !tokens_[pos_].is(";") && !tokens_[pos_].is("}") && over_ == nullptr) {
         const pp::Token& t = tokens_[pos_++];
-        if (t.is("struct")) each = members(), typed = true;
-        else if (!typed && t.kind == pp::TokenKind::Identifier && counts_.count(std::string(t.text)))
-          each = counts_[std::string(t.text)], typed = true;
-        else if (t.is("[")) ++brackets;
+        if (t.is("struct")) {
+          each = members();
+          typed = true;
+        } else if (!typed && t.kind == pp::TokenKind::Identifier && counts_.count(std::string(t.text))) {
+          each = counts_[std::string(t.text)];
+          typed = true;
+        } else if (t.is("[")) ++brackets;
         else if (t.is("]")) --brackets;
         else if (t.is(",") && brackets == 0) ++declarators;
       }
@@ -151,7 +156,11 @@ class StructCounter {
       if (pos_ < tokens_.size() && tokens_[pos_].is(";")) ++pos_;
     }
     if (pos_ < tokens_.size()) ++pos_;  // '}'
-    if (total > limit_ && over_ == nullptr) over_ = &keyword, overCount_ = total, overName_ = name;
+    if (total > limit_ && over_ == nullptr) {
+      over_ = &keyword;
+      overCount_ = total;
+      overName_ = name;
+    }
     if (!name.empty()) counts_[name] = total;
     return total;
   }

@@ -56,13 +56,19 @@ std::optional<vm::VerifiedCode> emitBytecode(const IrCode& ir, const Allocation&
     error = over("registers in all", uint32_t(std::min<uint64_t>(total, UINT32_MAX)), vm::kRegisterFileSize);
     return std::nullopt;
   }
-  l.constants = uint16_t(ir.constants.size()), l.uniforms = uint16_t(ir.uniformRegisters);
-  l.inputs = uint16_t(ir.inputRegisters), l.outputs = uint16_t(ir.outputRegisters);
+  l.constants = uint16_t(ir.constants.size());
+  l.uniforms = uint16_t(ir.uniformRegisters);
+  l.inputs = uint16_t(ir.inputRegisters);
+  l.outputs = uint16_t(ir.outputRegisters);
   l.temporaries = uint16_t(allocation.temporaries);
   p.constants = ir.constants;
-  p.uniforms = ir.uniforms, p.inputs = ir.inputs, p.outputs = ir.outputs, p.samplers = ir.samplers;
+  p.uniforms = ir.uniforms;
+  p.inputs = ir.inputs;
+  p.outputs = ir.outputs;
+  p.samplers = ir.samplers;
   p.locals = ir.locals;
-  p.uniformBlocks = ir.uniformBlocks, p.blockMembers = ir.blockMembers;
+  p.uniformBlocks = ir.uniformBlocks;
+  p.blockMembers = ir.blockMembers;
 
   auto physical = [&](const IrReg& r) -> uint16_t {
     switch (r.space) {

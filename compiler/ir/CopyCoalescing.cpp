@@ -69,7 +69,10 @@ void mergeNonInterfering(IrCode& p) {
   std::vector<uint32_t> tracked;
   std::vector<int32_t> slot(p.virtualRegisters, -1);
   auto track = [&](const IrReg& r) {
-    if (slot[r.index] < 0) slot[r.index] = int32_t(tracked.size()), tracked.push_back(r.index);
+    if (slot[r.index] < 0) {
+      slot[r.index] = int32_t(tracked.size());
+      tracked.push_back(r.index);
+    }
   };
   for (size_t i = 0; i < p.code.size(); ++i) {
     const IrInst& inst = p.code[i];
@@ -77,7 +80,8 @@ void mergeNonInterfering(IrCode& p) {
         inst.regs[0] == inst.regs[1])
       continue;
     copies.push_back(i);
-    track(inst.regs[0]), track(inst.regs[1]);
+    track(inst.regs[0]);
+    track(inst.regs[1]);
   }
   if (copies.empty() || p.code.size() * ((tracked.size() + 63) / 64) > kMaxLivenessWords) return;
   Liveness live(p, tracked);

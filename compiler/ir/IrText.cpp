@@ -105,19 +105,30 @@ class Parser {
  private:
   bool comment(std::string_view c, std::string& why) {
     if (c.substr(0, 11) == "registers: ") return registers(c.substr(11), why);
-    if (c == "preshader") return code_ = &p_.preshader, true;
-    if (c == "code") return code_ = &p_.code, true;
+    if (c == "preshader") {
+      code_ = &p_.preshader;
+      return true;
+    }
+    if (c == "code") {
+      code_ = &p_.code;
+      return true;
+    }
     if (c.substr(0, 5) == "line ") {
       std::string_view prefix;
-      if (!vm::asmtext::splitRegister(c, prefix, line_)) return why = "a line mark needs a number", false;
+      if (!vm::asmtext::splitRegister(c, prefix, line_)) {
+        why = "a line mark needs a number";
+        return false;
+      }
       return true;
     }
     if (c.substr(0, 13) == "sampler slot ") {
       const size_t colon = c.find(": ");
       const std::string_view rest = colon == std::string_view::npos ? std::string_view() : c.substr(colon + 2);
       BasicType type;
-      if (!vm::asmtext::readBasicType(rest.substr(0, rest.find(' ')), type) || type.kind != ScalarKind::Sampler)
-        return why = "a sampler slot is 'sampler slot N: TYPE NAME'", false;
+      if (!vm::asmtext::readBasicType(rest.substr(0, rest.find(' ')), type) || type.kind != ScalarKind::Sampler) {
+        why = "a sampler slot is 'sampler slot N: TYPE NAME'";
+        return false;
+      }
       const size_t space = rest.find(' ');
       p_.samplers.push_back({space == std::string_view::npos ? "" : std::string(rest.substr(space + 1)), type.sampler});
       return true;
@@ -127,8 +138,10 @@ class Parser {
       std::string_view prefix;
       const size_t eq = c.find(" = ");
       if (!vm::asmtext::splitRegister(c.substr(0, eq), prefix, index) || prefix != "c" ||
-          index > p_.constants.size() || !vm::asmtext::readConstant(c.substr(eq + 3), bits))
-        return why = "constants are '; cN = VALUE', in order from c0", false;
+          index > p_.constants.size() || !vm::asmtext::readConstant(c.substr(eq + 3), bits)) {
+        why = "constants are '; cN = VALUE', in order from c0";
+        return false;
+      }
       if (index == p_.constants.size()) p_.constants.push_back(bits);
       else p_.constants[index] = bits;  // sized by the registers line
     }
@@ -143,10 +156,11 @@ class Parser {
     if (!(in >> constants >> word[0] >> p_.uniformRegisters >> word[1] >> p_.inputRegisters >> word[2] >>
           p_.outputRegisters >> word[3] >> p_.localRegisters >> word[4] >> p_.virtualRegisters >> word[5] >>
           p_.derivedUniforms >> word[6]) ||
-        word[0] != "constant," || word[5] != "virtual;" || word[6] != "derived")
-      return why = "the registers line is '; registers: N constant, N uniform, N input, N output, N local, "
-                   "N virtual; N derived'",
-             false;
+        word[0] != "constant," || word[5] != "virtual;" || word[6] != "derived") {
+      why = "the registers line is '; registers: N constant, N uniform, N input, N output, N local, "
+            "N virtual; N derived'";
+      return false;
+    }
     p_.constants.resize(constants, 0);
     sized_ = true;
     return true;
@@ -155,9 +169,14 @@ class Parser {
   bool reg(std::string_view text, IrReg& r, std::string& why) {
     std::string_view prefix;
     uint32_t n = 0;
-    if (vm::asmtext::splitRegister(text, prefix, n))
-      for (size_t s = 0; s < std::size(kPrefixes); ++s)
-        if (prefix == kPrefixes[s]) return r = {Space(s), n}, true;
+    if (vm::asmtext::splitRegister(text, prefix, n)) {
+      for (size_t s = 0; s < std::size(kPrefixes); ++s) {
+        if (prefix == kPrefixes[s]) {
+          r = {Space(s), n};
+          return true;
+        }
+      }
+    }
     why = "'" + std::string(text) + "' is not a register (c, u, in, out, l or % and a number)";
     return false;
   }
@@ -174,25 +193,34 @@ class Parser {
     std::vector<std::string_view> operands;
     vm::asmtext::splitInstruction(text, mnemonic, operands);
     const std::optional<vm::Op> op = vm::asmtext::opcodeNamed(mnemonic);
-    if (!op) return why = "unknown instruction '" + std::string(mnemonic) + "'", false;
+    if (!op) {
+      why = "unknown instruction '" + std::string(mnemonic) + "'";
+      return false;
+    }
     IrInst inst{*op, {}, {}, line_, precision};
     size_t k = 0;
     for (const char* s = vm::info(*op).signature; *s; ++s) {
       if (*s == 't') continue;
-      if (k >= operands.size())
-        return why = std::string(mnemonic) + " needs more operands than " + std::to_string(operands.size()), false;
+      if (k >= operands.size()) {
+        why = std::string(mnemonic) + " needs more operands than " + std::to_string(operands.size());
+        return false;
+      }
       if (vm::isRegisterOperand(*s)) {
         if (!reg(operands[k++], inst.regs.emplace_back(), why)) return false;
         continue;
       }
       uint32_t value = 0;
-      if (!vm::asmtext::readImmediate(*s, operands[k], value) || value > 0xffff)
-        return why = "'" + std::string(operands[k]) + "' should read like '" + vm::asmtext::immediate(*s, 1) + "'", false;
+      if (!vm::asmtext::readImmediate(*s, operands[k], value) || value > 0xffff) {
+        why = "'" + std::string(operands[k]) + "' should read like '" + vm::asmtext::immediate(*s, 1) + "'";
+        return false;
+      }
       inst.imms.push_back(uint16_t(value));
       ++k;
     }
-    if (k != operands.size()) return why = std::string(mnemonic) + " has " + std::to_string(operands.size() - k) +
-                                           " operands too many", false;
+    if (k != operands.size()) {
+      why = std::string(mnemonic) + " has " + std::to_string(operands.size() - k) + " operands too many";
+      return false;
+    }
     code_->push_back(std::move(inst));
     return true;
   }

@@ -59,7 +59,8 @@ Allocation allocateRegisters(const IrCode& p) {
         const bool inside = v.start >= begin && v.end <= end;
         if (!overlaps || (inside && !v.readFirst)) continue;
         if (v.start > begin || v.end < end) {
-          v.start = std::min(v.start, begin), v.end = std::max(v.end, end);
+          v.start = std::min(v.start, begin);
+          v.end = std::max(v.end, end);
           changed = true;
         }
       }

@@ -184,7 +184,8 @@ bool layoutInterface(const SpvModule& m, const SpirvTypes& t, IrCode& p, Variabl
         }
         [[fallthrough]];
       case spv::StorageClassUniform:
-        place.space = Space::Uniform, place.base = p.uniformRegisters;
+        place.space = Space::Uniform;
+        place.base = p.uniformRegisters;
         // A block's members are named after the block ("Transform.mvp"), loose uniforms after themselves.
         if (storage == spv::StorageClassUniform) {
           // A block: its members named after it ("Transform.mvp"), and
@@ -204,17 +205,20 @@ bool layoutInterface(const SpvModule& m, const SpirvTypes& t, IrCode& p, Variabl
         p.uniformRegisters = saturatingAdd(p.uniformRegisters, size);
         break;
       case spv::StorageClassInput:
-        place.space = Space::Input, place.base = p.inputRegisters;
+        place.space = Space::Input;
+        place.base = p.inputRegisters;
         ok = layout.add(p, p.inputs, name, type, place.base);
         p.inputRegisters = saturatingAdd(p.inputRegisters, size);
         break;
       case spv::StorageClassOutput:
-        place.space = Space::Output, place.base = p.outputRegisters;
+        place.space = Space::Output;
+        place.base = p.outputRegisters;
         ok = layout.add(p, p.outputs, name, type, place.base);
         p.outputRegisters = saturatingAdd(p.outputRegisters, size);
         break;
       case spv::StorageClassPrivate:
-        place.space = Space::Local, place.base = p.localRegisters;
+        place.space = Space::Local;
+        place.base = p.localRegisters;
         p.localRegisters = saturatingAdd(p.localRegisters, size);
         break;
       default:

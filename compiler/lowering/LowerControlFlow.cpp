@@ -183,7 +183,10 @@ uint32_t LoweringContext::emitTerminator(const SpvBlock& b, uint32_t stop) {
       return 0;
     }
     case spv::OpBranchConditional:
-      if (t.operands.size() < 3) return fail("malformed OpBranchConditional"), 0;
+      if (t.operands.size() < 3) {
+        fail("malformed OpBranchConditional");
+        return 0;
+      }
       if (t.operands[1] == t.operands[2]) {
         emitEdge(b.label, t.operands[1], stop);
         return 0;
@@ -195,11 +198,16 @@ uint32_t LoweringContext::emitTerminator(const SpvBlock& b, uint32_t stop) {
       return b.merge ? b.merge->operands[0] : 0;
     case spv::OpReturn: emit(Op::RET, {}); return 0;
     case spv::OpKill: case spv::OpTerminateInvocation:
-      if (stage_ != Stage::Fragment) return fail("discard outside a fragment shader"), 0;
+      if (stage_ != Stage::Fragment) {
+        fail("discard outside a fragment shader");
+        return 0;
+      }
       emit(Op::KILL, {});
       return 0;
     case spv::OpUnreachable: return 0;
-    default: return fail("unsupported terminator (function return value?)"), 0;
+    default:
+      fail("unsupported terminator (function return value?)");
+      return 0;
   }
 }
 

@@ -181,7 +181,8 @@ bool LoweringContext::lowerExtInst(const SpvInstruction& inst) {
       for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
           std::vector<int> rows = all, cols = all;
-          rows.erase(rows.begin() + j), cols.erase(cols.begin() + i);
+          rows.erase(rows.begin() + j);
+          cols.erase(cols.begin() + i);
           IrReg minor = det(rows, cols);
           if ((i + j) % 2) minor = op1(Op::FNEG, minor);
           r[size_t(j * n + i)] = op2(Op::FMUL, minor, invDet);

@@ -111,10 +111,13 @@ void LoweringContext::load(const SpvInstruction& inst) {
     return;
   }
   Value v;
-  if (src.pointer->samplerSlot >= 0)
-    v.samplerSlot = src.pointer->samplerSlot, v.samplerIndex = src.pointer->samplerIndex,
+  if (src.pointer->samplerSlot >= 0) {
+    v.samplerSlot = src.pointer->samplerSlot;
+    v.samplerIndex = src.pointer->samplerIndex;
     v.samplerCount = src.pointer->samplerCount;
-  else v.comps = loadFrom(*src.pointer);
+  } else {
+    v.comps = loadFrom(*src.pointer);
+  }
   values_[inst.result] = v;
 }
 

@@ -184,8 +184,12 @@ bool LoweringContext::run() {
     const std::string& n = m_.name(v.result);
     if (options_.nameLocals && !n.empty() && n != "param") nameLocal(m_, types_, out_, n, types_.pointee(v.type), base);
   };
-  for (const SpvInstruction& v : m_.globals)
-    if (types_.storage(v.type) == spv::StorageClassPrivate) initialise(v), name(v, places_.at(v.result).base);
+  for (const SpvInstruction& v : m_.globals) {
+    if (types_.storage(v.type) == spv::StorageClassPrivate) {
+      initialise(v);
+      name(v, places_.at(v.result).base);
+    }
+  }
   for (const SpvInstruction& v : function_->variables) {
     const uint32_t type = types_.pointee(v.type);
     line_ = v.line;

@@ -156,8 +156,13 @@ uint32_t ExpressionParser::number(const Token& t) {
   std::string_view s = t.text;
   if (!s.empty() && (s.back() == 'u' || s.back() == 'U')) s.remove_suffix(1);
   uint32_t base = 10;
-  if (s.size() > 1 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) base = 16, s.remove_prefix(2);
-  else if (s.size() > 1 && s[0] == '0') base = 8, s.remove_prefix(1);
+  if (s.size() > 1 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
+    base = 16;
+    s.remove_prefix(2);
+  } else if (s.size() > 1 && s[0] == '0') {
+    base = 8;
+    s.remove_prefix(1);
+  }
   uint64_t value = 0;
   bool ok = !s.empty();
   for (char c : s) {

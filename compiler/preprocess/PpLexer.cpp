@@ -52,7 +52,8 @@ void Lexer::skipSpace(bool& sawSpace, bool& sawNewline) {
     }
     const char c = text_[pos_];
     if (c == '\n') {
-      ++line_, ++pos_;
+      ++line_;
+      ++pos_;
       lineStart_ = pos_;
       sawNewline = true;
     } else if (c == ' ' || c == '\t' || c == '\v' || c == '\f') {
@@ -66,7 +67,10 @@ void Lexer::skipSpace(bool& sawSpace, bool& sawNewline) {
       const uint32_t start = line_;
       pos_ += 2;
       while (pos_ < text_.size() && !(text_[pos_] == '*' && at(pos_ + 1) == '/')) {
-        if (text_[pos_] == '\n') ++line_, lineStart_ = pos_ + 1;
+        if (text_[pos_] == '\n') {
+          ++line_;
+          lineStart_ = pos_ + 1;
+        }
         ++pos_;
       }
       if (pos_ >= text_.size()) {

@@ -240,7 +240,8 @@ class Preprocessor {
     for (auto [name, builtin] : {std::pair{"__LINE__", Builtin::Line}, {"__FILE__", Builtin::File},
                                  {"__VERSION__", Builtin::Version}}) {
       Macro& m = macros_[symbol(name)];
-      m.predefined = true, m.builtin = builtin;
+      m.predefined = true;
+      m.builtin = builtin;
     }
     if (!options_.predefinedMacros) return;
     preamble_.emplace(options_.predefinedMacros(version_), false);
@@ -295,7 +296,10 @@ class Preprocessor {
         // defined's operand is a name, not to be expanded: `defined X`, `defined ( X )`.
         out.push_back(t);
         Token u = in.next();
-        if (u.is("(")) out.push_back(u), u = in.next();
+        if (u.is("(")) {
+          out.push_back(u);
+          u = in.next();
+        }
         if (u.kind == TokenKind::End) return;
         out.push_back(u);
         continue;
@@ -369,7 +373,8 @@ class Preprocessor {
       if (param == m.params.end()) {  // the body's own token, straight into the result
         Token copy = b;
         copy.fromSource = false;
-        copy.line = call.line, copy.column = call.column;
+        copy.line = call.line;
+        copy.column = call.column;
         if (pastePrevious && !result.empty()) result.back() = paste(result.back(), copy);
         else result.push_back(copy);
         continue;
@@ -395,7 +400,10 @@ class Preprocessor {
     // Runs of tokens share a hide set: unite once a run.
     uint32_t runSet = UINT32_MAX, united = 0;
     for (Token& t : result) {
-      if (t.hideSet != runSet) runSet = t.hideSet, united = hideSets_.unite(runSet, hideSet);
+      if (t.hideSet != runSet) {
+        runSet = t.hideSet;
+        united = hideSets_.unite(runSet, hideSet);
+      }
       t.hideSet = united;
     }
     if (!result.empty()) result[0].spaceBefore = call.spaceBefore;
@@ -413,8 +421,12 @@ class Preprocessor {
     if (lexer.peek().kind != TokenKind::End || t.spaceBefore)
       fail(a, "pasting " + describe(a) + " and " + describe(b) + " does not give one token");
     t.text = keep(std::string(t.text));
-    t.line = a.line, t.column = a.column, t.spaceBefore = a.spaceBefore, t.fromSource = false;
-    t.startsLine = false, t.hideSet = a.hideSet;
+    t.line = a.line;
+    t.column = a.column;
+    t.spaceBefore = a.spaceBefore;
+    t.fromSource = false;
+    t.startsLine = false;
+    t.hideSet = a.hideSet;
     return t;
   }
 

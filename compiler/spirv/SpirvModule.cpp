@@ -82,7 +82,10 @@ bool readSpirv(const std::vector<uint32_t>& words, SpvModule& m, std::string& er
         if (need(2) && !m.entryPoint) m.entryPoint = o[1];
         return;
       case spv::OpSource:
-        if (n >= 2) m.sourceEs = w[0] == spv::SourceLanguageESSL, m.sourceVersion = int(w[1]);
+        if (n >= 2) {
+          m.sourceEs = w[0] == spv::SourceLanguageESSL;
+          m.sourceVersion = int(w[1]);
+        }
         return;
       case spv::OpName:
         if (n >= 1) m.names[w[0]] = literalString(w + 1, n - 1);
@@ -151,7 +154,10 @@ bool readSpirv(const std::vector<uint32_t>& words, SpvModule& m, std::string& er
         function->id = inst.result;
         block = nullptr;
         return;
-      case spv::OpFunctionEnd: function = nullptr, block = nullptr; return;
+      case spv::OpFunctionEnd:
+        function = nullptr;
+        block = nullptr;
+        return;
       case spv::OpLabel:
         if (!function) {
           malformed = true;

@@ -41,7 +41,8 @@ void Profiler::step(const simd::StepEvent& s) {
   }
   if (op == Op::LOOP) {
     OpenLoop loop;
-    loop.pc = s.pc, loop.entered = s.activeBefore;
+    loop.pc = s.pc;
+    loop.entered = s.activeBefore;
     open_.push_back(loop);
   } else if (op == Op::LOOPCONT && !open_.empty()) {
     // An iteration is done for each lane that reaches the continue part.

@@ -13,7 +13,8 @@ void Tracer::batchEnd(const simd::BatchEvent&) {
 void Tracer::batchStart(const simd::BatchEvent& batch) {
   inBatch_ = invocation_ >= batch.first && invocation_ < batch.first + batch.count;
   if (!inBatch_) return;
-  lane_ = uint32_t(invocation_ - batch.first), lanes_ = batch.lanes;
+  lane_ = uint32_t(invocation_ - batch.first);
+  lanes_ = batch.lanes;
   // The batch starts with its outputs and temporaries 0 (the interpreter clears them).
   shadow_.assign(program_.layout.total(), 0);
   written_.assign(program_.layout.total(), 0);
@@ -43,7 +44,10 @@ void Tracer::step(const simd::StepEvent& s) {
     auto wrote = [&](uint32_t reg) {
       if (reg >= shadow_.size()) return;
       shadow_[reg] = lane(reg);
-      if (!written_[reg]) written_[reg] = 1, writtenList_.push_back(reg);
+      if (!written_[reg]) {
+        written_[reg] = 1;
+        writtenList_.push_back(reg);
+      }
     };
     const uint16_t* operand = o;
     for (const char* sig = info(op).signature; *sig; operand += operandUnits(*sig), ++sig) {

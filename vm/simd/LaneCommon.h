@@ -27,7 +27,8 @@ template <class I> I mapLanes(I a, uint32_t (*f)(uint32_t)) {
 
 template <class I> I mapLanes(I a, I b, uint32_t (*f)(uint32_t, uint32_t)) {
   alignas(64) uint32_t x[kWordsOf<I>], y[kWordsOf<I>];
-  a.store(x), b.store(y);
+  a.store(x);
+  b.store(y);
   for (int i = 0; i < kWordsOf<I>; ++i) x[i] = f(x[i], y[i]);
   return I::load(x);
 }

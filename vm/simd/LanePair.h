@@ -23,7 +23,8 @@ template <class V> struct Pair {
   }
   void store(void* p) const {
     char* b = static_cast<char*>(p);
-    lo.store(b), hi.store(b + sizeof(V));
+    lo.store(b);
+    hi.store(b + sizeof(V));
   }
 };
 

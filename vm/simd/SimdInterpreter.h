@@ -116,7 +116,8 @@ template <class F> class SimdInterpreter {
   template <bool kObserved = false>
   size_t run(const SimdPlan& plan, const SimdBatch& batch, const SimdObserver* observer = nullptr) {
     if (plan.id != loaded_) load(plan);
-    plan_ = &plan, batch_ = &batch;
+    plan_ = &plan;
+    batch_ = &batch;
     // Input registers are read-only to the code: those no stream covers
     // stay 0, and a constant stream's stay what it says, for the whole call.
     std::memset(reg(uint16_t(inputBase_)), 0, size_t(plan.inputRegisters) * W * 4);
@@ -197,7 +198,8 @@ template <class F> class SimdInterpreter {
                            plan.outputRegisters + plan.temporaryRegisters;
     if (total > capacity_) {
       ::operator delete(file_, std::align_val_t(64));
-      file_ = nullptr, capacity_ = 0;
+      file_ = nullptr;
+      capacity_ = 0;
       file_ = static_cast<uint32_t*>(::operator new(size_t(total) * W * 4 + 64, std::align_val_t(64)));
       capacity_ = total;
     }
@@ -219,8 +221,12 @@ template <class F> class SimdInterpreter {
     for (uint32_t l = 0; l < W; ++l) lanes[l] = l < n ? -1 : 0;
     alive_ = I::load(lanes);
     setExec(alive_);
-    killedBits_ = 0, overBits_ = 0;
-    depth_ = 0, loop_ = -1, iterations_ = 0, laneIterations_ = I(0);
+    killedBits_ = 0;
+    overBits_ = 0;
+    depth_ = 0;
+    loop_ = -1;
+    iterations_ = 0;
+    laneIterations_ = I(0);
     const Invocations& calls = batch_->calls;
     for (size_t k = 0; k < calls.inputCount; ++k) {
       const InputStream& s = calls.inputs[k];
@@ -310,7 +316,8 @@ template <class F> class SimdInterpreter {
         b.from[b.count++] = Lane::ILT(I(int32_t(4 * k) - 1), laneIndex_);
       }
       const I mine = Lane::IEQ(quadOfLane, I(int32_t(k)));
-      xs = Lane::IADD(xs, mine & I(quad.x)), ys = Lane::IADD(ys, mine & I(quad.y));
+      xs = Lane::IADD(xs, mine & I(quad.x));
+      ys = Lane::IADD(ys, mine & I(quad.y));
     }
     const F half(0.5f);
     const F px = Lane::FADD(Lane::I2F(xs), half), py = Lane::FADD(Lane::I2F(ys), half);
@@ -561,9 +568,11 @@ template <class F> class SimdInterpreter {
         alignas(64) int32_t w[W], h[W];
         for (uint32_t l = 0; l < W; ++l) {
           const auto size = levelSize(texture(o[2]), laneI(o[3], l));
-          w[l] = size[0], h[l] = size[1];
+          w[l] = size[0];
+          h[l] = size[1];
         }
-        put(o[0], I::load(w)), put(o[1], I::load(h));
+        put(o[0], I::load(w));
+        put(o[1], I::load(h));
         break;
       }
       case Op::TEXFETCH:
@@ -597,7 +606,10 @@ template <class F> class SimdInterpreter {
       }
       case Op::LOOP: {
         Frame& f = frames_[depth_];
-        f.saved = exec_, f.pending = I(0), f.broken = I(0), f.outerLoop = loop_;
+        f.saved = exec_;
+        f.pending = I(0);
+        f.broken = I(0);
+        f.outerLoop = loop_;
         loop_ = depth_++;
         break;
       }

@@ -21,7 +21,8 @@ MesaProcess::MesaProcess(const std::vector<std::string>& command, unsigned threa
   int in[2], out[2];
   if (pipe(in) != 0) return;
   if (pipe(out) != 0) {
-    close(in[0]), close(in[1]);
+    close(in[0]);
+    close(in[1]);
     return;
   }
   std::vector<std::string> environment;
@@ -31,7 +32,8 @@ MesaProcess::MesaProcess(const std::vector<std::string>& command, unsigned threa
   std::vector<char*> argv, envp;
   for (const std::string& a : command) argv.push_back(const_cast<char*>(a.c_str()));
   for (const std::string& e : environment) envp.push_back(const_cast<char*>(e.c_str()));
-  argv.push_back(nullptr), envp.push_back(nullptr);
+  argv.push_back(nullptr);
+  envp.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, in[0], 0);
@@ -39,8 +41,10 @@ MesaProcess::MesaProcess(const std::vector<std::string>& command, unsigned threa
   for (int fd : {in[0], in[1], out[0], out[1]}) posix_spawn_file_actions_addclose(&actions, fd);
   if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), envp.data()) != 0) pid_ = -1;
   posix_spawn_file_actions_destroy(&actions);
-  close(in[0]), close(out[1]);
-  toChild_ = in[1], fromChild_ = out[0];
+  close(in[0]);
+  close(out[1]);
+  toChild_ = in[1];
+  fromChild_ = out[0];
 }
 
 MesaProcess::~MesaProcess() {
@@ -65,9 +69,16 @@ bool MesaProcess::readLine(std::string& line) {
 
 bool MesaProcess::ready(std::string& renderer, std::string& error) {
   std::string line;
-  if (pid_ <= 0 || !readLine(line)) return error = "the Mesa process did not start", false;
-  if (line.rfind("ready ", 0) == 0) return renderer = line.substr(6), true;
-  return error = line.rfind("failed ", 0) == 0 ? line.substr(7) : line, false;
+  if (pid_ <= 0 || !readLine(line)) {
+    error = "the Mesa process did not start";
+    return false;
+  }
+  if (line.rfind("ready ", 0) == 0) {
+    renderer = line.substr(6);
+    return true;
+  }
+  error = line.rfind("failed ", 0) == 0 ? line.substr(7) : line;
+  return false;
 }
 
 double MesaProcess::frame() {
@@ -79,7 +90,11 @@ double MesaProcess::frame() {
 int serveMesaFrames(const Scene& scene) {
   std::string error;
   std::unique_ptr<MesaScene> mesa = MesaScene::open(scene, error);
-  if (!mesa) return std::printf("failed %s\n", error.c_str()), std::fflush(stdout), 1;
+  if (!mesa) {
+    std::printf("failed %s\n", error.c_str());
+    std::fflush(stdout);
+    return 1;
+  }
   mesa->draw();
   std::printf("ready %s\n", mesa->renderer().c_str());
   std::fflush(stdout);

@@ -76,7 +76,10 @@ std::unique_ptr<MesaScene> MesaScene::open(const Scene& scene, std::string& erro
   glBindRenderbuffer(GL_RENDERBUFFER, depth);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, scene.width, scene.height);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return error = "incomplete framebuffer", nullptr;
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    error = "incomplete framebuffer";
+    return nullptr;
+  }
 
   for (const Program& p : scene.programs) {
     GlProgram& gp = mesa->gl_->programs.emplace_back();
@@ -87,7 +90,10 @@ std::unique_ptr<MesaScene> MesaScene::open(const Scene& scene, std::string& erro
     glLinkProgram(gp.id);
     GLint ok = 0;
     glGetProgramiv(gp.id, GL_LINK_STATUS, &ok);
-    if (!ok) return error = p.vertexFile + " with " + p.fragmentFile + " does not link", nullptr;
+    if (!ok) {
+      error = p.vertexFile + " with " + p.fragmentFile + " does not link";
+      return nullptr;
+    }
     gp.types = activeUniformTypes(gp.id);
   }
   for (const Texture& t : scene.textures) {
@@ -180,7 +186,10 @@ void MesaScene::draw() {
 bool MesaScene::pixels(std::vector<uint8_t>& rgba, std::string& error) const {
   rgba.assign(size_t(scene_.width) * size_t(scene_.height) * 4, 0);
   glReadPixels(0, 0, scene_.width, scene_.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  if (const GLenum e = glGetError(); e != GL_NO_ERROR) return error = "GL error " + std::to_string(e), false;
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
+    error = "GL error " + std::to_string(e);
+    return false;
+  }
   return true;
 }
 

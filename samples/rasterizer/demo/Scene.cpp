@@ -56,10 +56,15 @@ Mesh cube() {
   for (int axis = 0; axis < 3; ++axis)
     for (float sign : {1.0f, -1.0f}) {
       glm::vec3 n(0), u(0), v(0);
-      n[axis] = sign, u[(axis + 1) % 3] = 1, v[(axis + 2) % 3] = 1;
+      n[axis] = sign;
+      u[(axis + 1) % 3] = 1;
+      v[(axis + 2) % 3] = 1;
       if (sign < 0) std::swap(u, v);
       const uint16_t first = m.count();
-      m.vertex(n - u - v, n, {0, 0}), m.vertex(n + u - v, n, {1, 0}), m.vertex(n + u + v, n, {1, 1}), m.vertex(n - u + v, n, {0, 1});
+      m.vertex(n - u - v, n, {0, 0});
+      m.vertex(n + u - v, n, {1, 0});
+      m.vertex(n + u + v, n, {1, 1});
+      m.vertex(n - u + v, n, {0, 1});
       m.indices.insert(m.indices.end(), {first, uint16_t(first + 1), uint16_t(first + 2), first, uint16_t(first + 2), uint16_t(first + 3)});
     }
   return m;
@@ -279,7 +284,8 @@ std::string readFile(const std::string& path) {
 
 Scene makeDemoScene(int width, int height, const std::string& samples) {
   Scene scene;
-  scene.width = width, scene.height = height;
+  scene.width = width;
+  scene.height = height;
   std::copy(kFogColor, kFogColor + 4, scene.clear);
   auto program = [&](const std::string& vertex, const std::string& fragment) {
     scene.programs.push_back({vertex, fragment, readFile(samples + "/shaders/" + vertex),
@@ -303,13 +309,16 @@ Scene makeDemoScene(int width, int height, const std::string& samples) {
   Texture crate = checkerTexture;
   crate.faces = {checker(64, 4, {0.9f, 0.75f, 0.45f}, {0.6f, 0.4f, 0.2f})};
   Texture sky;
-  sky.cube = true, sky.size = 32, sky.faces = environment(32);
+  sky.cube = true;
+  sky.size = 32;
+  sky.faces = environment(32);
   Texture stripes = checkerTexture;  // the figure's: bands around it
   stripes.faces = {checker(64, 2, {0.95f, 0.55f, 0.4f}, {0.75f, 0.3f, 0.25f})};
   scene.textures = {checkerTexture, crate, sky, stripes};
 
   Camera cam;
-  cam.width = width, cam.height = height;
+  cam.width = width;
+  cam.height = height;
   cam.projection = glm::perspective(glm::radians(45.0f), float(width) / float(height), 0.5f, 40.0f);
   cam.view = glm::lookAt(glm::vec3(0, 2.6f, 7.5f), glm::vec3(0, 0.9f, 0), glm::vec3(0, 1, 0));
 

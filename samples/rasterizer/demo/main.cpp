@@ -85,7 +85,10 @@ int benchmark([[maybe_unused]] const std::string& self, const std::string& sampl
 #if LANEVM_DEMO_MESA
         if (row.hasMesa) {
           const double ms = mesa.frame();
-          if (ms < 0) row.hasMesa = false, mesaMissing = "the Mesa process failed";
+          if (ms < 0) {
+            row.hasMesa = false;
+            mesaMissing = "the Mesa process failed";
+          }
           row.mesa.add(ms);
         }
 #endif
@@ -209,7 +212,10 @@ int main(int argc, char** argv) {
     }
     std::string error;
     if (!out.empty()) {
-      if (!fb.writePng(out, error)) return std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str()), 1;
+      if (!fb.writePng(out, error)) {
+        std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str());
+        return 1;
+      }
       const raster::Stats& s = renderer.stats();
       std::printf("%s: %dx%d, %zu draws, %zu vertices, %zu primitives, %zu fragments, on %s\n", out.c_str(), width,
                   height, scene.draws.size(), s.vertices, s.primitives, s.fragments, context.backend().c_str());
@@ -233,9 +239,14 @@ int main(int argc, char** argv) {
     if (!reference.empty()) {
       int w = 0, h = 0;
       std::vector<uint8_t> rgba;
-      if (!raster::readPng(reference, w, h, rgba, error)) return std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str()), 1;
-      if (w != width || h != height)
-        return std::fprintf(stderr, "lanevm-demo: %s is %dx%d, not %dx%d\n", reference.c_str(), w, h, width, height), 1;
+      if (!raster::readPng(reference, w, h, rgba, error)) {
+        std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str());
+        return 1;
+      }
+      if (w != width || h != height) {
+        std::fprintf(stderr, "lanevm-demo: %s is %dx%d, not %dx%d\n", reference.c_str(), w, h, width, height);
+        return 1;
+      }
       status |= check(reference.c_str(), kAgainstReference, fb.colors(), rgba, width, height, "");
     }
     if (!mesaOut.empty() || !compareMesa.empty()) {
@@ -247,10 +258,15 @@ int main(int argc, char** argv) {
         return status ? status : 77;
       }
       mesa->draw();
-      if (!mesa->pixels(rgba, error)) return std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str()), 1;
+      if (!mesa->pixels(rgba, error)) {
+        std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str());
+        return 1;
+      }
       const std::string& renderer = mesa->renderer();
-      if (!mesaOut.empty() && !raster::writePng(mesaOut, width, height, rgba, error))
-        return std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str()), 1;
+      if (!mesaOut.empty() && !raster::writePng(mesaOut, width, height, rgba, error)) {
+        std::fprintf(stderr, "lanevm-demo: %s\n", error.c_str());
+        return 1;
+      }
       if (!compareMesa.empty()) status |= check(renderer.c_str(), kAgainstMesa, fb.colors(), rgba, width, height, compareMesa);
 #else
       std::printf("skipped: built without EGL and GLES (Debian: libegl-dev libgles-dev libgl1-mesa-dri)\n");

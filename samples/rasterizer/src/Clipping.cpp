@@ -85,7 +85,10 @@ PrimitiveList clip(const PrimitiveList& in, VertexRows& rows) {
     const uint32_t* v = in.vertices.data() + i;
     switch (in.kind) {
       case PrimitiveKind::Point:
-        if (inside(position(rows, v[0]))) out.vertices.push_back(v[0]), out.provoking.push_back(v[0]);
+        if (inside(position(rows, v[0]))) {
+          out.vertices.push_back(v[0]);
+          out.provoking.push_back(v[0]);
+        }
         break;
       case PrimitiveKind::Line: clipLine(v, in.provoking[p], rows, out); break;
       case PrimitiveKind::Triangle: clipTriangle(v, in.provoking[p], rows, out); break;

@@ -85,7 +85,10 @@ bool testFragment(const RenderState& r, int x, int y, float depth, bool depthDon
   uint8_t& stencil = fb.stencil(x, y);
   if (r.stencilTest) {
     const uint8_t masked = uint8_t(stencil & r.stencilReadMask), ref = uint8_t(r.stencilRef & r.stencilReadMask);
-    if (!passes(r.stencilFunc, ref, masked)) return updateStencil(r, r.stencilFail, stencil), false;
+    if (!passes(r.stencilFunc, ref, masked)) {
+      updateStencil(r, r.stencilFail, stencil);
+      return false;
+    }
   }
   if (r.depthTest && !depthDone) {
     float& stored = fb.depth(x, y);
@@ -108,7 +111,10 @@ void writeColor(const RenderState& r, const uint8_t* color, uint8_t* pixel) {
     return;
   }
   float src[4], dst[4], out[4];
-  for (int c = 0; c < 4; ++c) src[c] = float(color[c]) / 255.0f, dst[c] = float(pixel[c]) / 255.0f;
+  for (int c = 0; c < 4; ++c) {
+    src[c] = float(color[c]) / 255.0f;
+    dst[c] = float(pixel[c]) / 255.0f;
+  }
   for (int c = 0; c < 4; ++c) {
     const bool alpha = c == 3;
     const float sf = factor(alpha ? r.srcAlpha : r.srcRgb, c, src, dst, r.blendColor);

@@ -44,23 +44,35 @@ bool Framebuffer::writePng(const std::string& path, std::string& error) const {
 bool writePng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba, std::string& error) {
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
-  image.width = png_uint_32(width), image.height = png_uint_32(height);
+  image.width = png_uint_32(width);
+  image.height = png_uint_32(height);
   image.format = PNG_FORMAT_RGBA;
-  if (rgba.size() < size_t(width) * size_t(height) * 4) return error = path + ": too few pixels", false;
-  if (!png_image_write_to_file(&image, path.c_str(), 0, rgba.data(), -png_int_32(width) * 4, nullptr))
-    return error = path + ": " + image.message, false;
+  if (rgba.size() < size_t(width) * size_t(height) * 4) {
+    error = path + ": too few pixels";
+    return false;
+  }
+  if (!png_image_write_to_file(&image, path.c_str(), 0, rgba.data(), -png_int_32(width) * 4, nullptr)) {
+    error = path + ": " + image.message;
+    return false;
+  }
   return true;
 }
 
 bool readPng(const std::string& path, int& width, int& height, std::vector<uint8_t>& rgba, std::string& error) {
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, path.c_str())) return error = path + ": " + image.message, false;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) {
+    error = path + ": " + image.message;
+    return false;
+  }
   image.format = PNG_FORMAT_RGBA;
-  width = int(image.width), height = int(image.height);
+  width = int(image.width);
+  height = int(image.height);
   rgba.assign(PNG_IMAGE_SIZE(image), 0);
-  if (!png_image_finish_read(&image, nullptr, rgba.data(), -png_int_32(image.width) * 4, nullptr))
-    return error = path + ": " + image.message, false;
+  if (!png_image_finish_read(&image, nullptr, rgba.data(), -png_int_32(image.width) * 4, nullptr)) {
+    error = path + ": " + image.message;
+    return false;
+  }
   return true;
 }
 

@@ -28,7 +28,8 @@ struct Edge {
   Edge(int64_t x0, int64_t y0, int64_t x1, int64_t y1) {
     const int64_t dx = x1 - x0, dy = y1 - y0;
     bias = dy < 0 || (dy == 0 && dx < 0) ? 0 : -1;
-    stepX = -dy * kSubpixel, stepY = dx * kSubpixel;
+    stepX = -dy * kSubpixel;
+    stepY = dx * kSubpixel;
     // The centre of pixel (0, 0) is (kSubpixel / 2, kSubpixel / 2).
     origin = dx * (kSubpixel / 2 - y0) - dy * (kSubpixel / 2 - x0) + bias;
   }
@@ -51,7 +52,9 @@ uint32_t rowCoverage(const Edge (&edges)[3], int bx, int y) {
   uint32_t mask = 0;
   for (uint32_t i = 0; i < uint32_t(kBlockSize); ++i) {
     mask |= uint32_t(~uint64_t(e0 | e1 | e2) >> 63) << i;
-    e0 += edges[0].stepX, e1 += edges[1].stepX, e2 += edges[2].stepX;
+    e0 += edges[0].stepX;
+    e1 += edges[1].stepX;
+    e2 += edges[2].stepX;
   }
   return mask;
 }

@@ -74,9 +74,13 @@ struct Renderer::Scratch {
 
   void begin(Framebuffer& fb) {
     target = &fb;
-    tilesX = (fb.width() + kTileSize - 1) / kTileSize, tilesY = (fb.height() + kTileSize - 1) / kTileSize;
+    tilesX = (fb.width() + kTileSize - 1) / kTileSize;
+    tilesY = (fb.height() + kTileSize - 1) / kTileSize;
     bins.resize(size_t(tilesX) * size_t(tilesY));
-    for (TileBin& bin : bins) bin.triangles.clear(), bin.runs.clear();  // capacity kept
+    for (TileBin& bin : bins) { // capacity kept
+      bin.triangles.clear();
+      bin.runs.clear();
+    }
   }
 };
 
@@ -91,7 +95,8 @@ void Renderer::clear(Framebuffer& target, const float rgba[4], float depth, uint
   if (!s.target) s.begin(target);
   s.clearPending = true;
   std::copy(rgba, rgba + 4, s.clearColor);
-  s.clearDepth = depth, s.clearStencil = stencil;
+  s.clearDepth = depth;
+  s.clearStencil = stencil;
 }
 
 void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const RenderState& given,
@@ -103,8 +108,10 @@ void Renderer::draw(lanevm::State& state, const lanevm::Program& program, const 
   // GL clamps the viewport to its maximum; this one keeps window
   // coordinates small enough that fixed-point edge functions cannot overflow.
   Rect& vp = render.viewport;
-  vp.width = std::min(vp.width, kMaxViewport), vp.height = std::min(vp.height, kMaxViewport);
-  vp.x = std::clamp(vp.x, -kMaxViewport, kMaxViewport), vp.y = std::clamp(vp.y, -kMaxViewport, kMaxViewport);
+  vp.width = std::min(vp.width, kMaxViewport);
+  vp.height = std::min(vp.height, kMaxViewport);
+  vp.x = std::clamp(vp.x, -kMaxViewport, kMaxViewport);
+  vp.y = std::clamp(vp.y, -kMaxViewport, kMaxViewport);
 
   Scratch& s = *scratch_;
   if (s.target && s.target != &target) finish();
@@ -183,11 +190,14 @@ void Renderer::finish() {
     }
   });
   for (TileScratch& tile : s.threads) {
-    stats_.quads += tile.quadCount, stats_.fragments += tile.fragments;
+    stats_.quads += tile.quadCount;
+    stats_.fragments += tile.fragments;
     tile.quadCount = tile.fragments = 0;
   }
   for (size_t d = 0; d < s.drawCount; ++d) s.draws[d].workers.clear();
-  s.drawCount = 0, s.clearPending = false, s.target = nullptr;
+  s.drawCount = 0;
+  s.clearPending = false;
+  s.target = nullptr;
   if (failure) std::rethrow_exception(failure);
 }
 

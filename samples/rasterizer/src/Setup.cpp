@@ -46,6 +46,13 @@ struct SetupContext {
   Setup& out;
 };
 
+// A window vertex moved by (dx, dy): the corners of a wide line or a point.
+WindowVertex moved(WindowVertex w, float dx, float dy) {
+  w.x += dx;
+  w.y += dy;
+  return w;
+}
+
 WindowVertex toWindow(const VertexRows& rows, uint32_t v, const Rect& viewport, float n, float f) {
   const float* p = rows.row(v) + rows.position;
   const float invW = 1.0f / p[3];
@@ -83,7 +90,10 @@ void addTriangle(SetupContext& c, const WindowVertex (&corners)[3], const Primit
     if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z) || !std::isfinite(w.invW)) return;
   SetupTriangle t{};
   WindowVertex v[3] = {corners[0], corners[1], corners[2]};
-  for (int i = 0; i < 3; ++i) t.x[i] = fixedPoint(v[i].x), t.y[i] = fixedPoint(v[i].y);
+  for (int i = 0; i < 3; ++i) {
+    t.x[i] = fixedPoint(v[i].x);
+    t.y[i] = fixedPoint(v[i].y);
+  }
   const int64_t area = (t.x[1] - t.x[0]) * (t.y[2] - t.y[0]) - (t.x[2] - t.x[0]) * (t.y[1] - t.y[0]);
   if (area == 0) return;
   const bool counterClockwise = area > 0;
@@ -94,20 +104,30 @@ void addTriangle(SetupContext& c, const WindowVertex (&corners)[3], const Primit
                           (c.render.cullFace == CullFace::Front) == frontFacing))
       return;
   }
-  if (!counterClockwise) std::swap(t.x[1], t.x[2]), std::swap(t.y[1], t.y[2]), std::swap(v[1], v[2]);
+  if (!counterClockwise) {
+    std::swap(t.x[1], t.x[2]);
+    std::swap(t.y[1], t.y[2]);
+    std::swap(v[1], v[2]);
+  }
   // Pixels whose centres (x + 0.5, y + 0.5) may be inside.
   const int64_t half = kSubpixel / 2;
   auto lowest = [&](const int64_t* a) { return int((*std::min_element(a, a + 3) - half + kSubpixel - 1) >> kSubpixelBits); };
   auto highest = [&](const int64_t* a) { return int((*std::max_element(a, a + 3) - half) >> kSubpixelBits); };
-  t.minX = std::max(lowest(t.x), c.minX), t.maxX = std::min(highest(t.x), c.maxX);
-  t.minY = std::max(lowest(t.y), c.minY), t.maxY = std::min(highest(t.y), c.maxY);
+  t.minX = std::max(lowest(t.x), c.minX);
+  t.maxX = std::min(highest(t.x), c.maxX);
+  t.minY = std::max(lowest(t.y), c.minY);
+  t.maxY = std::min(highest(t.y), c.maxY);
   if (t.minX > t.maxX || t.minY > t.maxY) return;
 
   Corners k;
-  for (int i = 0; i < 3; ++i) k.x[i] = double(t.x[i]) / double(kSubpixel), k.y[i] = double(t.y[i]) / double(kSubpixel);
+  for (int i = 0; i < 3; ++i) {
+    k.x[i] = double(t.x[i]) / double(kSubpixel);
+    k.y[i] = double(t.y[i]) / double(kSubpixel);
+  }
   k.det = (k.x[1] - k.x[0]) * (k.y[2] - k.y[0]) - (k.x[2] - k.x[0]) * (k.y[1] - k.y[0]);
   lvm_primitive p{};
-  p.origin_x = float(k.x[0]), p.origin_y = float(k.y[0]);
+  p.origin_x = float(k.x[0]);
+  p.origin_y = float(k.y[0]);
   const double invW[3] = {v[0].invW, v[1].invW, v[2].invW};
   p.inv_w = planeThrough(k, invW);
   const double z[3] = {std::clamp(v[0].z, 0.0f, 1.0f), std::clamp(v[1].z, 0.0f, 1.0f), std::clamp(v[2].z, 0.0f, 1.0f)};
@@ -121,7 +141,11 @@ void addTriangle(SetupContext& c, const WindowVertex (&corners)[3], const Primit
     p.z.a0 += float(double(c.render.polygonOffsetFactor) * slope + double(c.render.polygonOffsetUnits) * std::ldexp(1.0, exponent - 24));
   }
   p.front_facing = frontFacing;
-  if (info.point) p.point_x = info.pointX, p.point_y = info.pointY, p.point_size = info.pointSize;
+  if (info.point) {
+    p.point_x = info.pointX;
+    p.point_y = info.pointY;
+    p.point_size = info.pointSize;
+  }
   const size_t first = c.out.planes.size();
   c.out.planes.resize(first + c.layout.planes);
   lvm_plane* planes = c.out.planes.data() + first;
@@ -169,18 +193,19 @@ void setup(const PrimitiveList& primitives, const VertexRows& rows, const Fragme
         const WindowVertex a = toWindow(rows, v[0], vp, n, f), b = toWindow(rows, v[1], vp, n, f);
         const bool xMajor = std::fabs(b.x - a.x) >= std::fabs(b.y - a.y);
         const float ox = xMajor ? 0.0f : 0.5f, oy = xMajor ? 0.5f : 0.0f;
-        auto offset = [](WindowVertex w, float dx, float dy) { return w.x += dx, w.y += dy, w; };
-        addQuad(c, {offset(a, ox, oy), offset(a, -ox, -oy), offset(b, -ox, -oy), offset(b, ox, oy)}, info);
+        addQuad(c, {moved(a, ox, oy), moved(a, -ox, -oy), moved(b, -ox, -oy), moved(b, ox, oy)}, info);
         break;
       }
       case PrimitiveKind::Point: {
         const WindowVertex centre = toWindow(rows, v[0], vp, n, f);
         const float size =
             rows.pointSize >= 0 ? std::clamp(rows.row(v[0])[rows.pointSize], 1.0f, kMaxPointSize) : 1.0f;
-        info.point = true, info.pointX = centre.x, info.pointY = centre.y, info.pointSize = size;
+        info.point = true;
+        info.pointX = centre.x;
+        info.pointY = centre.y;
+        info.pointSize = size;
         const float h = size * 0.5f;
-        auto corner = [&](float dx, float dy) { WindowVertex w = centre; return w.x += dx, w.y += dy, w; };
-        addQuad(c, {corner(-h, -h), corner(h, -h), corner(h, h), corner(-h, h)}, info);
+        addQuad(c, {moved(centre, -h, -h), moved(centre, h, -h), moved(centre, h, h), moved(centre, -h, h)}, info);
         break;
       }
     }

@@ -93,7 +93,11 @@ struct Setup {
   std::vector<SetupTriangle> triangles;
   std::vector<lvm_primitive> primitives;  // one a triangle
   std::vector<lvm_plane> planes;          // layout.planes a triangle
-  void clear() { triangles.clear(), primitives.clear(), planes.clear(); }
+  void clear() {
+    triangles.clear();
+    primitives.clear();
+    planes.clear();
+  }
 };
 
 // Appends to `out` (cleared first), whose planes it points the primitives at.

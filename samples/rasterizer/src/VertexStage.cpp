@@ -13,7 +13,9 @@ const VertexRows::Slot* VertexRows::find(const std::string& name) const {
 }
 
 void shadeVertices(lanevm::State& state, const lanevm::Program& program, const DrawCall& call, VertexRows& rows) {
-  rows.stride = 0, rows.slots.clear(), rows.pointSize = -1;
+  rows.stride = 0;
+  rows.slots.clear();
+  rows.pointSize = -1;
   const auto outputs = program.outputs(LVM_STAGE_VERTEX);
   for (const lvm_variable_info& o : outputs) {
     const uint32_t n = lvm_type_components(o.type) * std::max<uint32_t>(o.array_size, 1);

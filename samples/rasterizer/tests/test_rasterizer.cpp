@@ -51,7 +51,8 @@ class Scene {
             std::vector<float> values = {}, const std::vector<uint16_t>& indices = {}, Framebuffer* into = nullptr) {
     const size_t count = positions.size() / 4;
     if (values.empty()) values.assign(positions.size(), 0.0f);
-    positions_ = positions, values_ = values;
+    positions_ = positions;
+    values_ = values;
     state_.input(LVM_STAGE_VERTEX, "a_position", positions_.data(), positions_.size() * 4);
     if (program_.inputLocation(LVM_STAGE_VERTEX, "a_value") >= 0)
       state_.input(LVM_STAGE_VERTEX, "a_value", values_.data(), values_.size() * 4);
@@ -362,7 +363,8 @@ TEST(Rasterizer, TheSameBitsOnOneThreadAndOnTwo) {
   }
   RenderState r;
   r.blend = true;
-  r.srcRgb = raster::BlendFactor::SrcAlpha, r.dstRgb = raster::BlendFactor::OneMinusSrcAlpha;
+  r.srcRgb = raster::BlendFactor::SrcAlpha;
+  r.dstRgb = raster::BlendFactor::OneMinusSrcAlpha;
   Scene one(w.width, w.height, kValueFs, kPositionVs, 1), two(w.width, w.height, kValueFs, kPositionVs, 2);
   one.draw(Primitive::Triangles, w.clip(xy), r, values);
   two.draw(Primitive::Triangles, w.clip(xy), r, values);
@@ -495,12 +497,18 @@ TEST(Rasterizer, FlatInputsTakeTheProvokingVertex) {
 TEST(Rasterizer, PolygonOffsetMovesTrianglesBySlopeAndUnits) {
   const Window w{64, 64};
   std::vector<float> p = w.clip({0, 0, 64, 0, 0, 64});
-  p[2] = 0.0f, p[6] = 0.5f, p[10] = 0.0f;  // window depth 0.5 to 0.75 across x: a slope of 0.25 / 64 a pixel
+  // window depth 0.5 to 0.75 across x: a slope of 0.25 / 64 a pixel
+  p[2] = 0.0f;
+  p[6] = 0.5f;
+  p[10] = 0.0f;
   RenderState r;
-  r.depthTest = true, r.depthFunc = raster::CompareFunc::Always;
+  r.depthTest = true;
+  r.depthFunc = raster::CompareFunc::Always;
   Scene plain(w.width, w.height, kValueFs), moved(w.width, w.height, kValueFs);
   plain.draw(Primitive::Triangles, p, r);
-  r.polygonOffsetFill = true, r.polygonOffsetFactor = 2.0f, r.polygonOffsetUnits = 3.0f;
+  r.polygonOffsetFill = true;
+  r.polygonOffsetFactor = 2.0f;
+  r.polygonOffsetUnits = 3.0f;
   moved.draw(Primitive::Triangles, p, r);
   const double slope = 0.25 / 64, unit = std::ldexp(1.0, -24);  // the largest depth, 0.75, has exponent 0
   for (const auto& [x, y] : {std::pair{5, 5}, std::pair{30, 10}, std::pair{10, 40}})

@@ -18,7 +18,10 @@ int main() {
   constexpr size_t vertices = 1000;
   std::vector<float> positions(vertices * 4);
   for (size_t i = 0; i < vertices; ++i) {
-    positions[i * 4] = float(i), positions[i * 4 + 1] = float(i) * 0.5f, positions[i * 4 + 2] = -1, positions[i * 4 + 3] = 1;
+    positions[i * 4] = float(i);
+    positions[i * 4 + 1] = float(i) * 0.5f;
+    positions[i * 4 + 2] = -1;
+    positions[i * 4 + 3] = 1;
   }
   state.input(LVM_STAGE_VERTEX, "a_position", positions.data(), positions.size() * sizeof(float));
   std::vector<float> clip(vertices * 4);
