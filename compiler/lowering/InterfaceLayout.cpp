@@ -205,17 +205,15 @@ bool layoutInterface(const SpvModule& m, const SpirvTypes& t, IrCode& p, Variabl
         p.uniformRegisters = saturatingAdd(p.uniformRegisters, size);
         break;
       case spv::StorageClassInput:
-        place.space = Space::Input;
-        place.base = p.inputRegisters;
-        ok = layout.add(p, p.inputs, name, type, place.base);
-        p.inputRegisters = saturatingAdd(p.inputRegisters, size);
+      case spv::StorageClassOutput: {
+        const bool input = storage == spv::StorageClassInput;
+        uint32_t& used = input ? p.inputRegisters : p.outputRegisters;
+        place.space = input ? Space::Input : Space::Output;
+        place.base = used;
+        ok = layout.add(p, input ? p.inputs : p.outputs, name, type, place.base);
+        used = saturatingAdd(used, size);
         break;
-      case spv::StorageClassOutput:
-        place.space = Space::Output;
-        place.base = p.outputRegisters;
-        ok = layout.add(p, p.outputs, name, type, place.base);
-        p.outputRegisters = saturatingAdd(p.outputRegisters, size);
-        break;
+      }
       case spv::StorageClassPrivate:
         place.space = Space::Local;
         place.base = p.localRegisters;
