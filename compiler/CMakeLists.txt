@@ -52,6 +52,7 @@ add_library(lanevm_compiler
   ir/IrValidator.cpp
   ir/UniformityAnalysis.cpp
   ir/Preshader.cpp
+  ir/IntegerPowers.cpp
   ir/MadFusion.cpp
   ir/PrecisionEmulation.cpp
   ir/CopyCoalescing.cpp

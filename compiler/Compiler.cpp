@@ -19,6 +19,7 @@
 #include "compiler/ir/IrValidator.h"
 #include "compiler/frontend/LimitCheck.h"
 #include "compiler/frontend/LowpVariables.h"
+#include "compiler/ir/IntegerPowers.h"
 #include "compiler/ir/MadFusion.h"
 #include "compiler/ir/PrecisionEmulation.h"
 #include "compiler/preprocess/Preprocessor.h"
@@ -256,6 +257,12 @@ constexpr Pass kBackEnd[] = {
     {"precision-emulation",
      [](Work& w) {
        if (w.options.emulatePrecision) emulatePrecision(w.ir);
+       return true;
+     },
+     irText, irValid},
+    {"integer-powers",
+     [](Work& w) {
+       expandIntegerPowers(w.ir);
        return true;
      },
      irText, irValid},

@@ -147,7 +147,7 @@ set_tests_properties(tools_profile_example PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME tools_trace_example COMMAND ${LANEVM_CLI} trace ${TOOLS_SAMPLE}/lights.vert
                                           --input ${TOOLS_SAMPLE}/lights.json --backend generic --vertex 3)
 set_tests_properties(tools_trace_example PROPERTIES PASS_REGULAR_EXPRESSION
-                     "diffuse = 1\\.429119.*skipped for vertex 3.*color = \\(1\\.992455, 1\\.992455, 1\\.992455\\)")
+                     "diffuse = 1\\.429119.*skipped for vertex 3.*color = \\(1\\.992454, 1\\.992454, 1\\.992454\\)")
 add_exit_test(cli_trace_past_the_draw 2 "--vertex 64: the draw has 64 invocations"
               trace ${TOOLS_SAMPLE}/lights.vert --input ${TOOLS_SAMPLE}/lights.json --vertex 64)
 add_exit_test(cli_profile_on_scalar 1 "the scalar backend runs no batches to profile or trace"

@@ -58,6 +58,30 @@ constexpr float kExact = 0.0f;
 constexpr float kUlps = 4e-7f;
 constexpr float kMath = 2e-6f;
 
+// pow(x, n) for a whole constant n up to 16 is x multiplied out, as GPUs
+// give it: a negative x has a power (libretro's bicubic squares signed
+// weights with pow(x, 2.0)), where exp2(n * log2(x)) would be NaN. A
+// non-whole exponent still goes through exp2 and log2.
+TEST(Builtins, PowOfAWholeConstantIsMultipliedOutAndKeepsANegativeBase) {
+  ShaderRun run(R"(
+attribute float a;
+varying vec4 v;
+void main() {
+  v = vec4(pow(a, 2.0), pow(a, 3.0), pow(a, 5.0), pow(abs(a), 2.5));
+  gl_Position = vec4(a);
+})", 3);
+  const std::vector<float> as = {-3.0f, -0.7f, 1.3f};
+  run.input("a", {{as[0]}, {as[1]}, {as[2]}});
+  ASSERT_TRUE(run.run());
+  for (size_t i = 0; i < as.size(); ++i) {
+    const float x = as[i], x2 = x * x;
+    EXPECT_EQ(run.vec4("v", i)[0], x2) << x;
+    EXPECT_EQ(run.vec4("v", i)[1], x2 * x) << x;
+    EXPECT_EQ(run.vec4("v", i)[2], (x2 * x2) * x) << x;
+    EXPECT_NEAR(run.vec4("v", i)[3], std::pow(std::fabs(x), 2.5f), 1e-5f * std::pow(std::fabs(x), 2.5f)) << x;
+  }
+}
+
 TEST(Builtins, AngleAndTrigonometry) {
   checkBuiltin("radians(a)", [](V a, V) { return glm::radians(a); }, kUlps);
   checkBuiltin("degrees(a)", [](V a, V) { return glm::degrees(a); }, kUlps);

@@ -12,6 +12,7 @@
 #include "compiler/ir/IrLiveness.h"
 #include "compiler/ir/IrText.h"
 #include "compiler/ir/IrValidator.h"
+#include "compiler/ir/IntegerPowers.h"
 #include "compiler/ir/MadFusion.h"
 #include "compiler/ir/PrecisionEmulation.h"
 #include "compiler/lowering/ParallelCopy.h"
@@ -157,6 +158,38 @@ TEST(MadFusion, KeepsAProductWithOtherUsesOrAcrossControlFlowOrAChangedOperand) 
       mov out4, %5
     )";
   EXPECT_TRUE(transforms(compiler::fuseMultiplyAdds, kept, kept));
+}
+
+// x^2 one multiply, x^5 a squaring twice and one by x, x^16 four squarings;
+// 2.5 and 17 are left to pow, x^1 is a copy.
+TEST(IntegerPowers, AWholeConstantExponentUpTo16BecomesMultiplies) {
+  EXPECT_TRUE(transforms(compiler::expandIntegerPowers, R"(
+      ; registers: 6 constant, 0 uniform, 1 input, 6 output, 0 local, 0 virtual; 0 derived
+      ; c0 = 2.0
+      ; c1 = 5.0
+      ; c2 = 16.0
+      ; c3 = 2.5
+      ; c4 = 17.0
+      ; c5 = 1.0
+      pow out0, in0, c0
+      pow out1, in0, c1
+      pow out2, in0, c2
+      pow out3, in0, c3    ; not whole
+      pow out4, in0, c4    ; over 16
+      pow out5, in0, c5
+    )", R"(
+      fmul out0, in0, in0
+      fmul %0, in0, in0
+      fmul %1, %0, %0
+      fmul out1, %1, in0
+      fmul %2, in0, in0
+      fmul %3, %2, %2
+      fmul %4, %3, %3
+      fmul out2, %4, %4
+      pow out3, in0, c3
+      pow out4, in0, c4
+      mov out5, in0
+    )"));
 }
 
 TEST(PrecisionEmulation, AMarkedCopyRoundsItsSourceAndAMarkedOperationItsResult) {
