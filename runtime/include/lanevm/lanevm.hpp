@@ -312,24 +312,14 @@ class State : public Handle<lvm_state, lvm_state_destroy> {
     }
   }
   void uniform(int32_t location, Values<int32_t> values) {
-    const uint32_t elements = elementsAt(location, values.size());
-    if (!elements) return;
-    switch (lvm_type_components(typeAt(location))) {
-      case 2: return check(lvm_uniform2iv(h_, location, elements, values.data()));
-      case 3: return check(lvm_uniform3iv(h_, location, elements, values.data()));
-      case 4: return check(lvm_uniform4iv(h_, location, elements, values.data()));
-      default: return check(lvm_uniform1iv(h_, location, elements, values.data()));
-    }
+    static constexpr VectorSetter<int32_t> kSetters[4] = {lvm_uniform1iv, lvm_uniform2iv, lvm_uniform3iv,
+                                                          lvm_uniform4iv};
+    uniformVectors(location, values, kSetters);
   }
   void uniform(int32_t location, Values<uint32_t> values) {
-    const uint32_t elements = elementsAt(location, values.size());
-    if (!elements) return;
-    switch (lvm_type_components(typeAt(location))) {
-      case 2: return check(lvm_uniform2uiv(h_, location, elements, values.data()));
-      case 3: return check(lvm_uniform3uiv(h_, location, elements, values.data()));
-      case 4: return check(lvm_uniform4uiv(h_, location, elements, values.data()));
-      default: return check(lvm_uniform1uiv(h_, location, elements, values.data()));
-    }
+    static constexpr VectorSetter<uint32_t> kSetters[4] = {lvm_uniform1uiv, lvm_uniform2uiv, lvm_uniform3uiv,
+                                                           lvm_uniform4uiv};
+    uniformVectors(location, values, kSetters);
   }
   // A sampler uniform's texture unit (glUniform1i), and the texture there.
   void sampler(const char* name, uint32_t unit) {
@@ -437,6 +427,16 @@ class State : public Handle<lvm_state, lvm_state_destroy> {
       throw Error(LVM_ERROR_INVALID_OPERATION, std::to_string(count) + " values do not make whole elements of a " +
                                                    lvm_type_name(typeAt(location)));
     return uint32_t(count / words);
+  }
+  // An int or uint uniform's elements, through the setter of its component
+  // count (the 1-component one for any other type, which refuses it, naming it).
+  template <class T> using VectorSetter = lvm_status (*)(lvm_state*, int32_t, uint32_t, const T*);
+  template <class T> void uniformVectors(int32_t location, Values<T> values, const VectorSetter<T> (&setters)[4]) {
+    const uint32_t elements = elementsAt(location, values.size());
+    if (!elements) return;
+    const uint32_t components = lvm_type_components(typeAt(location));
+    const uint32_t k = components >= 2 && components <= 4 ? components - 1 : 0;
+    check(setters[k](h_, location, elements, values.data()));
   }
   static int32_t found(int32_t location, int declared, const char* what, const char* name) {
     if (location < 0 && !declared)
