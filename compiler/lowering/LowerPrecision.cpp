@@ -83,8 +83,7 @@ bool LoweringContext::lower(const SpvInstruction& inst) {
 std::vector<IrReg> LoweringContext::atPrecision(Precision precision, std::vector<IrReg> comps) {
   for (IrReg& c : comps) {
     const IrReg kept = fresh();
-    emit(Op::MOV, {kept, c});
-    if (!failed_) out_.code.back().precision = precision;
+    emit(Op::MOV, {kept, c}, {}, precision);
     c = kept;
   }
   return comps;

@@ -81,14 +81,14 @@ const Value& LoweringContext::value(uint32_t id) {
   return values_[id] = v;
 }
 
-void LoweringContext::emit(Op op, std::vector<IrReg> regs, std::vector<uint16_t> imms) {
+void LoweringContext::emit(Op op, std::vector<IrReg> regs, std::vector<uint16_t> imms, Precision precision) {
   if (failed_) return;
   if (out_.code.size() >= limits_.maxIrInstructions) {
     fail("the shader lowers to more than maxIrInstructions = " + std::to_string(limits_.maxIrInstructions) +
          " instructions");
     return;
   }
-  out_.code.push_back({op, std::move(regs), std::move(imms), line_});
+  out_.code.push_back({op, std::move(regs), std::move(imms), line_, precision});
 }
 
 IrReg LoweringContext::op1(Op op, IrReg a) {

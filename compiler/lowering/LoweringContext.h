@@ -66,7 +66,8 @@ class LoweringContext {
   IrReg constantI(int32_t i) { return constant(uint32_t(i)); }
 
   // Emission.
-  void emit(vm::Op op, std::vector<IrReg> regs, std::vector<uint16_t> imms = {});
+  void emit(vm::Op op, std::vector<IrReg> regs, std::vector<uint16_t> imms = {},
+            Precision precision = Precision::High);
   IrReg op1(vm::Op op, IrReg a);
   IrReg op2(vm::Op op, IrReg a, IrReg b);
   IrReg op3(vm::Op op, IrReg a, IrReg b, IrReg c);
