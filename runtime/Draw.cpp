@@ -27,6 +27,29 @@ vm::Executor& executor(vm::Backend backend) {
   return *e;
 }
 
+// Streams whose rows lie side by side in one buffer and whose registers
+// follow on, merged into one: an interleaved vertex's attributes are then
+// moved as one row, four words at a time, where a three-component
+// attribute alone would go word by word. The bits are the same.
+template <class Stream> bool followsOn(const Stream& a, const Stream& b) {
+  return a.stride != 0 && b.stride == a.stride && b.ids == a.ids &&
+         static_cast<const uint8_t*>(b.base) == static_cast<const uint8_t*>(a.base) + 4 * size_t(a.components) &&
+         b.firstRegister == a.firstRegister + a.components;
+}
+template <class Stream, class Mergeable> void mergeFollowingStreams(std::vector<Stream>& streams, Mergeable mergeable) {
+  for (size_t i = 0; i < streams.size(); ++i)
+    for (size_t j = 0; j < streams.size();) {
+      if (j != i && mergeable(streams[i]) && mergeable(streams[j]) && followsOn(streams[i], streams[j])) {
+        streams[i].components += streams[j].components;
+        streams.erase(streams.begin() + std::ptrdiff_t(j));
+        if (j < i) --i;
+        j = 0;
+      } else {
+        ++j;
+      }
+    }
+}
+
 }  // namespace
 
 // A chunk's converted inputs, vertex ids and quads, one set a thread, kept
@@ -252,6 +275,7 @@ void ProgramState::run(Stage stage, const uint32_t* ids, size_t first, size_t co
       }
       buf.inputs.push_back(stream);
     }
+    mergeFollowingStreams(buf.inputs, [](const vm::InputStream&) { return true; });
   });
 }
 
@@ -384,6 +408,9 @@ void ProgramState::execute(Stage stage, const uint32_t* ids, size_t first, size_
         buf.outputs.push_back({base + e * out.componentStride, out.stride, chunkIds, uint32_t(b.first + e * b.stride),
                                std::min<uint32_t>(b.stride, 4u), 4, out.format});
     }
+    mergeFollowingStreams(buf.outputs, [](const vm::OutputStream& s) {
+      return s.format == vm::OutputFormat::Words && s.componentStride == 4;
+    });
     vm::Invocations calls{n, buf.inputs.data(), buf.inputs.size(), buf.outputs.data(), buf.outputs.size(), nullptr};
     if (stage == Stage::Fragment && discard_) calls.killed = discard_ + first + start;
     if (buf.quads.quads) calls.quads = &buf.quads;

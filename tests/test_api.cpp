@@ -847,6 +847,80 @@ TEST(Api, PlanarInterleavedAndSeparateOutputsAgree) {
   }
 }
 
+// Attributes side by side in one buffer move as one row (the runtime merges
+// their streams), four words at a time with the last group overlapping
+// when a row is not a multiple of four: rows of 10 and 5 words, and the
+// same attributes in an order their registers do not follow, on every
+// backend, direct and indexed, whole batches and a partial last one.
+TEST(Api, InterleavedRowsOfAnyWidthAgreeWithTheShader) {
+  const std::string source =
+      "#version 300 es\nin vec3 a;\nin vec2 b;\nin vec4 c;\nin float d;\n"
+      "out vec3 va;\nout vec2 vb;\nout float vd;\n"
+      "void main() { va = a * 2.0; vb = b + d; vd = d * 3.0; gl_Position = c.wzyx; }\n";
+  constexpr size_t kCount = 203;  // six batches of 32 and a partial one
+  std::vector<uint16_t> indices;
+  for (size_t i = 0; i < 150; ++i) indices.push_back(uint16_t((i * 37) % kCount));
+  const char* inputNames[4] = {"a", "b", "c", "d"};
+  const int inputWidth[4] = {3, 2, 4, 1};
+  const char* outputNames[4] = {"va", "vb", "vd", "gl_Position"};
+  const int outputWidth[4] = {3, 2, 1, 4};
+  for (const std::string& backend : backendNames()) {
+    std::optional<Context> context;
+    try {
+      context.emplace(1, backend.c_str());
+    } catch (const Error&) {
+      continue;  // this CPU lacks the backend
+    }
+    const Program program(*context, Shader::glsl(source));
+    State state(program);
+    // Three layouts of one vertex's 10 floats: a, b, d, c (the order of
+    // their registers: one row of 10), a, b, c, d, and d, c, b, a.
+    const int orders[3][4] = {{0, 1, 3, 2}, {0, 1, 2, 3}, {3, 2, 1, 0}};
+    for (const auto& order : orders) {
+      size_t offset[4];
+      for (int k = 0, at = 0; k < 4; ++k) {
+        offset[order[k]] = size_t(at);
+        at += inputWidth[order[k]];
+      }
+      std::vector<float> vertices(kCount * 10);
+      for (size_t i = 0; i < vertices.size(); ++i) vertices[i] = float(i % 977) * 0.125f - 20.0f;
+      for (int i = 0; i < 4; ++i)
+        state.input(V, inputNames[i], vertices.data(), vertices.size() * 4,
+                    {inputWidth[i], LVM_COMPONENT_FLOAT, false, 40, offset[i] * 4});
+      auto in = [&](int i, size_t v, int c) { return vertices[v * 10 + offset[i] + size_t(c)]; };
+      auto expected = [&](int o, size_t v, int c) {
+        switch (o) {
+          case 0: return in(0, v, c) * 2.0f;
+          case 1: return in(1, v, c) + in(3, v, 0);
+          case 2: return in(3, v, 0) * 3.0f;
+          default: return in(2, v, 3 - c);
+        }
+      };
+      // Outputs side by side, 10 words and a word of padding a vertex (an
+      // 11-word row: one group of 4 and an overlapping one, then 3 words).
+      std::vector<float> outputs(kCount * 11);
+      const size_t outputOffset[4] = {0, 3, 5, 6};
+      for (int o = 0; o < 4; ++o)
+        state.output(V, outputNames[o], outputs.data() + outputOffset[o], 44, outputs.size() * 4 - outputOffset[o] * 4);
+      for (bool indexed : {false, true}) {
+        SCOPED_TRACE(backend + " order " + std::to_string(order[0]) + std::to_string(order[1]) + std::to_string(order[2]) +
+                     std::to_string(order[3]) + (indexed ? " indexed" : " direct"));
+        std::fill(outputs.begin(), outputs.end(), -7.0f);
+        if (indexed) state.drawIndexed(indices.data(), LVM_INDEX_UINT16, indices.size());
+        else state.draw(V, 0, kCount);
+        for (size_t v = 0; v < kCount; ++v) {
+          const bool shaded = !indexed || std::find(indices.begin(), indices.end(), uint16_t(v)) != indices.end();
+          for (int o = 0; o < 4; ++o)
+            for (int c = 0; c < outputWidth[o]; ++c)
+              ASSERT_EQ(outputs[v * 11 + outputOffset[o] + size_t(c)], shaded ? expected(o, v, c) : -7.0f)
+                  << outputNames[o] << "[" << c << "] of vertex " << v;
+          ASSERT_EQ(outputs[v * 11 + 10], -7.0f) << "the padding of vertex " << v;
+        }
+      }
+    }
+  }
+}
+
 // LVM_PROGRAM_TRACE keeps each pass's output: the passes that ran, by
 // name, and none without the flag or for a pass that did not run.
 TEST(Api, TracedProgramsKeepEachPassOutput) {

@@ -215,6 +215,14 @@ template <class F> class SimdInterpreter {
     loaded_ = plan.id;
   }
 
+  // Overlapping groups: a row of 4k + r components (k >= 1) moves as k + 1
+  // groups of four, the last starting at components - 4 so that it ends
+  // with the row and moves r words twice, the same each time, instead of
+  // r words one lane at a time.
+  static uint32_t overlappingGroup(uint32_t group, uint32_t components) {
+    return group + 4 <= components ? group : components - 4;
+  }
+
   void loadBatch(size_t first, uint32_t n) {
     batchBits_ = n == 32 ? ~0u : (1u << n) - 1;
     alignas(64) int32_t lanes[W];
@@ -235,14 +243,17 @@ template <class F> class SimdInterpreter {
         return static_cast<const uint8_t*>(s.base) + (s.ids ? s.ids[first + l] : first + l) * s.stride;
       };
       uint32_t c = 0;
-      if (n == W)  // a whole batch: four components of four rows at a time
+      if (n == W && s.components >= 4) {  // a whole batch: four components of four rows at a time
         for (uint32_t l = 0; l < W; l += 4) {
           const uint8_t* const four[4] = {row(l), row(l + 1), row(l + 2), row(l + 3)};
-          for (c = 0; c + 4 <= s.components; c += 4) {
-            const uint8_t* const at[4] = {four[0] + 4 * c, four[1] + 4 * c, four[2] + 4 * c, four[3] + 4 * c};
-            rowsToLanes(at, reg(uint16_t(inputBase_ + s.firstRegister + c)) + l, W);
+          for (uint32_t group = 0; group < s.components; group += 4) {
+            const uint32_t g = overlappingGroup(group, s.components);
+            const uint8_t* const at[4] = {four[0] + 4 * g, four[1] + 4 * g, four[2] + 4 * g, four[3] + 4 * g};
+            rowsToLanes(at, reg(uint16_t(inputBase_ + s.firstRegister + g)) + l, W);
           }
         }
+        c = s.components;
+      }
       for (; c < s.components; ++c) {
         uint32_t* dst = reg(uint16_t(inputBase_ + s.firstRegister + c));
         for (uint32_t l = 0; l < W; ++l) {
@@ -410,14 +421,17 @@ template <class F> class SimdInterpreter {
         continue;
       }
       uint32_t c = 0;
-      if (n == W && s.componentStride == 4)
+      if (n == W && s.componentStride == 4 && s.components >= 4) {
         for (uint32_t l = 0; l < W; l += 4) {
           uint8_t* const four[4] = {row(l), row(l + 1), row(l + 2), row(l + 3)};
-          for (c = 0; c + 4 <= s.components; c += 4) {
-            uint8_t* const at[4] = {four[0] + 4 * c, four[1] + 4 * c, four[2] + 4 * c, four[3] + 4 * c};
-            lanesToRows(reg(uint16_t(outputBase_ + s.firstRegister + c)) + l, W, at);
+          for (uint32_t group = 0; group < s.components; group += 4) {
+            const uint32_t g = overlappingGroup(group, s.components);
+            uint8_t* const at[4] = {four[0] + 4 * g, four[1] + 4 * g, four[2] + 4 * g, four[3] + 4 * g};
+            lanesToRows(reg(uint16_t(outputBase_ + s.firstRegister + g)) + l, W, at);
           }
         }
+        c = s.components;
+      }
       for (; c < s.components; ++c) {
         const uint32_t* src = reg(uint16_t(outputBase_ + s.firstRegister + c));
         for (uint32_t l = 0; l < n; ++l) std::memcpy(row(l) + c * s.componentStride, &src[l], 4);
