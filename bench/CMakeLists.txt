@@ -15,10 +15,12 @@ target_compile_definitions(lanevm_bench_support PUBLIC LANEVM_SOURCE_DIR="${PROJ
 
 # One binary, so that every lanevm and native figure of a run comes from the same run.
 add_executable(lanevm_bench NativeScalar.cpp NativeAvx2.cpp bench_api.cpp bench_backends.cpp bench_compile.cpp
-                            bench_divergence.cpp bench_fetch.cpp bench_fragments.cpp bench_interpreter.cpp bench_tools.cpp)
+                            bench_divergence.cpp bench_fetch.cpp bench_fragments.cpp bench_interpreter.cpp bench_profile.cpp
+                            bench_tools.cpp)
 # bench_interpreter measures the interpreter beneath the API, and the
 # native AVX2 baseline borrows the VM's lane maths: those two see the internals.
-target_link_libraries(lanevm_bench PRIVATE lanevm_bench_support lanevm_compiler lanevm_vm benchmark::benchmark_main)
+target_link_libraries(lanevm_bench PRIVATE lanevm_bench_support lanevm_compiler lanevm_vm nlohmann_json::nlohmann_json
+                                   benchmark::benchmark_main)
 # The native AVX2 baseline alone is built for AVX2 (and may fuse into FMA).
 set_source_files_properties(NativeAvx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=fast")
 

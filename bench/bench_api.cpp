@@ -15,6 +15,8 @@ void runThreads(benchmark::State& state, const char* shader, uint32_t threads) {
   if (!d) d = bench::prepareDraw(bench::makeScene(shader, 1000000), "avx2", threads);
   if (!d) return state.SkipWithError("this CPU lacks AVX2");
   bench::runDraws(state, *d);
+  // What a vertex moves to and from memory, for the report's bandwidth.
+  state.counters["bytes/vertex"] = double(d->vertexFloats + d->outputFloats) * 4;
 }
 
 void runDrawCall(benchmark::State& state, const char* shader) {

@@ -134,30 +134,86 @@ def divergence_costs(m, backend):
     }
 
 
+COSTLY_OPCODES = {"pow", "exp", "exp2", "log", "log2", "sin", "cos", "tan", "asin", "acos", "atan", "atan2",
+                  "fdiv", "sqrt", "rsq", "nrm3", "nrm4", "tex2d", "texcube"}
+
+
+def shader_profile(m, s):
+    """Where a seed shader's draw goes (bench/bench_profile.cpp): the
+    instructions a batch ran and the opcodes run most, from lanevm's
+    profiler, and the share of vertex I/O, from its I/O twin's time."""
+    p = m.get(f"profile/{s}/iterations:1")
+    if not p:
+        return "no profile in this run"
+    mix = sorted(((v, k[len("opcode:"):]) for k, v in p.items() if k.startswith("opcode:")), reverse=True)
+    # The four run most, and the costly ones (tens of cycles each, where
+    # most opcodes take a few) wherever they rank.
+    shown = mix[:4] + [(v, k) for v, k in mix[4:] if k.split(".")[0] in COSTLY_OPCODES]
+    text = f"{p['instructions']:.0f} instructions a batch of 16 (" + ", ".join(f"{k} {v:.0%}" for v, k in shown) + ")"
+    if "twin_instructions" not in p:
+        return text
+    io = ratio(rate(m, f"{s}/avx2/4096"), rate(m, f"io/{s}/avx2/4096"))
+    if io is not None:
+        text += f"; vertex I/O at most {io:.0%} of the draw (its I/O twin, {p['twin_instructions']:.0f} instructions)"
+    return text
+
+
+def thread_profile(m, s):
+    """A 2-thread draw's memory traffic, beside the shader's profile."""
+    b = m.get(f"threads/{s}/2/real_time")
+    if not b or "bytes/vertex" not in b:
+        return shader_profile(m, s)
+    return (f"{b['bytes/vertex']:.0f} bytes a vertex read and written, {b['bytes/vertex'] * b['vertices/s'] / 1e9:.1f} GB/s "
+            f"on 2 threads; " + shader_profile(m, s))
+
+
+def compile_profile(m, s):
+    p = m.get(f"compile-passes/{s}/iterations:5")
+    if not p:
+        return "no pass timings in this run"
+    passes = sorted(((v, k[len("pass:"):]) for k, v in p.items() if k.startswith("pass:")), reverse=True)
+    return "slowest passes: " + ", ".join(f"{k} {v:.0%}" for v, k in passes)
+
+
+def divergence_profile(m, backend):
+    """What a coherent branch adds to a batch over the same if on a uniform."""
+    coherent = seconds_per_vertex(m, f"divergence/{backend}/mixed:0.000")
+    uniform = seconds_per_vertex(m, f"divergence/{backend}/uniform")
+    if not coherent or not uniform:
+        return ""
+    return f"a coherent branch costs {(coherent - uniform) * 16 * 1e9:.0f} ns a batch of 16 more than a uniform one"
+
+
 def targets(m, backend="avx2"):
-    """(target, measured, met) rows; None measured when a figure is missing."""
+    """(target, measured, met, profile) rows; None measured when a figure is
+    missing; the profile says where the time goes, for a missed target."""
     rows = []
     for s in sorted(NATIVE, key=SHADERS.index):
         r = ratio(rate(m, f"{s}/{backend}/{BIG}"), rate(m, f"{s}/native-avx2/{BIG}"))
-        rows.append((f"{s}: AVX2 ≥ 0.5× native AVX2", r, r is not None and r >= 0.5))
+        rows.append((f"{s}: AVX2 ≥ 0.5× native AVX2", r, r is not None and r >= 0.5, shader_profile(m, s)))
     for s in SHADERS:
         llvm, soft = mesa_ratio(m, s, "llvmpipe", backend), mesa_ratio(m, s, "softpipe", backend)
-        rows.append((f"{s}: ≥ 2× llvmpipe", llvm, llvm is not None and llvm >= 2))
-        rows.append((f"{s}: ≥ 30× softpipe", soft, soft is not None and soft >= 30))
+        rows.append((f"{s}: ≥ 2× llvmpipe", llvm, llvm is not None and llvm >= 2, shader_profile(m, s)))
+        rows.append((f"{s}: ≥ 30× softpipe", soft, soft is not None and soft >= 30, shader_profile(m, s)))
+    for s in SHADERS:
+        r = ratio(rate(m, f"{s}/avx512/{BIG}"), rate(m, f"{s}/avx2/{BIG}"))
+        rows.append((f"{s}: AVX-512 ≥ AVX2", r, r is not None and r >= 1, shader_profile(m, s)))
     for s in THREADED:
         r = thread_scaling(m, s)
-        rows.append((f"{s}: 2 threads ≥ 1.8× one thread", r, r is not None and r >= 1.8))
+        rows.append((f"{s}: 2 threads ≥ 1.8× one thread", r, r is not None and r >= 1.8, thread_profile(m, s)))
     d = divergence_costs(m, backend)
     for name, limit in (("mixed / (then + else)", 1.1), ("uniform / then", 1.05), ("coherent / uniform", 1.1)):
-        rows.append((f"divergence, {name} ≤ {limit}", d[name], d[name] is not None and d[name] <= limit))
+        rows.append((f"divergence, {name} ≤ {limit}", d[name], d[name] is not None and d[name] <= limit,
+                     divergence_profile(m, backend)))
     for s in FRAGMENT_SCENES:
         r = fragment_ratio(m, s)
-        rows.append((f"fragments, {s}: the plane path ≥ 1× llvmpipe, one thread", r, r is not None and r >= 1))
+        rows.append((f"fragments, {s}: the plane path ≥ 1× llvmpipe, one thread", r, r is not None and r >= 1,
+                     shader_profile(m, s)))
     for s in SHADERS:
         b = m.get(f"compile/{s}/real_time")
         limit = 50 if s == "fixed_function.vert" else 5
         ms = seconds(b) * 1e3 if b else None
-        rows.append((f"compile {s} ≤ {limit} ms", ms, ms is not None and ms <= limit))
+        rows.append((f"compile {s} ≤ {limit} ms", ms, ms is not None and ms <= limit, compile_profile(m, s)))
     return rows
 
 
@@ -222,11 +278,16 @@ def report(m, contexts):
     out.append("")
     out.append("### Targets (AVX2 backend, 1,000,000 vertices)")
     out.append("")
-    out.append("| target | measured | |")
-    out.append("| --- | --- | --- |")
-    for name, value, met in targets(m):
+    out.append("Beside every missed target, the profile behind it: what the draw ran (lanevm's profiler, AVX2, "
+               "4,096 vertices) and the share of vertex I/O (an I/O twin with the shader's inputs and outputs "
+               "and nothing between, drawn through the same buffers), or the compile's slowest passes.")
+    out.append("")
+    out.append("| target | measured | | where the time goes |")
+    out.append("| --- | --- | --- | --- |")
+    for name, value, met, profile in targets(m):
         shown = "–" if value is None else (f"{value:.2f} ms" if "compile" in name else times(value))
-        out.append(f"| {name} | {shown} | {'met' if met else ('missed' if value is not None else 'not measured')} |")
+        verdict = "met" if met else ("missed" if value is not None else "not measured")
+        out.append(f"| {name} | {shown} | {verdict} | {profile if verdict == 'missed' else ''} |")
     out.append("")
     targets_end = len(out)
     out.append("### Threads and draw calls (AVX2, through the API)")

@@ -5,6 +5,7 @@
 #include <pthread.h>
 
 #include <array>
+#include <chrono>
 #include <cstdlib>
 #include <functional>
 
@@ -301,11 +302,14 @@ constexpr Pass kBackEnd[] = {
      }},
 };
 
-// The passes in order, each traced and validated as its entry says.
+// The passes in order, each timed, and traced and validated as its entry says.
 template <size_t N>
 bool runPasses(const Pass (&passes)[N], Work& w) {
   for (const Pass& p : passes) {
-    if (!p.run(w)) return false;
+    const auto start = std::chrono::steady_clock::now();
+    const bool ran = p.run(w);
+    w.result.timings.push_back({p.name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+    if (!ran) return false;
     if (w.options.trace && p.print) {
       std::string text = p.print(w);
       if (!text.empty()) w.result.trace.push_back({p.name, std::move(text)});

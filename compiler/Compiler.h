@@ -28,12 +28,19 @@ struct PassOutput {
   std::string text;
 };
 
+// How long one pass of a compile took, on the compiler's thread.
+struct PassTime {
+  const char* pass;  // its name in the pass table
+  double seconds;
+};
+
 struct CompiledShader {
   Diagnostics diagnostics;   // errors make the result unusable; warnings do not
   Reflection reflection;
   std::vector<uint32_t> spirv;  // validated; optimised unless asked not to
   std::optional<vm::VerifiedCode> program;  // the bytecode, verified once, by the emitter
   std::vector<PassOutput> trace;  // with CompileOptions::trace: the passes that ran, in order
+  std::vector<PassTime> timings;  // every pass that ran, in order (the profile of a compile)
 
   bool ok() const { return !hasErrors(diagnostics) && program.has_value(); }
 };

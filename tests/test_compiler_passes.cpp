@@ -515,6 +515,34 @@ TEST(Pipeline, TraceKeepsEachPassInOrder) {
   EXPECT_NE(shader.trace.back().text.find(" r0"), std::string::npos);         // allocated registers
 }
 
+// Every pass that ran is timed, in the table's order: the traced ones among
+// them in kTracedPasses' order, and a compile that stops at a pass times
+// the passes up to it and no further.
+TEST(Pipeline, EachPassThatRanIsTimedInOrder) {
+  const auto shader = compiler::compileGlsl(readSample("spot_light.vert"), compiler::CompileOptions());
+  ASSERT_TRUE(shader.ok());
+  std::vector<std::string> timed;
+  double total = 0;
+  for (const auto& t : shader.timings) {
+    timed.push_back(t.pass);
+    EXPECT_GE(t.seconds, 0.0) << t.pass;
+    total += t.seconds;
+  }
+  EXPECT_GT(total, 0.0);
+  EXPECT_EQ(timed.back(), "emit");
+  size_t next = 0;  // the traced passes appear among the timed ones, in order
+  for (const std::string& pass : timed)
+    if (next < compiler::kTracedPasses.size() && pass == compiler::kTracedPasses[next]) ++next;
+  EXPECT_EQ(next, compiler::kTracedPasses.size());
+  const auto broken = compiler::compileGlsl("void main() { gl_Position = vec4(undeclared); }", compiler::CompileOptions());
+  ASSERT_FALSE(broken.ok());
+  ASSERT_FALSE(broken.timings.empty());
+  EXPECT_LT(broken.timings.size(), shader.timings.size());
+  EXPECT_EQ(std::find_if(broken.timings.begin(), broken.timings.end(),
+                         [](const compiler::PassTime& t) { return std::string(t.pass) == "emit"; }),
+            broken.timings.end());
+}
+
 ::testing::AssertionResult failsWith(const char* sample, const compiler::Limits& limits, const std::string& text) {
   auto shader = compile(readSample(sample), Stage::Vertex, compiler::Mode::Auto, limits);
   const std::string log = compiler::format(shader.diagnostics);
