@@ -163,8 +163,10 @@ def thread_profile(m, s):
     b = m.get(f"threads/{s}/2/real_time")
     if not b or "bytes/vertex" not in b:
         return shader_profile(m, s)
+    copy = m.get("memory/copy/2/real_time")
+    ceiling = f" (memcpy on the same pool: {copy['bytes/s'] / 1e9:.1f} GB/s)" if copy else ""
     return (f"{b['bytes/vertex']:.0f} bytes a vertex read and written, {b['bytes/vertex'] * b['vertices/s'] / 1e9:.1f} GB/s "
-            f"on 2 threads; " + shader_profile(m, s))
+            f"on 2 threads{ceiling}; " + shader_profile(m, s))
 
 
 def compile_profile(m, s):
