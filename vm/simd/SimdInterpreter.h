@@ -215,12 +215,34 @@ template <class F> class SimdInterpreter {
     loaded_ = plan.id;
   }
 
-  // Overlapping groups: a row of 4k + r components (k >= 1) moves as k + 1
-  // groups of four, the last starting at components - 4 so that it ends
-  // with the row and moves r words twice, the same each time, instead of
-  // r words one lane at a time.
-  static uint32_t overlappingGroup(uint32_t group, uint32_t components) {
-    return group + 4 <= components ? group : components - 4;
+  // A whole batch of a stream's rows, four rows and four components at a
+  // time: move(at, g, l) gets the addresses of component g of rows l to
+  // l + 3. Two things keep it cheap:
+  //   - overlapping groups: a row of 4k + r components (k >= 1) moves as
+  //     k + 1 groups of four, the last starting at components - 4, so that
+  //     it ends with the row and moves r words twice, the same each time,
+  //     instead of r words one lane at a time;
+  //   - rows one stride apart (no ids) are instantiated apart from indexed
+  //     rows, so that the common case computes no index a row.
+  template <class Byte, class Stream, class Move> static void forEachRowGroup(const Stream& s, size_t first, Move move) {
+    Byte* const base = static_cast<Byte*>(s.base);
+    const auto groups = [&](auto row) {
+      for (uint32_t l = 0; l < W; l += 4) {
+        Byte* const four[4] = {row(l), row(l + 1), row(l + 2), row(l + 3)};
+        for (uint32_t group = 0; group < s.components; group += 4) {
+          const uint32_t g = group + 4 <= s.components ? group : s.components - 4;
+          Byte* const at[4] = {four[0] + 4 * g, four[1] + 4 * g, four[2] + 4 * g, four[3] + 4 * g};
+          move(at, g, l);
+        }
+      }
+    };
+    if (s.ids) {
+      groups([&](uint32_t l) { return base + size_t(s.ids[first + l]) * s.stride; });
+    } else {
+      Byte* const rows = base + first * s.stride;
+      const size_t stride = s.stride;
+      groups([rows, stride](uint32_t l) { return rows + l * stride; });
+    }
   }
 
   void loadBatch(size_t first, uint32_t n) {
@@ -244,14 +266,10 @@ template <class F> class SimdInterpreter {
       };
       uint32_t c = 0;
       if (n == W && s.components >= 4) {  // a whole batch: four components of four rows at a time
-        for (uint32_t l = 0; l < W; l += 4) {
-          const uint8_t* const four[4] = {row(l), row(l + 1), row(l + 2), row(l + 3)};
-          for (uint32_t group = 0; group < s.components; group += 4) {
-            const uint32_t g = overlappingGroup(group, s.components);
-            const uint8_t* const at[4] = {four[0] + 4 * g, four[1] + 4 * g, four[2] + 4 * g, four[3] + 4 * g};
-            rowsToLanes(at, reg(uint16_t(inputBase_ + s.firstRegister + g)) + l, W);
-          }
-        }
+        uint32_t* const to = reg(uint16_t(inputBase_ + s.firstRegister));
+        forEachRowGroup<const uint8_t>(s, first, [&](const uint8_t* const at[4], uint32_t g, uint32_t l) {
+          rowsToLanes(at, to + g * W + l, W);
+        });
         c = s.components;
       }
       for (; c < s.components; ++c) {
@@ -422,14 +440,10 @@ template <class F> class SimdInterpreter {
       }
       uint32_t c = 0;
       if (n == W && s.componentStride == 4 && s.components >= 4) {
-        for (uint32_t l = 0; l < W; l += 4) {
-          uint8_t* const four[4] = {row(l), row(l + 1), row(l + 2), row(l + 3)};
-          for (uint32_t group = 0; group < s.components; group += 4) {
-            const uint32_t g = overlappingGroup(group, s.components);
-            uint8_t* const at[4] = {four[0] + 4 * g, four[1] + 4 * g, four[2] + 4 * g, four[3] + 4 * g};
-            lanesToRows(reg(uint16_t(outputBase_ + s.firstRegister + g)) + l, W, at);
-          }
-        }
+        const uint32_t* const from = reg(uint16_t(outputBase_ + s.firstRegister));
+        forEachRowGroup<uint8_t>(s, first, [&](uint8_t* const at[4], uint32_t g, uint32_t l) {
+          lanesToRows(from + g * W + l, W, at);
+        });
         c = s.components;
       }
       for (; c < s.components; ++c) {
