@@ -489,6 +489,84 @@ TEST(Api, FiltersWrapModesAndMipmaps) {
   EXPECT_EQ(sampleAt(d, tex, {0.75f, 0.5f}, 1), glm::vec4(0, 0, 0, 1));
 }
 
+// The *Offset lookups of GLSL ES 3.00 §8.8 move a lookup by whole texels in
+// the texel space of the level sampled (GL ES 3.0 3.8.10), before wrapping;
+// texelFetchOffset adds the offset to the texel's coordinates. A 4x4
+// texture whose red is x + 4y, so that each texel names itself.
+TEST(Api, TexelOffsetsMoveLookupsByWholeTexelsOfTheLevel) {
+  Draw d("#version 300 es\nuniform sampler2D s;\nin vec3 a;\nout vec4 v0, v1, v2, v3, v4;\nvoid main() {\n"
+         "  v0 = textureLodOffset(s, a.xy, a.z, ivec2(1, 0));\n"
+         "  v1 = textureOffset(s, a.xy, ivec2(-1, 2));\n"
+         "  v2 = texelFetchOffset(s, ivec2(a.xy * 4.0), 0, ivec2(1, 1));\n"
+         "  v3 = textureGradOffset(s, a.xy, vec2(0.0), vec2(0.0), ivec2(0, -1));\n"
+         "  v4 = textureProjOffset(s, vec3(a.xy * 2.0, 2.0), ivec2(2, 0));\n"
+         "  gl_Position = vec4(0.0);\n}\n");
+  float texels[16 * 4];
+  for (int i = 0; i < 16; ++i) {
+    const float texel[4] = {float(i), 0, 0, 1};
+    std::memcpy(texels + 4 * i, texel, sizeof texel);
+  }
+  Texture tex(d.context, LVM_TEXTURE_2D);
+  tex.image(LVM_FACE_2D, 0, LVM_RGBA32F, 4, 4, texels, sizeof texels);
+  tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
+  tex.parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
+  d.state.bindTexture(0, tex);
+  auto lookups = [&](glm::vec2 uv, float lod) {
+    const float data[3] = {uv.x, uv.y, lod};
+    check(lvm_input_pointer(d.state.get(), V, d.input("a"), 3, LVM_COMPONENT_FLOAT, 0, 0, data, sizeof data, 0));
+    d.run(1);
+    return std::vector<float>{d.out("v0", 0).x, d.out("v1", 0).x, d.out("v2", 0).x, d.out("v3", 0).x, d.out("v4", 0).x};
+  };
+  // From texel (1, 1): (2, 1), (0, 3), (2, 2) fetched, (1, 0), and (3, 1) after the divide.
+  EXPECT_EQ(lookups({0.375f, 0.375f}, 0), (std::vector<float>{6, 12, 10, 1, 7}));
+  // Past the edge the offset texel wraps: (3, 0) + (1, 0) repeats to (0, 0), clamps to (3, 0).
+  EXPECT_EQ(lookups({0.875f, 0.125f}, 0)[0], 0.0f);
+  tex.parameter(LVM_TEXTURE_WRAP_S, LVM_CLAMP_TO_EDGE);
+  EXPECT_EQ(lookups({0.875f, 0.125f}, 0)[0], 3.0f);
+  // texelFetchOffset past the level is 0, as texelFetch is.
+  EXPECT_EQ(lookups({0.875f, 0.875f}, 0)[2], 0.0f);
+  // Linear: the four texels around (0.5, 0.5), moved one to the right: 6, 7, 10 and 11.
+  tex.parameter(LVM_TEXTURE_MAG_FILTER, LVM_LINEAR);
+  EXPECT_EQ(lookups({0.5f, 0.5f}, 0)[0], 8.5f);
+  // At level 1 (2x2 of box-filtered texels: 2.5, 4.5 / 10.5, 12.5) the
+  // offset is one of that level's texels: (0, 0) + (1, 0) is 4.5.
+  tex.generateMipmap();
+  tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST_MIPMAP_NEAREST);
+  EXPECT_EQ(lookups({0.375f, 0.375f}, 1)[0], 4.5f);
+
+  // Offsets outside MIN_PROGRAM_TEXEL_OFFSET (-8) and MAX_PROGRAM_TEXEL_OFFSET (7) are compile errors.
+  const std::string outside = "#version 300 es\nuniform sampler2D s;\nin vec2 a;\nout vec4 v;\n"
+                              "void main() { v = textureOffset(s, a, ivec2(OFFSET)); gl_Position = vec4(0.0); }\n";
+  for (const char* offset : {"-8, 7", "8, 0", "0, -9"}) {
+    std::string source = outside;
+    source.replace(source.find("OFFSET"), 6, offset);
+    lvm_program* program = nullptr;
+    lvm_program_desc desc{};
+    desc.vertex.kind = LVM_SOURCE_GLSL;
+    desc.vertex.data = source.data();
+    desc.vertex.size = source.size();
+    const lvm_status status = lvm_program_create(d.context.get(), &desc, &program);
+    if (std::string(offset) == "-8, 7") {
+      EXPECT_EQ(status, LVM_OK) << lvm_last_error();
+    } else {
+      EXPECT_TRUE(fails(status, LVM_ERROR_COMPILE, "texel offset")) << offset;
+    }
+    lvm_program_destroy(program);
+  }
+  // Every form compiles in a fragment shader too, where the implicit ones take the quad's derivatives.
+  const Program fragment(d.context, Shader(),
+                         Shader::glsl("#version 300 es\nprecision highp float;\nuniform sampler2D s;\nin vec2 uv;\n"
+                                      "out vec4 color;\nvoid main() {\n"
+                                      "  color = textureOffset(s, uv, ivec2(1, -2)) + textureOffset(s, uv, ivec2(1), 0.5)\n"
+                                      "    + textureLodOffset(s, uv, 1.0, ivec2(7, -8)) + textureProjOffset(s, vec3(uv, 2.0), ivec2(0, 3))\n"
+                                      "    + textureGradOffset(s, uv, vec2(0.1), vec2(0.2), ivec2(-1, 1))\n"
+                                      "    + textureProjLodOffset(s, vec4(uv, 0.0, 2.0), 0.0, ivec2(1, 0))\n"
+                                      "    + textureProjGradOffset(s, vec3(uv, 1.0), vec2(0.0), vec2(0.0), ivec2(0, 1))\n"
+                                      "    + texelFetchOffset(s, ivec2(uv), 0, ivec2(2, 2));\n}\n",
+                                      "offsets.frag"));
+  EXPECT_TRUE(lvm_program_has_stage(fragment.get(), F));
+}
+
 TEST(Api, CubeMapsAndTargets) {
   Draw d("uniform samplerCube s;\nattribute vec3 a;\nvarying vec4 v;\n"
          "void main() { v = textureCubeLod(s, a, 0.0); gl_Position = vec4(0.0); }\n");

@@ -603,10 +603,6 @@ TEST(FeaturesOutOfReach, SamplersOtherThanFloat2DAndCubeAreRefusedByKind) {
                                 Stage::Fragment);
     EXPECT_TRUE(failsAt(shader, 0, 0, kind)) << body;
   }
-  EXPECT_TRUE(failsAt(compile("#version 300 es\nprecision highp float;\nuniform sampler2D s;\nout vec4 o;\n"
-                              "void main() { o = textureOffset(s, vec2(0.5), ivec2(1)); }\n",
-                              Stage::Fragment),
-                      5, 0, "offsets are not supported"));
 }
 
 // Appendix A asks attributes to be indexed by constant-index expressions,

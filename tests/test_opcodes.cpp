@@ -595,7 +595,7 @@ TEST(Opcodes, EveryOpcodeIsTested) {
       "ult", "ule", "and", "or", "xor", "shl", "shr", "ushr", "mad", "mix", "clamp", "smoothstep", "select", "dp3",
       "dp4", "nrm3", "ldx", "ldx4", "stx", "tex2d", "tex2d.bias", "tex2d.lod", "texcube", "texcube.bias", "texcube.lod", "texsize", "texfetch", "if",
       "else", "endif", "loop", "break", "break.if", "break.ifnot", "continue", "loopcont", "endloop", "ret", "kill",
-      "dfdx", "dfdy", "tex2d.grad", "texcube.grad"};
+      "dfdx", "dfdy", "tex2d.grad", "texcube.grad", "tex2d.lod.offset", "tex2d.grad.offset"};
   for (uint32_t op = 0; op < vm::kOpCount; ++op)
     EXPECT_TRUE(tested.count(vm::kOpInfo[op].mnemonic)) << vm::kOpInfo[op].mnemonic << " has no test";
 }
@@ -830,8 +830,9 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
   auto lod = [&] { return gen() % 5 == 0 ? specials[gen() % std::size(specials)] : 8.0f * unit(gen) - 2.0f; };
   auto gradient = [&] { return gen() % 6 == 0 ? specials[gen() % std::size(specials)] : (unit(gen) - 0.5f) * 0.5f; };
 
-  // Inputs: s, t, r, lod, then six gradients; each lookup to its own outputs.
-  ProgramBuilder b(10, 24, 0, {}, 0, Stage::Fragment);
+  // Inputs: s, t, r, lod, six gradients, then two texel offsets (ints);
+  // each lookup to its own outputs.
+  ProgramBuilder b(12, 32, 0, {}, 0, Stage::Fragment);
   b.program().samplers = {{"s2d", SamplerDim::Tex2D}, {"scube", SamplerDim::Cube}};
   auto d = [&](uint32_t k) { return std::array<uint32_t, 4>{b.out(4 * k), b.out(4 * k + 1), b.out(4 * k + 2), b.out(4 * k + 3)}; };
   auto o = d(0);
@@ -847,6 +848,11 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
   b.op(vm::Op::TEXFETCH, {o[0], o[1], o[2], o[3], 0, b.in(0), b.in(1), b.in(2)});
   o = d(5);
   b.op(vm::Op::TEX2D, {o[0], o[1], o[2], o[3], 0, b.in(0), b.in(1)});
+  o = d(6);
+  b.op(vm::Op::TEX2DLODOFFSET, {o[0], o[1], o[2], o[3], 0, b.in(0), b.in(1), b.in(10), b.in(11), b.in(3)});
+  o = d(7);
+  b.op(vm::Op::TEX2DGRADOFFSET, {o[0], o[1], o[2], o[3], 0, b.in(0), b.in(1), b.in(4), b.in(5), b.in(6), b.in(7),
+                                 b.in(10), b.in(11), b.in(3)});
   std::string error;
   auto verified = b.verify(error);
   ASSERT_TRUE(verified) << error;
@@ -882,16 +888,17 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
                                    fetch ? uint32_t(int32_t(gen() % 20) - 3) : bits(coordinate()),
                                    fetch ? uint32_t(int32_t(gen() % 7) - 1) : bits(coordinate()), bits(lod())});
               for (int g = 0; g < 6; ++g) in.push_back(bits(gradient()));
+              for (int k = 0; k < 2; ++k) in.push_back(uint32_t(int32_t(gen() % 16) - 8));  // -8 to 7, GLSL's range
             }
             const std::vector<const vm::TextureView*> textures = {&tex2d, &cube};
             vm::DrawState draw;
             draw.textures = textures.data();
             draw.textureCount = textures.size();
-            std::vector<uint32_t> want(count * 24), got(count * 24);
+            std::vector<uint32_t> want(count * 32), got(count * 32);
             ASSERT_TRUE(vm::run(vm::Backend::Scalar, *verified, draw, in.data(), want.data(), nullptr, count).ok);
             ASSERT_TRUE(vm::run(GetParam(), *verified, draw, in.data(), got.data(), nullptr, count).ok);
             for (size_t i = 0; i < want.size(); ++i)
-              ASSERT_EQ(got[i], want[i]) << "round " << round << ", lane " << i / 24 << ", lookup " << (i % 24) / 4
+              ASSERT_EQ(got[i], want[i]) << "round " << round << ", lane " << i / 32 << ", lookup " << (i % 32) / 4
                                          << ", component " << i % 4;
           }
 }

@@ -143,7 +143,9 @@
   X(DFDX, 108, "dfdx", "ds", kQuad | kFragmentOnly, "dFdx(a): a at the right pixel of this lane's quad row minus a at the left (a lane's own a stands in for an inactive one)") \
   X(DFDY, 109, "dfdy", "ds", kQuad | kFragmentOnly, "dFdy(a): a at the quad's upper pixel of this lane's column minus a at the lower (likewise)")                          \
   X(TEX2DGRAD, 110, "tex2d.grad", "ddddpsssssss", kTexture, "rgba = textureGrad(slot, (s, t), (ds/dx, dt/dx), (ds/dy, dt/dy)), level of detail from the gradients plus the last operand, a bias") \
-  X(TEXCUBEGRAD, 111, "texcube.grad", "ddddpssssssssss", kTexture | kCube, "rgba = textureGrad(slot, (s, t, r), d/dx of the three, d/dy of the three), plus a bias")
+  X(TEXCUBEGRAD, 111, "texcube.grad", "ddddpssssssssss", kTexture | kCube, "rgba = textureGrad(slot, (s, t, r), d/dx of the three, d/dy of the three), plus a bias") \
+  X(TEX2DLODOFFSET, 112, "tex2d.lod.offset", "ddddpsssss", kTexture | kLod, "rgba = textureLodOffset(slot, (s, t), lod, (du, dv)), operands s, t, du, dv (ints), lod: du and dv whole texels added in each level's texel space") \
+  X(TEX2DGRADOFFSET, 113, "tex2d.grad.offset", "ddddpsssssssss", kTexture, "rgba = textureGradOffset(slot, (s, t), gradients, (du, dv)): tex2d.grad's operands, then du and dv (ints), then the bias")
 
 namespace lanevm::vm {
 

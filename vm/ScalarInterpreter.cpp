@@ -151,6 +151,15 @@ case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), g
                                                                     get<float>(o[8]), get<float>(o[9]), get<float>(o[10]),
                                                                     get<float>(o[11])).c);
         break;
+      case Op::TEX2DLODOFFSET:
+        putTexel(o, Sampler(texture(resources, o[4])).sample2D(get<float>(o[5]), get<float>(o[6]), get<float>(o[9]),
+                                                                {get<int32_t>(o[7]), get<int32_t>(o[8])}).c);
+        break;
+      case Op::TEX2DGRADOFFSET:
+        putTexel(o, Sampler(texture(resources, o[4])).sample2DGrad(get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
+                                                                    get<float>(o[8]), get<float>(o[9]), get<float>(o[10]),
+                                                                    get<float>(o[13]), {get<int32_t>(o[11]), get<int32_t>(o[12])}).c);
+        break;
       case Op::TEXCUBEGRAD: {
         const float r[3] = {get<float>(o[5]), get<float>(o[6]), get<float>(o[7])};
         const float dx[3] = {get<float>(o[8]), get<float>(o[9]), get<float>(o[10])};

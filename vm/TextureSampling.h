@@ -58,19 +58,28 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
 
   explicit TextureSampler(const TextureView* texture) : t_(texture) {}
 
+  // Texel offsets (textureOffset and the other *Offset lookups, GL ES 3.0
+  // 3.8.10): whole texels added to u and v in the texel space of each level
+  // sampled, before wrapping. Zero for the lookups without one.
+  struct Offset {
+    I u, v;
+  };
+  static Offset noOffset() { return {I(0), I(0)}; }
+
   // texture2D, texture2DLod; lod: the level of detail, or 0 to magnify.
-  Rgba sample2D(F s, F t, F lod) const {
+  Rgba sample2D(F s, F t, F lod, const Offset& offset = noOffset()) const {
     if (!usable(SamplerDim::Tex2D)) return incomplete();
-    return finish(sampleLevels(I(0), s, t, lod, t_->wrapS, t_->wrapT));
+    return finish(sampleLevels(I(0), s, t, lod, t_->wrapS, t_->wrapT, offset));
   }
 
   // textureGrad: the level of detail log2 of the larger scale factor (the
   // gradients' lengths in level 0's texels) plus the bias, through the VM's
   // own log2 so that it is the same bits on every CPU; a zero gradient
   // gives -infinity, which magnifies.
-  Rgba sample2DGrad(F s, F t, F dsdx, F dtdx, F dsdy, F dtdy, F bias) const {
+  Rgba sample2DGrad(F s, F t, F dsdx, F dtdx, F dsdy, F dtdy, F bias, const Offset& offset = noOffset()) const {
     if (!usable(SamplerDim::Tex2D)) return incomplete();
-    return finish(sampleLevels(I(0), s, t, O::FADD(gradientLod(dsdx, dtdx, dsdy, dtdy), bias), t_->wrapS, t_->wrapT));
+    return finish(sampleLevels(I(0), s, t, O::FADD(gradientLod(dsdx, dtdx, dsdy, dtdy), bias), t_->wrapS, t_->wrapT,
+                               offset));
   }
 
   Rgba sampleCube(const F r[3], F lod) const {
@@ -195,10 +204,11 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
     return rgba;
   }
 
-  Rgba filterLevel(I index, F s, F t, Filter filter, Wrap ws, Wrap wt) const {
+  Rgba filterLevel(I index, F s, F t, Filter filter, Wrap ws, Wrap wt, const Offset& offset) const {
     const Level level = levelAt(index);
     const I w = level.width, h = level.height;
-    const F u = texelSpace(s, O::I2F(w)), v = texelSpace(t, O::I2F(h));
+    const F u = O::FADD(texelSpace(s, O::I2F(w)), O::I2F(offset.u));
+    const F v = O::FADD(texelSpace(t, O::I2F(h)), O::I2F(offset.v));
     if (filter == Filter::Nearest) return read(level, wrap(O::F2I(O::FLOOR(u)), w, ws), wrap(O::F2I(O::FLOOR(v)), h, wt));
     const F uf = O::FSUB(u, F(0.5f)), vf = O::FSUB(v, F(0.5f));
     const F i0f = O::FLOOR(uf), j0f = O::FLOOR(vf);
@@ -211,26 +221,26 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
 
   // The levels of a face from `base`: magnified from level 0, minified from
   // level 0 or through the chain, each lane by its own lod.
-  Rgba sampleLevels(I base, F s, F t, F lod, Wrap ws, Wrap wt) const {
+  Rgba sampleLevels(I base, F s, F t, F lod, Wrap ws, Wrap wt, const Offset& offset) const {
     const I magnify = O::NOT(O::FLT(F(0.0f), lod));
     const uint32_t magnified = laneBits(magnify), all = laneBits(O::IEQ(I(0), I(0)));
     Rgba mag{}, min{};
-    if (magnified) mag = filterLevel(base, s, t, t_->magFilter, ws, wt);
+    if (magnified) mag = filterLevel(base, s, t, t_->magFilter, ws, wt, offset);
     if (magnified == all) return mag;
     if (!t_->mipmapped) {
-      min = filterLevel(base, s, t, t_->minFilter, ws, wt);
+      min = filterLevel(base, s, t, t_->minFilter, ws, wt, offset);
     } else {
       const F maxLevel(float(t_->levelCount - 1));
       const F d = minOf(lod, maxLevel);
       if (t_->mipFilter == Filter::Nearest) {
         const F above = minOf(O::FSUB(O::CEIL(O::FADD(d, F(0.5f))), F(1.0f)), maxLevel);
         const I level = O::SELECT(O::FLE(d, F(0.5f)), I(0), O::F2I(above));
-        min = filterLevel(O::IADD(base, clampLevel(level)), s, t, t_->minFilter, ws, wt);
+        min = filterLevel(O::IADD(base, clampLevel(level)), s, t, t_->minFilter, ws, wt, offset);
       } else {
         const F floorD = O::FLOOR(d);
         const I l0 = clampLevel(O::F2I(floorD)), l1 = O::IMIN(O::IADD(l0, I(1)), I(int32_t(t_->levelCount) - 1));
-        min = lerp(filterLevel(O::IADD(base, l0), s, t, t_->minFilter, ws, wt),
-                   filterLevel(O::IADD(base, l1), s, t, t_->minFilter, ws, wt), O::FSUB(d, floorD));
+        min = lerp(filterLevel(O::IADD(base, l0), s, t, t_->minFilter, ws, wt, offset),
+                   filterLevel(O::IADD(base, l1), s, t, t_->minFilter, ws, wt, offset), O::FSUB(d, floorD));
       }
     }
     return magnified ? pick(magnify, mag, min) : min;
@@ -283,7 +293,7 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
     const F s = O::FMUL(F(0.5f), O::FADD(O::FDIV(f.sc, f.ma), F(1.0f)));
     const F t = O::FMUL(F(0.5f), O::FADD(O::FDIV(f.tc, f.ma), F(1.0f)));
     const I base = O::IMUL(f.face, I(int32_t(t_->levelCount)));
-    return sampleLevels(base, s, t, lod, Wrap::ClampToEdge, Wrap::ClampToEdge);
+    return sampleLevels(base, s, t, lod, Wrap::ClampToEdge, Wrap::ClampToEdge, noOffset());
   }
   // r = 0 (no major axis) samples as incomplete.
   static Rgba onFace(const CubeFace& f, const Rgba& texel) { return pick(O::FLT(F(0.0f), f.ma), texel, incomplete()); }

@@ -8,6 +8,18 @@ namespace lanevm::compiler {
 
 using vm::Op;
 
+namespace {
+// A texel offset, constant (GLSL ES's rule) or not.
+constexpr uint32_t kOffsetMasks = uint32_t(spv::ImageOperandsConstOffsetMask) | uint32_t(spv::ImageOperandsOffsetMask);
+
+// The image operand after Bias, Lod and Grad's two, in SPIR-V's order of
+// the mask's bits: where a ConstOffset or Offset operand is.
+size_t offsetOperand(uint32_t mask) {
+  return 3 + ((mask & spv::ImageOperandsBiasMask) ? 1 : 0) + ((mask & spv::ImageOperandsLodMask) ? 1 : 0) +
+         ((mask & spv::ImageOperandsGradMask) ? 2 : 0);
+}
+}  // namespace
+
 std::vector<IrReg> LoweringContext::emitOnSampler(const Value& sampler, Op op, const std::vector<IrReg>& sources,
                                                   uint32_t results) {
   std::vector<IrReg> chosen;
@@ -42,9 +54,14 @@ bool LoweringContext::lowerImage(const SpvInstruction& inst) {
   if (coord.size() < n) return fail("texture coordinate has too few components");
   coord.resize(n);
   const uint32_t mask = o.size() > 2 ? o[2] : 0;
-  if (mask & ~uint32_t(spv::ImageOperandsBiasMask | spv::ImageOperandsLodMask | spv::ImageOperandsGradMask))
-    return fail("texture lookups with offsets are not supported yet");
+  if (mask & ~uint32_t(spv::ImageOperandsBiasMask | spv::ImageOperandsLodMask | spv::ImageOperandsGradMask |
+                       kOffsetMasks))
+    return fail("texture lookup with image operands " + std::to_string(mask) + " lanevm does not know");
   const bool implicit = inst.opcode == spv::OpImageSampleImplicitLod || inst.opcode == spv::OpImageSampleProjImplicitLod;
+  if (mask & kOffsetMasks) {
+    if (cube) return fail("a texel offset on a cube map");
+    return lowerOffsetLookup(inst, coord, mask, implicit);
+  }
   std::vector<IrReg> regs = coord;  // the sources
   Op opcode = cube ? Op::TEXCUBE : Op::TEX2D;
   if (mask & spv::ImageOperandsGradMask) {
@@ -74,6 +91,35 @@ bool LoweringContext::lowerImage(const SpvInstruction& inst) {
   return true;
 }
 
+// textureOffset and its kin on a 2D sampler: every form becomes
+// tex2d.lod.offset (an explicit level, or level 0 in a vertex shader, as
+// texture2D has) or tex2d.grad.offset (gradients given, or a fragment
+// shader's derivatives of the coordinate, plus the bias).
+bool LoweringContext::lowerOffsetLookup(const SpvInstruction& inst, const std::vector<IrReg>& coord, uint32_t mask,
+                                        bool implicit) {
+  const auto& o = inst.operands;
+  const size_t at = offsetOperand(mask);
+  if (o.size() <= at) return fail("texture lookup without its offset");
+  const IrReg du = reg(o[at], 0), dv = reg(o[at], 1);
+  std::vector<IrReg> regs = coord;
+  Op opcode = Op::TEX2DGRADOFFSET;
+  if (mask & spv::ImageOperandsGradMask) {
+    const size_t grad = at - 2;
+    for (uint32_t axis = 0; axis < 2; ++axis)
+      for (uint32_t c = 0; c < 2; ++c) regs.push_back(reg(o[grad + axis], c));
+    regs.insert(regs.end(), {du, dv, constant(0)});
+  } else if (implicit && stage_ == Stage::Fragment) {
+    for (Op d : {Op::DFDX, Op::DFDY})
+      for (uint32_t c = 0; c < 2; ++c) regs.push_back(op1(d, coord[c]));
+    regs.insert(regs.end(), {du, dv, (mask & spv::ImageOperandsBiasMask) ? reg(o[3]) : constant(0)});
+  } else {
+    regs.insert(regs.end(), {du, dv, (mask & spv::ImageOperandsLodMask) ? reg(o[3]) : constant(0)});
+    opcode = Op::TEX2DLODOFFSET;
+  }
+  values_[inst.result].comps = emitOnSampler(value(o[0]), opcode, regs, 4);
+  return true;
+}
+
 // textureSize and texelFetch: integer coordinates, an explicit level.
 bool LoweringContext::lowerImageQuery(const SpvInstruction& inst) {
   const auto& o = inst.operands;
@@ -85,9 +131,17 @@ bool LoweringContext::lowerImageQuery(const SpvInstruction& inst) {
   }
   if (out_.samplers[size_t(slot)].dim != SamplerDim::Tex2D) return fail("texelFetch needs a 2D sampler");
   const uint32_t mask = o.size() > 2 ? o[2] : 0;
-  if (mask & ~uint32_t(spv::ImageOperandsLodMask)) return fail("texelFetch with an offset is not supported yet");
-  const IrReg lod = mask ? reg(o[3]) : constantI(0);
-  values_[inst.result].comps = emitOnSampler(value(o[0]), Op::TEXFETCH, {reg(o[1], 0), reg(o[1], 1), lod}, 4);
+  if (mask & ~uint32_t(spv::ImageOperandsLodMask | kOffsetMasks))
+    return fail("texelFetch with image operands " + std::to_string(mask) + " lanevm does not know");
+  const IrReg lod = (mask & spv::ImageOperandsLodMask) ? reg(o[3]) : constantI(0);
+  IrReg x = reg(o[1], 0), y = reg(o[1], 1);
+  if (mask & kOffsetMasks) {  // texelFetchOffset: the offset added to the texel's coordinates
+    const size_t at = offsetOperand(mask);
+    if (o.size() <= at) return fail("texelFetchOffset without its offset");
+    x = op2(Op::IADD, x, reg(o[at], 0));
+    y = op2(Op::IADD, y, reg(o[at], 1));
+  }
+  values_[inst.result].comps = emitOnSampler(value(o[0]), Op::TEXFETCH, {x, y, lod}, 4);
   return true;
 }
 

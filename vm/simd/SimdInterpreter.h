@@ -571,6 +571,13 @@ template <class F> class SimdInterpreter {
         putTexel(o, Sampler(texture(o[4])).sample2DGrad(getF(o[5]), getF(o[6]), getF(o[7]), getF(o[8]), getF(o[9]),
                                                          getF(o[10]), getF(o[11])));
         break;
+      case Op::TEX2DLODOFFSET:
+        putTexel(o, Sampler(texture(o[4])).sample2D(getF(o[5]), getF(o[6]), getF(o[9]), {getI(o[7]), getI(o[8])}));
+        break;
+      case Op::TEX2DGRADOFFSET:
+        putTexel(o, Sampler(texture(o[4])).sample2DGrad(getF(o[5]), getF(o[6]), getF(o[7]), getF(o[8]), getF(o[9]),
+                                                         getF(o[10]), getF(o[13]), {getI(o[11]), getI(o[12])}));
+        break;
       case Op::TEXCUBEGRAD: {
         const F r[3] = {getF(o[5]), getF(o[6]), getF(o[7])};
         const F dx[3] = {getF(o[8]), getF(o[9]), getF(o[10])};
