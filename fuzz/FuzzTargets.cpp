@@ -178,16 +178,23 @@ void runBytecode(const uint8_t* data, size_t size) {
 
 void setRunData(const uint8_t* data, size_t size) {
   static Context context(1);
+  // Fixed function's vertex shader, with the rasterizer's fragment shader
+  // for it, whose samplers the data's textures reach.
   static const Program program = [] {
-    std::ifstream in(std::string(LANEVM_SOURCE_DIR) + "/samples/shaders/fixed_function.vert");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return Program(context, Shader::glsl(s.str()));
+    auto source = [](const char* path) {
+      std::ifstream in(std::string(LANEVM_SOURCE_DIR) + path);
+      std::ostringstream s;
+      s << in.rdbuf();
+      return s.str();
+    };
+    return Program(context, Shader::glsl(source("/samples/shaders/fixed_function.vert"), "fixed_function.vert"),
+                   Shader::glsl(source("/samples/rasterizer/shaders/fixed_function.frag"), "fixed_function.frag"));
   }();
   State state(program);
   tools::RunData run;
   std::string error, json;
-  if (!run.read(std::string(reinterpret_cast<const char*>(data), size), program, state, LVM_STAGE_VERTEX, 64, error))
+  if (!run.read(std::string(reinterpret_cast<const char*>(data), size), context, program, state, LVM_STAGE_VERTEX, 64,
+                error))
     return;
   tools::runAndWrite(program, state, LVM_STAGE_VERTEX, run.count(), json, error);
 }

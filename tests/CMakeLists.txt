@@ -148,6 +148,21 @@ add_test(NAME tools_trace_example COMMAND ${LANEVM_CLI} trace ${TOOLS_SAMPLE}/li
                                           --input ${TOOLS_SAMPLE}/lights.json --backend generic --vertex 3)
 set_tests_properties(tools_trace_example PROPERTIES PASS_REGULAR_EXPRESSION
                      "diffuse = 1\\.429119.*skipped for vertex 3.*color = \\(1\\.992454, 1\\.992454, 1\\.992454\\)")
+# DATA.json's textures (docs/tools.md): a 2D texture with generated
+# mipmaps and a cube map, inline, rows from the bottom; and what a
+# mistake in one says.
+add_test(NAME tools_run_textures COMMAND ${LANEVM_CLI} run ${TOOLS_SAMPLE}/textured.vert
+                                         --input ${TOOLS_SAMPLE}/textured.json)
+set_tests_properties(tools_run_textures PROPERTIES PASS_REGULAR_EXPRESSION
+                     "\"color\": \\[\\[1, 0, 0, 1\\], \\[0, 1, 0, 1\\], \\[0, 0, 1, 1\\], \\[1, 1, 1, 0\\]\\],\n  \"mipmapped\": \\[\\[0\\.5019608, 0\\.5019608, 0\\.5019608, 0\\.7490196\\].*\"reflected\": \\[\\[1, 0, 0, 1\\], \\[0, 0\\.5, 0, 1\\], \\[0, 0, 1, 1\\], \\[0, 0, 0\\.5, 1\\]\\]")
+add_exit_test(cli_run_bad_texels 1 "rgba8 components are whole numbers from 0 to 255"
+              run ${TOOLS_SAMPLE}/textured.vert --input ${BAD}/bad_texels.json)
+add_exit_test(cli_run_short_texels 1 "textures.s.texels must list 4 texels (2 by 2, rows from the bottom)"
+              run ${TOOLS_SAMPLE}/textured.vert --input ${BAD}/short_texels.json)
+add_exit_test(cli_run_unknown_sampler 1 "no sampler named 't'"
+              run ${TOOLS_SAMPLE}/textured.vert --input ${BAD}/unknown_sampler.json)
+add_exit_test(cli_run_cube_without_faces 1 "textures.sky.faces must list six faces"
+              run ${TOOLS_SAMPLE}/textured.vert --input ${BAD}/cube_without_faces.json)
 add_exit_test(cli_trace_past_the_draw 2 "--vertex 64: the draw has 64 invocations"
               trace ${TOOLS_SAMPLE}/lights.vert --input ${TOOLS_SAMPLE}/lights.json --vertex 64)
 add_exit_test(cli_profile_on_scalar 1 "the scalar backend runs no batches to profile or trace"

@@ -157,7 +157,7 @@ bool prepareDraw(const DrawOptions& o, PreparedDraw& draw, int& code) {
   }
   constexpr size_t kMaxCount = size_t(1) << 24;
   draw.state = std::make_unique<State>(draw.loaded->program);
-  if (!draw.data.read(text, draw.loaded->program, *draw.state, draw.loaded->stage, kMaxCount, error)) {
+  if (!draw.data.read(text, *draw.context, draw.loaded->program, *draw.state, draw.loaded->stage, kMaxCount, error)) {
     std::fprintf(stderr, "%s: error: %s\n", o.dataFile.c_str(), error.c_str());
     code = 1;
     return false;

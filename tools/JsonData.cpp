@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -67,18 +68,219 @@ std::string unknownName(const std::string& kind, const std::string& name, const 
   return "no " + kind + " named '" + name + "' (" + kind + "s: " + namesOf(list) + ")";
 }
 
+// The formats a texture's texels may be written in: GL's name in lower
+// case, its components a texel, and whether each is a byte (0 to 255) or
+// a float.
+struct TexelFormat {
+  const char* name;
+  lvm_texture_format format;
+  uint32_t components;
+  bool bytes;
+};
+constexpr TexelFormat kTexelFormats[] = {
+    {"rgba8", LVM_RGBA8, 4, true},         {"rgb8", LVM_RGB8, 3, true},   {"luminance", LVM_LUMINANCE, 1, true},
+    {"luminance_alpha", LVM_LUMINANCE_ALPHA, 2, true}, {"alpha", LVM_ALPHA, 1, true}, {"rgba32f", LVM_RGBA32F, 4, false}};
+
+struct NamedValue {
+  const char* name;
+  int32_t value;
+};
+constexpr NamedValue kFilters[] = {{"nearest", LVM_NEAREST},
+                                   {"linear", LVM_LINEAR},
+                                   {"nearest_mipmap_nearest", LVM_NEAREST_MIPMAP_NEAREST},
+                                   {"linear_mipmap_nearest", LVM_LINEAR_MIPMAP_NEAREST},
+                                   {"nearest_mipmap_linear", LVM_NEAREST_MIPMAP_LINEAR},
+                                   {"linear_mipmap_linear", LVM_LINEAR_MIPMAP_LINEAR}};
+constexpr NamedValue kWraps[] = {{"repeat", LVM_REPEAT}, {"clamp_to_edge", LVM_CLAMP_TO_EDGE},
+                                 {"mirrored_repeat", LVM_MIRRORED_REPEAT}};
+
+template <size_t N>
+bool namedValue(const json& t, const char* key, const NamedValue (&names)[N], const std::string& where, int32_t& value,
+                std::string& error) {
+  if (!t.contains(key)) return true;
+  std::string known;
+  for (const NamedValue& n : names) {
+    if (t[key].is_string() && t[key].get<std::string>() == n.name) {
+      value = n.value;
+      return true;
+    }
+    known += (known.empty() ? "" : ", ") + std::string(n.name);
+  }
+  error = where + "." + key + " must be one of " + known;
+  return false;
+}
+
+uint32_t dimension(const json& t, const char* key, const std::string& where, std::string& error) {
+  if (!t.contains(key) || !t[key].is_number_integer() || t[key].get<int64_t>() < 1 || t[key].get<int64_t>() > 16384) {
+    error = where + "." + key + " must be a whole number from 1 to 16384";
+    return 0;
+  }
+  return t[key].get<uint32_t>();
+}
+
+// One image's texels, rows from the bottom (t = 0) as GL has them, as the
+// bytes lvm_texture_image takes.
+bool readTexels(const json& texels, const TexelFormat& f, uint32_t width, uint32_t height, const std::string& where,
+                std::vector<uint8_t>& out, std::string& error) {
+  const size_t count = size_t(width) * height;
+  if (!texels.is_array() || texels.size() != count) {
+    error = where + " must list " + std::to_string(count) + " texels (" + std::to_string(width) + " by " +
+            std::to_string(height) + ", rows from the bottom)";
+    return false;
+  }
+  out.clear();
+  for (size_t i = 0; i < count; ++i) {
+    std::vector<double> c;
+    const std::string at = where + "[" + std::to_string(i) + "]";
+    if (!readNumbers(texels[i], c, at, error)) return false;
+    if (c.size() != f.components) {
+      error = at + " has " + std::to_string(c.size()) + " components; " + f.name + " has " + std::to_string(f.components);
+      return false;
+    }
+    for (double v : c) {
+      if (f.bytes) {
+        if (!(v >= 0 && v <= 255) || v != double(int(v))) {
+          error = at + ": " + f.name + " components are whole numbers from 0 to 255";
+          return false;
+        }
+        out.push_back(uint8_t(v));
+      } else {
+        const float x = float(v);
+        const auto* b = reinterpret_cast<const uint8_t*>(&x);
+        out.insert(out.end(), b, b + 4);
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
-bool RunData::read(const std::string& text, const Program& program, State& state, lvm_stage stage, size_t maxCount,
-                   std::string& error, bool ignoreUnknown) {
+// "textures": {"SAMPLER": {...}}: each texture on a unit of its own, in the
+// order listed, and the sampler uniform set to it. A 2D texture gives
+// width, height and texels; a cube map ("target": "cube") gives "faces",
+// six lists of texels in GL's order (+x, -x, +y, -y, +z, -z). "levels"
+// lists the mipmaps below level 0 ({"width", "height", "texels" or
+// "faces"}), or "mipmaps": "generate" makes them. Filters and wrap modes
+// by GL's names in lower case; without a min_filter, "linear" or, with
+// mipmaps, "linear_mipmap_linear" (GL's NEAREST_MIPMAP_LINEAR default
+// would make a texture without mipmaps incomplete).
+bool RunData::readTextures(const json& list, Context& context, const Program& program, State& state,
+                           std::string& error, bool ignoreUnknown) {
+  if (!list.is_object()) {
+    error = "'textures' must be an object";
+    return false;
+  }
+  const auto uniforms = program.uniforms();
+  for (auto it = list.begin(); it != list.end(); ++it) {
+    const std::string where = "textures." + it.key();
+    const json& t = *it;
+    if (!t.is_object()) {
+      error = where + " must be an object";
+      return false;
+    }
+    for (auto key = t.begin(); key != t.end(); ++key)
+      if (!std::set<std::string>{"target", "format", "width", "height", "texels", "faces", "levels", "mipmaps",
+                                 "min_filter", "mag_filter", "wrap_s", "wrap_t"}
+               .count(key.key())) {
+        error = where + ": unknown key '" + key.key() +
+                "' (expected target, format, width, height, texels, faces, levels, mipmaps, min_filter, mag_filter, "
+                "wrap_s, wrap_t)";
+        return false;
+      }
+    if (program.uniformLocation(it.key().c_str()) < 0) {
+      if (ignoreUnknown || program.declaresUniform(it.key().c_str())) continue;  // inactive
+      error = unknownName("sampler", it.key(), uniforms);
+      return false;
+    }
+    const std::string target = t.value("target", std::string("2d"));
+    if (target != "2d" && target != "cube") {
+      error = where + ".target must be 2d or cube";
+      return false;
+    }
+    const bool cube = target == "cube";
+    const std::string formatName = t.contains("format") && t["format"].is_string() ? t["format"].get<std::string>() : "rgba8";
+    const TexelFormat* format = nullptr;
+    std::string known;
+    for (const TexelFormat& f : kTexelFormats) {
+      if (formatName == f.name) format = &f;
+      known += (known.empty() ? "" : ", ") + std::string(f.name);
+    }
+    if (!format || (t.contains("format") && !t["format"].is_string())) {
+      error = where + ".format must be one of " + known;
+      return false;
+    }
+    Texture& texture = textures_.emplace_back(context, cube ? LVM_TEXTURE_CUBE_MAP : LVM_TEXTURE_2D);
+    // Level `level` from `image`, every face of it.
+    auto upload = [&](const json& image, uint32_t level, const std::string& at) {
+      const uint32_t width = dimension(image, "width", at, error), height = dimension(image, "height", at, error);
+      if (!width || !height) return false;
+      const char* key = cube ? "faces" : "texels";
+      if (!image.contains(key) || (cube && (!image[key].is_array() || image[key].size() != 6))) {
+        error = at + (cube ? ".faces must list six faces' texels (+x, -x, +y, -y, +z, -z)" : ".texels is missing");
+        return false;
+      }
+      std::vector<uint8_t> bytes;
+      for (uint32_t face = 0; face < (cube ? 6u : 1u); ++face) {
+        const json& texels = cube ? image[key][face] : image[key];
+        const std::string place = at + "." + key + (cube ? "[" + std::to_string(face) + "]" : "");
+        if (!readTexels(texels, *format, width, height, place, bytes, error)) return false;
+        texture.image(cube ? lvm_face(LVM_FACE_POSITIVE_X + face) : LVM_FACE_2D, level, format->format, width, height,
+                      bytes.data(), bytes.size());
+      }
+      return true;
+    };
+    if (!upload(t, 0, where)) return false;
+    bool mipmapped = false;
+    if (t.contains("levels")) {
+      if (!t["levels"].is_array()) {
+        error = where + ".levels must be a list of the levels below level 0";
+        return false;
+      }
+      for (size_t l = 0; l < t["levels"].size(); ++l)
+        if (!upload(t["levels"][l], uint32_t(l + 1), where + ".levels[" + std::to_string(l) + "]")) return false;
+      mipmapped = !t["levels"].empty();
+    }
+    if (t.contains("mipmaps")) {
+      if (t["mipmaps"] != "generate") {
+        error = where + ".mipmaps must be \"generate\"";
+        return false;
+      }
+      texture.generateMipmap();
+      mipmapped = true;
+    }
+    int32_t minFilter = mipmapped ? LVM_LINEAR_MIPMAP_LINEAR : LVM_LINEAR, magFilter = LVM_LINEAR;
+    int32_t wrapS = LVM_REPEAT, wrapT = LVM_REPEAT;
+    if (!namedValue(t, "min_filter", kFilters, where, minFilter, error) ||
+        !namedValue(t, "mag_filter", kFilters, where, magFilter, error) ||
+        !namedValue(t, "wrap_s", kWraps, where, wrapS, error) || !namedValue(t, "wrap_t", kWraps, where, wrapT, error))
+      return false;
+    if (magFilter != LVM_NEAREST && magFilter != LVM_LINEAR) {
+      error = where + ".mag_filter must be nearest or linear";
+      return false;
+    }
+    texture.parameter(LVM_TEXTURE_MIN_FILTER, minFilter);
+    texture.parameter(LVM_TEXTURE_MAG_FILTER, magFilter);
+    texture.parameter(LVM_TEXTURE_WRAP_S, wrapS);
+    texture.parameter(LVM_TEXTURE_WRAP_T, wrapT);
+    const uint32_t unit = uint32_t(textures_.size() - 1);
+    state.sampler(it.key().c_str(), unit);
+    state.bindTexture(unit, texture);
+  }
+  return true;
+}
+
+bool RunData::read(const std::string& text, Context& context, const Program& program, State& state, lvm_stage stage,
+                   size_t maxCount, std::string& error, bool ignoreUnknown) {
   const json data = json::parse(text, nullptr, false);
   if (data.is_discarded() || !data.is_object()) {
     error = "the data is not a JSON object";
     return false;
   }
   for (auto it = data.begin(); it != data.end(); ++it)
-    if (it.key() != "count" && it.key() != "attributes" && it.key() != "inputs" && it.key() != "uniforms") {
-      error = "unknown key '" + it.key() + "' (expected count, attributes, uniforms)";
+    if (it.key() != "count" && it.key() != "attributes" && it.key() != "inputs" && it.key() != "uniforms" &&
+        it.key() != "textures") {
+      error = "unknown key '" + it.key() + "' (expected count, attributes, uniforms, textures)";
       return false;
     }
   if (!data.contains("count") || !data["count"].is_number_integer() || data["count"].get<int64_t>() < 0) {
@@ -169,6 +371,8 @@ bool RunData::read(const std::string& text, const Program& program, State& state
         check(lvm_uniform_numbers(state.get(), location, values.size(), values.data()));
       }
     }
+    if (data.contains("textures") && !readTextures(data["textures"], context, program, state, error, ignoreUnknown))
+      return false;
   } catch (const Error& e) {
     error = e.what();
     return false;

@@ -58,7 +58,7 @@ bool run(const std::string& programPath, const std::string& dataPath, const std:
     lanevm::State state(program);
     const lvm_stage stage = vertex ? LVM_STAGE_VERTEX : LVM_STAGE_FRAGMENT;
     lanevm::tools::RunData input;
-    if (!input.read(data, program, state, stage, kMaxCount, error, listed)) return false;
+    if (!input.read(data, context, program, state, stage, kMaxCount, error, listed)) return false;
     return lanevm::tools::runAndWrite(program, state, stage, input.count(), out, error);
   } catch (const lanevm::Error& e) {
     error = e.what();
