@@ -229,6 +229,9 @@ const char* const kSources[] = {
     "flat out ivec3 o;\nvoid main() { o = i + ivec3(u, 1); gl_Position = vec4(n[0] * float(f), q[1].x) + w[1].xyxy; }\n",
     "attribute vec4 p;\nvoid main() { float x = p.x; while (x < 1e30) x = x * 2.0 + 1.0; gl_Position = vec4(x); }\n",
     "void main() { gl_Position = undefined; }\n",
+    "#version 300 es\nuniform highp sampler3D s3;\nuniform highp sampler2DArray sa;\nin vec4 p;\n"
+    "void main() { gl_Position = textureLodOffset(s3, p.xyz, p.w, ivec3(1, 0, -1)) + texture(sa, p.xyz)\n"
+    "  + texelFetch(s3, ivec3(p.xyz), 0) + vec4(textureSize(sa, 0), 1.0); }\n",
 };
 const char* const kFragment =
     "precision mediump float;\nuniform sampler2D tex;\nuniform samplerCube cube;\nvarying vec4 v;\n"
@@ -261,7 +264,7 @@ void callApi(const uint8_t* data, size_t size) {
     switch (in.u8() % 24) {
       case 0: {
         lvm_program_desc d{};
-        d.vertex = {LVM_SOURCE_GLSL, kSources[in.u8() % 4], 0, nullptr};
+        d.vertex = {LVM_SOURCE_GLSL, kSources[in.u8() % std::size(kSources)], 0, nullptr};
         if (in.u8() & 1) d.fragment = {LVM_SOURCE_GLSL, kFragment, 0, nullptr};
         d.mode = lvm_mode(in.u8() % 4);
         d.flags = in.u8() % 5;
@@ -327,24 +330,31 @@ void callApi(const uint8_t* data, size_t size) {
       }
       case 7: {
         lvm_texture* t = nullptr;
-        if (lvm_texture_create(context, in.pick({LVM_TEXTURE_2D, LVM_TEXTURE_CUBE_MAP, lvm_texture_target(1)}), &t) == LVM_OK)
+        if (lvm_texture_create(context, in.pick({LVM_TEXTURE_2D, LVM_TEXTURE_CUBE_MAP, LVM_TEXTURE_3D, LVM_TEXTURE_2D_ARRAY,
+                                                 lvm_texture_target(1)}),
+                               &t) == LVM_OK)
           textures.push_back(t);
         break;
       }
       case 8: {
         if (textures.empty()) break;
         const uint8_t* p = bytes(n);
-        lvm_texture_image(textures[in.u8() % textures.size()],
-                          in.pick({LVM_FACE_2D, LVM_FACE_POSITIVE_X, LVM_FACE_NEGATIVE_Z, lvm_face(3)}), uint32_t(in.size(4)),
-                          in.pick({LVM_RGBA8, LVM_RGB565, LVM_ALPHA, LVM_RGBA16F, LVM_RGBA32F, lvm_texture_format(9)}),
-                          uint32_t(in.size(8)), uint32_t(in.size(8)), in.u8() & 7 ? p : nullptr, n);
+        lvm_texture* t = textures[in.u8() % textures.size()];
+        const lvm_texture_format format =
+            in.pick({LVM_RGBA8, LVM_RGB565, LVM_ALPHA, LVM_RGBA16F, LVM_RGBA32F, lvm_texture_format(9)});
+        if (in.u8() & 1)
+          lvm_texture_image(t, in.pick({LVM_FACE_2D, LVM_FACE_POSITIVE_X, LVM_FACE_NEGATIVE_Z, lvm_face(3)}),
+                            uint32_t(in.size(4)), format, uint32_t(in.size(8)), uint32_t(in.size(8)), in.u8() & 7 ? p : nullptr, n);
+        else
+          lvm_texture_image_3d(t, uint32_t(in.size(4)), format, uint32_t(in.size(8)), uint32_t(in.size(8)),
+                               uint32_t(in.size(8)), in.u8() & 7 ? p : nullptr, n);
         break;
       }
       case 9:
         if (!textures.empty()) {
           lvm_texture* t = textures[in.u8() % textures.size()];
           if (in.u8() & 1) lvm_texture_generate_mipmap(t);
-          lvm_texture_parameter(t, in.pick({LVM_TEXTURE_MIN_FILTER, LVM_TEXTURE_WRAP_S, lvm_texture_param(0)}),
+          lvm_texture_parameter(t, in.pick({LVM_TEXTURE_MIN_FILTER, LVM_TEXTURE_WRAP_S, LVM_TEXTURE_WRAP_R, lvm_texture_param(0)}),
                                 int32_t(in.pick<int>({LVM_LINEAR_MIPMAP_LINEAR, LVM_NEAREST, LVM_REPEAT, 0})));
           lvm_bind_texture(state(), uint32_t(in.size(40)), t);
         }

@@ -178,7 +178,9 @@ const NamedType* namedType(lvm_type type) {
       for (uint8_t columns = 1; columns <= 4; ++columns)
         for (uint8_t rows = 1; rows <= 4; ++rows)
           if (columns == 1 || (kind == lanevm::ScalarKind::Float && rows > 1)) add({kind, rows, columns, lanevm::SamplerDim::None});
-    for (auto dim : {lanevm::SamplerDim::Tex2D, lanevm::SamplerDim::Cube}) add({lanevm::ScalarKind::Sampler, 1, 1, dim});
+    for (auto dim : {lanevm::SamplerDim::Tex2D, lanevm::SamplerDim::Cube, lanevm::SamplerDim::Tex3D,
+                     lanevm::SamplerDim::Tex2DArray})
+      add({lanevm::ScalarKind::Sampler, 1, 1, dim});
     return list;
   }();
   for (const NamedType& t : types)
@@ -475,7 +477,8 @@ lvm_status lvm_texture_create(lvm_context* context, lvm_texture_target target, l
   return guarded([&] {
     needPointer(texture, "the texture pointer");
     need(context, "the context");
-    if (target != LVM_TEXTURE_2D && target != LVM_TEXTURE_CUBE_MAP)
+    if (target != LVM_TEXTURE_2D && target != LVM_TEXTURE_CUBE_MAP && target != LVM_TEXTURE_3D &&
+        target != LVM_TEXTURE_2D_ARRAY)
       fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture target " + std::to_string(int(target)));
     auto made = std::make_unique<lvm_texture>();
     made->impl = std::make_shared<lanevm::runtime::TextureStorage>(target);
@@ -488,6 +491,11 @@ void lvm_texture_destroy(lvm_texture* texture) { delete texture; }
 lvm_status lvm_texture_image(lvm_texture* texture, lvm_face face, uint32_t level, lvm_texture_format format,
                              uint32_t width, uint32_t height, const void* data, size_t size) {
   return guarded([&] { need(texture, "the texture").impl->image(face, level, format, width, height, data, size); });
+}
+
+lvm_status lvm_texture_image_3d(lvm_texture* texture, uint32_t level, lvm_texture_format format, uint32_t width,
+                                uint32_t height, uint32_t depth, const void* data, size_t size) {
+  return guarded([&] { need(texture, "the texture").impl->image3D(level, format, width, height, depth, data, size); });
 }
 
 lvm_status lvm_texture_generate_mipmap(lvm_texture* texture) {

@@ -302,7 +302,14 @@ bool LinkedProgram::declaresOutput(Stage st, std::string_view name) const {
 }
 
 lvm_type glType(const BasicType& t) {
-  if (t.kind == ScalarKind::Sampler) return t.sampler == SamplerDim::Cube ? LVM_SAMPLER_CUBE : LVM_SAMPLER_2D;
+  if (t.kind == ScalarKind::Sampler) {
+    switch (t.sampler) {
+      case SamplerDim::Cube: return LVM_SAMPLER_CUBE;
+      case SamplerDim::Tex3D: return LVM_SAMPLER_3D;
+      case SamplerDim::Tex2DArray: return LVM_SAMPLER_2D_ARRAY;
+      default: return LVM_SAMPLER_2D;
+    }
+  }
   if (t.isMatrix()) {
     static const lvm_type kMatrices[3][3] = {{LVM_FLOAT_MAT2, LVM_FLOAT_MAT2x3, LVM_FLOAT_MAT2x4},
                                              {LVM_FLOAT_MAT3x2, LVM_FLOAT_MAT3, LVM_FLOAT_MAT3x4},

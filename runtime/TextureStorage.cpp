@@ -105,21 +105,32 @@ vm::Wrap wrapOf(int32_t w) {
   return w == LVM_CLAMP_TO_EDGE ? vm::Wrap::ClampToEdge : w == LVM_MIRRORED_REPEAT ? vm::Wrap::MirroredRepeat : vm::Wrap::Repeat;
 }
 
-uint32_t levelsOf(uint32_t width, uint32_t height) {
+uint32_t levelsOf(uint32_t width, uint32_t height, uint32_t depth = 1) {
   uint32_t levels = 1;
-  for (uint32_t size = std::max(width, height); size > 1; size >>= 1) ++levels;
+  for (uint32_t size = std::max({width, height, depth}); size > 1; size >>= 1) ++levels;
   return levels;
+}
+
+SamplerDim dimOf(lvm_texture_target target) {
+  switch (target) {
+    case LVM_TEXTURE_CUBE_MAP: return SamplerDim::Cube;
+    case LVM_TEXTURE_3D: return SamplerDim::Tex3D;
+    case LVM_TEXTURE_2D_ARRAY: return SamplerDim::Tex2DArray;
+    default: return SamplerDim::Tex2D;
+  }
 }
 
 }  // namespace
 
 TextureStorage::TextureStorage(lvm_texture_target target) : target_(target) {
   faces_.resize(target == LVM_TEXTURE_CUBE_MAP ? 6 : 1);
-  view_.dim = target == LVM_TEXTURE_CUBE_MAP ? SamplerDim::Cube : SamplerDim::Tex2D;
+  view_.dim = dimOf(target);
   rebuild();
 }
 
 size_t TextureStorage::faceIndex(lvm_face face) const {
+  if (target_ == LVM_TEXTURE_3D || target_ == LVM_TEXTURE_2D_ARRAY)
+    fail(LVM_ERROR_INVALID_OPERATION, "a 3D or 2D array texture takes its images from lvm_texture_image_3d");
   if (target_ == LVM_TEXTURE_2D) {
     if (face != LVM_FACE_2D) fail(LVM_ERROR_INVALID_ARGUMENT, "a 2D texture has no cube faces: give LVM_FACE_2D");
     return 0;
@@ -143,17 +154,45 @@ void TextureStorage::image(lvm_face face, uint32_t level, lvm_texture_format for
   if (target_ == LVM_TEXTURE_CUBE_MAP && width != height)
     fail(LVM_ERROR_INVALID_OPERATION, "a cube map's faces are square, not " + std::to_string(width) + " x " +
                                           std::to_string(height));
-  const size_t bytes = size_t(width) * height * texelBytes(format);
+  store(f, level, format, width, height, 1, data, size);
+}
+
+void TextureStorage::image3D(uint32_t level, lvm_texture_format format, uint32_t width, uint32_t height, uint32_t depth,
+                             const void* data, size_t size) {
+  if (target_ != LVM_TEXTURE_3D && target_ != LVM_TEXTURE_2D_ARRAY)
+    fail(LVM_ERROR_INVALID_OPERATION, "lvm_texture_image_3d is for 3D and 2D array textures; use lvm_texture_image");
+  if (texelBytes(format) == 0) fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture format " + std::to_string(int(format)));
+  const bool volume = target_ == LVM_TEXTURE_3D;
+  const uint32_t maxSide = volume ? kMax3DSize : kMaxSize, maxDepth = volume ? kMax3DSize : kMaxLayers;
+  if (width > maxSide || height > maxSide || depth > maxDepth)
+    fail(LVM_ERROR_OUT_OF_RANGE, std::string(volume ? "a 3D texture's level is 0 to " : "a 2D array's level is 0 to ") +
+                                     std::to_string(maxSide) + " texels on a side and 0 to " + std::to_string(maxDepth) +
+                                     (volume ? " deep" : " layers") + ", not " + std::to_string(width) + " x " +
+                                     std::to_string(height) + " x " + std::to_string(depth));
+  if (uint64_t(width) * height * depth > vm::kMaxTexels / 2)
+    fail(LVM_ERROR_OUT_OF_RANGE, std::to_string(width) + " x " + std::to_string(height) + " x " + std::to_string(depth) +
+                                     " texels are more than a level may hold (" + std::to_string(vm::kMaxTexels / 2) + ")");
+  if (level >= levelsOf(maxSide, maxSide, volume ? maxDepth : 1))
+    fail(LVM_ERROR_OUT_OF_RANGE, "level " + std::to_string(level) + " is past the last a texture can have");
+  store(0, level, format, width, height, depth, data, size);
+}
+
+void TextureStorage::store(size_t f, uint32_t level, lvm_texture_format format, uint32_t width, uint32_t height,
+                           uint32_t depth, const void* data, size_t size) {
+  const size_t texels = size_t(width) * height * depth, bytes = texels * texelBytes(format);
   // An empty level, as GL allows one (its texture is incomplete), needs no texels.
   if (data == nullptr && bytes > 0) fail(LVM_ERROR_INVALID_ARGUMENT, "the texels are NULL");
+  const std::string shape = std::to_string(width) + " x " + std::to_string(height) +
+                            (depth > 1 || target_ == LVM_TEXTURE_3D || target_ == LVM_TEXTURE_2D_ARRAY
+                                 ? " x " + std::to_string(depth) : "");
   if (size < bytes)
-    fail(LVM_ERROR_OUT_OF_RANGE, std::to_string(width) + " x " + std::to_string(height) + " texels take " +
-                                     std::to_string(bytes) + " bytes; the buffer has " + std::to_string(size));
+    fail(LVM_ERROR_OUT_OF_RANGE, shape + " texels take " + std::to_string(bytes) + " bytes; the buffer has " +
+                                     std::to_string(size));
   Level converted;
   converted.width = width;
   converted.height = height;
+  converted.depth = depth;
   const auto* p = static_cast<const uint8_t*>(data);
-  const size_t texels = size_t(width) * height;
   if (bytesExact(format)) {
     converted.format = vm::TexelFormat::Rgba8;
     converted.words.resize(texels);
@@ -175,42 +214,48 @@ void TextureStorage::image(lvm_face face, uint32_t level, lvm_texture_format for
 
 void TextureStorage::generateMipmap() {
   for (auto& levels : faces_) {
-    if (levels.empty() || levels[0].width == 0 || levels[0].height == 0)
+    if (levels.empty() || levels[0].width == 0 || levels[0].height == 0 || levels[0].depth == 0)
       fail(LVM_ERROR_INVALID_OPERATION, "generating mipmaps needs a level 0 of at least 1 x 1 on every face");
     if (target_ == LVM_TEXTURE_CUBE_MAP && levels[0].width != faces_[0][0].width)
       fail(LVM_ERROR_INVALID_OPERATION, "generating a cube map's mipmaps needs faces of one size");
   }
+  // A 3D texture halves in depth too (a 2x2x2 box); a 2D array's layers
+  // are boxed each alone.
+  const bool volume = target_ == LVM_TEXTURE_3D;
   for (auto& levels : faces_) {
-    const uint32_t count = levelsOf(levels[0].width, levels[0].height);
+    const uint32_t count = levelsOf(levels[0].width, levels[0].height, volume ? levels[0].depth : 1);
     levels.resize(count);
     for (uint32_t l = 1; l < count; ++l) {
       const Level& src = levels[l - 1];
       Level dst;
       dst.width = std::max(1u, src.width / 2);
       dst.height = std::max(1u, src.height / 2);
+      dst.depth = volume ? std::max(1u, src.depth / 2) : src.depth;
       dst.format = levels[0].format;
       const bool bytes = dst.format == vm::TexelFormat::Rgba8;
       const std::vector<uint32_t> above = asFloats(src.words, src.format);
-      dst.words.assign(size_t(dst.width) * dst.height * (bytes ? 1 : 4), 0);
+      dst.words.assign(size_t(dst.width) * dst.height * dst.depth * (bytes ? 1 : 4), 0);
       // A 2x2 box (2x1 or 1x2 where the level above has one texel on a side);
       // a byte level's mean rounded to the nearest byte, as an RGBA8 level holds it.
-      for (uint32_t y = 0; y < dst.height; ++y)
-        for (uint32_t x = 0; x < dst.width; ++x)
-          for (int c = 0; c < 4; ++c) {
-            float sum = 0;
-            uint32_t n = 0;
-            for (uint32_t dy = 0; dy < 2; ++dy)
-              for (uint32_t dx = 0; dx < 2; ++dx) {
-                const uint32_t sx = 2 * x + dx, sy = 2 * y + dy;
-                if (sx < src.width && sy < src.height) {
-                  sum += std::bit_cast<float>(above[(size_t(sy) * src.width + sx) * 4 + size_t(c)]);
-                  ++n;
-                }
-              }
-            const size_t texel = size_t(y) * dst.width + x;
-            if (bytes) dst.words[texel] |= uint32_t(std::lround(sum / float(n) * 255.0f)) << (8 * c);
-            else dst.words[texel * 4 + size_t(c)] = std::bit_cast<uint32_t>(sum / float(n));
-          }
+      for (uint32_t z = 0; z < dst.depth; ++z)
+        for (uint32_t y = 0; y < dst.height; ++y)
+          for (uint32_t x = 0; x < dst.width; ++x)
+            for (int c = 0; c < 4; ++c) {
+              float sum = 0;
+              uint32_t n = 0;
+              for (uint32_t dz = 0; dz < (volume ? 2u : 1u); ++dz)
+                for (uint32_t dy = 0; dy < 2; ++dy)
+                  for (uint32_t dx = 0; dx < 2; ++dx) {
+                    const uint32_t sx = 2 * x + dx, sy = 2 * y + dy, sz = volume ? 2 * z + dz : z;
+                    if (sx < src.width && sy < src.height && sz < src.depth) {
+                      sum += std::bit_cast<float>(above[((size_t(sz) * src.height + sy) * src.width + sx) * 4 + size_t(c)]);
+                      ++n;
+                    }
+                  }
+              const size_t texel = (size_t(z) * dst.height + y) * dst.width + x;
+              if (bytes) dst.words[texel] |= uint32_t(std::lround(sum / float(n) * 255.0f)) << (8 * c);
+              else dst.words[texel * 4 + size_t(c)] = std::bit_cast<uint32_t>(sum / float(n));
+            }
       levels[l] = std::move(dst);
     }
   }
@@ -241,6 +286,10 @@ void TextureStorage::parameter(lvm_texture_param parameter, int32_t value) {
       oneOf({LVM_REPEAT, LVM_CLAMP_TO_EDGE, LVM_MIRRORED_REPEAT});
       wrapT_ = value;
       break;
+    case LVM_TEXTURE_WRAP_R:
+      oneOf({LVM_REPEAT, LVM_CLAMP_TO_EDGE, LVM_MIRRORED_REPEAT});
+      wrapR_ = value;
+      break;
     default: fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture parameter " + std::to_string(int(parameter)));
   }
   rebuild();
@@ -250,13 +299,16 @@ bool TextureStorage::mipmapFilter() const { return minFilter_ != LVM_NEAREST && 
 
 uint32_t TextureStorage::completeLevels() const {
   const auto& base = faces_[0];
-  if (base.empty() || base[0].width == 0 || base[0].height == 0) return 0;
-  const uint32_t w = base[0].width, h = base[0].height;
-  const uint32_t needed = mipmapFilter() ? levelsOf(w, h) : 1;
+  if (base.empty() || base[0].width == 0 || base[0].height == 0 || base[0].depth == 0) return 0;
+  const bool volume = target_ == LVM_TEXTURE_3D;
+  const uint32_t w = base[0].width, h = base[0].height, d = base[0].depth;
+  const uint32_t needed = mipmapFilter() ? levelsOf(w, h, volume ? d : 1) : 1;
   for (const auto& levels : faces_) {
     if (levels.size() < needed) return 0;
     for (uint32_t l = 0; l < needed; ++l)
-      if (levels[l].width != std::max(1u, w >> l) || levels[l].height != std::max(1u, h >> l)) return 0;
+      if (levels[l].width != std::max(1u, w >> l) || levels[l].height != std::max(1u, h >> l) ||
+          levels[l].depth != (volume ? std::max(1u, d >> l) : d))
+        return 0;
   }
   return needed;
 }
@@ -270,23 +322,36 @@ void TextureStorage::rebuild() {
       for (uint32_t l = 0; l < levels; ++l) bytes = bytes && face[l].format == vm::TexelFormat::Rgba8;
     sampled_ = {};
     sampled_.format = bytes ? vm::TexelFormat::Rgba8 : vm::TexelFormat::Rgba32F;
+    // The view's order: each face's levels, a 2D array's layers each with
+    // its levels, a 3D level whole.
+    const bool array = target_ == LVM_TEXTURE_2D_ARRAY;
+    const uint32_t layers = array && levels ? faces_[0][0].depth : 1;
     for (const auto& face : faces_)
-      for (uint32_t l = 0; l < levels; ++l) {
-        if (bytes) {
-          sampled_.addLevel(face[l].width, face[l].height, face[l].words.data());
-        } else {
-          const std::vector<uint32_t> floats = asFloats(face[l].words, face[l].format);
-          std::vector<float> rgba(floats.size());
-          std::memcpy(rgba.data(), floats.data(), floats.size() * 4);
-          sampled_.addLevel(face[l].width, face[l].height, rgba.data());
+      for (uint32_t layer = 0; layer < layers; ++layer)
+        for (uint32_t l = 0; l < levels; ++l) {
+          const Level& level = face[l];
+          const size_t perTexel = bytes ? 1 : 4, sliceTexels = size_t(level.width) * level.height;
+          const uint32_t depth = array ? 1 : level.depth;
+          std::vector<uint32_t> words = bytes ? level.words : asFloats(level.words, level.format);
+          if (array)
+            words = std::vector<uint32_t>(words.begin() + std::ptrdiff_t(layer * sliceTexels * perTexel),
+                                          words.begin() + std::ptrdiff_t((layer + 1) * sliceTexels * perTexel));
+          if (bytes) {
+            sampled_.addLevel(level.width, level.height, words.data(), depth);
+          } else {
+            std::vector<float> rgba(words.size());
+            std::memcpy(rgba.data(), words.data(), words.size() * 4);
+            sampled_.addLevel(level.width, level.height, rgba.data(), depth);
+          }
         }
-      }
+    view_.layers = target_ == LVM_TEXTURE_CUBE_MAP ? 6 : layers;
     sampledLevels_ = levels;
     levelsChanged_ = false;
   }
   sampled_.point(view_, levels);
   view_.wrapS = wrapOf(wrapS_);
   view_.wrapT = wrapOf(wrapT_);
+  view_.wrapR = wrapOf(wrapR_);
   view_.magFilter = filterOf(magFilter_);
   view_.minFilter = filterOf(minFilter_);
   view_.mipmapped = mipmapFilter();

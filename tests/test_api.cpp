@@ -567,6 +567,95 @@ TEST(Api, TexelOffsetsMoveLookupsByWholeTexelsOfTheLevel) {
   EXPECT_TRUE(lvm_program_has_stage(fragment.get(), F));
 }
 
+// 3D textures and 2D arrays (GL ES 3.0 3.8.10): a 3D texture filters over
+// x, y and z and halves in depth through its mipmaps; a 2D array's layer is
+// floor(r + 0.5) clamped to its layers, each layer a 2D texture of its own.
+// Texels name themselves: 3D red x + 2y + 4z, array red x + 10 * layer.
+TEST(Api, ThreeDAndArrayTexturesSampleByTheirRules) {
+  Draw d("#version 300 es\nuniform highp sampler3D s3;\nuniform highp sampler2DArray sa;\nin vec4 a;\n"
+         "out vec4 v0, v1, v2, v3, v4;\nflat out ivec3 size3, sizeA;\nvoid main() {\n"
+         "  v0 = textureLod(s3, a.xyz, a.w);\n"
+         "  v1 = texelFetch(s3, ivec3(1, 1, 0), 0);\n"
+         "  v2 = textureLodOffset(s3, a.xyz, a.w, ivec3(1, 1, 0));\n"
+         "  v3 = textureLod(sa, a.xyz, a.w);\n"
+         "  v4 = texelFetch(sa, ivec3(0, 0, 2), 0);\n"
+         "  size3 = textureSize(s3, 0);\n  sizeA = textureSize(sa, 0);\n"
+         "  gl_Position = vec4(0.0);\n}\n");
+  float volume[8 * 4], layers[6 * 4];
+  for (int i = 0; i < 8; ++i) {
+    const float texel[4] = {float(i), 0, 0, 1};
+    std::memcpy(volume + 4 * i, texel, sizeof texel);
+  }
+  for (int layer = 0; layer < 3; ++layer)
+    for (int x = 0; x < 2; ++x) {
+      const float texel[4] = {float(x + 10 * layer), 0, 0, 1};
+      std::memcpy(layers + 4 * (2 * layer + x), texel, sizeof texel);
+    }
+  Texture t3(d.context, LVM_TEXTURE_3D), ta(d.context, LVM_TEXTURE_2D_ARRAY);
+  t3.image3D(0, LVM_RGBA32F, 2, 2, 2, volume, sizeof volume);
+  ta.image3D(0, LVM_RGBA32F, 2, 1, 3, layers, sizeof layers);
+  for (Texture* t : {&t3, &ta}) {
+    t->parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
+    t->parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
+  }
+  d.state.bindTexture(0, t3);
+  d.state.sampler("sa", 1);
+  d.state.bindTexture(1, ta);
+  auto at = [&](glm::vec4 a) {
+    check(lvm_input_pointer(d.state.get(), V, d.input("a"), 4, LVM_COMPONENT_FLOAT, 0, 0, &a, sizeof a, 0));
+    d.run(1);
+  };
+  at({0.75f, 0.25f, 0.75f, 0});
+  EXPECT_EQ(d.out("v0", 0).x, 5.0f);  // texel (1, 0, 1)
+  EXPECT_EQ(d.out("v1", 0).x, 3.0f);  // (1, 1, 0)
+  EXPECT_EQ(d.out("v2", 0).x, 6.0f);  // (1, 0, 1) + (1, 1, 0) repeats to (0, 1, 1)
+  EXPECT_EQ(d.out("v3", 0).x, 11.0f);  // layer floor(0.75 + 0.5) = 1, x = 1
+  EXPECT_EQ(d.out("v4", 0).x, 20.0f);
+  EXPECT_EQ(glm::ivec3(d.outI("size3", 0)), glm::ivec3(2, 2, 2));
+  EXPECT_EQ(glm::ivec3(d.outI("sizeA", 0)), glm::ivec3(2, 1, 3));
+  // The layer rounds to the nearest and clamps to the layers.
+  const std::pair<float, float> layerOf[] = {{1.4f, 11}, {1.6f, 21}, {-3.0f, 1}, {7.0f, 21}, {0.49f, 1}};
+  for (auto [r, want] : layerOf) {
+    at({0.75f, 0.5f, r, 0});
+    EXPECT_EQ(d.out("v3", 0).x, want) << "r = " << r;
+  }
+  // Trilinear: the middle of the volume is the mean of its eight texels.
+  t3.parameter(LVM_TEXTURE_MAG_FILTER, LVM_LINEAR);
+  at({0.5f, 0.5f, 0.5f, 0});
+  EXPECT_EQ(d.out("v0", 0).x, 3.5f);
+  // WRAP_R: r = 1.25 is slice 2, which repeats to slice 0 or clamps to slice 1.
+  t3.parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
+  at({0.75f, 0.25f, 1.25f, 0});
+  EXPECT_EQ(d.out("v0", 0).x, 1.0f);
+  t3.parameter(LVM_TEXTURE_WRAP_R, LVM_CLAMP_TO_EDGE);
+  at({0.75f, 0.25f, 1.25f, 0});
+  EXPECT_EQ(d.out("v0", 0).x, 5.0f);
+  // Mipmaps: the 3D chain halves in depth (level 1 is one texel, the mean
+  // 3.5); the array's layers keep their count (layer 1's level 1 is 10.5).
+  t3.generateMipmap();
+  ta.generateMipmap();
+  for (Texture* t : {&t3, &ta}) t->parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST_MIPMAP_NEAREST);
+  EXPECT_TRUE(t3.complete() && ta.complete());
+  at({0.25f, 0.5f, 1.0f, 1.0f});
+  EXPECT_EQ(d.out("v0", 0).x, 3.5f);
+  EXPECT_EQ(d.out("v3", 0).x, 10.5f);
+  // 2D calls on 3D targets and the other way round are refused; a 2D texture on a 3D sampler is incomplete.
+  EXPECT_TRUE(fails(lvm_texture_image(t3.get(), LVM_FACE_2D, 0, LVM_RGBA32F, 1, 1, volume, sizeof volume),
+                    LVM_ERROR_INVALID_OPERATION, "lvm_texture_image_3d"));
+  Texture flat(d.context, LVM_TEXTURE_2D);
+  EXPECT_TRUE(fails(lvm_texture_image_3d(flat.get(), 0, LVM_RGBA32F, 1, 1, 1, volume, sizeof volume),
+                    LVM_ERROR_INVALID_OPERATION, "3D and 2D array"));
+  EXPECT_TRUE(fails(lvm_texture_image_3d(t3.get(), 0, LVM_RGBA32F, 2, 2, 3, volume, sizeof volume),
+                    LVM_ERROR_OUT_OF_RANGE, "2 x 2 x 3 texels take 192 bytes"));
+  EXPECT_TRUE(fails(lvm_texture_image_3d(ta.get(), 0, LVM_RGBA32F, 1, 1, 257, nullptr, 0), LVM_ERROR_OUT_OF_RANGE,
+                    "256 layers"));
+  flat.image(LVM_FACE_2D, 0, LVM_RGBA32F, 1, 1, volume, 16);
+  flat.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
+  d.state.bindTexture(0, flat);
+  d.run(1);
+  EXPECT_EQ(d.out("v0", 0), glm::vec4(0, 0, 0, 1));
+}
+
 TEST(Api, CubeMapsAndTargets) {
   Draw d("uniform samplerCube s;\nattribute vec3 a;\nvarying vec4 v;\n"
          "void main() { v = textureCubeLod(s, a, 0.0); gl_Position = vec4(0.0); }\n");

@@ -595,7 +595,8 @@ TEST(Opcodes, EveryOpcodeIsTested) {
       "ult", "ule", "and", "or", "xor", "shl", "shr", "ushr", "mad", "mix", "clamp", "smoothstep", "select", "dp3",
       "dp4", "nrm3", "ldx", "ldx4", "stx", "tex2d", "tex2d.bias", "tex2d.lod", "texcube", "texcube.bias", "texcube.lod", "texsize", "texfetch", "if",
       "else", "endif", "loop", "break", "break.if", "break.ifnot", "continue", "loopcont", "endloop", "ret", "kill",
-      "dfdx", "dfdy", "tex2d.grad", "texcube.grad", "tex2d.lod.offset", "tex2d.grad.offset"};
+      "dfdx", "dfdy", "tex2d.grad", "texcube.grad", "tex2d.lod.offset", "tex2d.grad.offset", "tex3d.lod",
+      "tex3d.grad", "tex2darray.lod", "tex2darray.grad", "texfetch3", "texsize3"};
   for (uint32_t op = 0; op < vm::kOpCount; ++op)
     EXPECT_TRUE(tested.count(vm::kOpInfo[op].mnemonic)) << vm::kOpInfo[op].mnemonic << " has no test";
 }
@@ -830,10 +831,23 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
   auto lod = [&] { return gen() % 5 == 0 ? specials[gen() % std::size(specials)] : 8.0f * unit(gen) - 2.0f; };
   auto gradient = [&] { return gen() % 6 == 0 ? specials[gen() % std::size(specials)] : (unit(gen) - 0.5f) * 0.5f; };
 
+  // A 3D texture's levels halve in every dimension; a 2D array's layers each hold a chain.
+  auto randomVolume = [&](vm::TextureData& data, uint32_t width, uint32_t height, uint32_t depth) {
+    uint32_t levels = 0;
+    for (uint32_t w = width, h = height, d = depth;; w = std::max(1u, w / 2), h = std::max(1u, h / 2), d = std::max(1u, d / 2)) {
+      std::vector<float> texels(size_t(w) * h * d * 4);
+      for (float& t : texels) t = unit(gen);
+      data.addLevel(w, h, texels.data(), d);
+      ++levels;
+      if (w == 1 && h == 1 && d == 1) break;
+    }
+    return levels;
+  };
   // Inputs: s, t, r, lod, six gradients, then two texel offsets (ints);
   // each lookup to its own outputs.
-  ProgramBuilder b(12, 32, 0, {}, 0, Stage::Fragment);
-  b.program().samplers = {{"s2d", SamplerDim::Tex2D}, {"scube", SamplerDim::Cube}};
+  ProgramBuilder b(12, 64, 0, {}, 0, Stage::Fragment);
+  b.program().samplers = {{"s2d", SamplerDim::Tex2D}, {"scube", SamplerDim::Cube}, {"s3d", SamplerDim::Tex3D},
+                          {"sarray", SamplerDim::Tex2DArray}};
   auto d = [&](uint32_t k) { return std::array<uint32_t, 4>{b.out(4 * k), b.out(4 * k + 1), b.out(4 * k + 2), b.out(4 * k + 3)}; };
   auto o = d(0);
   b.op(vm::Op::TEX2DLOD, {o[0], o[1], o[2], o[3], 0, b.in(0), b.in(1), b.in(3)});
@@ -853,6 +867,23 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
   o = d(7);
   b.op(vm::Op::TEX2DGRADOFFSET, {o[0], o[1], o[2], o[3], 0, b.in(0), b.in(1), b.in(4), b.in(5), b.in(6), b.in(7),
                                  b.in(10), b.in(11), b.in(3)});
+  o = d(8);
+  b.op(vm::Op::TEX3DLOD, {o[0], o[1], o[2], o[3], 2, b.in(0), b.in(1), b.in(2), b.in(10), b.in(11), b.in(10), b.in(3)});
+  o = d(9);
+  b.op(vm::Op::TEX3DGRAD, {o[0], o[1], o[2], o[3], 2, b.in(0), b.in(1), b.in(2), b.in(4), b.in(5), b.in(6), b.in(7),
+                           b.in(8), b.in(9), b.in(11), b.in(10), b.in(11), b.in(3)});
+  o = d(10);
+  b.op(vm::Op::TEX2DARRAYLOD, {o[0], o[1], o[2], o[3], 3, b.in(0), b.in(1), b.in(2), b.in(10), b.in(11), b.in(3)});
+  o = d(11);
+  b.op(vm::Op::TEX2DARRAYGRAD, {o[0], o[1], o[2], o[3], 3, b.in(0), b.in(1), b.in(2), b.in(4), b.in(5), b.in(6),
+                                b.in(7), b.in(10), b.in(11), b.in(3)});
+  // texelFetch on both: x, y from the fetch lanes' int inputs, z from an offset input, the level from r's.
+  o = d(12);
+  b.op(vm::Op::TEXFETCH3, {o[0], o[1], o[2], o[3], 2, b.in(0), b.in(1), b.in(10), b.in(2)});
+  o = d(13);
+  b.op(vm::Op::TEXFETCH3, {o[0], o[1], o[2], o[3], 3, b.in(0), b.in(1), b.in(10), b.in(2)});
+  b.op(vm::Op::TEXSIZE3, {b.out(56), b.out(57), b.out(58), 2, b.in(2)});
+  b.op(vm::Op::TEXSIZE3, {b.out(59), b.out(60), b.out(61), 3, b.in(2)});
   std::string error;
   auto verified = b.verify(error);
   ASSERT_TRUE(verified) << error;
@@ -866,14 +897,21 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
       for (vm::Filter mag : filters)
         for (vm::Filter min : filters)
           for (int mip = 0; mip < 3; ++mip, ++round) {
-            vm::TextureData data2d, cubeData;
-            vm::TextureView tex2d, cube;
+            vm::TextureData data2d, cubeData, volumeData, arrayData;
+            vm::TextureView tex2d, cube, volume, array;
             cube.dim = SamplerDim::Cube;
+            cube.layers = 6;
+            volume.dim = SamplerDim::Tex3D;
+            array.dim = SamplerDim::Tex2DArray;
+            array.layers = 3;
             data2d.point(tex2d, randomTexture(data2d, 1, w, h));
             cubeData.point(cube, randomTexture(cubeData, 6, w, w));
-            for (vm::TextureView* t : {&tex2d, &cube}) {
+            volumeData.point(volume, randomVolume(volumeData, w, h, 1 + w % 5));
+            arrayData.point(array, randomTexture(arrayData, array.layers, w, h));
+            for (vm::TextureView* t : {&tex2d, &cube, &volume, &array}) {
               t->wrapS = ws;
               t->wrapT = wraps[(size_t(ws) + 1) % 3];
+              t->wrapR = wraps[(size_t(ws) + 2) % 3];
               t->magFilter = mag;
               t->minFilter = min;
               t->mipmapped = mip > 0;
@@ -890,15 +928,15 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
               for (int g = 0; g < 6; ++g) in.push_back(bits(gradient()));
               for (int k = 0; k < 2; ++k) in.push_back(uint32_t(int32_t(gen() % 16) - 8));  // -8 to 7, GLSL's range
             }
-            const std::vector<const vm::TextureView*> textures = {&tex2d, &cube};
+            const std::vector<const vm::TextureView*> textures = {&tex2d, &cube, &volume, &array};
             vm::DrawState draw;
             draw.textures = textures.data();
             draw.textureCount = textures.size();
-            std::vector<uint32_t> want(count * 32), got(count * 32);
+            std::vector<uint32_t> want(count * 64), got(count * 64);
             ASSERT_TRUE(vm::run(vm::Backend::Scalar, *verified, draw, in.data(), want.data(), nullptr, count).ok);
             ASSERT_TRUE(vm::run(GetParam(), *verified, draw, in.data(), got.data(), nullptr, count).ok);
             for (size_t i = 0; i < want.size(); ++i)
-              ASSERT_EQ(got[i], want[i]) << "round " << round << ", lane " << i / 32 << ", lookup " << (i % 32) / 4
+              ASSERT_EQ(got[i], want[i]) << "round " << round << ", lane " << i / 64 << ", lookup " << (i % 64) / 4
                                          << ", component " << i % 4;
           }
 }

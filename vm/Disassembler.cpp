@@ -102,7 +102,8 @@ std::string opcodeTableMarkdown() {
   static const std::pair<OpFlag, const char*> kFlagNames[] = {
       {kPure, "pure"},       {kConditional, "conditional"}, {kOpens, "opens"},     {kCloses, "closes"},
       {kLoop, "loop"},       {kExit, "exit"},               {kTexture, "texture"}, {kCube, "cube"},
-      {kAnySampler, "any sampler"}, {kFragmentOnly, "fragment only"}, {kLod, "lod"}, {kBias, "bias"}, {kQuad, "quad"}};
+      {kAnySampler, "any sampler"}, {kFragmentOnly, "fragment only"}, {kLod, "lod"}, {kBias, "bias"}, {kQuad, "quad"},
+      {k3D, "3D sampler"}, {kArray, "array sampler"}};
   std::ostringstream out;
   out << "| # | mnemonic | operands | kind | properties | meaning |\n|---|---|---|---|---|---|\n";
   for (uint32_t op = 0; op < kOpCount; ++op) {

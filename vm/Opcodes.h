@@ -145,7 +145,13 @@
   X(TEX2DGRAD, 110, "tex2d.grad", "ddddpsssssss", kTexture, "rgba = textureGrad(slot, (s, t), (ds/dx, dt/dx), (ds/dy, dt/dy)), level of detail from the gradients plus the last operand, a bias") \
   X(TEXCUBEGRAD, 111, "texcube.grad", "ddddpssssssssss", kTexture | kCube, "rgba = textureGrad(slot, (s, t, r), d/dx of the three, d/dy of the three), plus a bias") \
   X(TEX2DLODOFFSET, 112, "tex2d.lod.offset", "ddddpsssss", kTexture | kLod, "rgba = textureLodOffset(slot, (s, t), lod, (du, dv)), operands s, t, du, dv (ints), lod: du and dv whole texels added in each level's texel space") \
-  X(TEX2DGRADOFFSET, 113, "tex2d.grad.offset", "ddddpsssssssss", kTexture, "rgba = textureGradOffset(slot, (s, t), gradients, (du, dv)): tex2d.grad's operands, then du and dv (ints), then the bias")
+  X(TEX2DGRADOFFSET, 113, "tex2d.grad.offset", "ddddpsssssssss", kTexture, "rgba = textureGradOffset(slot, (s, t), gradients, (du, dv)): tex2d.grad's operands, then du and dv (ints), then the bias") \
+  X(TEX3DLOD, 114, "tex3d.lod", "ddddpsssssss", kTexture | k3D | kLod, "rgba = textureLodOffset(slot, (s, t, r), lod, (du, dv, dw)), operands s, t, r, du, dv, dw (ints), lod") \
+  X(TEX3DGRAD, 115, "tex3d.grad", "ddddpsssssssssssss", kTexture | k3D, "rgba = textureGradOffset(slot, (s, t, r), d/dx of the three, d/dy of the three, (du, dv, dw)), plus the last operand, a bias") \
+  X(TEX2DARRAYLOD, 116, "tex2darray.lod", "ddddpssssss", kTexture | kArray, "rgba = textureLodOffset(slot, (s, t, layer), lod, (du, dv)), operands s, t, layer, du, dv (ints), lod") \
+  X(TEX2DARRAYGRAD, 117, "tex2darray.grad", "ddddpssssssssss", kTexture | kArray, "rgba = textureGradOffset(slot, (s, t, layer), (ds/dx, dt/dx), (ds/dy, dt/dy), (du, dv)), plus the last operand, a bias") \
+  X(TEXFETCH3, 118, "texfetch3", "ddddpssss", kTexture | kAnySampler, "rgba = texelFetch(slot, (x, y, z), lod) (ints) of a 3D texture (z a slice) or a 2D array (z a layer); 0 outside, or for another kind of texture") \
+  X(TEXSIZE3, 119, "texsize3", "dddps", kTexture | kAnySampler, "width, height, depth = textureSize(slot, lod) (ints): a 3D level's depth, a 2D array's layers")
 
 namespace lanevm::vm {
 
@@ -158,12 +164,14 @@ enum OpFlag : uint16_t {
   kLoop = 1u << 4,         // a loop's structure or a jump within it: the loop's extent matters
   kExit = 1u << 5,         // ends the invocation (ret, kill)
   kTexture = 1u << 6,      // reads the texture of its sampler slot
-  kCube = 1u << 7,         // its slot must be a cube map; other texture rows take a 2D sampler...
+  kCube = 1u << 7,         // its slot must be a cube map; other texture rows take a 2D sampler (but k3D, kArray)...
   kAnySampler = 1u << 8,   // ...except these, which take either
   kFragmentOnly = 1u << 9, // not allowed in a vertex shader
   kLod = 1u << 10,         // its last operand is the level of detail (texture2DLod)...
   kBias = 1u << 11,        // ...or a bias to it, which counts in fragment shaders only
   kQuad = 1u << 12,        // reads the other lanes of its 2x2 quad (derivatives): an interpreter runs a quad's lanes to it together
+  k3D = 1u << 13,          // its slot must be a 3D texture...
+  kArray = 1u << 14,       // ...or a 2D array
 };
 
 // Opcode numbers are pinned by their rows: .lvm files store them, so a row

@@ -168,14 +168,41 @@ case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), g
         break;
       }
       case Op::DFDX: case Op::DFDY: lane.stop = Stop::AtQuadRow; return;
-      case Op::TEXSIZE: {
-        const auto size = levelSize(texture(resources, o[2]), get<int32_t>(o[3]));
-        put<int32_t>(o[0], size[0]);
-        put<int32_t>(o[1], size[1]);
+      case Op::TEXSIZE: case Op::TEXSIZE3: {
+        const uint32_t n = op == Op::TEXSIZE3 ? 3 : 2;  // the destinations, then the slot and the level
+        const auto size = levelSize(texture(resources, o[n]), get<int32_t>(o[n + 1]));
+        for (uint32_t c = 0; c < n; ++c) put<int32_t>(o[c], size[c]);
         break;
       }
       case Op::TEXFETCH:
         putTexel(o, Sampler(texture(resources, o[4])).fetch(get<int32_t>(o[5]), get<int32_t>(o[6]), get<int32_t>(o[7])).c);
+        break;
+      case Op::TEXFETCH3:
+        putTexel(o, Sampler(texture(resources, o[4])).fetch3(get<int32_t>(o[5]), get<int32_t>(o[6]), get<int32_t>(o[7]),
+                                                              get<int32_t>(o[8])).c);
+        break;
+      case Op::TEX3DLOD:
+        putTexel(o, Sampler(texture(resources, o[4])).sample3D(get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
+                                                                get<float>(o[11]),
+                                                                {get<int32_t>(o[8]), get<int32_t>(o[9]), get<int32_t>(o[10])}).c);
+        break;
+      case Op::TEX3DGRAD: {
+        const float dx[3] = {get<float>(o[8]), get<float>(o[9]), get<float>(o[10])};
+        const float dy[3] = {get<float>(o[11]), get<float>(o[12]), get<float>(o[13])};
+        putTexel(o, Sampler(texture(resources, o[4])).sample3DGrad(get<float>(o[5]), get<float>(o[6]), get<float>(o[7]), dx, dy,
+                                                                    get<float>(o[17]),
+                                                                    {get<int32_t>(o[14]), get<int32_t>(o[15]), get<int32_t>(o[16])}).c);
+        break;
+      }
+      case Op::TEX2DARRAYLOD:
+        putTexel(o, Sampler(texture(resources, o[4])).sample2DArray(get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
+                                                                     get<float>(o[10]), {get<int32_t>(o[8]), get<int32_t>(o[9])}).c);
+        break;
+      case Op::TEX2DARRAYGRAD:
+        putTexel(o, Sampler(texture(resources, o[4])).sample2DArrayGrad(get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
+                                                                         get<float>(o[8]), get<float>(o[9]), get<float>(o[10]),
+                                                                         get<float>(o[11]), get<float>(o[14]),
+                                                                         {get<int32_t>(o[12]), get<int32_t>(o[13])}).c);
         break;
       case Op::IF: if (!regs_[o[0]]) next = target(o + 1); break;
       case Op::ELSE: next = target(o); break;

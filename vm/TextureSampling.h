@@ -119,6 +119,64 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
     return out;
   }
 
+  // A 3D texture's texel offsets, and a lookup at an explicit level of
+  // detail (0 magnifies) or from gradients plus a bias, as for 2D: filtered
+  // within a level over x, y and z (trilinear: eight texels), and between
+  // levels as sampleLevels does.
+  struct Offset3 {
+    I u, v, w;
+  };
+  Rgba sample3D(F s, F t, F r, F lod, const Offset3& offset) const {
+    if (!usable(SamplerDim::Tex3D)) return incomplete();
+    return finish(sampleVolumeLevels(s, t, r, lod, offset));
+  }
+  Rgba sample3DGrad(F s, F t, F r, const F dx[3], const F dy[3], F bias, const Offset3& offset) const {
+    if (!usable(SamplerDim::Tex3D)) return incomplete();
+    const Level base = levelAt(I(0));
+    const F size[3] = {O::I2F(base.width), O::I2F(base.height), O::I2F(base.depth)};
+    auto length = [&](const F d[3]) {
+      F sum(0.0f);
+      for (int a = 0; a < 3; ++a) sum = O::FADD(sum, O::FMUL(O::FMUL(d[a], size[a]), O::FMUL(d[a], size[a])));
+      return O::SQRT(sum);
+    };
+    return finish(sampleVolumeLevels(s, t, r, O::FADD(O::LOG2(maxOf(length(dx), length(dy))), bias), offset));
+  }
+
+  // A 2D array's layer, GL ES 3.0 3.8.10: floor(r + 0.5) clamped to the
+  // layers; then the layer is sampled as a 2D texture (the level of detail
+  // from s and t alone).
+  Rgba sample2DArray(F s, F t, F layer, F lod, const Offset& offset) const {
+    if (!usable(SamplerDim::Tex2DArray)) return incomplete();
+    return finish(sampleLevels(layerBase(layer), s, t, lod, t_->wrapS, t_->wrapT, offset));
+  }
+  Rgba sample2DArrayGrad(F s, F t, F layer, F dsdx, F dtdx, F dsdy, F dtdy, F bias, const Offset& offset) const {
+    if (!usable(SamplerDim::Tex2DArray)) return incomplete();
+    return finish(sampleLevels(layerBase(layer), s, t, O::FADD(gradientLod(dsdx, dtdx, dsdy, dtdy), bias), t_->wrapS,
+                               t_->wrapT, offset));
+  }
+
+  // texelFetch on a 3D texture (z a slice of the level) or a 2D array (z a
+  // layer); (0, 0, 0, 0) outside, as fetch gives.
+  Rgba fetch3(I x, I y, I z, I lod) const {
+    const bool array = usable(SamplerDim::Tex2DArray);
+    if (!array && !usable(SamplerDim::Tex3D)) return {{F(0.0f), F(0.0f), F(0.0f), F(0.0f)}};
+    const I levelInFace = clampLevel(lod);
+    const I depth = array ? I(int32_t(t_->layers)) : levelAt(levelInFace).depth;
+    const I insideZ = O::AND(O::ILE(I(0), z), O::ILT(z, depth));
+    const I safeZ = O::SELECT(insideZ, z, I(0));
+    // A layer is a run of levelCount levels; a 3D slice is within its level.
+    const I index = array ? O::IADD(O::IMUL(safeZ, I(int32_t(t_->levelCount))), levelInFace) : levelInFace;
+    const Level level = levelAt(index);
+    const I inside = O::AND(O::AND(O::IEQ(levelInFace, lod), insideZ),
+                            O::AND(O::AND(O::ILE(I(0), x), O::ILT(x, level.width)),
+                                   O::AND(O::ILE(I(0), y), O::ILT(y, level.height))));
+    const Rgba texel = finish(read(level, O::SELECT(inside, x, I(0)), O::SELECT(inside, y, I(0)),
+                                   array ? I(0) : O::SELECT(inside, safeZ, I(0))));
+    Rgba out;
+    for (int c = 0; c < 4; ++c) out.c[c] = floatOf(O::AND(inside, bitsOf(texel.c[c])));
+    return out;
+  }
+
  private:
   static Rgba incomplete() { return {{F(0.0f), F(0.0f), F(0.0f), F(1.0f)}}; }
   static F pick(I mask, F a, F b) { return floatOf(O::SELECT(mask, bitsOf(a), bitsOf(b))); }
@@ -140,8 +198,11 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
 
   bool usable(SamplerDim dim) const { return t_ && t_->dim == dim && t_->levelCount > 0 && t_->texels && t_->levels; }
 
-  // A level's width (0), height (1) or first texel (2); `level` counts over every face.
-  I levelWord(I level, int field) const { return gatherWords(t_->levels, O::IADD(O::IMUL(level, I(3)), I(field))); }
+  // A level's width (0), height (1), depth (2) or first texel (3); `level`
+  // counts over every face or layer.
+  I levelWord(I level, int field) const {
+    return gatherWords(t_->levels, O::IADD(O::IMUL(level, I(int32_t(kLevelWords))), I(field)));
+  }
   I clampLevel(I level) const { return O::IMIN(O::IMAX(level, I(0)), I(int32_t(t_->levelCount) - 1)); }
 
   // i mod n, floored, for n > 0: exact through float for |i| <= 2^20 and n
@@ -170,23 +231,24 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
     return O::FMIN(O::FMAX(pick(O::ISNAN(u), F(0.0f), u), F(-1.0e6f)), F(1.0e6f));
   }
 
-  // A level's place: its first texel and width, for each lane.
+  // A level's place: its first texel and size, for each lane.
   struct Level {
-    I first, width, height;
+    I first, width, height, depth;
   };
   // Gathered a lane at a time, but read once when every lane is on the one
   // level (most batches: a quad's lanes share their level nearly always).
   Level levelAt(I level) const {
     const int32_t first = firstLane(level);
     if (laneBits(O::IEQ(level, I(first))) == laneBits(O::IEQ(I(0), I(0)))) {
-      const uint32_t* words = t_->levels + size_t(first) * 3;
-      return {I(int32_t(words[2])), I(int32_t(words[0])), I(int32_t(words[1]))};
+      const uint32_t* words = t_->levels + size_t(first) * kLevelWords;
+      return {I(int32_t(words[3])), I(int32_t(words[0])), I(int32_t(words[1])), I(int32_t(words[2]))};
     }
-    return {levelWord(level, 2), levelWord(level, 0), levelWord(level, 1)};
+    return {levelWord(level, 3), levelWord(level, 0), levelWord(level, 1), levelWord(level, 2)};
   }
   // A texel in the storage's own units: floats as they are, bytes as 0 to 255.
-  Rgba read(const Level& level, I x, I y) const {
-    const I texel = O::IADD(level.first, O::IADD(O::IMUL(y, level.width), x));
+  Rgba read(const Level& level, I x, I y, I z = I(0)) const {
+    const I row = O::IADD(O::IMUL(z, level.height), y);
+    const I texel = O::IADD(level.first, O::IADD(O::IMUL(row, level.width), x));
     Rgba out;
     if (t_->format == TexelFormat::Rgba8) {
       const I word = gatherWords(t_->texels, texel);
@@ -219,31 +281,73 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
     return lerp(lerp(read(level, x0, y0), read(level, x1, y0), a), lerp(read(level, x0, y1), read(level, x1, y1), a), b);
   }
 
-  // The levels of a face from `base`: magnified from level 0, minified from
-  // level 0 or through the chain, each lane by its own lod.
-  Rgba sampleLevels(I base, F s, F t, F lod, Wrap ws, Wrap wt, const Offset& offset) const {
+  // The levels of a face: magnified from level 0, minified from level 0 or
+  // through the chain, each lane by its own lod. at(level, filter) filters
+  // one level of the face (a level within it, for each lane).
+  template <class FilterAt> Rgba chooseLevels(F lod, FilterAt at) const {
     const I magnify = O::NOT(O::FLT(F(0.0f), lod));
     const uint32_t magnified = laneBits(magnify), all = laneBits(O::IEQ(I(0), I(0)));
     Rgba mag{}, min{};
-    if (magnified) mag = filterLevel(base, s, t, t_->magFilter, ws, wt, offset);
+    if (magnified) mag = at(I(0), t_->magFilter);
     if (magnified == all) return mag;
     if (!t_->mipmapped) {
-      min = filterLevel(base, s, t, t_->minFilter, ws, wt, offset);
+      min = at(I(0), t_->minFilter);
     } else {
       const F maxLevel(float(t_->levelCount - 1));
       const F d = minOf(lod, maxLevel);
       if (t_->mipFilter == Filter::Nearest) {
         const F above = minOf(O::FSUB(O::CEIL(O::FADD(d, F(0.5f))), F(1.0f)), maxLevel);
         const I level = O::SELECT(O::FLE(d, F(0.5f)), I(0), O::F2I(above));
-        min = filterLevel(O::IADD(base, clampLevel(level)), s, t, t_->minFilter, ws, wt, offset);
+        min = at(clampLevel(level), t_->minFilter);
       } else {
         const F floorD = O::FLOOR(d);
         const I l0 = clampLevel(O::F2I(floorD)), l1 = O::IMIN(O::IADD(l0, I(1)), I(int32_t(t_->levelCount) - 1));
-        min = lerp(filterLevel(O::IADD(base, l0), s, t, t_->minFilter, ws, wt, offset),
-                   filterLevel(O::IADD(base, l1), s, t, t_->minFilter, ws, wt, offset), O::FSUB(d, floorD));
+        min = lerp(at(l0, t_->minFilter), at(l1, t_->minFilter), O::FSUB(d, floorD));
       }
     }
     return magnified ? pick(magnify, mag, min) : min;
+  }
+
+  // A 2D face or layer's levels, from `base`.
+  Rgba sampleLevels(I base, F s, F t, F lod, Wrap ws, Wrap wt, const Offset& offset) const {
+    return chooseLevels(lod, [&](I level, Filter filter) {
+      return filterLevel(O::IADD(base, level), s, t, filter, ws, wt, offset);
+    });
+  }
+
+  I layerBase(F layer) const {
+    const F nearest = O::FLOOR(O::FADD(layer, F(0.5f)));
+    // Kept finite and small (NaN as layer 0) before the conversion.
+    const F bounded = O::FMIN(O::FMAX(pick(O::ISNAN(nearest), F(0.0f), nearest), F(0.0f)), F(float(t_->layers - 1)));
+    return O::IMUL(O::F2I(bounded), I(int32_t(t_->levelCount)));
+  }
+
+  // One level of a 3D texture, nearest or trilinear.
+  Rgba filterVolume(I index, F s, F t, F r, Filter filter, const Offset3& offset) const {
+    const Level level = levelAt(index);
+    const I w = level.width, h = level.height, d = level.depth;
+    const F u = O::FADD(texelSpace(s, O::I2F(w)), O::I2F(offset.u));
+    const F v = O::FADD(texelSpace(t, O::I2F(h)), O::I2F(offset.v));
+    const F q = O::FADD(texelSpace(r, O::I2F(d)), O::I2F(offset.w));
+    if (filter == Filter::Nearest)
+      return read(level, wrap(O::F2I(O::FLOOR(u)), w, t_->wrapS), wrap(O::F2I(O::FLOOR(v)), h, t_->wrapT),
+                  wrap(O::F2I(O::FLOOR(q)), d, t_->wrapR));
+    const F uf = O::FSUB(u, F(0.5f)), vf = O::FSUB(v, F(0.5f)), qf = O::FSUB(q, F(0.5f));
+    const F i0f = O::FLOOR(uf), j0f = O::FLOOR(vf), k0f = O::FLOOR(qf);
+    const F a = O::FSUB(uf, i0f), b = O::FSUB(vf, j0f), c = O::FSUB(qf, k0f);
+    const I i0 = O::F2I(i0f), j0 = O::F2I(j0f), k0 = O::F2I(k0f);
+    const I x0 = wrap(i0, w, t_->wrapS), x1 = wrap(O::IADD(i0, I(1)), w, t_->wrapS);
+    const I y0 = wrap(j0, h, t_->wrapT), y1 = wrap(O::IADD(j0, I(1)), h, t_->wrapT);
+    const I z0 = wrap(k0, d, t_->wrapR), z1 = wrap(O::IADD(k0, I(1)), d, t_->wrapR);
+    auto slice = [&](I z) {
+      return lerp(lerp(read(level, x0, y0, z), read(level, x1, y0, z), a),
+                  lerp(read(level, x0, y1, z), read(level, x1, y1, z), a), b);
+    };
+    return lerp(slice(z0), slice(z1), c);
+  }
+
+  Rgba sampleVolumeLevels(F s, F t, F r, F lod, const Offset3& offset) const {
+    return chooseLevels(lod, [&](I level, Filter filter) { return filterVolume(level, s, t, r, filter, offset); });
   }
 
   F gradientLod(F dsdx, F dtdx, F dsdy, F dtdy) const {

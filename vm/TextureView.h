@@ -29,38 +29,43 @@ enum class TexelFormat : uint8_t { Rgba32F, Rgba8 };
 
 struct TextureView {
   SamplerDim dim = SamplerDim::Tex2D;
-  // The texels, level after level: a 2D texture's levels[0..], a cube map's
-  // faces in GL order (+X, -X, +Y, -Y, +Z, -Z), each face's levels in turn.
+  // The texels, level after level: a 2D or 3D texture's levels[0..], a cube
+  // map's faces in GL order (+X, -X, +Y, -Y, +Z, -Z), each face's levels in
+  // turn, a 2D array's layers likewise. A 3D level is its slices, z = 0
+  // first, each rows from t = 0.
   TexelFormat format = TexelFormat::Rgba32F;
   const uint32_t* texels = nullptr;
-  // Three words a level, in the same order: width, height, and its first
-  // texel (an index into texels, in texels). Level l of face f is level
-  // f * levelCount + l.
+  // kLevelWords words a level, in the same order: width, height, depth (1
+  // but for 3D), and its first texel (an index into texels, in texels).
+  // Level l of face or layer f is level f * levelCount + l.
   const uint32_t* levels = nullptr;
   uint32_t levelCount = 0;  // a face's; 0: incomplete, sampled as (0, 0, 0, 1)
+  uint32_t layers = 1;      // a 2D array's; 6 faces for a cube map; else 1
   bool powerOfTwo = false;  // every level's sides are powers of two: wrapping is a mask
-  Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
+  Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat, wrapR = Wrap::Repeat;
   Filter magFilter = Filter::Linear;
   Filter minFilter = Filter::Linear;
   bool mipmapped = false;             // minification uses the mip chain
   Filter mipFilter = Filter::Nearest; // between levels, when mipmapped
 };
 
+constexpr uint32_t kLevelWords = 4;
+
 // What a TextureView points into, as the runtime and the tests build it: levels
 // appended in the view's order. point() makes `view` read it (its first
-// levelCount levels a face).
+// levelCount levels a face or layer).
 struct TextureData {
   TexelFormat format = TexelFormat::Rgba32F;
   std::vector<uint32_t> texels, levels;
-  void addLevel(uint32_t width, uint32_t height, const float* rgba);  // Rgba32F
-  void addLevel(uint32_t width, uint32_t height, const uint32_t* rgba8);  // Rgba8
+  void addLevel(uint32_t width, uint32_t height, const float* rgba, uint32_t depth = 1);       // Rgba32F
+  void addLevel(uint32_t width, uint32_t height, const uint32_t* rgba8, uint32_t depth = 1);  // Rgba8
   void point(TextureView& view, uint32_t levelCount) const;
 };
 
 using Texel = std::array<float, 4>;
 
-// textureSize: a level's width and height, (0, 0) for a level or texture
-// that is not there (face 0's, for a cube map).
-std::array<int32_t, 2> levelSize(const TextureView* texture, int32_t lod);
+// textureSize: a level's width, height and depth (a 2D array's layers), 0s
+// for a level or texture that is not there (face 0's, for a cube map).
+std::array<int32_t, 3> levelSize(const TextureView* texture, int32_t lod);
 
 }  // namespace lanevm::vm

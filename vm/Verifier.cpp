@@ -10,6 +10,13 @@ namespace lanevm::vm {
 
 namespace {
 
+// The sampler a texture row's slot must be, by its flags (kAnySampler rows take any).
+SamplerDim slotDim(Op op) {
+  return has(op, kCube) ? SamplerDim::Cube : has(op, k3D) ? SamplerDim::Tex3D : has(op, kArray) ? SamplerDim::Tex2DArray
+                                                                                                 : SamplerDim::Tex2D;
+}
+
+
 class Checker {
  public:
   Checker(const StageCode& p, std::string& error)
@@ -85,7 +92,8 @@ class Checker {
         !checkList(p_.outputs, l.outputs, "output") || !checkList(p_.locals, l.temporaries, "local variable"))
       return false;
     for (const auto& s : p_.samplers)
-      if (s.dim != SamplerDim::Tex2D && s.dim != SamplerDim::Cube)
+      if (s.dim != SamplerDim::Tex2D && s.dim != SamplerDim::Cube && s.dim != SamplerDim::Tex3D &&
+          s.dim != SamplerDim::Tex2DArray)
         return failTable("sampler '" + s.name + "' has a dimension the VM cannot sample");
     // A block member reads the caller's buffer of the block's size, never past it.
     for (const auto& m : p_.blockMembers) {
@@ -174,7 +182,7 @@ class Checker {
         case 'n': case 'k': small.push_back(v); break;
         case 'p': {
           if (v >= p_.samplers.size()) return fail(pc, "sampler slot " + std::to_string(v) + " does not exist");
-          if (!has(op, kAnySampler) && (p_.samplers[v].dim == SamplerDim::Cube) != has(op, kCube))
+          if (!has(op, kAnySampler) && p_.samplers[v].dim != slotDim(op))
             return fail(pc, std::string(info(op).mnemonic) + " on sampler '" + p_.samplers[v].name + "' of the other kind");
           break;
         }

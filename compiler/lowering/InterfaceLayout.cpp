@@ -163,14 +163,12 @@ bool layoutInterface(const SpvModule& m, const SpirvTypes& t, IrCode& p, Variabl
         if (t.isSampler(type)) {
           place.samplerSlot = int32_t(p.samplers.size());
           const SamplerDim dim = t.samplerDim(type);
-          if ((dim != SamplerDim::Tex2D && dim != SamplerDim::Cube) || t.samplerOfIntegers(type)) {
+          if (dim == SamplerDim::Tex2DShadow || dim == SamplerDim::None || t.samplerOfIntegers(type)) {
             const char* kind = t.samplerOfIntegers(type)         ? "integer (isampler, usampler)"
-                               : dim == SamplerDim::Tex3D        ? "3D"
-                               : dim == SamplerDim::Tex2DArray   ? "array"
                                : dim == SamplerDim::Tex2DShadow  ? "shadow"
                                                                  : "this kind of";
-            error = "sampler '" + name + "': " + kind + " samplers are not supported; lanevm samples 2D and cube "
-                    "textures of floats";
+            error = "sampler '" + name + "': " + kind + " samplers are not supported; lanevm samples 2D, 3D, cube "
+                    "and 2D array textures of floats";
             return false;
           }
           if (t.opcode(type) == spv::OpTypeArray) {

@@ -43,8 +43,9 @@ bool LoweringContext::lowerImage(const SpvInstruction& inst) {
   const auto& o = inst.operands;
   const int32_t slot = value(o[0]).samplerSlot;
   if (slot < 0 || size_t(slot) >= out_.samplers.size()) return fail("texture lookup without a known sampler");
-  const bool cube = out_.samplers[size_t(slot)].dim == SamplerDim::Cube;
-  const uint32_t n = cube ? 3 : 2;
+  const SamplerDim dim = out_.samplers[size_t(slot)].dim;
+  const bool cube = dim == SamplerDim::Cube;
+  const uint32_t n = dim == SamplerDim::Tex2D ? 2 : 3;
   std::vector<IrReg> coord = comps(o[1]);
   const bool proj = inst.opcode == spv::OpImageSampleProjImplicitLod || inst.opcode == spv::OpImageSampleProjExplicitLod;
   if (proj) {
@@ -58,6 +59,7 @@ bool LoweringContext::lowerImage(const SpvInstruction& inst) {
                        kOffsetMasks))
     return fail("texture lookup with image operands " + std::to_string(mask) + " lanevm does not know");
   const bool implicit = inst.opcode == spv::OpImageSampleImplicitLod || inst.opcode == spv::OpImageSampleProjImplicitLod;
+  if (dim == SamplerDim::Tex3D || dim == SamplerDim::Tex2DArray) return lowerVolumeLookup(inst, coord, mask, implicit);
   if (mask & kOffsetMasks) {
     if (cube) return fail("a texel offset on a cube map");
     return lowerOffsetLookup(inst, coord, mask, implicit);
@@ -120,28 +122,72 @@ bool LoweringContext::lowerOffsetLookup(const SpvInstruction& inst, const std::v
   return true;
 }
 
+// A 3D or 2D array lookup: tex3d.lod or tex2darray.lod (an explicit
+// level, or level 0 in a vertex shader), or .grad (gradients given, or a
+// fragment shader's derivatives plus the bias), each with its offsets (0
+// when the lookup has none). A 2D array's level of detail comes from s and
+// t; its layer is the third coordinate.
+bool LoweringContext::lowerVolumeLookup(const SpvInstruction& inst, const std::vector<IrReg>& coord, uint32_t mask,
+                                        bool implicit) {
+  const auto& o = inst.operands;
+  const bool volume = out_.samplers[size_t(value(o[0]).samplerSlot)].dim == SamplerDim::Tex3D;
+  const uint32_t axes = volume ? 3 : 2;  // coordinates with a gradient and an offset
+  std::vector<IrReg> offsets;
+  if (mask & kOffsetMasks) {
+    const size_t at = offsetOperand(mask);
+    if (o.size() <= at) return fail("texture lookup without its offset");
+    for (uint32_t c = 0; c < axes; ++c) offsets.push_back(reg(o[at], c));
+  } else {
+    offsets.assign(axes, constantI(0));
+  }
+  std::vector<IrReg> regs = coord;
+  const bool fragmentImplicit = implicit && stage_ == Stage::Fragment;
+  if ((mask & spv::ImageOperandsGradMask) || fragmentImplicit) {
+    if (mask & spv::ImageOperandsGradMask) {
+      const size_t grad = 3 + ((mask & spv::ImageOperandsBiasMask) ? 1 : 0) + ((mask & spv::ImageOperandsLodMask) ? 1 : 0);
+      if (o.size() < grad + 2) return fail("textureGrad without its gradients");
+      for (uint32_t axis = 0; axis < 2; ++axis)
+        for (uint32_t c = 0; c < axes; ++c) regs.push_back(reg(o[grad + axis], c));
+    } else {
+      for (Op d : {Op::DFDX, Op::DFDY})
+        for (uint32_t c = 0; c < axes; ++c) regs.push_back(op1(d, coord[c]));
+    }
+    regs.insert(regs.end(), offsets.begin(), offsets.end());
+    regs.push_back((mask & spv::ImageOperandsBiasMask) && fragmentImplicit ? reg(o[3]) : constant(0));
+    values_[inst.result].comps = emitOnSampler(value(o[0]), volume ? Op::TEX3DGRAD : Op::TEX2DARRAYGRAD, regs, 4);
+    return true;
+  }
+  regs.insert(regs.end(), offsets.begin(), offsets.end());
+  regs.push_back((mask & spv::ImageOperandsLodMask) ? reg(o[3]) : constant(0));
+  values_[inst.result].comps = emitOnSampler(value(o[0]), volume ? Op::TEX3DLOD : Op::TEX2DARRAYLOD, regs, 4);
+  return true;
+}
+
 // textureSize and texelFetch: integer coordinates, an explicit level.
 bool LoweringContext::lowerImageQuery(const SpvInstruction& inst) {
   const auto& o = inst.operands;
   const int32_t slot = value(o[0]).samplerSlot;
   if (slot < 0 || size_t(slot) >= out_.samplers.size()) return fail("texture query without a known sampler");
+  const SamplerDim dim = out_.samplers[size_t(slot)].dim;
+  const bool volume = dim == SamplerDim::Tex3D || dim == SamplerDim::Tex2DArray;
   if (inst.opcode == spv::OpImageQuerySizeLod) {
-    values_[inst.result].comps = emitOnSampler(value(o[0]), Op::TEXSIZE, {reg(o[1])}, 2);
+    values_[inst.result].comps = emitOnSampler(value(o[0]), volume ? Op::TEXSIZE3 : Op::TEXSIZE, {reg(o[1])}, volume ? 3 : 2);
     return true;
   }
-  if (out_.samplers[size_t(slot)].dim != SamplerDim::Tex2D) return fail("texelFetch needs a 2D sampler");
+  if (dim != SamplerDim::Tex2D && !volume) return fail("texelFetch needs a 2D, 3D or 2D array sampler");
   const uint32_t mask = o.size() > 2 ? o[2] : 0;
   if (mask & ~uint32_t(spv::ImageOperandsLodMask | kOffsetMasks))
     return fail("texelFetch with image operands " + std::to_string(mask) + " lanevm does not know");
   const IrReg lod = (mask & spv::ImageOperandsLodMask) ? reg(o[3]) : constantI(0);
-  IrReg x = reg(o[1], 0), y = reg(o[1], 1);
-  if (mask & kOffsetMasks) {  // texelFetchOffset: the offset added to the texel's coordinates
+  std::vector<IrReg> texel;
+  for (uint32_t c = 0; c < (volume ? 3u : 2u); ++c) texel.push_back(reg(o[1], c));
+  if (mask & kOffsetMasks) {  // texelFetchOffset: the offset added to the texel's coordinates (not a layer)
     const size_t at = offsetOperand(mask);
     if (o.size() <= at) return fail("texelFetchOffset without its offset");
-    x = op2(Op::IADD, x, reg(o[at], 0));
-    y = op2(Op::IADD, y, reg(o[at], 1));
+    for (uint32_t c = 0; c < (dim == SamplerDim::Tex3D ? 3u : 2u); ++c) texel[c] = op2(Op::IADD, texel[c], reg(o[at], c));
   }
-  values_[inst.result].comps = emitOnSampler(value(o[0]), Op::TEXFETCH, {x, y, lod}, 4);
+  texel.push_back(lod);
+  values_[inst.result].comps = emitOnSampler(value(o[0]), volume ? Op::TEXFETCH3 : Op::TEXFETCH, texel, 4);
   return true;
 }
 

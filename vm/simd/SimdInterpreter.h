@@ -599,19 +599,40 @@ template <class F> class SimdInterpreter {
         put(o[0], F::load(d));
         break;
       }
-      case Op::TEXSIZE: {
-        alignas(64) int32_t w[W], h[W];
+      case Op::TEXSIZE: case Op::TEXSIZE3: {
+        const uint32_t n = op == Op::TEXSIZE3 ? 3 : 2;  // the destinations, then the slot and the level
+        alignas(64) int32_t sizes[3][W];
         for (uint32_t l = 0; l < W; ++l) {
-          const auto size = levelSize(texture(o[2]), laneI(o[3], l));
-          w[l] = size[0];
-          h[l] = size[1];
+          const auto size = levelSize(texture(o[n]), laneI(o[n + 1], l));
+          for (uint32_t c = 0; c < n; ++c) sizes[c][l] = size[c];
         }
-        put(o[0], I::load(w));
-        put(o[1], I::load(h));
+        for (uint32_t c = 0; c < n; ++c) put(o[c], I::load(sizes[c]));
         break;
       }
       case Op::TEXFETCH:
         putTexel(o, Sampler(texture(o[4])).fetch(getI(o[5]), getI(o[6]), getI(o[7])));
+        break;
+      case Op::TEXFETCH3:
+        putTexel(o, Sampler(texture(o[4])).fetch3(getI(o[5]), getI(o[6]), getI(o[7]), getI(o[8])));
+        break;
+      case Op::TEX3DLOD:
+        putTexel(o, Sampler(texture(o[4])).sample3D(getF(o[5]), getF(o[6]), getF(o[7]), getF(o[11]),
+                                                     {getI(o[8]), getI(o[9]), getI(o[10])}));
+        break;
+      case Op::TEX3DGRAD: {
+        const F dx[3] = {getF(o[8]), getF(o[9]), getF(o[10])};
+        const F dy[3] = {getF(o[11]), getF(o[12]), getF(o[13])};
+        putTexel(o, Sampler(texture(o[4])).sample3DGrad(getF(o[5]), getF(o[6]), getF(o[7]), dx, dy, getF(o[17]),
+                                                         {getI(o[14]), getI(o[15]), getI(o[16])}));
+        break;
+      }
+      case Op::TEX2DARRAYLOD:
+        putTexel(o, Sampler(texture(o[4])).sample2DArray(getF(o[5]), getF(o[6]), getF(o[7]), getF(o[10]),
+                                                          {getI(o[8]), getI(o[9])}));
+        break;
+      case Op::TEX2DARRAYGRAD:
+        putTexel(o, Sampler(texture(o[4])).sample2DArrayGrad(getF(o[5]), getF(o[6]), getF(o[7]), getF(o[8]), getF(o[9]),
+                                                              getF(o[10]), getF(o[11]), getF(o[14]), {getI(o[12]), getI(o[13])}));
         break;
 
       case Op::IF: {

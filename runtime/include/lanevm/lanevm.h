@@ -13,7 +13,7 @@
  *                textures, where the outputs go. Not thread-safe: one per
  *                thread that draws (lvm_state_clone); a draw itself runs
  *                on the pool, or on the calling thread
- *   lvm_texture  a 2D or cube texture with its mipmaps
+ *   lvm_texture  a 2D, 3D, cube or 2D array texture with its mipmaps
  *
  * Every enum has a *_MAX_ENUM member, so that it is 32 bits wide and any
  * int32 a C caller passes is a value of it, which the call refuses if it
@@ -169,7 +169,7 @@ typedef enum lvm_type {
   LVM_FLOAT_MAT2 = 0x8B5A, LVM_FLOAT_MAT3 = 0x8B5B, LVM_FLOAT_MAT4 = 0x8B5C,
   LVM_FLOAT_MAT2x3 = 0x8B65, LVM_FLOAT_MAT2x4 = 0x8B66, LVM_FLOAT_MAT3x2 = 0x8B67,
   LVM_FLOAT_MAT3x4 = 0x8B68, LVM_FLOAT_MAT4x2 = 0x8B69, LVM_FLOAT_MAT4x3 = 0x8B6A,
-  LVM_SAMPLER_2D = 0x8B5E, LVM_SAMPLER_CUBE = 0x8B60,
+  LVM_SAMPLER_2D = 0x8B5E, LVM_SAMPLER_CUBE = 0x8B60, LVM_SAMPLER_3D = 0x8B5F, LVM_SAMPLER_2D_ARRAY = 0x8DC1,
   LVM_TYPE_MAX_ENUM = 0x7fffffff
 } lvm_type;
 
@@ -303,7 +303,8 @@ lvm_status lvm_program_stats_get(const lvm_program* program, lvm_stage stage, lv
 typedef struct lvm_texture lvm_texture;
 
 typedef enum lvm_texture_target {
-  LVM_TEXTURE_2D = 0x0DE1, LVM_TEXTURE_CUBE_MAP = 0x8513, LVM_TEXTURE_TARGET_MAX_ENUM = 0x7fffffff
+  LVM_TEXTURE_2D = 0x0DE1, LVM_TEXTURE_CUBE_MAP = 0x8513, LVM_TEXTURE_3D = 0x806F, LVM_TEXTURE_2D_ARRAY = 0x8C1A,
+  LVM_TEXTURE_TARGET_MAX_ENUM = 0x7fffffff
 } lvm_texture_target;
 
 /* Upload formats, GL's names (and the numbers of their internal formats).
@@ -322,7 +323,8 @@ typedef enum lvm_texture_format {
   LVM_TEXTURE_FORMAT_MAX_ENUM = 0x7fffffff
 } lvm_texture_format;
 
-/* Faces of a cube map, GL's order and numbers; 2D textures take LVM_FACE_2D. */
+/* Faces of a cube map, GL's order and numbers; 2D textures take LVM_FACE_2D
+ * (and 3D and 2D array textures, through lvm_texture_image_3d). */
 typedef enum lvm_face {
   LVM_FACE_2D = 0,
   LVM_FACE_POSITIVE_X = 0x8515, LVM_FACE_NEGATIVE_X = 0x8516, LVM_FACE_POSITIVE_Y = 0x8517,
@@ -332,7 +334,7 @@ typedef enum lvm_face {
 
 typedef enum lvm_texture_param {
   LVM_TEXTURE_MIN_FILTER = 0x2801, LVM_TEXTURE_MAG_FILTER = 0x2800,
-  LVM_TEXTURE_WRAP_S = 0x2802, LVM_TEXTURE_WRAP_T = 0x2803,
+  LVM_TEXTURE_WRAP_S = 0x2802, LVM_TEXTURE_WRAP_T = 0x2803, LVM_TEXTURE_WRAP_R = 0x8072,
   LVM_TEXTURE_PARAM_MAX_ENUM = 0x7fffffff
 } lvm_texture_param;
 
@@ -356,7 +358,14 @@ void lvm_texture_destroy(lvm_texture* texture);
  * is empty is incomplete. */
 lvm_status lvm_texture_image(lvm_texture* texture, lvm_face face, uint32_t level, lvm_texture_format format,
                              uint32_t width, uint32_t height, const void* data, size_t size);
-/* glGenerateMipmap: every level below the base from level 0, by 2x2 box filtering. */
+/* glTexImage3D, for a 3D texture or a 2D array: `depth` slices (or
+ * layers) of height rows of width texels, slice 0 first, each as
+ * lvm_texture_image's. A 3D texture's levels shrink in depth too; a 2D
+ * array's layers keep their count at every level. Other targets refuse it. */
+lvm_status lvm_texture_image_3d(lvm_texture* texture, uint32_t level, lvm_texture_format format, uint32_t width,
+                                uint32_t height, uint32_t depth, const void* data, size_t size);
+/* glGenerateMipmap: every level below the base from level 0, by 2x2 box
+ * filtering (2x2x2 for a 3D texture; each layer alone for a 2D array). */
 lvm_status lvm_texture_generate_mipmap(lvm_texture* texture);
 lvm_status lvm_texture_parameter(lvm_texture* texture, lvm_texture_param parameter, int32_t value);
 /* 1 when complete by GLES 3.0's rules (the mip chain the filter needs,

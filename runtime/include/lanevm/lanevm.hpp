@@ -230,6 +230,10 @@ class Texture : public Handle<lvm_texture, lvm_texture_destroy> {
              const void* data, size_t size) {
     check(lvm_texture_image(h_, face, level, format, width, height, data, size));
   }
+  void image3D(uint32_t level, lvm_texture_format format, uint32_t width, uint32_t height, uint32_t depth,
+               const void* data, size_t size) {
+    check(lvm_texture_image_3d(h_, level, format, width, height, depth, data, size));
+  }
   void generateMipmap() { check(lvm_texture_generate_mipmap(h_)); }
   void parameter(lvm_texture_param p, int32_t value) { check(lvm_texture_parameter(h_, p, value)); }
   bool complete() const { return lvm_texture_complete(h_) != 0; }
