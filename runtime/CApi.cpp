@@ -179,7 +179,8 @@ const NamedType* namedType(lvm_type type) {
         for (uint8_t rows = 1; rows <= 4; ++rows)
           if (columns == 1 || (kind == lanevm::ScalarKind::Float && rows > 1)) add({kind, rows, columns, lanevm::SamplerDim::None});
     for (auto dim : {lanevm::SamplerDim::Tex2D, lanevm::SamplerDim::Cube, lanevm::SamplerDim::Tex3D,
-                     lanevm::SamplerDim::Tex2DArray})
+                     lanevm::SamplerDim::Tex2DArray, lanevm::SamplerDim::Tex2DShadow, lanevm::SamplerDim::CubeShadow,
+                     lanevm::SamplerDim::Tex2DArrayShadow})
       add({lanevm::ScalarKind::Sampler, 1, 1, dim});
     return list;
   }();

@@ -102,7 +102,7 @@ std::vector<const vm::TextureView*> ProgramState::textures(Stage stage) const {
       const uint32_t unit = samplerUnits_[e.firstUnit + k];
       const TextureStorage* t = unit < units_.size() ? units_[unit].get() : nullptr;
       // A texture of the other target, or an incomplete one, samples as incomplete.
-      if (t && t->complete() && t->dim() == e.type.sampler) slots[size_t(first) + k] = &t->view();
+      if (t && t->complete() && t->dim() == targetOf(e.type.sampler)) slots[size_t(first) + k] = &t->view();
     }
   }
   return slots;

@@ -307,6 +307,9 @@ lvm_type glType(const BasicType& t) {
       case SamplerDim::Cube: return LVM_SAMPLER_CUBE;
       case SamplerDim::Tex3D: return LVM_SAMPLER_3D;
       case SamplerDim::Tex2DArray: return LVM_SAMPLER_2D_ARRAY;
+      case SamplerDim::Tex2DShadow: return LVM_SAMPLER_2D_SHADOW;
+      case SamplerDim::CubeShadow: return LVM_SAMPLER_CUBE_SHADOW;
+      case SamplerDim::Tex2DArrayShadow: return LVM_SAMPLER_2D_ARRAY_SHADOW;
       default: return LVM_SAMPLER_2D;
     }
   }

@@ -21,9 +21,15 @@ size_t texelBytes(lvm_texture_format f) {
     case LVM_LUMINANCE: case LVM_ALPHA: return 1;
     case LVM_RGBA16F: return 8;
     case LVM_RGBA32F: return 16;
+    case LVM_DEPTH_COMPONENT16: return 2;
+    case LVM_DEPTH_COMPONENT24: case LVM_DEPTH_COMPONENT32F: return 4;
     case LVM_TEXTURE_FORMAT_MAX_ENUM: break;
   }
   return 0;
+}
+
+bool depthFormat(lvm_texture_format f) {
+  return f == LVM_DEPTH_COMPONENT16 || f == LVM_DEPTH_COMPONENT24 || f == LVM_DEPTH_COMPONENT32F;
 }
 
 // An unsigned normalised value: c / (2^bits - 1), correctly rounded.
@@ -67,6 +73,16 @@ void convertTexel(lvm_texture_format f, const uint8_t* p, float* rgba) {
       }
       break;
     case LVM_RGBA32F: std::memcpy(rgba, p, 16); break;
+    // Depth as GL ES 3.0 samples it without comparison: (d, 0, 0, 1).
+    case LVM_DEPTH_COMPONENT16: rgba[0] = unorm(packed, 65535); rgba[3] = 1; break;
+    case LVM_DEPTH_COMPONENT24: {
+      uint32_t d;
+      std::memcpy(&d, p, 4);
+      rgba[0] = float(double(d >> 8) / double((1u << 24) - 1));
+      rgba[3] = 1;
+      break;
+    }
+    case LVM_DEPTH_COMPONENT32F: std::memcpy(&rgba[0], p, 4); rgba[3] = 1; break;
     case LVM_TEXTURE_FORMAT_MAX_ENUM: break;
   }
 }
@@ -192,6 +208,7 @@ void TextureStorage::store(size_t f, uint32_t level, lvm_texture_format format, 
   converted.width = width;
   converted.height = height;
   converted.depth = depth;
+  converted.source = format;
   const auto* p = static_cast<const uint8_t*>(data);
   if (bytesExact(format)) {
     converted.format = vm::TexelFormat::Rgba8;
@@ -290,6 +307,14 @@ void TextureStorage::parameter(lvm_texture_param parameter, int32_t value) {
       oneOf({LVM_REPEAT, LVM_CLAMP_TO_EDGE, LVM_MIRRORED_REPEAT});
       wrapR_ = value;
       break;
+    case LVM_TEXTURE_COMPARE_MODE:
+      oneOf({LVM_NONE, LVM_COMPARE_REF_TO_TEXTURE});
+      compareMode_ = value;
+      break;
+    case LVM_TEXTURE_COMPARE_FUNC:
+      oneOf({LVM_NEVER, LVM_LESS, LVM_EQUAL, LVM_LEQUAL, LVM_GREATER, LVM_NOTEQUAL, LVM_GEQUAL, LVM_ALWAYS});
+      compareFunc_ = value;
+      break;
     default: fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture parameter " + std::to_string(int(parameter)));
   }
   rebuild();
@@ -300,6 +325,10 @@ bool TextureStorage::mipmapFilter() const { return minFilter_ != LVM_NEAREST && 
 uint32_t TextureStorage::completeLevels() const {
   const auto& base = faces_[0];
   if (base.empty() || base[0].width == 0 || base[0].height == 0 || base[0].depth == 0) return 0;
+  // GL ES 3.0 3.8.13: a depth texture without comparison filters NEAREST only.
+  if (depthFormat(base[0].source) && compareMode_ == LVM_NONE &&
+      (magFilter_ != LVM_NEAREST || (minFilter_ != LVM_NEAREST && minFilter_ != LVM_NEAREST_MIPMAP_NEAREST)))
+    return 0;
   const bool volume = target_ == LVM_TEXTURE_3D;
   const uint32_t w = base[0].width, h = base[0].height, d = base[0].depth;
   const uint32_t needed = mipmapFilter() ? levelsOf(w, h, volume ? d : 1) : 1;
@@ -352,6 +381,13 @@ void TextureStorage::rebuild() {
   view_.wrapS = wrapOf(wrapS_);
   view_.wrapT = wrapOf(wrapT_);
   view_.wrapR = wrapOf(wrapR_);
+  static constexpr vm::CompareFunc kCompare[] = {vm::CompareFunc::Never,   vm::CompareFunc::Less,
+                                                 vm::CompareFunc::Equal,   vm::CompareFunc::LessEqual,
+                                                 vm::CompareFunc::Greater, vm::CompareFunc::NotEqual,
+                                                 vm::CompareFunc::GreaterEqual, vm::CompareFunc::Always};
+  view_.compare = compareMode_ == LVM_COMPARE_REF_TO_TEXTURE ? kCompare[compareFunc_ - LVM_NEVER] : vm::CompareFunc::None;
+  // A floating-point depth level 0 keeps the reference as it is; the fixed-point ones clamp it.
+  view_.clampReference = faces_[0].empty() || faces_[0][0].source != LVM_DEPTH_COMPONENT32F;
   view_.magFilter = filterOf(magFilter_);
   view_.minFilter = filterOf(minFilter_);
   view_.mipmapped = mipmapFilter();

@@ -47,6 +47,7 @@ class TextureStorage {
   // A 3D level's slices, or a 2D array level's layers, one after another.
   struct Level {
     uint32_t width = 0, height = 0, depth = 1;
+    lvm_texture_format source = LVM_RGBA8;  // the upload's format
     vm::TexelFormat format = vm::TexelFormat::Rgba32F;
     std::vector<uint32_t> words;
   };
@@ -62,6 +63,7 @@ class TextureStorage {
   std::vector<std::vector<Level>> faces_;  // six for a cube map, else one
   int32_t minFilter_ = LVM_NEAREST_MIPMAP_LINEAR, magFilter_ = LVM_LINEAR;
   int32_t wrapS_ = LVM_REPEAT, wrapT_ = LVM_REPEAT, wrapR_ = LVM_REPEAT;
+  int32_t compareMode_ = LVM_NONE, compareFunc_ = LVM_LEQUAL;
   // The levels the view samples, in one array; remade when the levels or
   // the filter's need of them change, not for a wrap mode.
   vm::TextureData sampled_;

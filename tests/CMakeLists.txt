@@ -155,6 +155,10 @@ add_test(NAME tools_run_textures COMMAND ${LANEVM_CLI} run ${TOOLS_SAMPLE}/textu
                                          --input ${TOOLS_SAMPLE}/textured.json)
 set_tests_properties(tools_run_textures PROPERTIES PASS_REGULAR_EXPRESSION
                      "\"color\": \\[\\[1, 0, 0, 1\\], \\[0, 1, 0, 1\\], \\[0, 0, 1, 1\\], \\[1, 1, 1, 0\\]\\],\n  \"mipmapped\": \\[\\[0\\.5019608, 0\\.5019608, 0\\.5019608, 0\\.7490196\\].*\"reflected\": \\[\\[1, 0, 0, 1\\], \\[0, 0\\.5, 0, 1\\], \\[0, 0, 1, 1\\], \\[0, 0, 0\\.5, 1\\]\\]")
+add_test(NAME tools_run_shadow_and_3d COMMAND ${LANEVM_CLI} run ${TOOLS_SAMPLE}/shadow.vert
+                                             --input ${TOOLS_SAMPLE}/shadow.json)
+set_tests_properties(tools_run_shadow_and_3d PROPERTIES PASS_REGULAR_EXPRESSION
+                     "\"lit\": \\[0, 1\\],\n  \"volume\": \\[\\[0, 1, 0, 1\\], \\[0, 1, 0, 1\\]\\]")
 add_exit_test(cli_run_bad_texels 1 "rgba8 components are whole numbers from 0 to 255"
               run ${TOOLS_SAMPLE}/textured.vert --input ${BAD}/bad_texels.json)
 add_exit_test(cli_run_short_texels 1 "textures.s.texels must list 4 texels (2 by 2, rows from the bottom)"

@@ -656,6 +656,105 @@ TEST(Api, ThreeDAndArrayTexturesSampleByTheirRules) {
   EXPECT_EQ(d.out("v0", 0), glm::vec4(0, 0, 0, 1));
 }
 
+// Shadow samplers (GL ES 3.0 3.8.16): with TEXTURE_COMPARE_MODE on, each
+// texel's depth is compared with the reference by TEXTURE_COMPARE_FUNC (1
+// passes, 0 fails) and the results are filtered; a fixed-point depth
+// format clamps the reference to [0, 1], a floating-point one does not;
+// with the mode NONE a lookup gives the depth, and only NEAREST filters
+// keep such a texture complete.
+TEST(Api, ShadowSamplersCompareEachTexelThenFilter) {
+  Draw d("#version 300 es\nuniform highp sampler2DShadow s;\nuniform highp samplerCubeShadow c;\n"
+         "uniform highp sampler2DArrayShadow a2;\nin vec4 p;\nout float v0, v1, v2, v3, v4;\nvoid main() {\n"
+         "  v0 = texture(s, p.xyz);\n"
+         "  v1 = textureLodOffset(s, p.xyz, 0.0, ivec2(1, 0));\n"
+         "  v2 = textureProj(s, vec4(p.xyz * 2.0, 2.0));\n"
+         "  v3 = texture(c, vec4(1.0, 0.0, 0.0, p.z));\n"
+         "  v4 = texture(a2, vec4(p.xy, 1.0, p.z));\n"
+         "  gl_Position = vec4(0.0);\n}\n");
+  const float depths[2] = {0.25f, 0.75f};
+  Texture flat(d.context, LVM_TEXTURE_2D), cube(d.context, LVM_TEXTURE_CUBE_MAP), layers(d.context, LVM_TEXTURE_2D_ARRAY);
+  flat.image(LVM_FACE_2D, 0, LVM_DEPTH_COMPONENT32F, 2, 1, depths, sizeof depths);
+  for (int f = 0; f < 6; ++f) {
+    const float depth = 0.1f * float(f) + 0.05f;
+    cube.image(lvm_face(LVM_FACE_POSITIVE_X + f), 0, LVM_DEPTH_COMPONENT32F, 1, 1, &depth, 4);
+  }
+  const float layerDepths[4] = {0.1f, 0.1f, 0.9f, 0.9f};
+  layers.image3D(0, LVM_DEPTH_COMPONENT32F, 2, 1, 2, layerDepths, sizeof layerDepths);
+  for (Texture* t : {&flat, &cube, &layers}) {
+    t->parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
+    t->parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
+    t->parameter(LVM_TEXTURE_COMPARE_MODE, LVM_COMPARE_REF_TO_TEXTURE);
+  }
+  d.state.bindTexture(0, flat);
+  d.state.sampler("c", 1);
+  d.state.bindTexture(1, cube);
+  d.state.sampler("a2", 2);
+  d.state.bindTexture(2, layers);
+  auto at = [&](glm::vec4 p) {
+    check(lvm_input_pointer(d.state.get(), V, d.input("p"), 4, LVM_COMPONENT_FLOAT, 0, 0, &p, sizeof p, 0));
+    d.run(1);
+    return std::vector<float>{d.out("v0", 0).x, d.out("v1", 0).x, d.out("v2", 0).x, d.out("v3", 0).x, d.out("v4", 0).x};
+  };
+  // LEQUAL, ref 0.5: texel 0 (0.25) fails, texel 1 (0.75) passes; +X's 0.05 fails; layer 1's 0.9 passes.
+  EXPECT_EQ(at({0.25f, 0.5f, 0.5f, 0}), (std::vector<float>{0, 1, 0, 0, 1}));
+  EXPECT_EQ(at({0.75f, 0.5f, 0.5f, 0})[0], 1.0f);
+  // Each function, ref 0.5 at texel 0 (0.25).
+  const std::pair<int32_t, float> funcs[] = {{LVM_LEQUAL, 0}, {LVM_GEQUAL, 1}, {LVM_LESS, 0}, {LVM_GREATER, 1},
+                                             {LVM_EQUAL, 0},  {LVM_NOTEQUAL, 1}, {LVM_NEVER, 0}, {LVM_ALWAYS, 1}};
+  for (auto [func, want] : funcs) {
+    flat.parameter(LVM_TEXTURE_COMPARE_FUNC, func);
+    EXPECT_EQ(at({0.25f, 0.5f, 0.5f, 0})[0], want) << "func " << func;
+  }
+  EXPECT_EQ(at({0.25f, 0.5f, 0.25f, 0})[0], 1.0f);  // ALWAYS; and EQUAL at the very depth:
+  flat.parameter(LVM_TEXTURE_COMPARE_FUNC, LVM_EQUAL);
+  EXPECT_EQ(at({0.25f, 0.5f, 0.25f, 0})[0], 1.0f);
+  // LINEAR filters the compared results: halfway between a fail and a pass.
+  flat.parameter(LVM_TEXTURE_COMPARE_FUNC, LVM_LEQUAL);
+  flat.parameter(LVM_TEXTURE_MAG_FILTER, LVM_LINEAR);
+  EXPECT_EQ(at({0.5f, 0.5f, 0.5f, 0})[0], 0.5f);
+  // A floating-point depth keeps a reference past 1; a 16-bit one clamps it to 1.
+  const float one = 1.0f;
+  const uint16_t full = 65535;
+  flat.parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
+  flat.image(LVM_FACE_2D, 0, LVM_DEPTH_COMPONENT32F, 1, 1, &one, 4);
+  EXPECT_EQ(at({0.5f, 0.5f, 1.5f, 0})[0], 0.0f);
+  flat.image(LVM_FACE_2D, 0, LVM_DEPTH_COMPONENT16, 1, 1, &full, 2);
+  EXPECT_EQ(at({0.5f, 0.5f, 1.5f, 0})[0], 1.0f);
+  // 24 bits: the top 24 of a uint32, d / (2^24 - 1).
+  const uint32_t half24 = (1u << 23) << 8;
+  flat.image(LVM_FACE_2D, 0, LVM_DEPTH_COMPONENT24, 1, 1, &half24, 4);
+  EXPECT_EQ(at({0.5f, 0.5f, 0.4999f, 0})[0], 1.0f);
+  EXPECT_EQ(at({0.5f, 0.5f, 0.5001f, 0})[0], 0.0f);
+  // The mode NONE gives the depth, as long as the filters are NEAREST.
+  flat.image(LVM_FACE_2D, 0, LVM_DEPTH_COMPONENT32F, 2, 1, depths, sizeof depths);
+  flat.parameter(LVM_TEXTURE_COMPARE_MODE, LVM_NONE);
+  EXPECT_TRUE(flat.complete());
+  EXPECT_EQ(at({0.75f, 0.5f, 0.5f, 0})[0], 0.75f);
+  flat.parameter(LVM_TEXTURE_MAG_FILTER, LVM_LINEAR);
+  EXPECT_FALSE(flat.complete());
+  EXPECT_EQ(at({0.75f, 0.5f, 0.5f, 0})[0], 0.0f);  // incomplete
+  EXPECT_TRUE(fails(lvm_texture_parameter(flat.get(), LVM_TEXTURE_COMPARE_FUNC, LVM_LINEAR), LVM_ERROR_INVALID_ARGUMENT));
+  EXPECT_TRUE(fails(lvm_texture_parameter(flat.get(), LVM_TEXTURE_COMPARE_MODE, LVM_LEQUAL), LVM_ERROR_INVALID_ARGUMENT));
+  // Reflected as GL names them, and every form compiles in a fragment shader.
+  const auto uniforms = d.program.uniforms();
+  EXPECT_EQ(std::count_if(uniforms.begin(), uniforms.end(), [](const lvm_variable_info& u) { return u.type == LVM_SAMPLER_2D_SHADOW; }), 1);
+  EXPECT_EQ(std::string(lvm_type_name(LVM_SAMPLER_2D_ARRAY_SHADOW)), "sampler2DArrayShadow");
+  const Program fragment(d.context, Shader(),
+                         Shader::glsl("#version 300 es\nprecision highp float;\nuniform highp sampler2DShadow s;\n"
+                                      "uniform highp samplerCubeShadow c;\nuniform highp sampler2DArrayShadow a;\n"
+                                      "in vec4 p;\nout vec4 color;\nvoid main() {\n"
+                                      "  color = vec4(texture(s, p.xyz) + texture(s, p.xyz, 0.5) + textureProj(s, p)\n"
+                                      "    + textureLod(s, p.xyz, 1.0) + textureOffset(s, p.xyz, ivec2(1)) + textureLodOffset(s, p.xyz, 0.0, ivec2(-1))\n"
+                                      "    + textureProjOffset(s, p, ivec2(2)) + textureProjLod(s, p, 0.0) + textureProjLodOffset(s, p, 0.0, ivec2(1))\n"
+                                      "    + textureGrad(s, p.xyz, vec2(0.1), vec2(0.2)) + textureGradOffset(s, p.xyz, vec2(0.0), vec2(0.0), ivec2(1))\n"
+                                      "    + textureProjGrad(s, p, vec2(0.0), vec2(0.0)) + textureProjGradOffset(s, p, vec2(0.0), vec2(0.0), ivec2(1))\n"
+                                      "    + texture(c, p) + texture(c, p, 0.5) + textureGrad(c, p, vec3(0.1), vec3(0.2))\n"
+                                      "    + texture(a, p) + textureGrad(a, p, vec2(0.1), vec2(0.2)) + textureGradOffset(a, p, vec2(0.0), vec2(0.0), ivec2(1)),\n"
+                                      "    vec2(textureSize(s, 0) + textureSize(c, 0)), float(textureSize(a, 0).z));\n}\n",
+                                      "shadow.frag"));
+  EXPECT_TRUE(lvm_program_has_stage(fragment.get(), F));
+}
+
 TEST(Api, CubeMapsAndTargets) {
   Draw d("uniform samplerCube s;\nattribute vec3 a;\nvarying vec4 v;\n"
          "void main() { v = textureCubeLod(s, a, 0.0); gl_Position = vec4(0.0); }\n");

@@ -590,11 +590,8 @@ void main() {
 
 // What lanevm cannot sample fails to compile and says what it is, never
 // samples as something else.
-TEST(FeaturesOutOfReach, ShadowAndIntegerSamplersAreRefusedByKind) {
+TEST(FeaturesOutOfReach, IntegerSamplersAreRefusedByKind) {
   const std::pair<const char*, const char*> cases[] = {
-      {"sampler2DShadow s; out vec4 o; void main() { o = vec4(texture(s, vec3(0.5))); }", "shadow samplers"},
-      {"samplerCubeShadow s; out vec4 o; void main() { o = vec4(texture(s, vec4(0.5))); }", "shadow samplers"},
-      {"sampler2DArrayShadow s; out vec4 o; void main() { o = vec4(texture(s, vec4(0.5))); }", "shadow samplers"},
       {"isampler2D s; out vec4 o; void main() { o = vec4(texture(s, vec2(0.5))); }", "integer (isampler, usampler)"},
       {"usamplerCube s; out vec4 o; void main() { o = vec4(texture(s, vec3(0.5))); }", "integer (isampler, usampler)"},
   };

@@ -596,7 +596,8 @@ TEST(Opcodes, EveryOpcodeIsTested) {
       "dp4", "nrm3", "ldx", "ldx4", "stx", "tex2d", "tex2d.bias", "tex2d.lod", "texcube", "texcube.bias", "texcube.lod", "texsize", "texfetch", "if",
       "else", "endif", "loop", "break", "break.if", "break.ifnot", "continue", "loopcont", "endloop", "ret", "kill",
       "dfdx", "dfdy", "tex2d.grad", "texcube.grad", "tex2d.lod.offset", "tex2d.grad.offset", "tex3d.lod",
-      "tex3d.grad", "tex2darray.lod", "tex2darray.grad", "texfetch3", "texsize3"};
+      "tex3d.grad", "tex2darray.lod", "tex2darray.grad", "texfetch3", "texsize3", "tex2dshadow.lod",
+      "tex2dshadow.grad", "texcubeshadow.lod", "texcubeshadow.grad", "tex2darrayshadow.lod", "tex2darrayshadow.grad"};
   for (uint32_t op = 0; op < vm::kOpCount; ++op)
     EXPECT_TRUE(tested.count(vm::kOpInfo[op].mnemonic)) << vm::kOpInfo[op].mnemonic << " has no test";
 }
@@ -845,9 +846,11 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
   };
   // Inputs: s, t, r, lod, six gradients, then two texel offsets (ints);
   // each lookup to its own outputs.
-  ProgramBuilder b(12, 64, 0, {}, 0, Stage::Fragment);
-  b.program().samplers = {{"s2d", SamplerDim::Tex2D}, {"scube", SamplerDim::Cube}, {"s3d", SamplerDim::Tex3D},
-                          {"sarray", SamplerDim::Tex2DArray}};
+  ProgramBuilder b(12, 68, 0, {}, 0, Stage::Fragment);
+  b.program().samplers = {{"s2d", SamplerDim::Tex2D},          {"scube", SamplerDim::Cube},
+                          {"s3d", SamplerDim::Tex3D},          {"sarray", SamplerDim::Tex2DArray},
+                          {"s2dshadow", SamplerDim::Tex2DShadow}, {"scubeshadow", SamplerDim::CubeShadow},
+                          {"sarrayshadow", SamplerDim::Tex2DArrayShadow}};
   auto d = [&](uint32_t k) { return std::array<uint32_t, 4>{b.out(4 * k), b.out(4 * k + 1), b.out(4 * k + 2), b.out(4 * k + 3)}; };
   auto o = d(0);
   b.op(vm::Op::TEX2DLOD, {o[0], o[1], o[2], o[3], 0, b.in(0), b.in(1), b.in(3)});
@@ -884,6 +887,16 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
   b.op(vm::Op::TEXFETCH3, {o[0], o[1], o[2], o[3], 3, b.in(0), b.in(1), b.in(10), b.in(2)});
   b.op(vm::Op::TEXSIZE3, {b.out(56), b.out(57), b.out(58), 2, b.in(2)});
   b.op(vm::Op::TEXSIZE3, {b.out(59), b.out(60), b.out(61), 3, b.in(2)});
+  // Shadow lookups on the same textures (slots 4 to 6), the reference in r's input, one result each.
+  b.op(vm::Op::TEX2DSHADOWLOD, {b.out(62), 4, b.in(0), b.in(1), b.in(2), b.in(10), b.in(11), b.in(3)});
+  b.op(vm::Op::TEX2DSHADOWGRAD, {b.out(63), 4, b.in(0), b.in(1), b.in(2), b.in(4), b.in(5), b.in(6), b.in(7), b.in(10),
+                                 b.in(11), b.in(3)});
+  b.op(vm::Op::TEXCUBESHADOWLOD, {b.out(64), 5, b.in(0), b.in(1), b.in(2), b.in(8), b.in(3)});
+  b.op(vm::Op::TEXCUBESHADOWGRAD, {b.out(65), 5, b.in(0), b.in(1), b.in(2), b.in(8), b.in(4), b.in(5), b.in(6), b.in(7),
+                                   b.in(8), b.in(9), b.in(3)});
+  b.op(vm::Op::TEX2DARRAYSHADOWLOD, {b.out(66), 6, b.in(0), b.in(1), b.in(9), b.in(2), b.in(10), b.in(11), b.in(3)});
+  b.op(vm::Op::TEX2DARRAYSHADOWGRAD, {b.out(67), 6, b.in(0), b.in(1), b.in(9), b.in(2), b.in(4), b.in(5), b.in(6),
+                                      b.in(7), b.in(10), b.in(11), b.in(3)});
   std::string error;
   auto verified = b.verify(error);
   ASSERT_TRUE(verified) << error;
@@ -908,7 +921,9 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
             cubeData.point(cube, randomTexture(cubeData, 6, w, w));
             volumeData.point(volume, randomVolume(volumeData, w, h, 1 + w % 5));
             arrayData.point(array, randomTexture(arrayData, array.layers, w, h));
-            for (vm::TextureView* t : {&tex2d, &cube, &volume, &array}) {
+            // The shadow slots read the same textures, comparing by a function that changes each round.
+            vm::TextureView shadow2d = tex2d, shadowCube = cube, shadowArray = array;
+            for (vm::TextureView* t : {&tex2d, &cube, &volume, &array, &shadow2d, &shadowCube, &shadowArray}) {
               t->wrapS = ws;
               t->wrapT = wraps[(size_t(ws) + 1) % 3];
               t->wrapR = wraps[(size_t(ws) + 2) % 3];
@@ -928,15 +943,20 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
               for (int g = 0; g < 6; ++g) in.push_back(bits(gradient()));
               for (int k = 0; k < 2; ++k) in.push_back(uint32_t(int32_t(gen() % 16) - 8));  // -8 to 7, GLSL's range
             }
-            const std::vector<const vm::TextureView*> textures = {&tex2d, &cube, &volume, &array};
+            for (vm::TextureView* t : {&shadow2d, &shadowCube, &shadowArray}) {
+              t->compare = vm::CompareFunc(round % 9);
+              t->clampReference = round % 2 == 0;
+            }
+            const std::vector<const vm::TextureView*> textures = {&tex2d,    &cube,       &volume,     &array,
+                                                                  &shadow2d, &shadowCube, &shadowArray};
             vm::DrawState draw;
             draw.textures = textures.data();
             draw.textureCount = textures.size();
-            std::vector<uint32_t> want(count * 64), got(count * 64);
+            std::vector<uint32_t> want(count * 68), got(count * 68);
             ASSERT_TRUE(vm::run(vm::Backend::Scalar, *verified, draw, in.data(), want.data(), nullptr, count).ok);
             ASSERT_TRUE(vm::run(GetParam(), *verified, draw, in.data(), got.data(), nullptr, count).ok);
             for (size_t i = 0; i < want.size(); ++i)
-              ASSERT_EQ(got[i], want[i]) << "round " << round << ", lane " << i / 64 << ", lookup " << (i % 64) / 4
+              ASSERT_EQ(got[i], want[i]) << "round " << round << ", lane " << i / 68 << ", lookup " << (i % 68) / 4
                                          << ", component " << i % 4;
           }
 }

@@ -79,7 +79,8 @@ struct TexelFormat {
 };
 constexpr TexelFormat kTexelFormats[] = {
     {"rgba8", LVM_RGBA8, 4, true},         {"rgb8", LVM_RGB8, 3, true},   {"luminance", LVM_LUMINANCE, 1, true},
-    {"luminance_alpha", LVM_LUMINANCE_ALPHA, 2, true}, {"alpha", LVM_ALPHA, 1, true}, {"rgba32f", LVM_RGBA32F, 4, false}};
+    {"luminance_alpha", LVM_LUMINANCE_ALPHA, 2, true}, {"alpha", LVM_ALPHA, 1, true}, {"rgba32f", LVM_RGBA32F, 4, false},
+    {"depth32f", LVM_DEPTH_COMPONENT32F, 1, false}};
 
 struct NamedValue {
   const char* name;
@@ -93,6 +94,15 @@ constexpr NamedValue kFilters[] = {{"nearest", LVM_NEAREST},
                                    {"linear_mipmap_linear", LVM_LINEAR_MIPMAP_LINEAR}};
 constexpr NamedValue kWraps[] = {{"repeat", LVM_REPEAT}, {"clamp_to_edge", LVM_CLAMP_TO_EDGE},
                                  {"mirrored_repeat", LVM_MIRRORED_REPEAT}};
+constexpr NamedValue kCompareFuncs[] = {{"never", LVM_NEVER},   {"less", LVM_LESS},         {"equal", LVM_EQUAL},
+                                        {"lequal", LVM_LEQUAL}, {"greater", LVM_GREATER},   {"notequal", LVM_NOTEQUAL},
+                                        {"gequal", LVM_GEQUAL}, {"always", LVM_ALWAYS}};
+struct Target {
+  const char* name;
+  lvm_texture_target target;
+};
+constexpr Target kTargets[] = {{"2d", LVM_TEXTURE_2D}, {"cube", LVM_TEXTURE_CUBE_MAP}, {"3d", LVM_TEXTURE_3D},
+                               {"2d_array", LVM_TEXTURE_2D_ARRAY}};
 
 template <size_t N>
 bool namedValue(const json& t, const char* key, const NamedValue (&names)[N], const std::string& where, int32_t& value,
@@ -118,14 +128,16 @@ uint32_t dimension(const json& t, const char* key, const std::string& where, std
   return t[key].get<uint32_t>();
 }
 
-// One image's texels, rows from the bottom (t = 0) as GL has them, as the
-// bytes lvm_texture_image takes.
-bool readTexels(const json& texels, const TexelFormat& f, uint32_t width, uint32_t height, const std::string& where,
-                std::vector<uint8_t>& out, std::string& error) {
-  const size_t count = size_t(width) * height;
+// One image's texels as the bytes lvm_texture_image takes.
+
+// Rows from the bottom (t = 0) as GL has them, and for a 3D texture or a
+// 2D array, slice (layer) 0 first.
+bool readTexels(const json& texels, const TexelFormat& f, uint32_t width, uint32_t height, uint32_t depth,
+                const std::string& where, std::vector<uint8_t>& out, std::string& error) {
+  const size_t count = size_t(width) * height * depth;
   if (!texels.is_array() || texels.size() != count) {
     error = where + " must list " + std::to_string(count) + " texels (" + std::to_string(width) + " by " +
-            std::to_string(height) + ", rows from the bottom)";
+            std::to_string(height) + (depth > 1 ? " by " + std::to_string(depth) : "") + ", rows from the bottom)";
     return false;
   }
   out.clear();
@@ -157,14 +169,11 @@ bool readTexels(const json& texels, const TexelFormat& f, uint32_t width, uint32
 }  // namespace
 
 // "textures": {"SAMPLER": {...}}: each texture on a unit of its own, in the
-// order listed, and the sampler uniform set to it. A 2D texture gives
-// width, height and texels; a cube map ("target": "cube") gives "faces",
-// six lists of texels in GL's order (+x, -x, +y, -y, +z, -z). "levels"
-// lists the mipmaps below level 0 ({"width", "height", "texels" or
-// "faces"}), or "mipmaps": "generate" makes them. Filters and wrap modes
-// by GL's names in lower case; without a min_filter, "linear" or, with
-// mipmaps, "linear_mipmap_linear" (GL's NEAREST_MIPMAP_LINEAR default
-// would make a texture without mipmaps incomplete).
+// order listed, and the sampler uniform set to it. docs/tools.md has the
+// keys. Without a min_filter, "linear" or, with mipmaps,
+// "linear_mipmap_linear" (GL's NEAREST_MIPMAP_LINEAR default would make a
+// texture without mipmaps incomplete); "nearest" for depth without a
+// compare function, the only filter GLES lets it have.
 bool RunData::readTextures(const json& list, Context& context, const Program& program, State& state,
                            std::string& error, bool ignoreUnknown) {
   if (!list.is_object()) {
@@ -180,12 +189,12 @@ bool RunData::readTextures(const json& list, Context& context, const Program& pr
       return false;
     }
     for (auto key = t.begin(); key != t.end(); ++key)
-      if (!std::set<std::string>{"target", "format", "width", "height", "texels", "faces", "levels", "mipmaps",
-                                 "min_filter", "mag_filter", "wrap_s", "wrap_t"}
+      if (!std::set<std::string>{"target", "format", "width", "height", "depth", "texels", "faces", "levels",
+                                 "mipmaps", "min_filter", "mag_filter", "wrap_s", "wrap_t", "wrap_r", "compare_func"}
                .count(key.key())) {
         error = where + ": unknown key '" + key.key() +
-                "' (expected target, format, width, height, texels, faces, levels, mipmaps, min_filter, mag_filter, "
-                "wrap_s, wrap_t)";
+                "' (expected target, format, width, height, depth, texels, faces, levels, mipmaps, min_filter, "
+                "mag_filter, wrap_s, wrap_t, wrap_r, compare_func)";
         return false;
       }
     if (program.uniformLocation(it.key().c_str()) < 0) {
@@ -193,12 +202,16 @@ bool RunData::readTextures(const json& list, Context& context, const Program& pr
       error = unknownName("sampler", it.key(), uniforms);
       return false;
     }
-    const std::string target = t.value("target", std::string("2d"));
-    if (target != "2d" && target != "cube") {
-      error = where + ".target must be 2d or cube";
+    const Target* target = nullptr;
+    const std::string targetName = t.contains("target") && t["target"].is_string() ? t["target"].get<std::string>() : "2d";
+    for (const Target& k : kTargets)
+      if (targetName == k.name) target = &k;
+    if (!target || (t.contains("target") && !t["target"].is_string())) {
+      error = where + ".target must be 2d, cube, 3d or 2d_array";
       return false;
     }
-    const bool cube = target == "cube";
+    const bool cube = target->target == LVM_TEXTURE_CUBE_MAP;
+    const bool layered = target->target == LVM_TEXTURE_3D || target->target == LVM_TEXTURE_2D_ARRAY;
     const std::string formatName = t.contains("format") && t["format"].is_string() ? t["format"].get<std::string>() : "rgba8";
     const TexelFormat* format = nullptr;
     std::string known;
@@ -210,11 +223,12 @@ bool RunData::readTextures(const json& list, Context& context, const Program& pr
       error = where + ".format must be one of " + known;
       return false;
     }
-    Texture& texture = textures_.emplace_back(context, cube ? LVM_TEXTURE_CUBE_MAP : LVM_TEXTURE_2D);
+    Texture& texture = textures_.emplace_back(context, target->target);
     // Level `level` from `image`, every face of it.
     auto upload = [&](const json& image, uint32_t level, const std::string& at) {
-      const uint32_t width = dimension(image, "width", at, error), height = dimension(image, "height", at, error);
-      if (!width || !height) return false;
+      const uint32_t width = dimension(image, "width", at, error), height = width ? dimension(image, "height", at, error) : 0;
+      const uint32_t depth = layered && height ? dimension(image, "depth", at, error) : 1;
+      if (!width || !height || !depth) return false;
       const char* key = cube ? "faces" : "texels";
       if (!image.contains(key) || (cube && (!image[key].is_array() || image[key].size() != 6))) {
         error = at + (cube ? ".faces must list six faces' texels (+x, -x, +y, -y, +z, -z)" : ".texels is missing");
@@ -224,9 +238,12 @@ bool RunData::readTextures(const json& list, Context& context, const Program& pr
       for (uint32_t face = 0; face < (cube ? 6u : 1u); ++face) {
         const json& texels = cube ? image[key][face] : image[key];
         const std::string place = at + "." + key + (cube ? "[" + std::to_string(face) + "]" : "");
-        if (!readTexels(texels, *format, width, height, place, bytes, error)) return false;
-        texture.image(cube ? lvm_face(LVM_FACE_POSITIVE_X + face) : LVM_FACE_2D, level, format->format, width, height,
-                      bytes.data(), bytes.size());
+        if (!readTexels(texels, *format, width, height, depth, place, bytes, error)) return false;
+        if (layered)
+          texture.image3D(level, format->format, width, height, depth, bytes.data(), bytes.size());
+        else
+          texture.image(cube ? lvm_face(LVM_FACE_POSITIVE_X + face) : LVM_FACE_2D, level, format->format, width, height,
+                        bytes.data(), bytes.size());
       }
       return true;
     };
@@ -249,11 +266,18 @@ bool RunData::readTextures(const json& list, Context& context, const Program& pr
       texture.generateMipmap();
       mipmapped = true;
     }
-    int32_t minFilter = mipmapped ? LVM_LINEAR_MIPMAP_LINEAR : LVM_LINEAR, magFilter = LVM_LINEAR;
-    int32_t wrapS = LVM_REPEAT, wrapT = LVM_REPEAT;
+    // A depth texture without comparison filters NEAREST only (GLES 3.0's completeness).
+    const bool nearestOnly = format->format == LVM_DEPTH_COMPONENT32F && !t.contains("compare_func");
+    int32_t minFilter = nearestOnly ? (mipmapped ? LVM_NEAREST_MIPMAP_NEAREST : LVM_NEAREST)
+                        : mipmapped ? LVM_LINEAR_MIPMAP_LINEAR
+                                    : LVM_LINEAR;
+    int32_t magFilter = nearestOnly ? LVM_NEAREST : LVM_LINEAR;
+    int32_t wrapS = LVM_REPEAT, wrapT = LVM_REPEAT, wrapR = LVM_REPEAT, compareFunc = 0;
     if (!namedValue(t, "min_filter", kFilters, where, minFilter, error) ||
         !namedValue(t, "mag_filter", kFilters, where, magFilter, error) ||
-        !namedValue(t, "wrap_s", kWraps, where, wrapS, error) || !namedValue(t, "wrap_t", kWraps, where, wrapT, error))
+        !namedValue(t, "wrap_s", kWraps, where, wrapS, error) || !namedValue(t, "wrap_t", kWraps, where, wrapT, error) ||
+        !namedValue(t, "wrap_r", kWraps, where, wrapR, error) ||
+        !namedValue(t, "compare_func", kCompareFuncs, where, compareFunc, error))
       return false;
     if (magFilter != LVM_NEAREST && magFilter != LVM_LINEAR) {
       error = where + ".mag_filter must be nearest or linear";
@@ -263,6 +287,11 @@ bool RunData::readTextures(const json& list, Context& context, const Program& pr
     texture.parameter(LVM_TEXTURE_MAG_FILTER, magFilter);
     texture.parameter(LVM_TEXTURE_WRAP_S, wrapS);
     texture.parameter(LVM_TEXTURE_WRAP_T, wrapT);
+    texture.parameter(LVM_TEXTURE_WRAP_R, wrapR);
+    if (compareFunc) {  // a compare function turns comparison on
+      texture.parameter(LVM_TEXTURE_COMPARE_MODE, LVM_COMPARE_REF_TO_TEXTURE);
+      texture.parameter(LVM_TEXTURE_COMPARE_FUNC, compareFunc);
+    }
     const uint32_t unit = uint32_t(textures_.size() - 1);
     state.sampler(it.key().c_str(), unit);
     state.bindTexture(unit, texture);

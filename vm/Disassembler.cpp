@@ -103,7 +103,7 @@ std::string opcodeTableMarkdown() {
       {kPure, "pure"},       {kConditional, "conditional"}, {kOpens, "opens"},     {kCloses, "closes"},
       {kLoop, "loop"},       {kExit, "exit"},               {kTexture, "texture"}, {kCube, "cube"},
       {kAnySampler, "any sampler"}, {kFragmentOnly, "fragment only"}, {kLod, "lod"}, {kBias, "bias"}, {kQuad, "quad"},
-      {k3D, "3D sampler"}, {kArray, "array sampler"}};
+      {k3D, "3D sampler"}, {kArray, "array sampler"}, {kShadow, "shadow sampler"}};
   std::ostringstream out;
   out << "| # | mnemonic | operands | kind | properties | meaning |\n|---|---|---|---|---|---|\n";
   for (uint32_t op = 0; op < kOpCount; ++op) {

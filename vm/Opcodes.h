@@ -151,7 +151,13 @@
   X(TEX2DARRAYLOD, 116, "tex2darray.lod", "ddddpssssss", kTexture | kArray, "rgba = textureLodOffset(slot, (s, t, layer), lod, (du, dv)), operands s, t, layer, du, dv (ints), lod") \
   X(TEX2DARRAYGRAD, 117, "tex2darray.grad", "ddddpssssssssss", kTexture | kArray, "rgba = textureGradOffset(slot, (s, t, layer), (ds/dx, dt/dx), (ds/dy, dt/dy), (du, dv)), plus the last operand, a bias") \
   X(TEXFETCH3, 118, "texfetch3", "ddddpssss", kTexture | kAnySampler, "rgba = texelFetch(slot, (x, y, z), lod) (ints) of a 3D texture (z a slice) or a 2D array (z a layer); 0 outside, or for another kind of texture") \
-  X(TEXSIZE3, 119, "texsize3", "dddps", kTexture | kAnySampler, "width, height, depth = textureSize(slot, lod) (ints): a 3D level's depth, a 2D array's layers")
+  X(TEXSIZE3, 119, "texsize3", "dddps", kTexture | kAnySampler, "width, height, depth = textureSize(slot, lod) (ints): a 3D level's depth, a 2D array's layers") \
+  X(TEX2DSHADOWLOD, 120, "tex2dshadow.lod", "dpssssss", kTexture | kShadow | kLod, "d = textureLodOffset(shadow slot, (s, t, ref), lod, (du, dv)), operands s, t, ref, du, dv (ints), lod: each texel compared with ref, then filtered") \
+  X(TEX2DSHADOWGRAD, 121, "tex2dshadow.grad", "dpssssssssss", kTexture | kShadow, "d = textureGradOffset(shadow slot, (s, t, ref), (ds/dx, dt/dx), (ds/dy, dt/dy), (du, dv)), plus the last operand, a bias") \
+  X(TEXCUBESHADOWLOD, 122, "texcubeshadow.lod", "dpsssss", kTexture | kShadow | kCube | kLod, "d = textureLod(shadow slot, (s, t, r, ref), lod)") \
+  X(TEXCUBESHADOWGRAD, 123, "texcubeshadow.grad", "dpsssssssssss", kTexture | kShadow | kCube, "d = textureGrad(shadow slot, (s, t, r, ref), d/dx of the three, d/dy of the three), plus the last operand, a bias") \
+  X(TEX2DARRAYSHADOWLOD, 124, "tex2darrayshadow.lod", "dpsssssss", kTexture | kShadow | kArray | kLod, "d = textureLodOffset(shadow slot, (s, t, layer, ref), lod, (du, dv)), operands s, t, layer, ref, du, dv (ints), lod") \
+  X(TEX2DARRAYSHADOWGRAD, 125, "tex2darrayshadow.grad", "dpsssssssssss", kTexture | kShadow | kArray, "d = textureGradOffset(shadow slot, (s, t, layer, ref), (ds/dx, dt/dx), (ds/dy, dt/dy), (du, dv)), plus the last operand, a bias")
 
 namespace lanevm::vm {
 
@@ -172,6 +178,7 @@ enum OpFlag : uint16_t {
   kQuad = 1u << 12,        // reads the other lanes of its 2x2 quad (derivatives): an interpreter runs a quad's lanes to it together
   k3D = 1u << 13,          // its slot must be a 3D texture...
   kArray = 1u << 14,       // ...or a 2D array
+  kShadow = 1u << 15,      // ...the shadow sampler of its target (2D but with kCube or kArray)
 };
 
 // Opcode numbers are pinned by their rows: .lvm files store them, so a row

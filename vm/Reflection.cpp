@@ -11,6 +11,8 @@ std::string glslName(const BasicType& t, uint32_t arraySize) {
       case SamplerDim::Cube: return "samplerCube";
       case SamplerDim::Tex2DShadow: return "sampler2DShadow";
       case SamplerDim::Tex2DArray: return "sampler2DArray";
+      case SamplerDim::CubeShadow: return "samplerCubeShadow";
+      case SamplerDim::Tex2DArrayShadow: return "sampler2DArrayShadow";
       case SamplerDim::None: break;
     }
     return "sampler";

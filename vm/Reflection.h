@@ -13,7 +13,15 @@ enum class Stage : uint8_t { Vertex, Fragment };
 
 enum class ScalarKind : uint8_t { Float, Int, UInt, Bool, Sampler };
 
-enum class SamplerDim : uint8_t { None, Tex2D, Tex3D, Cube, Tex2DShadow, Tex2DArray };
+// A sampler's texture target, and for a shadow sampler, that it compares.
+enum class SamplerDim : uint8_t { None, Tex2D, Tex3D, Cube, Tex2DShadow, Tex2DArray, CubeShadow, Tex2DArrayShadow };
+
+// The target a shadow sampler reads (Tex2D for Tex2DShadow, ...); any other, itself.
+constexpr SamplerDim targetOf(SamplerDim d) {
+  return d == SamplerDim::Tex2DShadow ? SamplerDim::Tex2D : d == SamplerDim::CubeShadow ? SamplerDim::Cube
+         : d == SamplerDim::Tex2DArrayShadow                                        ? SamplerDim::Tex2DArray
+                                                                                    : d;
+}
 
 enum class Precision : uint8_t { None, Low, Medium, High };
 

@@ -198,6 +198,39 @@ case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), g
         putTexel(o, Sampler(texture(resources, o[4])).sample2DArray(get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
                                                                      get<float>(o[10]), {get<int32_t>(o[8]), get<int32_t>(o[9])}).c);
         break;
+      case Op::TEX2DSHADOWLOD:
+        put<float>(o[0], Sampler(texture(resources, o[1])).shadow2D(get<float>(o[2]), get<float>(o[3]), get<float>(o[4]),
+                                                                    get<float>(o[7]), {get<int32_t>(o[5]), get<int32_t>(o[6])}));
+        break;
+      case Op::TEX2DSHADOWGRAD:
+        put<float>(o[0], Sampler(texture(resources, o[1])).shadow2DGrad(get<float>(o[2]), get<float>(o[3]), get<float>(o[4]),
+                                                                        get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
+                                                                        get<float>(o[8]), get<float>(o[11]),
+                                                                        {get<int32_t>(o[9]), get<int32_t>(o[10])}));
+        break;
+      case Op::TEXCUBESHADOWLOD: {
+        const float r[3] = {get<float>(o[2]), get<float>(o[3]), get<float>(o[4])};
+        put<float>(o[0], Sampler(texture(resources, o[1])).shadowCube(r, get<float>(o[5]), get<float>(o[6])));
+        break;
+      }
+      case Op::TEXCUBESHADOWGRAD: {
+        const float r[3] = {get<float>(o[2]), get<float>(o[3]), get<float>(o[4])};
+        const float dx[3] = {get<float>(o[6]), get<float>(o[7]), get<float>(o[8])};
+        const float dy[3] = {get<float>(o[9]), get<float>(o[10]), get<float>(o[11])};
+        put<float>(o[0], Sampler(texture(resources, o[1])).shadowCubeGrad(r, get<float>(o[5]), dx, dy, get<float>(o[12])));
+        break;
+      }
+      case Op::TEX2DARRAYSHADOWLOD:
+        put<float>(o[0], Sampler(texture(resources, o[1])).shadow2DArray(get<float>(o[2]), get<float>(o[3]), get<float>(o[4]),
+                                                                         get<float>(o[5]), get<float>(o[8]),
+                                                                         {get<int32_t>(o[6]), get<int32_t>(o[7])}));
+        break;
+      case Op::TEX2DARRAYSHADOWGRAD:
+        put<float>(o[0], Sampler(texture(resources, o[1])).shadow2DArrayGrad(
+                             get<float>(o[2]), get<float>(o[3]), get<float>(o[4]), get<float>(o[5]), get<float>(o[6]),
+                             get<float>(o[7]), get<float>(o[8]), get<float>(o[9]), get<float>(o[12]),
+                             {get<int32_t>(o[10]), get<int32_t>(o[11])}));
+        break;
       case Op::TEX2DARRAYGRAD:
         putTexel(o, Sampler(texture(resources, o[4])).sample2DArrayGrad(get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),
                                                                          get<float>(o[8]), get<float>(o[9]), get<float>(o[10]),

@@ -93,7 +93,7 @@ class Reader {
     t.kind = enumOf<ScalarKind>(uint8_t(ScalarKind::Sampler), "scalar kind");
     t.rows = u8();
     t.columns = u8();
-    t.sampler = enumOf<SamplerDim>(uint8_t(SamplerDim::Tex2DArray), "sampler dimension");
+    t.sampler = enumOf<SamplerDim>(uint8_t(SamplerDim::Tex2DArrayShadow), "sampler dimension");
     return t;
   }
   void variable(Variable& v) {
@@ -258,7 +258,7 @@ bool readProgram(const std::vector<uint8_t>& bytes, StageCode& p, std::string& e
   for (auto* list : {&p.uniforms, &p.inputs, &p.outputs}) in.list(*list, 16, [&](Binding& b) { in.binding(b); });
   in.list(p.samplers, 5, [&](SamplerBinding& s) {
     s.name = in.str();
-    s.dim = in.enumOf<SamplerDim>(uint8_t(SamplerDim::Tex2DArray), "sampler dimension");
+    s.dim = in.enumOf<SamplerDim>(uint8_t(SamplerDim::Tex2DArrayShadow), "sampler dimension");
   });
   in.list(p.uniformBlocks, 8, [&](UniformBlock& b) {
     b.name = in.str();

@@ -88,21 +88,11 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
     return onFace(f, finish(sampleFace(f, lod)));
   }
 
-  // The gradients of the face's (s, t), from the major axis at r:
-  // d(sc / ma) = (dsc * ma - sc * dma) / ma^2, halved for [0, 1].
+  // textureGrad on a cube map: the level of detail from the face's gradients.
   Rgba sampleCubeGrad(const F r[3], const F drdx[3], const F drdy[3], F bias) const {
     if (!usable(SamplerDim::Cube)) return incomplete();
     const CubeFace f = faceAt(r);
-    const F ma2 = O::FMUL(f.ma, f.ma);
-    auto faceGradient = [&](const F d[3], F& ds, F& dt) {
-      const Axes a = f.axes(d);
-      ds = O::FDIV(O::FMUL(F(0.5f), O::FSUB(O::FMUL(a.sc, f.ma), O::FMUL(f.sc, a.ma))), ma2);
-      dt = O::FDIV(O::FMUL(F(0.5f), O::FSUB(O::FMUL(a.tc, f.ma), O::FMUL(f.tc, a.ma))), ma2);
-    };
-    F dsdx, dtdx, dsdy, dtdy;
-    faceGradient(drdx, dsdx, dtdx);
-    faceGradient(drdy, dsdy, dtdy);
-    return onFace(f, finish(sampleFace(f, O::FADD(gradientLod(dsdx, dtdx, dsdy, dtdy), bias))));
+    return onFace(f, finish(sampleFace(f, O::FADD(cubeGradientLod(f, drdx, drdy), bias))));
   }
 
   // texelFetch: one texel of a 2D level, unfiltered; (0, 0, 0, 0) outside
@@ -153,6 +143,48 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
     if (!usable(SamplerDim::Tex2DArray)) return incomplete();
     return finish(sampleLevels(layerBase(layer), s, t, O::FADD(gradientLod(dsdx, dtdx, dsdy, dtdy), bias), t_->wrapS,
                                t_->wrapT, offset));
+  }
+
+  // Shadow lookups (GL ES 3.0 3.8.16): with the texture's comparison on,
+  // each texel's depth (its red) is compared with the reference (clamped to
+  // [0, 1] for a fixed-point depth format), 1 where the compare function
+  // passes and 0 where it fails, and the compared results are filtered as
+  // colours are (so LINEAR blends four); with it off, the depth itself. The
+  // result is one float; an incomplete texture gives 0.
+  F shadow2D(F s, F t, F ref, F lod, const Offset& offset) const {
+    if (!usable(SamplerDim::Tex2D)) return F(0.0f);
+    const TextureSampler c = comparing(ref);
+    return c.shadowResult(c.sampleLevels(I(0), s, t, lod, t_->wrapS, t_->wrapT, offset));
+  }
+  F shadow2DGrad(F s, F t, F ref, F dsdx, F dtdx, F dsdy, F dtdy, F bias, const Offset& offset) const {
+    if (!usable(SamplerDim::Tex2D)) return F(0.0f);
+    const TextureSampler c = comparing(ref);
+    return c.shadowResult(
+        c.sampleLevels(I(0), s, t, O::FADD(gradientLod(dsdx, dtdx, dsdy, dtdy), bias), t_->wrapS, t_->wrapT, offset));
+  }
+  F shadowCube(const F r[3], F ref, F lod) const {
+    if (!usable(SamplerDim::Cube)) return F(0.0f);
+    const TextureSampler c = comparing(ref);
+    const CubeFace f = faceAt(r);
+    return onFace(f, {{c.shadowResult(c.sampleFace(f, lod)), F(0.0f), F(0.0f), F(0.0f)}}).c[0];
+  }
+  F shadowCubeGrad(const F r[3], F ref, const F drdx[3], const F drdy[3], F bias) const {
+    if (!usable(SamplerDim::Cube)) return F(0.0f);
+    const TextureSampler c = comparing(ref);
+    const CubeFace f = faceAt(r);
+    return onFace(f, {{c.shadowResult(c.sampleFace(f, O::FADD(cubeGradientLod(f, drdx, drdy), bias))), F(0.0f), F(0.0f),
+                       F(0.0f)}}).c[0];
+  }
+  F shadow2DArray(F s, F t, F layer, F ref, F lod, const Offset& offset) const {
+    if (!usable(SamplerDim::Tex2DArray)) return F(0.0f);
+    const TextureSampler c = comparing(ref);
+    return c.shadowResult(c.sampleLevels(layerBase(layer), s, t, lod, t_->wrapS, t_->wrapT, offset));
+  }
+  F shadow2DArrayGrad(F s, F t, F layer, F ref, F dsdx, F dtdx, F dsdy, F dtdy, F bias, const Offset& offset) const {
+    if (!usable(SamplerDim::Tex2DArray)) return F(0.0f);
+    const TextureSampler c = comparing(ref);
+    return c.shadowResult(c.sampleLevels(layerBase(layer), s, t, O::FADD(gradientLod(dsdx, dtdx, dsdy, dtdy), bias),
+                                         t_->wrapS, t_->wrapT, offset));
   }
 
   // texelFetch on a 3D texture (z a slice of the level) or a 2D array (z a
@@ -256,8 +288,34 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
     } else {
       Texels::read(t_->texels, texel, out.c);
     }
-    return out;
+    if (!comparing_) return out;
+    // A shadow lookup's texel: its depth (red, in GL's units) compared.
+    const F depth = t_->format == TexelFormat::Rgba8 ? O::FDIV(out.c[0], F(255.0f)) : out.c[0];
+    const F passed = floatOf(O::AND(compared(depth), bitsOf(F(1.0f))));
+    return {{passed, passed, passed, passed}};
   }
+  I compared(F depth) const {
+    switch (t_->compare) {
+      case CompareFunc::Never: return I(0);
+      case CompareFunc::Less: return O::FLT(ref_, depth);
+      case CompareFunc::Equal: return O::FEQ(ref_, depth);
+      case CompareFunc::LessEqual: return O::FLE(ref_, depth);
+      case CompareFunc::Greater: return O::FLT(depth, ref_);
+      case CompareFunc::NotEqual: return O::FNE(ref_, depth);
+      case CompareFunc::GreaterEqual: return O::FLE(depth, ref_);
+      case CompareFunc::Always: case CompareFunc::None: break;
+    }
+    return O::IEQ(I(0), I(0));
+  }
+  // This sampler, comparing with `ref` when the texture's comparison is on.
+  TextureSampler comparing(F ref) const {
+    TextureSampler c = *this;
+    c.comparing_ = t_->compare != CompareFunc::None;
+    c.ref_ = t_->clampReference ? O::FMIN(O::FMAX(ref, F(0.0f)), F(1.0f)) : ref;
+    return c;
+  }
+  // The compared results as they are; with comparison off, the depth in GL's units.
+  F shadowResult(const Rgba& filtered) const { return comparing_ ? filtered.c[0] : finish(filtered).c[0]; }
   // The filtered value in GL's units: RGBA8 texels were filtered as 0 to
   // 255 and are scaled once, here (NEAREST gives exactly c / 255).
   Rgba finish(Rgba rgba) const {
@@ -402,7 +460,24 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
   // r = 0 (no major axis) samples as incomplete.
   static Rgba onFace(const CubeFace& f, const Rgba& texel) { return pick(O::FLT(F(0.0f), f.ma), texel, incomplete()); }
 
+  // The gradients of the face's (s, t), from the major axis at r:
+  // d(sc / ma) = (dsc * ma - sc * dma) / ma^2, halved for [0, 1].
+  F cubeGradientLod(const CubeFace& f, const F drdx[3], const F drdy[3]) const {
+    const F ma2 = O::FMUL(f.ma, f.ma);
+    auto faceGradient = [&](const F d[3], F& ds, F& dt) {
+      const Axes a = f.axes(d);
+      ds = O::FDIV(O::FMUL(F(0.5f), O::FSUB(O::FMUL(a.sc, f.ma), O::FMUL(f.sc, a.ma))), ma2);
+      dt = O::FDIV(O::FMUL(F(0.5f), O::FSUB(O::FMUL(a.tc, f.ma), O::FMUL(f.tc, a.ma))), ma2);
+    };
+    F dsdx, dtdx, dsdy, dtdy;
+    faceGradient(drdx, dsdx, dtdx);
+    faceGradient(drdy, dsdy, dtdy);
+    return gradientLod(dsdx, dtdx, dsdy, dtdy);
+  }
+
   const TextureView* t_;
+  bool comparing_ = false;  // a shadow lookup with the texture's comparison on
+  F ref_{0.0f};
 };
 
 }  // namespace lanevm::vm::math

@@ -17,6 +17,10 @@ namespace lanevm::vm {
 
 enum class Wrap : uint8_t { Repeat, ClampToEdge, MirroredRepeat };
 enum class Filter : uint8_t { Nearest, Linear };
+// TEXTURE_COMPARE_MODE and TEXTURE_COMPARE_FUNC together: None is the mode
+// NONE; the rest compare a shadow lookup's reference with each texel's
+// depth (GL ES 3.0 3.8.16), ref <= depth for LessEqual.
+enum class CompareFunc : uint8_t { None, Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
 
 // Texels a texture may hold, all levels and faces together: a texel's last
 // word, 4 * texel + 3, is a gather's 31-bit offset.
@@ -47,6 +51,8 @@ struct TextureView {
   Filter minFilter = Filter::Linear;
   bool mipmapped = false;             // minification uses the mip chain
   Filter mipFilter = Filter::Nearest; // between levels, when mipmapped
+  CompareFunc compare = CompareFunc::None;
+  bool clampReference = true;  // a fixed-point depth format's: the reference clamped to [0, 1]
 };
 
 constexpr uint32_t kLevelWords = 4;

@@ -12,6 +12,8 @@ namespace {
 
 // The sampler a texture row's slot must be, by its flags (kAnySampler rows take any).
 SamplerDim slotDim(Op op) {
+  if (has(op, kShadow))
+    return has(op, kCube) ? SamplerDim::CubeShadow : has(op, kArray) ? SamplerDim::Tex2DArrayShadow : SamplerDim::Tex2DShadow;
   return has(op, kCube) ? SamplerDim::Cube : has(op, k3D) ? SamplerDim::Tex3D : has(op, kArray) ? SamplerDim::Tex2DArray
                                                                                                  : SamplerDim::Tex2D;
 }
@@ -92,8 +94,7 @@ class Checker {
         !checkList(p_.outputs, l.outputs, "output") || !checkList(p_.locals, l.temporaries, "local variable"))
       return false;
     for (const auto& s : p_.samplers)
-      if (s.dim != SamplerDim::Tex2D && s.dim != SamplerDim::Cube && s.dim != SamplerDim::Tex3D &&
-          s.dim != SamplerDim::Tex2DArray)
+      if (s.dim == SamplerDim::None)
         return failTable("sampler '" + s.name + "' has a dimension the VM cannot sample");
     // A block member reads the caller's buffer of the block's size, never past it.
     for (const auto& m : p_.blockMembers) {

@@ -32,9 +32,9 @@ BasicType toBasicType(const TType& t) {
     case glslang::EbtSampler: {
       b.kind = ScalarKind::Sampler;
       const glslang::TSampler& s = t.getSampler();
-      if (s.dim == glslang::EsdCube) b.sampler = SamplerDim::Cube;
+      if (s.dim == glslang::EsdCube) b.sampler = s.shadow ? SamplerDim::CubeShadow : SamplerDim::Cube;
       else if (s.dim == glslang::Esd3D) b.sampler = SamplerDim::Tex3D;
-      else if (s.arrayed) b.sampler = SamplerDim::Tex2DArray;
+      else if (s.arrayed) b.sampler = s.shadow ? SamplerDim::Tex2DArrayShadow : SamplerDim::Tex2DArray;
       else if (s.shadow) b.sampler = SamplerDim::Tex2DShadow;
       else b.sampler = SamplerDim::Tex2D;
       return b;

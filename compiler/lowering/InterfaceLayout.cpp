@@ -163,12 +163,10 @@ bool layoutInterface(const SpvModule& m, const SpirvTypes& t, IrCode& p, Variabl
         if (t.isSampler(type)) {
           place.samplerSlot = int32_t(p.samplers.size());
           const SamplerDim dim = t.samplerDim(type);
-          if (dim == SamplerDim::Tex2DShadow || dim == SamplerDim::None || t.samplerOfIntegers(type)) {
-            const char* kind = t.samplerOfIntegers(type)         ? "integer (isampler, usampler)"
-                               : dim == SamplerDim::Tex2DShadow  ? "shadow"
-                                                                 : "this kind of";
+          if (dim == SamplerDim::None || t.samplerOfIntegers(type)) {
+            const char* kind = t.samplerOfIntegers(type) ? "integer (isampler, usampler)" : "this kind of";
             error = "sampler '" + name + "': " + kind + " samplers are not supported; lanevm samples 2D, 3D, cube "
-                    "and 2D array textures of floats";
+                    "and 2D array textures of floats, and shadow samplers";
             return false;
           }
           if (t.opcode(type) == spv::OpTypeArray) {

@@ -13,9 +13,11 @@ namespace {
 constexpr uint32_t kOffsetMasks = uint32_t(spv::ImageOperandsConstOffsetMask) | uint32_t(spv::ImageOperandsOffsetMask);
 
 // The image operand after Bias, Lod and Grad's two, in SPIR-V's order of
-// the mask's bits: where a ConstOffset or Offset operand is.
-size_t offsetOperand(uint32_t mask) {
-  return 3 + ((mask & spv::ImageOperandsBiasMask) ? 1 : 0) + ((mask & spv::ImageOperandsLodMask) ? 1 : 0) +
+// the mask's bits: where a ConstOffset or Offset operand is. `first` is
+// the first image operand's place: after the mask (3), or after a depth
+// reference and the mask (4).
+size_t offsetOperand(uint32_t mask, size_t first = 3) {
+  return first + ((mask & spv::ImageOperandsBiasMask) ? 1 : 0) + ((mask & spv::ImageOperandsLodMask) ? 1 : 0) +
          ((mask & spv::ImageOperandsGradMask) ? 2 : 0);
 }
 }  // namespace
@@ -163,18 +165,80 @@ bool LoweringContext::lowerVolumeLookup(const SpvInstruction& inst, const std::v
   return true;
 }
 
+// A shadow lookup (OpImageSample*Dref*): the coordinate, the depth
+// reference (divided by q too for textureProj, as GLSL's third component
+// is), then the image operands. One result, the compared value.
+bool LoweringContext::lowerShadowLookup(const SpvInstruction& inst) {
+  const auto& o = inst.operands;
+  const int32_t slot = value(o[0]).samplerSlot;
+  if (slot < 0 || size_t(slot) >= out_.samplers.size() || o.size() < 3) return fail("shadow lookup without a known sampler");
+  const SamplerDim dim = out_.samplers[size_t(slot)].dim;
+  const bool cube = dim == SamplerDim::CubeShadow, array = dim == SamplerDim::Tex2DArrayShadow;
+  if (!cube && !array && dim != SamplerDim::Tex2DShadow) return fail("a depth comparison on a sampler that is not a shadow sampler");
+  const uint32_t n = cube || array ? 3 : 2, axes = cube ? 3 : 2;  // coordinates; those with gradients
+  std::vector<IrReg> coord = comps(o[1]);
+  IrReg ref = reg(o[2]);
+  const bool proj = inst.opcode == spv::OpImageSampleProjDrefImplicitLod || inst.opcode == spv::OpImageSampleProjDrefExplicitLod;
+  if (proj) {
+    const IrReg q = coord.back();
+    for (uint32_t c = 0; c < n; ++c) coord[c] = op2(Op::FDIV, coord[c], q);
+    ref = op2(Op::FDIV, ref, q);
+  }
+  if (coord.size() < n) return fail("texture coordinate has too few components");
+  coord.resize(n);
+  const uint32_t mask = o.size() > 3 ? o[3] : 0;
+  if (mask & ~uint32_t(spv::ImageOperandsBiasMask | spv::ImageOperandsLodMask | spv::ImageOperandsGradMask | kOffsetMasks))
+    return fail("shadow lookup with image operands " + std::to_string(mask) + " lanevm does not know");
+  std::vector<IrReg> offsets;
+  if (!cube) {
+    if (mask & kOffsetMasks) {
+      const size_t at = offsetOperand(mask, 4);
+      if (o.size() <= at) return fail("shadow lookup without its offset");
+      offsets = {reg(o[at], 0), reg(o[at], 1)};
+    } else {
+      offsets = {constantI(0), constantI(0)};
+    }
+  }
+  std::vector<IrReg> regs = coord;
+  regs.push_back(ref);
+  const bool implicit = inst.opcode == spv::OpImageSampleDrefImplicitLod || inst.opcode == spv::OpImageSampleProjDrefImplicitLod;
+  const bool fragmentImplicit = implicit && stage_ == Stage::Fragment;
+  Op opcode;
+  if ((mask & spv::ImageOperandsGradMask) || fragmentImplicit) {
+    if (mask & spv::ImageOperandsGradMask) {
+      const size_t grad = offsetOperand(mask & ~uint32_t(spv::ImageOperandsGradMask), 4);
+      if (o.size() < grad + 2) return fail("textureGrad without its gradients");
+      for (uint32_t axis = 0; axis < 2; ++axis)
+        for (uint32_t c = 0; c < axes; ++c) regs.push_back(reg(o[grad + axis], c));
+    } else {
+      for (Op d : {Op::DFDX, Op::DFDY})
+        for (uint32_t c = 0; c < axes; ++c) regs.push_back(op1(d, coord[c]));
+    }
+    regs.insert(regs.end(), offsets.begin(), offsets.end());
+    regs.push_back((mask & spv::ImageOperandsBiasMask) && fragmentImplicit ? reg(o[4]) : constant(0));
+    opcode = cube ? Op::TEXCUBESHADOWGRAD : array ? Op::TEX2DARRAYSHADOWGRAD : Op::TEX2DSHADOWGRAD;
+  } else {
+    regs.insert(regs.end(), offsets.begin(), offsets.end());
+    regs.push_back((mask & spv::ImageOperandsLodMask) ? reg(o[4]) : constant(0));
+    opcode = cube ? Op::TEXCUBESHADOWLOD : array ? Op::TEX2DARRAYSHADOWLOD : Op::TEX2DSHADOWLOD;
+  }
+  values_[inst.result].comps = emitOnSampler(value(o[0]), opcode, regs, 1);
+  return true;
+}
+
 // textureSize and texelFetch: integer coordinates, an explicit level.
 bool LoweringContext::lowerImageQuery(const SpvInstruction& inst) {
   const auto& o = inst.operands;
   const int32_t slot = value(o[0]).samplerSlot;
   if (slot < 0 || size_t(slot) >= out_.samplers.size()) return fail("texture query without a known sampler");
   const SamplerDim dim = out_.samplers[size_t(slot)].dim;
-  const bool volume = dim == SamplerDim::Tex3D || dim == SamplerDim::Tex2DArray;
+  const bool volume = dim == SamplerDim::Tex3D || dim == SamplerDim::Tex2DArray || dim == SamplerDim::Tex2DArrayShadow;
   if (inst.opcode == spv::OpImageQuerySizeLod) {
     values_[inst.result].comps = emitOnSampler(value(o[0]), volume ? Op::TEXSIZE3 : Op::TEXSIZE, {reg(o[1])}, volume ? 3 : 2);
     return true;
   }
-  if (dim != SamplerDim::Tex2D && !volume) return fail("texelFetch needs a 2D, 3D or 2D array sampler");
+  if (dim != SamplerDim::Tex2D && dim != SamplerDim::Tex3D && dim != SamplerDim::Tex2DArray)
+    return fail("texelFetch needs a 2D, 3D or 2D array sampler");
   const uint32_t mask = o.size() > 2 ? o[2] : 0;
   if (mask & ~uint32_t(spv::ImageOperandsLodMask | kOffsetMasks))
     return fail("texelFetch with image operands " + std::to_string(mask) + " lanevm does not know");

@@ -294,6 +294,9 @@ bool LoweringContext::lowerInstruction(const SpvInstruction& inst) {
     case spv::OpImageSampleImplicitLod: case spv::OpImageSampleExplicitLod: case spv::OpImageSampleProjImplicitLod:
     case spv::OpImageSampleProjExplicitLod:
       return lowerImage(inst);
+    case spv::OpImageSampleDrefImplicitLod: case spv::OpImageSampleDrefExplicitLod:
+    case spv::OpImageSampleProjDrefImplicitLod: case spv::OpImageSampleProjDrefExplicitLod:
+      return lowerShadowLookup(inst);
     case spv::OpFunctionCall: return fail("internal: a function call survived inlining");
     // Derivatives are differences within the 2x2 quad; coarse and fine are
     // the same here (each lane takes its own row and column).

@@ -112,6 +112,7 @@ class LoweringContext {
   bool lowerImage(const SpvInstruction& inst);
   bool lowerOffsetLookup(const SpvInstruction& inst, const std::vector<IrReg>& coord, uint32_t mask, bool implicit);
   bool lowerVolumeLookup(const SpvInstruction& inst, const std::vector<IrReg>& coord, uint32_t mask, bool implicit);
+  bool lowerShadowLookup(const SpvInstruction& inst);
   // A texture row of `results` destinations and these sources on the
   // sampler `sampler` names: one row, or, for an element of a sampler array
   // chosen at run time, one row a slot and a select of the right results.

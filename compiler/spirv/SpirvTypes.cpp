@@ -89,9 +89,9 @@ SamplerDim SpirvTypes::samplerDim(uint32_t type) const {
   if (opcode(type) == spv::OpTypeArray) return samplerDim(element(type));
   const SpvType* image = m_.type(element(type));
   if (!image) return SamplerDim::None;
-  // A depth (shadow) image first: a sampler2DArrayShadow is a shadow sampler.
-  if (!image->members.empty() && image->members[0] == 1) return SamplerDim::Tex2DShadow;
-  if (image->members.size() > 1 && image->members[1]) return SamplerDim::Tex2DArray;
+  const bool shadow = !image->members.empty() && image->members[0] == 1;  // a depth image
+  if (image->members.size() > 1 && image->members[1]) return shadow ? SamplerDim::Tex2DArrayShadow : SamplerDim::Tex2DArray;
+  if (shadow) return image->count == spv::DimCube ? SamplerDim::CubeShadow : SamplerDim::Tex2DShadow;
   switch (image->count) {
     case spv::Dim2D: return SamplerDim::Tex2D;
     case spv::DimCube: return SamplerDim::Cube;

@@ -630,6 +630,34 @@ template <class F> class SimdInterpreter {
         putTexel(o, Sampler(texture(o[4])).sample2DArray(getF(o[5]), getF(o[6]), getF(o[7]), getF(o[10]),
                                                           {getI(o[8]), getI(o[9])}));
         break;
+      case Op::TEX2DSHADOWLOD:
+        put(o[0], Sampler(texture(o[1])).shadow2D(getF(o[2]), getF(o[3]), getF(o[4]), getF(o[7]), {getI(o[5]), getI(o[6])}));
+        break;
+      case Op::TEX2DSHADOWGRAD:
+        put(o[0], Sampler(texture(o[1])).shadow2DGrad(getF(o[2]), getF(o[3]), getF(o[4]), getF(o[5]), getF(o[6]), getF(o[7]),
+                                                      getF(o[8]), getF(o[11]), {getI(o[9]), getI(o[10])}));
+        break;
+      case Op::TEXCUBESHADOWLOD: {
+        const F r[3] = {getF(o[2]), getF(o[3]), getF(o[4])};
+        put(o[0], Sampler(texture(o[1])).shadowCube(r, getF(o[5]), getF(o[6])));
+        break;
+      }
+      case Op::TEXCUBESHADOWGRAD: {
+        const F r[3] = {getF(o[2]), getF(o[3]), getF(o[4])};
+        const F dx[3] = {getF(o[6]), getF(o[7]), getF(o[8])};
+        const F dy[3] = {getF(o[9]), getF(o[10]), getF(o[11])};
+        put(o[0], Sampler(texture(o[1])).shadowCubeGrad(r, getF(o[5]), dx, dy, getF(o[12])));
+        break;
+      }
+      case Op::TEX2DARRAYSHADOWLOD:
+        put(o[0], Sampler(texture(o[1])).shadow2DArray(getF(o[2]), getF(o[3]), getF(o[4]), getF(o[5]), getF(o[8]),
+                                                       {getI(o[6]), getI(o[7])}));
+        break;
+      case Op::TEX2DARRAYSHADOWGRAD:
+        put(o[0], Sampler(texture(o[1])).shadow2DArrayGrad(getF(o[2]), getF(o[3]), getF(o[4]), getF(o[5]), getF(o[6]),
+                                                           getF(o[7]), getF(o[8]), getF(o[9]), getF(o[12]),
+                                                           {getI(o[10]), getI(o[11])}));
+        break;
       case Op::TEX2DARRAYGRAD:
         putTexel(o, Sampler(texture(o[4])).sample2DArrayGrad(getF(o[5]), getF(o[6]), getF(o[7]), getF(o[8]), getF(o[9]),
                                                               getF(o[10]), getF(o[11]), getF(o[14]), {getI(o[12]), getI(o[13])}));

@@ -170,6 +170,7 @@ typedef enum lvm_type {
   LVM_FLOAT_MAT2x3 = 0x8B65, LVM_FLOAT_MAT2x4 = 0x8B66, LVM_FLOAT_MAT3x2 = 0x8B67,
   LVM_FLOAT_MAT3x4 = 0x8B68, LVM_FLOAT_MAT4x2 = 0x8B69, LVM_FLOAT_MAT4x3 = 0x8B6A,
   LVM_SAMPLER_2D = 0x8B5E, LVM_SAMPLER_CUBE = 0x8B60, LVM_SAMPLER_3D = 0x8B5F, LVM_SAMPLER_2D_ARRAY = 0x8DC1,
+  LVM_SAMPLER_2D_SHADOW = 0x8B62, LVM_SAMPLER_CUBE_SHADOW = 0x8DC5, LVM_SAMPLER_2D_ARRAY_SHADOW = 0x8DC4,
   LVM_TYPE_MAX_ENUM = 0x7fffffff
 } lvm_type;
 
@@ -320,6 +321,10 @@ typedef enum lvm_texture_format {
   LVM_ALPHA = 0x1906,       /* 1 unsigned byte: (0, 0, 0, a) */
   LVM_RGBA16F = 0x881A,     /* 4 half floats */
   LVM_RGBA32F = 0x8814,     /* 4 floats */
+  /* Depth, for shadow samplers (and sampled as (d, 0, 0, 1) otherwise): */
+  LVM_DEPTH_COMPONENT16 = 0x81A5,   /* one uint16, d / 65535 */
+  LVM_DEPTH_COMPONENT24 = 0x81A6,   /* one uint32 as GL's UNSIGNED_INT: its top 24 bits, d / (2^24 - 1) */
+  LVM_DEPTH_COMPONENT32F = 0x8CAC,  /* one float, kept as it is (a reference is not clamped) */
   LVM_TEXTURE_FORMAT_MAX_ENUM = 0x7fffffff
 } lvm_texture_format;
 
@@ -335,6 +340,7 @@ typedef enum lvm_face {
 typedef enum lvm_texture_param {
   LVM_TEXTURE_MIN_FILTER = 0x2801, LVM_TEXTURE_MAG_FILTER = 0x2800,
   LVM_TEXTURE_WRAP_S = 0x2802, LVM_TEXTURE_WRAP_T = 0x2803, LVM_TEXTURE_WRAP_R = 0x8072,
+  LVM_TEXTURE_COMPARE_MODE = 0x884C, LVM_TEXTURE_COMPARE_FUNC = 0x884D,
   LVM_TEXTURE_PARAM_MAX_ENUM = 0x7fffffff
 } lvm_texture_param;
 
@@ -343,7 +349,15 @@ enum {
   LVM_NEAREST = 0x2600, LVM_LINEAR = 0x2601,
   LVM_NEAREST_MIPMAP_NEAREST = 0x2700, LVM_LINEAR_MIPMAP_NEAREST = 0x2701,
   LVM_NEAREST_MIPMAP_LINEAR = 0x2702, LVM_LINEAR_MIPMAP_LINEAR = 0x2703,
-  LVM_REPEAT = 0x2901, LVM_CLAMP_TO_EDGE = 0x812F, LVM_MIRRORED_REPEAT = 0x8370
+  LVM_REPEAT = 0x2901, LVM_CLAMP_TO_EDGE = 0x812F, LVM_MIRRORED_REPEAT = 0x8370,
+  /* TEXTURE_COMPARE_MODE (NONE, the default, or COMPARE_REF_TO_TEXTURE) and
+   * TEXTURE_COMPARE_FUNC (LEQUAL the default): a shadow sampler's lookup
+   * compares its reference with each texel's depth, 1 passing and 0
+   * failing, and filters the results (GL ES 3.0 3.8.16). With the mode
+   * NONE, a shadow lookup gives the depth. */
+  LVM_NONE = 0, LVM_COMPARE_REF_TO_TEXTURE = 0x884E,
+  LVM_NEVER = 0x0200, LVM_LESS = 0x0201, LVM_EQUAL = 0x0202, LVM_LEQUAL = 0x0203, LVM_GREATER = 0x0204,
+  LVM_NOTEQUAL = 0x0205, LVM_GEQUAL = 0x0206, LVM_ALWAYS = 0x0207
 };
 
 /* A texture starts with no image (incomplete: it samples (0, 0, 0, 1), as
