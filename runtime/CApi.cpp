@@ -182,6 +182,10 @@ const NamedType* namedType(lvm_type type) {
                      lanevm::SamplerDim::Tex2DArray, lanevm::SamplerDim::Tex2DShadow, lanevm::SamplerDim::CubeShadow,
                      lanevm::SamplerDim::Tex2DArrayShadow})
       add({lanevm::ScalarKind::Sampler, 1, 1, dim});
+    for (auto sampled : {lanevm::ScalarKind::Int, lanevm::ScalarKind::UInt})
+      for (auto dim : {lanevm::SamplerDim::Tex2D, lanevm::SamplerDim::Cube, lanevm::SamplerDim::Tex3D,
+                       lanevm::SamplerDim::Tex2DArray})
+        add({lanevm::ScalarKind::Sampler, 1, 1, dim, sampled});
     return list;
   }();
   for (const NamedType& t : types)

@@ -103,6 +103,7 @@ std::vector<const vm::TextureView*> ProgramState::textures(Stage stage) const {
       const TextureStorage* t = unit < units_.size() ? units_[unit].get() : nullptr;
       // A texture of the other target, or an incomplete one, samples as incomplete.
       if (t && t->complete() && t->dim() == targetOf(e.type.sampler)) slots[size_t(first) + k] = &t->view();
+      else if (e.type.sampled != ScalarKind::Float) slots[size_t(first) + k] = &vm::kIncompleteIntegerTexture;
     }
   }
   return slots;

@@ -172,7 +172,7 @@ void LinkedProgram::addStage(Stage s, const ProgramStage& stage) {
     const std::string base = arrayBase(p.samplers[slot].name, index, indexed);
     UniformEntry& e = entry(base);
     e.name = base;
-    e.type = BasicType{ScalarKind::Sampler, 1, 1, p.samplers[slot].dim};
+    e.type = BasicType{ScalarKind::Sampler, 1, 1, p.samplers[slot].dim, p.samplers[slot].sampled};
     // The size comes from the verified slots (one per element), never from
     // the reflection, which a .lvm file could make claim any size.
     if (const Variable* v = declared(r.samplers, base)) e.precision = v->precision;
@@ -302,6 +302,15 @@ bool LinkedProgram::declaresOutput(Stage st, std::string_view name) const {
 }
 
 lvm_type glType(const BasicType& t) {
+  if (t.kind == ScalarKind::Sampler && t.sampled != ScalarKind::Float) {
+    const bool isInt = t.sampled == ScalarKind::Int;
+    switch (t.sampler) {
+      case SamplerDim::Cube: return isInt ? LVM_INT_SAMPLER_CUBE : LVM_UNSIGNED_INT_SAMPLER_CUBE;
+      case SamplerDim::Tex3D: return isInt ? LVM_INT_SAMPLER_3D : LVM_UNSIGNED_INT_SAMPLER_3D;
+      case SamplerDim::Tex2DArray: return isInt ? LVM_INT_SAMPLER_2D_ARRAY : LVM_UNSIGNED_INT_SAMPLER_2D_ARRAY;
+      default: return isInt ? LVM_INT_SAMPLER_2D : LVM_UNSIGNED_INT_SAMPLER_2D;
+    }
+  }
   if (t.kind == ScalarKind::Sampler) {
     switch (t.sampler) {
       case SamplerDim::Cube: return LVM_SAMPLER_CUBE;

@@ -13,7 +13,28 @@ namespace lanevm::runtime {
 
 namespace {
 
+// An integer format's shape: components, bytes each, signed.
+struct IntegerFormat {
+  lvm_texture_format format;
+  uint8_t components, bytes;
+  bool isSigned;
+};
+constexpr IntegerFormat kIntegerFormats[] = {
+    {LVM_R8I, 1, 1, true},     {LVM_R8UI, 1, 1, false},    {LVM_R16I, 1, 2, true},     {LVM_R16UI, 1, 2, false},
+    {LVM_R32I, 1, 4, true},    {LVM_R32UI, 1, 4, false},   {LVM_RG8I, 2, 1, true},     {LVM_RG8UI, 2, 1, false},
+    {LVM_RG16I, 2, 2, true},   {LVM_RG16UI, 2, 2, false},  {LVM_RG32I, 2, 4, true},    {LVM_RG32UI, 2, 4, false},
+    {LVM_RGB8I, 3, 1, true},   {LVM_RGB8UI, 3, 1, false},  {LVM_RGB16I, 3, 2, true},   {LVM_RGB16UI, 3, 2, false},
+    {LVM_RGB32I, 3, 4, true},  {LVM_RGB32UI, 3, 4, false}, {LVM_RGBA8I, 4, 1, true},   {LVM_RGBA8UI, 4, 1, false},
+    {LVM_RGBA16I, 4, 2, true}, {LVM_RGBA16UI, 4, 2, false}, {LVM_RGBA32I, 4, 4, true}, {LVM_RGBA32UI, 4, 4, false}};
+
+const IntegerFormat* integerFormat(lvm_texture_format f) {
+  for (const IntegerFormat& i : kIntegerFormats)
+    if (i.format == f) return &i;
+  return nullptr;
+}
+
 size_t texelBytes(lvm_texture_format f) {
+  if (const IntegerFormat* i = integerFormat(f)) return size_t(i->components) * i->bytes;
   switch (f) {
     case LVM_RGBA8: return 4;
     case LVM_RGB8: return 3;
@@ -23,7 +44,7 @@ size_t texelBytes(lvm_texture_format f) {
     case LVM_RGBA32F: return 16;
     case LVM_DEPTH_COMPONENT16: return 2;
     case LVM_DEPTH_COMPONENT24: case LVM_DEPTH_COMPONENT32F: return 4;
-    case LVM_TEXTURE_FORMAT_MAX_ENUM: break;
+    default: break;  // an unknown format (the integer ones are above)
   }
   return 0;
 }
@@ -36,6 +57,18 @@ bool depthFormat(lvm_texture_format f) {
 float unorm(uint32_t c, uint32_t max) { return float(c) / float(max); }
 
 void convertTexel(lvm_texture_format f, const uint8_t* p, float* rgba) {
+  if (const IntegerFormat* i = integerFormat(f)) {  // the ints' bits, sign-extended, and (0, 0, 0, 1)
+    uint32_t words[4] = {0, 0, 0, 1};
+    for (uint32_t c = 0; c < i->components; ++c) {
+      uint32_t v = 0;
+      std::memcpy(&v, p + c * i->bytes, i->bytes);  // little-endian: the low bytes
+      const uint32_t bits = 8u * i->bytes;
+      if (i->isSigned && bits < 32 && (v >> (bits - 1)) & 1) v |= ~0u << bits;
+      words[c] = v;
+    }
+    std::memcpy(rgba, words, sizeof words);
+    return;
+  }
   uint16_t packed = 0;
   if (texelBytes(f) == 2) std::memcpy(&packed, p, 2);
   switch (f) {
@@ -83,7 +116,7 @@ void convertTexel(lvm_texture_format f, const uint8_t* p, float* rgba) {
       break;
     }
     case LVM_DEPTH_COMPONENT32F: std::memcpy(&rgba[0], p, 4); rgba[3] = 1; break;
-    case LVM_TEXTURE_FORMAT_MAX_ENUM: break;
+    default: break;  // the integer formats took the branch above
   }
 }
 
@@ -230,6 +263,8 @@ void TextureStorage::store(size_t f, uint32_t level, lvm_texture_format format, 
 }
 
 void TextureStorage::generateMipmap() {
+  if (!faces_[0].empty() && integerFormat(faces_[0][0].source))
+    fail(LVM_ERROR_INVALID_OPERATION, "an integer texture's mipmaps cannot be generated (GL ES 3.0 3.8.11)");
   for (auto& levels : faces_) {
     if (levels.empty() || levels[0].width == 0 || levels[0].height == 0 || levels[0].depth == 0)
       fail(LVM_ERROR_INVALID_OPERATION, "generating mipmaps needs a level 0 of at least 1 x 1 on every face");
@@ -325,8 +360,9 @@ bool TextureStorage::mipmapFilter() const { return minFilter_ != LVM_NEAREST && 
 uint32_t TextureStorage::completeLevels() const {
   const auto& base = faces_[0];
   if (base.empty() || base[0].width == 0 || base[0].height == 0 || base[0].depth == 0) return 0;
-  // GL ES 3.0 3.8.13: a depth texture without comparison filters NEAREST only.
-  if (depthFormat(base[0].source) && compareMode_ == LVM_NONE &&
+  // GL ES 3.0 3.8.13: an integer texture, and a depth texture without
+  // comparison, filter NEAREST only.
+  if ((integerFormat(base[0].source) || (depthFormat(base[0].source) && compareMode_ == LVM_NONE)) &&
       (magFilter_ != LVM_NEAREST || (minFilter_ != LVM_NEAREST && minFilter_ != LVM_NEAREST_MIPMAP_NEAREST)))
     return 0;
   const bool volume = target_ == LVM_TEXTURE_3D;
@@ -388,6 +424,7 @@ void TextureStorage::rebuild() {
   view_.compare = compareMode_ == LVM_COMPARE_REF_TO_TEXTURE ? kCompare[compareFunc_ - LVM_NEVER] : vm::CompareFunc::None;
   // A floating-point depth level 0 keeps the reference as it is; the fixed-point ones clamp it.
   view_.clampReference = faces_[0].empty() || faces_[0][0].source != LVM_DEPTH_COMPONENT32F;
+  view_.integer = !faces_[0].empty() && integerFormat(faces_[0][0].source);
   view_.magFilter = filterOf(magFilter_);
   view_.minFilter = filterOf(minFilter_);
   view_.mipmapped = mipmapFilter();

@@ -755,6 +755,60 @@ TEST(Api, ShadowSamplersCompareEachTexelThenFilter) {
   EXPECT_TRUE(lvm_program_has_stage(fragment.get(), F));
 }
 
+// Integer textures for isampler and usampler (GL ES 3.0): the ints as
+// uploaded, sign-extended, (0, 0, 0, 1) in the missing components; NEAREST
+// only (a LINEAR filter leaves one incomplete, and incomplete is (0, 0, 0,
+// 1) in ints), texelFetch outside the level 0, and no generated mipmaps.
+TEST(Api, IntegerTexturesGiveTheirIntsUnconverted) {
+  Draw d("#version 300 es\nuniform highp isampler2D si;\nuniform highp usampler3D su;\nuniform highp isamplerCube sc;\n"
+         "uniform highp usampler2DArray sa;\nin vec3 p;\nflat out ivec4 vi, vfetch, vc;\nflat out uvec4 vu, va;\n"
+         "void main() {\n  vi = texture(si, p.xy);\n  vfetch = texelFetch(si, ivec2(5, 0), 0);\n  vu = texture(su, p);\n"
+         "  vc = texture(sc, vec3(1.0, 0.0, 0.0));\n  va = texture(sa, vec3(p.xy, 1.0));\n  gl_Position = vec4(0.0);\n}\n");
+  Texture si(d.context, LVM_TEXTURE_2D), su(d.context, LVM_TEXTURE_3D), sc(d.context, LVM_TEXTURE_CUBE_MAP),
+      sa(d.context, LVM_TEXTURE_2D_ARRAY);
+  const int8_t bytes[2] = {-5, 7};
+  si.image(LVM_FACE_2D, 0, LVM_R8I, 2, 1, bytes, sizeof bytes);
+  const uint16_t shorts[4] = {65535, 1, 2, 3};
+  su.image3D(0, LVM_RGBA16UI, 1, 1, 1, shorts, sizeof shorts);
+  for (int f = 0; f < 6; ++f) {
+    const int32_t ints[3] = {-100000 - f, 2, 3};
+    sc.image(lvm_face(LVM_FACE_POSITIVE_X + f), 0, LVM_RGB32I, 1, 1, ints, sizeof ints);
+  }
+  const uint8_t pairs[4] = {200, 1, 250, 2};
+  sa.image3D(0, LVM_RG8UI, 1, 1, 2, pairs, sizeof pairs);
+  Texture* all[] = {&si, &su, &sc, &sa};
+  for (uint32_t unit = 0; unit < 4; ++unit) {
+    all[unit]->parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
+    all[unit]->parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
+    d.state.sampler(std::array{"si", "su", "sc", "sa"}[unit], unit);
+    d.state.bindTexture(unit, *all[unit]);
+  }
+  auto at = [&](glm::vec3 p) {
+    check(lvm_input_pointer(d.state.get(), V, d.input("p"), 3, LVM_COMPONENT_FLOAT, 0, 0, &p, sizeof p, 0));
+    d.run(1);
+  };
+  at({0.25f, 0.5f, 0.5f});
+  EXPECT_EQ(d.outI("vi", 0), glm::ivec4(-5, 0, 0, 1));
+  EXPECT_EQ(d.outI("vfetch", 0), glm::ivec4(0, 0, 0, 0));
+  EXPECT_EQ(glm::uvec4(d.outI("vu", 0)), glm::uvec4(65535, 1, 2, 3));
+  EXPECT_EQ(d.outI("vc", 0), glm::ivec4(-100000, 2, 3, 1));  // +X
+  EXPECT_EQ(glm::uvec4(d.outI("va", 0)), glm::uvec4(250, 2, 0, 1));  // layer 1
+  at({0.75f, 0.5f, 0.5f});
+  EXPECT_EQ(d.outI("vi", 0), glm::ivec4(7, 0, 0, 1));
+  // LINEAR makes an integer texture incomplete: (0, 0, 0, 1) in ints; so does no texture at all.
+  si.parameter(LVM_TEXTURE_MAG_FILTER, LVM_LINEAR);
+  EXPECT_FALSE(si.complete());
+  d.state.unbindTexture(1);
+  at({0.75f, 0.5f, 0.5f});
+  EXPECT_EQ(d.outI("vi", 0), glm::ivec4(0, 0, 0, 1));
+  EXPECT_EQ(glm::uvec4(d.outI("vu", 0)), glm::uvec4(0, 0, 0, 1));
+  EXPECT_TRUE(fails(lvm_texture_generate_mipmap(si.get()), LVM_ERROR_INVALID_OPERATION, "integer"));
+  // Reflected by GL's numbers and names.
+  for (const lvm_variable_info& u : d.program.uniforms())
+    if (std::string(u.name) == "sa") EXPECT_EQ(u.type, LVM_UNSIGNED_INT_SAMPLER_2D_ARRAY);
+  EXPECT_EQ(std::string(lvm_type_name(LVM_INT_SAMPLER_CUBE)), "isamplerCube");
+}
+
 TEST(Api, CubeMapsAndTargets) {
   Draw d("uniform samplerCube s;\nattribute vec3 a;\nvarying vec4 v;\n"
          "void main() { v = textureCubeLod(s, a, 0.0); gl_Position = vec4(0.0); }\n");

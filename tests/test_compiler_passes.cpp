@@ -588,17 +588,28 @@ void main() {
   EXPECT_EQ(selects, 2u * 4u);
 }
 
-// What lanevm cannot sample fails to compile and says what it is, never
-// samples as something else.
-TEST(FeaturesOutOfReach, IntegerSamplersAreRefusedByKind) {
-  const std::pair<const char*, const char*> cases[] = {
-      {"isampler2D s; out vec4 o; void main() { o = vec4(texture(s, vec2(0.5))); }", "integer (isampler, usampler)"},
-      {"usamplerCube s; out vec4 o; void main() { o = vec4(texture(s, vec3(0.5))); }", "integer (isampler, usampler)"},
-  };
-  for (const auto& [body, kind] : cases) {
-    const auto shader = compile(std::string("#version 300 es\nprecision highp float;\nuniform highp ") + body + "\n",
-                                Stage::Fragment);
-    EXPECT_TRUE(failsAt(shader, 0, 0, kind)) << body;
+// Every sampler type of GLSL ES 3.00 compiles in both stages, its lookups
+// and textureSize too, and is reflected by its GLSL name: none is refused.
+TEST(Samplers, EveryEs300SamplerTypeCompilesInBothStages) {
+  const std::pair<const char*, const char*> samplers[] = {
+      {"sampler2D", "vec2"},         {"sampler3D", "vec3"},          {"samplerCube", "vec3"},
+      {"sampler2DArray", "vec3"},    {"sampler2DShadow", "vec3"},    {"samplerCubeShadow", "vec4"},
+      {"sampler2DArrayShadow", "vec4"}, {"isampler2D", "vec2"},      {"isampler3D", "vec3"},
+      {"isamplerCube", "vec3"},      {"isampler2DArray", "vec3"},    {"usampler2D", "vec2"},
+      {"usampler3D", "vec3"},        {"usamplerCube", "vec3"},       {"usampler2DArray", "vec3"}};
+  for (const auto& [type, coordinate] : samplers) {
+    for (Stage stage : {Stage::Vertex, Stage::Fragment}) {
+      const std::string out = stage == Stage::Vertex ? "gl_Position" : "o";
+      const std::string source = std::string("#version 300 es\nprecision highp float;\nuniform highp ") + type +
+                                 " s;\n" + (stage == Stage::Fragment ? "out vec4 o;\n" : "") + "void main() { " + out +
+                                 " = vec4(texture(s, " + coordinate + "(0.5))) + vec4(textureSize(s, 0).x); }\n";
+      const auto shader = compile(source, stage);
+      ASSERT_TRUE(shader.ok()) << type << "\n" << compiler::format(shader.diagnostics);
+      ASSERT_EQ(shader.program->program().samplers.size(), 1u);
+      bool reflected = false;
+      for (const auto& u : shader.reflection.samplers) reflected = reflected || (u.name == "s" && glslName(u.type) == type);
+      EXPECT_TRUE(reflected) << type;
+    }
   }
 }
 

@@ -846,11 +846,11 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
   };
   // Inputs: s, t, r, lod, six gradients, then two texel offsets (ints);
   // each lookup to its own outputs.
-  ProgramBuilder b(12, 68, 0, {}, 0, Stage::Fragment);
+  ProgramBuilder b(12, 72, 0, {}, 0, Stage::Fragment);
   b.program().samplers = {{"s2d", SamplerDim::Tex2D},          {"scube", SamplerDim::Cube},
                           {"s3d", SamplerDim::Tex3D},          {"sarray", SamplerDim::Tex2DArray},
                           {"s2dshadow", SamplerDim::Tex2DShadow}, {"scubeshadow", SamplerDim::CubeShadow},
-                          {"sarrayshadow", SamplerDim::Tex2DArrayShadow}};
+                          {"sarrayshadow", SamplerDim::Tex2DArrayShadow}, {"sint", SamplerDim::Tex2D, ScalarKind::Int}};
   auto d = [&](uint32_t k) { return std::array<uint32_t, 4>{b.out(4 * k), b.out(4 * k + 1), b.out(4 * k + 2), b.out(4 * k + 3)}; };
   auto o = d(0);
   b.op(vm::Op::TEX2DLOD, {o[0], o[1], o[2], o[3], 0, b.in(0), b.in(1), b.in(3)});
@@ -897,6 +897,8 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
   b.op(vm::Op::TEX2DARRAYSHADOWLOD, {b.out(66), 6, b.in(0), b.in(1), b.in(9), b.in(2), b.in(10), b.in(11), b.in(3)});
   b.op(vm::Op::TEX2DARRAYSHADOWGRAD, {b.out(67), 6, b.in(0), b.in(1), b.in(9), b.in(2), b.in(4), b.in(5), b.in(6),
                                       b.in(7), b.in(10), b.in(11), b.in(3)});
+  // An isampler with no complete texture: (0, 0, 0, 1) in ints.
+  b.op(vm::Op::TEX2DLOD, {b.out(68), b.out(69), b.out(70), b.out(71), 7, b.in(0), b.in(1), b.in(3)});
   std::string error;
   auto verified = b.verify(error);
   ASSERT_TRUE(verified) << error;
@@ -947,16 +949,18 @@ TEST_P(OpcodesOnBackends, TextureSamplingMatchesTheScalarReference) {
               t->compare = vm::CompareFunc(round % 9);
               t->clampReference = round % 2 == 0;
             }
-            const std::vector<const vm::TextureView*> textures = {&tex2d,    &cube,       &volume,     &array,
-                                                                  &shadow2d, &shadowCube, &shadowArray};
+            const std::vector<const vm::TextureView*> textures = {&tex2d,    &cube,       &volume,      &array,
+                                                                  &shadow2d, &shadowCube, &shadowArray,
+                                                                  &vm::kIncompleteIntegerTexture};
             vm::DrawState draw;
             draw.textures = textures.data();
             draw.textureCount = textures.size();
-            std::vector<uint32_t> want(count * 68), got(count * 68);
+            std::vector<uint32_t> want(count * 72), got(count * 72);
             ASSERT_TRUE(vm::run(vm::Backend::Scalar, *verified, draw, in.data(), want.data(), nullptr, count).ok);
             ASSERT_TRUE(vm::run(GetParam(), *verified, draw, in.data(), got.data(), nullptr, count).ok);
+            ASSERT_EQ(want[71], 1u);  // the isampler's incomplete alpha: int 1
             for (size_t i = 0; i < want.size(); ++i)
-              ASSERT_EQ(got[i], want[i]) << "round " << round << ", lane " << i / 68 << ", lookup " << (i % 68) / 4
+              ASSERT_EQ(got[i], want[i]) << "round " << round << ", lane " << i / 72 << ", lookup " << (i % 72) / 4
                                          << ", component " << i % 4;
           }
 }

@@ -69,18 +69,18 @@ std::string unknownName(const std::string& kind, const std::string& name, const 
 }
 
 // The formats a texture's texels may be written in: GL's name in lower
-// case, its components a texel, and whether each is a byte (0 to 255) or
-// a float.
+// case, its components a texel, and what each is: 'b' a byte (0 to 255),
+// 'f' a float, 'i' an int, 'u' a uint (componentWord's kinds).
 struct TexelFormat {
   const char* name;
   lvm_texture_format format;
   uint32_t components;
-  bool bytes;
+  char kind;
 };
 constexpr TexelFormat kTexelFormats[] = {
-    {"rgba8", LVM_RGBA8, 4, true},         {"rgb8", LVM_RGB8, 3, true},   {"luminance", LVM_LUMINANCE, 1, true},
-    {"luminance_alpha", LVM_LUMINANCE_ALPHA, 2, true}, {"alpha", LVM_ALPHA, 1, true}, {"rgba32f", LVM_RGBA32F, 4, false},
-    {"depth32f", LVM_DEPTH_COMPONENT32F, 1, false}};
+    {"rgba8", LVM_RGBA8, 4, 'b'},          {"rgb8", LVM_RGB8, 3, 'b'},         {"luminance", LVM_LUMINANCE, 1, 'b'},
+    {"luminance_alpha", LVM_LUMINANCE_ALPHA, 2, 'b'}, {"alpha", LVM_ALPHA, 1, 'b'}, {"rgba32f", LVM_RGBA32F, 4, 'f'},
+    {"depth32f", LVM_DEPTH_COMPONENT32F, 1, 'f'}, {"rgba32i", LVM_RGBA32I, 4, 'i'}, {"rgba32ui", LVM_RGBA32UI, 4, 'u'}};
 
 struct NamedValue {
   const char* name;
@@ -150,17 +150,22 @@ bool readTexels(const json& texels, const TexelFormat& f, uint32_t width, uint32
       return false;
     }
     for (double v : c) {
-      if (f.bytes) {
+      if (f.kind == 'b') {
         if (!(v >= 0 && v <= 255) || v != double(int(v))) {
           error = at + ": " + f.name + " components are whole numbers from 0 to 255";
           return false;
         }
         out.push_back(uint8_t(v));
-      } else {
-        const float x = float(v);
-        const auto* b = reinterpret_cast<const uint8_t*>(&x);
-        out.insert(out.end(), b, b + 4);
+        continue;
       }
+      uint32_t word = 0;
+      std::string why;
+      if (!componentWord(v, f.kind, word, why)) {
+        error = at + ": " + why;
+        return false;
+      }
+      const auto* b = reinterpret_cast<const uint8_t*>(&word);
+      out.insert(out.end(), b, b + 4);
     }
   }
   return true;
@@ -172,8 +177,8 @@ bool readTexels(const json& texels, const TexelFormat& f, uint32_t width, uint32
 // order listed, and the sampler uniform set to it. docs/tools.md has the
 // keys. Without a min_filter, "linear" or, with mipmaps,
 // "linear_mipmap_linear" (GL's NEAREST_MIPMAP_LINEAR default would make a
-// texture without mipmaps incomplete); "nearest" for depth without a
-// compare function, the only filter GLES lets it have.
+// texture without mipmaps incomplete); "nearest" for integer textures and
+// depth without a compare function, the only filter GLES lets them have.
 bool RunData::readTextures(const json& list, Context& context, const Program& program, State& state,
                            std::string& error, bool ignoreUnknown) {
   if (!list.is_object()) {
@@ -266,8 +271,9 @@ bool RunData::readTextures(const json& list, Context& context, const Program& pr
       texture.generateMipmap();
       mipmapped = true;
     }
-    // A depth texture without comparison filters NEAREST only (GLES 3.0's completeness).
-    const bool nearestOnly = format->format == LVM_DEPTH_COMPONENT32F && !t.contains("compare_func");
+    // Integer textures, and depth without comparison, filter NEAREST only (GLES 3.0's completeness).
+    const bool nearestOnly =
+        format->kind == 'i' || format->kind == 'u' || (format->format == LVM_DEPTH_COMPONENT32F && !t.contains("compare_func"));
     int32_t minFilter = nearestOnly ? (mipmapped ? LVM_NEAREST_MIPMAP_NEAREST : LVM_NEAREST)
                         : mipmapped ? LVM_LINEAR_MIPMAP_LINEAR
                                     : LVM_LINEAR;

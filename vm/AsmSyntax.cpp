@@ -138,13 +138,14 @@ bool readBasicType(std::string_view name, BasicType& type) {
         }
       }
   for (SamplerDim dim : {SamplerDim::Tex2D, SamplerDim::Cube, SamplerDim::Tex3D, SamplerDim::Tex2DShadow,
-                         SamplerDim::Tex2DArray, SamplerDim::CubeShadow, SamplerDim::Tex2DArrayShadow}) {
-    const BasicType t{ScalarKind::Sampler, 1, 1, dim};
-    if (glslName(t) == name) {
-      type = t;
-      return true;
+                         SamplerDim::Tex2DArray, SamplerDim::CubeShadow, SamplerDim::Tex2DArrayShadow})
+    for (ScalarKind sampled : {ScalarKind::Float, ScalarKind::Int, ScalarKind::UInt}) {
+      const BasicType t{ScalarKind::Sampler, 1, 1, dim, sampled};
+      if (glslName(t) == name) {
+        type = t;
+        return true;
+      }
     }
-  }
   return false;
 }
 

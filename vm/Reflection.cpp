@@ -5,6 +5,8 @@ namespace lanevm {
 std::string glslName(const BasicType& t, uint32_t arraySize) {
   if (arraySize) return glslName(t) + "[" + std::to_string(arraySize) + "]";
   if (t.kind == ScalarKind::Sampler) {
+    if (t.sampled != ScalarKind::Float)  // isampler2D, usamplerCube: the float sampler's name, prefixed
+      return (t.sampled == ScalarKind::Int ? "i" : "u") + glslName({ScalarKind::Sampler, 1, 1, t.sampler});
     switch (t.sampler) {
       case SamplerDim::Tex2D: return "sampler2D";
       case SamplerDim::Tex3D: return "sampler3D";

@@ -40,6 +40,8 @@ struct BasicType {
   uint8_t rows = 1;     // vector size, or rows of a matrix
   uint8_t columns = 1;  // 1 unless a matrix
   SamplerDim sampler = SamplerDim::None;
+  // A sampler's results: Float, or Int and UInt for isampler and usampler.
+  ScalarKind sampled = ScalarKind::Float;
 
   bool isMatrix() const { return columns > 1; }
   uint32_t components() const { return uint32_t(rows) * columns; }

@@ -40,6 +40,7 @@ class Writer {
     u8(t.rows);
     u8(t.columns);
     u8(uint8_t(t.sampler));
+    u8(uint8_t(t.sampled));
   }
   void variable(const Variable& v) {
     str(v.name);
@@ -94,6 +95,7 @@ class Reader {
     t.rows = u8();
     t.columns = u8();
     t.sampler = enumOf<SamplerDim>(uint8_t(SamplerDim::Tex2DArrayShadow), "sampler dimension");
+    t.sampled = version_ >= 6 ? enumOf<ScalarKind>(uint8_t(ScalarKind::Sampler), "sampled kind") : ScalarKind::Float;
     return t;
   }
   void variable(Variable& v) {
@@ -114,6 +116,7 @@ class Reader {
     b.stride = u16();
   }
   bool atEnd() const { return at_ == n_; }
+  uint16_t version() const { return version_; }
   void fail(const std::string& why) {
     if (ok_) why_ = why;
     ok_ = false;
@@ -183,6 +186,7 @@ std::vector<uint8_t> writeProgram(const StageCode& p) {
   w.list(p.samplers, [&](const SamplerBinding& s) {
     w.str(s.name);
     w.u8(uint8_t(s.dim));
+    w.u8(uint8_t(s.sampled));
   });
   w.list(p.uniformBlocks, [&](const UniformBlock& b) {
     w.str(b.name);
@@ -259,6 +263,7 @@ bool readProgram(const std::vector<uint8_t>& bytes, StageCode& p, std::string& e
   in.list(p.samplers, 5, [&](SamplerBinding& s) {
     s.name = in.str();
     s.dim = in.enumOf<SamplerDim>(uint8_t(SamplerDim::Tex2DArrayShadow), "sampler dimension");
+    s.sampled = in.version() >= 6 ? in.enumOf<ScalarKind>(uint8_t(ScalarKind::Sampler), "sampled kind") : ScalarKind::Float;
   });
   in.list(p.uniformBlocks, 8, [&](UniformBlock& b) {
     b.name = in.str();

@@ -32,7 +32,7 @@
 
 namespace lanevm::vm {
 
-constexpr uint16_t kLvmVersion = 5;  // 2: the preshader; 3: uniform blocks; 4: interpolation and block layouts; 5: locations
+constexpr uint16_t kLvmVersion = 6;  // 2: the preshader; 3: uniform blocks; 4: interpolation and block layouts; 5: locations; 6: integer samplers
 // The oldest format read: a version 4 file's variables have no declared locations.
 constexpr uint16_t kOldestLvmVersion = 4;
 

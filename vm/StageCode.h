@@ -54,6 +54,7 @@ struct Binding {
 struct SamplerBinding {
   std::string name;  // "s_texture", "u_tex[1]": one slot per element
   SamplerDim dim = SamplerDim::Tex2D;
+  ScalarKind sampled = ScalarKind::Float;  // Int, UInt: an isampler's or usampler's words, unconverted
   bool operator==(const SamplerBinding&) const = default;
 };
 

@@ -210,7 +210,10 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
   }
 
  private:
-  static Rgba incomplete() { return {{F(0.0f), F(0.0f), F(0.0f), F(1.0f)}}; }
+  // GLES's (0, 0, 0, 1), in ints for an integer texture.
+  Rgba incomplete() const {
+    return {{F(0.0f), F(0.0f), F(0.0f), t_ && t_->integer ? floatOf(I(1)) : F(1.0f)}};
+  }
   static F pick(I mask, F a, F b) { return floatOf(O::SELECT(mask, bitsOf(a), bitsOf(b))); }
   static Rgba pick(I mask, const Rgba& a, const Rgba& b) {
     Rgba out;
@@ -458,7 +461,7 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
     return sampleLevels(base, s, t, lod, Wrap::ClampToEdge, Wrap::ClampToEdge, noOffset());
   }
   // r = 0 (no major axis) samples as incomplete.
-  static Rgba onFace(const CubeFace& f, const Rgba& texel) { return pick(O::FLT(F(0.0f), f.ma), texel, incomplete()); }
+  Rgba onFace(const CubeFace& f, const Rgba& texel) const { return pick(O::FLT(F(0.0f), f.ma), texel, incomplete()); }
 
   // The gradients of the face's (s, t), from the major axis at r:
   // d(sc / ma) = (dsc * ma - sc * dma) / ma^2, halved for [0, 1].

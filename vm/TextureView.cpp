@@ -5,6 +5,12 @@
 
 namespace lanevm::vm {
 
+const TextureView kIncompleteIntegerTexture = [] {
+  TextureView view;
+  view.integer = true;
+  return view;
+}();
+
 void TextureData::addLevel(uint32_t width, uint32_t height, const float* rgba, uint32_t depth) {
   const size_t first = texels.size() / 4, words = size_t(width) * height * depth * 4;
   levels.insert(levels.end(), {width, height, depth, uint32_t(first)});

@@ -53,7 +53,15 @@ struct TextureView {
   Filter mipFilter = Filter::Nearest; // between levels, when mipmapped
   CompareFunc compare = CompareFunc::None;
   bool clampReference = true;  // a fixed-point depth format's: the reference clamped to [0, 1]
+  // An integer format's: texels are ints or uints, unconverted (NEAREST is
+  // the only filter a complete one has), and incomplete is (0, 0, 0, 1) in
+  // ints. The runtime gives an integer sampler with no complete texture a
+  // view with no levels and this set.
+  bool integer = false;
 };
+
+// What an isampler or usampler samples when its texture is missing or incomplete.
+extern const TextureView kIncompleteIntegerTexture;
 
 constexpr uint32_t kLevelWords = 4;
 

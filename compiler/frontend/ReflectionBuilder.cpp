@@ -37,6 +37,7 @@ BasicType toBasicType(const TType& t) {
       else if (s.arrayed) b.sampler = s.shadow ? SamplerDim::Tex2DArrayShadow : SamplerDim::Tex2DArray;
       else if (s.shadow) b.sampler = SamplerDim::Tex2DShadow;
       else b.sampler = SamplerDim::Tex2D;
+      b.sampled = s.type == glslang::EbtInt ? ScalarKind::Int : s.type == glslang::EbtUint ? ScalarKind::UInt : ScalarKind::Float;
       return b;
     }
     default: b.kind = ScalarKind::Float; break;

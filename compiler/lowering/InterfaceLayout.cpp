@@ -163,17 +163,17 @@ bool layoutInterface(const SpvModule& m, const SpirvTypes& t, IrCode& p, Variabl
         if (t.isSampler(type)) {
           place.samplerSlot = int32_t(p.samplers.size());
           const SamplerDim dim = t.samplerDim(type);
-          if (dim == SamplerDim::None || t.samplerOfIntegers(type)) {
-            const char* kind = t.samplerOfIntegers(type) ? "integer (isampler, usampler)" : "this kind of";
-            error = "sampler '" + name + "': " + kind + " samplers are not supported; lanevm samples 2D, 3D, cube "
-                    "and 2D array textures of floats, and shadow samplers";
+          if (dim == SamplerDim::None) {
+            error = "sampler '" + name + "': this kind of sampler is not supported; lanevm samples 2D, 3D, cube and "
+                    "2D array textures, and their shadow samplers";
             return false;
           }
+          const ScalarKind sampled = t.samplerResults(type);
           if (t.opcode(type) == spv::OpTypeArray) {
             for (uint32_t i = 0; i < t.arrayLength(type); ++i)
-              p.samplers.push_back({name + "[" + std::to_string(i) + "]", dim});
+              p.samplers.push_back({name + "[" + std::to_string(i) + "]", dim, sampled});
           } else {
-            p.samplers.push_back({name, dim});
+            p.samplers.push_back({name, dim, sampled});
           }
           places[v.result] = place;
           continue;

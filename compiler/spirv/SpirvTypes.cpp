@@ -100,11 +100,10 @@ SamplerDim SpirvTypes::samplerDim(uint32_t type) const {
   }
 }
 
-bool SpirvTypes::samplerOfIntegers(uint32_t type) const {
-  if (opcode(type) == spv::OpTypeArray) return samplerOfIntegers(element(type));
+ScalarKind SpirvTypes::samplerResults(uint32_t type) const {
+  if (opcode(type) == spv::OpTypeArray) return samplerResults(element(type));
   const SpvType* image = m_.type(element(type));
-  const SpvType* sampled = image ? m_.type(image->element) : nullptr;
-  return sampled && sampled->opcode == spv::OpTypeInt;
+  return image ? scalarKind(image->element) : ScalarKind::Float;
 }
 
 ScalarKind SpirvTypes::scalarKind(uint32_t type) const {

@@ -28,8 +28,9 @@ class SpirvTypes {
   uint32_t storage(uint32_t pointerType) const;
   bool isSampler(uint32_t type) const;  // a sampled image or an array of them
   SamplerDim samplerDim(uint32_t type) const;
-  // isampler*, usampler*: a sampled image of ints or uints.
-  bool samplerOfIntegers(uint32_t type) const;
+  // What a sampler's lookups give: Float, or Int and UInt for isampler*
+  // and usampler* (a sampled image of ints or uints).
+  ScalarKind samplerResults(uint32_t type) const;
   // The scalar kind of every component of a basic type (float, int, uint, bool).
   ScalarKind scalarKind(uint32_t type) const;
   // Scalars, vectors and matrices; nothing for arrays and structs.

@@ -171,6 +171,9 @@ typedef enum lvm_type {
   LVM_FLOAT_MAT3x4 = 0x8B68, LVM_FLOAT_MAT4x2 = 0x8B69, LVM_FLOAT_MAT4x3 = 0x8B6A,
   LVM_SAMPLER_2D = 0x8B5E, LVM_SAMPLER_CUBE = 0x8B60, LVM_SAMPLER_3D = 0x8B5F, LVM_SAMPLER_2D_ARRAY = 0x8DC1,
   LVM_SAMPLER_2D_SHADOW = 0x8B62, LVM_SAMPLER_CUBE_SHADOW = 0x8DC5, LVM_SAMPLER_2D_ARRAY_SHADOW = 0x8DC4,
+  LVM_INT_SAMPLER_2D = 0x8DCA, LVM_INT_SAMPLER_3D = 0x8DCB, LVM_INT_SAMPLER_CUBE = 0x8DCC,
+  LVM_INT_SAMPLER_2D_ARRAY = 0x8DCF, LVM_UNSIGNED_INT_SAMPLER_2D = 0x8DD2, LVM_UNSIGNED_INT_SAMPLER_3D = 0x8DD3,
+  LVM_UNSIGNED_INT_SAMPLER_CUBE = 0x8DD4, LVM_UNSIGNED_INT_SAMPLER_2D_ARRAY = 0x8DD7,
   LVM_TYPE_MAX_ENUM = 0x7fffffff
 } lvm_type;
 
@@ -325,6 +328,15 @@ typedef enum lvm_texture_format {
   LVM_DEPTH_COMPONENT16 = 0x81A5,   /* one uint16, d / 65535 */
   LVM_DEPTH_COMPONENT24 = 0x81A6,   /* one uint32 as GL's UNSIGNED_INT: its top 24 bits, d / (2^24 - 1) */
   LVM_DEPTH_COMPONENT32F = 0x8CAC,  /* one float, kept as it is (a reference is not clamped) */
+  /* Integer formats, for isampler and usampler: 1 to 4 components of 8,
+   * 16 or 32-bit signed (I) or unsigned (UI) ints, sampled unconverted,
+   * (0, 0, 0, 1) in the missing ones; NEAREST filters only, no mipmap
+   * generation (GL ES 3.0's rules). */
+  LVM_R8I = 0x8231, LVM_R8UI = 0x8232, LVM_R16I = 0x8233, LVM_R16UI = 0x8234, LVM_R32I = 0x8235, LVM_R32UI = 0x8236,
+  LVM_RG8I = 0x8237, LVM_RG8UI = 0x8238, LVM_RG16I = 0x8239, LVM_RG16UI = 0x823A, LVM_RG32I = 0x823B,
+  LVM_RG32UI = 0x823C, LVM_RGB8I = 0x8D8F, LVM_RGB8UI = 0x8D7D, LVM_RGB16I = 0x8D89, LVM_RGB16UI = 0x8D77,
+  LVM_RGB32I = 0x8D83, LVM_RGB32UI = 0x8D71, LVM_RGBA8I = 0x8D8E, LVM_RGBA8UI = 0x8D7C, LVM_RGBA16I = 0x8D88,
+  LVM_RGBA16UI = 0x8D76, LVM_RGBA32I = 0x8D82, LVM_RGBA32UI = 0x8D70,
   LVM_TEXTURE_FORMAT_MAX_ENUM = 0x7fffffff
 } lvm_texture_format;
 
