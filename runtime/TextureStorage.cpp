@@ -350,6 +350,10 @@ void TextureStorage::parameter(lvm_texture_param parameter, int32_t value) {
       oneOf({LVM_NEVER, LVM_LESS, LVM_EQUAL, LVM_LEQUAL, LVM_GREATER, LVM_NOTEQUAL, LVM_GEQUAL, LVM_ALWAYS});
       compareFunc_ = value;
       break;
+    case LVM_TEXTURE_CUBE_MAP_SEAMLESS:
+      oneOf({0, 1});
+      view_.seamless = value != 0;
+      break;
     default: fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture parameter " + std::to_string(int(parameter)));
   }
   rebuild();

@@ -805,7 +805,9 @@ TEST(Api, IntegerTexturesGiveTheirIntsUnconverted) {
   EXPECT_TRUE(fails(lvm_texture_generate_mipmap(si.get()), LVM_ERROR_INVALID_OPERATION, "integer"));
   // Reflected by GL's numbers and names.
   for (const lvm_variable_info& u : d.program.uniforms())
-    if (std::string(u.name) == "sa") EXPECT_EQ(u.type, LVM_UNSIGNED_INT_SAMPLER_2D_ARRAY);
+    if (std::string(u.name) == "sa") {
+      EXPECT_EQ(u.type, LVM_UNSIGNED_INT_SAMPLER_2D_ARRAY);
+    }
   EXPECT_EQ(std::string(lvm_type_name(LVM_INT_SAMPLER_CUBE)), "isamplerCube");
 }
 
@@ -839,6 +841,42 @@ TEST(Api, CubeMapsAndTargets) {
   EXPECT_TRUE(fails(lvm_texture_image(flat.get(), LVM_FACE_2D, 0, LVM_RGBA32F, 2, 2, texels, sizeof texels),
                     LVM_ERROR_OUT_OF_RANGE, "take 64 bytes"));
   EXPECT_TRUE(fails(lvm_texture_parameter(flat.get(), LVM_TEXTURE_WRAP_S, LVM_LINEAR), LVM_ERROR_INVALID_ARGUMENT));
+}
+
+// Seamless cube maps (GL ES 3.0 3.8.9.1): LINEAR taps past a face's edge
+// come from the face beside it. Face f's texels are all f. Near +X's edge
+// with +Z, at (1, 0, 0.9): s = 0.05 on a 2x2 face, so the left taps are
+// one texel past the edge, their centres at directions (1, +-0.5, 1.5) on
+// +Z (4), weighted 1 - 0.6 against +X's 0.
+TEST(Api, CubeMapsFilterAcrossFaceEdges) {
+  Draw d("uniform samplerCube s;\nattribute vec3 a;\nvarying vec4 v;\n"
+         "void main() { v = textureCubeLod(s, a, 0.0); gl_Position = vec4(0.0); }\n");
+  Texture cube(d.context, LVM_TEXTURE_CUBE_MAP);
+  for (int f = 0; f < 6; ++f) {
+    std::vector<float> face(2 * 2 * 4);
+    for (size_t t = 0; t < 4; ++t) {
+      face[t * 4] = float(f);
+      face[t * 4 + 3] = 1;
+    }
+    cube.image(lvm_face(LVM_FACE_POSITIVE_X + f), 0, LVM_RGBA32F, 2, 2, face.data(), face.size() * 4);
+  }
+  cube.parameter(LVM_TEXTURE_MIN_FILTER, LVM_LINEAR);
+  d.state.bindTexture(0, cube);
+  auto at = [&](glm::vec3 r) {
+    check(lvm_input_pointer(d.state.get(), V, d.input("a"), 3, LVM_COMPONENT_FLOAT, 0, 0, &r, sizeof r, 0));
+    d.run(1);
+    return d.out("v", 0).x;
+  };
+  const float a = (0.05f * 2.0f - 0.5f) + 1.0f;  // the left taps' weight is 1 - a
+  EXPECT_FLOAT_EQ(at({1, 0, 0.9f}), 4.0f + a * (0.0f - 4.0f));
+  EXPECT_EQ(at({1, 0, 0}), 0.0f);  // the middle of +X: its own texels
+  // -Y's edge with +Z: (0, -1, 0.9) has tc = -rz = -0.9, t = 0.05: taps below on +Z (4) again.
+  EXPECT_FLOAT_EQ(at({0, -1, 0.9f}), 4.0f + a * (3.0f - 4.0f));
+  // Off: each face alone, clamped to its edges, as GL ES 2.0 samples.
+  cube.parameter(LVM_TEXTURE_CUBE_MAP_SEAMLESS, 0);
+  EXPECT_EQ(at({1, 0, 0.9f}), 0.0f);
+  EXPECT_EQ(at({0, -1, 0.9f}), 3.0f);
+  EXPECT_TRUE(fails(lvm_texture_parameter(cube.get(), LVM_TEXTURE_CUBE_MAP_SEAMLESS, 2), LVM_ERROR_INVALID_ARGUMENT));
 }
 
 TEST(Api, BuffersTooShortAndCountsThatOverflowFailBeforeTheDraw) {

@@ -407,6 +407,7 @@ TEST(Opcodes, TextureLookups) {
     cubeData.addLevel(1, 1, faces[f]);
   }
   cubeData.point(cube, 1);
+  cube.magFilter = cube.minFilter = vm::Filter::Nearest;  // a face's own texel (LINEAR would blend its neighbours)
   ProgramBuilder b(3, 28, 0, {bits(0.0f), bits(1.0f)});
   b.program().samplers = {{"s_2d", SamplerDim::Tex2D}, {"s_cube", SamplerDim::Cube}, {"s_unbound", SamplerDim::Tex2D}};
   auto dst = [&](uint32_t first) { return std::array<uint32_t, 4>{b.out(first), b.out(first + 1), b.out(first + 2), b.out(first + 3)}; };

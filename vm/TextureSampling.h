@@ -458,7 +458,63 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
     const F s = O::FMUL(F(0.5f), O::FADD(O::FDIV(f.sc, f.ma), F(1.0f)));
     const F t = O::FMUL(F(0.5f), O::FADD(O::FDIV(f.tc, f.ma), F(1.0f)));
     const I base = O::IMUL(f.face, I(int32_t(t_->levelCount)));
-    return sampleLevels(base, s, t, lod, Wrap::ClampToEdge, Wrap::ClampToEdge, noOffset());
+    if (!t_->seamless) return sampleLevels(base, s, t, lod, Wrap::ClampToEdge, Wrap::ClampToEdge, noOffset());
+    return chooseLevels(lod, [&](I level, Filter filter) { return filterSeamless(f.face, level, s, t, filter); });
+  }
+
+  // One level of a cube face, its LINEAR taps past an edge read from the
+  // face beside it: the tap's texel centre as a direction (GL ES 2.0 table
+  // 3.21 backwards), then that direction's face and texel, clamped to it. A
+  // tap past two edges at once (a corner) takes the texel its direction
+  // falls in. NEAREST never leaves the face.
+  Rgba filterSeamless(I face, I levelInFace, F s, F t, Filter filter) const {
+    const I count(int32_t(t_->levelCount));
+    const Level level = levelAt(O::IADD(O::IMUL(face, count), levelInFace));
+    const I n = level.width;  // faces are square
+    const F size = O::I2F(n), u = texelSpace(s, size), v = texelSpace(t, size);
+    if (filter == Filter::Nearest)
+      return read(level, wrap(O::F2I(O::FLOOR(u)), n, Wrap::ClampToEdge), wrap(O::F2I(O::FLOOR(v)), n, Wrap::ClampToEdge));
+    const F uf = O::FSUB(u, F(0.5f)), vf = O::FSUB(v, F(0.5f));
+    const F i0f = O::FLOOR(uf), j0f = O::FLOOR(vf);
+    const F a = O::FSUB(uf, i0f), b = O::FSUB(vf, j0f);
+    const I i0 = O::F2I(i0f), j0 = O::F2I(j0f);
+    auto tap = [&](I i, I j) {
+      const I inside = O::AND(O::AND(O::ILE(I(0), i), O::ILT(i, n)), O::AND(O::ILE(I(0), j), O::ILT(j, n)));
+      const Rgba own = read(level, wrap(i, n, Wrap::ClampToEdge), wrap(j, n, Wrap::ClampToEdge));
+      if (laneBits(inside) == laneBits(O::IEQ(I(0), I(0)))) return own;
+      // The texel centre on the face's plane, sc and tc in [-1, 1] inside it.
+      const F sc = O::FSUB(O::FDIV(O::FMUL(F(2.0f), O::FADD(O::I2F(i), F(0.5f))), size), F(1.0f));
+      const F tc = O::FSUB(O::FDIV(O::FMUL(F(2.0f), O::FADD(O::I2F(j), F(0.5f))), size), F(1.0f));
+      F r[3];
+      faceDirection(face, sc, tc, r);
+      const CubeFace other = faceAt(r);
+      const F s2 = O::FMUL(F(0.5f), O::FADD(O::FDIV(other.sc, other.ma), F(1.0f)));
+      const F t2 = O::FMUL(F(0.5f), O::FADD(O::FDIV(other.tc, other.ma), F(1.0f)));
+      const Level there = levelAt(O::IADD(O::IMUL(other.face, count), levelInFace));
+      const Rgba across = read(there, wrap(O::F2I(O::FLOOR(texelSpace(s2, size))), n, Wrap::ClampToEdge),
+                               wrap(O::F2I(O::FLOOR(texelSpace(t2, size))), n, Wrap::ClampToEdge));
+      return pick(inside, own, across);
+    };
+    const I i1 = O::IADD(i0, I(1)), j1 = O::IADD(j0, I(1));
+    return lerp(lerp(tap(i0, j0), tap(i1, j0), a), lerp(tap(i0, j1), tap(i1, j1), a), b);
+  }
+  // The direction of the point (sc, tc) of a face: table 3.21 backwards
+  // (+X: sc = -rz, tc = -ry; -X: sc = rz, tc = -ry; +Y: sc = rx, tc = rz;
+  // -Y: sc = rx, tc = -rz; +Z: sc = rx, tc = -ry; -Z: sc = -rx, tc = -ry).
+  static void faceDirection(I face, F sc, F tc, F r[3]) {
+    const F one(1.0f), minusOne(-1.0f), nsc = O::FNEG(sc), ntc = O::FNEG(tc);
+    const F x[6] = {one, minusOne, sc, sc, sc, nsc};
+    const F y[6] = {ntc, ntc, one, minusOne, ntc, ntc};
+    const F z[6] = {nsc, sc, tc, ntc, one, minusOne};
+    r[0] = x[5];
+    r[1] = y[5];
+    r[2] = z[5];
+    for (int k = 4; k >= 0; --k) {
+      const I is = O::IEQ(face, I(k));
+      r[0] = pick(is, x[k], r[0]);
+      r[1] = pick(is, y[k], r[1]);
+      r[2] = pick(is, z[k], r[2]);
+    }
   }
   // r = 0 (no major axis) samples as incomplete.
   Rgba onFace(const CubeFace& f, const Rgba& texel) const { return pick(O::FLT(F(0.0f), f.ma), texel, incomplete()); }

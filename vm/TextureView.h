@@ -58,6 +58,10 @@ struct TextureView {
   // ints. The runtime gives an integer sampler with no complete texture a
   // view with no levels and this set.
   bool integer = false;
+  // A cube map's LINEAR filtering takes the texels past a face's edge from
+  // the faces beside it (GL ES 3.0 3.8.9.1, TEXTURE_CUBE_MAP_SEAMLESS);
+  // false samples each face alone, clamped to its edges, as GL ES 2.0 does.
+  bool seamless = true;
 };
 
 // What an isampler or usampler samples when its texture is missing or incomplete.

@@ -353,6 +353,10 @@ typedef enum lvm_texture_param {
   LVM_TEXTURE_MIN_FILTER = 0x2801, LVM_TEXTURE_MAG_FILTER = 0x2800,
   LVM_TEXTURE_WRAP_S = 0x2802, LVM_TEXTURE_WRAP_T = 0x2803, LVM_TEXTURE_WRAP_R = 0x8072,
   LVM_TEXTURE_COMPARE_MODE = 0x884C, LVM_TEXTURE_COMPARE_FUNC = 0x884D,
+  /* A cube map's: 1 (the default) filters LINEAR across face edges, as
+   * GL ES 3.0 always does (3.8.9.1); 0 samples each face alone, clamped to
+   * its edges, as GL ES 2.0 does. */
+  LVM_TEXTURE_CUBE_MAP_SEAMLESS = 0x884F,
   LVM_TEXTURE_PARAM_MAX_ENUM = 0x7fffffff
 } lvm_texture_param;
 
