@@ -42,6 +42,8 @@ size_t texelBytes(lvm_texture_format f) {
     case LVM_LUMINANCE: case LVM_ALPHA: return 1;
     case LVM_RGBA16F: return 8;
     case LVM_RGBA32F: return 16;
+    case LVM_SRGB8: return 3;
+    case LVM_SRGB8_ALPHA8: return 4;
     case LVM_DEPTH_COMPONENT16: return 2;
     case LVM_DEPTH_COMPONENT24: case LVM_DEPTH_COMPONENT32F: return 4;
     default: break;  // an unknown format (the integer ones are above)
@@ -55,6 +57,20 @@ bool depthFormat(lvm_texture_format f) {
 
 // An unsigned normalised value: c / (2^bits - 1), correctly rounded.
 float unorm(uint32_t c, uint32_t max) { return float(c) / float(max); }
+
+// GL ES 3.0 3.8.15's decoding of an sRGB byte to linear, computed once in
+// double and rounded: the same floats on every CPU's backends.
+float srgbToLinear(uint8_t byte) {
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> t{};
+    for (int i = 0; i < 256; ++i) {
+      const double c = i / 255.0;
+      t[size_t(i)] = float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+    }
+    return t;
+  }();
+  return table[byte];
+}
 
 void convertTexel(lvm_texture_format f, const uint8_t* p, float* rgba) {
   if (const IntegerFormat* i = integerFormat(f)) {  // the ints' bits, sign-extended, and (0, 0, 0, 1)
@@ -106,6 +122,10 @@ void convertTexel(lvm_texture_format f, const uint8_t* p, float* rgba) {
       }
       break;
     case LVM_RGBA32F: std::memcpy(rgba, p, 16); break;
+    case LVM_SRGB8: case LVM_SRGB8_ALPHA8:
+      for (int c = 0; c < 3; ++c) rgba[c] = srgbToLinear(p[c]);
+      rgba[3] = f == LVM_SRGB8 ? 1.0f : unorm(p[3], 255);
+      break;
     // Depth as GL ES 3.0 samples it without comparison: (d, 0, 0, 1).
     case LVM_DEPTH_COMPONENT16: rgba[0] = unorm(packed, 65535); rgba[3] = 1; break;
     case LVM_DEPTH_COMPONENT24: {
@@ -262,28 +282,32 @@ void TextureStorage::store(size_t f, uint32_t level, lvm_texture_format format, 
   rebuild();
 }
 
+// From TEXTURE_BASE_LEVEL to MAX_LEVEL, or to 1 x 1 before it (GL ES 3.0 3.8.11).
 void TextureStorage::generateMipmap() {
-  if (!faces_[0].empty() && integerFormat(faces_[0][0].source))
+  const uint32_t b = baseLevel_;
+  if (baseLevel() && integerFormat(baseLevel()->source))
     fail(LVM_ERROR_INVALID_OPERATION, "an integer texture's mipmaps cannot be generated (GL ES 3.0 3.8.11)");
   for (auto& levels : faces_) {
-    if (levels.empty() || levels[0].width == 0 || levels[0].height == 0 || levels[0].depth == 0)
-      fail(LVM_ERROR_INVALID_OPERATION, "generating mipmaps needs a level 0 of at least 1 x 1 on every face");
-    if (target_ == LVM_TEXTURE_CUBE_MAP && levels[0].width != faces_[0][0].width)
+    if (levels.size() <= b || levels[b].width == 0 || levels[b].height == 0 || levels[b].depth == 0)
+      fail(LVM_ERROR_INVALID_OPERATION, "generating mipmaps needs a base level of at least 1 x 1 on every face");
+    if (target_ == LVM_TEXTURE_CUBE_MAP && levels[b].width != faces_[0][b].width)
       fail(LVM_ERROR_INVALID_OPERATION, "generating a cube map's mipmaps needs faces of one size");
   }
   // A 3D texture halves in depth too (a 2x2x2 box); a 2D array's layers
   // are boxed each alone.
   const bool volume = target_ == LVM_TEXTURE_3D;
   for (auto& levels : faces_) {
-    const uint32_t count = levelsOf(levels[0].width, levels[0].height, volume ? levels[0].depth : 1);
-    levels.resize(count);
-    for (uint32_t l = 1; l < count; ++l) {
+    const uint32_t count =
+        b + std::min(levelsOf(levels[b].width, levels[b].height, volume ? levels[b].depth : 1), maxLevel_ - b + 1);
+    if (levels.size() < count) levels.resize(count);
+    for (uint32_t l = b + 1; l < count; ++l) {
       const Level& src = levels[l - 1];
       Level dst;
       dst.width = std::max(1u, src.width / 2);
       dst.height = std::max(1u, src.height / 2);
       dst.depth = volume ? std::max(1u, src.depth / 2) : src.depth;
-      dst.format = levels[0].format;
+      dst.format = levels[b].format;
+      dst.source = levels[b].source;
       const bool bytes = dst.format == vm::TexelFormat::Rgba8;
       const std::vector<uint32_t> above = asFloats(src.words, src.format);
       dst.words.assign(size_t(dst.width) * dst.height * dst.depth * (bytes ? 1 : 4), 0);
@@ -354,6 +378,18 @@ void TextureStorage::parameter(lvm_texture_param parameter, int32_t value) {
       oneOf({0, 1});
       view_.seamless = value != 0;
       break;
+    case LVM_TEXTURE_BASE_LEVEL: case LVM_TEXTURE_MAX_LEVEL:
+      if (value < 0) fail(LVM_ERROR_INVALID_ARGUMENT, "a texture's base and max levels are 0 or more, not " + std::to_string(value));
+      (parameter == LVM_TEXTURE_BASE_LEVEL ? baseLevel_ : maxLevel_) = uint32_t(value);
+      levelsChanged_ = true;
+      break;
+    case LVM_TEXTURE_MIN_LOD: view_.minLod = float(value); break;
+    case LVM_TEXTURE_MAX_LOD: view_.maxLod = float(value); break;
+    case LVM_TEXTURE_SWIZZLE_R: case LVM_TEXTURE_SWIZZLE_G: case LVM_TEXTURE_SWIZZLE_B: case LVM_TEXTURE_SWIZZLE_A:
+      oneOf({LVM_RED, LVM_GREEN, LVM_BLUE, LVM_ALPHA, LVM_ZERO, LVM_ONE});
+      view_.swizzle[size_t(parameter - LVM_TEXTURE_SWIZZLE_R)] =
+          uint8_t(value == LVM_ZERO ? 4 : value == LVM_ONE ? 5 : value - LVM_RED);
+      break;
     default: fail(LVM_ERROR_INVALID_ARGUMENT, "unknown texture parameter " + std::to_string(int(parameter)));
   }
   rebuild();
@@ -362,24 +398,31 @@ void TextureStorage::parameter(lvm_texture_param parameter, int32_t value) {
 bool TextureStorage::mipmapFilter() const { return minFilter_ != LVM_NEAREST && minFilter_ != LVM_LINEAR; }
 
 uint32_t TextureStorage::completeLevels() const {
-  const auto& base = faces_[0];
-  if (base.empty() || base[0].width == 0 || base[0].height == 0 || base[0].depth == 0) return 0;
+  const Level* base = baseLevel();
+  if (!base || base->width == 0 || base->height == 0 || base->depth == 0 || baseLevel_ > maxLevel_) return 0;
   // GL ES 3.0 3.8.13: an integer texture, and a depth texture without
   // comparison, filter NEAREST only.
-  if ((integerFormat(base[0].source) || (depthFormat(base[0].source) && compareMode_ == LVM_NONE)) &&
+  if ((integerFormat(base->source) || (depthFormat(base->source) && compareMode_ == LVM_NONE)) &&
       (magFilter_ != LVM_NEAREST || (minFilter_ != LVM_NEAREST && minFilter_ != LVM_NEAREST_MIPMAP_NEAREST)))
     return 0;
   const bool volume = target_ == LVM_TEXTURE_3D;
-  const uint32_t w = base[0].width, h = base[0].height, d = base[0].depth;
-  const uint32_t needed = mipmapFilter() ? levelsOf(w, h, volume ? d : 1) : 1;
+  const uint32_t w = base->width, h = base->height, d = base->depth;
+  // The chain from the base to MAX_LEVEL, or to 1 x 1 before it.
+  const uint32_t needed = mipmapFilter() ? std::min(levelsOf(w, h, volume ? d : 1), maxLevel_ - baseLevel_ + 1) : 1;
   for (const auto& levels : faces_) {
-    if (levels.size() < needed) return 0;
-    for (uint32_t l = 0; l < needed; ++l)
-      if (levels[l].width != std::max(1u, w >> l) || levels[l].height != std::max(1u, h >> l) ||
-          levels[l].depth != (volume ? std::max(1u, d >> l) : d))
+    if (levels.size() < baseLevel_ + needed) return 0;
+    for (uint32_t l = 0; l < needed; ++l) {
+      const Level& at = levels[baseLevel_ + l];
+      if (at.width != std::max(1u, w >> l) || at.height != std::max(1u, h >> l) ||
+          at.depth != (volume ? std::max(1u, d >> l) : d))
         return 0;
+    }
   }
   return needed;
+}
+
+const TextureStorage::Level* TextureStorage::baseLevel() const {
+  return baseLevel_ < faces_[0].size() ? &faces_[0][baseLevel_] : nullptr;
 }
 
 void TextureStorage::rebuild() {
@@ -388,17 +431,17 @@ void TextureStorage::rebuild() {
     // Bytes when every level sampled keeps bytes; else every level as floats.
     bool bytes = true;
     for (const auto& face : faces_)
-      for (uint32_t l = 0; l < levels; ++l) bytes = bytes && face[l].format == vm::TexelFormat::Rgba8;
+      for (uint32_t l = 0; l < levels; ++l) bytes = bytes && face[baseLevel_ + l].format == vm::TexelFormat::Rgba8;
     sampled_ = {};
     sampled_.format = bytes ? vm::TexelFormat::Rgba8 : vm::TexelFormat::Rgba32F;
     // The view's order: each face's levels, a 2D array's layers each with
     // its levels, a 3D level whole.
     const bool array = target_ == LVM_TEXTURE_2D_ARRAY;
-    const uint32_t layers = array && levels ? faces_[0][0].depth : 1;
+    const uint32_t layers = array && levels ? baseLevel()->depth : 1;
     for (const auto& face : faces_)
       for (uint32_t layer = 0; layer < layers; ++layer)
         for (uint32_t l = 0; l < levels; ++l) {
-          const Level& level = face[l];
+          const Level& level = face[baseLevel_ + l];
           const size_t perTexel = bytes ? 1 : 4, sliceTexels = size_t(level.width) * level.height;
           const uint32_t depth = array ? 1 : level.depth;
           std::vector<uint32_t> words = bytes ? level.words : asFloats(level.words, level.format);
@@ -427,8 +470,8 @@ void TextureStorage::rebuild() {
                                                  vm::CompareFunc::GreaterEqual, vm::CompareFunc::Always};
   view_.compare = compareMode_ == LVM_COMPARE_REF_TO_TEXTURE ? kCompare[compareFunc_ - LVM_NEVER] : vm::CompareFunc::None;
   // A floating-point depth level 0 keeps the reference as it is; the fixed-point ones clamp it.
-  view_.clampReference = faces_[0].empty() || faces_[0][0].source != LVM_DEPTH_COMPONENT32F;
-  view_.integer = !faces_[0].empty() && integerFormat(faces_[0][0].source);
+  view_.clampReference = !baseLevel() || baseLevel()->source != LVM_DEPTH_COMPONENT32F;
+  view_.integer = baseLevel() && integerFormat(baseLevel()->source);
   view_.magFilter = filterOf(magFilter_);
   view_.minFilter = filterOf(minFilter_);
   view_.mipmapped = mipmapFilter();

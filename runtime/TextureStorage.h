@@ -55,8 +55,10 @@ class TextureStorage {
   void store(size_t face, uint32_t level, lvm_texture_format format, uint32_t width, uint32_t height, uint32_t depth,
              const void* data, size_t size);
   bool mipmapFilter() const;
-  // Levels the filter needs, if all are there as GLES 3.0 §3.8.13 wants them; else 0.
+  // Levels the filter needs from the base level, if all are there as GLES
+  // 3.0 §3.8.13 wants them; else 0.
   uint32_t completeLevels() const;
+  const Level* baseLevel() const;  // TEXTURE_BASE_LEVEL's level of face 0, if it is there
   void rebuild();
 
   lvm_texture_target target_;
@@ -64,6 +66,7 @@ class TextureStorage {
   int32_t minFilter_ = LVM_NEAREST_MIPMAP_LINEAR, magFilter_ = LVM_LINEAR;
   int32_t wrapS_ = LVM_REPEAT, wrapT_ = LVM_REPEAT, wrapR_ = LVM_REPEAT;
   int32_t compareMode_ = LVM_NONE, compareFunc_ = LVM_LEQUAL;
+  uint32_t baseLevel_ = 0, maxLevel_ = 1000;
   // The levels the view samples, in one array; remade when the levels or
   // the filter's need of them change, not for a wrap mode.
   vm::TextureData sampled_;

@@ -879,6 +879,75 @@ TEST(Api, CubeMapsFilterAcrossFaceEdges) {
   EXPECT_TRUE(fails(lvm_texture_parameter(cube.get(), LVM_TEXTURE_CUBE_MAP_SEAMLESS, 2), LVM_ERROR_INVALID_ARGUMENT));
 }
 
+// GL ES 3.0's level and LOD ranges, swizzles and sRGB: BASE_LEVEL moves
+// level 0 (textureSize and the chain count from it), MAX_LEVEL ends the
+// chain, MIN_LOD and MAX_LOD clamp the level of detail before magnify or
+// minify is chosen, SWIZZLE_* pick components, and sRGB texels decode to
+// linear by 3.8.15 before filtering. A 4x1 texture of red 0, 1, 2, 3 with
+// generated mipmaps: level 1 is 0.5, 2.5, level 2 is 1.5.
+TEST(Api, LevelRangesLodClampsSwizzlesAndSrgb) {
+  Draw d("#version 300 es\nuniform highp sampler2D s;\nin vec3 a;\nout vec4 v;\nflat out ivec2 size;\n"
+         "void main() { v = textureLod(s, a.xy, a.z); size = textureSize(s, 0); gl_Position = vec4(0.0); }\n");
+  const float texels[16] = {0, 0, 0, 1, 1, 0, 0, 1, 2, 0, 0, 1, 3, 0, 0, 1};
+  Texture tex(d.context, LVM_TEXTURE_2D);
+  tex.image(LVM_FACE_2D, 0, LVM_RGBA32F, 4, 1, texels, sizeof texels);
+  tex.generateMipmap();
+  tex.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST_MIPMAP_NEAREST);
+  tex.parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
+  d.state.bindTexture(0, tex);
+  auto at = [&](float s, float lod) {
+    const float data[3] = {s, 0.5f, lod};
+    check(lvm_input_pointer(d.state.get(), V, d.input("a"), 3, LVM_COMPONENT_FLOAT, 0, 0, data, sizeof data, 0));
+    d.run(1);
+    return d.out("v", 0);
+  };
+  EXPECT_EQ(at(0.25f, 0).x, 1.0f);
+  tex.parameter(LVM_TEXTURE_BASE_LEVEL, 1);
+  EXPECT_EQ(at(0.25f, 0).x, 0.5f);  // level 1 is level 0 now
+  EXPECT_EQ(glm::ivec2(d.outI("size", 0)), glm::ivec2(2, 1));
+  EXPECT_EQ(at(0.25f, 1).x, 1.5f);
+  tex.parameter(LVM_TEXTURE_BASE_LEVEL, 0);
+  tex.parameter(LVM_TEXTURE_MAX_LEVEL, 1);
+  EXPECT_EQ(at(0.75f, 2).x, 2.5f);  // the chain ends at level 1
+  tex.parameter(LVM_TEXTURE_MAX_LEVEL, 1000);
+  tex.parameter(LVM_TEXTURE_MIN_LOD, 1);
+  EXPECT_EQ(at(0.25f, 0).x, 0.5f);  // lod 0 clamped to 1: minified from level 1
+  tex.parameter(LVM_TEXTURE_MIN_LOD, -1000);
+  tex.parameter(LVM_TEXTURE_MAX_LOD, 0);
+  EXPECT_EQ(at(0.25f, 2).x, 1.0f);  // lod 2 clamped to 0: magnified from level 0
+  tex.parameter(LVM_TEXTURE_MAX_LOD, 1000);
+  // A base level past the uploaded ones, or past MAX_LEVEL, is incomplete.
+  tex.parameter(LVM_TEXTURE_BASE_LEVEL, 5);
+  EXPECT_FALSE(tex.complete());
+  tex.parameter(LVM_TEXTURE_BASE_LEVEL, 2);
+  tex.parameter(LVM_TEXTURE_MAX_LEVEL, 1);
+  EXPECT_FALSE(tex.complete());
+  tex.parameter(LVM_TEXTURE_BASE_LEVEL, 0);
+  tex.parameter(LVM_TEXTURE_MAX_LEVEL, 1000);
+  EXPECT_TRUE(tex.complete());
+  // Swizzles: (alpha, 0, 1, red) of texel 3.
+  tex.parameter(LVM_TEXTURE_SWIZZLE_R, LVM_ALPHA);
+  tex.parameter(LVM_TEXTURE_SWIZZLE_G, LVM_ZERO);
+  tex.parameter(LVM_TEXTURE_SWIZZLE_B, LVM_ONE);
+  tex.parameter(LVM_TEXTURE_SWIZZLE_A, LVM_RED);
+  EXPECT_EQ(at(0.875f, 0), glm::vec4(1, 0, 1, 3));
+  EXPECT_TRUE(fails(lvm_texture_parameter(tex.get(), LVM_TEXTURE_SWIZZLE_R, 7), LVM_ERROR_INVALID_ARGUMENT));
+  EXPECT_TRUE(fails(lvm_texture_parameter(tex.get(), LVM_TEXTURE_BASE_LEVEL, -1), LVM_ERROR_INVALID_ARGUMENT));
+  // sRGB: 0 and 255 are 0 and 1; 188 is ((188/255 + 0.055) / 1.055)^2.4, about 0.5029; alpha stays linear.
+  Texture srgb(d.context, LVM_TEXTURE_2D);
+  const uint8_t encoded[8] = {0, 188, 255, 128, 10, 10, 10, 255};
+  srgb.image(LVM_FACE_2D, 0, LVM_SRGB8_ALPHA8, 2, 1, encoded, sizeof encoded);
+  srgb.parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
+  srgb.parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
+  d.state.bindTexture(0, srgb);
+  const glm::vec4 linear = at(0.25f, 0);
+  EXPECT_EQ(linear.x, 0.0f);
+  EXPECT_NEAR(linear.y, 0.5029, 2e-4);
+  EXPECT_EQ(linear.z, 1.0f);
+  EXPECT_EQ(linear.w, 128.0f / 255.0f);
+  EXPECT_NEAR(at(0.75f, 0).x, 10.0 / 255.0 / 12.92, 1e-7);  // the linear segment below 0.04045
+}
+
 TEST(Api, BuffersTooShortAndCountsThatOverflowFailBeforeTheDraw) {
   Draw d(kPassFloat);
   std::vector<float> a(4 * 4, 1.0f);

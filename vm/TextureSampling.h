@@ -321,10 +321,16 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
   F shadowResult(const Rgba& filtered) const { return comparing_ ? filtered.c[0] : finish(filtered).c[0]; }
   // The filtered value in GL's units: RGBA8 texels were filtered as 0 to
   // 255 and are scaled once, here (NEAREST gives exactly c / 255).
+  // Then the texture's swizzle.
   Rgba finish(Rgba rgba) const {
     if (t_->format == TexelFormat::Rgba8)
       for (int c = 0; c < 4; ++c) rgba.c[c] = O::FDIV(rgba.c[c], F(255.0f));
-    return rgba;
+    const auto& sw = t_->swizzle;
+    if (sw[0] == 0 && sw[1] == 1 && sw[2] == 2 && sw[3] == 3) return rgba;
+    const F one = t_->integer ? floatOf(I(1)) : F(1.0f);
+    Rgba out;
+    for (int c = 0; c < 4; ++c) out.c[c] = sw[c] < 4 ? rgba.c[sw[c]] : sw[c] == 4 ? F(0.0f) : one;
+    return out;
   }
 
   Rgba filterLevel(I index, F s, F t, Filter filter, Wrap ws, Wrap wt, const Offset& offset) const {
@@ -345,7 +351,8 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
   // The levels of a face: magnified from level 0, minified from level 0 or
   // through the chain, each lane by its own lod. at(level, filter) filters
   // one level of the face (a level within it, for each lane).
-  template <class FilterAt> Rgba chooseLevels(F lod, FilterAt at) const {
+  template <class FilterAt> Rgba chooseLevels(F unclamped, FilterAt at) const {
+    const F lod = maxOf(minOf(unclamped, F(t_->maxLod)), F(t_->minLod));  // NaN stays NaN, and magnifies
     const I magnify = O::NOT(O::FLT(F(0.0f), lod));
     const uint32_t magnified = laneBits(magnify), all = laneBits(O::IEQ(I(0), I(0)));
     Rgba mag{}, min{};

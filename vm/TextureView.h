@@ -62,6 +62,14 @@ struct TextureView {
   // the faces beside it (GL ES 3.0 3.8.9.1, TEXTURE_CUBE_MAP_SEAMLESS);
   // false samples each face alone, clamped to its edges, as GL ES 2.0 does.
   bool seamless = true;
+  // TEXTURE_MIN_LOD and TEXTURE_MAX_LOD: the level of detail clamped to
+  // them before magnification or minification is chosen (GL ES 3.0
+  // 3.8.10.1). The levels start at TEXTURE_BASE_LEVEL: the runtime points
+  // the view at the levels from the base to TEXTURE_MAX_LEVEL.
+  float minLod = -1000.0f, maxLod = 1000.0f;
+  // TEXTURE_SWIZZLE_R to _A: each result component is this component of
+  // the texel (0 to 3), or 4 for 0 and 5 for 1 (GL ES 3.0 3.8.14).
+  std::array<uint8_t, 4> swizzle = {0, 1, 2, 3};
 };
 
 // What an isampler or usampler samples when its texture is missing or incomplete.

@@ -324,6 +324,8 @@ typedef enum lvm_texture_format {
   LVM_ALPHA = 0x1906,       /* 1 unsigned byte: (0, 0, 0, a) */
   LVM_RGBA16F = 0x881A,     /* 4 half floats */
   LVM_RGBA32F = 0x8814,     /* 4 floats */
+  LVM_SRGB8 = 0x8C41,       /* 3 unsigned bytes, sRGB-encoded: decoded to linear (GL ES 3.0 3.8.15) before filtering */
+  LVM_SRGB8_ALPHA8 = 0x8C43,  /* 4 unsigned bytes, RGB sRGB-encoded, alpha linear */
   /* Depth, for shadow samplers (and sampled as (d, 0, 0, 1) otherwise): */
   LVM_DEPTH_COMPONENT16 = 0x81A5,   /* one uint16, d / 65535 */
   LVM_DEPTH_COMPONENT24 = 0x81A6,   /* one uint32 as GL's UNSIGNED_INT: its top 24 bits, d / (2^24 - 1) */
@@ -357,6 +359,14 @@ typedef enum lvm_texture_param {
    * GL ES 3.0 always does (3.8.9.1); 0 samples each face alone, clamped to
    * its edges, as GL ES 2.0 does. */
   LVM_TEXTURE_CUBE_MAP_SEAMLESS = 0x884F,
+  /* GL ES 3.0's: the levels sampled are BASE_LEVEL (0) to MAX_LEVEL
+   * (1000), and completeness counts from the base; the level of detail is
+   * clamped to MIN_LOD (-1000) and MAX_LOD (1000), as floats in whole
+   * numbers here; SWIZZLE_R to _A pick each result component (LVM_RED,
+   * LVM_GREEN, LVM_BLUE, LVM_ALPHA, LVM_ZERO or LVM_ONE). */
+  LVM_TEXTURE_BASE_LEVEL = 0x813C, LVM_TEXTURE_MAX_LEVEL = 0x813D, LVM_TEXTURE_MIN_LOD = 0x813A,
+  LVM_TEXTURE_MAX_LOD = 0x813B, LVM_TEXTURE_SWIZZLE_R = 0x8E42, LVM_TEXTURE_SWIZZLE_G = 0x8E43,
+  LVM_TEXTURE_SWIZZLE_B = 0x8E44, LVM_TEXTURE_SWIZZLE_A = 0x8E45,
   LVM_TEXTURE_PARAM_MAX_ENUM = 0x7fffffff
 } lvm_texture_param;
 
@@ -373,7 +383,8 @@ enum {
    * NONE, a shadow lookup gives the depth. */
   LVM_NONE = 0, LVM_COMPARE_REF_TO_TEXTURE = 0x884E,
   LVM_NEVER = 0x0200, LVM_LESS = 0x0201, LVM_EQUAL = 0x0202, LVM_LEQUAL = 0x0203, LVM_GREATER = 0x0204,
-  LVM_NOTEQUAL = 0x0205, LVM_GEQUAL = 0x0206, LVM_ALWAYS = 0x0207
+  LVM_NOTEQUAL = 0x0205, LVM_GEQUAL = 0x0206, LVM_ALWAYS = 0x0207,
+  LVM_RED = 0x1903, LVM_GREEN = 0x1904, LVM_BLUE = 0x1905, LVM_ZERO = 0, LVM_ONE = 1  /* and LVM_ALPHA, GL's 0x1906 */
 };
 
 /* A texture starts with no image (incomplete: it samples (0, 0, 0, 1), as
