@@ -229,9 +229,10 @@ const char* const kSources[] = {
     "flat out ivec3 o;\nvoid main() { o = i + ivec3(u, 1); gl_Position = vec4(n[0] * float(f), q[1].x) + w[1].xyxy; }\n",
     "attribute vec4 p;\nvoid main() { float x = p.x; while (x < 1e30) x = x * 2.0 + 1.0; gl_Position = vec4(x); }\n",
     "void main() { gl_Position = undefined; }\n",
-    "#version 300 es\nuniform highp sampler3D s3;\nuniform highp sampler2DArray sa;\nin vec4 p;\n"
+    "#version 300 es\nuniform highp sampler3D s3;\nuniform highp sampler2DArray sa;\nuniform highp sampler2DShadow sh;\n"
+    "uniform highp isampler2D si;\nin vec4 p;\n"
     "void main() { gl_Position = textureLodOffset(s3, p.xyz, p.w, ivec3(1, 0, -1)) + texture(sa, p.xyz)\n"
-    "  + texelFetch(s3, ivec3(p.xyz), 0) + vec4(textureSize(sa, 0), 1.0); }\n",
+    "  + texelFetch(s3, ivec3(p.xyz), 0) + vec4(textureSize(sa, 0), 1.0) + texture(sh, p.xyz) + vec4(texture(si, p.xy)); }\n",
 };
 const char* const kFragment =
     "precision mediump float;\nuniform sampler2D tex;\nuniform samplerCube cube;\nvarying vec4 v;\n"
@@ -341,7 +342,8 @@ void callApi(const uint8_t* data, size_t size) {
         const uint8_t* p = bytes(n);
         lvm_texture* t = textures[in.u8() % textures.size()];
         const lvm_texture_format format =
-            in.pick({LVM_RGBA8, LVM_RGB565, LVM_ALPHA, LVM_RGBA16F, LVM_RGBA32F, lvm_texture_format(9)});
+            in.pick({LVM_RGBA8, LVM_RGB565, LVM_ALPHA, LVM_RGBA16F, LVM_RGBA32F, LVM_DEPTH_COMPONENT16, LVM_RGB16I,
+                     LVM_RGBA32UI, LVM_SRGB8_ALPHA8, lvm_texture_format(9)});
         if (in.u8() & 1)
           lvm_texture_image(t, in.pick({LVM_FACE_2D, LVM_FACE_POSITIVE_X, LVM_FACE_NEGATIVE_Z, lvm_face(3)}),
                             uint32_t(in.size(4)), format, uint32_t(in.size(8)), uint32_t(in.size(8)), in.u8() & 7 ? p : nullptr, n);
@@ -354,8 +356,12 @@ void callApi(const uint8_t* data, size_t size) {
         if (!textures.empty()) {
           lvm_texture* t = textures[in.u8() % textures.size()];
           if (in.u8() & 1) lvm_texture_generate_mipmap(t);
-          lvm_texture_parameter(t, in.pick({LVM_TEXTURE_MIN_FILTER, LVM_TEXTURE_WRAP_S, LVM_TEXTURE_WRAP_R, lvm_texture_param(0)}),
-                                int32_t(in.pick<int>({LVM_LINEAR_MIPMAP_LINEAR, LVM_NEAREST, LVM_REPEAT, 0})));
+          lvm_texture_parameter(t, in.pick({LVM_TEXTURE_MIN_FILTER, LVM_TEXTURE_WRAP_S, LVM_TEXTURE_WRAP_R,
+                                            LVM_TEXTURE_COMPARE_MODE, LVM_TEXTURE_COMPARE_FUNC, LVM_TEXTURE_BASE_LEVEL,
+                                            LVM_TEXTURE_MAX_LEVEL, LVM_TEXTURE_MAX_LOD, LVM_TEXTURE_SWIZZLE_G,
+                                            LVM_TEXTURE_CUBE_MAP_SEAMLESS, lvm_texture_param(0)}),
+                                int32_t(in.pick<int>({LVM_LINEAR_MIPMAP_LINEAR, LVM_NEAREST, LVM_REPEAT, LVM_COMPARE_REF_TO_TEXTURE,
+                                                      LVM_GEQUAL, LVM_ALPHA, 1, 3, -2, 0})));
           lvm_bind_texture(state(), uint32_t(in.size(40)), t);
         }
         break;

@@ -39,6 +39,15 @@ constexpr lvm_stage F = LVM_STAGE_FRAGMENT;
   return ::testing::AssertionSuccess();
 }
 
+// A one-thread context on `backend`, or none when this CPU lacks it.
+std::optional<Context> contextOn(const std::string& backend) {
+  try {
+    return std::optional<Context>(std::in_place, 1, backend.c_str());
+  } catch (const Error&) {
+    return std::nullopt;
+  }
+}
+
 // A vertex-only program and a state, with every output read back tightly.
 struct Draw {
   Context context;
@@ -1213,12 +1222,8 @@ TEST(Api, PlanarInterleavedAndSeparateOutputsAgree) {
   };
   const int components[3] = {3, 1, 4};
   for (const std::string& backend : backendNames()) {
-    std::optional<Context> context;
-    try {
-      context.emplace(1, backend.c_str());
-    } catch (const Error&) {
-      continue;  // this CPU lacks the backend
-    }
+    std::optional<Context> context = contextOn(backend);
+    if (!context) continue;  // this CPU lacks the backend
     const Program program(*context, Shader::glsl(source));
     State state(program);
     state.input(V, "a", a.data(), a.size() * 4);
@@ -1292,12 +1297,8 @@ TEST(Api, InterleavedRowsOfAnyWidthAgreeWithTheShader) {
   const char* outputNames[4] = {"va", "vb", "vd", "gl_Position"};
   const int outputWidth[4] = {3, 2, 1, 4};
   for (const std::string& backend : backendNames()) {
-    std::optional<Context> context;
-    try {
-      context.emplace(1, backend.c_str());
-    } catch (const Error&) {
-      continue;  // this CPU lacks the backend
-    }
+    std::optional<Context> context = contextOn(backend);
+    if (!context) continue;  // this CPU lacks the backend
     const Program program(*context, Shader::glsl(source));
     State state(program);
     // Three layouts of one vertex's 10 floats: a, b, d, c (the order of

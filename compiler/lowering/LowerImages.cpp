@@ -124,6 +124,24 @@ bool LoweringContext::lowerOffsetLookup(const SpvInstruction& inst, const std::v
   return true;
 }
 
+// A .grad row's gradients: the lookup's own (textureGrad: `axes` of d/dx,
+// then of d/dy, after Bias and Lod; `first` is the first image operand's
+// place), or else a fragment shader's derivatives of the coordinate.
+bool LoweringContext::appendGradients(const SpvInstruction& inst, uint32_t mask, size_t first,
+                                      const std::vector<IrReg>& coord, uint32_t axes, std::vector<IrReg>& regs) {
+  const auto& o = inst.operands;
+  if (mask & spv::ImageOperandsGradMask) {
+    const size_t grad = offsetOperand(mask & ~uint32_t(spv::ImageOperandsGradMask), first);
+    if (o.size() < grad + 2) return fail("textureGrad without its gradients");
+    for (uint32_t axis = 0; axis < 2; ++axis)
+      for (uint32_t c = 0; c < axes; ++c) regs.push_back(reg(o[grad + axis], c));
+    return true;
+  }
+  for (Op d : {Op::DFDX, Op::DFDY})
+    for (uint32_t c = 0; c < axes; ++c) regs.push_back(op1(d, coord[c]));
+  return true;
+}
+
 // A 3D or 2D array lookup: tex3d.lod or tex2darray.lod (an explicit
 // level, or level 0 in a vertex shader), or .grad (gradients given, or a
 // fragment shader's derivatives plus the bias), each with its offsets (0
@@ -145,15 +163,7 @@ bool LoweringContext::lowerVolumeLookup(const SpvInstruction& inst, const std::v
   std::vector<IrReg> regs = coord;
   const bool fragmentImplicit = implicit && stage_ == Stage::Fragment;
   if ((mask & spv::ImageOperandsGradMask) || fragmentImplicit) {
-    if (mask & spv::ImageOperandsGradMask) {
-      const size_t grad = 3 + ((mask & spv::ImageOperandsBiasMask) ? 1 : 0) + ((mask & spv::ImageOperandsLodMask) ? 1 : 0);
-      if (o.size() < grad + 2) return fail("textureGrad without its gradients");
-      for (uint32_t axis = 0; axis < 2; ++axis)
-        for (uint32_t c = 0; c < axes; ++c) regs.push_back(reg(o[grad + axis], c));
-    } else {
-      for (Op d : {Op::DFDX, Op::DFDY})
-        for (uint32_t c = 0; c < axes; ++c) regs.push_back(op1(d, coord[c]));
-    }
+    if (!appendGradients(inst, mask, 3, coord, axes, regs)) return false;
     regs.insert(regs.end(), offsets.begin(), offsets.end());
     regs.push_back((mask & spv::ImageOperandsBiasMask) && fragmentImplicit ? reg(o[3]) : constant(0));
     values_[inst.result].comps = emitOnSampler(value(o[0]), volume ? Op::TEX3DGRAD : Op::TEX2DARRAYGRAD, regs, 4);
@@ -205,15 +215,7 @@ bool LoweringContext::lowerShadowLookup(const SpvInstruction& inst) {
   const bool fragmentImplicit = implicit && stage_ == Stage::Fragment;
   Op opcode;
   if ((mask & spv::ImageOperandsGradMask) || fragmentImplicit) {
-    if (mask & spv::ImageOperandsGradMask) {
-      const size_t grad = offsetOperand(mask & ~uint32_t(spv::ImageOperandsGradMask), 4);
-      if (o.size() < grad + 2) return fail("textureGrad without its gradients");
-      for (uint32_t axis = 0; axis < 2; ++axis)
-        for (uint32_t c = 0; c < axes; ++c) regs.push_back(reg(o[grad + axis], c));
-    } else {
-      for (Op d : {Op::DFDX, Op::DFDY})
-        for (uint32_t c = 0; c < axes; ++c) regs.push_back(op1(d, coord[c]));
-    }
+    if (!appendGradients(inst, mask, 4, coord, axes, regs)) return false;
     regs.insert(regs.end(), offsets.begin(), offsets.end());
     regs.push_back((mask & spv::ImageOperandsBiasMask) && fragmentImplicit ? reg(o[4]) : constant(0));
     opcode = cube ? Op::TEXCUBESHADOWGRAD : array ? Op::TEX2DARRAYSHADOWGRAD : Op::TEX2DSHADOWGRAD;

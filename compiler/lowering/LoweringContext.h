@@ -113,6 +113,8 @@ class LoweringContext {
   bool lowerOffsetLookup(const SpvInstruction& inst, const std::vector<IrReg>& coord, uint32_t mask, bool implicit);
   bool lowerVolumeLookup(const SpvInstruction& inst, const std::vector<IrReg>& coord, uint32_t mask, bool implicit);
   bool lowerShadowLookup(const SpvInstruction& inst);
+  bool appendGradients(const SpvInstruction& inst, uint32_t mask, size_t first, const std::vector<IrReg>& coord,
+                       uint32_t axes, std::vector<IrReg>& regs);
   // A texture row of `results` destinations and these sources on the
   // sampler `sampler` names: one row, or, for an element of a sampler array
   // chosen at run time, one row a slot and a select of the right results.

@@ -7,6 +7,7 @@
 // adds 1/255, so a pixel's red byte is how often it was drawn.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <functional>
@@ -285,6 +286,47 @@ TEST(Rasterizer, DerivativesChooseTheMipLevelOnEveryBackend) {
     }
   }
   EXPECT_GE(ran, 2u) << "the scalar reference and at least one SIMD backend";
+}
+
+// The rasterizer binds GLSL ES 3.00's other texture targets through the
+// API as it binds 2D ones: a 2D array's layer 1 (red 255), a 3D texture's
+// slice 1 (green 128), a shadow comparison that passes (0.5 <= 0.75: blue
+// 255) and a usampler's int (51), in every fragment of a full-screen quad.
+TEST(Rasterizer, ArrayVolumeShadowAndIntegerTexturesBindThroughTheApi) {
+  const char* vs = "#version 300 es\nin vec4 a_position;\nin vec4 a_value;\nout vec2 v_uv;\n"
+                   "void main() { gl_Position = a_position; v_uv = a_value.xy; }\n";
+  const char* fs = "#version 300 es\nprecision highp float;\nuniform highp sampler2DArray layers;\n"
+                   "uniform highp sampler3D volume;\nuniform highp sampler2DShadow shadow;\nuniform highp usampler2D counts;\n"
+                   "in vec2 v_uv;\nout vec4 color;\nvoid main() {\n"
+                   "  color = vec4(texture(layers, vec3(v_uv, 1.0)).r, texture(volume, vec3(v_uv, 0.75)).g,\n"
+                   "               texture(shadow, vec3(v_uv, 0.5)), float(texture(counts, v_uv).r) / 255.0);\n}\n";
+  const Window w{8, 8};
+  Scene s(w.width, w.height, fs, vs);
+  lanevm::Texture layers(s.context(), LVM_TEXTURE_2D_ARRAY), volume(s.context(), LVM_TEXTURE_3D),
+      shadow(s.context(), LVM_TEXTURE_2D), counts(s.context(), LVM_TEXTURE_2D);
+  const uint8_t layerTexels[8] = {0, 0, 0, 255, 255, 0, 0, 255}, sliceTexels[8] = {0, 0, 0, 255, 0, 128, 0, 255};
+  layers.image3D(0, LVM_RGBA8, 1, 1, 2, layerTexels, sizeof layerTexels);
+  volume.image3D(0, LVM_RGBA8, 1, 1, 2, sliceTexels, sizeof sliceTexels);
+  const float depth = 0.75f;
+  shadow.image(LVM_FACE_2D, 0, LVM_DEPTH_COMPONENT32F, 1, 1, &depth, sizeof depth);
+  shadow.parameter(LVM_TEXTURE_COMPARE_MODE, LVM_COMPARE_REF_TO_TEXTURE);
+  const uint8_t count = 51;
+  counts.image(LVM_FACE_2D, 0, LVM_R8UI, 1, 1, &count, 1);
+  const char* names[] = {"layers", "volume", "shadow", "counts"};
+  lanevm::Texture* textures[] = {&layers, &volume, &shadow, &counts};
+  for (uint32_t unit = 0; unit < 4; ++unit) {
+    textures[unit]->parameter(LVM_TEXTURE_MIN_FILTER, LVM_NEAREST);
+    textures[unit]->parameter(LVM_TEXTURE_MAG_FILTER, LVM_NEAREST);
+    s.state().sampler(names[unit], unit);
+    s.state().bindTexture(unit, *textures[unit]);
+  }
+  s.draw(Primitive::TriangleStrip, w.clip({0, 0, 8, 0, 0, 8, 8, 8}), RenderState{},
+         {0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0});
+  for (int y = 0; y < w.height; ++y)
+    for (int x = 0; x < w.width; ++x) {
+      const auto p = s.fb().pixel(x, y);
+      ASSERT_EQ((std::array<int, 4>{p[0], p[1], p[2], p[3]}), (std::array<int, 4>{255, 128, 255, 51})) << x << ", " << y;
+    }
 }
 
 TEST(Rasterizer, PointsCoverTheirSquareAndGiveThePointCoordinate) {
