@@ -354,17 +354,9 @@ void TextureStorage::parameter(lvm_texture_param parameter, int32_t value) {
       oneOf({LVM_NEAREST, LVM_LINEAR});
       magFilter_ = value;
       break;
-    case LVM_TEXTURE_WRAP_S:
+    case LVM_TEXTURE_WRAP_S: case LVM_TEXTURE_WRAP_T: case LVM_TEXTURE_WRAP_R:
       oneOf({LVM_REPEAT, LVM_CLAMP_TO_EDGE, LVM_MIRRORED_REPEAT});
-      wrapS_ = value;
-      break;
-    case LVM_TEXTURE_WRAP_T:
-      oneOf({LVM_REPEAT, LVM_CLAMP_TO_EDGE, LVM_MIRRORED_REPEAT});
-      wrapT_ = value;
-      break;
-    case LVM_TEXTURE_WRAP_R:
-      oneOf({LVM_REPEAT, LVM_CLAMP_TO_EDGE, LVM_MIRRORED_REPEAT});
-      wrapR_ = value;
+      wrap_[parameter == LVM_TEXTURE_WRAP_S ? 0 : parameter == LVM_TEXTURE_WRAP_T ? 1 : 2] = value;
       break;
     case LVM_TEXTURE_COMPARE_MODE:
       oneOf({LVM_NONE, LVM_COMPARE_REF_TO_TEXTURE});
@@ -461,9 +453,9 @@ void TextureStorage::rebuild() {
     levelsChanged_ = false;
   }
   sampled_.point(view_, levels);
-  view_.wrapS = wrapOf(wrapS_);
-  view_.wrapT = wrapOf(wrapT_);
-  view_.wrapR = wrapOf(wrapR_);
+  view_.wrapS = wrapOf(wrap_[0]);
+  view_.wrapT = wrapOf(wrap_[1]);
+  view_.wrapR = wrapOf(wrap_[2]);
   static constexpr vm::CompareFunc kCompare[] = {vm::CompareFunc::Never,   vm::CompareFunc::Less,
                                                  vm::CompareFunc::Equal,   vm::CompareFunc::LessEqual,
                                                  vm::CompareFunc::Greater, vm::CompareFunc::NotEqual,

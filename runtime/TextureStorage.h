@@ -64,7 +64,7 @@ class TextureStorage {
   lvm_texture_target target_;
   std::vector<std::vector<Level>> faces_;  // six for a cube map, else one
   int32_t minFilter_ = LVM_NEAREST_MIPMAP_LINEAR, magFilter_ = LVM_LINEAR;
-  int32_t wrapS_ = LVM_REPEAT, wrapT_ = LVM_REPEAT, wrapR_ = LVM_REPEAT;
+  std::array<int32_t, 3> wrap_ = {LVM_REPEAT, LVM_REPEAT, LVM_REPEAT};  // S, T, R
   int32_t compareMode_ = LVM_NONE, compareFunc_ = LVM_LEQUAL;
   uint32_t baseLevel_ = 0, maxLevel_ = 1000;
   // The levels the view samples, in one array; remade when the levels or

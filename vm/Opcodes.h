@@ -150,7 +150,7 @@
   X(TEX3DGRAD, 115, "tex3d.grad", "ddddpsssssssssssss", kTexture | k3D, "rgba = textureGradOffset(slot, (s, t, r), d/dx of the three, d/dy of the three, (du, dv, dw)), plus the last operand, a bias") \
   X(TEX2DARRAYLOD, 116, "tex2darray.lod", "ddddpssssss", kTexture | kArray, "rgba = textureLodOffset(slot, (s, t, layer), lod, (du, dv)), operands s, t, layer, du, dv (ints), lod") \
   X(TEX2DARRAYGRAD, 117, "tex2darray.grad", "ddddpssssssssss", kTexture | kArray, "rgba = textureGradOffset(slot, (s, t, layer), (ds/dx, dt/dx), (ds/dy, dt/dy), (du, dv)), plus the last operand, a bias") \
-  X(TEXFETCH3, 118, "texfetch3", "ddddpssss", kTexture | kAnySampler, "rgba = texelFetch(slot, (x, y, z), lod) (ints) of a 3D texture (z a slice) or a 2D array (z a layer); 0 outside, or for another kind of texture") \
+  X(TEXFETCH3, 118, "texfetch3", "ddddpssss", kTexture | kAnySampler, "rgba = texelFetch(slot, (x, y, z), lod) (ints) of a 3D texture (z a slice), a 2D array (z a layer) or a 2D texture (z 0); 0 outside, or for a cube map") \
   X(TEXSIZE3, 119, "texsize3", "dddps", kTexture | kAnySampler, "width, height, depth = textureSize(slot, lod) (ints): a 3D level's depth, a 2D array's layers") \
   X(TEX2DSHADOWLOD, 120, "tex2dshadow.lod", "dpssssss", kTexture | kShadow | kLod, "d = textureLodOffset(shadow slot, (s, t, ref), lod, (du, dv)), operands s, t, ref, du, dv (ints), lod: each texel compared with ref, then filtered") \
   X(TEX2DSHADOWGRAD, 121, "tex2dshadow.grad", "dpssssssssss", kTexture | kShadow, "d = textureGradOffset(shadow slot, (s, t, ref), (ds/dx, dt/dx), (ds/dy, dt/dy), (du, dv)), plus the last operand, a bias") \

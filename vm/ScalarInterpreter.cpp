@@ -175,11 +175,11 @@ case Op::name: put<T_##R>(o[0], Lane::name(get<T_##A>(o[1]), get<T_##B>(o[2]), g
         break;
       }
       case Op::TEXFETCH:
-        putTexel(o, Sampler(texture(resources, o[4])).fetch(get<int32_t>(o[5]), get<int32_t>(o[6]), get<int32_t>(o[7])).c);
+        putTexel(o, Sampler(texture(resources, o[4])).fetch(get<int32_t>(o[5]), get<int32_t>(o[6]), 0, get<int32_t>(o[7])).c);
         break;
       case Op::TEXFETCH3:
-        putTexel(o, Sampler(texture(resources, o[4])).fetch3(get<int32_t>(o[5]), get<int32_t>(o[6]), get<int32_t>(o[7]),
-                                                              get<int32_t>(o[8])).c);
+        putTexel(o, Sampler(texture(resources, o[4])).fetch(get<int32_t>(o[5]), get<int32_t>(o[6]), get<int32_t>(o[7]),
+                                                             get<int32_t>(o[8])).c);
         break;
       case Op::TEX3DLOD:
         putTexel(o, Sampler(texture(resources, o[4])).sample3D(get<float>(o[5]), get<float>(o[6]), get<float>(o[7]),

@@ -95,20 +95,6 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
     return onFace(f, finish(sampleFace(f, O::FADD(cubeGradientLod(f, drdx, drdy), bias))));
   }
 
-  // texelFetch: one texel of a 2D level, unfiltered; (0, 0, 0, 0) outside
-  // it or for a level that is not there.
-  Rgba fetch(I x, I y, I lod) const {
-    if (!usable(SamplerDim::Tex2D)) return {{F(0.0f), F(0.0f), F(0.0f), F(0.0f)}};
-    const Level level = levelAt(clampLevel(lod));
-    const I w = level.width, h = level.height;
-    const I inside = O::AND(O::AND(O::IEQ(clampLevel(lod), lod), O::AND(O::ILE(I(0), x), O::ILT(x, w))),
-                            O::AND(O::ILE(I(0), y), O::ILT(y, h)));
-    const Rgba texel = finish(read(level, O::SELECT(inside, x, I(0)), O::SELECT(inside, y, I(0))));
-    Rgba out;
-    for (int c = 0; c < 4; ++c) out.c[c] = floatOf(O::AND(inside, bitsOf(texel.c[c])));
-    return out;
-  }
-
   // A 3D texture's texel offsets, and a lookup at an explicit level of
   // detail (0 magnifies) or from gradients plus a bias, as for 2D: filtered
   // within a level over x, y and z (trilinear: eight texels), and between
@@ -122,14 +108,7 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
   }
   Rgba sample3DGrad(F s, F t, F r, const F dx[3], const F dy[3], F bias, const Offset3& offset) const {
     if (!usable(SamplerDim::Tex3D)) return incomplete();
-    const Level base = levelAt(I(0));
-    const F size[3] = {O::I2F(base.width), O::I2F(base.height), O::I2F(base.depth)};
-    auto length = [&](const F d[3]) {
-      F sum(0.0f);
-      for (int a = 0; a < 3; ++a) sum = O::FADD(sum, O::FMUL(O::FMUL(d[a], size[a]), O::FMUL(d[a], size[a])));
-      return O::SQRT(sum);
-    };
-    return finish(sampleVolumeLevels(s, t, r, O::FADD(O::LOG2(maxOf(length(dx), length(dy))), bias), offset));
+    return finish(sampleVolumeLevels(s, t, r, O::FADD(levelOfDetail(dx, dy, 3), bias), offset));
   }
 
   // A 2D array's layer, GL ES 3.0 3.8.10: floor(r + 0.5) clamped to the
@@ -187,11 +166,12 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
                                          t_->wrapS, t_->wrapT, offset));
   }
 
-  // texelFetch on a 3D texture (z a slice of the level) or a 2D array (z a
-  // layer); (0, 0, 0, 0) outside, as fetch gives.
-  Rgba fetch3(I x, I y, I z, I lod) const {
+  // texelFetch: one texel, unfiltered, of a 2D level (z 0), a 3D level (z a
+  // slice) or a 2D array (z a layer); (0, 0, 0, 0) outside it, for a level
+  // that is not there, or for a cube map.
+  Rgba fetch(I x, I y, I z, I lod) const {
     const bool array = usable(SamplerDim::Tex2DArray);
-    if (!array && !usable(SamplerDim::Tex3D)) return {{F(0.0f), F(0.0f), F(0.0f), F(0.0f)}};
+    if (!array && !usable(SamplerDim::Tex3D) && !usable(SamplerDim::Tex2D)) return {{F(0.0f), F(0.0f), F(0.0f), F(0.0f)}};
     const I levelInFace = clampLevel(lod);
     const I depth = array ? I(int32_t(t_->layers)) : levelAt(levelInFace).depth;
     const I insideZ = O::AND(O::ILE(I(0), z), O::ILT(z, depth));
@@ -419,10 +399,19 @@ template <class F, class Texels = ScalarTexels> class TextureSampler {
   }
 
   F gradientLod(F dsdx, F dtdx, F dsdy, F dtdy) const {
-    const F width = O::I2F(levelWord(I(0), 0)), height = O::I2F(levelWord(I(0), 1));
-    const F ux = O::FMUL(dsdx, width), vx = O::FMUL(dtdx, height), uy = O::FMUL(dsdy, width), vy = O::FMUL(dtdy, height);
-    const F rho = maxOf(O::SQRT(O::FADD(O::FMUL(ux, ux), O::FMUL(vx, vx))), O::SQRT(O::FADD(O::FMUL(uy, uy), O::FMUL(vy, vy))));
-    return O::LOG2(rho);
+    const F dx[2] = {dsdx, dtdx}, dy[2] = {dsdy, dtdy};
+    return levelOfDetail(dx, dy, 2);
+  }
+  // log2 of the larger of the gradients' lengths in level 0's texels (over
+  // s and t, and r for a 3D texture).
+  F levelOfDetail(const F* dx, const F* dy, int axes) const {
+    const F size[3] = {O::I2F(levelWord(I(0), 0)), O::I2F(levelWord(I(0), 1)), O::I2F(levelWord(I(0), 2))};
+    auto length = [&](const F* d) {
+      F sum = O::FMUL(O::FMUL(d[0], size[0]), O::FMUL(d[0], size[0]));
+      for (int a = 1; a < axes; ++a) sum = O::FADD(sum, O::FMUL(O::FMUL(d[a], size[a]), O::FMUL(d[a], size[a])));
+      return O::SQRT(sum);
+    };
+    return O::LOG2(maxOf(length(dx), length(dy)));
   }
 
   // GL ES 2.0 table 3.21, lane by lane: the major axis picks the face (x

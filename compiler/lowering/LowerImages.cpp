@@ -61,28 +61,17 @@ bool LoweringContext::lowerImage(const SpvInstruction& inst) {
                        kOffsetMasks))
     return fail("texture lookup with image operands " + std::to_string(mask) + " lanevm does not know");
   const bool implicit = inst.opcode == spv::OpImageSampleImplicitLod || inst.opcode == spv::OpImageSampleProjImplicitLod;
-  if (dim == SamplerDim::Tex3D || dim == SamplerDim::Tex2DArray) return lowerVolumeLookup(inst, coord, mask, implicit);
-  if (mask & kOffsetMasks) {
-    if (cube) return fail("a texel offset on a cube map");
-    return lowerOffsetLookup(inst, coord, mask, implicit);
-  }
+  if (cube && (mask & kOffsetMasks)) return fail("a texel offset on a cube map");
+  if (dim == SamplerDim::Tex3D || dim == SamplerDim::Tex2DArray || (mask & kOffsetMasks))
+    return lowerLookupWithOffsets(inst, coord, mask, implicit);
   std::vector<IrReg> regs = coord;  // the sources
   Op opcode = cube ? Op::TEXCUBE : Op::TEX2D;
-  if (mask & spv::ImageOperandsGradMask) {
-    // textureGrad: the gradients given (they follow any Bias or Lod operand,
-    // which GLSL never combines with them).
-    const size_t at = 3 + ((mask & spv::ImageOperandsBiasMask) ? 1 : 0) + ((mask & spv::ImageOperandsLodMask) ? 1 : 0);
-    if (o.size() < at + 2) return fail("textureGrad without its gradients");
-    for (uint32_t axis = 0; axis < 2; ++axis)
-      for (uint32_t c = 0; c < n; ++c) regs.push_back(reg(o[at + axis], c));
-    regs.push_back(constant(0));
-    opcode = cube ? Op::TEXCUBEGRAD : Op::TEX2DGRAD;
-  } else if (implicit && stage_ == Stage::Fragment) {
-    // The level of detail from the quad's derivatives of the coordinate
-    // (after the projective divide), plus the bias.
-    for (Op d : {Op::DFDX, Op::DFDY})
-      for (uint32_t c = 0; c < n; ++c) regs.push_back(op1(d, coord[c]));
-    regs.push_back((mask & spv::ImageOperandsBiasMask) ? reg(o[3]) : constant(0));
+  const bool fragmentImplicit = implicit && stage_ == Stage::Fragment;
+  if ((mask & spv::ImageOperandsGradMask) || fragmentImplicit) {
+    // textureGrad's gradients, or the quad's derivatives of the coordinate
+    // (after the projective divide) and the bias.
+    if (!appendGradients(inst, mask, 3, coord, n, regs)) return false;
+    regs.push_back((mask & spv::ImageOperandsBiasMask) && fragmentImplicit ? reg(o[3]) : constant(0));
     opcode = cube ? Op::TEXCUBEGRAD : Op::TEX2DGRAD;
   } else if (mask & spv::ImageOperandsBiasMask) {
     regs.push_back(reg(o[3]));
@@ -90,35 +79,6 @@ bool LoweringContext::lowerImage(const SpvInstruction& inst) {
   } else if (mask & spv::ImageOperandsLodMask) {
     regs.push_back(reg(o[3]));
     opcode = cube ? Op::TEXCUBELOD : Op::TEX2DLOD;
-  }
-  values_[inst.result].comps = emitOnSampler(value(o[0]), opcode, regs, 4);
-  return true;
-}
-
-// textureOffset and its kin on a 2D sampler: every form becomes
-// tex2d.lod.offset (an explicit level, or level 0 in a vertex shader, as
-// texture2D has) or tex2d.grad.offset (gradients given, or a fragment
-// shader's derivatives of the coordinate, plus the bias).
-bool LoweringContext::lowerOffsetLookup(const SpvInstruction& inst, const std::vector<IrReg>& coord, uint32_t mask,
-                                        bool implicit) {
-  const auto& o = inst.operands;
-  const size_t at = offsetOperand(mask);
-  if (o.size() <= at) return fail("texture lookup without its offset");
-  const IrReg du = reg(o[at], 0), dv = reg(o[at], 1);
-  std::vector<IrReg> regs = coord;
-  Op opcode = Op::TEX2DGRADOFFSET;
-  if (mask & spv::ImageOperandsGradMask) {
-    const size_t grad = at - 2;
-    for (uint32_t axis = 0; axis < 2; ++axis)
-      for (uint32_t c = 0; c < 2; ++c) regs.push_back(reg(o[grad + axis], c));
-    regs.insert(regs.end(), {du, dv, constant(0)});
-  } else if (implicit && stage_ == Stage::Fragment) {
-    for (Op d : {Op::DFDX, Op::DFDY})
-      for (uint32_t c = 0; c < 2; ++c) regs.push_back(op1(d, coord[c]));
-    regs.insert(regs.end(), {du, dv, (mask & spv::ImageOperandsBiasMask) ? reg(o[3]) : constant(0)});
-  } else {
-    regs.insert(regs.end(), {du, dv, (mask & spv::ImageOperandsLodMask) ? reg(o[3]) : constant(0)});
-    opcode = Op::TEX2DLODOFFSET;
   }
   values_[inst.result].comps = emitOnSampler(value(o[0]), opcode, regs, 4);
   return true;
@@ -142,15 +102,17 @@ bool LoweringContext::appendGradients(const SpvInstruction& inst, uint32_t mask,
   return true;
 }
 
-// A 3D or 2D array lookup: tex3d.lod or tex2darray.lod (an explicit
-// level, or level 0 in a vertex shader), or .grad (gradients given, or a
-// fragment shader's derivatives plus the bias), each with its offsets (0
-// when the lookup has none). A 2D array's level of detail comes from s and
-// t; its layer is the third coordinate.
-bool LoweringContext::lowerVolumeLookup(const SpvInstruction& inst, const std::vector<IrReg>& coord, uint32_t mask,
-                                        bool implicit) {
+// The rows that carry texel offsets: a 3D or 2D array lookup (offsets 0
+// when it has none), or a 2D one with an offset (textureOffset and its
+// kin). Every form becomes .lod (an explicit level, or level 0 in a vertex
+// shader, as texture2D has) or .grad (gradients given, or a fragment
+// shader's derivatives plus the bias). A 2D array's level of detail comes
+// from s and t; its layer is the third coordinate.
+bool LoweringContext::lowerLookupWithOffsets(const SpvInstruction& inst, const std::vector<IrReg>& coord, uint32_t mask,
+                                             bool implicit) {
   const auto& o = inst.operands;
-  const bool volume = out_.samplers[size_t(value(o[0]).samplerSlot)].dim == SamplerDim::Tex3D;
+  const SamplerDim dim = out_.samplers[size_t(value(o[0]).samplerSlot)].dim;
+  const bool volume = dim == SamplerDim::Tex3D, array = dim == SamplerDim::Tex2DArray;
   const uint32_t axes = volume ? 3 : 2;  // coordinates with a gradient and an offset
   std::vector<IrReg> offsets;
   if (mask & kOffsetMasks) {
@@ -166,12 +128,14 @@ bool LoweringContext::lowerVolumeLookup(const SpvInstruction& inst, const std::v
     if (!appendGradients(inst, mask, 3, coord, axes, regs)) return false;
     regs.insert(regs.end(), offsets.begin(), offsets.end());
     regs.push_back((mask & spv::ImageOperandsBiasMask) && fragmentImplicit ? reg(o[3]) : constant(0));
-    values_[inst.result].comps = emitOnSampler(value(o[0]), volume ? Op::TEX3DGRAD : Op::TEX2DARRAYGRAD, regs, 4);
+    const Op grad = volume ? Op::TEX3DGRAD : array ? Op::TEX2DARRAYGRAD : Op::TEX2DGRADOFFSET;
+    values_[inst.result].comps = emitOnSampler(value(o[0]), grad, regs, 4);
     return true;
   }
   regs.insert(regs.end(), offsets.begin(), offsets.end());
   regs.push_back((mask & spv::ImageOperandsLodMask) ? reg(o[3]) : constant(0));
-  values_[inst.result].comps = emitOnSampler(value(o[0]), volume ? Op::TEX3DLOD : Op::TEX2DARRAYLOD, regs, 4);
+  const Op lod = volume ? Op::TEX3DLOD : array ? Op::TEX2DARRAYLOD : Op::TEX2DLODOFFSET;
+  values_[inst.result].comps = emitOnSampler(value(o[0]), lod, regs, 4);
   return true;
 }
 

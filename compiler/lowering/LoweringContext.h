@@ -110,8 +110,7 @@ class LoweringContext {
   bool lowerInstruction(const SpvInstruction& inst);
   bool lowerExtInst(const SpvInstruction& inst);
   bool lowerImage(const SpvInstruction& inst);
-  bool lowerOffsetLookup(const SpvInstruction& inst, const std::vector<IrReg>& coord, uint32_t mask, bool implicit);
-  bool lowerVolumeLookup(const SpvInstruction& inst, const std::vector<IrReg>& coord, uint32_t mask, bool implicit);
+  bool lowerLookupWithOffsets(const SpvInstruction& inst, const std::vector<IrReg>& coord, uint32_t mask, bool implicit);
   bool lowerShadowLookup(const SpvInstruction& inst);
   bool appendGradients(const SpvInstruction& inst, uint32_t mask, size_t first, const std::vector<IrReg>& coord,
                        uint32_t axes, std::vector<IrReg>& regs);

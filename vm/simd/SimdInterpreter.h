@@ -610,10 +610,10 @@ template <class F> class SimdInterpreter {
         break;
       }
       case Op::TEXFETCH:
-        putTexel(o, Sampler(texture(o[4])).fetch(getI(o[5]), getI(o[6]), getI(o[7])));
+        putTexel(o, Sampler(texture(o[4])).fetch(getI(o[5]), getI(o[6]), I(0), getI(o[7])));
         break;
       case Op::TEXFETCH3:
-        putTexel(o, Sampler(texture(o[4])).fetch3(getI(o[5]), getI(o[6]), getI(o[7]), getI(o[8])));
+        putTexel(o, Sampler(texture(o[4])).fetch(getI(o[5]), getI(o[6]), getI(o[7]), getI(o[8])));
         break;
       case Op::TEX3DLOD:
         putTexel(o, Sampler(texture(o[4])).sample3D(getF(o[5]), getF(o[6]), getF(o[7]), getF(o[11]),
